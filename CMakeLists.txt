@@ -31,36 +31,33 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO exports /usr/include/opencv4 as an include folder although OpenCV
-# is only an optional plug-in; CMake refuses a missing folder, so drop the ones that are absent.
-foreach(svogi_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-    if(TARGET ${svogi_oiio_target})
-        foreach(svogi_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-            get_target_property(svogi_dirs ${svogi_oiio_target} ${svogi_property})
-            if(svogi_dirs)
-                set(svogi_existing "")
-                foreach(svogi_dir IN LISTS svogi_dirs)
-                    if(EXISTS "${svogi_dir}" AND NOT svogi_dir STREQUAL "/usr/include")
-                        list(APPEND svogi_existing "${svogi_dir}")
-                    endif()
-                endforeach()
-                set_target_properties(${svogi_oiio_target} PROPERTIES ${svogi_property} "${svogi_existing}")
-            endif()
-        endforeach()
-    endif()
-endforeach()
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# OpenImageIO through pkg-config, not its CMake package: Debian 12's OpenImageIOTargets.cmake
+# names the command-line tools of openimageio-tools (a package libopenimageio-dev neither
+# depends on nor recommends) and refuses to load without them; it also pulls in Imath's CMake
+# package, which warns about the absent Python binding. The .pc file names just the library.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(glfw3 REQUIRED)
-# Found here, linked only by the validation and export targets (steps 4 and later).
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL QUIET)
-list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
-find_package(OpenVDB QUIET)
-message(STATUS "svogi: CGAL found: ${CGAL_FOUND}, OpenVDB found: ${OpenVDB_FOUND}")
+# Linked only by the validation and export targets (steps 4 and later). Required by default,
+# so that a missing package stops the configure instead of silently dropping `validate`,
+# `export` and their tests; -DSVOGI_VALIDATION=OFF builds without them on purpose.
+option(SVOGI_VALIDATION "Build svogi validate/export and their tests (needs CGAL and OpenVDB)" ON)
+if(SVOGI_VALIDATION)
+    set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+    find_package(CGAL REQUIRED)
+    # OpenVDB needs only Imath::Imath (its half type). Imath's own CMake package also declares
+    # the Python binding of python3-imath and prints a "file does not exist" notice without it,
+    # so the target comes from Imath's pkg-config file and that package is not searched.
+    pkg_check_modules(IMATH REQUIRED IMPORTED_TARGET Imath)
+    add_library(Imath::Imath INTERFACE IMPORTED)
+    target_link_libraries(Imath::Imath INTERFACE PkgConfig::IMATH)
+    set(CMAKE_DISABLE_FIND_PACKAGE_Imath TRUE)
+    list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+    find_package(OpenVDB REQUIRED)
+endif()
 
 # Shader sources are read at run time from this folder (overridable with SVOGI_SHADER_DIR).
 set(SVOGI_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
@@ -69,7 +66,7 @@ add_subdirectory(core)
 add_subdirectory(gpu)
 # validation/ before tools/ and tests/: the validate and export commands and the validation
 # tests link it, and exist only when it does.
-if(CGAL_FOUND AND OpenVDB_FOUND)
+if(SVOGI_VALIDATION)
     add_subdirectory(validation)
 endif()
 add_subdirectory(tools)

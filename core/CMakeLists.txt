@@ -6,4 +6,4 @@ add_library(svogi::core ALIAS svogi_core)
 target_include_directories(svogi_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(svogi_core
     PUBLIC glm::glm fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
-    PRIVATE svogi_warnings TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+    PRIVATE svogi_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO)
