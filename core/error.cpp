@@ -15,11 +15,21 @@ Error::Error(FileLoc input, const std::string& message, std::source_location whe
       m_input(std::move(input)),
       m_where(where) {}
 
+std::string Error::developerDetail() const {
+    std::string detail = fmt::format("{}:{}", m_where.file_name(), m_where.line());
+    if (!m_failedCheck.empty())
+        detail += fmt::format(" (check failed: {})", m_failedCheck);
+    return detail;
+}
+
 namespace detail {
 void failCheck(std::source_location where, const char* condition, const std::string& message) {
-    throw Error(message.empty() ? fmt::format("check failed: {}", condition)
-                                : fmt::format("{} (check failed: {})", message, condition),
-                where);
+    // A check without a message is an internal invariant: its condition is all there is to say.
+    Error error(
+        message.empty() ? fmt::format("internal error: check failed: {}", condition) : message,
+        where);
+    error.m_failedCheck = condition;
+    throw error;
 }
 }  // namespace detail
 

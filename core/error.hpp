@@ -20,6 +20,11 @@ struct FileLoc {
     std::string toString() const;
 };
 
+namespace detail {
+[[noreturn]] void failCheck(std::source_location where, const char* condition,
+                            const std::string& message);
+}  // namespace detail
+
 class Error : public std::runtime_error {
   public:
     /// An error in svogi's own state or arguments.
@@ -33,16 +38,22 @@ class Error : public std::runtime_error {
     const std::string& message() const { return m_message; }
     const std::optional<FileLoc>& input() const { return m_input; }
     const std::source_location& where() const { return m_where; }
+    /// For an SVOGI_CHECK that failed: the condition's source text (empty otherwise). It is for
+    /// developers, so it is not part of what(); the program prints it only with -v.
+    const std::string& failedCheck() const { return m_failedCheck; }
+    /// "file:line (check failed: condition)": where in svogi's source this was raised.
+    std::string developerDetail() const;
 
   private:
+    friend void detail::failCheck(std::source_location, const char*, const std::string&);
+
     std::string m_message;
     std::optional<FileLoc> m_input;
     std::source_location m_where;
+    std::string m_failedCheck;
 };
 
 namespace detail {
-[[noreturn]] void failCheck(std::source_location where, const char* condition,
-                            const std::string& message);
 template <typename A, typename B>
 [[noreturn]] void failCheckEq(std::source_location where, const char* expression, const A& a,
                               const B& b) {

@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const svogi::Error& e) {
         std::fprintf(stderr, "svogi: error: %s\n", e.what());
+        // Where in svogi it was raised (and the failed check) is for developers: -v only.
+        if (verbose)
+            std::fprintf(stderr, "svogi: raised at %s\n", e.developerDetail().c_str());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi: error: %s\n", e.what());

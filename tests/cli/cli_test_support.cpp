@@ -1,8 +1,10 @@
 #include "cli_test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -38,6 +40,15 @@ RunResult runSvogi(const std::vector<std::string>& args) {
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.out = readFile(out);
     r.err = readFile(err);
+    // Every run of every CLI test checks this: a failed check's condition and svogi's source
+    // location are developer detail, printed only with -v.
+    const bool verbose = std::find(args.begin(), args.end(), "-v") != args.end() ||
+                         std::find(args.begin(), args.end(), "--verbose") != args.end();
+    if (!verbose) {
+        EXPECT_EQ(r.err.find("check failed"), std::string::npos) << "stderr: " << r.err;
+        EXPECT_EQ(r.out.find("check failed"), std::string::npos) << "stdout: " << r.out;
+        EXPECT_EQ(r.err.find("raised at"), std::string::npos) << "stderr: " << r.err;
+    }
     return r;
 }
 

@@ -19,6 +19,7 @@ std::filesystem::path tempDir();
 /// The whole file, bytes as they are.
 std::string readFile(const std::filesystem::path& p);
 /// Runs svogi with the arguments (each single-quoted for the shell), capturing both streams.
+/// Without -v, a run whose output shows a failed check's text fails the calling test.
 RunResult runSvogi(const std::vector<std::string>& args);
 
 }  // namespace svogi::clitest
