@@ -4,13 +4,16 @@
 # Sourced by demo.sh and test.sh; run as root (or with sudo available).
 set -euo pipefail
 
+# The README's "What the set-up installs" table says why each package is here. Installed with
+# --no-install-recommends: whatever the build reads must come from a package named here or
+# from one of their Depends, which .ci/run checks in a fresh Debian root.
 SVOGI_PACKAGES=(
     build-essential cmake ninja-build pkg-config git ca-certificates
     libglm-dev libglfw3-dev libegl-dev libgl-dev libepoxy-dev
     libtinygltf-dev libstb-dev nlohmann-json3-dev libopenimageio-dev
     libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libcgal-dev libcgal-demo
-    libegl-mesa0 libgl1-mesa-dri libglx-mesa0 mesa-utils clang-format
+    libegl-mesa0 libgl1-mesa-dri libglx-mesa0 clang-format
 )
 
 svogi_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -37,11 +40,13 @@ svogi_install_packages() {
 
 # The Stanford bunny and the other CGAL test meshes (data/meshes/*.off, git-ignored).
 svogi_unpack_meshes() {
-    local archive=/usr/share/doc/libcgal-dev/data.tar.gz
-    if [ ! -f "$svogi_root/data/meshes/bunny00.off" ]; then
+    local archive=/usr/share/doc/libcgal-dev/data.tar.gz mesh missing=()
+    for mesh in bunny00 armadillo fandisk knot1 cube-shuffled elephant-with-holes; do
+        [ -f "$svogi_root/data/meshes/$mesh.off" ] || missing+=("data/meshes/$mesh.off")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
         mkdir -p "$svogi_root/data"
-        tar -xzf "$archive" -C "$svogi_root" data/meshes/bunny00.off data/meshes/armadillo.off \
-            data/meshes/fandisk.off data/meshes/knot1.off
+        tar -xzf "$archive" -C "$svogi_root" "${missing[@]}"
     fi
 }
 

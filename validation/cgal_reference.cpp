@@ -3,6 +3,8 @@
 #include "core/error.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -119,7 +121,8 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
 
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds,
-                                        const std::function<void(double)>& progress) {
+                                        const std::function<void(double)>& progress,
+                                        std::vector<std::string>* reorientedMeshes) {
     const auto start = std::chrono::steady_clock::now();
     namespace PMP = CGAL::Polygon_mesh_processing;
     const int n = map.resolution();
@@ -134,17 +137,30 @@ std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& 
         for (size_t t = 0; t < polygons.size(); ++t)
             for (size_t c = 0; c < 3; ++c)
                 polygons[t][c] = mesh.indices[3 * t + c];
-        // No repair: a soup that is not already an oriented, manifold, closed polygon mesh has
-        // no well-defined inside, and repairing it would change what the GPU is compared with.
-        SVOGI_CHECK(PMP::is_polygon_soup_a_polygon_mesh(polygons),
-                    "mesh '{}' of {}: open mesh: no solid reference (the triangles are not an "
-                    "oriented manifold polygon mesh)",
-                    mesh.name, scene.source.string());
+        // A soup whose faces are inconsistently oriented (CGAL's *-shuffled meshes) still has a
+        // well-defined inside when it is closed and manifold: orient it, then orient the whole
+        // to bound a volume. orient_polygon_soup returns false when it had to duplicate points
+        // to make the soup manifold; that soup has no inside, and is refused as before. No
+        // other repair: the triangles stay the ones the GPU is given.
+        bool reoriented = false;
+        if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+            const bool manifold = PMP::orient_polygon_soup(points, polygons);
+            SVOGI_CHECK(manifold && PMP::is_polygon_soup_a_polygon_mesh(polygons),
+                        "mesh '{}' of {}: open mesh: no solid reference (the triangles are not a "
+                        "manifold polygon mesh, even once oriented)",
+                        mesh.name, scene.source.string());
+            reoriented = true;
+        }
         SurfaceMesh surface;
         PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
         SVOGI_CHECK(CGAL::is_closed(surface),
                     "mesh '{}' of {}: open mesh: no solid reference (it has border edges)",
                     mesh.name, scene.source.string());
+        if (reoriented) {
+            PMP::orient_to_bound_a_volume(surface);
+            if (reorientedMeshes)
+                reorientedMeshes->push_back(mesh.name);
+        }
         const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(surface);
         // Only voxels whose centre lies in the mesh's bounding box can be inside it.
         const Bounds3f bounds = mesh.bounds();

@@ -9,7 +9,9 @@
 //    double coordinates). Candidates come from each triangle's bounding box. Degenerate
 //    (collinear) triangles are tested as their edges, so no point of the soup is lost.
 //  - Solid set: every voxel of the grid whose centre is strictly inside a closed mesh
-//    (CGAL::Side_of_triangle_mesh, ON_BOUNDED_SIDE), unioned over the scene's meshes.
+//    (CGAL::Side_of_triangle_mesh, ON_BOUNDED_SIDE), unioned over the scene's meshes. The one
+//    change to the soup: a closed, manifold mesh with inconsistent face orientation is
+//    re-oriented (its triangles are unchanged as point sets, so the inside is the same).
 //
 // Voxel lists are ordered by VoxelGridMap::linearIndex (k, then j, then i) and hold no
 // duplicates, so two lists can be compared with std::includes and voxelIndexLess.
@@ -20,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace svogi {
@@ -39,11 +42,15 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
                                                double* seconds = nullptr,
                                                const std::function<void(double)>& progress = {});
 
-/// The solid set (see the file comment), sorted. Throws svogi::Error naming the mesh when one
-/// of the scene's meshes is not a closed polygon mesh ("open mesh: no solid reference").
-/// `seconds`, when given, receives the wall time; `progress` as above (fraction of slices).
+/// The solid set (see the file comment), sorted. A closed mesh whose faces are oriented
+/// inconsistently is oriented first (CGAL's orient_polygon_soup, then
+/// orient_to_bound_a_volume) and its name appended to `reorientedMeshes` when given. Throws
+/// svogi::Error naming the mesh when one of the scene's meshes is not closed, or not manifold
+/// once oriented ("open mesh: no solid reference"). `seconds`, when given, receives the wall
+/// time; `progress` as above (fraction of slices).
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds = nullptr,
-                                        const std::function<void(double)>& progress = {});
+                                        const std::function<void(double)>& progress = {},
+                                        std::vector<std::string>* reorientedMeshes = nullptr);
 
 }  // namespace svogi

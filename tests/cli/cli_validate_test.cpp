@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -141,4 +142,45 @@ TEST(CliValidate, BadSettingsAndOpenMeshesAreClearErrors) {
     const nlohmann::json j = nlohmann::json::parse(f);
     EXPECT_FALSE(j["leak_test"]["available"].get<bool>());
     EXPECT_TRUE(j["verdict"]["passed"].get<bool>());
+}
+
+// libcgal-demo's cube-shuffled.off: a closed cube whose faces are oriented inconsistently. CGAL's
+// solid set orients the soup first; the report and the summary say so, and the GPU's parity fill
+// (which does not depend on orientation) matches it.
+TEST(CliValidate, InconsistentlyOrientedClosedMeshIsReorientedForSolidMode) {
+    const fs::path shuffled = svogi::test::testMeshPath("cube-shuffled");
+    if (skipWithoutValidate() || !fs::exists(shuffled))
+        GTEST_SKIP() << "no validate command or no cube-shuffled.off";
+    const fs::path report = tempDir() / "cube_shuffled.json";
+    const RunResult r = runSvogi({"validate", shuffled.string(), "--res", "32", "--mode", "solid",
+                                  "--report", report.string(), "--quiet", "--strict"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("re-oriented"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("verdict: PASS"), std::string::npos) << r.out;
+    std::ifstream f(report);
+    const nlohmann::json j = nlohmann::json::parse(f);
+    ASSERT_EQ(j["reoriented_meshes"].size(), 1u);
+    const nlohmann::json& c = j["references"]["cgal_solid"];
+    // The cube fills most of its grid (one voxel of padding on each side).
+    EXPECT_GT(c["reference_voxels"].get<int>(), 20000);
+    EXPECT_EQ(j["ties"]["outside_ties"], 0);
+    EXPECT_GT(c["iou"].get<double>(), 0.999);
+}
+
+// The message of a failed check is for the user; the check's condition is developer detail,
+// printed only with -v (runSvogi asserts its absence otherwise, in every CLI test).
+TEST(CliValidate, FailedCheckDetailOnlyWithVerbose) {
+    const fs::path holes = svogi::test::testMeshPath("elephant-with-holes");
+    if (skipWithoutValidate() || !fs::exists(holes))
+        GTEST_SKIP() << "no validate command or no elephant-with-holes.off";
+    RunResult r =
+        runSvogi({"validate", holes.string(), "--res", "16", "--mode", "solid", "--quiet"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("open mesh: no solid reference (it has border edges)"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    r = runSvogi({"-v", "validate", holes.string(), "--res", "16", "--mode", "solid", "--quiet"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("check failed: o.mode != ValidationMode::Solid"), std::string::npos)
+        << r.err;
 }

@@ -204,6 +204,60 @@ TEST(CgalReference, CubeGivesTheAnalyticVoxelSets) {
     EXPECT_TRUE(vdb.refined == expectedSurface);
 }
 
+// CGAL's *-shuffled meshes: closed, manifold, faces oriented at random. The inside is the same
+// as the consistently oriented cube's, so the reference orients the soup and says it did.
+TEST(CgalReference, InconsistentlyOrientedClosedMeshIsReoriented) {
+    const VoxelGridMap map(glm::dvec3(-1.0), 0.25, 16);
+    const Scene cube = makeCube(map);
+    Scene shuffled = cube;
+    std::vector<uint32_t>& indices = shuffled.meshes[0].indices;
+    for (size_t t = 0; t < indices.size() / 3; t += 2)  // flip every other triangle
+        std::swap(indices[3 * t + 1], indices[3 * t + 2]);
+    std::vector<std::string> reoriented;
+    EXPECT_TRUE(cgalSolidVoxels(shuffled, map, nullptr, {}, &reoriented) ==
+                cgalSolidVoxels(cube, map));
+    EXPECT_EQ(reoriented, std::vector<std::string>{"cube"});
+    // All faces inward is consistent: nothing to re-orient, and the same inside.
+    Scene inverted = cube;
+    for (size_t t = 0; t < inverted.meshes[0].indices.size() / 3; ++t)
+        std::swap(inverted.meshes[0].indices[3 * t + 1], inverted.meshes[0].indices[3 * t + 2]);
+    reoriented.clear();
+    EXPECT_TRUE(cgalSolidVoxels(inverted, map, nullptr, {}, &reoriented) ==
+                cgalSolidVoxels(cube, map));
+    EXPECT_TRUE(reoriented.empty());
+}
+
+// Two cubes that share one edge (four faces on it): closed, but not manifold however it is
+// oriented, so it has no well-defined inside and stays refused.
+TEST(CgalReference, NonManifoldClosedSoupIsRefused) {
+    const VoxelGridMap map(glm::dvec3(-1.0), 0.25, 16);
+    Scene scene = makeCube(map);
+    Mesh& mesh = scene.meshes[0];
+    const Mesh first = mesh;
+    // The second cube is the first moved by its edge length along +x and +y, so its edge
+    // (x lo, y lo) is the first cube's edge (x hi, y hi): corners 0 and 4 of the second are
+    // corners 3 and 7 of the first.
+    const glm::vec3 shift = first.positions[3] - first.positions[0];
+    std::vector<uint32_t> remap(8);
+    for (uint32_t c = 0; c < 8; ++c) {
+        if (c == 0 || c == 4) {
+            remap[c] = c + 3;
+            continue;
+        }
+        remap[c] = static_cast<uint32_t>(mesh.positions.size());
+        mesh.positions.push_back(first.positions[c] + shift);
+    }
+    for (uint32_t index : first.indices)
+        mesh.indices.push_back(remap[index]);
+    try {
+        cgalSolidVoxels(scene, map);
+        FAIL() << "a non-manifold soup gave a solid set";
+    } catch (const Error& error) {
+        EXPECT_NE(error.message().find("not a manifold polygon mesh"), std::string::npos)
+            << error.message();
+    }
+}
+
 TEST(CgalReference, OpenMeshHasNoSolidReference) {
     const VoxelGridMap map(glm::dvec3(-1.0), 0.25, 16);
     Scene cube = makeCube(map);

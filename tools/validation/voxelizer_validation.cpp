@@ -245,8 +245,11 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
     {
         ProgressReporter reporter("CGAL solid set", o.progress);
         try {
-            solid = sortedLinearIndices(
-                grid, cgalSolidVoxels(scene, grid, &solidSeconds, reporter.callback()));
+            std::vector<std::string> reoriented;
+            solid = sortedLinearIndices(grid, cgalSolidVoxels(scene, grid, &solidSeconds,
+                                                              reporter.callback(), &reoriented));
+            // The GPU's parity fill does not depend on orientation; the reference needed it.
+            report["reoriented_meshes"] = reoriented;
         } catch (const Error& e) {
             SVOGI_CHECK(o.mode != ValidationMode::Solid, "--mode solid: {}", e.what());
             report["leak_test"] = {{"available", false}, {"reason", e.what()}};
@@ -391,6 +394,12 @@ std::string validationSummary(const ValidationResult& result) {
         out += fmt::format(" ({} fragments, {} pass{})", gpu["fragments"].get<std::size_t>(),
                            gpu["passes"].get<int>(), gpu["passes"].get<int>() == 1 ? "" : "es");
     out += "\n";
+    if (r.contains("reoriented_meshes"))
+        for (const auto& name : r["reoriented_meshes"])
+            out += fmt::format(
+                "  mesh '{}': faces inconsistently oriented; re-oriented for CGAL's solid set "
+                "(closed and manifold once oriented)\n",
+                name.get<std::string>());
     for (const auto& [name, c] : r["references"].items())
         out += fmt::format(
             "  vs {:<17} {:>9} voxels ({:.2f} s): extra {}, missed {}, precision {:.4f}, recall "
