@@ -1,6 +1,7 @@
 #include "gpu/render_pipeline.hpp"
 
 #include "core/error.hpp"
+#include "core/scene_lighting.hpp"
 #include "core/scene_report.hpp"
 #include "core/voxel_grid_map.hpp"
 
@@ -37,13 +38,6 @@ Camera cameraOf(const Scene& scene, int index) {
 bool hasGlossyMaterial(const Scene& scene) {
     for (const Material& m : scene.materials)
         if (m.roughness < 1.0f || m.metallic > 0.0f)
-            return true;
-    return false;
-}
-
-bool hasEmissiveMaterial(const Scene& scene) {
-    for (const Material& m : scene.materials)
-        if (m.isEmissive())
             return true;
     return false;
 }

@@ -106,6 +106,7 @@ void addRenderCommand(CLI::App& app) {
     CLI::App* command =
         app.add_subcommand("render", "Render a frame headless with voxel cone tracing");
     c->scene.addTo(*command);
+    c->scene.addLightingTo(*command);
     command->add_option("--volume", c->volume, "Voxel structure: octree|dense")
         ->capture_default_str();
     command->add_option("--res", c->options.resolution, "Voxels per side (a power of two)")
@@ -135,7 +136,10 @@ void addRenderCommand(CLI::App& app) {
     command->add_flag_callback(
         "--isotropic", [c] { c->options.mip.anisotropic = false; },
         "Isotropic mip levels only (no 6-direction anisotropic voxels)");
-    command->add_option("--camera", c->options.camera, "Camera index")->capture_default_str();
+    CLI::Option* eye = c->scene.addViewTo(*command);
+    command->add_option("--camera", c->options.camera, "Camera index")
+        ->capture_default_str()
+        ->excludes(eye);
     command->add_option("--shadow-res", c->options.shadow.resolution, "Shadow map texels per side")
         ->capture_default_str();
     command->add_option("--light-radius", c->lightRadius,

@@ -2,11 +2,56 @@
 
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
+#include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <vector>
+
 namespace svogi::tools {
+
+namespace {
+
+// "a,b,c" as floats; `option` and `form` name the argument in the error.
+std::vector<float> parseNumbers(const std::string& text, const char* option, const char* form,
+                                size_t minCount, size_t maxCount) {
+    std::vector<float> values;
+    size_t start = 0;
+    while (true) {
+        const size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma - start);
+        char* end = nullptr;
+        errno = 0;
+        const float v = std::strtof(item.c_str(), &end);
+        SVOGI_CHECK(!item.empty() && end == item.c_str() + item.size() && errno == 0,
+                    "{} '{}': '{}' is not a number (expected {})", option, text, item, form);
+        values.push_back(v);
+        if (comma == std::string::npos)
+            break;
+        start = comma + 1;
+    }
+    SVOGI_CHECK(values.size() >= minCount && values.size() <= maxCount,
+                "{} '{}': {} numbers given (expected {})", option, text, values.size(), form);
+    return values;
+}
+
+glm::vec3 parsePoint(const std::string& text, const char* option) {
+    const std::vector<float> v = parseNumbers(text, option, "X,Y,Z in metres", 3, 3);
+    const glm::vec3 p(v[0], v[1], v[2]);
+    SVOGI_CHECK(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z),
+                "{} '{}': the coordinates must be finite", option, text);
+    return p;
+}
+
+constexpr const char* kSunForm = "AZIMUTH,ELEVATION[,IRRADIANCE]: degrees, degrees, W/m^2";
+constexpr const char* kPointForm = "X,Y,Z,INTENSITY[,RADIUS]: metres, W/sr, metres";
+
+}  // namespace
 
 void SceneArguments::addTo(CLI::App& command) {
     command.add_option("scene", scene, "Scene file (.gltf .glb .obj .ply .off) or 'cornell'")
@@ -21,18 +66,103 @@ void SceneArguments::addTo(CLI::App& command) {
     command.add_flag("--blocks,!--no-blocks", blocks, "Keep the Cornell box's two blocks");
 }
 
+void SceneArguments::addLightingTo(CLI::App& command) {
+    m_lighting = true;
+    command.add_option("--sun", suns,
+                       fmt::format("Add a sun (directional light with a shadow map), {}; "
+                                   "azimuth from +z towards +x, elevation above the xz plane; "
+                                   "irradiance defaults to {} (repeatable)",
+                                   kSunForm, DefaultSun::kIrradiance));
+    command.add_option("--light", points,
+                       fmt::format("Add a white point light, {}; a radius > 0 makes it a "
+                                   "sphere light (repeatable)",
+                                   kPointForm));
+    command.add_flag(
+        "!--no-default-light", defaultLight,
+        fmt::format("Do not light a scene that has no light and no emissive "
+                    "material with the default sun (--sun {},{},{})",
+                    DefaultSun::kAzimuthDeg, DefaultSun::kElevationDeg, DefaultSun::kIrradiance));
+}
+
+CLI::Option* SceneArguments::addViewTo(CLI::App& command) {
+    CLI::Option* eyeOption =
+        command.add_option("--eye", eye, "Camera position X,Y,Z in metres (with --target)");
+    command.add_option("--target", target, "Point the --eye camera looks at, X,Y,Z in metres")
+        ->needs(eyeOption);
+    eyeOption->needs(command.get_option("--target"));
+    command.add_option("--fov", fovDeg, "Vertical field of view of the --eye camera, degrees")
+        ->capture_default_str();
+    return eyeOption;
+}
+
 Scene SceneArguments::load() const {
+    Scene loaded;
     if (scene == "cornell") {
         CornellBoxOptions options;
         // Inserted meshes stand where the blocks would; keep the blocks only when asked.
         options.blocks = inserts.empty() ? blocks : false;
         for (const std::string& path : inserts)
             options.inserts.push_back({.path = path, .height = insertHeight});
-        return makeCornellBox(options);
+        loaded = makeCornellBox(options);
+    } else {
+        SVOGI_CHECK(inserts.empty(),
+                    "--insert works with the built-in 'cornell' scene only, not {}", scene);
+        loaded = loadScene(scene);
     }
-    SVOGI_CHECK(inserts.empty(), "--insert works with the built-in 'cornell' scene only, not {}",
-                scene);
-    return loadScene(scene);
+    if (m_lighting)
+        applyLighting(loaded);
+    if (!eye.empty())
+        applyView(loaded);
+    return loaded;
+}
+
+void SceneArguments::applyView(Scene& s) const {
+    Camera camera;
+    camera.name = "command line";
+    camera.position = parsePoint(eye, "--eye");
+    camera.target = parsePoint(target, "--target");
+    SVOGI_CHECK(glm::length(camera.target - camera.position) > 0.0f,
+                "--eye {} and --target {} are the same point: no view direction", eye, target);
+    const glm::vec3 forward = glm::normalize(camera.target - camera.position);
+    // Looking straight up or down, y cannot be the up vector.
+    if (std::abs(forward.y) > 0.999f)
+        camera.up = glm::vec3(0.0f, 0.0f, -1.0f);
+    SVOGI_CHECK(std::isfinite(fovDeg) && fovDeg > 0.0f && fovDeg < 180.0f,
+                "--fov {}: expected an angle between 0 and 180 degrees", fovDeg);
+    camera.yfov = fovDeg * 0.01745329252f;
+    const float extent = std::max(s.bounds().maxExtent(), 1e-6f);
+    camera.znear = std::max(1e-4f, 1e-3f * extent);
+    s.cameras.insert(s.cameras.begin(), camera);
+}
+
+void SceneArguments::applyLighting(Scene& s) const {
+    // Parse everything before changing the scene: a bad argument fails before any work.
+    std::vector<Light> added;
+    for (const std::string& text : suns) {
+        const std::vector<float> v = parseNumbers(text, "--sun", kSunForm, 2, 3);
+        added.push_back(makeSun(v[0], v[1], v.size() > 2 ? v[2] : DefaultSun::kIrradiance));
+    }
+    for (const std::string& text : points) {
+        const std::vector<float> v = parseNumbers(text, "--light", kPointForm, 4, 5);
+        added.push_back(makePointLight({v[0], v[1], v[2]}, v[3], v.size() > 4 ? v[4] : 0.0f));
+    }
+    const bool hadSource = hasLightSource(s);
+    s.lights.insert(s.lights.end(), added.begin(), added.end());
+    if (hadSource || !added.empty())
+        return;
+    if (defaultLight) {
+        s.lights.push_back(makeDefaultSun());
+        spdlog::warn(
+            "{}: the scene has no lights and no emissive material: lit by the default sun "
+            "(--sun {},{},{}); --sun or --light choose the light, --no-default-light leaves it "
+            "unlit",
+            scene, DefaultSun::kAzimuthDeg, DefaultSun::kElevationDeg, DefaultSun::kIrradiance);
+    } else {
+        spdlog::warn(
+            "{}: the scene has no lights and no emissive material and --no-default-light is "
+            "given: every lit view of it is black (add --sun or --light)",
+            scene);
+    }
 }
 
 }  // namespace svogi::tools

@@ -1,7 +1,8 @@
 #pragma once
-// The scene argument shared by every subcommand that takes a scene (scene, and later render,
-// bench, validate): a file path or the name of a built-in procedural scene, plus the
-// options of the built-in Cornell box.
+// The scene argument shared by every subcommand that takes a scene (scene, render, export,
+// validate, and later bench): a file path or the name of a built-in procedural scene, the
+// options of the built-in Cornell box and, for the commands that light the scene, lights
+// added from the command line.
 
 #include "core/scene.hpp"
 
@@ -10,7 +11,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace svogi::tools {
 
@@ -20,10 +22,31 @@ struct SceneArguments {
     float insertHeight = 0.25f;        ///< metres
     bool blocks = true;                ///< the Cornell box's two blocks
 
+    // Light from the command line (commands that render: addLightingTo).
+    std::vector<std::string> suns;    ///< "AZIMUTH,ELEVATION[,IRRADIANCE]" each
+    std::vector<std::string> points;  ///< "X,Y,Z,INTENSITY[,RADIUS]" each
+    bool defaultLight = true;         ///< a scene with no light source gets the default sun
+
+    // A camera from the command line (addViewTo): becomes camera 0.
+    std::string eye;       ///< "X,Y,Z", empty for none
+    std::string target;    ///< "X,Y,Z"
+    float fovDeg = 60.0f;  ///< vertical field of view
+
     /// Registers the positional SCENE and the Cornell box options on a subcommand.
     void addTo(CLI::App& command);
-    /// Builds or loads the scene. Throws svogi::Error for bad input.
+    /// Registers --sun, --light and --no-default-light, and makes load() apply them.
+    void addLightingTo(CLI::App& command);
+    /// Registers --eye, --target and --fov (a camera placed from the command line); returns
+    /// the --eye option so that a command can make it exclude its own camera choice.
+    CLI::Option* addViewTo(CLI::App& command);
+    /// Builds or loads the scene, then adds the lights and the camera asked for (when
+    /// addLightingTo or addViewTo was called). Throws svogi::Error for bad input.
     Scene load() const;
+
+  private:
+    bool m_lighting = false;
+    void applyLighting(Scene& scene) const;
+    void applyView(Scene& scene) const;
 };
 
 }  // namespace svogi::tools

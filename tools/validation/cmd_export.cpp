@@ -129,6 +129,7 @@ void addExportCommand(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "export", "Write the dense voxel volume (opacity, albedo, normal, radiance) as OpenVDB");
     c->scene.addTo(*command);
+    c->scene.addLightingTo(*command);
     // Not ->required(): a missing --vdb is an svogi::Error (exit code 1) like all bad input.
     command->add_option("--vdb", c->vdb, "OpenVDB file to write (.vdb)");
     command->add_option("--res", c->options.resolution, "Voxels per side (a power of two)")
