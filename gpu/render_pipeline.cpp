@@ -56,7 +56,7 @@ VoxelGridMap checkedDenseGrid(const Scene& scene, const RenderOptions& o,
     vox.checkSettings(o.resolution, hasEmissiveMaterial(scene));
     const std::size_t need =
         denseVolumeBytes(o.resolution, hasEmissiveMaterial(scene), o.mip.anisotropic) +
-        VoxelizeStage::accumulatorBytes(o.resolution, hasEmissiveMaterial(scene));
+        vox.accumulatorBytesFor(o.resolution, hasEmissiveMaterial(scene));
     SVOGI_CHECK(need <= budgetOf(o),
                 "--res {}: the dense volume and its voxelization need {:.1f} MiB, over the memory "
                 "budget of {:.1f} MiB",

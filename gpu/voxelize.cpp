@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <optional>
@@ -132,6 +133,8 @@ nlohmann::json VoxelizeOptions::toJson() const {
     // The default mode is left out, so that thin runs write what they wrote before modes.
     if (mode != VoxelizeMode::Thin)
         json["mode"] = voxelizeModeName(mode);
+    if (slabDepth > 0)
+        json["slab_depth"] = slabDepth;
     return json;
 }
 
@@ -147,6 +150,11 @@ VoxelizeOptions VoxelizeOptions::fromJson(const nlohmann::json& json) {
             options.memoryBudgetBytes = value.get<std::size_t>();
         } else if (key == "mode") {
             options.mode = parseVoxelizeMode(value, "voxelize options");
+        } else if (key == "slab_depth") {
+            SVOGI_CHECK(value.is_number_integer() && value.get<std::int64_t>() >= 0 &&
+                            value.get<std::int64_t>() <= 65536,
+                        "voxelize options: slab_depth must be a slice count, got {}", value.dump());
+            options.slabDepth = value.get<int>();
         } else {
             throw Error(fmt::format("voxelize options: unknown key '{}'", key));
         }
@@ -170,10 +178,32 @@ VoxelizeStage::VoxelizeStage(const VoxelizeOptions& options)
     m_status = GlBuffer(GlBufferDesc{"voxelize.status", sizeof(std::uint32_t), 0});
 }
 
-std::size_t VoxelizeStage::accumulatorBytes(int resolution, bool withEmission) {
+std::size_t VoxelizeStage::accumulatorBytes(int resolution, bool withEmission, int slabDepth) {
     const auto n = static_cast<std::size_t>(resolution);
-    return n * n * n * (withEmission ? kWordsPerVoxelWithEmission : kWordsPerVoxel) *
+    const auto depth = static_cast<std::size_t>(std::clamp(slabDepth, 1, resolution));
+    return n * n * depth * (withEmission ? kWordsPerVoxelWithEmission : kWordsPerVoxel) *
            sizeof(std::uint32_t);
+}
+
+namespace {
+std::size_t maxStorageBlockBytes() {
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    return static_cast<std::size_t>(maxBlock);
+}
+}  // namespace
+
+int VoxelizeStage::slabDepth(int resolution, bool withEmission) const {
+    const int n = resolution;
+    if (m_options.slabDepth > 0)
+        return std::min(m_options.slabDepth, n);
+    // 32-bit word indices into the buffer bound the slab too.
+    const std::size_t limit = std::min({maxStorageBlockBytes(), m_options.memoryBudgetBytes,
+                                        std::size_t{0xFFFFFFFFull} * sizeof(std::uint32_t)});
+    int depth = n;
+    while (depth > 1 && accumulatorBytes(n, withEmission, depth) > limit)
+        depth /= 2;
+    return depth;
 }
 
 void VoxelizeStage::checkSettings(int resolution, bool withEmission) const {
@@ -183,21 +213,27 @@ void VoxelizeStage::checkSettings(int resolution, bool withEmission) const {
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     SVOGI_CHECK(n <= max3d, "voxelize: resolution {} exceeds this device's 3D texture limit {}", n,
                 max3d);
-    const std::size_t need = accumulatorBytes(n, withEmission);
-    GLint64 maxBlock = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
-    SVOGI_CHECK(need <= static_cast<std::size_t>(maxBlock),
-                "voxelize: accumulation buffer for {}^3{} needs {:.0f} MiB, over this device's "
-                "{:.0f} MiB shader storage block limit (GL_MAX_SHADER_STORAGE_BLOCK_SIZE)",
-                n, withEmission ? " with emission" : "", mebibytes(need),
-                mebibytes(static_cast<std::size_t>(maxBlock)));
+    SVOGI_CHECK(m_options.slabDepth >= 0 &&
+                    (m_options.slabDepth == 0 ||
+                     std::has_single_bit(static_cast<unsigned>(m_options.slabDepth))),
+                "voxelize: slab_depth {} is not a power of two (0 chooses one)",
+                m_options.slabDepth);
+    const int depth = slabDepth(n, withEmission);
+    const std::size_t need = accumulatorBytes(n, withEmission, depth);
+    const std::size_t maxBlock = maxStorageBlockBytes();
+    SVOGI_CHECK(need <= maxBlock,
+                "voxelize: accumulation buffer for {} z-slice(s) of {}^3{} needs {:.0f} MiB, over "
+                "this device's {:.0f} MiB shader storage block limit "
+                "(GL_MAX_SHADER_STORAGE_BLOCK_SIZE)",
+                depth, n, withEmission ? " with emission" : "", mebibytes(need),
+                mebibytes(maxBlock));
     SVOGI_CHECK(need / sizeof(std::uint32_t) <= 0xFFFFFFFFull,
                 "voxelize: accumulation buffer for {}^3 has more words than 32-bit indices reach",
                 n);
     SVOGI_CHECK(need <= m_options.memoryBudgetBytes,
-                "voxelize: accumulation buffer for {}^3{} needs {:.1f} MiB, over the memory "
-                "budget of {:.1f} MiB (memory_budget_bytes)",
-                n, withEmission ? " with emission" : "", mebibytes(need),
+                "voxelize: accumulation buffer for {} z-slice(s) of {}^3{} needs {:.1f} MiB, over "
+                "the memory budget of {:.1f} MiB (memory_budget_bytes)",
+                depth, n, withEmission ? " with emission" : "", mebibytes(need),
                 mebibytes(m_options.memoryBudgetBytes));
 }
 
@@ -220,40 +256,49 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
 
     m_emissionUnit = withEmission ? voxelEmissionUnit(scene.maxEmission()) : 0.0;
     m_wordsPerVoxel = withEmission ? kWordsPerVoxelWithEmission : kWordsPerVoxel;
-    const std::size_t bytes = accumulatorBytes(n, withEmission);
+    const int depth = slabDepth(n, withEmission);
+    const std::size_t bytes = accumulatorBytes(n, withEmission, depth);
     if (m_accumulator.size() != bytes)
         m_accumulator = GlBuffer(GlBufferDesc{"voxelize.accumulator", bytes, 0});
     const int variant = withEmission ? 1 : 0;
+    ShaderProgram& draw = m_draw[variant];
+    ShaderProgram& resolve = m_resolve[variant];
+    m_status.clearToZero();
 
-    {
-        std::optional<GpuTimer::Scope> scope;
-        if (timer != nullptr)
-            scope.emplace(*timer, "voxelize");
-        m_accumulator.clearToZero();
-        m_status.clearToZero();
-        m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
-        m_drawPass.draw(scene, volume.grid, m_draw[variant], m_emissionUnit);
-        // The resolve reads the sums; a later run's clear overwrites them.
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    }
-    {
-        std::optional<GpuTimer::Scope> scope;
-        if (timer != nullptr)
-            scope.emplace(*timer, "voxelize_resolve");
-        ShaderProgram& program = m_resolve[variant];
-        program.setUniform("u_resolution", n);
-        if (withEmission)
-            program.setUniform("u_emissionUnit", static_cast<float>(m_emissionUnit));
-        m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
-        m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
-        volume.albedo.bindImage(0, 0, GL_WRITE_ONLY);
-        volume.normal.bindImage(1, 0, GL_WRITE_ONLY);
-        if (withEmission)
-            volume.emission.bindImage(2, 0, GL_WRITE_ONLY);
-        program.dispatchInvocations(glm::uvec3(static_cast<unsigned>(n)));
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                        GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                        GL_BUFFER_UPDATE_BARRIER_BIT);
+    for (int z0 = 0; z0 < n; z0 += depth) {
+        {
+            std::optional<GpuTimer::Scope> scope;
+            if (timer != nullptr)
+                scope.emplace(*timer, "voxelize");
+            m_accumulator.clearToZero();
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            draw.setUniform("u_slabZ0", z0);
+            draw.setUniform("u_slabDepth", depth);
+            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit);
+            // The resolve reads the sums; the next slab's clear overwrites them.
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        }
+        {
+            std::optional<GpuTimer::Scope> scope;
+            if (timer != nullptr)
+                scope.emplace(*timer, "voxelize_resolve");
+            resolve.setUniform("u_resolution", n);
+            resolve.setUniform("u_slabZ0", z0);
+            resolve.setUniform("u_slabDepth", depth);
+            if (withEmission)
+                resolve.setUniform("u_emissionUnit", static_cast<float>(m_emissionUnit));
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
+            volume.albedo.bindImage(0, 0, GL_WRITE_ONLY);
+            volume.normal.bindImage(1, 0, GL_WRITE_ONLY);
+            if (withEmission)
+                volume.emission.bindImage(2, 0, GL_WRITE_ONLY);
+            resolve.dispatchInvocations(glm::uvec3(
+                static_cast<unsigned>(n), static_cast<unsigned>(n), static_cast<unsigned>(depth)));
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                            GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                            GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        }
     }
     // A volume with an emission texture for a scene without emission: no stale values.
     if (!withEmission && volume.emission)

@@ -57,12 +57,20 @@
 // Internal: the accumulation buffer (SSBO binding kAccumulatorBinding, layout below), kept
 // between runs for reuse (releaseAccumulator() frees it), and a 4-byte status buffer.
 //
+// Slabs: the accumulation buffer holds the sums of one slab of D z-slices (N^2 * D * 32 bytes,
+// 56 with emission), and the stage clears it, draws the whole scene, and resolves that slab,
+// once per slab (N / D draws). Each voxel's sums are the same integers whatever D is, so the
+// volume is bit-identical for every slab depth (tested against D = N). D is the deepest power
+// of two whose buffer fits the device's GL_MAX_SHADER_STORAGE_BLOCK_SIZE and the memory budget
+// (llvmpipe's 128 MiB: D = N up to 128^3, D = 32 at 256^3 with emission), or slab_depth when
+// set; with more than one slab, "voxelize" and "voxelize_resolve" have one timer sample per
+// slab.
+//
 // Limits: N must be a power of two of at least 2, within the device's viewport and 3D-texture
-// limits; the accumulation buffer (N^3 * 32 bytes, 56 with emission) must fit the device's
-// GL_MAX_SHADER_STORAGE_BLOCK_SIZE (llvmpipe: 128 MiB, so 128^3 at most) and the memory
-// budget. A voxel's 32-bit sums hold kVoxelMaxFragments fragments; since a triangle adds at most
-// one fragment to a voxel, only scenes with more triangles than that are checked on the GPU
-// (a read-back after the resolve), and throw if some voxel overflowed.
+// limits; one z-slice of sums (N^2 * 32 or 56 bytes) must fit the device's storage-block limit
+// and the memory budget. A voxel's 32-bit sums hold kVoxelMaxFragments fragments; since a triangle
+// adds at most one fragment to a voxel, only scenes with more triangles than that are checked on
+// the GPU (a read-back after the resolve), and throw if some voxel overflowed.
 
 #include "core/voxel_grid_map.hpp"
 #include "gpu/dense_volume.hpp"
@@ -133,8 +141,12 @@ struct VoxelizeOptions {
     std::size_t memoryBudgetBytes = std::size_t{2} << 30;
     /// Thin or conservative coverage.
     VoxelizeMode mode = VoxelizeMode::Thin;
+    /// z-slices per accumulation slab, a power of two; 0: the deepest that fits (see the
+    /// header comment). Larger than N means N.
+    int slabDepth = 0;
 
-    /// {"memory_budget_bytes": ..., "mode": "conservative"} ("mode" only when not thin).
+    /// {"memory_budget_bytes": ..., "mode": "conservative", "slab_depth": D} ("mode" only when
+    /// not thin, "slab_depth" only when set).
     nlohmann::json toJson() const;
     /// Parses what toJson() writes; missing keys keep their defaults, an unknown key or a
     /// value of the wrong type throws svogi::Error naming it.
@@ -169,11 +181,19 @@ class VoxelizeStage {
     void run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer = nullptr);
 
     /// Throws svogi::Error naming the problem when N^3 cannot be voxelized on this device:
-    /// N not a power of two >= 2, beyond the viewport or 3D-texture limits, or an
-    /// accumulation buffer over GL_MAX_SHADER_STORAGE_BLOCK_SIZE or the memory budget.
+    /// N not a power of two >= 2, beyond the viewport or 3D-texture limits, a slab_depth that
+    /// is not a power of two, or no slab (not even one z-slice) within
+    /// GL_MAX_SHADER_STORAGE_BLOCK_SIZE and the memory budget.
     void checkSettings(int resolution, bool withEmission) const;
-    /// Bytes of the accumulation buffer for N^3.
-    static std::size_t accumulatorBytes(int resolution, bool withEmission);
+    /// The slab depth D run() uses for N^3 (checkSettings' rules).
+    int slabDepth(int resolution, bool withEmission) const;
+    /// Bytes of the accumulation buffer for slabs of D z-slices of an N^3 grid (D = N: the
+    /// whole grid in one block).
+    static std::size_t accumulatorBytes(int resolution, bool withEmission, int slabDepth);
+    /// Bytes of the accumulation buffer run() allocates for N^3.
+    std::size_t accumulatorBytesFor(int resolution, bool withEmission) const {
+        return accumulatorBytes(resolution, withEmission, slabDepth(resolution, withEmission));
+    }
 
     const VoxelizeOptions& options() const { return m_options; }
     /// The accumulation buffer of the last run (empty before the first or after release).

@@ -23,19 +23,24 @@ uniform float u_emissionUnit;
 #endif
 
 uniform int u_resolution;
+// The slab the sums hold (shaders/include/voxel_output_dense.glsl): z in [u_slabZ0,
+// u_slabZ0 + u_slabDepth); the dispatch covers N x N x u_slabDepth voxels.
+uniform int u_slabZ0;
+uniform int u_slabDepth;
 
 // The mean of the sums, shared with the octree leaves (the scales are kVoxelAlbedoScale and
 // kVoxelNormalScale, checked by the host).
 #include "include/fixed_point.glsl"
 
 void main() {
-    const ivec3 voxel = ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(voxel, ivec3(u_resolution)))) {
+    const ivec3 local = ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(local, ivec3(u_resolution, u_resolution, u_slabDepth)))) {
         return;
     }
+    const ivec3 voxel = local + ivec3(0, 0, u_slabZ0);
     const uint n = uint(u_resolution);
     const uint base =
-        (uint(voxel.x) + n * (uint(voxel.y) + n * uint(voxel.z))) * uint(SVOGI_VOXEL_WORDS);
+        (uint(local.x) + n * (uint(local.y) + n * uint(local.z))) * uint(SVOGI_VOXEL_WORDS);
     const uint count = voxelSums[base];
     vec4 albedo = vec4(0.0);
     vec4 normal = vec4(0.0);

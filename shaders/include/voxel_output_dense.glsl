@@ -11,10 +11,15 @@
 // Words per voxel (VoxelizeStage::kWord*): 0 count, 1-4 albedo rgba, 5-7 normal xyz,
 // 8-13 emission (low, high) for r, g, b.
 // Sums live in a buffer, not in r32ui images, since some devices have only 8 image units.
+// The buffer holds one slab of the grid, z in [u_slabZ0, u_slabZ0 + u_slabDepth), so that a
+// grid whose sums exceed one storage block is voxelized slab by slab (the whole scene is drawn
+// once per slab); fragments of voxels outside the slab are dropped here.
 
 layout(std430, binding = SVOGI_VOXEL_ACCUMULATOR_BINDING) buffer VoxelAccumulator {
     uint voxelSums[];
 };
+uniform int u_slabZ0;
+uniform int u_slabDepth;
 
 #if SVOGI_VOXEL_EMISSION
 // 1 / emission unit: a power of two, so the scaling is exact.
@@ -35,9 +40,12 @@ void addToWideSum(uint word, uint value) {
 #endif
 
 void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emission) {
+    if (voxel.z < u_slabZ0 || voxel.z >= u_slabZ0 + u_slabDepth) {
+        return;
+    }
     const uint n = uint(u_resolution);
-    const uint base =
-        (uint(voxel.x) + n * (uint(voxel.y) + n * uint(voxel.z))) * uint(SVOGI_VOXEL_WORDS);
+    const uint base = (uint(voxel.x) + n * (uint(voxel.y) + n * uint(voxel.z - u_slabZ0))) *
+                      uint(SVOGI_VOXEL_WORDS);
     const uvec4 albedo =
         uvec4(roundEven(clamp(albedoOpacity, 0.0, 1.0) * float(SVOGI_VOXEL_ALBEDO_SCALE)));
     const uvec3 direction =

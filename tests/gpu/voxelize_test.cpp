@@ -329,6 +329,40 @@ TEST_F(Voxelize, ShuffledCornellBoxGivesBitIdenticalVolumes) {
     EXPECT_TRUE(a.gpu.sums == b.gpu.sums) << firstDifference(a.gpu.sums, b.gpu.sums);
 }
 
+// Slabs (gpu/voxelize.hpp): the accumulation buffer holding D z-slices at a time gives the
+// same volume, bit for bit, as the whole grid in one buffer (D = N, the only layout before
+// slabs), in both coverage modes, with emission, at 64^3 and 128^3.
+TEST_F(Voxelize, SlabsGiveBitIdenticalVolumes) {
+    Scene box = makeCornellBox();
+    const auto firstDifference = [](const auto& x, const auto& y) {
+        const auto d = std::mismatch(x.begin(), x.end(), y.begin(), y.end());
+        return d.first == x.end() ? std::string("none")
+                                  : fmt::format("at element {}", d.first - x.begin());
+    };
+    for (const VoxelizeMode mode : {VoxelizeMode::Thin, VoxelizeMode::Conservative})
+        for (const auto& [n, depth] : {std::pair{64, 8}, std::pair{128, 32}}) {
+            SCOPED_TRACE(fmt::format("{} at {}^3, slabs of {}", voxelizeModeName(mode), n, depth));
+            const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), n);
+            VoxelizeStage whole(VoxelizeOptions{.mode = mode, .slabDepth = n});
+            VoxelizeStage slabs(VoxelizeOptions{.mode = mode, .slabDepth = depth});
+            const Result a = voxelize(box, grid, &whole);
+            const Result b = voxelize(box, grid, &slabs);
+            EXPECT_EQ(slabs.accumulatorBytesFor(n, true),
+                      whole.accumulatorBytesFor(n, true) / static_cast<std::size_t>(n / depth));
+            std::size_t occupied = 0;
+            for (std::size_t i = 0; i < a.gpu.normal.size() / 4; ++i)
+                occupied += a.gpu.occupied(i) ? 1 : 0;
+            EXPECT_GT(occupied, static_cast<std::size_t>(n * n));
+            EXPECT_TRUE(a.gpu.albedo == b.gpu.albedo)
+                << firstDifference(a.gpu.albedo, b.gpu.albedo);
+            EXPECT_TRUE(a.gpu.normal == b.gpu.normal)
+                << firstDifference(a.gpu.normal, b.gpu.normal);
+            ASSERT_FALSE(a.gpu.emission.empty());
+            EXPECT_TRUE(a.gpu.emission == b.gpu.emission)
+                << firstDifference(a.gpu.emission, b.gpu.emission);
+        }
+}
+
 TEST_F(Voxelize, ShuffledSmoothTexturedSoupGivesBitIdenticalVolumes) {
     // Interpolated attributes (random vertex normals, uvs into a texture, blended alpha) on
     // random triangles: rotating a triangle's vertices must not change its fragments either.
@@ -549,7 +583,7 @@ TEST_F(Voxelize, TimesItsStagesAndRestoresTheDrawState) {
     EXPECT_EQ(std::vector<GLint>(viewport, viewport + 4), (std::vector<GLint>{1, 2, 3, 4}));
     EXPECT_EQ(glIsEnabled(GL_CULL_FACE), GL_TRUE);
     glDisable(GL_CULL_FACE);
-    EXPECT_EQ(s_stage->bytes(), VoxelizeStage::accumulatorBytes(16, false) + 4);
+    EXPECT_EQ(s_stage->bytes(), VoxelizeStage::accumulatorBytes(16, false, 16) + 4);
 }
 
 TEST_F(Voxelize, BadSettingsThrowNamingTheProblem) {
@@ -585,23 +619,35 @@ TEST_F(Voxelize, BadSettingsThrowNamingTheProblem) {
                     .radiance = {}};
     expectError([&] { s_stage->run(gpuScene, odd); }, "resolution 48 is not a power of two");
 
-    // The smallest N whose accumulation buffer exceeds the device's shader storage limit
-    // (256 on llvmpipe: 896 MiB with emission against 128 MiB).
+    // A slab deeper than the device's shader storage limit allows (at 256^3 with emission the
+    // whole grid is 896 MiB, against llvmpipe's 128 MiB), or beyond its 3D textures.
     GLint64 maxBlock = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
     GLint max3d = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     int big = 2;
-    while (VoxelizeStage::accumulatorBytes(big, true) <= static_cast<std::size_t>(maxBlock))
+    while (VoxelizeStage::accumulatorBytes(big, true, big) <= static_cast<std::size_t>(maxBlock))
         big *= 2;
-    expectError([&] { s_stage->checkSettings(big, true); },
+    const VoxelizeStage whole(VoxelizeOptions{.slabDepth = big});
+    expectError([&] { whole.checkSettings(big, true); },
                 big <= max3d ? "GL_MAX_SHADER_STORAGE_BLOCK_SIZE" : "3D texture limit");
+    // Without a forced depth the same grid fits in slabs.
+    if (big <= max3d && big <= 1024) {
+        EXPECT_NO_THROW(s_stage->checkSettings(big, true));
+        EXPECT_LT(s_stage->slabDepth(big, true), big);
+        EXPECT_LE(s_stage->accumulatorBytesFor(big, true), static_cast<std::size_t>(maxBlock));
+    }
+    const VoxelizeStage odd3(VoxelizeOptions{.slabDepth = 3});
+    expectError([&] { odd3.checkSettings(16, false); }, "slab_depth 3 is not a power of two");
 
-    // Within the device, over the memory budget: 64^3 * 32 bytes = 8 MiB > 1 MiB.
-    VoxelizeStage small(VoxelizeOptions{.memoryBudgetBytes = std::size_t{1} << 20});
+    // Within the device, over the memory budget even for one z-slice: 64^2 * 32 bytes = 128 KiB
+    // > 64 KiB. A budget of 1 MiB is met with slabs of 8 slices.
+    VoxelizeStage small(VoxelizeOptions{.memoryBudgetBytes = std::size_t{64} << 10});
     const VoxelGridMap grid64(glm::dvec3(0.0), 1.0 / 64.0, 64);
     DenseVolume volume = DenseVolume::allocate(grid64, false, kBudget);
-    expectError([&] { small.run(gpuScene, volume); }, "over the memory budget of 1.0 MiB");
+    expectError([&] { small.run(gpuScene, volume); }, "over the memory budget of 0.1 MiB");
+    const VoxelizeStage oneMiB(VoxelizeOptions{.memoryBudgetBytes = std::size_t{1} << 20});
+    EXPECT_EQ(oneMiB.slabDepth(64, false), 8);
 
     // An emissive scene needs the emission texture.
     Scene lit = scene;
@@ -618,6 +664,10 @@ TEST(VoxelizeOptions, JsonRoundTripAndUnknownKeys) {
     EXPECT_THROW(VoxelizeOptions::fromJson({{"memory_budget", 1}}), Error);
     EXPECT_THROW(VoxelizeOptions::fromJson({{"memory_budget_bytes", -1}}), Error);
     EXPECT_THROW(VoxelizeOptions::fromJson({{"memory_budget_bytes", "big"}}), Error);
+    const VoxelizeOptions slabs{.slabDepth = 16};
+    EXPECT_EQ(slabs.toJson()["slab_depth"], 16);
+    EXPECT_EQ(VoxelizeOptions::fromJson(slabs.toJson()).slabDepth, 16);
+    EXPECT_THROW(VoxelizeOptions::fromJson({{"slab_depth", -2}}), Error);
 }
 
 }  // namespace
