@@ -18,3 +18,8 @@ endforeach()
 # references run over 75k-triangle meshes in the test suite, so optimise this target a little
 # in Debug (assertions stay on): the validation tests take 29 s at -O0, 5 s at -O1.
 target_compile_options(svogi_validation PRIVATE $<$<CONFIG:Debug>:-O1>)
+# GCC 12 at -O1 with the sanitizers reports boost::optional<Bounded_side> in CGAL's
+# Point_inside_vertical_ray_cast (reached through Polygon_mesh_processing/orientation.h) as
+# maybe-uninitialized after inlining it into this file; a known false positive of that warning
+# for boost::optional, which SYSTEM include folders do not silence once inlined.
+set_source_files_properties(cgal_reference.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
