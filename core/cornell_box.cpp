@@ -127,7 +127,8 @@ Scene makeCornellBox(const CornellBoxOptions& options) {
                                .baseColorFactor = {0.105421f, 0.37798f, 0.076425f, 1.0f}};
     scene.materials[kLight] = {.name = "light",
                                .baseColorFactor = {0.78f, 0.78f, 0.78f, 1.0f},
-                               .emissiveFactor = kLightRadiance};
+                               .emissiveFactor = kLightRadiance,
+                               .isLightSurface = true};
 
     const glm::vec3 inside(278.0f, 274.4f, 279.6f);  // the middle of the box, in mm
     Mesh floor = makeMesh("floor", kWhite);
@@ -180,23 +181,27 @@ Scene makeCornellBox(const CornellBoxOptions& options) {
     for (const CornellInsert& insert : options.inserts)
         insertMesh(scene, insert);
 
-    // The sphere light: same area as the quad (pi r^2 = A), on-axis intensity L * A.
+    // The ceiling quad is modelled once, as a light: a diffuse emitter of radiance L and area A
+    // has intensity I = L A cos(angle) about its normal, which is a spot light facing down with
+    // inner angle 0, outer angle 90 degrees and falloff exponent 1 (t = cos(angle)); like the
+    // quad it lights nothing above its own plane, and its flux is pi L A, the quad's. Its radius
+    // gives a sphere of the quad's area (pi r^2 = A) for soft shadows. The quad itself stays as
+    // geometry the camera sees emitting (isLightSurface: its voxels carry no emission, so the
+    // diffuse cones do not gather the same light a second time).
     const glm::vec2 size = (kLightMaxXZ - kLightMinXZ) * kMillimetre;
     const float area = size.x * size.y;
     const float peak = glm::max(kLightRadiance.x, glm::max(kLightRadiance.y, kLightRadiance.z));
-    // A spot light with a 90 degree half-angle facing down: like the quad, it lights nothing
-    // above its own plane (an isotropic point light 1 cm under the ceiling would light the
-    // ceiling around it, which the real light does not).
     Light sphere;
     sphere.name = "ceiling_light";
     sphere.type = LightType::Spot;
     sphere.direction = glm::vec3(0.0f, -1.0f, 0.0f);
     sphere.innerConeAngle = 0.0f;
     sphere.outerConeAngle = 0.5f * glm::pi<float>();
+    sphere.spotExponent = 1.0f;
     sphere.color = kLightRadiance / peak;
     sphere.intensity = peak * area;
     sphere.radius = std::sqrt(area / glm::pi<float>());
-    sphere.position = glm::vec3(0.5f * (kLightMinXZ.x + kLightMaxXZ.x), kCeilingY - 10.0f,
+    sphere.position = glm::vec3(0.5f * (kLightMinXZ.x + kLightMaxXZ.x), kCeilingY - 1.0f,
                                 0.5f * (kLightMinXZ.y + kLightMaxXZ.y)) *
                       kMillimetre;
     scene.lights.push_back(sphere);

@@ -26,10 +26,12 @@ struct CornellBoxOptions {
     std::vector<CornellInsert> inserts;
 };
 
-/// Builds the box. The ceiling light is both an emissive quad (130 x 105 mm) and a light of
-/// the same area at its centre, 1 cm below the ceiling (a spot facing down with a 90 degree
-/// outer angle, radius sqrt(area / pi) for soft shadows, on-axis intensity radiance * area),
-/// so that direct light and emission-based indirect light describe the same source.
+/// Builds the box. The ceiling light is modelled once, as a light: a spot at the centre of the
+/// emissive quad (130 x 105 mm), 1 mm below the ceiling, facing down with inner angle 0, outer
+/// angle 90 degrees and falloff exponent 1, so that its intensity radiance * area * cos(angle)
+/// is the diffuse quad's, with radius sqrt(area / pi) for soft shadows. The quad stays as
+/// geometry the camera sees emitting, marked Material::isLightSurface, so its voxels carry no
+/// emission and the diffuse cones do not gather the same light again.
 Scene makeCornellBox(const CornellBoxOptions& options = {});
 
 }  // namespace svogi

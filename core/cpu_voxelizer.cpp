@@ -85,7 +85,7 @@ double voxelEmissionUnit(float maxEmission) {
 float maxMaterialEmission(const Scene& scene) {
     float maxEmission = 0.0f;
     for (const Material& m : scene.materials) {
-        const glm::vec3 e = m.emission();
+        const glm::vec3 e = m.voxelEmission();
         maxEmission = std::max({maxEmission, e.x, e.y, e.z});
     }
     return maxEmission;
@@ -175,7 +175,7 @@ CpuVoxelizerStats forEachCpuFragment(const Scene& scene, const VoxelGridMap& gri
         const bool textured =
             material.baseColorTexture >= 0 &&
             static_cast<std::size_t>(material.baseColorTexture) < scene.textures.size();
-        const glm::dvec3 emission = glm::max(glm::dvec3(material.emission()), glm::dvec3(0.0));
+        const glm::dvec3 emission = glm::max(glm::dvec3(material.voxelEmission()), glm::dvec3(0.0));
 
         for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
             ++stats.triangles;

@@ -39,10 +39,16 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;  ///< used when alphaMode == Mask
     bool doubleSided = false;
+    /// The visible surface of one of the scene's lights (the Cornell box's ceiling quad): the
+    /// camera sees its emission, but the light itself delivers that light (direct and through
+    /// injection), so its voxels carry no emission; otherwise the light would count twice.
+    bool isLightSurface = false;
 
     /// Emitted radiance, linear RGB (W sr^-1 m^-2 per unit of colour).
     glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
     bool isEmissive() const { return glm::any(glm::greaterThan(emission(), glm::vec3(0.0f))); }
+    /// The emission its voxels carry: emission(), or 0 for a light's surface.
+    glm::vec3 voxelEmission() const { return isLightSurface ? glm::vec3(0.0f) : emission(); }
 };
 
 enum class LightType : uint32_t { Point = 0, Directional = 1, Spot = 2 };
@@ -63,6 +69,10 @@ struct Light {
     float range = 0.0f;                    ///< 0 = infinite
     float innerConeAngle = 0.0f;           ///< radians (spot)
     float outerConeAngle = 0.7853981634f;  ///< radians (spot), glTF default pi/4
+    /// Spot falloff t^exponent, t = saturate((cos(angle) - cos(outer)) / (cos(inner) -
+    /// cos(outer))): 2 is the glTF viewer convention (smooth); 1 with inner 0 and outer 90
+    /// degrees is a diffuse (Lambertian) emitter facing along the axis, I = I0 cos(angle).
+    float spotExponent = 2.0f;
 };
 
 /// A perspective camera.

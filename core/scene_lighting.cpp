@@ -62,6 +62,13 @@ bool hasEmissiveMaterial(const Scene& scene) {
     return false;
 }
 
+bool hasVoxelEmission(const Scene& scene) {
+    for (const Material& m : scene.materials)
+        if (glm::any(glm::greaterThan(m.voxelEmission(), glm::vec3(0.0f))))
+            return true;
+    return false;
+}
+
 bool hasLightSource(const Scene& scene) {
     return !scene.lights.empty() || hasEmissiveMaterial(scene);
 }

@@ -30,8 +30,11 @@ struct DefaultSun {
 };
 Light makeDefaultSun();
 
-/// Whether a material of the scene emits light.
+/// Whether a material of the scene emits light (seen by the camera).
 bool hasEmissiveMaterial(const Scene& scene);
+/// Whether the scene's voxels carry emission: a material emits and is not a light's own surface
+/// (Material::isLightSurface).
+bool hasVoxelEmission(const Scene& scene);
 
 /// Whether anything in the scene emits light: a light, or an emissive material. Without
 /// either, every lit view of the scene is black.

@@ -41,7 +41,8 @@ nlohmann::json describeScene(const Scene& scene) {
              {"metallic", m.metallic},
              {"alpha_mode", toString(m.alphaMode)},
              {"alpha_cutoff", m.alphaCutoff},
-             {"double_sided", m.doubleSided}});
+             {"double_sided", m.doubleSided},
+             {"light_surface", m.isLightSurface}});
     out["materials"] = materials;
     out["textures"] = scene.textures.size();
     json lights = json::array();
@@ -55,6 +56,7 @@ nlohmann::json describeScene(const Scene& scene) {
             j["direction"] = toJson(l.direction);
         if (l.type == LightType::Spot) {
             j["inner_cone_deg"] = degrees(l.innerConeAngle);
+            j["spot_exponent"] = l.spotExponent;
             j["outer_cone_deg"] = degrees(l.outerConeAngle);
         }
         lights.push_back(j);

@@ -57,16 +57,17 @@ GlBuffer makeBuffer(const std::string& label, const std::vector<T>& values) {
 std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
     std::vector<GpuMaterial> out;
     for (const Material& m : scene.materials)
-        out.push_back(GpuMaterial{.baseColor = m.baseColorFactor,
-                                  .emission = glm::vec4(m.emission(), 0.0f),
-                                  .roughness = m.roughness,
-                                  .metallic = m.metallic,
-                                  .alphaCutoff = m.alphaCutoff,
-                                  .baseColorLayer = m.baseColorTexture,
-                                  .alphaMode = static_cast<std::uint32_t>(m.alphaMode),
-                                  .doubleSided = m.doubleSided ? 1u : 0u,
-                                  .pad0 = 0,
-                                  .pad1 = 0});
+        out.push_back(
+            GpuMaterial{.baseColor = m.baseColorFactor,
+                        .emission = glm::vec4(m.emission(), m.isLightSurface ? 0.0f : 1.0f),
+                        .roughness = m.roughness,
+                        .metallic = m.metallic,
+                        .alphaCutoff = m.alphaCutoff,
+                        .baseColorLayer = m.baseColorTexture,
+                        .alphaMode = static_cast<std::uint32_t>(m.alphaMode),
+                        .doubleSided = m.doubleSided ? 1u : 0u,
+                        .pad0 = 0,
+                        .pad1 = 0});
     return out;
 }
 
@@ -166,7 +167,7 @@ void GpuScene::updateMaterials(const Scene& scene) {
     m_maxEmission = 0.0f;
     m_hasGlossy = false;
     for (const Material& m : scene.materials) {
-        const glm::vec3 e = m.emission();
+        const glm::vec3 e = m.voxelEmission();
         m_maxEmission = std::max({m_maxEmission, e.x, e.y, e.z});
         m_hasGlossy = m_hasGlossy || m.roughness < 1.0f || m.metallic > 0.0f;
     }

@@ -53,10 +53,10 @@ VoxelizeOptions voxelizeOptions(const RenderOptions& o) {
 // voxelizer's and the volume's limits, rather than halfway through the set-up.
 VoxelGridMap checkedDenseGrid(const Scene& scene, const RenderOptions& o,
                               const VoxelizeStage& vox) {
-    vox.checkSettings(o.resolution, hasEmissiveMaterial(scene));
+    vox.checkSettings(o.resolution, hasVoxelEmission(scene));
     const std::size_t need =
-        denseVolumeBytes(o.resolution, hasEmissiveMaterial(scene), o.mip.anisotropic) +
-        vox.accumulatorBytesFor(o.resolution, hasEmissiveMaterial(scene));
+        denseVolumeBytes(o.resolution, hasVoxelEmission(scene), o.mip.anisotropic) +
+        vox.accumulatorBytesFor(o.resolution, hasVoxelEmission(scene));
     SVOGI_CHECK(need <= budgetOf(o),
                 "--res {}: the dense volume and its voxelization need {:.1f} MiB, over the memory "
                 "budget of {:.1f} MiB",
@@ -133,7 +133,7 @@ nlohmann::json RenderOptions::toJson() const {
 
 RenderPipeline::DensePath::DensePath(const Scene& scene, const RenderOptions& o)
     : voxelize(voxelizeOptions(o)),
-      volume(DenseVolume::allocate(checkedDenseGrid(scene, o, voxelize), hasEmissiveMaterial(scene),
+      volume(DenseVolume::allocate(checkedDenseGrid(scene, o, voxelize), hasVoxelEmission(scene),
                                    budgetOf(o), o.mip.anisotropic)),
       inject(o.inject),
       mipFilter(o.mip) {}

@@ -110,17 +110,17 @@ std::vector<GpuLight> toGpuLights(std::span<const Light> lights) {
         }
         direction = std::isfinite(length) && length > 0.0f ? direction / length
                                                            : glm::vec3(0.0f, -1.0f, 0.0f);
-        out.push_back(GpuLight{
-            .positionRadius = glm::vec4(l.position, l.radius),
-            .directionRange = glm::vec4(direction, l.range),
-            .radiantIntensity = glm::vec4(l.color * l.intensity, 0.0f),
-            .cone = glm::vec4(std::cos(l.innerConeAngle), std::cos(l.outerConeAngle), 0.0f, 0.0f),
-            .shadowViewProj = glm::mat4(1.0f),
-            .shadowTexel = glm::vec4(0.0f),
-            .lightType = static_cast<std::uint32_t>(l.type),
-            .cubeShadow = -1,
-            .planarShadowLayer = -1,
-            .pad0 = 0});
+        out.push_back(GpuLight{.positionRadius = glm::vec4(l.position, l.radius),
+                               .directionRange = glm::vec4(direction, l.range),
+                               .radiantIntensity = glm::vec4(l.color * l.intensity, 0.0f),
+                               .cone = glm::vec4(std::cos(l.innerConeAngle),
+                                                 std::cos(l.outerConeAngle), l.spotExponent, 0.0f),
+                               .shadowViewProj = glm::mat4(1.0f),
+                               .shadowTexel = glm::vec4(0.0f),
+                               .lightType = static_cast<std::uint32_t>(l.type),
+                               .cubeShadow = -1,
+                               .planarShadowLayer = -1,
+                               .pad0 = 0});
     }
     return out;
 }

@@ -133,10 +133,10 @@ void main() {
         const vec3 centre = vec3(low + 0.5, float(k) + 0.5);
         if (triangleMeetsVoxel(g_triangleA, g_triangleB, g_triangleC, centre, kTolerance)) {
             emitVoxelFragment(unswizzleFromAxis(ivec3(pixel, k), g_axis), albedo, normal,
-                              material.emission.rgb);
+                              material.emission.rgb * material.emission.w);
         }
     }
 #else
-    emitVoxelFragment(voxel, albedo, normal, material.emission.rgb);
+    emitVoxelFragment(voxel, albedo, normal, material.emission.rgb * material.emission.w);
 #endif
 }

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -73,7 +74,16 @@ void RenderCommand::run() {
     RenderPipeline pipeline(loaded, options);
     pipeline.renderFrame();
     const Image image = pipeline.readImage();
-    const nlohmann::json r = pipeline.report();
+    nlohmann::json r = pipeline.report();
+    // The image's mean linear radiance: the first thing to compare against a reference (a too
+    // dark or too bright indirect term shows here).
+    glm::dvec3 mean(0.0);
+    for (const glm::vec4& p : image.pixels())
+        mean += glm::dvec3(p);
+    mean /= static_cast<double>(std::max<std::size_t>(image.pixels().size(), 1));
+    r["image"] = {{"width", image.width()},
+                  {"height", image.height()},
+                  {"mean_rgb", {mean.x, mean.y, mean.z}}};
 
     std::printf("%s", pipeline.timer().toTable().c_str());
     std::printf("stages:");
@@ -87,6 +97,7 @@ void RenderCommand::run() {
     for (const auto& [name, bytes] : r["memory_bytes"].items())
         std::printf("  %-22s %s\n", name.c_str(), formatBytes(bytes.get<std::size_t>()).c_str());
     SVOGI_CHECK(image.isFinite(), "the rendered image has NaN or infinite pixels");
+    std::printf("image mean (linear RGB): %.5f %.5f %.5f\n", mean.x, mean.y, mean.z);
     if (!out.empty()) {
         writeImage(out, image);
         std::printf("wrote %s (%dx%d)\n", out.c_str(), image.width(), image.height());

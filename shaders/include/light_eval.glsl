@@ -16,8 +16,9 @@ const float kLightFarAway = 1e30;
 // max(0, n.l) factor; toLight: unit vector from `position` towards the light; lightDistance: the
 // distance to it (m), kLightFarAway for a directional light.
 //   point:       colour * intensity / d^2
-//   spot:        the same times the glTF smooth falloff: t = saturate((cos(angle to axis) -
-//                cos(outer)) / max(0.001, cos(inner) - cos(outer))), factor t^2
+//   spot:        the same times the falloff t^e: t = saturate((cos(angle to axis) -
+//                cos(outer)) / max(0.001, cos(inner) - cos(outer))), e = 2 (glTF's smooth
+//                falloff) or 1 (with inner 0 and outer 90 degrees: a diffuse emitter, cos)
 //   range > 0:   times the KHR_lights_punctual window saturate(1 - (d / range)^4)^2
 //   directional: colour * intensity, toLight = -direction
 // d^2 is clamped to at least radius^2 (1e-8 m^2 for a true point): inside a sphere light the
@@ -49,7 +50,8 @@ vec3 lightIncidentRadiance(GpuLight light, vec3 position, out vec3 toLight,
         const float cosInner = light.cone.x;
         const float cosOuter = light.cone.y;
         const float t = clamp((cosAxis - cosOuter) / max(0.001, cosInner - cosOuter), 0.0, 1.0);
-        irradiance *= t * t;
+        const float exponent = light.cone.z;
+        irradiance *= exponent == 2.0 ? t * t : pow(t, exponent);
     }
     return irradiance;
 }

@@ -28,7 +28,8 @@
 // One material, 64 bytes in std430.
 struct GpuMaterial {
     SVOGI_VEC4 baseColor;  // linear RGBA factor
-    SVOGI_VEC4 emission;   // rgb: emitted radiance (factor * strength); w: 0
+    SVOGI_VEC4 emission;   // rgb: emitted radiance (factor * strength); w: 1 when voxels carry
+                           // it, 0 for a light's own surface (Material::isLightSurface)
     SVOGI_FLOAT roughness;
     SVOGI_FLOAT metallic;
     SVOGI_FLOAT alphaCutoff;

@@ -72,9 +72,11 @@ TEST(CliExport, CornellWritesAnOpenVdbFile) {
     const long long density = printedCount(r.out, "density");
     EXPECT_GT(density, 0) << r.out;
     EXPECT_LT(density, 32 * 32 * 32);
-    // The Cornell box's ceiling light has an emissive material: an emission grid too.
-    for (const char* grid : {"albedo", "normal", "radiance", "emission"})
+    for (const char* grid : {"albedo", "normal", "radiance"})
         EXPECT_EQ(printedCount(r.out, grid), density) << grid << "\n" << r.out;
+    // The ceiling quad is the light's own surface: its light is the injected direct light, so
+    // no voxel emits and there is no emission grid.
+    EXPECT_EQ(printedCount(r.out, "emission"), -1) << r.out;
     EXPECT_NE(r.out.find("radiance: direct light injected from the scene's 1 light"),
               std::string::npos)
         << r.out;
@@ -134,10 +136,18 @@ TEST(CliExport, SceneWithoutLightsSaysTheRadianceIsZero) {
     const fs::path obj = tempDir() / "export_quad.obj";
     std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     const fs::path vdb = tempDir() / "quad.vdb";
-    const RunResult r = runSvogi({"export", obj.string(), "--res", "16", "--vdb", vdb.string()});
+    RunResult r = runSvogi(
+        {"export", obj.string(), "--res", "16", "--vdb", vdb.string(), "--no-default-light"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_GT(printedCount(r.out, "density"), 0) << r.out;
     EXPECT_EQ(printedCount(r.out, "emission"), -1) << r.out;
     EXPECT_NE(r.out.find("radiance: the scene has no lights, so it is zero"), std::string::npos)
+        << r.out;
+    // Without --no-default-light the default sun lights it, and the warning says so.
+    r = runSvogi({"export", obj.string(), "--res", "16", "--vdb", vdb.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("lit by the default sun"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("radiance: direct light injected from the scene's 1 light"),
+              std::string::npos)
         << r.out;
 }

@@ -67,12 +67,18 @@ TEST(CornellBox, LightMatchesTheEmissiveQuad) {
     EXPECT_NEAR(l.intensity * l.color.x, 18.387f * area, 1e-5f);
     EXPECT_NEAR(l.intensity * l.color.z, 6.75357f * area, 1e-5f);
     EXPECT_NEAR(l.position.x, 0.278f, 1e-6f);
-    EXPECT_NEAR(l.position.y, 0.5388f, 1e-6f);
+    EXPECT_NEAR(l.position.y, 0.5478f, 1e-6f);  // 1 mm below the ceiling, 0.9 mm below the quad
     EXPECT_EQ(l.type, svogi::LightType::Spot);
     EXPECT_EQ(l.direction, glm::vec3(0.0f, -1.0f, 0.0f));
     EXPECT_FLOAT_EQ(l.outerConeAngle, 0.5f * glm::pi<float>());
+    // A diffuse emitter's profile: I = I0 cos(angle), t = cos(angle) with inner 0, outer 90.
+    EXPECT_EQ(l.innerConeAngle, 0.0f);
+    EXPECT_EQ(l.spotExponent, 1.0f);
     const svogi::Material& light = s.materials[meshNamed(s, "light").material];
     EXPECT_TRUE(light.isEmissive());
+    // Seen by the camera, but its voxels do not emit the light a second time.
+    EXPECT_TRUE(light.isLightSurface);
+    EXPECT_EQ(light.voxelEmission(), glm::vec3(0.0f));
     EXPECT_FLOAT_EQ(light.emission().y, 13.9873f);
     for (const svogi::Material& m : s.materials) {
         if (m.name != "light") {

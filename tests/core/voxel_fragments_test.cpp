@@ -2,6 +2,7 @@
 // bit for bit, out-of-range values are refused, and the reference list is the CPU voxelizer's
 // rule fragment by fragment: its per-voxel sums are voxelizeOnCpu's sums.
 #include "core/voxel_fragments.hpp"
+#include "tests/test_scenes.hpp"
 
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
@@ -63,7 +64,7 @@ TEST(VoxelFragments, ValuesTheRecordCannotHoldThrow) {
 }
 
 TEST(VoxelFragments, ReferenceListSumsToTheCpuVoxelizersSums) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), 32);
     CpuVoxelizerStats stats;
     const std::vector<VoxelFragment> fragments = cpuVoxelFragments(box, grid, {}, &stats);

@@ -31,6 +31,7 @@
 #include "gpu/shadow_map.hpp"
 #include "gpu/voxel_fragment_list.hpp"
 #include "gpu/voxelize.hpp"
+#include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -176,7 +177,7 @@ struct AttributeBytes {
 };
 
 void expectSceneLightMatchesDense(int n) {
-    Chain c(makeCornellBox(), n);
+    Chain c(test::cornellBoxWithVoxelEmission(), n);
     ASSERT_TRUE(c.leaves.hasEmission());
     ShadowMapStage shadows;
     shadows.run(c.scene, c.gpuScene);
@@ -203,7 +204,7 @@ TEST(OctreeInject, CornellBoxLeavesEqualTheDenseInjection) {
 
 TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
     for (const int n : {32, 64}) {
-        Chain c(makeCornellBox(), n);
+        Chain c(test::cornellBoxWithVoxelEmission(), n);
         ShadowMapStage shadows;
         shadows.run(c.scene, c.gpuScene);
         InjectLightStage dense;
@@ -232,7 +233,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
 }
 
 TEST(OctreeInject, WithoutLightsOnlyEmissionIsInjected) {
-    Chain c(makeCornellBox(), 32);
+    Chain c(test::cornellBoxWithVoxelEmission(), 32);
     OctreeInjectStage inject;
     inject.run(c.build, c.neighbours, c.leaves, c.grid, std::span<const GpuLight>(), nullptr);
     const std::uint32_t count = c.leaves.leafCount();
@@ -259,7 +260,7 @@ TEST(OctreeInject, WithoutLightsOnlyEmissionIsInjected) {
 
 TEST(OctreeInject, FilteredRadianceEqualsTheDenseMipChain) {
     for (const int n : {32, 64}) {
-        Chain c(makeCornellBox(), n);
+        Chain c(test::cornellBoxWithVoxelEmission(), n);
         ShadowMapStage shadows;
         shadows.run(c.scene, c.gpuScene);
         InjectLightStage dense;

@@ -12,6 +12,7 @@
 #include "gpu/octree_build.hpp"
 #include "gpu/voxel_fragment_list.hpp"
 #include "gpu/voxelize.hpp"
+#include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -67,7 +68,7 @@ void buildLeaves(Built& b, const GlBuffer& fragments, std::uint32_t count, std::
 }
 
 void expectLeavesMatchDense(int resolution) {
-    const Scene scene = makeCornellBox();
+    const Scene scene = test::cornellBoxWithVoxelEmission();
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
     const GpuScene gpuScene(scene);
     VoxelFragmentListStage fragments;
@@ -130,7 +131,7 @@ TEST(OctreeLeaves, CornellBoxLeavesEqualTheDenseVoxels) {
 }
 
 TEST(OctreeLeaves, ShuffledFragmentsGiveBitIdenticalLeaves) {
-    const Scene scene = makeCornellBox();
+    const Scene scene = test::cornellBoxWithVoxelEmission();
     const int resolution = 64;
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
     const GpuScene gpuScene(scene);

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
+#include "core/scene_lighting.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense_volume.hpp"
 #include "gpu/gpu_scene.hpp"
@@ -159,12 +160,14 @@ TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
 
     const nlohmann::json r = volume.report();
     const std::size_t octreeBytes = volume.bytes() + inject.bytes();
-    const std::size_t dense = denseVolumeBytes(resolution, true, false);
+    // The box's light quad carries no voxel emission, so the dense volume has no emission
+    // texture either.
+    const std::size_t dense = denseVolumeBytes(resolution, hasVoxelEmission(scene), false);
     EXPECT_EQ(r["dense_bytes_same_resolution"]["isotropic"].get<std::size_t>(), dense);
     std::printf(
         "bunny in box at %d^3: octree %zu bytes (+ radiance), dense isotropic %zu, "
         "anisotropic %zu\n%s\n",
-        resolution, octreeBytes, dense, denseVolumeBytes(resolution, true, true),
+        resolution, octreeBytes, dense, denseVolumeBytes(resolution, hasVoxelEmission(scene), true),
         r.dump(2).c_str());
     RecordProperty("resolution", resolution);
     RecordProperty("octree_bytes", std::to_string(octreeBytes));

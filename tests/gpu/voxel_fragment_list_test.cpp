@@ -3,6 +3,7 @@
 // per-voxel fixed-point sums as the dense accumulator, an overflowing first list grown and
 // drawn again, limits that cannot be met reported with their numbers, and bad resolutions.
 #include "gpu/voxel_fragment_list.hpp"
+#include "tests/test_scenes.hpp"
 
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
@@ -75,7 +76,7 @@ class VoxelFragmentList : public ::testing::Test {
 std::unique_ptr<VoxelFragmentListStage> VoxelFragmentList::s_stage;
 
 TEST_F(VoxelFragmentList, CornellBoxGivesTheCpuFragmentsExactly) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     for (const int n : {32, 64}) {
         SCOPED_TRACE(fmt::format("N = {}", n));
@@ -95,7 +96,7 @@ TEST_F(VoxelFragmentList, CornellBoxGivesTheCpuFragmentsExactly) {
 }
 
 TEST_F(VoxelFragmentList, PerVoxelSumsEqualTheDenseAccumulator) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     VoxelizeStage dense;
     for (const int n : {32, 64}) {
@@ -141,7 +142,7 @@ TEST_F(VoxelFragmentList, PerVoxelSumsEqualTheDenseAccumulator) {
 }
 
 TEST_F(VoxelFragmentList, OverflowingFirstListGrowsAndDrawsAgain) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), 32);
     VoxelFragmentListStage stage(VoxelFragmentListOptions{.initialCapacity = 10});
@@ -161,7 +162,7 @@ TEST_F(VoxelFragmentList, OverflowingFirstListGrowsAndDrawsAgain) {
 }
 
 TEST_F(VoxelFragmentList, ListBeyondTheBudgetThrowsNamingTheNumbers) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), 32);
     const std::size_t count = cpuFragments(box, grid).size();
@@ -184,7 +185,7 @@ TEST_F(VoxelFragmentList, ListBeyondTheBudgetThrowsNamingTheNumbers) {
 }
 
 TEST_F(VoxelFragmentList, ResolutionMustBeAPowerOfTwoUpTo1024) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     const auto expectError = [&](int n, const std::string& words) {
         try {

@@ -2,6 +2,7 @@
 // an axis-aligned quad and a tilted triangle, exact fixed-point sums and means, bit-identical
 // volumes for a shuffled scene, HDR emission without overflow, alpha masks, and bad settings.
 #include "gpu/voxelize.hpp"
+#include "tests/test_scenes.hpp"
 
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
@@ -304,7 +305,7 @@ Scene shuffled(const Scene& scene, std::uint32_t seed) {
 }
 
 TEST_F(Voxelize, ShuffledCornellBoxGivesBitIdenticalVolumes) {
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), 64);
     const Result a = voxelize(box, grid);
     const Result b = voxelize(shuffled(box, 12345), grid);
@@ -333,7 +334,7 @@ TEST_F(Voxelize, ShuffledCornellBoxGivesBitIdenticalVolumes) {
 // same volume, bit for bit, as the whole grid in one buffer (D = N, the only layout before
 // slabs), in both coverage modes, with emission, at 64^3 and 128^3.
 TEST_F(Voxelize, SlabsGiveBitIdenticalVolumes) {
-    Scene box = makeCornellBox();
+    Scene box = test::cornellBoxWithVoxelEmission();
     const auto firstDifference = [](const auto& x, const auto& y) {
         const auto d = std::mismatch(x.begin(), x.end(), y.begin(), y.end());
         return d.first == x.end() ? std::string("none")
@@ -403,7 +404,7 @@ TEST_F(Voxelize, CornellBoxAgreesWithTheCpu) {
     // A whole scene, with near-ties the tests above avoid (walls on voxel faces, block faces
     // at any angle): on llvmpipe the sets and counts agree exactly (also at 16, 32 and 128);
     // another rasterizer may decide a few ties in float differently, hence the small allowance.
-    const Scene box = makeCornellBox();
+    const Scene box = test::cornellBoxWithVoxelEmission();
     const VoxelGridMap grid = VoxelGridMap::around(box.bounds(), 64);
     const Result r = voxelize(box, grid);
     const CpuVoxelization cpu = voxelizeOnCpu(box, grid, {.subpixelBits = subpixelBits()});

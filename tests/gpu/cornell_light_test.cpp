@@ -1,0 +1,163 @@
+// The Cornell box's ceiling light is modelled once (core/cornell_box.hpp): a spot whose
+// intensity L A cos(angle) is the diffuse quad's, and a quad the camera sees but whose voxels
+// carry no emission. Checked against a numerical integral over the quad emitter itself (direct
+// light on the floor) and against the box without the quad's emission (indirect light).
+#include "core/cornell_box.hpp"
+#include "core/image.hpp"
+#include "gl_test_environment.hpp"
+#include "gpu/render_pipeline.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace svogi;
+
+namespace {
+
+constexpr double kPi = glm::pi<double>();
+
+struct SurfacePixel {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec3 radiance;
+};
+
+std::vector<SurfacePixel> surfacePixels(const RenderPipeline& p) {
+    const auto pos = p.gbuffer().position().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
+    const auto nrm = p.gbuffer().normal().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
+    Image image = p.readImage();
+    image.flipVertically();  // back to GL's bottom-up rows, as the G-buffer is
+    std::vector<SurfacePixel> out;
+    for (std::size_t i = 0; i < pos.size(); ++i)
+        if (pos[i].w > 0.0f)
+            out.push_back({glm::vec3(pos[i]), glm::vec3(nrm[i]), glm::vec3(image.pixels()[i])});
+    return out;
+}
+
+const Mesh& lightQuad(const Scene& s) {
+    const auto it = std::find_if(s.meshes.begin(), s.meshes.end(),
+                                 [](const Mesh& m) { return m.name == "light"; });
+    EXPECT_NE(it, s.meshes.end());
+    return *it;
+}
+
+// Irradiance at `p` (normal +y) from the quad emitter of unit radiance facing down:
+// E = integral of cos(receiver) cos(emitter) / r^2 over the quad, midpoint rule on a 128 x 128
+// grid (the quad is 13 x 10.5 cm, at least 0.2 m from every floor point: error below 1e-5).
+double quadIrradiance(const Bounds3f& quad, const glm::dvec3& p) {
+    constexpr int kSteps = 128;
+    const glm::dvec3 lo(quad.min), hi(quad.max);
+    const double dx = (hi.x - lo.x) / kSteps, dz = (hi.z - lo.z) / kSteps;
+    double e = 0.0;
+    for (int i = 0; i < kSteps; ++i)
+        for (int k = 0; k < kSteps; ++k) {
+            const glm::dvec3 q(lo.x + (i + 0.5) * dx, lo.y, lo.z + (k + 0.5) * dz);
+            const glm::dvec3 v = q - p;
+            const double r2 = glm::dot(v, v);
+            const double cosBoth = (v.y / std::sqrt(r2)) * (v.y / std::sqrt(r2));
+            e += cosBoth / r2 * dx * dz;
+        }
+    return e;
+}
+
+RenderOptions options(ConeTraceMode mode, VolumeKind volume) {
+    RenderOptions o;
+    o.volume = volume;
+    o.resolution = 64;
+    o.width = o.height = 96;
+    o.shadow.resolution = 256;
+    o.cone.mode = mode;
+    return o;
+}
+
+}  // namespace
+
+// Unshadowed direct light (phong view) on the floor of the box without blocks, where every
+// point sees the whole quad, against the quad emitter's own irradiance. The spot stands at the
+// quad's centre, so what remains is the error of a point source for a 13 x 10.5 cm quad seen
+// from 0.55 m: a point is brighter than the extended emitter by about A / (pi d^2), 1.4% right
+// below it (a disc's E = pi L a^2 / (d^2 + a^2) against pi L a^2 / d^2). Measured on llvmpipe:
+// at most 1.9% per pixel and channel, 1.1% on the floor's total. Bounds 2.5% and 1.5%; the
+// earlier model (falloff cos^2 and 1 cm lower) was 18% too dark at the floor's corners.
+TEST(CornellLight, DirectLightMatchesTheDiffuseQuadEmitter) {
+    const Scene box = makeCornellBox(CornellBoxOptions{.blocks = false, .inserts = {}});
+    const Mesh& quad = lightQuad(box);
+    const Material& light = box.materials[quad.material];
+    ASSERT_TRUE(light.isLightSurface);
+    const Material& white = box.materials[box.meshes[0].material];
+    ASSERT_EQ(box.meshes[0].name, "floor");
+
+    RenderPipeline p(box, options(ConeTraceMode::Phong, VolumeKind::Dense));
+    p.renderFrame();
+    double worst = 0.0, sumSvogi = 0.0, sumReference = 0.0;
+    std::size_t floorPixels = 0;
+    for (const SurfacePixel& px : surfacePixels(p)) {
+        if (px.normal.y < 0.99f || px.position.y > 0.01f)
+            continue;
+        ++floorPixels;
+        const double e = quadIrradiance(quad.bounds(), glm::dvec3(px.position));
+        for (int c = 0; c < 3; ++c) {
+            const double want = white.baseColorFactor[c] / kPi * light.emission()[c] * e;
+            worst = std::max(worst, std::abs(px.radiance[c] / want - 1.0));
+            sumSvogi += px.radiance[c];
+            sumReference += want;
+        }
+    }
+    ASSERT_GT(floorPixels, 1000u);
+    RecordProperty("worst_relative_error", std::to_string(worst));
+    EXPECT_LT(worst, 0.025);
+    EXPECT_NEAR(sumSvogi / sumReference, 1.0, 0.015);
+}
+
+// The quad's voxels carry no emission: the indirect term of the box equals that of the same box
+// with the quad's emission removed: bit for bit through the dense volume, and within 1e-6
+// through the octree (there the two frames differ by about 1e-7 in a few pixels, a float
+// round-off whose cause is not isolated; the same scene rendered twice is bit-identical).
+// Counting the quad twice had doubled it. The camera still sees the quad emit.
+TEST(CornellLight, IndirectTermHoldsNoLightEmission) {
+    const Scene box = makeCornellBox();
+    Scene dark = box;
+    Material& quadMaterial = dark.materials[lightQuad(dark).material];
+    quadMaterial.emissiveFactor = glm::vec3(0.0f);
+    quadMaterial.isLightSurface = false;
+    for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
+        SCOPED_TRACE(volume == VolumeKind::Dense ? "dense" : "octree");
+        RenderPipeline a(box, options(ConeTraceMode::Indirect, volume));
+        a.renderFrame();
+        RenderPipeline b(dark, options(ConeTraceMode::Indirect, volume));
+        b.renderFrame();
+        const Image ia = a.readImage(), ib = b.readImage();
+        double mean = 0.0;
+        for (const glm::vec4& px : ia.pixels())
+            mean += px.x;
+        EXPECT_GT(mean / static_cast<double>(ia.pixels().size()), 0.005) << "no indirect light";
+        float largest = 0.0f;
+        for (std::size_t i = 0; i < ia.pixels().size(); ++i)
+            largest = std::max(largest, glm::length(ia.pixels()[i] - ib.pixels()[i]));
+        if (volume == VolumeKind::Dense)
+            EXPECT_TRUE(ia.pixels() == ib.pixels()) << "largest difference " << largest;
+        else
+            EXPECT_LT(largest, 1e-6f);
+    }
+
+    RenderPipeline gi(box, options(ConeTraceMode::Gi, VolumeKind::Dense));
+    gi.renderFrame();
+    const glm::vec3 radiance = box.materials[lightQuad(box).material].emission();
+    const Bounds3f quad = lightQuad(box).bounds();
+    std::size_t quadPixels = 0;
+    for (const SurfacePixel& px : surfacePixels(gi)) {
+        const glm::vec3 q = px.position;
+        if (q.y < quad.max.y - 1e-4f || px.normal.y > -0.99f || q.x < quad.min.x ||
+            q.x > quad.max.x || q.z < quad.min.z || q.z > quad.max.z)
+            continue;
+        ++quadPixels;
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_GE(px.radiance[c], 0.999f * radiance[c]);
+            EXPECT_LE(px.radiance[c], 1.1f * radiance[c]);
+        }
+    }
+    EXPECT_GT(quadPixels, 4u);
+}
