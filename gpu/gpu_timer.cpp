@@ -45,6 +45,10 @@ void GpuTimer::beginStage(const std::string& name) {
         m_pool.pop_back();
     }
     m_open = true;
+    // Bench mode: the previous stage's work (raster work can outlive its commands) is done
+    // before this stage's clock starts.
+    if (m_finishBrackets)
+        glFinish();
     m_openStart = std::chrono::steady_clock::now();
     m_openQuery.begin();
 }
@@ -52,6 +56,8 @@ void GpuTimer::beginStage(const std::string& name) {
 void GpuTimer::endStage() {
     SVOGI_CHECK(m_open, "GPU timer: endStage without a stage");
     m_openQuery.end();
+    if (m_finishBrackets)
+        glFinish();
     const auto elapsed = std::chrono::steady_clock::now() - m_openStart;
     StageTiming& stage = m_stages[m_openStage];
     stage.cpuMsTotal += std::chrono::duration<double, std::milli>(elapsed).count();

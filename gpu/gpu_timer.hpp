@@ -3,7 +3,8 @@
 // from a pool and are read only once GL_QUERY_RESULT_AVAILABLE says so (collect(false), once a
 // frame), so timing never stalls the pipeline; collect(true) at the end of a run waits for the
 // rest. CPU time is std::chrono around the same bracket: the time to issue the stage's
-// commands (and, on llvmpipe, mostly to run them).
+// commands (and, on llvmpipe, mostly to run them); with setFinishBrackets(true) (benchmarks)
+// each bracket starts and ends with glFinish, so it is the stage's wall time on the device.
 //
 // GL_TIME_ELAPSED queries cannot nest, so neither can stages: beginStage while a stage is open
 // throws.
@@ -45,6 +46,13 @@ class GpuTimer {
     GpuTimer& operator=(const GpuTimer&) = delete;
     GpuTimer(GpuTimer&&) = default;
     GpuTimer& operator=(GpuTimer&&) = default;
+
+    /// Bench mode: glFinish before a stage's clock starts and before it stops, so that the CPU
+    /// column is the wall time the device took for the stage (on llvmpipe, the only one that
+    /// covers compute), not the time to issue its commands. It stalls the pipeline: for
+    /// benchmarks (svogi bench), not for interactive frames.
+    void setFinishBrackets(bool on) { m_finishBrackets = on; }
+    bool finishBrackets() const { return m_finishBrackets; }
 
     /// Opens a stage (stage names are reported in the order first seen).
     void beginStage(const std::string& name);
@@ -108,6 +116,7 @@ class GpuTimer {
     std::vector<GlQuery> m_pool;
     std::size_t m_created = 0;
     bool m_open = false;
+    bool m_finishBrackets = false;
     std::size_t m_openStage = 0;
     GlQuery m_openQuery;
     std::chrono::steady_clock::time_point m_openStart;

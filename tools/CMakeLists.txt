@@ -4,6 +4,9 @@
 file(GLOB SVOGI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svogi ${SVOGI_TOOL_SOURCES})
 target_link_libraries(svogi PRIVATE svogi_core svogi_gpu CLI11::CLI11 svogi_warnings)
+# svogi bench records the commit (git describe in the source folder) and finds the default
+# scenes (data/meshes, ../shared/scenes/sponza) from here.
+target_compile_definitions(svogi PRIVATE SVOGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET svogi_validation)
     file(GLOB SVOGI_VALIDATION_TOOL_SOURCES CONFIGURE_DEPENDS
          ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)

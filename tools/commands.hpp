@@ -12,6 +12,7 @@ namespace svogi::tools {
 void addInfoCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 #ifdef SVOGI_HAVE_VALIDATION
 void addValidateCommand(CLI::App& app);  // tools/validation/cmd_validate.cpp
 void addExportCommand(CLI::App& app);    // tools/validation/cmd_export.cpp

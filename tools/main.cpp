@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     svogi::tools::addInfoCommand(app);
     svogi::tools::addSceneCommand(app);
     svogi::tools::addRenderCommand(app);
+    svogi::tools::addBenchCommand(app);
 #ifdef SVOGI_HAVE_VALIDATION
     svogi::tools::addValidateCommand(app);
     svogi::tools::addExportCommand(app);

@@ -1,0 +1,185 @@
+// svogi bench end to end on a two-cell matrix: the cell list, one JSON record per cell that the
+// schema below accepts (with figures that are consistent with each other), the summary, a
+// single cell run alone (how a scheduler splits a sweep), and bad settings.
+#include "cli_test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace svogi::clitest;
+using nlohmann::json;
+
+namespace {
+
+const std::vector<std::string> kTwoCells = {
+    "bench",       "--scenes",  "cornell",         "--res",  "16",    "--volumes", "dense,octree",
+    "--filtering", "isotropic", "--no-variations", "--size", "32x32", "--warmup",  "0",
+    "--repeats",   "2"};
+
+std::vector<std::string> withArgs(std::vector<std::string> args,
+                                  const std::vector<std::string>& more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+}
+
+json readJson(const fs::path& p) {
+    std::ifstream f(p);
+    return json::parse(f);
+}
+
+// A summary of `n` samples: ordered quantiles.
+void expectSummary(const json& s, int n, const std::string& what) {
+    ASSERT_TRUE(s.is_object()) << what;
+    for (const char* key : {"n", "median", "min", "max", "p25", "p75", "mean"})
+        ASSERT_TRUE(s.contains(key) && s[key].is_number()) << what << " lacks " << key;
+    EXPECT_EQ(s["n"].get<int>(), n) << what;
+    const double lo = s["min"], p25 = s["p25"], med = s["median"], p75 = s["p75"], hi = s["max"];
+    EXPECT_LE(lo, p25) << what;
+    EXPECT_LE(p25, med) << what;
+    EXPECT_LE(med, p75) << what;
+    EXPECT_LE(p75, hi) << what;
+    EXPECT_GE(lo, 0.0) << what;
+}
+
+// The schema of a cell record (svogi-bench-cell/1), and what its figures must satisfy.
+void expectValidCellRecord(const json& r, const std::string& volume, int repeats) {
+    ASSERT_EQ(r.value("schema", ""), "svogi-bench-cell/1");
+    const json& c = r["cell"];
+    EXPECT_EQ(c["scene"], "cornell");
+    EXPECT_EQ(c["resolution"], 16);
+    EXPECT_EQ(c["volume"], volume);
+    EXPECT_EQ(c["filtering"], "isotropic");
+    EXPECT_EQ(c["setting"], "default");
+    EXPECT_EQ(c["width"], 32);
+    EXPECT_EQ(c["height"], 32);
+    EXPECT_TRUE(r["device"]["renderer"].is_string());
+    EXPECT_FALSE(r["device"]["renderer"].get<std::string>().empty());
+    EXPECT_TRUE(r["commit"].is_string());
+    EXPECT_EQ(r["repeats"], repeats);
+    for (const char* figure : {"static_build_ms", "relight_ms", "trace_ms", "frame_ms"})
+        expectSummary(r[figure], repeats, figure);
+    // Each repeat's frame contains its build, relight and trace, so its median is no smaller.
+    for (const char* part : {"static_build_ms", "relight_ms", "trace_ms"})
+        EXPECT_GE(r["frame_ms"]["median"].get<double>(), r[part]["median"].get<double>()) << part;
+    EXPECT_GT(r["frame_ms"]["median"].get<double>(), 0.0);
+    ASSERT_TRUE(r["stages"].is_object());
+    const std::vector<std::string> expected =
+        volume == "dense"
+            ? std::vector<std::string>{"voxelize",     "voxelize_resolve", "shadow_maps",
+                                       "inject_light", "mip_filter",       "gbuffer",
+                                       "cone_trace"}
+            : std::vector<std::string>{"voxelize_fragments", "octree_build", "octree_leaves",
+                                       "octree_neighbours",  "shadow_maps",  "octree_inject",
+                                       "octree_filter",      "gbuffer",      "cone_trace"};
+    for (const std::string& stage : expected) {
+        ASSERT_TRUE(r["stages"].contains(stage)) << stage;
+        expectSummary(r["stages"][stage]["wall_ms"], repeats, stage);
+        expectSummary(r["stages"][stage]["gpu_ms"], repeats, stage);
+        EXPECT_TRUE(r["stages"][stage]["gpu_samples"].is_number_unsigned()) << stage;
+    }
+    // Memory: the voxel structures are the volume's entries of memory_bytes.
+    std::size_t voxelBytes = 0, total = 0;
+    for (const auto& [name, bytes] : r["memory_bytes"].items()) {
+        total += bytes.get<std::size_t>();
+        if (name == "dense_volume" || name == "voxelize_accumulator" || name == "octree_volume" ||
+            name == "octree_inject")
+            voxelBytes += bytes.get<std::size_t>();
+    }
+    EXPECT_GT(voxelBytes, 0u);
+    EXPECT_EQ(r["voxel_structure_bytes"].get<std::size_t>(), voxelBytes);
+    EXPECT_EQ(r["total_bytes"].get<std::size_t>(), total);
+    const std::size_t occupied = r["occupancy"]["occupied_voxels"].get<std::size_t>();
+    EXPECT_GT(occupied, 100u);
+    EXPECT_LT(occupied, 16u * 16u * 16u);
+    EXPECT_NEAR(r["bytes_per_occupied_voxel"].get<double>(),
+                static_cast<double>(voxelBytes) / static_cast<double>(occupied), 1e-6);
+    if (volume == "octree") {
+        EXPECT_GT(r["occupancy"]["nodes"].get<std::size_t>(), occupied / 8);
+        EXPECT_GT(r["occupancy"]["fragments"].get<std::size_t>(), 0u);
+    }
+    ASSERT_EQ(r["image_mean_rgb"].size(), 3u);
+    EXPECT_GT(r["image_mean_rgb"][0].get<double>(), 0.01);  // the box is lit
+}
+
+}  // namespace
+
+TEST(CliBench, ListsTheCellsOfTheMatrix) {
+    RunResult r = runSvogi(withArgs(kTwoCells, {"--list-cells"}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "0\tcornell res 16 dense isotropic default\n"
+              "1\tcornell res 16 octree isotropic default\n");
+    // The default matrix: 3 scenes x 3 resolutions x (dense anisotropic, dense isotropic,
+    // octree isotropic) plus 6 one-at-a-time variations of the bunny scene x 3; the octree
+    // has no anisotropic cell.
+    r = runSvogi({"bench", "--list-cells"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 27 + 18);
+    EXPECT_EQ(r.out.find("octree anisotropic"), std::string::npos);
+    EXPECT_NE(r.out.find("44\tcornell_bunny res 128 octree isotropic step_factor=1\n"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST(CliBench, TwoCellMatrixWritesRecordsTheSchemaAccepts) {
+    const fs::path dir = tempDir() / "bench_two";
+    fs::remove_all(dir);
+    const RunResult r = runSvogi(withArgs(kTwoCells, {"--out", dir.string()}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("[1/2] cell 0 cornell res 16 dense isotropic default: frame"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("[2/2] cell 1"), std::string::npos) << r.out;
+    expectValidCellRecord(readJson(dir / "cell_0000.json"), "dense", 2);
+    expectValidCellRecord(readJson(dir / "cell_0001.json"), "octree", 2);
+
+    std::ifstream csv(dir / "summary.csv");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(csv, line);)
+        lines.push_back(line);
+    ASSERT_EQ(lines.size(), 3u);
+    EXPECT_TRUE(lines[0].starts_with("index,scene,resolution,volume,filtering,setting"));
+    EXPECT_TRUE(lines[2].starts_with("1,cornell,16,octree,isotropic,default,32,32,"));
+    const std::string md = readFile(dir / "summary.md");
+    EXPECT_NE(md.find("| cornell | 16 | default | isotropic |"), std::string::npos) << md;
+
+    // --summarize rebuilds the summary from the records alone.
+    fs::remove(dir / "summary.md");
+    const RunResult s = runSvogi({"bench", "--summarize", "--out", dir.string()});
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    EXPECT_EQ(readFile(dir / "summary.md"), md);
+}
+
+TEST(CliBench, OneCellRunsAlone) {
+    const fs::path dir = tempDir() / "bench_one";
+    fs::remove_all(dir);
+    const RunResult r = runSvogi(withArgs(kTwoCells, {"--cell", "1", "--out", dir.string()}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "cell_0000.json"));
+    EXPECT_FALSE(fs::exists(dir / "summary.md"));
+    expectValidCellRecord(readJson(dir / "cell_0001.json"), "octree", 2);
+}
+
+TEST(CliBench, BadSettingsAreClearErrors) {
+    RunResult r = runSvogi(withArgs(kTwoCells, {"--cell", "7", "--list-cells"}));
+    EXPECT_EQ(r.exitCode, 0);  // listing ignores --cell
+    r = runSvogi(withArgs(kTwoCells, {"--cell", "7", "--out", (tempDir() / "b7").string()}));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("--cell 7: the matrix has cells 0 to 1"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "--res", "48", "--list-cells"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("resolution 48 is not a power of two"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "--volumes", "voxels", "--list-cells"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("volume 'voxels' is unknown"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "--summarize", "--out", (tempDir() / "empty_bench").string()});
+    EXPECT_EQ(r.exitCode, 1);
+}

@@ -1,0 +1,446 @@
+// svogi bench: the octree against the dense baseline over a matrix of cells (tools/
+// bench_matrix.hpp). Each cell renders warm-up frames, then `repeats` full frames in one
+// process, every stage bracketed by glFinish and a steady clock (GpuTimer's bench mode, with the
+// GPU timer queries beside it), and writes its own JSON record: the median and spread of every
+// stage, of the static build, the relight and the trace, and of the frame; memory per
+// structure; occupancy (voxels, nodes, bricks, fragments); the device and the commit. A run of
+// several cells (or --summarize) also writes summary.md and summary.csv over every record in
+// the folder; tools/bench_plots.py draws the plots.
+#include "core/error.hpp"
+#include "core/image.hpp"
+#include "core/sample_statistics.hpp"
+#include "gpu/context.hpp"
+#include "gpu/device_info.hpp"
+#include "gpu/render_pipeline.hpp"
+#include "tools/bench_matrix.hpp"
+#include "tools/commands.hpp"
+
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <regex>
+#include <set>
+
+namespace svogi::tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kCellSchema = "svogi-bench-cell/1";
+
+// Which stages make up each figure (the stage lists of gpu/render_pipeline.hpp). The relight
+// is what a moved light costs the volume, injection and filtering; the shadow maps it also
+// needs are the same for both volumes and stay a stage of their own.
+const std::set<std::string> kStaticStages = {"voxelize",           "voxelize_resolve",
+                                             "voxelize_fragments", "octree_build",
+                                             "octree_leaves",      "octree_neighbours"};
+const std::set<std::string> kRelightStages = {
+    "inject_light", "mip_filter", "mip_filter_directional", "octree_inject", "octree_filter"};
+const std::set<std::string> kTraceStages = {"gbuffer", "cone_trace"};
+
+struct BenchCommand {
+    BenchMatrixOptions matrix;
+    std::string size = "256x256";
+    bool gpu = false;
+    bool variations = true;
+    bool listCells = false;
+    std::vector<int> cells;  // empty: all
+    int warmup = 1;
+    int repeats = 3;
+    std::string out = "out/bench";
+    std::string sponza;
+    bool summarizeOnly = false;
+    // Options the --gpu preset must not override when given.
+    CLI::Option* resOption = nullptr;
+    CLI::Option* sizeOption = nullptr;
+    CLI::Option* repeatsOption = nullptr;
+    CLI::Option* variationResOption = nullptr;
+
+    void run();
+};
+
+std::pair<int, int> parseBenchSize(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    SVOGI_CHECK(std::regex_match(text, m, pattern), "--size '{}': expected WIDTHxHEIGHT", text);
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+std::string gitCommit() {
+    const std::string command = fmt::format(
+        "git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", SVOGI_SOURCE_DIR);
+    std::string out;
+    if (FILE* pipe = ::popen(command.c_str(), "r")) {
+        std::array<char, 128> buffer{};
+        while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
+            out += buffer.data();
+        ::pclose(pipe);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r'))
+        out.pop_back();
+    return out.empty() ? "unknown" : out;
+}
+
+// Voxels the volume holds: octree leaves, or dense voxels with non-zero opacity.
+std::size_t occupiedVoxels(const RenderPipeline& p, const nlohmann::json& report) {
+    if (report["volume"].contains("occupied_leaves"))
+        return report["volume"]["occupied_leaves"].get<std::size_t>();
+    const std::vector<std::uint8_t> albedo =
+        p.volume().albedo.downloadValues<std::uint8_t>(GL_RGBA, GL_UNSIGNED_BYTE);
+    std::size_t occupied = 0;
+    for (std::size_t i = 3; i < albedo.size(); i += 4)
+        occupied += albedo[i] != 0 ? 1 : 0;
+    return occupied;
+}
+
+nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohmann::json& device,
+                       const std::string& commit) {
+    const Scene scene = loadBenchScene(cell.scene, SVOGI_SOURCE_DIR, c.sponza);
+    RenderOptions o;
+    o.volume = parseVolumeKind(cell.volume);
+    o.resolution = cell.resolution;
+    o.width = cell.width;
+    o.height = cell.height;
+    o.mip.anisotropic = cell.anisotropic;
+    o.cone.diffuseCones = cell.cones;
+    o.cone.diffuseApertureDeg = cell.apertureDeg;
+    o.cone.stepFactor = cell.stepFactor;
+    o.validate();
+    RenderPipeline pipeline(scene, o);
+    GpuTimer& timer = pipeline.timer();
+    timer.setFinishBrackets(true);
+
+    std::map<std::string, std::vector<double>> wall, gpuMs;
+    std::map<std::string, std::uint64_t> gpuSamples;
+    std::vector<double> frame, staticBuild, relight, trace;
+    for (int r = 0; r < c.warmup + c.repeats; ++r) {
+        timer.reset();
+        pipeline.markGeometryChanged();  // every frame is a full one: build, relight, trace
+        glFinish();
+        const auto t0 = std::chrono::steady_clock::now();
+        pipeline.renderFrame();
+        glFinish();
+        const double frameMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        timer.collect(true);
+        if (r < c.warmup)
+            continue;  // shader compilation at first use, caches, allocation
+        frame.push_back(frameMs);
+        double s = 0.0, l = 0.0, t = 0.0;
+        for (const StageTiming& st : timer.results()) {
+            wall[st.stage].push_back(st.cpuMsTotal);
+            gpuMs[st.stage].push_back(st.gpuMsTotal);
+            gpuSamples[st.stage] += st.samples;
+            s += kStaticStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
+            l += kRelightStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
+            t += kTraceStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
+        }
+        staticBuild.push_back(s);
+        relight.push_back(l);
+        trace.push_back(t);
+    }
+
+    nlohmann::json report = pipeline.report();
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& [name, samples] : wall) {
+        stages[name] = {{"wall_ms", summarize(samples).toJson()},
+                        {"gpu_ms", summarize(gpuMs[name]).toJson()},
+                        {"gpu_samples", gpuSamples[name]}};
+    }
+    std::size_t voxelBytes = 0, totalBytes = 0;
+    for (const auto& [name, bytes] : report["memory_bytes"].items()) {
+        totalBytes += bytes.get<std::size_t>();
+        if (name == "dense_volume" || name == "voxelize_accumulator" || name == "octree_volume" ||
+            name == "octree_inject")
+            voxelBytes += bytes.get<std::size_t>();
+    }
+    const std::size_t occupied = occupiedVoxels(pipeline, report);
+    nlohmann::json occupancy = {{"occupied_voxels", occupied}};
+    const nlohmann::json& volume = report["volume"];
+    for (const char* key : {"fragments", "nodes_per_level", "tiles", "leaf_slots"})
+        if (volume.contains(key))
+            occupancy[key] = volume[key];
+    if (volume.contains("nodes_per_level")) {
+        std::size_t nodes = 0;
+        for (const auto& n : volume["nodes_per_level"])
+            nodes += n.get<std::size_t>();
+        occupancy["nodes"] = nodes;
+        occupancy["bricks"] = nodes;  // one 3x3x3 brick per node slot
+    }
+
+    const Image image = pipeline.readImage();
+    glm::dvec3 mean(0.0);
+    for (const glm::vec4& px : image.pixels())
+        mean += glm::dvec3(px);
+    mean /= static_cast<double>(image.pixels().size());
+
+    return {{"schema", kCellSchema},
+            {"cell", cell.toJson()},
+            {"device", device},
+            {"commit", commit},
+            {"warmup_frames", c.warmup},
+            {"repeats", c.repeats},
+            {"timing",
+             "each stage bracketed by glFinish and a steady clock (wall_ms); GPU "
+             "timer queries beside it (gpu_ms; llvmpipe's miss compute dispatches)"},
+            {"stages", stages},
+            {"static_build_ms", summarize(staticBuild).toJson()},
+            {"relight_ms", summarize(relight).toJson()},
+            {"trace_ms", summarize(trace).toJson()},
+            {"frame_ms", summarize(frame).toJson()},
+            {"memory_bytes", report["memory_bytes"]},
+            {"voxel_structure_bytes", voxelBytes},
+            {"total_bytes", totalBytes},
+            {"bytes_per_occupied_voxel",
+             occupied > 0
+                 ? nlohmann::json(static_cast<double>(voxelBytes) / static_cast<double>(occupied))
+                 : nlohmann::json(nullptr)},
+            {"occupancy", occupancy},
+            {"stage_plan", report["stage_plan"]},
+            {"image_mean_rgb", {mean.x, mean.y, mean.z}},
+            {"options", report["options"]}};
+}
+
+fs::path cellPath(const fs::path& dir, int index) {
+    return dir / fmt::format("cell_{:04d}.json", index);
+}
+
+double median(const nlohmann::json& record, const char* key) {
+    return record[key]["median"].get<double>();
+}
+
+// summary.md and summary.csv over every cell record in `dir`.
+void writeSummary(const fs::path& dir) {
+    SVOGI_CHECK(fs::is_directory(dir), "bench: {} is not a folder of cell records", dir.string());
+    std::vector<nlohmann::json> records;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (!name.starts_with("cell_") || entry.path().extension() != ".json")
+            continue;
+        std::ifstream f(entry.path());
+        nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
+        SVOGI_CHECK(!j.is_discarded() && j.value("schema", "") == kCellSchema,
+                    "bench: {} is not a {} record", entry.path().string(), kCellSchema);
+        records.push_back(std::move(j));
+    }
+    SVOGI_CHECK(!records.empty(), "bench: no cell records in {}", dir.string());
+    std::sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+        return a["cell"]["index"].get<int>() < b["cell"]["index"].get<int>();
+    });
+
+    std::ofstream csv(dir / "summary.csv");
+    csv << "index,scene,resolution,volume,filtering,setting,width,height,frame_ms,frame_p25,"
+           "frame_p75,static_build_ms,relight_ms,trace_ms,voxel_structure_bytes,total_bytes,"
+           "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit\n";
+    for (const auto& r : records) {
+        const auto& c = r["cell"];
+        csv << fmt::format(
+            "{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{},{:.6f},"
+            "{:.6f},{:.6f},\"{}\",{}\n",
+            c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
+            c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
+            c["setting"].get<std::string>(), c["width"].get<int>(), c["height"].get<int>(),
+            median(r, "frame_ms"), r["frame_ms"]["p25"].get<double>(),
+            r["frame_ms"]["p75"].get<double>(), median(r, "static_build_ms"),
+            median(r, "relight_ms"), median(r, "trace_ms"),
+            r["voxel_structure_bytes"].get<std::size_t>(), r["total_bytes"].get<std::size_t>(),
+            r["bytes_per_occupied_voxel"].is_null()
+                ? std::string()
+                : fmt::format("{:.1f}", r["bytes_per_occupied_voxel"].get<double>()),
+            r["occupancy"]["occupied_voxels"].get<std::size_t>(),
+            r["image_mean_rgb"][0].get<double>(), r["image_mean_rgb"][1].get<double>(),
+            r["image_mean_rgb"][2].get<double>(), r["device"]["renderer"].get<std::string>(),
+            r["commit"].get<std::string>());
+    }
+
+    std::ofstream md(dir / "summary.md");
+    const nlohmann::json& first = records.front();
+    md << fmt::format(
+        "# svogi bench\n\nDevice: {} ({}); commit {}; {} warm-up frame(s), {} repeats per cell; "
+        "times are medians in ms of glFinish-bracketed wall time [p25, p75].\n\n",
+        first["device"]["renderer"].get<std::string>(),
+        first["device"]["version"].get<std::string>(), first["commit"].get<std::string>(),
+        first["warmup_frames"].get<int>(), first["repeats"].get<int>());
+    md << "## Cells\n\n| # | scene | res | volume | filtering | setting | static build | relight "
+          "| trace | frame | voxel MiB | B / occupied voxel |\n|---|---|---|---|---|---|---|---|---"
+          "|---|---|---|\n";
+    for (const auto& r : records) {
+        const auto& c = r["cell"];
+        md << fmt::format(
+            "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} [{:.1f}, {:.1f}] | "
+            "{:.1f} | {} |\n",
+            c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
+            c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
+            c["setting"].get<std::string>(), median(r, "static_build_ms"), median(r, "relight_ms"),
+            median(r, "trace_ms"), median(r, "frame_ms"), r["frame_ms"]["p25"].get<double>(),
+            r["frame_ms"]["p75"].get<double>(),
+            static_cast<double>(r["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
+            r["bytes_per_occupied_voxel"].is_null()
+                ? std::string("-")
+                : fmt::format("{:.0f}", r["bytes_per_occupied_voxel"].get<double>()));
+    }
+
+    // Octree over dense, same scene, resolution and setting: against each dense filtering.
+    md << "\n## Octree / dense, same run\n\nRatios of medians (octree isotropic over the dense "
+          "volume with the filtering named); below 1: the octree is cheaper.\n\n| scene | res | "
+          "setting | dense filtering | static build | relight | trace | frame | voxel memory "
+          "|\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& oct : records) {
+        const auto& oc = oct["cell"];
+        if (oc["volume"] != "octree")
+            continue;
+        for (const auto& den : records) {
+            const auto& dc = den["cell"];
+            if (dc["volume"] != "dense" || dc["scene"] != oc["scene"] ||
+                dc["resolution"] != oc["resolution"] || dc["setting"] != oc["setting"])
+                continue;
+            auto ratio = [&](const char* key) {
+                const double d = median(den, key);
+                return d > 0.0 ? fmt::format("{:.2f}", median(oct, key) / d) : std::string("-");
+            };
+            md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n",
+                              oc["scene"].get<std::string>(), oc["resolution"].get<int>(),
+                              oc["setting"].get<std::string>(), dc["filtering"].get<std::string>(),
+                              ratio("static_build_ms"), ratio("relight_ms"), ratio("trace_ms"),
+                              ratio("frame_ms"),
+                              static_cast<double>(oct["voxel_structure_bytes"].get<std::size_t>()) /
+                                  static_cast<double>(std::max<std::size_t>(
+                                      den["voxel_structure_bytes"].get<std::size_t>(), 1)));
+        }
+    }
+    std::printf("wrote %s and %s (%zu cells)\n", (dir / "summary.md").string().c_str(),
+                (dir / "summary.csv").string().c_str(), records.size());
+}
+
+void BenchCommand::run() {
+    if (gpu) {
+        // For an NVIDIA machine (bench/README.md): larger grids and images, more repeats;
+        // options given on the command line keep their values.
+        if (resOption->count() == 0)
+            matrix.resolutions = {128, 256, 512, 1024};
+        if (variationResOption->count() == 0)
+            matrix.variationResolution = 256;
+        if (sizeOption->count() == 0)
+            size = "1920x1080";
+        if (repeatsOption->count() == 0)
+            repeats = 5;
+    }
+    std::tie(matrix.width, matrix.height) = parseBenchSize(size);
+    if (!variations)
+        matrix.variationScenes.clear();
+    SVOGI_CHECK(warmup >= 0 && repeats >= 1 && repeats <= 1000,
+                "bench: --warmup {} and --repeats {}: need warmup >= 0 and 1 to 1000 repeats",
+                warmup, repeats);
+    if (sponza.empty())
+        sponza =
+            (fs::path(SVOGI_SOURCE_DIR) / ".." / "shared" / "scenes" / "sponza" / "sponza.gltf")
+                .lexically_normal()
+                .string();
+    const fs::path dir(out);
+    if (summarizeOnly) {
+        writeSummary(dir);
+        return;
+    }
+    const std::vector<BenchCell> all = benchMatrix(matrix);
+    if (listCells) {
+        for (const BenchCell& cell : all)
+            std::printf("%d\t%s\n", cell.index, cell.label().c_str());
+        return;
+    }
+    std::vector<BenchCell> chosen;
+    for (int k : cells) {
+        SVOGI_CHECK(k >= 0 && k < static_cast<int>(all.size()),
+                    "--cell {}: the matrix has cells 0 to {}", k, all.size() - 1);
+        chosen.push_back(all[static_cast<std::size_t>(k)]);
+    }
+    if (cells.empty())
+        chosen = all;
+
+    fs::create_directories(dir);
+    auto context = createHeadlessContext();
+    const nlohmann::json device = toJson(queryDeviceInfo(*context));
+    const std::string commit = gitCommit();
+    spdlog::set_level(spdlog::level::warn);  // the stage log of every first frame is noise here
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+        const BenchCell& cell = chosen[i];
+        const nlohmann::json record = runCell(cell, *this, device, commit);
+        const fs::path path = cellPath(dir, cell.index);
+        std::ofstream f(path);
+        SVOGI_CHECK(f.good(), "bench: cannot write {}", path.string());
+        f << record.dump(2) << "\n";
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf(
+            "[%zu/%zu] cell %d %s: frame %.1f ms (static %.1f, relight %.1f, trace %.1f), "
+            "%.1f MiB voxels; %.0f s so far\n",
+            i + 1, chosen.size(), cell.index, cell.label().c_str(), median(record, "frame_ms"),
+            median(record, "static_build_ms"), median(record, "relight_ms"),
+            median(record, "trace_ms"),
+            static_cast<double>(record["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
+            elapsed);
+        std::fflush(stdout);
+    }
+    if (chosen.size() > 1)
+        writeSummary(dir);
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+    auto c = std::make_shared<BenchCommand>();
+    CLI::App* command = app.add_subcommand(
+        "bench", "Benchmark the octree against the dense volume over a matrix of cells");
+    command
+        ->add_option("--scenes", c->matrix.scenes, "cornell, cornell_bunny, sponza or scene files")
+        ->delimiter(',')
+        ->capture_default_str();
+    c->resOption = command->add_option("--res", c->matrix.resolutions, "Voxel resolutions")
+                       ->delimiter(',')
+                       ->capture_default_str();
+    command->add_option("--volumes", c->matrix.volumes, "dense, octree")
+        ->delimiter(',')
+        ->capture_default_str();
+    command->add_option("--filtering", c->matrix.filterings, "anisotropic, isotropic")
+        ->delimiter(',')
+        ->capture_default_str();
+    command
+        ->add_option("--variation-scenes", c->matrix.variationScenes,
+                     "Scenes of the one-at-a-time quality variations")
+        ->delimiter(',')
+        ->capture_default_str();
+    c->variationResOption = command
+                                ->add_option("--variation-res", c->matrix.variationResolution,
+                                             "Resolution of the quality variations")
+                                ->capture_default_str();
+    command->add_flag("!--no-variations", c->variations, "Leave out the quality variations");
+    c->sizeOption =
+        command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    command->add_option("--warmup", c->warmup, "Warm-up frames per cell")->capture_default_str();
+    c->repeatsOption = command->add_option("--repeats", c->repeats, "Measured frames per cell")
+                           ->capture_default_str();
+    command->add_option("--out", c->out, "Folder of the cell records and the summary")
+        ->capture_default_str();
+    command->add_option("--sponza", c->sponza, "Sponza's glTF (default ../shared/scenes/sponza)");
+    command->add_flag("--list-cells", c->listCells, "Print the cells (index and label) and stop");
+    command->add_option("--cell", c->cells, "Run only these cells (repeatable, or K1,K2)")
+        ->delimiter(',');
+    command->add_flag("--summarize", c->summarizeOnly,
+                      "Only write summary.md and summary.csv from the records in --out");
+    command->add_flag("--gpu", c->gpu,
+                      "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
+                      "repeats, unless --res, --variation-res, --size or --repeats are given");
+    command->callback([c] { c->run(); });
+}
+
+}  // namespace svogi::tools
