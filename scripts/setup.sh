@@ -50,5 +50,25 @@ svogi_unpack_meshes() {
     fi
 }
 
+# The Python tools (tools/*.py: the bench plots; later the path-traced reference) run in a
+# virtual environment, .venv (git-ignored), with packages from PyPI; only the scripts that need
+# them call this. python3-venv brings python3 and ensurepip.
+SVOGI_PYTHON_PACKAGES=(matplotlib)
+svogi_install_python_tools() {
+    local -a SVOGI_PACKAGES=(python3-venv)  # this call only: the list above is installed already
+    svogi_install_packages
+    if [ ! -x "$svogi_root/.venv/bin/python" ]; then
+        python3 -m venv "$svogi_root/.venv"
+    fi
+    local p missing=()
+    for p in "${SVOGI_PYTHON_PACKAGES[@]}"; do
+        "$svogi_root/.venv/bin/python" -c "import $p" 2>/dev/null || missing+=("$p")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "svogi setup: installing into .venv: ${missing[*]}"
+        "$svogi_root/.venv/bin/pip" install -q "${missing[@]}"
+    fi
+}
+
 svogi_install_packages
 svogi_unpack_meshes

@@ -6,6 +6,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/render_pipeline.hpp"
+#include "surface_pixels.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>
@@ -19,23 +20,8 @@ namespace {
 
 constexpr double kPi = glm::pi<double>();
 
-struct SurfacePixel {
-    glm::vec3 position;
-    glm::vec3 normal;
-    glm::vec3 radiance;
-};
-
-std::vector<SurfacePixel> surfacePixels(const RenderPipeline& p) {
-    const auto pos = p.gbuffer().position().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
-    const auto nrm = p.gbuffer().normal().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
-    Image image = p.readImage();
-    image.flipVertically();  // back to GL's bottom-up rows, as the G-buffer is
-    std::vector<SurfacePixel> out;
-    for (std::size_t i = 0; i < pos.size(); ++i)
-        if (pos[i].w > 0.0f)
-            out.push_back({glm::vec3(pos[i]), glm::vec3(nrm[i]), glm::vec3(image.pixels()[i])});
-    return out;
-}
+using test::SurfacePixel;
+using test::surfacePixels;
 
 const Mesh& lightQuad(const Scene& s) {
     const auto it = std::find_if(s.meshes.begin(), s.meshes.end(),

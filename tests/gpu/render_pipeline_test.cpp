@@ -6,6 +6,7 @@
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
 #include "gl_test_environment.hpp"
+#include "surface_pixels.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>
@@ -62,24 +63,8 @@ RenderOptions smallOptions(ConeTraceMode mode, int resolution = 64) {
     return o;
 }
 
-struct SurfacePixel {
-    glm::vec3 position;
-    glm::vec3 normal;
-    glm::vec3 radiance;
-};
-
-// The pixels that see a surface: G-buffer position and normal beside the shaded radiance.
-std::vector<SurfacePixel> surfacePixels(const RenderPipeline& p) {
-    const auto pos = p.gbuffer().position().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
-    const auto nrm = p.gbuffer().normal().downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
-    Image image = p.readImage();
-    image.flipVertically();  // back to GL's bottom-up rows, as the G-buffer is
-    std::vector<SurfacePixel> out;
-    for (std::size_t i = 0; i < pos.size(); ++i)
-        if (pos[i].w > 0.0f)
-            out.push_back({glm::vec3(pos[i]), glm::vec3(nrm[i]), glm::vec3(image.pixels()[i])});
-    return out;
-}
+using test::SurfacePixel;
+using test::surfacePixels;
 
 // Lambert: albedo / pi * I / d^2 * cos(theta) for the floor (normal +y) under a point light.
 float lambert(const glm::vec3& p, const glm::vec3& light, float albedo, float intensity) {
