@@ -46,14 +46,14 @@ struct GpuLight {
     SVOGI_VEC4 directionRange;    // xyz: unit direction the light travels (spot, directional);
                                   // w: range (m), 0 = infinite
     SVOGI_VEC4 radiantIntensity;  // rgb: colour * intensity (W/sr; directional: W/m^2); w: 0
-    SVOGI_VEC4 cone;            // x: cos(inner cone angle), y: cos(outer cone angle), z: falloff
-                                // exponent (spot: Light::spotExponent); w: 0
-    SVOGI_MAT4 shadowViewProj;  // planar shadow map: world -> clip (OpenGL clip, z in [-w, w])
-    SVOGI_VEC4 shadowTexel;     // x + y * distance: world size (m) of one shadow texel at that
-                                // distance from the light; z: depth units per metre (1 / far for
-                                // cube and spot maps, 1 / depth range for directional); w: 0
-    SVOGI_UINT lightType;       // SVOGI_LIGHT_*
-    SVOGI_INT cubeShadow;       // index of its cube map (sampler array), -1 for none
+    SVOGI_VEC4 cone;              // x: cos(inner cone angle), y: cos(outer cone angle), z: falloff
+                                  // exponent (spot: Light::spotExponent); w: 0
+    SVOGI_MAT4 shadowViewProj;    // planar shadow map: world -> clip (OpenGL clip, z in [-w, w])
+    SVOGI_VEC4 shadowTexel;       // x + y * distance: world size (m) of one shadow texel at that
+                                  // distance from the light; z: depth units per metre (1 / far for
+                                  // cube and spot maps, 1 / depth range for directional); w: 0
+    SVOGI_UINT lightType;         // SVOGI_LIGHT_*
+    SVOGI_INT cubeShadow;         // index of its cube map (sampler array), -1 for none
     SVOGI_INT planarShadowLayer;  // layer of the planar shadow array, -1 for none
     SVOGI_UINT pad0;
 };
