@@ -127,6 +127,32 @@ TEST(GpuTimer, HeavierDrawTakesLongerOnTheGpu) {
     EXPECT_GT(results[1].gpuMs, results[0].gpuMs) << timer.toTable();
 }
 
+// Bench mode (svogi bench): glFinish at both ends of a stage, so its CPU column is the wall
+// time of the work and not the time to issue it; on llvmpipe a draw returns long before its
+// fragments are shaded. The wall time then covers the GPU query's interval.
+TEST(GpuTimer, FinishBracketsMakeTheCpuColumnCoverTheWork) {
+    BusyDraw draw;
+    GpuTimer timer;
+    timer.setFinishBrackets(true);
+    ASSERT_TRUE(timer.finishBrackets());
+    for (int frame = 0; frame < 3; ++frame) {
+        timer.beginStage("heavy");
+        draw.run(1024);
+        timer.endStage();
+    }
+    timer.collect(true);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const auto results = timer.results();
+    ASSERT_EQ(results.size(), 1u);
+    ASSERT_GT(results[0].samples, 0u);
+    EXPECT_GT(results[0].gpuMs, 1.0) << timer.toTable();  // real work, or the test means nothing
+    // Means over the same samples (the dropped first GPU sample aside): each wall interval
+    // contains its query's interval.
+    EXPECT_GE(results[0].cpuMsTotal / static_cast<double>(results[0].cpuSamples),
+              0.95 * results[0].gpuMs)
+        << timer.toTable();
+}
+
 TEST(GpuTimer, ReportsTableAndJson) {
     GpuTimer timer;
     timer.beginStage("voxelize");
