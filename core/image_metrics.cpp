@@ -51,4 +51,11 @@ double psnr(const Image& test, const Image& reference, double peak) {
     return 10.0 * std::log10(peak * peak / e);
 }
 
+glm::dvec3 meanRgb(const Image& image) {
+    glm::dvec3 sum(0.0);
+    for (const glm::vec4& p : image.pixels())
+        sum += glm::dvec3(p);
+    return image.pixels().empty() ? sum : sum / static_cast<double>(image.pixels().size());
+}
+
 }  // namespace svogi

@@ -12,6 +12,9 @@ double rmse(const Image& test, const Image& reference);
 /// scale-independent error used for rendering comparisons (Rousselle et al. 2011, with an
 /// epsilon that keeps black reference pixels from dominating).
 double relativeMse(const Image& test, const Image& reference, double epsilon = 1e-2);
+/// Mean linear RGB over all pixels (in double); zero for an empty image. The first figure to
+/// compare against a reference: a too dark or too bright term shows here.
+glm::dvec3 meanRgb(const Image& image);
 /// Peak signal-to-noise ratio in dB, 10 log10(peak^2 / MSE); +infinity for equal images.
 double psnr(const Image& test, const Image& reference, double peak = 1.0);
 

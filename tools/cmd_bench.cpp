@@ -8,12 +8,14 @@
 // the folder; tools/bench_plots.py draws the plots.
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/image_metrics.hpp"
 #include "core/sample_statistics.hpp"
 #include "gpu/context.hpp"
 #include "gpu/device_info.hpp"
 #include "gpu/render_pipeline.hpp"
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
+#include "tools/scene_arguments.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -26,7 +28,6 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <regex>
 #include <set>
 
 namespace svogi::tools {
@@ -67,13 +68,6 @@ struct BenchCommand {
 
     void run();
 };
-
-std::pair<int, int> parseBenchSize(const std::string& text) {
-    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-    std::smatch m;
-    SVOGI_CHECK(std::regex_match(text, m, pattern), "--size '{}': expected WIDTHxHEIGHT", text);
-    return {std::stoi(m[1]), std::stoi(m[2])};
-}
 
 std::string gitCommit() {
     const std::string command = fmt::format(
@@ -179,10 +173,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
     }
 
     const Image image = pipeline.readImage();
-    glm::dvec3 mean(0.0);
-    for (const glm::vec4& px : image.pixels())
-        mean += glm::dvec3(px);
-    mean /= static_cast<double>(image.pixels().size());
+    const glm::dvec3 mean = meanRgb(image);
 
     return {{"schema", kCellSchema},
             {"cell", cell.toJson()},
@@ -335,7 +326,7 @@ void BenchCommand::run() {
         if (repeatsOption->count() == 0)
             repeats = 5;
     }
-    std::tie(matrix.width, matrix.height) = parseBenchSize(size);
+    std::tie(matrix.width, matrix.height) = parseImageSize(size);
     if (!variations)
         matrix.variationScenes.clear();
     SVOGI_CHECK(warmup >= 0 && repeats >= 1 && repeats <= 1000,

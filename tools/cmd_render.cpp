@@ -2,6 +2,7 @@
 // per-stage table (GPU and CPU ms), GPU memory per structure, and an optional JSON report.
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/image_metrics.hpp"
 #include "gpu/context.hpp"
 #include "gpu/device_info.hpp"
 #include "gpu/render_pipeline.hpp"
@@ -16,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <regex>
 
 namespace svogi::tools {
 
@@ -37,24 +37,13 @@ struct RenderCommand {
     void run();
 };
 
-std::pair<int, int> parseSize(const std::string& text) {
-    static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
-    std::smatch m;
-    SVOGI_CHECK(std::regex_match(text, m, pattern),
-                "--size '{}': expected WIDTHxHEIGHT, e.g. 512x512", text);
-    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    SVOGI_CHECK(w >= 1 && h >= 1 && w <= 16384 && h <= 16384,
-                "--size {}x{}: each side must be between 1 and 16384", w, h);
-    return {w, h};
-}
-
 std::string formatBytes(std::size_t bytes) {
     return fmt::format("{:.2f} MiB", static_cast<double>(bytes) / 1048576.0);
 }
 
 void RenderCommand::run() {
     options.volume = parseVolumeKind(volume);
-    std::tie(options.width, options.height) = parseSize(size);
+    std::tie(options.width, options.height) = parseImageSize(size);
     options.cone.mode = parseConeTraceMode(mode);
     options.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
     SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
@@ -75,12 +64,7 @@ void RenderCommand::run() {
     pipeline.renderFrame();
     const Image image = pipeline.readImage();
     nlohmann::json r = pipeline.report();
-    // The image's mean linear radiance: the first thing to compare against a reference (a too
-    // dark or too bright indirect term shows here).
-    glm::dvec3 mean(0.0);
-    for (const glm::vec4& p : image.pixels())
-        mean += glm::dvec3(p);
-    mean /= static_cast<double>(std::max<std::size_t>(image.pixels().size(), 1));
+    const glm::dvec3 mean = meanRgb(image);
     r["image"] = {{"width", image.width()},
                   {"height", image.height()},
                   {"mean_rgb", {mean.x, mean.y, mean.z}}};

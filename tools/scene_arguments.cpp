@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <regex>
 #include <vector>
 
 namespace svogi::tools {
@@ -93,6 +94,17 @@ CLI::Option* SceneArguments::addViewTo(CLI::App& command) {
     command.add_option("--fov", fovDeg, "Vertical field of view of the --eye camera, degrees")
         ->capture_default_str();
     return eyeOption;
+}
+
+std::pair<int, int> parseImageSize(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,6})x(\d{1,6}))");
+    std::smatch m;
+    SVOGI_CHECK(std::regex_match(text, m, pattern),
+                "--size '{}': expected WIDTHxHEIGHT, e.g. 512x512", text);
+    const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+    SVOGI_CHECK(w >= 1 && h >= 1 && w <= 16384 && h <= 16384,
+                "--size {}x{}: each side must be between 1 and 16384", w, h);
+    return {w, h};
 }
 
 Scene SceneArguments::load() const {

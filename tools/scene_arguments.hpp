@@ -7,6 +7,7 @@
 #include "core/scene.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CLI {
@@ -15,6 +16,10 @@ class Option;
 }  // namespace CLI
 
 namespace svogi::tools {
+
+/// "WIDTHxHEIGHT" (the --size of render and bench), each side 1 to 16384; throws svogi::Error
+/// naming the value otherwise.
+std::pair<int, int> parseImageSize(const std::string& text);
 
 struct SceneArguments {
     std::string scene;                 ///< a file, or "cornell"

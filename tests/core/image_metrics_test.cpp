@@ -46,3 +46,10 @@ TEST(ImageMetrics, SizeMismatchIsAnError) {
     EXPECT_THROW(svogi::rmse(Image(2, 2), Image(2, 3)), svogi::Error);
     EXPECT_THROW(svogi::relativeMse(Image(2, 2), Image(2, 2), 0.0), svogi::Error);
 }
+
+TEST(ImageMetrics, MeanRgbIsThePerChannelMeanOverPixels) {
+    svogi::Image image(2, 2, glm::vec4(0.0f, 1.0f, 2.0f, 9.0f));
+    image.at(1, 1) = glm::vec4(4.0f, 1.0f, -2.0f, 0.0f);
+    EXPECT_EQ(svogi::meanRgb(image), glm::dvec3(1.0, 1.0, 1.0));  // alpha is ignored
+    EXPECT_EQ(svogi::meanRgb(svogi::Image()), glm::dvec3(0.0));
+}

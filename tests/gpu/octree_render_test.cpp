@@ -47,11 +47,10 @@ Image renderCornell(VolumeKind volume, ConeTraceMode mode) {
     return p.readImage();
 }
 
-double meanRgb(const Image& image) {
-    double sum = 0.0;
-    for (const glm::vec4& px : image.pixels())
-        sum += (static_cast<double>(px.r) + px.g + px.b) / 3.0;
-    return sum / static_cast<double>(image.pixels().size());
+// Mean over pixels and the three channels.
+double meanRadiance(const Image& image) {
+    const glm::dvec3 m = svogi::meanRgb(image);
+    return (m.r + m.g + m.b) / 3.0;
 }
 
 // Octree against dense in one mode: both finite and lit, and the RMSE below `maxRmse`.
@@ -60,12 +59,12 @@ void expectOctreeMatchesDense(ConeTraceMode mode, double maxRmse) {
     const Image dense = renderCornell(VolumeKind::Dense, mode);
     ASSERT_TRUE(octree.isFinite());
     ASSERT_TRUE(dense.isFinite());
-    const double mean = meanRgb(dense);
+    const double mean = meanRadiance(dense);
     EXPECT_GT(mean, 1e-3) << "the dense frame is black";
-    EXPECT_GT(meanRgb(octree), 1e-3) << "the octree frame is black";
+    EXPECT_GT(meanRadiance(octree), 1e-3) << "the octree frame is black";
     const double e = rmse(octree, dense);
     std::printf("mode %s: rmse octree vs dense %.5f, dense mean %.5f, octree mean %.5f\n",
-                toString(mode), e, mean, meanRgb(octree));
+                toString(mode), e, mean, meanRadiance(octree));
     ::testing::Test::RecordProperty(std::string("rmse_") + toString(mode), std::to_string(e));
     ::testing::Test::RecordProperty(std::string("dense_mean_") + toString(mode),
                                     std::to_string(mean));
