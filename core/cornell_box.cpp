@@ -198,6 +198,7 @@ Scene makeCornellBox(const CornellBoxOptions& options) {
     sphere.innerConeAngle = 0.0f;
     sphere.outerConeAngle = 0.5f * glm::pi<float>();
     sphere.spotExponent = 1.0f;
+    sphere.surfaceMaterial = kLight;
     sphere.color = kLightRadiance / peak;
     sphere.intensity = peak * area;
     sphere.radius = std::sqrt(area / glm::pi<float>());

@@ -106,18 +106,8 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
         throw Error(loc, fmt::format("unknown image extension '{}' (expected .exr or .png)", ext));
     if (path.has_parent_path())
         std::filesystem::create_directories(path.parent_path());
-    auto output = OIIO::ImageOutput::create(path.string());
-    if (!output)
-        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
     const int w = image.width(), h = image.height();
-    if (ext == ".exr") {
-        OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
-        spec.attribute("oiio:ColorSpace", "Linear");
-        spec.attribute("compression", "zip");
-        if (!output->open(path.string(), spec) ||
-            !output->write_image(OIIO::TypeDesc::FLOAT, image.data()))
-            throw Error(loc, "cannot write image: " + output->geterror());
-    } else {
+    if (ext == ".png") {
         std::vector<uint8_t> encoded(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
         for (size_t i = 0; i < image.pixels().size(); ++i) {
             const glm::vec4& p = image.pixels()[i];
@@ -127,12 +117,40 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
             encoded[i * 4 + 3] = static_cast<uint8_t>(
                 std::lround(std::clamp(p.w > 0.0f ? p.w : 0.0f, 0.0f, 1.0f) * 255.0f));
         }
-        OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
-        if (!output->open(path.string(), spec) ||
-            !output->write_image(OIIO::TypeDesc::UINT8, encoded.data()))
-            throw Error(loc, "cannot write image: " + output->geterror());
+        writePng8(path, w, h, 4, encoded);
+        return;
     }
+    auto output = OIIO::ImageOutput::create(path.string());
+    if (!output)
+        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
+    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    spec.attribute("compression", "zip");
+    if (!output->open(path.string(), spec) ||
+        !output->write_image(OIIO::TypeDesc::FLOAT, image.data()))
+        throw Error(loc, "cannot write image: " + output->geterror());
+    if (!output->close())
+        throw Error(loc, "cannot finish image: " + output->geterror());
+}
+
+void writePng8(const std::filesystem::path& path, int width, int height, int channels,
+               const std::vector<uint8_t>& bytes) {
+    const FileLoc loc{path.string()};
+    SVOGI_CHECK(width > 0 && height > 0 && channels >= 1 && channels <= 4 &&
+                    bytes.size() == static_cast<size_t>(width) * static_cast<size_t>(height) *
+                                        static_cast<size_t>(channels),
+                "{}: {} bytes for a {}x{} image of {} channels", path.string(), bytes.size(), width,
+                height, channels);
+    if (path.has_parent_path())
+        std::filesystem::create_directories(path.parent_path());
+    auto output = OIIO::ImageOutput::create(path.string());
+    if (!output)
+        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    if (!output->open(path.string(), spec) ||
+        !output->write_image(OIIO::TypeDesc::UINT8, bytes.data()))
+        throw Error(loc, "cannot write image: " + output->geterror());
     if (!output->close())
         throw Error(loc, "cannot finish image: " + output->geterror());
 }

@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -50,5 +51,10 @@ Image readImage(const std::filesystem::path& path);
 /// Writes by extension: .exr as 32-bit float RGBA (bit-exact round trip), .png as 8-bit
 /// sRGB RGBA (alpha stored linearly). Creates the parent folder. Throws on failure.
 void writeImage(const std::filesystem::path& path, const Image& image);
+/// Writes width * height pixels of `channels` bytes (1 grey, 3 RGB, 4 RGBA; row 0 at the top)
+/// as a PNG exactly as given: colour already sRGB-encoded, alpha linear. Creates the parent
+/// folder. Throws on failure.
+void writePng8(const std::filesystem::path& path, int width, int height, int channels,
+               const std::vector<uint8_t>& bytes);
 
 }  // namespace svogi

@@ -2,6 +2,8 @@
 
 #include "core/error.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -93,6 +95,18 @@ void Scene::validate() const {
         if (mat.baseColorTexture >= static_cast<int>(textures.size()))
             throw Error(loc, fmt::format("material '{}': texture {} does not exist", mat.name,
                                          mat.baseColorTexture));
+}
+
+Camera selectCamera(const Scene& scene, int index) {
+    if (scene.cameras.empty() && index == 0) {
+        spdlog::info("scene '{}' has no camera: using a default camera framing its bounds",
+                     scene.name);
+        return makeDefaultCamera(scene.bounds());
+    }
+    SVOGI_CHECK(index >= 0 && index < static_cast<int>(scene.cameras.size()),
+                "camera {} does not exist: scene '{}' has {} camera(s)", index, scene.name,
+                scene.cameras.size());
+    return scene.cameras[static_cast<std::size_t>(index)];
 }
 
 Camera makeDefaultCamera(const Bounds3f& bounds) {

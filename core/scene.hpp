@@ -49,6 +49,8 @@ struct Material {
     bool isEmissive() const { return glm::any(glm::greaterThan(emission(), glm::vec3(0.0f))); }
     /// The emission its voxels carry: emission(), or 0 for a light's surface.
     glm::vec3 voxelEmission() const { return isLightSurface ? glm::vec3(0.0f) : emission(); }
+    /// Glossy: it has a specular lobe worth a cone (roughness below 1 or any metal).
+    bool isGlossy() const { return roughness < 1.0f || metallic > 0.0f; }
 };
 
 enum class LightType : uint32_t { Point = 0, Directional = 1, Spot = 2 };
@@ -73,6 +75,10 @@ struct Light {
     /// cos(outer))): 2 is the glTF viewer convention (smooth); 1 with inner 0 and outer 90
     /// degrees is a diffuse (Lambertian) emitter facing along the axis, I = I0 cos(angle).
     float spotExponent = 2.0f;
+    /// The material of the emissive surface this light stands in for (the Cornell box's
+    /// ceiling quad, Material::isLightSurface), -1 for none. A path-traced reference renders
+    /// that surface as the emitter instead of this light (svogi export --mitsuba).
+    int surfaceMaterial = -1;
 };
 
 /// A perspective camera.
@@ -124,6 +130,10 @@ struct Scene {
 /// along -z (slightly from above), with a 40 degree vertical field of view and far enough to
 /// see the whole bounding sphere.
 Camera makeDefaultCamera(const Bounds3f& bounds);
+
+/// The camera to render from: scene.cameras[index], or makeDefaultCamera() for a scene
+/// without cameras when index is 0. Throws svogi::Error for an index that does not exist.
+Camera selectCamera(const Scene& scene, int index);
 
 /// Computes area-weighted per-vertex normals for a mesh that has none.
 void computeVertexNormals(Mesh& mesh);

@@ -22,22 +22,9 @@ std::size_t budgetOf(const RenderOptions& o) {
     return o.memoryBudgetBytes > 0 ? o.memoryBudgetBytes : kDefaultMemoryBudget;
 }
 
-// The camera to render from; scenes without one (plain meshes) get makeDefaultCamera().
-Camera cameraOf(const Scene& scene, int index) {
-    if (scene.cameras.empty() && index == 0) {
-        spdlog::info("scene '{}' has no camera: using a default camera framing its bounds",
-                     scene.name);
-        return makeDefaultCamera(scene.bounds());
-    }
-    SVOGI_CHECK(index >= 0 && index < static_cast<int>(scene.cameras.size()),
-                "camera {} does not exist: scene '{}' has {} camera(s)", index, scene.name,
-                scene.cameras.size());
-    return scene.cameras[static_cast<std::size_t>(index)];
-}
-
 bool hasGlossyMaterial(const Scene& scene) {
     for (const Material& m : scene.materials)
-        if (m.roughness < 1.0f || m.metallic > 0.0f)
+        if (m.isGlossy())
             return true;
     return false;
 }
@@ -144,7 +131,8 @@ RenderPipeline::OctreePath::OctreePath(const Scene& scene, const RenderOptions& 
 RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
     : m_scene(validated(scene)),
       m_options(validated(options)),
-      m_camera(makeCameraMatrices(cameraOf(scene, options.camera), options.width, options.height)),
+      m_camera(
+          makeCameraMatrices(selectCamera(scene, options.camera), options.width, options.height)),
       m_gpuScene(scene),
       m_shadowMaps(options.shadow),
       m_gbuffer(options.width, options.height),

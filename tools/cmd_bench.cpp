@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
+#include "core/mitsuba_export.hpp"
 #include "core/sample_statistics.hpp"
 #include "gpu/context.hpp"
 #include "gpu/device_info.hpp"
@@ -60,6 +61,7 @@ struct BenchCommand {
     std::string out = "out/bench";
     std::string sponza;
     bool summarizeOnly = false;
+    bool saveImages = false;
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* sizeOption = nullptr;
@@ -94,6 +96,46 @@ std::size_t occupiedVoxels(const RenderPipeline& p, const nlohmann::json& report
     for (std::size_t i = 3; i < albedo.size(); i += 4)
         occupied += albedo[i] != 0 ? 1 : 0;
     return occupied;
+}
+
+// --save-images: the measured frame (gi) and the direct and indirect terms alone, as EXR beside
+// the record, for tools/error_vs_time.py. A mode change re-runs only the G-buffer and the cone
+// trace (the voxels are those of the measured frame).
+nlohmann::json saveTermImages(RenderPipeline& pipeline, const Image& gi, const fs::path& dir,
+                              int index) {
+    nlohmann::json files = nlohmann::json::object();
+    const auto save = [&](const char* term, const Image& image) {
+        const std::string name = fmt::format("cell_{:04d}_{}.exr", index, term);
+        writeImage(dir / name, image);
+        files[term] = name;
+    };
+    save("gi", gi);
+    const ConeTraceMode measured = pipeline.options().cone.mode;
+    for (const auto& [term, mode] : {std::pair{"direct", ConeTraceMode::Direct},
+                                     std::pair{"indirect", ConeTraceMode::Indirect}}) {
+        pipeline.options().cone.mode = mode;
+        pipeline.renderFrame();
+        save(term, pipeline.readImage());
+    }
+    pipeline.options().cone.mode = measured;
+    return files;
+}
+
+// --save-images: each scene of the run once as a Mitsuba 3 scene (OUT/mitsuba/NAME), with the
+// cells' camera and image size, so that tools/error_vs_time.py renders the reference of exactly
+// the scene the cells rendered.
+void exportBenchScenes(const std::vector<BenchCell>& cells, const BenchCommand& c) {
+    std::set<std::string> done;
+    for (const BenchCell& cell : cells) {
+        if (!done.insert(cell.scene).second)
+            continue;
+        const Scene scene = loadBenchScene(cell.scene, SVOGI_SOURCE_DIR, c.sponza);
+        const fs::path folder = fs::path(c.out) / "mitsuba" / fs::path(cell.scene).stem();
+        const MitsubaExportResult r =
+            writeMitsubaScene(scene, folder, {.width = cell.width, .height = cell.height});
+        std::printf("wrote %s (%d meshes, %d emitters)\n", r.sceneFile.string().c_str(), r.meshes,
+                    r.emitters);
+    }
 }
 
 nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohmann::json& device,
@@ -174,6 +216,9 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
 
     const Image image = pipeline.readImage();
     const glm::dvec3 mean = meanRgb(image);
+    nlohmann::json images = nlohmann::json::object();
+    if (c.saveImages)
+        images = saveTermImages(pipeline, image, fs::path(c.out), cell.index);
 
     return {{"schema", kCellSchema},
             {"cell", cell.toJson()},
@@ -199,6 +244,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
             {"occupancy", occupancy},
             {"stage_plan", report["stage_plan"]},
             {"image_mean_rgb", {mean.x, mean.y, mean.z}},
+            {"images", images},
             {"options", report["options"]}};
 }
 
@@ -358,6 +404,8 @@ void BenchCommand::run() {
         chosen = all;
 
     fs::create_directories(dir);
+    if (saveImages)
+        exportBenchScenes(chosen, *this);
     auto context = createHeadlessContext();
     const nlohmann::json device = toJson(queryDeviceInfo(*context));
     const std::string commit = gitCommit();
@@ -426,6 +474,9 @@ void addBenchCommand(CLI::App& app) {
     command->add_flag("--list-cells", c->listCells, "Print the cells (index and label) and stop");
     command->add_option("--cell", c->cells, "Run only these cells (repeatable, or K1,K2)")
         ->delimiter(',');
+    command->add_flag("--save-images", c->saveImages,
+                      "Also write each cell's gi, direct and indirect images (EXR) and each "
+                      "scene as a Mitsuba 3 scene (OUT/mitsuba/NAME), for tools/error_vs_time.py");
     command->add_flag("--summarize", c->summarizeOnly,
                       "Only write summary.md and summary.csv from the records in --out");
     command->add_flag("--gpu", c->gpu,

@@ -31,7 +31,6 @@ struct RenderCommand {
     std::string voxelize = "thin";
     std::string report;
     double memoryBudgetMiB = 0.0;
-    float lightRadius = -1.0f;
     RenderOptions options;
 
     void run();
@@ -54,11 +53,7 @@ void RenderCommand::run() {
     }
     options.validate();  // before loading: bad settings fail fast
 
-    Scene loaded = scene.load();
-    if (lightRadius >= 0.0f)
-        for (Light& l : loaded.lights)
-            if (l.type != LightType::Directional)
-                l.radius = lightRadius;
+    const Scene loaded = scene.load();
     auto context = createHeadlessContext();
     RenderPipeline pipeline(loaded, options);
     pipeline.renderFrame();
@@ -137,8 +132,6 @@ void addRenderCommand(CLI::App& app) {
         ->excludes(eye);
     command->add_option("--shadow-res", c->options.shadow.resolution, "Shadow map texels per side")
         ->capture_default_str();
-    command->add_option("--light-radius", c->lightRadius,
-                        "Override every point and spot light's radius, metres");
     command->add_option("--memory-budget", c->memoryBudgetMiB,
                         "GPU memory for voxel structures, MiB (0: 4096)");
     command->add_option("--report", c->report, "Write a JSON report");

@@ -83,6 +83,8 @@ void SceneArguments::addLightingTo(CLI::App& command) {
         fmt::format("Do not light a scene that has no light and no emissive "
                     "material with the default sun (--sun {},{},{})",
                     DefaultSun::kAzimuthDeg, DefaultSun::kElevationDeg, DefaultSun::kIrradiance));
+    command.add_option("--light-radius", lightRadius,
+                       "Override every point and spot light's radius, metres");
 }
 
 CLI::Option* SceneArguments::addViewTo(CLI::App& command) {
@@ -160,6 +162,10 @@ void SceneArguments::applyLighting(Scene& s) const {
     }
     const bool hadSource = hasLightSource(s);
     s.lights.insert(s.lights.end(), added.begin(), added.end());
+    if (lightRadius >= 0.0f)
+        for (Light& l : s.lights)
+            if (l.type != LightType::Directional)
+                l.radius = lightRadius;
     if (hadSource || !added.empty())
         return;
     if (defaultLight) {

@@ -31,6 +31,7 @@ struct SceneArguments {
     std::vector<std::string> suns;    ///< "AZIMUTH,ELEVATION[,IRRADIANCE]" each
     std::vector<std::string> points;  ///< "X,Y,Z,INTENSITY[,RADIUS]" each
     bool defaultLight = true;         ///< a scene with no light source gets the default sun
+    float lightRadius = -1.0f;        ///< >= 0: every point and spot light's radius (m)
 
     // A camera from the command line (addViewTo): becomes camera 0.
     std::string eye;       ///< "X,Y,Z", empty for none
@@ -39,7 +40,8 @@ struct SceneArguments {
 
     /// Registers the positional SCENE and the Cornell box options on a subcommand.
     void addTo(CLI::App& command);
-    /// Registers --sun, --light and --no-default-light, and makes load() apply them.
+    /// Registers --sun, --light, --no-default-light and --light-radius, and makes load() apply
+    /// them.
     void addLightingTo(CLI::App& command);
     /// Registers --eye, --target and --fov (a camera placed from the command line); returns
     /// the --eye option so that a command can make it exclude its own camera choice.

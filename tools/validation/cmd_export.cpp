@@ -1,9 +1,12 @@
 // svogi export SCENE --vdb FILE: the dense voxel volume of a scene as an OpenVDB file
 // (validation/vdb_export.hpp lists the grids), for a look at the voxels in Blender or Houdini.
+// svogi export SCENE --mitsuba DIR: the scene as svogi renders it, as a Mitsuba 3 scene for a
+// path-traced reference (core/mitsuba_export.hpp; tools/reference.py renders it).
 // The scene is voxelized and lit by the dense pipeline (one 1x1 frame in gi mode, so that the
 // voxelize, shadow_maps and inject_light stages run); the textures are downloaded and the
 // radiance is divided by its opacity (the volume stores it premultiplied).
 #include "core/error.hpp"
+#include "core/mitsuba_export.hpp"
 #include "gpu/context.hpp"
 #include "gpu/render_pipeline.hpp"
 #include "tools/commands.hpp"
@@ -26,11 +29,16 @@ namespace {
 struct ExportCommand {
     SceneArguments scene;
     std::string vdb;
+    std::string mitsuba;
+    std::string size = "512x512";
+    int camera = 0;
     std::string voxelize = "thin";
     double memoryBudgetMiB = 0.0;
     RenderOptions options;
 
     void run();
+    void writeVdb(const Scene& loaded);
+    void writeMitsuba(const Scene& loaded) const;
 };
 
 // The dense textures as the CPU description the writer takes. RGBA8 is read as bytes and
@@ -65,12 +73,39 @@ VoxelGridExport downloadVolume(const DenseVolume& volume) {
 
 void ExportCommand::run() {
     // Bad settings fail before the scene is loaded or a context is made.
-    SVOGI_CHECK(!vdb.empty(), "export: --vdb FILE is required (the OpenVDB file to write)");
-    SVOGI_CHECK(std::filesystem::path(vdb).extension() == ".vdb",
-                "--vdb {}: expected a .vdb file (OpenVDB)", vdb);
-    const std::filesystem::path folder = std::filesystem::path(vdb).parent_path();
-    SVOGI_CHECK(folder.empty() || std::filesystem::is_directory(folder),
-                "--vdb {}: the folder {} does not exist", vdb, folder.string());
+    SVOGI_CHECK(!vdb.empty() || !mitsuba.empty(),
+                "export: give --vdb FILE (the voxel volume as OpenVDB) or --mitsuba DIR (the "
+                "scene for a path-traced reference), or both");
+    if (!vdb.empty()) {
+        SVOGI_CHECK(std::filesystem::path(vdb).extension() == ".vdb",
+                    "--vdb {}: expected a .vdb file (OpenVDB)", vdb);
+        const std::filesystem::path folder = std::filesystem::path(vdb).parent_path();
+        SVOGI_CHECK(folder.empty() || std::filesystem::is_directory(folder),
+                    "--vdb {}: the folder {} does not exist", vdb, folder.string());
+    }
+    parseImageSize(size);  // a bad --size fails before the scene is loaded
+    const Scene loaded = scene.load();
+    if (!mitsuba.empty())
+        writeMitsuba(loaded);
+    if (!vdb.empty())
+        writeVdb(loaded);
+}
+
+void ExportCommand::writeMitsuba(const Scene& loaded) const {
+    MitsubaExportOptions o;
+    std::tie(o.width, o.height) = parseImageSize(size);
+    o.camera = camera;
+    const MitsubaExportResult r = writeMitsubaScene(loaded, mitsuba, o);
+    std::printf("wrote %s: %d meshes, %d textures, %d emitters, integrator %s, %dx%d\n",
+                r.sceneFile.string().c_str(), r.meshes, r.textures, r.emitters,
+                r.integrator.c_str(), o.width, o.height);
+    for (const std::string& note : r.notes)
+        std::printf("  note: %s\n", note.c_str());
+    std::printf("render it: .venv/bin/python tools/reference.py render %s --spp 1024\n",
+                mitsuba.c_str());
+}
+
+void ExportCommand::writeVdb(const Scene& loaded) {
     options.volume = VolumeKind::Dense;
     options.width = options.height = 1;  // the image is not wanted, only the voxel stages
     options.cone.mode = ConeTraceMode::Gi;
@@ -79,7 +114,6 @@ void ExportCommand::run() {
     options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     options.validate();
 
-    const Scene loaded = scene.load();
     auto context = createHeadlessContext();
     RenderPipeline pipeline(loaded, options);
     pipeline.renderFrame();
@@ -127,11 +161,21 @@ void ExportCommand::run() {
 void addExportCommand(CLI::App& app) {
     auto c = std::make_shared<ExportCommand>();
     CLI::App* command = app.add_subcommand(
-        "export", "Write the dense voxel volume (opacity, albedo, normal, radiance) as OpenVDB");
+        "export",
+        "Write the dense voxel volume as OpenVDB (--vdb), or the scene as a Mitsuba 3 scene for a "
+        "path-traced reference (--mitsuba)");
     c->scene.addTo(*command);
     c->scene.addLightingTo(*command);
     // Not ->required(): a missing --vdb is an svogi::Error (exit code 1) like all bad input.
     command->add_option("--vdb", c->vdb, "OpenVDB file to write (.vdb)");
+    command->add_option("--mitsuba", c->mitsuba,
+                        "Folder to write the Mitsuba 3 scene to (scene.xml, meshes/, textures/)");
+    command->add_option("--size", c->size, "Film size WIDTHxHEIGHT (--mitsuba)")
+        ->capture_default_str();
+    CLI::Option* eye = c->scene.addViewTo(*command);
+    command->add_option("--camera", c->camera, "Camera index (--mitsuba)")
+        ->capture_default_str()
+        ->excludes(eye);
     command->add_option("--res", c->options.resolution, "Voxels per side (a power of two)")
         ->capture_default_str();
     command->add_option("--voxelize", c->voxelize, "Voxelizer coverage: thin|conservative")

@@ -1,0 +1,59 @@
+#pragma once
+// The scene svogi renders, written as a Mitsuba 3 scene for a path-traced reference
+// (tools/reference.py renders it). Everything comes from svogi's own scene model, so every
+// scene svogi loads gets the same reference:
+//   scene.xml           the scene (format 3.0.0), with $spp and $max_depth defaults
+//   meshes/NNN.ply      one binary PLY per mesh: positions, normals, uvs (as svogi has them)
+//   textures/*.png      base colours (the factor baked in) and binary alpha masks
+//   svogi_export.json   what was written, the camera, and every way the reference differs
+//                       from what svogi models (the notes)
+// The mapping, and why each choice matches svogi's shading (shaders/cone_trace.comp.glsl):
+//   - every BSDF is twosided: svogi shades the side a surface shows the camera;
+//   - a material with roughness 1 and metallic 0 is `diffuse`, any other is `principled`
+//     (GGX, specular 0.5: F0 = 0.04 as svogi's), both with the base colour (texture x factor);
+//   - alpha mode mask: `mask` with the binary opacity alpha >= cutoff (nearest filtering);
+//   - emissive surfaces: an `area` emitter of radiance emission() on the front (normal) side;
+//   - point light: `point` of intensity colour x intensity (W/sr); with a radius, a sphere of
+//     that radius with the same power (radiance I / (pi r^2)), for the soft shadows svogi
+//     approximates with a cone;
+//   - spot light: `svogi_spot` (a plugin that tools/reference.py registers) with svogi's own
+//     falloff t^exponent, t = saturate((cos - cos outer) / (cos inner - cos outer)); Mitsuba's
+//     `spot` falls off linearly in angle;
+//   - directional light: `directional` of irradiance colour x intensity (W/m^2);
+//   - a light that stands in for an emissive surface (Light::surfaceMaterial) is left out:
+//     the reference has the real surface emitter;
+//   - camera: to_world = inverse(lookAt(eye, target, up)) * diag(-1, 1, -1, 1) (GL looks down
+//     -z with +x right; Mitsuba down +z with +x left), fov_axis y, box pixel filter.
+
+#include "core/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace svogi {
+
+struct MitsubaExportOptions {
+    int width = 512;   ///< film, pixels
+    int height = 512;  ///< film, pixels
+    int camera = 0;    ///< index into Scene::cameras (as RenderOptions::camera)
+};
+
+struct MitsubaExportResult {
+    std::filesystem::path sceneFile;     ///< DIR/scene.xml
+    std::filesystem::path metadataFile;  ///< DIR/svogi_export.json
+    int meshes = 0;
+    int textures = 0;        ///< image files written (base colours and masks)
+    int emitters = 0;        ///< lights and emissive meshes
+    std::string integrator;  ///< "path", or "volpath" when a material is alpha-masked
+    /// Where the reference differs from what svogi models (a light's range window, a spot
+    /// light's radius, blend materials rendered opaque, ...): printed and kept in the JSON.
+    std::vector<std::string> notes;
+};
+
+/// Writes the scene to `folder` (created if needed). Throws svogi::Error naming the problem
+/// for a scene the reference cannot reproduce (a camera whose aspect ratio is not the film's).
+MitsubaExportResult writeMitsubaScene(const Scene& scene, const std::filesystem::path& folder,
+                                      const MitsubaExportOptions& options);
+
+}  // namespace svogi

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""Error against run time: every cell of a `svogi bench --save-images` run against the
+path-traced reference of its scene, per term, with plots and a Pareto front.
+
+  .venv/bin/python tools/error_vs_time.py BENCH_DIR --spp cornell_bunny=4096 --spp sponza=1024
+
+For each scene of the run (BENCH_DIR/mitsuba/NAME, written by the bench) two references are
+rendered or taken from the cache (tools/svogi_reference/mitsuba_render.py): max_depth 2
+(emission and direct light) and 3 (plus one bounce). Each cell's images are compared term by
+term: direct against max_depth 2, indirect diffuse against (3 minus 2), the full image against
+3 (tools/svogi_reference/image_error.py lists the metrics). The reference's own noise is the
+same comparison of its half-sample-count render against it. Writes BENCH_DIR/error/:
+error.csv, error.md (one table per scene) and error_vs_time_NAME.png (FLIP of the full image
+against the median frame time, one marker per volume kind and filtering, the Pareto front
+joined).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from svogi_reference import image_error, mitsuba_render  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+TERMS = ("gi", "direct", "indirect")
+
+
+def load_cells(bench: Path) -> list[dict]:
+    cells = []
+    for path in sorted(bench.glob("cell_*.json")):
+        record = json.loads(path.read_text())
+        if record.get("schema") != "svogi-bench-cell/1":
+            raise SystemExit(f"{path}: not a svogi-bench-cell/1 record")
+        if not record.get("images"):
+            raise SystemExit(f"{path}: no images; run svogi bench with --save-images")
+        cells.append(record)
+    if not cells:
+        raise SystemExit(f"{bench}: no cell records (run svogi bench --save-images --out {bench})")
+    return cells
+
+
+def reference_terms(folder: Path, spp: int, caches: list[Path]) -> tuple[dict, dict, dict]:
+    """The reference of each term, its half-sample-count version, and the render info."""
+    log = mitsuba_render.progress
+    d2 = mitsuba_render.render_reference(folder, mitsuba_render.RenderSettings(spp=spp, max_depth=2), caches, log)
+    d3 = mitsuba_render.render_reference(folder, mitsuba_render.RenderSettings(spp=spp, max_depth=3), caches, log)
+    full = {"direct": d2.image, "indirect": d3.image - d2.image, "gi": d3.image}
+    half = {"direct": d2.half, "indirect": d3.half - d2.half, "gi": d3.half}
+    return full, half, {"direct": d2.info, "gi": d3.info}
+
+
+def cell_label(cell: dict) -> str:
+    c = cell["cell"]
+    return f"{c['volume']} {c['filtering']} {c['resolution']}^3 {c['setting']}"
+
+
+def plot(scene: str, rows: list[dict], noise: float, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    styles = {("dense", "anisotropic"): ("o", "tab:blue"), ("dense", "isotropic"): ("s", "tab:green"),
+              ("octree", "isotropic"): ("^", "tab:red"), ("octree", "anisotropic"): ("v", "tab:purple")}
+    for (volume, filtering), (marker, colour) in styles.items():
+        sel = [r for r in rows if r["volume"] == volume and r["filtering"] == filtering]
+        if not sel:
+            continue
+        ax.scatter([r["frame_ms"] for r in sel], [r["gi_flip_ldr"] for r in sel], marker=marker,
+                   color=colour, label=f"{volume} {filtering}")
+        for r in sel:
+            tag = f"{r['resolution']}" + ("" if r["setting"] == "default" else f" {r['setting']}")
+            ax.annotate(tag, (r["frame_ms"], r["gi_flip_ldr"]), fontsize=7,
+                        xytext=(3, 3), textcoords="offset points")
+    front = [rows[i] for i in image_error.pareto_front([(r["frame_ms"], r["gi_flip_ldr"]) for r in rows])]
+    ax.plot([r["frame_ms"] for r in front], [r["gi_flip_ldr"] for r in front], "k--", lw=1,
+            label="Pareto front")
+    ax.axhline(noise, color="grey", lw=0.8, ls=":", label=f"reference noise ({noise:.3f})")
+    ax.set_xscale("log")
+    ax.set_xlabel("frame time, median (ms)")
+    ax.set_ylabel("LDR-FLIP of the full image (lower is better)")
+    ax.set_title(f"{scene}: error against frame time")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("bench", type=Path, help="folder of a svogi bench --save-images run")
+    parser.add_argument("--spp", action="append", default=[],
+                        help="SCENE=N: reference samples per pixel of a scene (default 1024)")
+    parser.add_argument("--cache", type=Path, action="append",
+                        help="reference cache folder (repeatable; default out/references)")
+    parser.add_argument("--out", type=Path, help="default BENCH/error")
+    args = parser.parse_args(argv)
+    spp = {}
+    for item in args.spp:
+        name, _, n = item.partition("=")
+        if not n.isdigit() or int(n) < 2:
+            parser.error(f"--spp {item}: expected SCENE=N with N >= 2")
+        spp[name] = int(n)
+    caches = args.cache or [ROOT / "out" / "references"]
+    out = args.out or args.bench / "error"
+    out.mkdir(parents=True, exist_ok=True)
+    mitsuba_render.mitsuba()
+
+    cells = load_cells(args.bench)
+    scenes = sorted({Path(c["cell"]["scene"]).stem for c in cells})
+    rows, noise, info = [], {}, {}
+    for scene in scenes:
+        folder = args.bench / "mitsuba" / scene
+        n = spp.get(scene, 1024)
+        mitsuba_render.progress(f"scene {scene}: references at {n} spp")
+        ref, half, info[scene] = reference_terms(folder, n, caches)
+        noise[scene] = {t: image_error.errors(half[t], ref[t]) for t in TERMS}
+        for cell in [c for c in cells if Path(c["cell"]["scene"]).stem == scene]:
+            c = cell["cell"]
+            row = {"scene": scene, "index": c["index"], "volume": c["volume"],
+                   "filtering": c["filtering"], "resolution": c["resolution"], "setting": c["setting"],
+                   "frame_ms": cell["frame_ms"]["median"], "trace_ms": cell["trace_ms"]["median"],
+                   "relight_ms": cell["relight_ms"]["median"],
+                   "voxel_mib": cell["voxel_structure_bytes"] / 1048576.0}
+            for term in TERMS:
+                image = mitsuba_render.read_exr(args.bench / cell["images"][term])
+                for metric, value in image_error.errors(image, ref[term]).items():
+                    if metric != "k":
+                        row[f"{term}_{metric}"] = value
+            rows.append(row)
+            mitsuba_render.progress(
+                f"  cell {c['index']} {cell_label(cell)}: FLIP gi {row['gi_flip_ldr']:.3f}, "
+                f"mean ratio direct {row['direct_mean_ratio']:.2f} indirect {row['indirect_mean_ratio']:.2f}")
+
+    with open(out / "error.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()) + ["pareto"])
+        writer.writeheader()
+        for scene in scenes:
+            sel = [r for r in rows if r["scene"] == scene]
+            front = set(image_error.pareto_front([(r["frame_ms"], r["gi_flip_ldr"]) for r in sel]))
+            for i, r in enumerate(sel):
+                r["pareto"] = i in front
+                writer.writerow(r)
+
+    md = ["# Error against run time", "",
+          "Each cell of the bench run against the path-traced reference of its scene (Mitsuba 3, "
+          "`path`; direct: max_depth 2, gi: max_depth 3, indirect: their difference). FLIP is "
+          "LDR-FLIP of sRGB(clamp(k x)), k = 1 / the reference's 99th-percentile luminance; "
+          "HDR-FLIP of the linear images beside it. Mean ratio: svogi's mean luminance / the "
+          "reference's (below 1: too dark). * marks the Pareto front (frame time, FLIP gi).", ""]
+    for scene in scenes:
+        i2, i3 = info[scene]["direct"], info[scene]["gi"]
+        nz = noise[scene]
+        md += [f"## {scene}", "",
+               f"Reference: {i3['spp']} spp ({i3['variant']}; max_depth 3 in {i3['seconds']:.0f} s, "
+               f"max_depth 2 in {i2['seconds']:.0f} s). Its own noise (the {i3['half_spp']}-spp half "
+               f"against it), LDR-FLIP: gi {nz['gi']['flip_ldr']:.3f}, direct "
+               f"{nz['direct']['flip_ldr']:.3f}, indirect {nz['indirect']['flip_ldr']:.3f}.", "",
+               "| cell | volume | filtering | res | setting | frame ms | FLIP gi | FLIP direct | "
+               "FLIP indirect | HDR-FLIP gi | relMSE gi | SSIM gi | mean ratio gi | direct | indirect |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in [r for r in rows if r["scene"] == scene]:
+            md.append(
+                f"| {r['index']}{' *' if r['pareto'] else ''} | {r['volume']} | {r['filtering']} | "
+                f"{r['resolution']} | {r['setting']} | {r['frame_ms']:.0f} | {r['gi_flip_ldr']:.3f} | "
+                f"{r['direct_flip_ldr']:.3f} | {r['indirect_flip_ldr']:.3f} | {r['gi_flip_hdr']:.3f} | "
+                f"{r['gi_rel_mse']:.3f} | {r['gi_ssim']:.3f} | {r['gi_mean_ratio']:.2f} | "
+                f"{r['direct_mean_ratio']:.2f} | {r['indirect_mean_ratio']:.2f} |")
+        md.append("")
+        plot(scene, [r for r in rows if r["scene"] == scene], nz["gi"]["flip_ldr"],
+             out / f"error_vs_time_{scene}.png")
+        md += [f"![error against time, {scene}](error_vs_time_{scene}.png)", ""]
+    (out / "error.md").write_text("\n".join(md) + "\n")
+    (out / "noise.json").write_text(json.dumps({"noise": noise, "references": info}, indent=2) + "\n")
+    print(f"wrote {out / 'error.md'}, {out / 'error.csv'} and {len(scenes)} plot(s)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
