@@ -50,19 +50,23 @@ svogi_unpack_meshes() {
     fi
 }
 
-# The Python tools (tools/*.py: the bench plots; later the path-traced reference) run in a
-# virtual environment, .venv (git-ignored), with packages from PyPI; only the scripts that need
-# them call this. python3-venv brings python3 and ensurepip.
-SVOGI_PYTHON_PACKAGES=(matplotlib)
+# The Python tools (tools/*.py: the bench plots, the path-traced reference and the error
+# against it; tests/reference) run in a virtual environment, .venv (git-ignored), with packages
+# from PyPI; test.sh and bench.sh call this. python3-venv brings python3 and ensurepip;
+# libllvm19 is what Mitsuba's llvm_ad_rgb variant needs (Dr.Jit aborts on the system's LLVM 15;
+# without it the reference falls back to scalar_rgb, about 2.7x slower). Each entry is
+# "PIP-SPEC:IMPORT-NAME".
+SVOGI_PYTHON_PACKAGES=(matplotlib:matplotlib mitsuba==3.9.1:mitsuba flip-evaluator:flip_evaluator
+                       scikit-image:skimage)
 svogi_install_python_tools() {
-    local -a SVOGI_PACKAGES=(python3-venv)  # this call only: the list above is installed already
+    local -a SVOGI_PACKAGES=(python3-venv libllvm19)  # this call only: the list above is installed already
     svogi_install_packages
     if [ ! -x "$svogi_root/.venv/bin/python" ]; then
         python3 -m venv "$svogi_root/.venv"
     fi
-    local p missing=()
-    for p in "${SVOGI_PYTHON_PACKAGES[@]}"; do
-        "$svogi_root/.venv/bin/python" -c "import $p" 2>/dev/null || missing+=("$p")
+    local entry missing=()
+    for entry in "${SVOGI_PYTHON_PACKAGES[@]}"; do
+        "$svogi_root/.venv/bin/python" -c "import ${entry#*:}" 2>/dev/null || missing+=("${entry%%:*}")
     done
     if [ ${#missing[@]} -gt 0 ]; then
         echo "svogi setup: installing into .venv: ${missing[*]}"

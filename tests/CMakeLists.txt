@@ -51,3 +51,25 @@ if(TARGET svogi_validation)
                                                                    DISCOVERY_TIMEOUT 60)
     endif()
 endif()
+
+# The path-traced reference (tests/reference/*.py, Python's unittest): svogi export --mitsuba
+# against analytic values and against svogi's own images, with Mitsuba 3 from the .venv that
+# scripts/test.sh sets up (labels reference and gpu: it runs svogi render on EGL).
+set(SVOGI_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+file(GLOB SVOGI_REFERENCE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_*.py)
+foreach(test_file ${SVOGI_REFERENCE_TESTS})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    if(EXISTS ${SVOGI_PYTHON})
+        add_test(NAME reference.${test_name}
+                 COMMAND ${CMAKE_COMMAND} -E env SVOGI_EXE=$<TARGET_FILE:svogi>
+                         ${SVOGI_PYTHON} ${test_file} -v)
+    else()
+        # Registered anyway: a missing .venv is a failure that says how to fix it, not a
+        # silently smaller test run.
+        add_test(NAME reference.${test_name}
+                 COMMAND ${CMAKE_COMMAND} -E echo
+                         "${SVOGI_PYTHON} is missing: run scripts/test.sh (it sets up .venv)")
+        set_tests_properties(reference.${test_name} PROPERTIES WILL_FAIL TRUE)
+    endif()
+    set_tests_properties(reference.${test_name} PROPERTIES LABELS "reference;gpu" TIMEOUT 600)
+endforeach()

@@ -1,5 +1,5 @@
-// svogi export --vdb: the Cornell box's dense volume as an OpenVDB file (the header's magic
-// number and the printed grids and counts; this binary does not link OpenVDB, the validation
+// svogi export --vdb and --mitsuba: the Cornell box's dense volume as an OpenVDB file (the header's
+// magic number and the printed grids and counts; this binary does not link OpenVDB, the validation
 // tests read files back), and bad input: exit code 1 and one line naming the problem. The
 // command exists only when svogi was built with CGAL and OpenVDB; otherwise these tests skip.
 #include "cli_test_support.hpp"
@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -97,7 +98,40 @@ TEST(CliExport, ConservativeVoxelizationHasMoreVoxels) {
 
 TEST(CliExportBadInput, MissingVdb) {
     SKIP_WITHOUT_EXPORT();
-    expectOneLineError(runSvogi({"export", "cornell", "--res", "16"}), {"--vdb", "required"});
+    expectOneLineError(runSvogi({"export", "cornell", "--res", "16"}), {"--vdb", "--mitsuba"});
+}
+
+// svogi export --mitsuba (core/mitsuba_export.hpp): the Cornell box's quad is the reference's
+// emitter and the spot light that models it in svogi is left out, with a note saying so.
+TEST(CliExportMitsuba, CornellWritesTheQuadAsTheEmitter) {
+    SKIP_WITHOUT_EXPORT();
+    const fs::path dir = tempDir() / "cornell_mitsuba";
+    fs::remove_all(dir);
+    const RunResult r =
+        runSvogi({"export", "cornell", "--mitsuba", dir.string(), "--size", "64x64"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream xmlFile(dir / "scene.xml");
+    const std::string xml((std::istreambuf_iterator<char>(xmlFile)), {});
+    std::size_t areas = 0;
+    for (std::size_t at = xml.find("type=\"area\""); at != std::string::npos;
+         at = xml.find("type=\"area\"", at + 1))
+        ++areas;
+    EXPECT_EQ(areas, 1u) << "one emitter: the ceiling quad";
+    EXPECT_EQ(xml.find("type=\"svogi_spot\""), std::string::npos)
+        << "the quad's stand-in is left out";
+    EXPECT_NE(xml.find("<integer name=\"width\" value=\"64\"/>"), std::string::npos);
+    for (int i = 0; i < 8; ++i)
+        EXPECT_TRUE(fs::exists(dir / "meshes" / ("00" + std::to_string(i) + ".ply"))) << i;
+    EXPECT_TRUE(fs::exists(dir / "svogi_export.json"));
+    EXPECT_NE(r.out.find("ceiling_light"), std::string::npos) << r.out;
+}
+
+TEST(CliExportMitsubaBadInput, CameraAspectRatioDiffersFromTheFilm) {
+    SKIP_WITHOUT_EXPORT();
+    // The Cornell camera has aspect ratio 1: svogi would stretch a 64x32 image.
+    expectOneLineError(
+        runSvogi({"export", "cornell", "--mitsuba", (tempDir() / "m").string(), "--size", "64x32"}),
+        {"cornell_camera", "aspect ratio", "--size"});
 }
 
 TEST(CliExportBadInput, NotAVdbFile) {
