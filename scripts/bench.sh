@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Reproduces bench/README.md's tables and plots: installs what is missing (the packages of
-# setup.sh, python3-venv and matplotlib in .venv), builds the release preset, runs svogi bench
-# and draws the plots. Extra arguments go to svogi bench (e.g. --gpu, --cell 3, --repeats 5).
+# setup.sh, the Python tools' .venv), builds the release preset, runs svogi bench (saving each
+# cell's images and each scene for Mitsuba), draws the plots, then path-traces each scene's
+# reference (cached in out/references) and writes the error against run time. Extra arguments
+# go to svogi bench (e.g. --gpu, --cell 3, --repeats 5); SVOGI_REFERENCE_SPP overrides the
+# reference sample counts ("cornell=4096 sponza=256").
 #   bash scripts/bench.sh                       # default matrix -> bench/results/llvmpipe
 #   SVOGI_BENCH_OUT=DIR bash scripts/bench.sh --gpu
 set -euo pipefail
@@ -11,6 +14,9 @@ cd "$svogi_root"
 cmake --preset release
 cmake --build --preset release
 out=${SVOGI_BENCH_OUT:-bench/results/llvmpipe}
-./build/release/tools/svogi bench --out "$out" "$@"
+./build/release/tools/svogi bench --save-images --out "$out" "$@"
 ./build/release/tools/svogi bench --summarize --out "$out"
 .venv/bin/python tools/bench_plots.py "$out"
+spp=()
+for s in ${SVOGI_REFERENCE_SPP:-cornell=4096 cornell_bunny=4096 sponza=1024}; do spp+=(--spp "$s"); done
+.venv/bin/python tools/error_vs_time.py "$out" "${spp[@]}"
