@@ -10,9 +10,9 @@ rendered or taken from the cache (tools/svogi_reference/mitsuba_render.py): max_
 term: direct against max_depth 2, indirect diffuse against (3 minus 2), the full image against
 3 (tools/svogi_reference/image_error.py lists the metrics). The reference's own noise is the
 same comparison of its half-sample-count render against it. Writes BENCH_DIR/error/:
-error.csv, error.md (one table per scene) and error_vs_time_NAME.png (FLIP of the full image
+error.csv, error.md (one table per scene), error_vs_time_NAME.png (FLIP of the full image
 against the median frame time, one marker per volume kind and filtering, the Pareto front
-joined).
+joined) and comparison_NAME.png (the reference's terms beside each volume kind's).
 """
 
 from __future__ import annotations
@@ -22,6 +22,8 @@ import csv
 import json
 import sys
 from pathlib import Path
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -92,6 +94,38 @@ def plot(scene: str, rows: list[dict], noise: float, path: Path) -> None:
     plt.close(fig)
 
 
+def comparison(scene: str, cells: list[dict], bench: Path, ref: dict, path: Path) -> None:
+    """Rows gi, direct, indirect; columns the reference and each volume kind and filtering at
+    the run's middle resolution (default settings), each row exposed with the reference's k."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    defaults = [c for c in cells if c["cell"]["setting"] == "default"]
+    resolutions = sorted({c["cell"]["resolution"] for c in defaults})
+    res = resolutions[len(resolutions) // 2]
+    shown = [c for c in defaults if c["cell"]["resolution"] == res]
+    fig, axes = plt.subplots(3, len(shown) + 1, figsize=(2.4 * (len(shown) + 1), 7.4), squeeze=False)
+    for row, term in enumerate(TERMS):
+        k = image_error.exposure_scale(ref[term])
+        images = [("reference", ref[term])] + [
+            (f"{c['cell']['volume']} {c['cell']['filtering']}", mitsuba_render.read_exr(bench / c["images"][term]))
+            for c in shown]
+        for col, (title, image) in enumerate(images):
+            ax = axes[row][col]
+            ax.imshow(image_error.to_ldr(np.maximum(image, 0.0), k))
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if row == 0:
+                ax.set_title(title, fontsize=9)
+            if col == 0:
+                ax.set_ylabel(term, fontsize=10)
+    fig.suptitle(f"{scene}, {res}^3: each row exposed by the reference's 99th percentile", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("bench", type=Path, help="folder of a svogi bench --save-images run")
@@ -120,6 +154,8 @@ def main(argv=None) -> int:
         n = spp.get(scene, 1024)
         mitsuba_render.progress(f"scene {scene}: references at {n} spp")
         ref, half, info[scene] = reference_terms(folder, n, caches)
+        comparison(scene, [c for c in cells if Path(c["cell"]["scene"]).stem == scene], args.bench, ref,
+                   out / f"comparison_{scene}.png")
         noise[scene] = {t: image_error.errors(half[t], ref[t]) for t in TERMS}
         for cell in [c for c in cells if Path(c["cell"]["scene"]).stem == scene]:
             c = cell["cell"]
@@ -175,7 +211,8 @@ def main(argv=None) -> int:
         md.append("")
         plot(scene, [r for r in rows if r["scene"] == scene], nz["gi"]["flip_ldr"],
              out / f"error_vs_time_{scene}.png")
-        md += [f"![error against time, {scene}](error_vs_time_{scene}.png)", ""]
+        md += [f"![error against time, {scene}](error_vs_time_{scene}.png)", "",
+               f"![reference and svogi, {scene}](comparison_{scene}.png)", ""]
     (out / "error.md").write_text("\n".join(md) + "\n")
     (out / "noise.json").write_text(json.dumps({"noise": noise, "references": info}, indent=2) + "\n")
     print(f"wrote {out / 'error.md'}, {out / 'error.csv'} and {len(scenes)} plot(s)")

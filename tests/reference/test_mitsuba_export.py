@@ -69,6 +69,25 @@ def write_sphere_obj(folder: Path, centre, radius: float, emission: float) -> Pa
     return folder / "sphere.obj"
 
 
+def write_plane_and_box_obj(folder: Path) -> Path:
+    """A 6 m grey plane at y = 0 and a 0.6 x 1.5 x 0.6 m box standing on it at the origin."""
+    corners = [(-3, 0, -3), (3, 0, -3), (3, 0, 3), (-3, 0, 3)]
+    box = [(x, y, z) for x in (-0.3, 0.3) for y in (0.0, 1.5) for z in (-0.3, 0.3)]
+    lines = ["mtllib box.mtl", "usemtl grey"] + ["v {} {} {}".format(*p) for p in corners + box]
+    lines += ["f 1 4 3", "f 1 3 2"]
+
+    def b(x, y, z):
+        return 5 + x * 4 + y * 2 + z
+
+    for q in [(b(0, 0, 0), b(0, 0, 1), b(0, 1, 1), b(0, 1, 0)), (b(1, 0, 0), b(1, 1, 0), b(1, 1, 1), b(1, 0, 1)),
+              (b(0, 1, 0), b(0, 1, 1), b(1, 1, 1), b(1, 1, 0)), (b(0, 0, 0), b(0, 1, 0), b(1, 1, 0), b(1, 0, 0)),
+              (b(0, 0, 1), b(1, 0, 1), b(1, 1, 1), b(0, 1, 1))]:
+        lines += [f"f {q[0]} {q[1]} {q[2]}", f"f {q[0]} {q[2]} {q[3]}"]
+    (folder / "box.mtl").write_text("newmtl grey\nKd 0.6 0.6 0.6\n")
+    (folder / "box.obj").write_text("\n".join(lines) + "\n")
+    return folder / "box.obj"
+
+
 def write_spot_gltf(folder: Path, albedo: float, intensity: float, height: float) -> Path:
     """A 10 m plane at y = 0 and a spot light `height` above (0.5, 0, 0.3), pointing down."""
     h = 5.0
@@ -204,6 +223,32 @@ class MitsubaExport(unittest.TestCase):
         self.assertLess(c_ref[1], 20, "and above it")
         np.testing.assert_allclose(c_ours, c_ref, atol=0.05)
         self.assertAlmostEqual(s_ours / s_ref, 1.0, delta=0.02)
+
+    def test_the_sun_casts_the_same_shadow_in_both_renderers(self):
+        # Every surface is two-sided in both renderers, so only a shadow shows which way the
+        # sun shines: a direction of the wrong sign or a mirrored azimuth moves it.
+        scene = write_plane_and_box_obj(self.dir)
+        args = [str(scene), "--sun", "60,40", "--eye", "0,6,4", "--target", "0,0,0", "--fov", "50"]
+        out = self.dir / "sun_scene"
+        run_svogi("export", *args, "--mitsuba", str(out), "--size", "64x64")
+        ref = self.reference(out, 64, 2)[..., 1]
+        svogi_exr = self.dir / "sun_svogi.exr"
+        run_svogi("render", *args, "--size", "64x64", "--mode", "direct", "--res", "64",
+                  "--out", str(svogi_exr))
+        ours = mitsuba_render.read_exr(svogi_exr)[..., 1]
+        # The pixels that see the plane (the box in front of some of them is dark on its
+        # shaded sides in both renderers alike); the reference's shadow is exactly black.
+        eye, d = gl_camera_rays(json.loads((out / "svogi_export.json").read_text()), 1)
+        hit = eye + (-eye[1] / d[..., 1])[..., None] * d
+        plane = np.all(np.abs(hit[..., 0, [0, 2]]) < 2.95, axis=-1)
+        lit = np.median(ref[plane])
+        shadow_ref = plane & (ref < 0.5 * lit)
+        shadow_ours = plane & (ours < 0.5 * lit)
+        self.assertGreater(shadow_ref.sum(), 40, "the box casts a shadow of some size")
+        overlap = (shadow_ref & shadow_ours).sum() / (shadow_ref | shadow_ours).sum()
+        self.assertGreater(overlap, 0.6, f"shadow overlap (IoU) {overlap:.2f}")
+        mirrored = (np.flip(shadow_ref, 1) & shadow_ours).sum() / (shadow_ref | shadow_ours).sum()
+        self.assertLess(mirrored, 0.3, "the shadow must not match its mirror image")
 
     def test_spot_light_profile_matches_svogi_local_shading(self):
         scene = write_spot_gltf(self.dir, 0.6, 3.0, 1.5)
