@@ -21,12 +21,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import test_mitsuba_export as support  # noqa: E402
+from svogi_reference.image_error import luminance  # noqa: E402
 
 COMMITTED = support.ROOT / "tests" / "data" / "references"
-
-
-def luminance(rgb: np.ndarray) -> np.ndarray:
-    return rgb[..., :3] @ np.array([0.2126, 0.7152, 0.0722])
 
 
 class CornellLight(unittest.TestCase):

@@ -88,40 +88,58 @@ def write_plane_and_box_obj(folder: Path) -> Path:
     return folder / "box.obj"
 
 
-def write_spot_gltf(folder: Path, albedo: float, intensity: float, height: float) -> Path:
-    """A 10 m plane at y = 0 and a spot light `height` above (0.5, 0, 0.3), pointing down."""
-    h = 5.0
-    positions = [(-h, 0, -h), (h, 0, -h), (h, 0, h), (-h, 0, h)]
-    normals = [(0, 1, 0)] * 4
-    indices = [0, 3, 2, 0, 2, 1]
-    blob = b"".join(struct.pack("<3f", *p) for p in positions)
-    blob += b"".join(struct.pack("<3f", *n) for n in normals)
-    blob += struct.pack("<6I", *indices)
-    gltf = {
+def single_mesh_gltf(attributes: dict, indices: list, material: dict, light: dict,
+                     light_node: dict, **extra) -> dict:
+    """A glTF document of one mesh (its vertex attributes as lists of tuples, float32, their
+    buffers embedded as a data URI) with one material and one KHR_lights_punctual light on a
+    node of its own; `extra` adds top-level entries (images, textures)."""
+    blob, views, accessors, names = b"", [], [], {}
+    for name, values in attributes.items():
+        width = len(values[0])
+        data = b"".join(struct.pack(f"<{width}f", *v) for v in values)
+        accessor = {"bufferView": len(views), "componentType": 5126, "count": len(values),
+                    "type": {2: "VEC2", 3: "VEC3"}[width]}
+        if name == "POSITION":
+            accessor["min"] = [min(v[i] for v in values) for i in range(3)]
+            accessor["max"] = [max(v[i] for v in values) for i in range(3)]
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data)})
+        names[name] = len(accessors)
+        accessors.append(accessor)
+        blob += data
+    index_data = struct.pack(f"<{len(indices)}I", *indices)
+    views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(index_data)})
+    accessors.append({"bufferView": len(views) - 1, "componentType": 5125, "count": len(indices),
+                      "type": "SCALAR"})
+    blob += index_data
+    return {
         "asset": {"version": "2.0"},
         "extensionsUsed": ["KHR_lights_punctual"],
         "buffers": [{"byteLength": len(blob),
                      "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
-                        {"buffer": 0, "byteOffset": 48, "byteLength": 48},
-                        {"buffer": 0, "byteOffset": 96, "byteLength": 24}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-                       "min": [-h, 0, -h], "max": [h, 0, h]},
-                      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
-                      {"bufferView": 2, "componentType": 5125, "count": 6, "type": "SCALAR"}],
-        "materials": [{"name": "grey", "pbrMetallicRoughness": {
-            "baseColorFactor": [albedo, albedo, albedo, 1], "metallicFactor": 0, "roughnessFactor": 1}}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2,
-                                    "material": 0}]}],
-        "extensions": {"KHR_lights_punctual": {"lights": [
-            {"type": "spot", "intensity": intensity, "color": [1, 1, 1],
-             "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.9}}]}},
-        "nodes": [{"mesh": 0},
-                  {"translation": [0.5, height, 0.3], "rotation": [-0.70710678, 0, 0, 0.70710678],
-                   "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+        "bufferViews": views,
+        "accessors": accessors,
+        "materials": [material],
+        "meshes": [{"primitives": [{"attributes": names, "indices": len(accessors) - 1, "material": 0}]}],
+        "extensions": {"KHR_lights_punctual": {"lights": [light]}},
+        "nodes": [{"mesh": 0}, {**light_node, "extensions": {"KHR_lights_punctual": {"light": 0}}}],
         "scenes": [{"nodes": [0, 1]}],
         "scene": 0,
+        **extra,
     }
+
+
+def write_spot_gltf(folder: Path, albedo: float, intensity: float, height: float) -> Path:
+    """A 10 m plane at y = 0 and a spot light `height` above (0.5, 0, 0.3), pointing down."""
+    h = 5.0
+    gltf = single_mesh_gltf(
+        {"POSITION": [(-h, 0, -h), (h, 0, -h), (h, 0, h), (-h, 0, h)], "NORMAL": [(0, 1, 0)] * 4},
+        [0, 3, 2, 0, 2, 1],
+        {"name": "grey", "pbrMetallicRoughness": {"baseColorFactor": [albedo, albedo, albedo, 1],
+                                                  "metallicFactor": 0, "roughnessFactor": 1}},
+        {"type": "spot", "intensity": intensity, "color": [1, 1, 1],
+         "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.9}},
+        # glTF's spot shines along its node's -z: rotated -90 degrees about x, it points down.
+        {"translation": [0.5, height, 0.3], "rotation": [-0.70710678, 0, 0, 0.70710678]})
     path = folder / "spot.gltf"
     path.write_text(json.dumps(gltf))
     return path

@@ -8,9 +8,7 @@ would each break it. (The mask's edges are where svogi's bilinear alpha of a che
 
 from __future__ import annotations
 
-import base64
 import json
-import struct
 import sys
 import tempfile
 import unittest
@@ -38,39 +36,16 @@ def write_quad_gltf(folder: Path) -> Path:
     PilImage.fromarray(rgba, "RGBA").save(folder / "texels.png")
     # glTF's uv (0, 0) is the image's top-left corner: the quad's top-left vertex.
     positions = [(-1, 1, 0), (1, 1, 0), (1, -1, 0), (-1, -1, 0)]
-    uvs = [(0, 0), (1, 0), (1, 1), (0, 1)]
-    blob = b"".join(struct.pack("<3f", *p) for p in positions)
-    blob += b"".join(struct.pack("<3f", 0, 0, 1) for _ in positions)
-    blob += b"".join(struct.pack("<2f", *t) for t in uvs)
-    blob += struct.pack("<6I", 0, 3, 2, 0, 2, 1)
-    gltf = {
-        "asset": {"version": "2.0"},
-        "extensionsUsed": ["KHR_lights_punctual"],
-        "buffers": [{"byteLength": len(blob),
-                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
-                        {"buffer": 0, "byteOffset": 48, "byteLength": 48},
-                        {"buffer": 0, "byteOffset": 96, "byteLength": 32},
-                        {"buffer": 0, "byteOffset": 128, "byteLength": 24}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-                       "min": [-1, -1, 0], "max": [1, 1, 0]},
-                      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
-                      {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
-                      {"bufferView": 3, "componentType": 5125, "count": 6, "type": "SCALAR"}],
-        "images": [{"uri": "texels.png"}],
-        "textures": [{"source": 0}],  # glTF's default sampler: repeat, as svogi always samples
-        "materials": [{"name": "texels", "alphaMode": "MASK", "alphaCutoff": 0.5, "doubleSided": True,
-                       "pbrMetallicRoughness": {"baseColorFactor": FACTOR, "baseColorTexture": {"index": 0},
-                                                "metallicFactor": 0, "roughnessFactor": 1}}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
-                                    "indices": 3, "material": 0}]}],
-        "extensions": {"KHR_lights_punctual": {"lights": [
-            {"type": "directional", "intensity": 3.0, "color": [1, 1, 1]}]}},
-        # The sun's node keeps glTF's default orientation: it shines along -z, onto the quad.
-        "nodes": [{"mesh": 0}, {"extensions": {"KHR_lights_punctual": {"light": 0}}}],
-        "scenes": [{"nodes": [0, 1]}],
-        "scene": 0,
-    }
+    gltf = support.single_mesh_gltf(
+        {"POSITION": positions, "NORMAL": [(0, 0, 1)] * 4, "TEXCOORD_0": [(0, 0), (1, 0), (1, 1), (0, 1)]},
+        [0, 3, 2, 0, 2, 1],
+        {"name": "texels", "alphaMode": "MASK", "alphaCutoff": 0.5, "doubleSided": True,
+         "pbrMetallicRoughness": {"baseColorFactor": FACTOR, "baseColorTexture": {"index": 0},
+                                  "metallicFactor": 0, "roughnessFactor": 1}},
+        {"type": "directional", "intensity": 3.0, "color": [1, 1, 1]},
+        {},  # the sun keeps glTF's default orientation: it shines along -z, onto the quad
+        images=[{"uri": "texels.png"}],
+        textures=[{"source": 0}])  # glTF's default sampler: repeat, as svogi always samples
     path = folder / "quad.gltf"
     path.write_text(json.dumps(gltf))
     return path
