@@ -51,6 +51,14 @@ mkdir -p "$root/src"
 git clone -q "$project" "$root/src/project"
 [ -d "$shared" ] && cp -r "$shared" "$root/src/shared"
 cp /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true
+# The host's network, like its resolver: where it reaches the internet through a proxy that
+# signs TLS with its own CA (as on this project's machines), the root trusts the same local
+# CAs, or pip cannot fetch the Python tools from PyPI. Debian's own bundle is left as it is.
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+    mkdir -p "$root/usr/local/share/ca-certificates"
+    cp /usr/local/share/ca-certificates/*.crt "$root/usr/local/share/ca-certificates/"
+    chroot "$root" /usr/sbin/update-ca-certificates >/dev/null
+fi
 mount --bind /proc "$root/proc"
 mount --bind /dev "$root/dev"
 echo "fresh root: ready in $(( $(date +%s) - t0 )) s; running: $*"
@@ -58,6 +66,7 @@ echo "fresh root: ready in $(( $(date +%s) - t0 )) s; running: $*"
 t1=$(date +%s)
 set +e
 chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
+    PIP_CERT=/etc/ssl/certs/ca-certificates.crt \
     /bin/bash -c 'cd /src/project && "$@"' fresh-root "$@"
 rc=$?
 set -e
