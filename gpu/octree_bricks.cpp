@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "shaders/shared/octree_types.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,27 @@ namespace {
 std::vector<ShaderDefine> filterDefines() {
     return {{"SVOGI_LEAF_VALUE_BINDING", std::to_string(OctreeFilterStage::kLeafValueBinding)},
             {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
+            {"SVOGI_DIRECTIONAL_VALUE_BINDING",
+             std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
             {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
             {"SVOGI_NEIGHBOUR_BINDING", std::to_string(OctreeNeighboursStage::kNeighbourBinding)}};
+}
+
+// An RGBA16F pool of b^3 bricks (3b texels per axis), linear filtering.
+GlTexture makeBrickPool(const char* label, std::uint32_t b) {
+    const int size = static_cast<int>(3 * b);
+    return GlTexture(GlTextureDesc{.label = label,
+                                   .target = GL_TEXTURE_3D,
+                                   .format = GL_RGBA16F,
+                                   .width = size,
+                                   .height = size,
+                                   .depth = size});
 }
 
 }  // namespace
 
 nlohmann::json OctreeFilterOptions::toJson() const {
-    return {{"memory_budget_bytes", memoryBudgetBytes}};
+    return {{"memory_budget_bytes", memoryBudgetBytes}, {"anisotropic", anisotropic}};
 }
 
 OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
@@ -37,6 +51,7 @@ nlohmann::json OctreeFilterStage::toJson() const {
     return {{"stage", "octree_filter"},
             {"options", m_options.toJson()},
             {"bricks_per_axis", m_bricksPerAxis},
+            {"directional_bricks_per_axis", m_directionalBricksPerAxis},
             {"bytes", bytes()}};
 }
 
@@ -54,34 +69,49 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
                 "octree_filter: '{}' holds {} bytes, less than {} leaf values", leafValues.label(),
                 leafValues.size(), leafCount);
 
+    const std::uint32_t interior = first[log2N];
     const std::uint32_t b = brickPoolBricksPerAxis(nodeCount);
+    const std::uint32_t bd =
+        m_options.anisotropic && interior > 0 ? brickPoolBricksPerAxis(6 * interior) : 0;
     GLint max3d = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
-    SVOGI_CHECK(3 * std::int64_t(b) <= max3d,
+    SVOGI_CHECK(3 * std::int64_t(std::max(b, bd)) <= max3d,
                 "octree_filter: a brick pool of {}^3 texels for {} nodes exceeds "
                 "GL_MAX_3D_TEXTURE_SIZE {}",
-                3 * b, nodeCount, max3d);
-    const std::size_t poolBytes = std::size_t(27) * b * b * b * 8;
+                3 * std::max(b, bd), nodeCount, max3d);
+    const auto poolBytesOf = [](std::uint32_t bricks) {
+        return std::size_t(27) * bricks * bricks * bricks * 8;
+    };
     const std::size_t valueBytes = std::size_t(nodeCount) * 16;
-    SVOGI_CHECK(poolBytes + valueBytes <= m_options.memoryBudgetBytes,
+    const std::size_t directionalBytes = std::size_t(6) * interior * 16;
+    const std::size_t total =
+        poolBytesOf(b) + valueBytes + (bd > 0 ? poolBytesOf(bd) + directionalBytes : 0);
+    SVOGI_CHECK(total <= m_options.memoryBudgetBytes,
                 "octree_filter: {} nodes need {} bytes, more than the budget of {} bytes",
-                nodeCount, poolBytes + valueBytes, m_options.memoryBudgetBytes);
+                nodeCount, total, m_options.memoryBudgetBytes);
     GpuTimer::Scope scope(timer, "octree_filter");
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
     if (b != m_bricksPerAxis) {
-        const int size = static_cast<int>(3 * b);
-        m_brickPool = GlTexture(GlTextureDesc{.label = "octree_brick_pool",
-                                              .target = GL_TEXTURE_3D,
-                                              .format = GL_RGBA16F,
-                                              .width = size,
-                                              .height = size,
-                                              .depth = size});
+        m_brickPool = makeBrickPool("octree_brick_pool", b);
         m_bricksPerAxis = b;
     }
+    const std::size_t directionalBufferBytes = bd > 0 ? directionalBytes : 16;
+    if (!m_directionalValues || m_directionalValues.size() < directionalBufferBytes)
+        m_directionalValues =
+            GlBuffer(GlBufferDesc{"octree_directional_values", directionalBufferBytes});
+    if (bd != m_directionalBricksPerAxis) {
+        m_directionalPool =
+            bd > 0 ? makeBrickPool("octree_directional_brick_pool", bd) : GlTexture();
+        m_directionalBricksPerAxis = bd;
+    }
+    m_interiorNodes = interior;
     // Unused nodes (1..7 of tile 0, the pool's tail) write no brick: their texels read 0.
     m_nodeValues.clearToZero();
+    m_directionalValues.clearToZero();
     m_brickPool.clear(0, GL_RGBA, GL_FLOAT);
+    if (bd > 0)
+        m_directionalPool.clear(0, GL_RGBA, GL_FLOAT);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
@@ -91,24 +121,37 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     neighbours.links().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeNeighboursStage::kNeighbourBinding);
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kLeafValueBinding);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeValueBinding);
+    m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectionalValueBinding);
 
+    const int directions = bd > 0 ? 6 : 0;
+    m_values.setUniform("uInteriorNodes", interior);
     for (unsigned level = log2N + 1; level-- > 0;) {
+        const std::uint32_t count = first[level + 1] - first[level];
         m_values.setUniform("uFirstNode", first[level]);
-        m_values.setUniform("uNodeCount", first[level + 1] - first[level]);
+        m_values.setUniform("uNodeCount", count);
         m_values.setUniform("uLeafLevel", level == log2N ? 1u : 0u);
-        dispatch1d(m_values, first[level + 1] - first[level]);
+        m_values.setUniform("uChildrenAreLeaves", level + 1 == log2N ? 1u : 0u);
+        for (int d = -1; d < (level < log2N ? directions : 0); ++d) {
+            m_values.setUniform("uDirection", d);
+            dispatch1d(m_values, count);
+        }
         // The level above reads these values.
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
-    m_brickPool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
     m_bricks.setUniform("uLog2Resolution", log2N);
-    m_bricks.setUniform("uBricksPerAxis", b);
-    for (unsigned level = 0; level <= log2N; ++level) {
-        m_bricks.setUniform("uLevel", level);
-        m_bricks.setUniform("uFirstNode", first[level]);
-        m_bricks.setUniform("uNodeCount", first[level + 1] - first[level]);
-        dispatch1d(m_bricks, first[level + 1] - first[level]);
+    m_bricks.setUniform("uInteriorNodes", interior);
+    for (int d = -1; d < directions; ++d) {
+        const GlTexture& pool = d < 0 ? m_brickPool : m_directionalPool;
+        pool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
+        m_bricks.setUniform("uDirection", d);
+        m_bricks.setUniform("uBricksPerAxis", d < 0 ? b : bd);
+        for (unsigned level = 0; level <= (d < 0 ? log2N : log2N - 1); ++level) {
+            m_bricks.setUniform("uLevel", level);
+            m_bricks.setUniform("uFirstNode", first[level]);
+            m_bricks.setUniform("uNodeCount", first[level + 1] - first[level]);
+            dispatch1d(m_bricks, first[level + 1] - first[level]);
+        }
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -20,6 +20,12 @@ StageOptions withBudget(const OctreeVolumeOptions& o) {
     return options;
 }
 
+OctreeFilterOptions filterOptions(const OctreeVolumeOptions& o) {
+    OctreeFilterOptions options = withBudget<OctreeFilterOptions>(o);
+    options.anisotropic = o.anisotropic;
+    return options;
+}
+
 VoxelFragmentListOptions fragmentListOptions(const OctreeVolumeOptions& o) {
     VoxelFragmentListOptions options = withBudget<VoxelFragmentListOptions>(o);
     options.mode = o.voxelize;
@@ -29,7 +35,9 @@ VoxelFragmentListOptions fragmentListOptions(const OctreeVolumeOptions& o) {
 }  // namespace
 
 nlohmann::json OctreeVolumeOptions::toJson() const {
-    return {{"memory_budget_bytes", memoryBudgetBytes}, {"voxelize", voxelizeModeName(voxelize)}};
+    return {{"memory_budget_bytes", memoryBudgetBytes},
+            {"voxelize", voxelizeModeName(voxelize)},
+            {"anisotropic", anisotropic}};
 }
 
 OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options)
@@ -39,7 +47,7 @@ OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& 
       m_build(withBudget<OctreeBuildOptions>(options)),
       m_leaves(withBudget<OctreeLeavesOptions>(options)),
       m_neighbours(),
-      m_filter(withBudget<OctreeFilterOptions>(options)) {}
+      m_filter(filterOptions(options)) {}
 
 void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
     m_fragments.run(scene, m_grid, timer);
@@ -73,30 +81,34 @@ nlohmann::json OctreeVolume::report() const {
     }
     const bool emission = m_fragments.hasEmission();
     const std::size_t total = bytes();
-    return {{"kind", "octree"},
-            {"options", m_options.toJson()},
-            {"resolution", n},
-            {"levels", m_build.levelCount()},
-            {"nodes_per_level", m_build.nodesPerLevel()},
-            {"tiles", m_build.tileCount()},
-            {"fragments", m_fragments.fragmentCount()},
-            {"leaf_slots", m_leaves.leafCount()},
-            {"occupied_leaves", occupied},
-            {"bricks_per_axis", m_filter.bricksPerAxis()},
-            {"bytes",
-             {{"fragment_list", m_fragments.bytes()},
-              {"node_pool", m_build.bytes()},
-              {"node_cells_and_links", m_neighbours.bytes()},
-              {"leaf_attributes", m_leaves.bytes()},
-              {"node_values", m_filter.nodeValues().size()},
-              {"brick_pool", m_filter.brickPool().bytes()},
-              {"total", total}}},
-            {"bytes_per_occupied_voxel",
-             occupied > 0 ? static_cast<double>(total) / static_cast<double>(occupied) : 0.0},
-            // What the dense path would allocate over the same grid, computed, never allocated.
-            {"dense_bytes_same_resolution",
-             {{"isotropic", denseVolumeBytes(n, emission, false)},
-              {"anisotropic", denseVolumeBytes(n, emission, true)}}}};
+    return {
+        {"kind", "octree"},
+        {"options", m_options.toJson()},
+        {"resolution", n},
+        {"levels", m_build.levelCount()},
+        {"nodes_per_level", m_build.nodesPerLevel()},
+        {"tiles", m_build.tileCount()},
+        {"fragments", m_fragments.fragmentCount()},
+        {"leaf_slots", m_leaves.leafCount()},
+        {"occupied_leaves", occupied},
+        {"bricks_per_axis", m_filter.bricksPerAxis()},
+        {"anisotropic", m_filter.anisotropic()},
+        {"bytes",
+         {{"fragment_list", m_fragments.bytes()},
+          {"node_pool", m_build.bytes()},
+          {"node_cells_and_links", m_neighbours.bytes()},
+          {"leaf_attributes", m_leaves.bytes()},
+          {"node_values", m_filter.nodeValues().size()},
+          {"brick_pool", m_filter.brickPool().bytes()},
+          {"directional_values", m_filter.anisotropic() ? m_filter.directionalValues().size() : 0},
+          {"directional_brick_pool", m_filter.directionalPool().bytes()},
+          {"total", total}}},
+        {"bytes_per_occupied_voxel",
+         occupied > 0 ? static_cast<double>(total) / static_cast<double>(occupied) : 0.0},
+        // What the dense path would allocate over the same grid, computed, never allocated.
+        {"dense_bytes_same_resolution",
+         {{"isotropic", denseVolumeBytes(n, emission, false)},
+          {"anisotropic", denseVolumeBytes(n, emission, true)}}}};
 }
 
 }  // namespace svogi

@@ -30,6 +30,8 @@ struct OctreeVolumeOptions {
     std::size_t memoryBudgetBytes = std::size_t(1) << 30;
     /// Coverage of the voxel-fragment draw (gpu/voxelize.hpp).
     VoxelizeMode voxelize = VoxelizeMode::Thin;
+    /// 6 directional values and bricks per interior node (OctreeFilterOptions::anisotropic).
+    bool anisotropic = true;
 
     nlohmann::json toJson() const;
 };

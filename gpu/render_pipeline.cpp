@@ -77,6 +77,7 @@ OctreeVolumeOptions octreeOptions(const RenderOptions& o) {
     OctreeVolumeOptions v;
     v.memoryBudgetBytes = budgetOf(o);
     v.voxelize = o.voxelize;
+    v.anisotropic = o.mip.anisotropic;
     return v;
 }
 

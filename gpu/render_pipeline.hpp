@@ -41,7 +41,8 @@ const char* toString(VolumeKind kind);
 VolumeKind parseVolumeKind(const std::string& name);
 
 struct RenderOptions {
-    /// The voxel structure; the octree is isotropic (mip.anisotropic applies to dense only).
+    /// The voxel structure; mip.anisotropic gives either one 6-direction voxels above the
+    /// finest level (the dense volume's directional mips, the octree's directional bricks).
     VolumeKind volume = VolumeKind::Octree;
     int resolution = 128;  ///< voxels per side of the volume, a power of two
     int width = 512;       ///< image width, pixels

@@ -8,8 +8,11 @@
 // same cells in the same (absolute z, y, x) order: their border texels are bit-identical.
 // The 3x3x3 neighbourhood: the face neighbours through the links, the 20 diagonal cells by
 // descending from the root (a diagonal cell can have a node when the face cells have none).
-// Defines from the host: SVOGI_NODE_VALUE_BINDING, SVOGI_NODE_CELL_BINDING,
-// SVOGI_NEIGHBOUR_BINDING.
+// Directional bricks (uDirection 0..5, interior levels only) apply the same rule to the
+// direction's node values (octree_node_values.comp.glsl) and go to the directional brick pool,
+// brick d * uInteriorNodes + node: the octree's counterpart of a dense directional level.
+// Defines from the host: SVOGI_NODE_VALUE_BINDING, SVOGI_DIRECTIONAL_VALUE_BINDING,
+// SVOGI_NODE_CELL_BINDING, SVOGI_NEIGHBOUR_BINDING.
 
 layout(local_size_x = 64) in;
 
@@ -18,6 +21,9 @@ layout(local_size_x = 64) in;
 
 layout(std430, binding = SVOGI_NODE_VALUE_BINDING) readonly buffer NodeValues {
     vec4 nodeValue[];
+};
+layout(std430, binding = SVOGI_DIRECTIONAL_VALUE_BINDING) readonly buffer DirectionalValues {
+    vec4 directionalValue[];
 };
 layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
     uint nodeCell[];
@@ -33,6 +39,13 @@ uniform uint uFirstNode;
 uniform uint uNodeCount;
 uniform uint uLog2Resolution;
 uniform uint uBricksPerAxis;
+uniform int uDirection;       // -1: isotropic (node values); 0..5: directional
+uniform uint uInteriorNodes;  // the directional arrays' stride
+
+vec4 valueOf(uint node) {
+    return uDirection < 0 ? nodeValue[node]
+                          : directionalValue[uint(uDirection) * uInteriorNodes + node];
+}
 
 void main() {
     const uint i = linearInvocationIndex();
@@ -58,11 +71,12 @@ void main() {
         } else if (all(greaterThanEqual(c, ivec3(0))) && all(lessThan(c, ivec3(cells)))) {
             other = octreeDescendToCell(uvec3(c), uLevel, uLog2Resolution);
         }
-        values[k] = other == kOctreeNoNode ? vec4(0.0) : nodeValue[other];
+        values[k] = other == kOctreeNoNode ? vec4(0.0) : valueOf(other);
     }
 
     const uint b = uBricksPerAxis;
-    const ivec3 brick = 3 * ivec3(node % b, (node / b) % b, node / (b * b));
+    const uint index = uDirection < 0 ? node : uint(uDirection) * uInteriorNodes + node;
+    const ivec3 brick = 3 * ivec3(index % b, (index / b) % b, index / (b * b));
     for (int s = 0; s < 27; ++s) {
         const ivec3 texel = ivec3(s % 3, (s / 3) % 3, s / 9);
         // Offsets per axis: {-1, 0}, {0} or {0, 1} for sample 0, 1, 2.

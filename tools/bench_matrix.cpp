@@ -48,7 +48,7 @@ const Variation kVariations[] = {
     {"step_factor=0.25", 6, 60.0f, 0.25f}, {"step_factor=1", 6, 60.0f, 1.0f},
 };
 
-// The (volume, anisotropic) pairs that exist: the octree has isotropic filtering only.
+// The (volume, anisotropic) pairs of the matrix: both volumes have both filterings.
 std::vector<std::pair<std::string, bool>> volumeFilterings(const BenchMatrixOptions& o) {
     std::vector<std::pair<std::string, bool>> out;
     for (const std::string& volume : o.volumes) {
@@ -58,10 +58,7 @@ std::vector<std::pair<std::string, bool>> volumeFilterings(const BenchMatrixOpti
             SVOGI_CHECK(filtering == "anisotropic" || filtering == "isotropic",
                         "bench: filtering '{}' is unknown (expected anisotropic or isotropic)",
                         filtering);
-            const bool anisotropic = filtering == "anisotropic";
-            if (volume == "octree" && anisotropic)
-                continue;  // not built yet (roadmap step 6)
-            out.emplace_back(volume, anisotropic);
+            out.emplace_back(volume, filtering == "anisotropic");
         }
     }
     return out;

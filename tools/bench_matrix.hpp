@@ -1,8 +1,7 @@
 #pragma once
-// The cells of `svogi bench`: scenes x resolutions x volume kind x filtering (where the volume
-// has it: the octree is isotropic until roadmap step 6), plus the quality settings (cones,
-// aperture, step factor) varied one at a time around the defaults on a few scenes at one
-// resolution, not as a full product. A cell is numbered by its place in the list, so that a
+// The cells of `svogi bench`: scenes x resolutions x volume kind x filtering, plus the quality
+// settings (cones, aperture, step factor) varied one at a time around the defaults on a few scenes
+// at one resolution, not as a full product. A cell is numbered by its place in the list, so that a
 // sweep can be split across machines by an existing scheduler (`--list-cells`, `--cell K`).
 
 #include "core/scene.hpp"
@@ -20,7 +19,7 @@ struct BenchCell {
     std::string scene;          ///< "cornell", "cornell_bunny", "sponza" or a file path
     int resolution = 64;        ///< voxels per side
     std::string volume;         ///< "dense" or "octree"
-    bool anisotropic = true;    ///< 6-direction filtering (dense only, for now)
+    bool anisotropic = true;    ///< 6-direction filtering
     std::string setting;        ///< "default", or the one varied setting ("cones=3", ...)
     int cones = 6;              ///< diffuse cones
     float apertureDeg = 60.0f;  ///< diffuse cone aperture

@@ -10,8 +10,10 @@
 // function inside the node, docs/octree.md). Where the descent meets a node without children
 // the value is 0 (empty space); the dense texture would still blend in the neighbouring cells
 // there (up to half a cell of that level beyond geometry), the one place the two differ.
-// Isotropic: the bricks hold one value per point, so `direction` is unused (anisotropic bricks,
-// 6 directional values per node, are future work).
+// Anisotropic (uOctreeAnisotropic = 1): above the leaves a sample reads the node's directional
+// bricks instead (gpu/octree_bricks.hpp), the three faces the cone's direction sees weighted by
+// the squared direction cosines, as dense_volume_sampling.glsl does; the leaves stay isotropic,
+// as the dense finest level does, so between mip 0 and 1 the two blend in the same way.
 // Active only when the program defines SVOGI_VOLUME_OCTREE (includes are expanded textually
 // whether or not the define is set, hence the guard around everything).
 #ifdef SVOGI_VOLUME_OCTREE
@@ -31,6 +33,12 @@ uniform float uVolumeVoxelSize;  // h
 uniform float uVolumeMaxLevel;   // log2(N) = L - 1
 uniform int uOctreeLevelCount;   // L
 uniform uint uBrickPoolBricks;   // B, bricks per axis of the pool
+// The directional bricks: brick d * uOctreeInteriorNodes + node of a pool of uDirectionalBricks
+// per axis; unit 15, where the dense program has its first directional texture.
+layout(binding = 15) uniform sampler3D uDirectionalBrickPool;
+uniform int uOctreeAnisotropic;
+uniform uint uOctreeInteriorNodes;
+uniform uint uDirectionalBricks;
 
 const uint kOctreeSamplingNoNode = 0xFFFFFFFFu;
 
@@ -48,10 +56,40 @@ uint octreeSamplingDescend(uvec3 v, uint startNode, uint startLevel, uint level)
     return node;
 }
 
-// Texel coordinate of node n's brick origin in the pool.
-vec3 octreeBrickOrigin(uint node) {
-    const uint b = uBrickPoolBricks;
-    return 3.0 * vec3(uvec3(node % b, (node / b) % b, node / (b * b)));
+// Texel coordinate of brick `index`'s origin in a pool of b bricks per axis.
+vec3 octreeBrickOriginIn(uint index, uint b) {
+    return 3.0 * vec3(uvec3(index % b, (index / b) % b, index / (b * b)));
+}
+
+// Texel coordinate of node n's brick origin in the (isotropic) pool.
+vec3 octreeBrickOrigin(uint node) { return octreeBrickOriginIn(node, uBrickPoolBricks); }
+
+// The texel position inside a node's brick of grid position g (finest voxels) on octree level
+// `level`: brickOrigin + 1/2 + 2 f, f the position inside the node in [0, 1]^3, maps the
+// node's lower corner, centre and upper corner onto the brick's texel centres 0, 1 and 2.
+vec3 octreeBrickOffset(vec3 g, uint level) {
+    const float cellSize = exp2(float(uint(uOctreeLevelCount - 1) - level));  // finest voxels
+    const vec3 f = clamp(g / cellSize - floor(g / cellSize), 0.0, 1.0);
+    return 0.5 + 2.0 * f;
+}
+
+// The directional value of an interior node: the faces a cone along unit `direction` sees,
+// weighted by the squared direction cosines (which sum to 1).
+vec4 octreeSampleDirectional(uint node, vec3 g, uint level, vec3 direction) {
+    const vec3 offset = octreeBrickOffset(g, level);
+    const float size = 3.0 * float(uDirectionalBricks);
+    const uint n = uOctreeInteriorNodes;
+    const vec3 w = direction * direction;
+    const uint dx = direction.x > 0.0 ? 0u : 1u;
+    const uint dy = direction.y > 0.0 ? 2u : 3u;
+    const uint dz = direction.z > 0.0 ? 4u : 5u;
+    const vec4 x = textureLod(uDirectionalBrickPool,
+                              (octreeBrickOriginIn(dx * n + node, uDirectionalBricks) + offset) / size, 0.0);
+    const vec4 y = textureLod(uDirectionalBrickPool,
+                              (octreeBrickOriginIn(dy * n + node, uDirectionalBricks) + offset) / size, 0.0);
+    const vec4 z = textureLod(uDirectionalBrickPool,
+                              (octreeBrickOriginIn(dz * n + node, uDirectionalBricks) + offset) / size, 0.0);
+    return w.x * x + w.y * y + w.z * z;
 }
 
 // Trilinear sample of `node`'s brick at grid position g (finest voxels) on octree level
@@ -59,14 +97,21 @@ vec3 octreeBrickOrigin(uint node) {
 // node's lower corner, centre and upper corner onto the brick's texel centres 0, 1 and 2.
 vec4 octreeSampleBrick(uint node, vec3 g, uint level) {
     if (node == kOctreeSamplingNoNode) return vec4(0.0);
-    const float cellSize = exp2(float(uint(uOctreeLevelCount - 1) - level));  // finest voxels
-    const vec3 f = clamp(g / cellSize - floor(g / cellSize), 0.0, 1.0);
-    const vec3 t = octreeBrickOrigin(node) + 0.5 + 2.0 * f;
+    const vec3 t = octreeBrickOrigin(node) + octreeBrickOffset(g, level);
     return textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
 }
 
-// Premultiplied radiance and opacity at a (fractional) mip level; `direction` is unused (the
-// bricks are isotropic).
+// What a cone along `direction` sees of `node` at octree level `level`: the directional bricks
+// above the leaves when the octree is anisotropic, else the isotropic brick.
+vec4 octreeSampleNode(uint node, vec3 g, uint level, vec3 direction) {
+    if (node == kOctreeSamplingNoNode) return vec4(0.0);
+    if (uOctreeAnisotropic != 0 && level < uint(uOctreeLevelCount - 1))
+        return octreeSampleDirectional(node, g, level, direction);
+    return octreeSampleBrick(node, g, level);
+}
+
+// Premultiplied radiance and opacity at a (fractional) mip level, as seen by a cone along unit
+// `direction` (used only when the octree is anisotropic).
 vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     const float maxLevel = float(uOctreeLevelCount - 1);
     const float m = clamp(level, 0.0, maxLevel);
@@ -80,14 +125,14 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     const uint coarseLevel = uint(maxLevel - ceil(m));
     const uint fineLevel = uint(maxLevel - mFloor);
     const uint coarseNode = octreeSamplingDescend(v, 0u, 0u, coarseLevel);
-    const vec4 coarse = octreeSampleBrick(coarseNode, g, coarseLevel);
+    const vec4 coarse = octreeSampleNode(coarseNode, g, coarseLevel, direction);
     const float w = m - mFloor;
     if (fineLevel == coarseLevel) return coarse;
     // One level deeper from the coarse node (an absent coarse node has no children either).
     const uint fineNode = coarseNode == kOctreeSamplingNoNode
                               ? kOctreeSamplingNoNode
                               : octreeSamplingDescend(v, coarseNode, coarseLevel, fineLevel);
-    const vec4 fine = octreeSampleBrick(fineNode, g, fineLevel);
+    const vec4 fine = octreeSampleNode(fineNode, g, fineLevel, direction);
     return mix(fine, coarse, w);
 }
 

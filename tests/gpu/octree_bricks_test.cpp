@@ -94,6 +94,8 @@ void expectLinksMatchCpu(const std::vector<glm::uvec3>& voxels, int resolution) 
 
 /// One octree with bricks, from position fragments and per-leaf values.
 struct Filtered {
+    explicit Filtered(bool anisotropic = false)
+        : filter(OctreeFilterOptions{.anisotropic = anisotropic}) {}
     OctreeBuildStage build;
     OctreeNeighboursStage neighbours;
     OctreeFilterStage filter;
@@ -121,12 +123,16 @@ void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, 
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
 }
 
-std::size_t brickTexel(const Filtered& f, std::uint32_t node, const glm::ivec3& sample) {
-    const std::uint32_t b = f.filter.bricksPerAxis();
+/// The first of a texel's 4 halves: brick `index` of a pool of b bricks per axis.
+std::size_t brickTexelIn(std::uint32_t index, std::uint32_t b, const glm::ivec3& sample) {
     const glm::uvec3 t =
-        3u * glm::uvec3(node % b, (node / b) % b, node / (b * b)) + glm::uvec3(sample);
+        3u * glm::uvec3(index % b, (index / b) % b, index / (b * b)) + glm::uvec3(sample);
     const std::size_t size = 3 * std::size_t(b);
     return 4 * (t.x + size * (t.y + size * std::size_t(t.z)));
+}
+
+std::size_t brickTexel(const Filtered& f, std::uint32_t node, const glm::ivec3& sample) {
+    return brickTexelIn(node, f.filter.bricksPerAxis(), sample);
 }
 
 float halfToFloat(std::uint16_t h) {
@@ -202,6 +208,61 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
     EXPECT_GT(borders, 0u);
 }
 
+/// Anisotropic: for each of the 6 directions, every interior node's directional value equals the
+/// CPU dense directional chain's texel of its cell (the chain's first directional level filtered
+/// from the isotropic finest level, each coarser one from the one below in the same direction,
+/// as DenseVolume's), bit for bit, and every texel of its directional brick that level's
+/// trilinear interpolation within one half spacing.
+void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& dense,
+                                       int n) {
+    ASSERT_TRUE(f.filter.anisotropic());
+    const int levels = f.build.levelCount();
+    const std::uint32_t interior = f.filter.interiorNodes();
+    ASSERT_EQ(interior, f.build.levelFirstNode()[std::size_t(levels - 1)]);
+    const auto values = f.filter.directionalValues().downloadValues<glm::vec4>(0, 6u * interior);
+    const auto bricks =
+        f.filter.directionalPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+    const std::uint32_t b = f.filter.directionalBricksPerAxis();
+    EXPECT_EQ(b, brickPoolBricksPerAxis(6u * interior));
+    std::size_t checked = 0, valueErrors = 0, texelErrors = 0;
+    for (int d = 0; d < 6; ++d) {
+        // chain[m]: mip level m (m = 0 the finest, isotropic).
+        std::vector<std::vector<glm::vec4>> chain{dense};
+        for (int size = n; size > 1; size /= 2)
+            chain.push_back(downsampleDirectional(chain.back(), size, VolumeDirection(d)));
+        for (std::uint32_t node = 0; node < interior; ++node) {
+            const int level = f.cells[node].level;
+            if (level < 0)
+                continue;
+            const int size = 1 << level;
+            const auto& mip = chain[std::size_t(levels - 1 - level)];
+            const glm::uvec3 c = f.cells[node].cell;
+            const std::uint32_t index = std::uint32_t(d) * interior + node;
+            ++checked;
+            if (values[index] != mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)] &&
+                ++valueErrors <= 5)
+                ADD_FAILURE() << "direction " << d << " node " << node << " level " << level;
+            for (int s = 0; s < 27; ++s) {
+                const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
+                const glm::vec4 reference = denseBrickSample(mip, size, c, sample);
+                const std::size_t t = brickTexelIn(index, b, sample);
+                for (int k = 0; k < 4; ++k) {
+                    const float gpu = halfToFloat(bricks[t + std::size_t(k)]);
+                    const float tolerance =
+                        2.0f * halfRoundingError(reference[k]) + 1e-6f * std::abs(reference[k]);
+                    if (!(std::abs(gpu - reference[k]) <= tolerance) && ++texelErrors <= 5)
+                        ADD_FAILURE() << "direction " << d << " node " << node << " level " << level
+                                      << " sample " << sample.x << sample.y << sample.z
+                                      << " channel " << k << ": " << gpu << " vs " << reference[k];
+                }
+            }
+        }
+    }
+    EXPECT_GT(checked, 6u);
+    EXPECT_EQ(valueErrors, 0u);
+    EXPECT_EQ(texelErrors, 0u);
+}
+
 glm::vec4 premultipliedAlbedo(std::uint32_t rgba8) {
     const glm::vec4 v(float(rgba8 & 255u), float((rgba8 >> 8) & 255u), float((rgba8 >> 16) & 255u),
                       float(rgba8 >> 24));
@@ -244,7 +305,7 @@ namespace {
 
 // Every brick of the scene's octree, built from the GPU's own fragments and leaves, equals the
 // dense mip chain of the dense voxelizer's albedo (premultiplied).
-void expectSceneBricksMatchDense(const Scene& scene, int n) {
+void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = false) {
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
     const GpuScene gpuScene(scene);
     VoxelFragmentListStage fragments;
@@ -258,7 +319,7 @@ void expectSceneBricksMatchDense(const Scene& scene, int n) {
         dense.push_back(premultipliedAlbedo(a));
 
     // The leaves' own albedo (octree_leaves), premultiplied: equal to the dense voxels'.
-    Filtered f;
+    Filtered f(anisotropic);
     f.build.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(), n);
     OctreeLeavesStage leaves;
     leaves.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
@@ -276,6 +337,8 @@ void expectSceneBricksMatchDense(const Scene& scene, int n) {
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
     EXPECT_EQ(brickPoolBricksPerAxis(f.build.tileCount() * 8u), f.filter.bricksPerAxis());
     expectBricksMatchDense(f, dense, n);
+    if (anisotropic)
+        expectDirectionalBricksMatchDense(f, dense, n);
 }
 
 }  // namespace
@@ -289,6 +352,31 @@ TEST(OctreeFilter, BunnyBricksEqualTheDenseMipChain) {
     if (!std::filesystem::exists(bunny))
         GTEST_SKIP() << "no " << bunny;
     expectSceneBricksMatchDense(loadScene(bunny), 32);
+}
+
+TEST(OctreeFilter, CornellBoxDirectionalBricksEqualTheDenseDirectionalChain) {
+    expectSceneBricksMatchDense(makeCornellBox(), 32, true);
+}
+
+TEST(OctreeFilter, RandomSparseDirectionalBricksEqualTheDenseDirectionalChain) {
+    // Partial opacities, so that the front-to-back compositing of each column matters.
+    const int n = 16;
+    const std::vector<glm::uvec3> voxels = randomVoxels(n, 400, 11);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> value(0.0f, 1.0f);
+    std::vector<glm::vec4> dense(std::size_t(n) * n * n, glm::vec4(0.0f));
+    for (const glm::uvec3& v : voxels) {
+        const float a = value(rng);
+        dense[v.x + std::size_t(n) * (v.y + std::size_t(n) * v.z)] =
+            glm::vec4(value(rng) * a, value(rng) * a, 3.0f * value(rng) * a, a);
+    }
+    Filtered f(true);
+    const GlBuffer fragments = positionFragments(voxels);
+    buildFiltered(f, fragments, std::uint32_t(voxels.size()), 1, n, [&](const glm::uvec3& c) {
+        return dense[c.x + std::size_t(n) * (c.y + std::size_t(n) * c.z)];
+    });
+    expectBricksMatchDense(f, dense, n);
+    expectDirectionalBricksMatchDense(f, dense, n);
 }
 
 TEST(OctreeFilter, RandomSparseBricksEqualTheDenseMipChainInAnyOrder) {

@@ -29,20 +29,20 @@ namespace {
 // The resolution of the memory claim (a few seconds on llvmpipe).
 constexpr int kMemoryTestResolution = 256;
 
-RenderOptions cornellOptions(VolumeKind volume, ConeTraceMode mode) {
+RenderOptions cornellOptions(VolumeKind volume, ConeTraceMode mode, bool anisotropic) {
     RenderOptions o;
     o.volume = volume;
     o.resolution = 64;
     o.width = o.height = 128;
     o.shadow.resolution = 256;
     o.cone.mode = mode;
-    // The octree is isotropic: the dense frame it is compared with must be too.
-    o.mip.anisotropic = false;
+    // Both volumes with the same filtering.
+    o.mip.anisotropic = anisotropic;
     return o;
 }
 
-Image renderCornell(VolumeKind volume, ConeTraceMode mode) {
-    RenderPipeline p(makeCornellBox(), cornellOptions(volume, mode));
+Image renderCornell(VolumeKind volume, ConeTraceMode mode, bool anisotropic = false) {
+    RenderPipeline p(makeCornellBox(), cornellOptions(volume, mode, anisotropic));
     p.renderFrame();
     return p.readImage();
 }
@@ -53,22 +53,28 @@ double meanRadiance(const Image& image) {
     return (m.r + m.g + m.b) / 3.0;
 }
 
-// Octree against dense in one mode: both finite and lit, and the RMSE below `maxRmse`.
-void expectOctreeMatchesDense(ConeTraceMode mode, double maxRmse) {
-    const Image octree = renderCornell(VolumeKind::Octree, mode);
-    const Image dense = renderCornell(VolumeKind::Dense, mode);
+// Octree against dense in one mode and filtering: both finite and lit, and the RMSE below
+// `maxRmse` (absolute) and below `maxRelative` times the dense frame's mean.
+void expectOctreeMatchesDense(ConeTraceMode mode, double maxRmse, bool anisotropic = false,
+                              double maxRelative = 1.0) {
+    const Image octree = renderCornell(VolumeKind::Octree, mode, anisotropic);
+    const Image dense = renderCornell(VolumeKind::Dense, mode, anisotropic);
     ASSERT_TRUE(octree.isFinite());
     ASSERT_TRUE(dense.isFinite());
     const double mean = meanRadiance(dense);
     EXPECT_GT(mean, 1e-3) << "the dense frame is black";
     EXPECT_GT(meanRadiance(octree), 1e-3) << "the octree frame is black";
     const double e = rmse(octree, dense);
-    std::printf("mode %s: rmse octree vs dense %.5f, dense mean %.5f, octree mean %.5f\n",
-                toString(mode), e, mean, meanRadiance(octree));
+    std::printf(
+        "mode %s, %s: rmse octree vs dense %.5f (%.2f%% of the mean), dense mean %.5f, "
+        "octree mean %.5f\n",
+        toString(mode), anisotropic ? "anisotropic" : "isotropic", e, 100.0 * e / mean, mean,
+        meanRadiance(octree));
     ::testing::Test::RecordProperty(std::string("rmse_") + toString(mode), std::to_string(e));
     ::testing::Test::RecordProperty(std::string("dense_mean_") + toString(mode),
                                     std::to_string(mean));
     EXPECT_LT(e, maxRmse) << "mode " << toString(mode) << ", dense mean " << mean;
+    EXPECT_LT(e, maxRelative * mean) << "mode " << toString(mode) << ", dense mean " << mean;
 }
 
 bool ran(const RenderPipeline& p, const std::string& stage) {
@@ -98,8 +104,23 @@ TEST(OctreeRender, CornellBoxIndirectMatchesTheDenseVolume) {
     expectOctreeMatchesDense(ConeTraceMode::Indirect, 0.0005);
 }
 
+// Anisotropic (step 6): the octree's directional bricks against the dense directional mips,
+// within the target of 2% of the image mean (issue 11; measured on llvmpipe at 64^3, 128x128:
+// see the test's printed line).
+TEST(OctreeRender, AnisotropicCornellBoxGiMatchesTheDenseVolume) {
+    expectOctreeMatchesDense(ConeTraceMode::Gi, 1.0, true, 0.02);
+}
+
+TEST(OctreeRender, AnisotropicCornellBoxDirectMatchesTheDenseVolume) {
+    expectOctreeMatchesDense(ConeTraceMode::Direct, 1.0, true, 0.02);
+}
+
+TEST(OctreeRender, AnisotropicCornellBoxIndirectMatchesTheDenseVolume) {
+    expectOctreeMatchesDense(ConeTraceMode::Indirect, 1.0, true, 0.02);
+}
+
 TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
-    RenderOptions o = cornellOptions(VolumeKind::Octree, ConeTraceMode::Gi);
+    RenderOptions o = cornellOptions(VolumeKind::Octree, ConeTraceMode::Gi, false);
     o.resolution = 32;
     o.width = o.height = 32;
     RenderPipeline p(makeCornellBox(), o);
@@ -137,8 +158,11 @@ TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
 }
 
 // The octree's point: the bunny in its box takes less memory as an octree than as the dense
-// volume of the same resolution. The static part plus the filter of the emission-only
-// radiance is every structure the octree path holds (lights change only the values).
+// volume of the same resolution, isotropic both. The static part plus the filter of the
+// emission-only radiance is every structure the octree path holds (lights change only the
+// values). The anisotropic octree's bytes are printed beside the dense anisotropic volume's but
+// not asserted: with a directional brick per interior node and direction it is the larger one
+// (issue 11's compact layout is what would change that).
 TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
     const std::filesystem::path bunny = test::testMeshPath("bunny00");
     if (!std::filesystem::exists(bunny))
@@ -150,7 +174,7 @@ TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
     const int resolution = kMemoryTestResolution;
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
     const GpuScene gpuScene(scene);
-    OctreeVolume volume(grid);
+    OctreeVolume volume(grid, OctreeVolumeOptions{.anisotropic = false});
     volume.build(gpuScene);
     OctreeInjectStage inject;
     inject.run(volume.octree(), volume.neighbours(), volume.leaves(), volume.grid(),
