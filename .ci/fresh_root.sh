@@ -4,7 +4,8 @@
 # here instead of on a new user's machine. The root is a minimal bookworm (mmdebstrap, variant
 # apt, this host's apt sources) with git and ca-certificates only; it gets a clone of the
 # committed HEAD (not the working tree) and a copy of ../shared, then runs the command as root
-# with an empty environment. Its output streams here, so ctest's summary is CI's last word.
+# with an empty environment (but PIP_CERT, the system's CA bundle, which also holds the host's
+# local CAs: see below). Its output streams here, so ctest's summary is CI's last word.
 #
 # Usage (from the project's root): bash .ci/fresh_root.sh COMMAND [ARGS...]
 #   e.g. bash .ci/fresh_root.sh bash scripts/test.sh
