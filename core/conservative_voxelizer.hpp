@@ -1,5 +1,5 @@
 #pragma once
-// CPU references for the conservative voxelizer (gpu/voxelize.hpp, VoxelizeMode::Conservative)
+// CPU references for the conservative voxelizer (gpu/dense/voxelize.hpp, VoxelizeMode::Conservative)
 // and for judging the thin one: exact voxel sets, independent of the GPU code.
 //
 // Grid coordinates of the vertices are computed as the GPU computes them (float, see

@@ -1,5 +1,5 @@
 #pragma once
-// CPU reference of the GPU octree build (gpu/octree_build.hpp): the same node pool layout
+// CPU reference of the GPU octree build (gpu/octree/octree_build.hpp): the same node pool layout
 // (shaders/shared/octree_types.h, docs/octree.md) built from the same voxel positions, so that
 // tests can compare the GPU's octree with it level by level.
 //

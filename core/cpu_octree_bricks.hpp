@@ -1,8 +1,8 @@
 #pragma once
 // CPU references of the octree's per-node rules after the build (docs/octree.md, "Leaves,
 // neighbour links, bricks and filtering"): each node's cell, the 6 same-level neighbour links
-// (gpu/octree_neighbours.hpp), the bottom-up node values and the 3x3x3 brick samples
-// (gpu/octree_bricks.hpp). They work on any node pool in the layout of
+// (gpu/octree/octree_neighbours.hpp), the bottom-up node values and the 3x3x3 brick samples
+// (gpu/octree/octree_bricks.hpp). They work on any node pool in the layout of
 // shaders/shared/octree_types.h (a CpuOctree's or one downloaded from the GPU), so a test can
 // run the rule on the GPU's own pool, and compare canonically (by cell) with another pool.
 // No GL.

@@ -1,5 +1,5 @@
 #pragma once
-// CPU reference of the dense radiance volume's mip filter (gpu/mip_filter.hpp) and the half-float
+// CPU reference of the dense radiance volume's mip filter (gpu/dense/mip_filter.hpp) and the half-float
 // rounding that the GPU applies when it stores RGBA16F, so that tests can compare GPU levels with
 // exact CPU values. No GL.
 //

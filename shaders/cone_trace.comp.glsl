@@ -1,6 +1,6 @@
 #version 450 core
 // Stage "cone_trace": deferred shading of every G-buffer pixel with voxel cone tracing
-// (gpu/cone_trace.hpp documents the options, the cone layout and the weights).
+// (gpu/frame/cone_trace.hpp documents the options, the cone layout and the weights).
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "camera.glsl"

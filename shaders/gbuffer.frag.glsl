@@ -1,5 +1,5 @@
 #version 450 core
-// G-buffer targets (gpu/gbuffer.hpp): 0 position (w = 1 where covered), 1 normal (w =
+// G-buffer targets (gpu/frame/gbuffer.hpp): 0 position (w = 1 where covered), 1 normal (w =
 // roughness), 2 base colour (a = metallic), 3 emission (a = material index + 1).
 #include "material.glsl"
 

@@ -1,5 +1,5 @@
 #version 450
-// Light injection (gpu/inject_light.hpp): outgoing radiance of every voxel from its static
+// Light injection (gpu/dense/inject_light.hpp): outgoing radiance of every voxel from its static
 // attributes, the lights and their shadow maps; stored premultiplied by opacity. The shading
 // itself is include/voxel_lighting.glsl, shared with the octree's injection.
 

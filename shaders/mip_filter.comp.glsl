@@ -1,5 +1,5 @@
 #version 450
-// Radiance mip filter (gpu/mip_filter.hpp): level l -> l + 1, each parent texel the mean of its
+// Radiance mip filter (gpu/dense/mip_filter.hpp): level l -> l + 1, each parent texel the mean of its
 // 2x2x2 children in premultiplied RGBA (colour: opacity-weighted average; alpha: coverage).
 // Summed in the order z, y, x as core/volume_filter.cpp does.
 

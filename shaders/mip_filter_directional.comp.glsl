@@ -1,5 +1,5 @@
 #version 450
-// Directional (anisotropic) radiance mip filter (gpu/mip_filter.hpp): one level and one
+// Directional (anisotropic) radiance mip filter (gpu/dense/mip_filter.hpp): one level and one
 // direction per dispatch. Each parent texel is what a ray travelling along uDirection sees
 // crossing it: the 4 columns of its 2x2x2 children along the direction's axis, each composited
 // front to back (premultiplied "over"), averaged. Summed in the order core/volume_filter.cpp

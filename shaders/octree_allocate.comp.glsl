@@ -1,5 +1,5 @@
 #version 450
-// Octree build, allocate pass (gpu/octree_build.hpp): one invocation per node of level uLevel
+// Octree build, allocate pass (gpu/octree/octree_build.hpp): one invocation per node of level uLevel
 // (dispatched indirectly, sizes from octree_args). A flagged node takes the next tile of the
 // atomic tile counter; past the capacity it gets none and the overflow word counts it, so that
 // the host can grow the pool and rebuild.

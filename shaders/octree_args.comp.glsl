@@ -1,5 +1,5 @@
 #version 450
-// Octree build, one invocation after level uLevel's allocate pass (gpu/octree_build.hpp): ends
+// Octree build, one invocation after level uLevel's allocate pass (gpu/octree/octree_build.hpp): ends
 // level uLevel + 1's node range at the tile counter (capped at the capacity) and writes the
 // indirect dispatch arguments covering that range, so the host never reads a count back.
 

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_filter, bricks (gpu/octree_bricks.hpp): one invocation per node of level uLevel
+// Stage octree_filter, bricks (gpu/octree/octree_bricks.hpp): one invocation per node of level uLevel
 // writes its 3x3x3 brick. Texel (i, j, k) holds the value at the point cell + (i, j, k) / 2 (in
 // the level's cell units): the mean of the same-level cells whose centres surround it, 1 (the
 // centre), 2 (face centres), 4 (edges) or 8 (corners) of them, cells without a node counting 0.

@@ -1,5 +1,5 @@
 #version 450
-// Octree build, flag pass (gpu/octree_build.hpp): one invocation per fragment descends to level
+// Octree build, flag pass (gpu/octree/octree_build.hpp): one invocation per fragment descends to level
 // uLevel and sets the flag bit of the node it lands in. At interior levels the flag asks for a
 // child tile; at the leaf level it stays, marking the leaf occupied.
 

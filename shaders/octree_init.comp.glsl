@@ -1,5 +1,5 @@
 #version 450
-// Octree build, initialise pass (gpu/octree_build.hpp): clears the nodes of level uLevel, the
+// Octree build, initialise pass (gpu/octree/octree_build.hpp): clears the nodes of level uLevel, the
 // tiles just allocated (dispatched indirectly over the range octree_args wrote), since the pool
 // is reused between builds and never cleared as a whole.
 

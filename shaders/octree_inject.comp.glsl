@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_inject (gpu/octree_inject.hpp): outgoing radiance of every octree leaf from its
+// Stage octree_inject (gpu/octree/octree_inject.hpp): outgoing radiance of every octree leaf from its
 // static attributes (OctreeLeavesStage), the lights and their shadow maps, with the dense
 // injection's shading (include/voxel_lighting.glsl) at the centre of the leaf's cell; stored
 // premultiplied by opacity, one vec4 per leaf slot. Empty leaves get 0.

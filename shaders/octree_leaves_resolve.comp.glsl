@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_leaves, resolve pass (gpu/octree_leaves.hpp): one invocation per leaf node turns
+// Stage octree_leaves, resolve pass (gpu/octree/octree_leaves.hpp): one invocation per leaf node turns
 // its fixed-point sums into the leaf attribute buffers with the dense resolve's arithmetic
 // (include/fixed_point.glsl), so a leaf equals the dense voxel of its cell. Empty leaves get 0.
 // Defines from the host: SVOGI_LEAF_SUM_BINDING, SVOGI_LEAF_ALBEDO_BINDING,

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_filter, node values (gpu/octree_bricks.hpp): one invocation per node of level
+// Stage octree_filter, node values (gpu/octree/octree_bricks.hpp): one invocation per node of level
 // uLevel, bottom-up.
 // Isotropic (uDirection < 0): at the leaf level a node copies its input value (premultiplied
 // RGBA, one per leaf slot); above, a node's value is the mean of its 8 children's (summed in

@@ -11,9 +11,9 @@
 #include "core/image_metrics.hpp"
 #include "core/mitsuba_export.hpp"
 #include "core/sample_statistics.hpp"
-#include "gpu/context.hpp"
-#include "gpu/device_info.hpp"
-#include "gpu/render_pipeline.hpp"
+#include "gpu/platform/context.hpp"
+#include "gpu/platform/device_info.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
@@ -39,7 +39,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kCellSchema = "svogi-bench-cell/1";
 
-// Which stages make up each figure (the stage lists of gpu/render_pipeline.hpp). The relight
+// Which stages make up each figure (the stage lists of gpu/frame/render_pipeline.hpp). The relight
 // is what a moved light costs the volume, injection and filtering; the shadow maps it also
 // needs are the same for both volumes and stay a stage of their own.
 const std::set<std::string> kStaticStages = {"voxelize",           "voxelize_resolve",

@@ -1,7 +1,7 @@
 // svogi info [--json]: the OpenGL device svogi runs on (headless EGL context): strings,
 // limits, the extensions later stages choose paths by, and the EGL platform and vendor.
-#include "gpu/context.hpp"
-#include "gpu/device_info.hpp"
+#include "gpu/platform/context.hpp"
+#include "gpu/platform/device_info.hpp"
 #include "tools/commands.hpp"
 
 #include <CLI/CLI.hpp>

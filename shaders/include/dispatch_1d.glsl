@@ -1,4 +1,4 @@
-// One-dimensional work over a two-dimensional dispatch (gpu/dispatch.hpp): a dispatch has at
+// One-dimensional work over a two-dimensional dispatch (gpu/platform/dispatch.hpp): a dispatch has at
 // most 65,535 work groups per dimension on some devices (llvmpipe), so a list of more than
 // 65,535 * local size items is covered by rows of groups. Row y of the grid continues where
 // row y - 1 ended; the last row runs past the count, so callers skip indices >= their count.

@@ -1,4 +1,4 @@
-// Materials as GpuScene binds them (gpu/gpu_scene.hpp).
+// Materials as GpuScene binds them (gpu/frame/gpu_scene.hpp).
 #include "../shared/scene_types.h"
 
 layout(std430, binding = SVOGI_MATERIAL_BINDING) readonly buffer Materials {

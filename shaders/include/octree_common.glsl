@@ -1,4 +1,4 @@
-// Shared by the octree build's kernels (gpu/octree_build.hpp): the node pool and info buffers
+// Shared by the octree build's kernels (gpu/octree/octree_build.hpp): the node pool and info buffers
 // in the layout of shaders/shared/octree_types.h, descent from the root, and the linear
 // invocation index of a 1-D domain dispatched as a 2-D grid of work groups.
 #include "../shared/octree_types.h"
@@ -16,7 +16,7 @@ layout(std430, binding = SVOGI_OCTREE_INFO_BINDING) buffer OctreeInfo {
     uint octreeInfo[SVOGI_INFO_WORDS];
 };
 
-// Passes over fragments and nodes are 1-D domains dispatched as 2-D grids (gpu/dispatch.hpp);
+// Passes over fragments and nodes are 1-D domains dispatched as 2-D grids (gpu/platform/dispatch.hpp);
 // linearInvocationIndex() recovers the 1-D index. (Included after the local-size layout.)
 #include "dispatch_1d.glsl"
 
@@ -45,8 +45,8 @@ uint octreeDescend(uvec3 p, uint level, uint log2N) {
     return node;
 }
 
-// ---- Added for the leaves, neighbour links and bricks (gpu/octree_leaves.hpp,
-// gpu/octree_bricks.hpp) ----
+// ---- Added for the leaves, neighbour links and bricks (gpu/octree/octree_leaves.hpp,
+// gpu/octree/octree_bricks.hpp) ----
 
 // No node (a missing child, a neighbour cell outside the grid or in empty space).
 const uint kOctreeNoNode = 0xFFFFFFFFu;

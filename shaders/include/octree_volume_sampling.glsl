@@ -1,7 +1,7 @@
 // The sparse voxel octree's implementation of the cone-tracing sampling interface
 // (cone_tracing.glsl; docs/octree.md, "Cone tracing"): the node pool (SSBO, descended from the
 // root) and the brick pool (RGBA16F 3D texture, one 3x3x3 brick per node at texel
-// 3 (n % B, (n / B) % B, n / B^2), linear filtering; gpu/octree_bricks.hpp) over the grid of a
+// 3 (n % B, (n / B) % B, n / B^2), linear filtering; gpu/octree/octree_bricks.hpp) over the grid of a
 // VoxelGridMap. Mip level m of the interface is octree level L - 1 - m (m = 0: the leaves).
 // A sample at fractional level m descends once to the coarser of octree levels L-1-floor(m) and
 // L-1-ceil(m), samples that node's brick, goes one level deeper and samples again, then blends
@@ -11,7 +11,7 @@
 // the value is 0 (empty space); the dense texture would still blend in the neighbouring cells
 // there (up to half a cell of that level beyond geometry), the one place the two differ.
 // Anisotropic (uOctreeAnisotropic = 1): above the leaves a sample reads the node's directional
-// bricks instead (gpu/octree_bricks.hpp), the three faces the cone's direction sees weighted by
+// bricks instead (gpu/octree/octree_bricks.hpp), the three faces the cone's direction sees weighted by
 // the squared direction cosines, as dense_volume_sampling.glsl does; the leaves stay isotropic,
 // as the dense finest level does, so between mip 0 and 1 the two blend in the same way.
 // Active only when the program defines SVOGI_VOLUME_OCTREE (includes are expanded textually

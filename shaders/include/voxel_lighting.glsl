@@ -1,14 +1,14 @@
 // Direct lighting of one voxel, shared by the dense injection (shaders/inject_light.comp.glsl,
-// gpu/inject_light.hpp) and the octree's (shaders/octree_inject.comp.glsl,
-// gpu/octree_inject.hpp): one code path, so that the two volumes hold the same radiance.
+// gpu/dense/inject_light.hpp) and the octree's (shaders/octree_inject.comp.glsl,
+// gpu/octree/octree_inject.hpp): one code path, so that the two volumes hold the same radiance.
 //
 //   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
 //   result = (L * opacity, opacity)   (premultiplied; opacity <= 0: 0)
 //
-// Declares what it reads (the includer binds it; gpu/inject_light.cpp and gpu/octree_inject.cpp
+// Declares what it reads (the includer binds it; gpu/dense/inject_light.cpp and gpu/octree/octree_inject.cpp
 // set the same uniforms): the GpuLight buffer at SVOGI_LIGHT_BINDING, the shadow samplers at
 // SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT, and the uniforms below. The shadow lookup
-// and its offsets are explained in gpu/inject_light.hpp.
+// and its offsets are explained in gpu/dense/inject_light.hpp.
 
 #include "light_eval.glsl"
 

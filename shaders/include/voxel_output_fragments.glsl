@@ -2,7 +2,7 @@
 // list (layout: shaders/shared/octree_types.h) at an index taken from an atomic counter. Every
 // fragment increments the counter, also those beyond the capacity, which are not written: the
 // host reads the count once after the draw and, when it exceeds the capacity, grows the list
-// to the count and draws again (gpu/voxel_fragment_list.hpp), so an overflow is never silent.
+// to the count and draws again (gpu/octree/voxel_fragment_list.hpp), so an overflow is never silent.
 // The quantisation is voxel_output_dense.glsl's, so a voxel's fragment sums equal its dense
 // sums. The including shader declares `uniform int u_resolution`; the host defines:
 //   SVOGI_VOXEL_EMISSION      1: records carry emission (words 3..5), 0: 3-word records

@@ -1,7 +1,7 @@
 // The binary's headless context: OpenGL 4.5 core, a debug context, named by its renderer.
-#include "gpu/context.hpp"
+#include "gpu/platform/context.hpp"
 #include "core/error.hpp"
-#include "gpu/gl.hpp"
+#include "gpu/platform/gl.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

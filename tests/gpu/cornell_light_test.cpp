@@ -5,7 +5,7 @@
 #include "core/cornell_box.hpp"
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/render_pipeline.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 #include "surface_pixels.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The GL-error detection that every GPU test relies on: a provoked error is counted, named,
 // and cleared by a reset.
-#include "gpu/debug_output.hpp"
-#include "gpu/gl.hpp"
+#include "gpu/platform/debug_output.hpp"
+#include "gpu/platform/gl.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Device info: the limits OpenGL 4.5 guarantees, the strings, and the JSON form.
-#include "gpu/device_info.hpp"
+#include "gpu/platform/device_info.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
-// 1-D work over 2-D dispatches (gpu/dispatch.hpp, shaders/include/dispatch_1d.glsl): the grid
+// 1-D work over 2-D dispatches (gpu/platform/dispatch.hpp, shaders/include/dispatch_1d.glsl): the grid
 // arithmetic, and a list of more than 65,535 work groups (llvmpipe's limit per dimension) whose
 // every index is reached exactly once.
-#include "gpu/dispatch.hpp"
+#include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"
-#include "gpu/gl_objects.hpp"
-#include "gpu/shader_program.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/shader_program.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // RAII GL objects: round trips through buffers, textures and framebuffers, ownership on move,
 // and the GPU memory totals.
-#include "gpu/gl_objects.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "core/error.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 

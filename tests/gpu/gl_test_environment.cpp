@@ -2,8 +2,8 @@
 // test on any GL error reported while it ran.
 #include "tests/gpu/gl_test_environment.hpp"
 
-#include "gpu/debug_output.hpp"
-#include "gpu/gl.hpp"
+#include "gpu/platform/debug_output.hpp"
+#include "gpu/platform/gl.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/spdlog.h>

@@ -5,7 +5,7 @@
 // test that provokes an error on purpose must check for it and then call
 // svogi::resetDebugOutputStats() and drain glGetError().
 
-#include "gpu/context.hpp"
+#include "gpu/platform/context.hpp"
 
 namespace svogi::test {
 

@@ -1,9 +1,9 @@
 // GPU timer: a dispatch with real work measures > 0 ms on the GPU, queries are recycled, and
 // the results come out as a table and as JSON.
-#include "gpu/gpu_timer.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "core/error.hpp"
-#include "gpu/gl_objects.hpp"
-#include "gpu/shader_program.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/shader_program.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -8,12 +8,12 @@
 // Mesa 22's llvmpipe, which truncates, by up to 2^-10 (observed: 9.5e-4), so 2^-9 leaves a
 // factor of two over the worst storage error while any real error in the formula (a missing
 // cos, pi, a wrong distance) is far larger.
-#include "gpu/inject_light.hpp"
+#include "gpu/dense/inject_light.hpp"
 #include "core/error.hpp"
-#include "gpu/dense_volume.hpp"
-#include "gpu/gpu_scene.hpp"
-#include "gpu/gpu_timer.hpp"
-#include "gpu/shadow_map.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/frame/shadow_map.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

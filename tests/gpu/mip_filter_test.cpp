@@ -1,10 +1,10 @@
 // Radiance mip filter: every level the GPU writes, isotropic or directional, equals the CPU
 // filter (core/volume_filter.hpp) of the level below as the GPU stored it, within fp16 rounding.
-#include "gpu/mip_filter.hpp"
+#include "gpu/dense/mip_filter.hpp"
 #include "core/error.hpp"
 #include "core/volume_filter.hpp"
-#include "gpu/dense_volume.hpp"
-#include "gpu/gpu_timer.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

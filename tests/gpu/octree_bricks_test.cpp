@@ -1,7 +1,7 @@
 // Stages octree_neighbours and octree_filter: neighbour links of GPU-built octrees against the
 // CPU reference octree (compared by cell), and the brick pool's every texel against the CPU
 // dense mip chain.
-#include "gpu/octree_bricks.hpp"
+#include "gpu/octree/octree_bricks.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
 #include "core/cpu_octree_bricks.hpp"
@@ -10,13 +10,13 @@
 #include "core/voxel_fragments.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/dense_volume.hpp"
-#include "gpu/gpu_scene.hpp"
-#include "gpu/octree_build.hpp"
-#include "gpu/octree_leaves.hpp"
-#include "gpu/octree_neighbours.hpp"
-#include "gpu/voxel_fragment_list.hpp"
-#include "gpu/voxelize.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_leaves.hpp"
+#include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/dense/voxelize.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -5,13 +5,13 @@
 // Fragment lists are made on the CPU from core/cpu_voxelizer.hpp's voxels, one fragment per
 // triangle that covered the voxel (its count), packed as octree_types.h word 0; the other words
 // hold junk, so that a kernel reading the wrong word or stride would fail.
-#include "gpu/octree_build.hpp"
+#include "gpu/octree/octree_build.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
 #include "core/scene_loader.hpp"
-#include "gpu/gpu_timer.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "shaders/shared/octree_types.h"
 #include "tests/gpu/gl_test_environment.hpp"
 #include "tests/test_meshes.hpp"

@@ -1,17 +1,17 @@
 // Stage octree_leaves: the leaves of the Cornell box's octree (built on the GPU from the GPU's
 // fragment list) equal the dense voxelizer's texels of the same cells, and a shuffled fragment
 // list gives bit-identical leaf attributes (compared by cell: node order follows scheduling).
-#include "gpu/octree_leaves.hpp"
+#include "gpu/octree/octree_leaves.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree_bricks.hpp"
 #include "core/volume_filter.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/dense_volume.hpp"
-#include "gpu/gpu_scene.hpp"
-#include "gpu/octree_build.hpp"
-#include "gpu/voxel_fragment_list.hpp"
-#include "gpu/voxelize.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/dense/voxelize.hpp"
 #include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>

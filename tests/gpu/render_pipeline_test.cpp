@@ -1,6 +1,6 @@
 // The dense baseline end to end: analytic direct light, shadows and penumbrae, colour bleeding
 // from emissive walls, the stage plan, and the Cornell box against its stored reference.
-#include "gpu/render_pipeline.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"

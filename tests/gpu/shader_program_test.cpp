@@ -1,10 +1,10 @@
 // Shader programs: a compute kernel checked exactly against its CPU formula, include expansion
 // (once per stage, extensions hoisted, cycles and missing files named), and compile errors
 // mapped to the original file and line.
-#include "gpu/shader_program.hpp"
+#include "gpu/platform/shader_program.hpp"
 #include "core/error.hpp"
-#include "gpu/device_info.hpp"
-#include "gpu/gl_objects.hpp"
+#include "gpu/platform/device_info.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <fmt/format.h>

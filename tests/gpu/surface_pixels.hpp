@@ -4,7 +4,7 @@
 // at each visible point. Shared by the GPU test files.
 
 #include "core/image.hpp"
-#include "gpu/render_pipeline.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 
 #include <glm/glm.hpp>
 

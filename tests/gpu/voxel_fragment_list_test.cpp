@@ -1,18 +1,18 @@
-// The voxel fragment list (gpu/voxel_fragment_list.hpp) against the CPU reference
+// The voxel fragment list (gpu/octree/voxel_fragment_list.hpp) against the CPU reference
 // (core/voxel_fragments.hpp) and the dense voxelizer: the same multiset of records, the same
 // per-voxel fixed-point sums as the dense accumulator, an overflowing first list grown and
 // drawn again, limits that cannot be met reported with their numbers, and bad resolutions.
-#include "gpu/voxel_fragment_list.hpp"
+#include "gpu/octree/voxel_fragment_list.hpp"
 #include "tests/test_scenes.hpp"
 
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
 #include "core/voxel_fragments.hpp"
-#include "gpu/dense_volume.hpp"
-#include "gpu/gpu_scene.hpp"
-#include "gpu/gpu_timer.hpp"
-#include "gpu/voxelize.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/dense/voxelize.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <fmt/format.h>

@@ -2,8 +2,8 @@
 // 6-separating definition) for one mode and resolution; prints the comparison, writes it as
 // JSON and, with --images, slice pictures of the extra and missed voxels.
 #include "core/error.hpp"
-#include "gpu/context.hpp"
-#include "gpu/device_info.hpp"
+#include "gpu/platform/context.hpp"
+#include "gpu/platform/device_info.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/validation/voxelizer_validation.hpp"

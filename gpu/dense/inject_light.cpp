@@ -1,0 +1,114 @@
+#include "gpu/dense/inject_light.hpp"
+
+#include "core/error.hpp"
+
+#include <optional>
+
+namespace svogi {
+
+namespace {
+
+// Image units of the pass (shaders/inject_light.comp.glsl).
+constexpr GLuint kAlbedoImage = 0;
+constexpr GLuint kNormalImage = 1;
+constexpr GLuint kEmissionImage = 2;
+constexpr GLuint kRadianceImage = 3;
+
+}  // namespace
+
+nlohmann::json InjectLightOptions::toJson() const {
+    return {{"normal_offset_voxels", normalOffsetVoxels},
+            {"constant_bias_texels", constantBiasTexels},
+            {"slope_bias_texels", slopeBiasTexels},
+            {"shadows", shadows}};
+}
+
+InjectLightStage::InjectLightStage(const InjectLightOptions& options) : m_options(options) {
+    SVOGI_CHECK(options.normalOffsetVoxels >= 0.0f && options.constantBiasTexels >= 0.0f &&
+                    options.slopeBiasTexels >= 0.0f,
+                "inject_light: offsets and biases must be >= 0 (got {}, {}, {})",
+                options.normalOffsetVoxels, options.constantBiasTexels, options.slopeBiasTexels);
+}
+
+ShaderProgram& InjectLightStage::program(bool withEmission) {
+    ShaderProgram& p = m_programs[withEmission ? 1 : 0];
+    if (!p) {
+        std::vector<ShaderDefine> defines;
+        if (withEmission)
+            defines.push_back({"SVOGI_HAS_EMISSION", "1"});
+        p = ShaderProgram::fromFiles(withEmission ? "inject_light (emission)" : "inject_light",
+                                     {"inject_light.comp.glsl"}, defines);
+    }
+    return p;
+}
+
+void InjectLightStage::run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer) {
+    run(volume, shadows.lights(), &shadows, timer);
+}
+
+void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights,
+                           const ShadowMapStage* shadows, GpuTimer* timer) {
+    SVOGI_CHECK(volume.albedo && volume.normal && volume.radiance,
+                "inject_light: the dense volume is not allocated");
+    ShaderProgram& p = program(static_cast<bool>(volume.emission));
+
+    std::optional<GpuTimer::Scope> scope;
+    if (timer != nullptr)
+        scope.emplace(*timer, "inject_light");
+
+    const VoxelGridMap& grid = volume.grid;
+    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lightBuffer, "inject_light");
+    p.setUniform("uResolution", grid.resolution());
+
+    // The static textures may have just been written by the voxelizer's image stores.
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    volume.albedo.bindImage(kAlbedoImage, 0, GL_READ_ONLY);
+    volume.normal.bindImage(kNormalImage, 0, GL_READ_ONLY);
+    if (volume.emission)
+        volume.emission.bindImage(kEmissionImage, 0, GL_READ_ONLY);
+    volume.radiance.bindImage(kRadianceImage, 0, GL_WRITE_ONLY);
+    const auto n = static_cast<unsigned>(grid.resolution());
+    p.dispatchInvocations({n, n, n});
+    // Readers of the radiance: the mip filter (images), tracers (texture fetches), downloads.
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
+                          const VoxelGridMap& grid, std::span<const GpuLight> lights,
+                          const ShadowMapStage* shadows, GlBuffer& lightBuffer, const char* stage) {
+    const bool useShadows = options.shadows && shadows != nullptr;
+    if (useShadows) {
+        for (const GpuLight& light : lights) {
+            SVOGI_CHECK(light.cubeShadow < shadows->cubeMapCount() &&
+                            light.planarShadowLayer < std::max(shadows->planarMapCount(), 0),
+                        "{}: a light refers to shadow map {} / layer {}, the shadow stage has {} "
+                        "cube maps and {} planar maps",
+                        stage, light.cubeShadow, light.planarShadowLayer, shadows->cubeMapCount(),
+                        shadows->planarMapCount());
+        }
+    }
+    const std::size_t bytes = std::max<std::size_t>(1, lights.size()) * sizeof(GpuLight);
+    if (!lightBuffer || lightBuffer.size() < bytes)
+        lightBuffer = GlBuffer(GlBufferDesc{fmt::format("{}.lights", stage), bytes});
+    if (!lights.empty())
+        lightBuffer.uploadValues(lights);
+    lightBuffer.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LIGHT_BINDING);
+    if (useShadows) {
+        shadows->bindForSampling();
+        // Filter across cube faces, not within each face: no seams in the PCF at face edges.
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    }
+    const float h = static_cast<float>(grid.voxelSize());
+    p.setUniform("uLightCount", static_cast<unsigned>(lights.size()));
+    p.setUniform("uGridOrigin", glm::vec3(grid.origin()));
+    p.setUniform("uVoxelSize", h);
+    p.setUniform("uNormalOffset", options.normalOffsetVoxels * h);
+    p.setUniform("uConstantBiasTexels", options.constantBiasTexels);
+    p.setUniform("uSlopeBiasTexels", options.slopeBiasTexels);
+    p.setUniform("uMaxSlope", InjectLightStage::kMaxSlope);
+    p.setUniform("uUseShadows", useShadows ? 1 : 0);
+    return useShadows;
+}
+
+}  // namespace svogi

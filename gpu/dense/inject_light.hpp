@@ -1,0 +1,106 @@
+#pragma once
+// Stage "inject_light": direct light into the dense volume's radiance (DESIGN.md, pipeline step
+// 4). One compute pass over all N^3 voxels (local size 4^3, a 3-D dispatch, so that N^3 never
+// exceeds the 65,535 work groups of one dispatch dimension); for every voxel with opacity > 0:
+//
+//   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
+//   radiance level 0 = (L * opacity, opacity)   (premultiplied; empty voxels: 0)
+//
+// with p the voxel centre, n its normal, E = lightIncidentRadiance(light, p) (irradiance in
+// W/m^2, shaders/include/light_eval.glsl), l the unit vector towards the light. Irradiance is
+// taken at the voxel centre; only the shadow lookup moves (below). The static textures (albedo,
+// normal, emission) are only read, so a light that moves needs a new shadow map and a new
+// injection, never a new voxelization.
+//
+// Shadow lookup (why the offsets): a voxel centre lies up to sqrt(3)/2 voxel behind the surface
+// it stands for, so a shadow map lookup at the centre would find the voxel's own surface in front
+// of it and shadow it. The lookup point is moved off the surface along the normal,
+// q = p + n * normalOffsetVoxels * h, which for the default of one voxel puts it in front of the
+// surface wherever the surface crosses the voxel. What is left is the shadow map's own
+// discretisation: a texel holds one depth for its whole footprint, and the bilinear 2x2 PCF reads
+// a texel further, so on a surface tilted by theta against the light the stored depth varies by
+// about one texel * tan(theta) around the lookup: the reference depth is reduced by
+// bias = texel(q) * (constantBiasTexels + slopeBiasTexels * min(tan(theta), kMaxSlope)) metres,
+// texel(q) being the world size of a shadow texel at q's distance from the light.
+//
+// Many lights: one pass over all lights in a fixed order, summed in fp32 and stored once, so the
+// result is deterministic and rounded to fp16 only once. Cube maps sit in a
+// samplerCubeShadow[SVOGI_MAX_CUBE_SHADOW_MAPS] array (8: more shadowed point lights are an
+// error in ShadowMapStage); the shader picks the element through a switch of constant indices,
+// because indexing the array by the light's (dynamically uniform, hence legal) index makes Mesa
+// 22's llvmpipe return wrong results from the planar sampler in the same shader. Planar maps are
+// layers of one sampler2DArrayShadow, so their number is not limited.
+//
+// Emission: the volume's emission texture may be an empty handle (no emissive material); the
+// program is then compiled without it (SVOGI_HAS_EMISSION undefined) and emission is 0.
+//
+// Options (InjectLightOptions): normalOffsetVoxels (1, voxels), constantBiasTexels (1, shadow
+// texels), slopeBiasTexels (1, shadow texels per unit of tan(theta)), shadows (true).
+//
+// Inputs:  volume.albedo RGBA8 (image, read), volume.normal RGBA16F (image, read),
+//          volume.emission RGBA16F (image, read, optional), the lights (GpuLight, SSBO at
+//          SVOGI_LIGHT_BINDING), the shadow maps (ShadowMapStage::bindForSampling()).
+// Outputs: volume.radiance level 0 RGBA16F (image, write): premultiplied outgoing radiance
+//          (W m^-2 sr^-1) and opacity. Levels > 0 are left for MipFilterStage.
+
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/platform/shader_program.hpp"
+#include "gpu/frame/shadow_map.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <span>
+
+namespace svogi {
+
+struct InjectLightOptions {
+    /// The shadow lookup point's offset along the voxel normal, in voxels.
+    float normalOffsetVoxels = 1.0f;
+    /// Constant part of the depth bias, in shadow texels at the lookup point.
+    float constantBiasTexels = 1.0f;
+    /// Slope-scaled part of the depth bias: shadow texels per unit of tan(angle between the
+    /// normal and the light), tan capped at InjectLightStage::kMaxSlope.
+    float slopeBiasTexels = 1.0f;
+    /// false: every light is unshadowed (visibility 1), shadow maps are not read.
+    bool shadows = true;
+
+    nlohmann::json toJson() const;
+};
+
+class InjectLightStage {
+  public:
+    /// Cap on tan(theta) in the slope bias (theta ~ 84 deg): at grazing angles the bias would
+    /// grow without bound while the light there is nearly zero anyway.
+    static constexpr float kMaxSlope = 10.0f;
+
+    explicit InjectLightStage(const InjectLightOptions& options = {});
+
+    /// Injects the lights of `shadows` (ShadowMapStage::lights()) with their shadow maps.
+    void run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer = nullptr);
+    /// Injects `lights`; shadows may be null (then every light is unshadowed), else it must be
+    /// the stage whose maps the lights' shadow indices refer to. Timed as "inject_light".
+    void run(DenseVolume& volume, std::span<const GpuLight> lights, const ShadowMapStage* shadows,
+             GpuTimer* timer = nullptr);
+
+    const InjectLightOptions& options() const { return m_options; }
+
+  private:
+    ShaderProgram& program(bool withEmission);
+
+    InjectLightOptions m_options;
+    ShaderProgram m_programs[2];  // without, with emission
+    GlBuffer m_lightBuffer;
+};
+
+/// What the dense and the octree injection share (the shading itself is one include,
+/// shaders/include/voxel_lighting.glsl): checks that every light's shadow indices exist in
+/// `shadows`, uploads the lights into `lightBuffer` (grown as needed) and binds it at
+/// SVOGI_LIGHT_BINDING, binds the shadow maps, and sets the lighting uniforms of `program`
+/// for the grid. `stage` names the caller in errors. Returns whether shadows are used.
+bool prepareVoxelLighting(ShaderProgram& program, const InjectLightOptions& options,
+                          const VoxelGridMap& grid, std::span<const GpuLight> lights,
+                          const ShadowMapStage* shadows, GlBuffer& lightBuffer, const char* stage);
+
+}  // namespace svogi

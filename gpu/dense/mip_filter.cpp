@@ -1,0 +1,88 @@
+#include "gpu/dense/mip_filter.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <optional>
+
+namespace svogi {
+
+nlohmann::json MipFilterOptions::toJson() const {
+    return {{"last_level", lastLevel}, {"anisotropic", anisotropic}};
+}
+
+MipFilterStage::MipFilterStage(const MipFilterOptions& options)
+    : m_options(options),
+      m_program(ShaderProgram::fromFiles("mip_filter", {"mip_filter.comp.glsl"})),
+      m_directionalProgram(ShaderProgram::fromFiles("mip_filter_directional",
+                                                    {"mip_filter_directional.comp.glsl"})) {
+    SVOGI_CHECK(options.lastLevel >= -1, "mip_filter: lastLevel {} (use -1 for all levels)",
+                options.lastLevel);
+}
+
+void MipFilterStage::run(DenseVolume& volume, GpuTimer* timer) {
+    run(volume.radiance, timer);
+    if (m_options.anisotropic && volume.anisotropic())
+        runDirectional(volume.radiance, volume.directional, timer);
+}
+
+void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
+    SVOGI_CHECK(radiance && radiance.target() == GL_TEXTURE_3D && radiance.format() == GL_RGBA16F,
+                "mip_filter: '{}' is not a 3D RGBA16F texture", radiance.label());
+    const glm::ivec3 size = radiance.levelSize(0);
+    SVOGI_CHECK(size.x == size.y && size.y == size.z, "mip_filter: '{}' is {}x{}x{}, not a cube",
+                radiance.label(), size.x, size.y, size.z);
+    const int last = m_options.lastLevel < 0 ? radiance.levels() - 1
+                                             : std::min(m_options.lastLevel, radiance.levels() - 1);
+
+    std::optional<GpuTimer::Scope> scope;
+    if (timer != nullptr)
+        scope.emplace(*timer, "mip_filter");
+    // Level 0 may just have been written by light injection's image stores.
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    for (int level = 0; level < last; ++level) {
+        radiance.bindImage(0, level, GL_READ_ONLY);
+        radiance.bindImage(1, level + 1, GL_WRITE_ONLY);
+        const auto n = static_cast<unsigned>(radiance.levelSize(level + 1).x);
+        m_program.dispatchInvocations({n, n, n});
+        // The next level reads what this one wrote.
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+void MipFilterStage::runDirectional(const GlTexture& radiance,
+                                    std::array<GlTexture, 6>& directional, GpuTimer* timer) {
+    const glm::ivec3 size = radiance.levelSize(0);
+    for (const GlTexture& d : directional)
+        SVOGI_CHECK(d && d.target() == GL_TEXTURE_3D && d.format() == GL_RGBA16F &&
+                        d.levelSize(0) == size / 2 && d.levels() == radiance.levels() - 1,
+                    "mip_filter: '{}' is not a directional level set of '{}'", d.label(),
+                    radiance.label());
+    // Volume levels 1 .. last are directional texture levels 0 .. last - 1.
+    const int volumeLast = m_options.lastLevel < 0
+                               ? radiance.levels() - 1
+                               : std::min(m_options.lastLevel, radiance.levels() - 1);
+
+    GpuTimer::Scope scope(timer, "mip_filter_directional");
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    for (int level = 0; level < volumeLast; ++level) {
+        for (int d = 0; d < 6; ++d) {
+            GlTexture& destination = directional[static_cast<std::size_t>(d)];
+            // Level 1 from the isotropic level 0 (a single voxel looks the same from every
+            // side); above, each direction from its own level below.
+            if (level == 0)
+                radiance.bindImage(0, 0, GL_READ_ONLY);
+            else
+                destination.bindImage(0, level - 1, GL_READ_ONLY);
+            destination.bindImage(1, level, GL_WRITE_ONLY);
+            m_directionalProgram.setUniform("uDirection", d);
+            const auto n = static_cast<unsigned>(destination.levelSize(level).x);
+            m_directionalProgram.dispatchInvocations({n, n, n});
+        }
+        glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+}  // namespace svogi

@@ -1,0 +1,90 @@
+#pragma once
+// Stage "mip_filter": the mip levels of the dense radiance volume (DESIGN.md, pipeline step 5).
+// One compute pass per level l -> l + 1 (local size 4^3; a barrier between levels), down to
+// 1x1x1.
+//
+// Rule: each parent texel is the mean of its 2x2x2 children, over the premultiplied RGBA that
+// the radiance texture stores (rgb = outgoing radiance * opacity, a = opacity). Hence:
+//   - the parent's alpha is the children's mean opacity, i.e. the fraction of the parent's
+//     volume they cover;
+//   - the parent's colour (rgb / a) is the opacity-weighted average of the children's colours,
+//     so that empty children, whose colour means nothing, have no weight: a surface that fills
+//     a quarter of its parent keeps its colour and becomes a quarter opaque instead of being
+//     averaged with the black of empty space (which would darken every coarse level);
+//   - a sample is (premultiplied colour, coverage), exactly what front-to-back cone compositing
+//     (C += (1 - A) * c, A += (1 - A) * a) consumes, and what the hardware trilinear filter between
+//     texels and levels keeps consistent (it is linear in premultiplied values too).
+// The sum is taken in fp32 in a fixed order and rounded to fp16 once per level; the CPU reference
+// is core/volume_filter.hpp (downsampleVolume), which the tests compare every level with.
+//
+// Directional levels (anisotropic, Crassin et al. 2011 section 5.2), built when the option is on
+// and the volume has them (DenseVolume::directional), timed as "mip_filter_directional": one
+// pass per level and direction. Why: the isotropic mean dilutes a one-voxel-thick wall to
+// 1/2^l opacity at level l, so the wide cones of diffuse indirect light see walls as nearly
+// transparent, although every ray that crosses a wall is stopped by it. The value for
+// direction +x is what a ray travelling along +x sees crossing the parent: for each of the 4
+// (y, z) columns of its 2x2x2 children, the two children composited front to back, the -x one
+// first, in premultiplied RGBA (c = c_front + (1 - a_front) c_back, a likewise), and the 4
+// columns averaged; likewise for -x, +y, -y, +z, -z. A wall across the direction stays opaque
+// and keeps its front side's colour; a wall along it keeps its coverage at level 1 but is
+// over-estimated above (the column mean forgets where the opacity lies: a one-voxel wall
+// parallel to the ray gives 1/2, 3/8, 0.30, 0.26 at levels 1-4 against a coverage of 2^-l), the
+// price of Crassin et al.'s scheme for keeping walls across the cone opaque. Directional level 1
+// (texture level 0) is built from the isotropic radiance level 0; level k + 1 of direction D
+// from level k of D. The CPU reference is downsampleDirectional (core/volume_filter.hpp).
+//
+// Options (MipFilterOptions): lastLevel (-1: down to 1^3), also the last directional level
+// (volume level numbering); anisotropic (true): build the directional levels.
+//
+// Inputs:  radiance level 0 RGBA16F (image, read), then each level l (image, read);
+//          directional levels k (image, read).
+// Outputs: radiance levels 1 .. last RGBA16F (image, write); directional levels for volume
+//          levels 1 .. last, 6 textures, RGBA16F (image, write).
+
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/platform/shader_program.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+
+namespace svogi {
+
+struct MipFilterOptions {
+    /// Last level to write; -1 for the whole chain down to 1x1x1. Levels beyond it are left as
+    /// they are.
+    int lastLevel = -1;
+    /// Also build the 6 directional (anisotropic) levels when the volume has them; off, cone
+    /// tracing samples the isotropic chain only (volumes must then be allocated without them,
+    /// or the cone tracer would read stale directional levels).
+    bool anisotropic = true;
+
+    nlohmann::json toJson() const;
+};
+
+class MipFilterStage {
+  public:
+    explicit MipFilterStage(const MipFilterOptions& options = {});
+
+    /// Filters volume.radiance (timed as "mip_filter" when timer is not null), then, when
+    /// options().anisotropic and the volume has them, the directional levels (timed as
+    /// "mip_filter_directional").
+    void run(DenseVolume& volume, GpuTimer* timer = nullptr);
+    /// Filters any cubic 3D RGBA16F texture with a full mip chain, from level 0.
+    void run(GlTexture& radiance, GpuTimer* timer = nullptr);
+    /// Builds the 6 directional textures (RGBA16F, half the size of radiance, its levels minus
+    /// one) from radiance level 0.
+    void runDirectional(const GlTexture& radiance, std::array<GlTexture, 6>& directional,
+                        GpuTimer* timer = nullptr);
+
+    const MipFilterOptions& options() const { return m_options; }
+
+  private:
+    MipFilterOptions m_options;
+    ShaderProgram m_program;
+    ShaderProgram m_directionalProgram;
+};
+
+}  // namespace svogi

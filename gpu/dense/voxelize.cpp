@@ -1,0 +1,318 @@
+#include "gpu/dense/voxelize.hpp"
+
+#include "core/conservative_voxelizer.hpp"
+#include "core/cpu_voxelizer.hpp"
+#include "core/error.hpp"
+#include "gpu/platform/draw_state_guard.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace svogi {
+
+namespace {
+
+double mebibytes(std::size_t bytes) {
+    return static_cast<double>(bytes) / 1048576.0;
+}
+
+std::vector<ShaderDefine> stageDefines(bool withEmission) {
+    const std::uint32_t words =
+        withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
+    return {{"SVOGI_VOXEL_ACCUMULATOR_BINDING", std::to_string(VoxelizeStage::kAccumulatorBinding)},
+            {"SVOGI_VOXEL_STATUS_BINDING", std::to_string(VoxelizeStage::kStatusBinding)},
+            {"SVOGI_VOXEL_WORDS", std::to_string(words)},
+            {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
+            {"SVOGI_VOXEL_MAX_FRAGMENTS", std::to_string(kVoxelMaxFragments) + "u"},
+            {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
+            {"SVOGI_VOXEL_NORMAL_SCALE", std::to_string(kVoxelNormalScale)}};
+}
+
+// The layout in the header and the quantisation in core/cpu_voxelizer.hpp must agree.
+static_assert(VoxelizeStage::kWordEmission + 6 == VoxelizeStage::kWordsPerVoxelWithEmission);
+static_assert(VoxelizeStage::kWordNormal + 3 == VoxelizeStage::kWordsPerVoxel);
+static_assert(std::uint64_t{kVoxelMaxFragments} * 2 * kVoxelNormalScale <= 0xFFFFFFFFull);
+
+void checkVolumeTexture(const GlTexture& texture, const char* name, GLenum format, int n) {
+    SVOGI_CHECK(texture, "voxelize: the dense volume has no {} texture", name);
+    SVOGI_CHECK(texture.target() == GL_TEXTURE_3D && texture.format() == format &&
+                    texture.levelSize(0) == glm::ivec3(n),
+                "voxelize: the volume's {} texture is {} {}x{}x{}, not {} {}^3 as its grid", name,
+                formatName(texture.format()), texture.levelSize(0).x, texture.levelSize(0).y,
+                texture.levelSize(0).z, formatName(format), n);
+}
+
+}  // namespace
+
+const char* voxelizeModeName(VoxelizeMode mode) {
+    return mode == VoxelizeMode::Conservative ? "conservative" : "thin";
+}
+
+VoxelizeMode parseVoxelizeMode(const nlohmann::json& value, std::string_view what) {
+    if (value == "thin")
+        return VoxelizeMode::Thin;
+    if (value == "conservative")
+        return VoxelizeMode::Conservative;
+    throw Error(
+        fmt::format("{}: mode must be \"thin\" or \"conservative\", got {}", what, value.dump()));
+}
+
+VoxelizeDraw::VoxelizeDraw(VoxelizeMode mode) : m_mode(mode) {
+    m_framebuffer = GlFramebuffer(GlFramebufferDesc{"voxelize.framebuffer"});
+}
+
+bool VoxelizeDraw::hasHardwareConservativeRaster() {
+    return epoxy_has_gl_extension("GL_NV_conservative_raster");
+}
+
+ShaderProgram VoxelizeDraw::compile(const std::string& label, std::vector<ShaderDefine> defines,
+                                    VoxelizeMode mode) {
+    if (mode == VoxelizeMode::Conservative) {
+        defines.push_back({"SVOGI_VOXELIZE_CONSERVATIVE", "1"});
+        defines.push_back(
+            {"SVOGI_CONSERVATIVE_TOLERANCE", fmt::format("{:.9e}", kConservativeTieBracket)});
+    }
+    return ShaderProgram::fromFiles(
+        label, {"voxelize.vert.glsl", "voxelize.geom.glsl", "voxelize.frag.glsl"},
+        std::move(defines));
+}
+
+void VoxelizeDraw::checkResolution(int resolution, std::string_view stage) {
+    const int n = resolution;
+    SVOGI_CHECK(n >= 2 && std::has_single_bit(static_cast<unsigned>(n)),
+                "{}: resolution {} is not a power of two (2, 4, ..., 1024)", stage, n);
+    GLint viewport[2] = {0, 0}, fbWidth = 0, fbHeight = 0;
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &fbWidth);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &fbHeight);
+    const int maxProjection = std::min({viewport[0], viewport[1], fbWidth, fbHeight});
+    SVOGI_CHECK(n <= maxProjection,
+                "{}: resolution {} exceeds this device's largest {}x{} projection "
+                "(GL_MAX_VIEWPORT_DIMS, GL_MAX_FRAMEBUFFER_WIDTH/HEIGHT)",
+                stage, n, maxProjection, maxProjection);
+}
+
+void VoxelizeDraw::draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
+                        double emissionUnit) {
+    const int n = grid.resolution();
+    if (m_framebufferSize != n) {
+        glNamedFramebufferParameteri(m_framebuffer.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, n);
+        glNamedFramebufferParameteri(m_framebuffer.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, n);
+        m_framebufferSize = n;
+    }
+    const DrawStateGuard guard;
+    // Every triangle, both windings, no depth test: all fragments land somewhere.
+    setVoxelizationDrawState(m_framebuffer.id(), n);
+    const FloatGridTransform transform = floatGridTransform(grid);
+    program.setUniform("u_gridOrigin", transform.origin);
+    program.setUniform("u_inverseVoxelSize", transform.inverseVoxelSize);
+    program.setUniform("u_resolution", n);
+    if (emissionUnit > 0.0)
+        program.setUniform("u_emissionScale", static_cast<float>(1.0 / emissionUnit));
+    // Untested path (llvmpipe lacks the extension): the rasterizer dilates instead of the
+    // geometry shader; the fragment shader's triangle-box test is the same.
+    const bool hardware = m_mode == VoxelizeMode::Conservative && hasHardwareConservativeRaster();
+    if (m_mode == VoxelizeMode::Conservative)
+        program.setUniform("u_hardwareConservative", hardware ? 1 : 0);
+    if (hardware)
+        glEnable(GL_CONSERVATIVE_RASTERIZATION_NV);
+    program.use();
+    scene.draw();
+    if (hardware)
+        glDisable(GL_CONSERVATIVE_RASTERIZATION_NV);
+}
+
+nlohmann::json VoxelizeOptions::toJson() const {
+    nlohmann::json json = {{"memory_budget_bytes", memoryBudgetBytes}};
+    // The default mode is left out, so that thin runs write what they wrote before modes.
+    if (mode != VoxelizeMode::Thin)
+        json["mode"] = voxelizeModeName(mode);
+    if (slabDepth > 0)
+        json["slab_depth"] = slabDepth;
+    return json;
+}
+
+VoxelizeOptions VoxelizeOptions::fromJson(const nlohmann::json& json) {
+    SVOGI_CHECK(json.is_object(), "voxelize options: expected a JSON object, got {}", json.dump());
+    VoxelizeOptions options;
+    for (const auto& [key, value] : json.items()) {
+        if (key == "memory_budget_bytes") {
+            SVOGI_CHECK(value.is_number_unsigned() ||
+                            (value.is_number_integer() && value.get<std::int64_t>() >= 0),
+                        "voxelize options: memory_budget_bytes must be a byte count, got {}",
+                        value.dump());
+            options.memoryBudgetBytes = value.get<std::size_t>();
+        } else if (key == "mode") {
+            options.mode = parseVoxelizeMode(value, "voxelize options");
+        } else if (key == "slab_depth") {
+            SVOGI_CHECK(value.is_number_integer() && value.get<std::int64_t>() >= 0 &&
+                            value.get<std::int64_t>() <= 65536,
+                        "voxelize options: slab_depth must be a slice count, got {}", value.dump());
+            options.slabDepth = value.get<int>();
+        } else {
+            throw Error(fmt::format("voxelize options: unknown key '{}'", key));
+        }
+    }
+    return options;
+}
+
+VoxelizeStage::VoxelizeStage(const VoxelizeOptions& options)
+    : m_options(options), m_drawPass(options.mode) {
+    for (int e = 0; e < 2; ++e) {
+        const bool withEmission = e == 1;
+        const std::string suffix =
+            std::string(withEmission ? " (emission)" : "") +
+            (options.mode == VoxelizeMode::Conservative ? " (conservative)" : "");
+        m_draw[e] =
+            VoxelizeDraw::compile("voxelize" + suffix, stageDefines(withEmission), options.mode);
+        m_resolve[e] =
+            ShaderProgram::fromFiles("voxelize_resolve" + suffix, {"voxelize_resolve.comp.glsl"},
+                                     stageDefines(withEmission));
+    }
+    m_status = GlBuffer(GlBufferDesc{"voxelize.status", sizeof(std::uint32_t), 0});
+}
+
+std::size_t VoxelizeStage::accumulatorBytes(int resolution, bool withEmission, int slabDepth) {
+    const auto n = static_cast<std::size_t>(resolution);
+    const auto depth = static_cast<std::size_t>(std::clamp(slabDepth, 1, resolution));
+    return n * n * depth * (withEmission ? kWordsPerVoxelWithEmission : kWordsPerVoxel) *
+           sizeof(std::uint32_t);
+}
+
+namespace {
+std::size_t maxStorageBlockBytes() {
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    return static_cast<std::size_t>(maxBlock);
+}
+}  // namespace
+
+int VoxelizeStage::slabDepth(int resolution, bool withEmission) const {
+    const int n = resolution;
+    if (m_options.slabDepth > 0)
+        return std::min(m_options.slabDepth, n);
+    // 32-bit word indices into the buffer bound the slab too.
+    const std::size_t limit = std::min({maxStorageBlockBytes(), m_options.memoryBudgetBytes,
+                                        std::size_t{0xFFFFFFFFull} * sizeof(std::uint32_t)});
+    int depth = n;
+    while (depth > 1 && accumulatorBytes(n, withEmission, depth) > limit)
+        depth /= 2;
+    return depth;
+}
+
+void VoxelizeStage::checkSettings(int resolution, bool withEmission) const {
+    const int n = resolution;
+    VoxelizeDraw::checkResolution(n, "voxelize");
+    GLint max3d = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    SVOGI_CHECK(n <= max3d, "voxelize: resolution {} exceeds this device's 3D texture limit {}", n,
+                max3d);
+    SVOGI_CHECK(m_options.slabDepth >= 0 &&
+                    (m_options.slabDepth == 0 ||
+                     std::has_single_bit(static_cast<unsigned>(m_options.slabDepth))),
+                "voxelize: slab_depth {} is not a power of two (0 chooses one)",
+                m_options.slabDepth);
+    const int depth = slabDepth(n, withEmission);
+    const std::size_t need = accumulatorBytes(n, withEmission, depth);
+    const std::size_t maxBlock = maxStorageBlockBytes();
+    SVOGI_CHECK(need <= maxBlock,
+                "voxelize: accumulation buffer for {} z-slice(s) of {}^3{} needs {:.0f} MiB, over "
+                "this device's {:.0f} MiB shader storage block limit "
+                "(GL_MAX_SHADER_STORAGE_BLOCK_SIZE)",
+                depth, n, withEmission ? " with emission" : "", mebibytes(need),
+                mebibytes(maxBlock));
+    SVOGI_CHECK(need / sizeof(std::uint32_t) <= 0xFFFFFFFFull,
+                "voxelize: accumulation buffer for {}^3 has more words than 32-bit indices reach",
+                n);
+    SVOGI_CHECK(need <= m_options.memoryBudgetBytes,
+                "voxelize: accumulation buffer for {} z-slice(s) of {}^3{} needs {:.1f} MiB, over "
+                "the memory budget of {:.1f} MiB (memory_budget_bytes)",
+                depth, n, withEmission ? " with emission" : "", mebibytes(need),
+                mebibytes(m_options.memoryBudgetBytes));
+}
+
+void VoxelizeStage::releaseAccumulator() {
+    m_accumulator = GlBuffer();
+    m_wordsPerVoxel = 0;
+}
+
+void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer) {
+    const int n = volume.grid.resolution();
+    const bool withEmission = scene.hasEmissiveMaterial();
+    checkSettings(n, withEmission);
+    checkVolumeTexture(volume.albedo, "albedo", GL_RGBA8, n);
+    checkVolumeTexture(volume.normal, "normal", GL_RGBA16F, n);
+    SVOGI_CHECK(!withEmission || volume.emission,
+                "voxelize: the scene has emissive materials but the dense volume has no emission "
+                "texture (allocate it with emission)");
+    if (volume.emission)
+        checkVolumeTexture(volume.emission, "emission", GL_RGBA16F, n);
+
+    m_emissionUnit = withEmission ? voxelEmissionUnit(scene.maxEmission()) : 0.0;
+    m_wordsPerVoxel = withEmission ? kWordsPerVoxelWithEmission : kWordsPerVoxel;
+    const int depth = slabDepth(n, withEmission);
+    const std::size_t bytes = accumulatorBytes(n, withEmission, depth);
+    if (m_accumulator.size() != bytes)
+        m_accumulator = GlBuffer(GlBufferDesc{"voxelize.accumulator", bytes, 0});
+    const int variant = withEmission ? 1 : 0;
+    ShaderProgram& draw = m_draw[variant];
+    ShaderProgram& resolve = m_resolve[variant];
+    m_status.clearToZero();
+
+    for (int z0 = 0; z0 < n; z0 += depth) {
+        {
+            std::optional<GpuTimer::Scope> scope;
+            if (timer != nullptr)
+                scope.emplace(*timer, "voxelize");
+            m_accumulator.clearToZero();
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            draw.setUniform("u_slabZ0", z0);
+            draw.setUniform("u_slabDepth", depth);
+            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit);
+            // The resolve reads the sums; the next slab's clear overwrites them.
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        }
+        {
+            std::optional<GpuTimer::Scope> scope;
+            if (timer != nullptr)
+                scope.emplace(*timer, "voxelize_resolve");
+            resolve.setUniform("u_resolution", n);
+            resolve.setUniform("u_slabZ0", z0);
+            resolve.setUniform("u_slabDepth", depth);
+            if (withEmission)
+                resolve.setUniform("u_emissionUnit", static_cast<float>(m_emissionUnit));
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
+            volume.albedo.bindImage(0, 0, GL_WRITE_ONLY);
+            volume.normal.bindImage(1, 0, GL_WRITE_ONLY);
+            if (withEmission)
+                volume.emission.bindImage(2, 0, GL_WRITE_ONLY);
+            resolve.dispatchInvocations(glm::uvec3(
+                static_cast<unsigned>(n), static_cast<unsigned>(n), static_cast<unsigned>(depth)));
+            glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                            GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
+                            GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+    }
+    // A volume with an emission texture for a scene without emission: no stale values.
+    if (!withEmission && volume.emission)
+        volume.emission.clear(0, GL_RGBA, GL_FLOAT);
+
+    // Each triangle adds at most one fragment to a voxel, so only scenes with more triangles
+    // than a voxel's sums hold can overflow; only they pay for the read-back.
+    if (scene.triangleCount() > kVoxelMaxFragments) {
+        const std::uint32_t overflowed = m_status.downloadValues<std::uint32_t>().at(0);
+        SVOGI_CHECK(overflowed == 0,
+                    "voxelize: {} voxels received more than {} fragments, beyond their 32-bit "
+                    "sums; use a finer grid",
+                    overflowed, kVoxelMaxFragments);
+    }
+}
+
+}  // namespace svogi

@@ -1,0 +1,181 @@
+#include "gpu/frame/cone_trace.hpp"
+
+#include "core/error.hpp"
+
+#include "shaders/shared/light_types.h"
+#include "shaders/shared/octree_types.h"
+
+#include <glm/gtc/constants.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace svogi {
+
+namespace {
+
+constexpr std::array<const char*, 7> kModeNames = {"gi", "direct", "indirect", "specular",
+                                                   "ao", "phong",  "voxels"};
+
+float radians(float degrees) {
+    return degrees * glm::pi<float>() / 180.0f;
+}
+
+}  // namespace
+
+const char* toString(ConeTraceMode mode) {
+    return kModeNames[static_cast<std::size_t>(mode)];
+}
+
+ConeTraceMode parseConeTraceMode(const std::string& name) {
+    for (std::size_t i = 0; i < kModeNames.size(); ++i)
+        if (name == kModeNames[i])
+            return static_cast<ConeTraceMode>(i);
+    throw Error(fmt::format(
+        "unknown mode '{}' (expected gi, direct, indirect, specular, ao, phong or voxels)", name));
+}
+
+void ConeTraceOptions::validate() const {
+    SVOGI_CHECK(diffuseCones >= 1 && diffuseCones <= 64,
+                "cones = {}: the number of diffuse cones must be between 1 and 64", diffuseCones);
+    SVOGI_CHECK(diffuseApertureDeg > 0.0f && diffuseApertureDeg < 180.0f,
+                "cone aperture {} deg must be in (0, 180)", diffuseApertureDeg);
+    SVOGI_CHECK(diffuseTiltDeg >= 0.0f && diffuseTiltDeg < 90.0f,
+                "cone tilt {} deg must be in [0, 90)", diffuseTiltDeg);
+    SVOGI_CHECK(coneOffsetVoxels >= 0.0f, "cone offset {} voxels is negative", coneOffsetVoxels);
+    SVOGI_CHECK(maxDistance > 0.0f, "cone max distance {} must be positive", maxDistance);
+    SVOGI_CHECK(aoDistance > 0.0f, "AO distance {} must be positive", aoDistance);
+    SVOGI_CHECK(stepFactor > 0.0f && stepFactor <= 1.0f, "cone step factor {} must be in (0, 1]",
+                stepFactor);
+    SVOGI_CHECK(minShadowApertureDeg > 0.0f && minShadowApertureDeg < 180.0f,
+                "minimum shadow aperture {} deg must be in (0, 180)", minShadowApertureDeg);
+    SVOGI_CHECK(minSpecularApertureDeg > 0.0f && minSpecularApertureDeg < 180.0f,
+                "minimum specular aperture {} deg must be in (0, 180)", minSpecularApertureDeg);
+    SVOGI_CHECK(voxelLevel >= 0, "voxel level {} is negative", voxelLevel);
+}
+
+nlohmann::json ConeTraceOptions::toJson() const {
+    return {{"mode", toString(mode)},
+            {"diffuse_cones", diffuseCones},
+            {"diffuse_aperture_deg", diffuseApertureDeg},
+            {"diffuse_tilt_deg", diffuseTiltDeg},
+            {"cone_offset_voxels", coneOffsetVoxels},
+            {"max_distance", maxDistance},
+            {"ao_distance", aoDistance},
+            {"step_factor", stepFactor},
+            {"min_shadow_aperture_deg", minShadowApertureDeg},
+            {"min_specular_aperture_deg", minSpecularApertureDeg},
+            {"voxel_level", voxelLevel},
+            {"specular", specular},
+            {"emission", emission},
+            {"background", {background.x, background.y, background.z}}};
+}
+
+ConeTraceStage::ConeTraceStage(int width, int height)
+    : m_output(GlTextureDesc{.label = "cone_trace.output",
+                             .target = GL_TEXTURE_2D,
+                             .format = GL_RGBA32F,
+                             .width = width,
+                             .height = height,
+                             .minFilter = GL_NEAREST,
+                             .magFilter = GL_NEAREST}),
+      m_denseProgram(ShaderProgram::fromFiles("cone_trace.dense", {"cone_trace.comp.glsl"},
+                                              {{"SVOGI_VOLUME_DENSE", "1"}})),
+      m_octreeProgram(ShaderProgram::fromFiles("cone_trace.octree", {"cone_trace.comp.glsl"},
+                                               {{"SVOGI_VOLUME_OCTREE", "1"}})) {}
+
+void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
+                               const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
+                               const GlBuffer& lights, int lightCount,
+                               const CameraMatrices& camera) {
+    options.validate();
+    SVOGI_CHECK(options.voxelLevel < levels,
+                "voxel level {} does not exist: the volume has levels 0 to {}", options.voxelLevel,
+                levels - 1);
+    const auto h = static_cast<float>(grid.voxelSize());
+    const auto extent = static_cast<float>(grid.extent());
+    p.setUniform("uInverseViewProjection", camera.inverseViewProjection);
+    p.setUniform("uCameraPosition", camera.position);
+    p.setUniform("uVolumeOrigin", glm::vec3(grid.origin()));
+    p.setUniform("uVolumeExtent", extent);
+    p.setUniform("uVolumeVoxelSize", h);
+    p.setUniform("uVolumeMaxLevel", static_cast<float>(levels - 1));
+    p.setUniform("uStepFactor", options.stepFactor);
+    p.setUniform("uMode", static_cast<int>(options.mode));
+    p.setUniform("uLightCount", lightCount);
+    p.setUniform("uDiffuseConeCount", options.diffuseCones);
+    p.setUniform("uDiffuseAperture", radians(options.diffuseApertureDeg));
+    p.setUniform("uDiffuseTilt", radians(options.diffuseTiltDeg));
+    p.setUniform("uConeOffset", options.coneOffsetVoxels * h);
+    p.setUniform("uMaxDistance", options.maxDistance * extent);
+    p.setUniform("uAoDistance", options.aoDistance * extent);
+    p.setUniform("uMinShadowAperture", radians(options.minShadowApertureDeg));
+    p.setUniform("uMinSpecularAperture", radians(options.minSpecularApertureDeg));
+    p.setUniform("uSpecularEnabled", options.specular ? 1 : 0);
+    p.setUniform("uEmissionEnabled", options.emission ? 1 : 0);
+    p.setUniform("uVoxelLevel", options.voxelLevel);
+    p.setUniform("uBackground", options.background);
+    if (lightCount > 0)
+        lights.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LIGHT_BINDING);
+    gbuffer.position().bindUnit(11);
+    gbuffer.normal().bindUnit(12);
+    gbuffer.baseColor().bindUnit(13);
+    gbuffer.emission().bindUnit(14);
+}
+
+void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffer) {
+    m_output.bindImage(0, 0, GL_WRITE_ONLY);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    p.dispatchInvocations(glm::uvec3(static_cast<unsigned>(gbuffer.width()),
+                                     static_cast<unsigned>(gbuffer.height()), 1u));
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
+                         const DenseVolume& volume, const GlBuffer& lights, int lightCount,
+                         const CameraMatrices& camera, GpuTimer* timer) {
+    ShaderProgram& p = m_denseProgram;
+    setCommon(p, options, gbuffer, volume.grid, volume.levels(), lights, lightCount, camera);
+    GpuTimer::Scope scope(timer, "cone_trace");
+    volume.radiance.bindUnit(10);
+    // The directional levels on units 15-20 (+x, -x, +y, -y, +z, -z), when the volume has them.
+    p.setUniform("uVolumeAnisotropic", volume.anisotropic() ? 1 : 0);
+    if (volume.anisotropic())
+        for (std::size_t d = 0; d < volume.directional.size(); ++d)
+            volume.directional[d].bindUnit(15 + static_cast<GLuint>(d));
+    dispatch(p, gbuffer);
+}
+
+void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
+                         const OctreeVolume& volume, const GlBuffer& lights, int lightCount,
+                         const CameraMatrices& camera, GpuTimer* timer) {
+    const OctreeFilterStage& bricks = volume.bricks();
+    // Phong reads no voxel, and a Phong-only render skips the octree's stages: an octree not
+    // built yet is fine then (nothing is bound for it), and an error in every other mode.
+    const bool built = volume.levelCount() > 0 && bricks.bricksPerAxis() > 0;
+    SVOGI_CHECK(built || options.mode == ConeTraceMode::Phong,
+                "cone tracing needs a built and filtered octree (levels {}, bricks per axis {})",
+                volume.levelCount(), bricks.bricksPerAxis());
+    ShaderProgram& p = m_octreeProgram;
+    setCommon(p, options, gbuffer, volume.grid(), std::max(volume.levelCount(), 1), lights,
+              lightCount, camera);
+    GpuTimer::Scope scope(timer, "cone_trace");
+    p.setUniform("uOctreeLevelCount", volume.levelCount());
+    p.setUniform("uBrickPoolBricks", bricks.bricksPerAxis());
+    // The directional bricks on unit 15, when the octree has them.
+    const bool anisotropic = built && bricks.directionalBricksPerAxis() > 0;
+    p.setUniform("uOctreeAnisotropic", anisotropic ? 1 : 0);
+    p.setUniform("uOctreeInteriorNodes", bricks.interiorNodes());
+    p.setUniform("uDirectionalBricks", std::max(bricks.directionalBricksPerAxis(), 1u));
+    if (built) {
+        volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+        bricks.brickPool().bindUnit(10);
+        if (anisotropic)
+            bricks.directionalPool().bindUnit(15);
+    }
+    dispatch(p, gbuffer);
+}
+
+}  // namespace svogi

@@ -1,0 +1,104 @@
+#pragma once
+// Stage "cone_trace": deferred shading of every G-buffer pixel by voxel cone tracing
+// (Crassin et al. 2011), over any volume that implements the sampling interface of
+// shaders/include/cone_tracing.glsl: the dense volume (one program compiled with
+// SVOGI_VOLUME_DENSE) and the sparse voxel octree (another, with SVOGI_VOLUME_OCTREE: isotropic
+// bricks, shaders/include/octree_volume_sampling.glsl).
+//
+// Per pixel (shaders/cone_trace.comp.glsl):
+// - direct light from each light, times a soft-shadow cone towards it whose full aperture is
+//   2 asin(radius / distance) (at least minShadowApertureDeg), so a larger or nearer sphere
+//   light gives a softer shadow; Lambert plus, when a material is glossy, a normalised
+//   Blinn-Phong lobe with Schlick Fresnel;
+// - indirect diffuse from `diffuseCones` cones of full aperture diffuseApertureDeg: one along
+//   the normal and the others tilted by diffuseTiltDeg at even azimuths, weighted by the
+//   cosine of their tilt and normalised (a cosine-weighted quadrature of the hemisphere: a
+//   uniform incident radiance L gives irradiance exactly pi L); outgoing = albedo * sum(w L);
+// - ambient occlusion from the same cones: 1 - sum(w occlusion), each sample's opacity
+//   weighted by 1 / (1 + t / aoDistance);
+// - glossy specular from one cone along the reflected view direction, aperture
+//   max(minSpecularApertureDeg, pi/2 roughness^2), times Schlick Fresnel;
+// - emission from the material.
+// Each cone sample sits at mip level log2(d / h), d = max(h, 2 t tan(aperture / 2)); cones
+// start at coneOffset voxels along the normal (against self-sampling) and stop at
+// maxDistance (a fraction of the volume's extent) or when opaque.
+//
+// Inputs:  G-buffer (position, normal, base colour, emission); the volume's premultiplied
+//          radiance (the dense mip chain, or the octree's node pool and brick pool); the light
+//          buffer (GpuLight, shaders/shared/light_types.h); the camera.
+// Outputs: RGBA32F image of linear radiance, width x height.
+
+#include "gpu/frame/camera_matrices.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gbuffer.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/octree/octree_volume.hpp"
+#include "gpu/platform/shader_program.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace svogi {
+
+/// What the cone tracer writes: the full solution or one of its terms, or the comparison views
+/// (local Phong without voxels: seed figure 11; the voxels themselves: seed figure 12).
+enum class ConeTraceMode { Gi, Direct, Indirect, Specular, Ao, Phong, Voxels };
+const char* toString(ConeTraceMode mode);
+/// "gi", "direct", ...; throws svogi::Error for an unknown name.
+ConeTraceMode parseConeTraceMode(const std::string& name);
+
+struct ConeTraceOptions {
+    ConeTraceMode mode = ConeTraceMode::Gi;
+    int diffuseCones = 6;               ///< count, >= 1
+    float diffuseApertureDeg = 60.0f;   ///< full cone angle, degrees
+    float diffuseTiltDeg = 60.0f;       ///< angle of the outer cones from the normal
+    float coneOffsetVoxels = 1.5f;      ///< start offset along the normal, finest voxels
+    float maxDistance = 1.0f;           ///< fraction of the volume's extent
+    float aoDistance = 0.15f;           ///< fraction of the volume's extent
+    float stepFactor = 0.5f;            ///< sample spacing in footprint diameters
+    float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
+    float minSpecularApertureDeg = 2.0f;
+    int voxelLevel = 0;          ///< mip level shown by mode voxels
+    bool specular = true;        ///< the specular cone (skipped when no glossy material)
+    bool emission = true;        ///< material emission (skipped when none is emissive)
+    glm::vec3 background{0.0f};  ///< radiance where no surface is seen
+
+    /// Throws svogi::Error naming the option for a value out of range.
+    void validate() const;
+    nlohmann::json toJson() const;
+};
+
+class ConeTraceStage {
+  public:
+    ConeTraceStage(int width, int height);
+
+    /// Shades the G-buffer with the dense volume. `lights` holds lightCount GpuLight records.
+    void run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
+             const DenseVolume& volume, const GlBuffer& lights, int lightCount,
+             const CameraMatrices& camera, GpuTimer* timer = nullptr);
+    /// Shades the G-buffer with the octree (its node pool and brick pool, after filter());
+    /// mip level m is octree level levelCount() - 1 - m, and the voxel view shows node values.
+    void run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
+             const OctreeVolume& volume, const GlBuffer& lights, int lightCount,
+             const CameraMatrices& camera, GpuTimer* timer = nullptr);
+
+    /// The shaded image (RGBA32F).
+    const GlTexture& output() const { return m_output; }
+
+  private:
+    /// Sets the uniforms both programs share (options, camera, grid of `grid` with `levels`
+    /// mip levels) and binds the lights and the G-buffer.
+    static void setCommon(ShaderProgram& program, const ConeTraceOptions& options,
+                          const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
+                          const GlBuffer& lights, int lightCount, const CameraMatrices& camera);
+    /// Dispatches one invocation per pixel, with the barriers around it.
+    void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer);
+
+    GlTexture m_output;
+    ShaderProgram m_denseProgram;
+    ShaderProgram m_octreeProgram;
+};
+
+}  // namespace svogi

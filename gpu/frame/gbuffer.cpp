@@ -1,0 +1,62 @@
+#include "gpu/frame/gbuffer.hpp"
+
+#include "core/error.hpp"
+
+namespace svogi {
+
+namespace {
+
+GlTexture makeTarget(const std::string& label, GLenum format, int w, int h) {
+    return GlTexture(GlTextureDesc{.label = label,
+                                   .target = GL_TEXTURE_2D,
+                                   .format = format,
+                                   .width = w,
+                                   .height = h,
+                                   .minFilter = GL_NEAREST,
+                                   .magFilter = GL_NEAREST});
+}
+
+}  // namespace
+
+GBufferStage::GBufferStage(int width, int height)
+    : m_width(width),
+      m_height(height),
+      m_position(makeTarget("gbuffer.position", GL_RGBA32F, width, height)),
+      m_normal(makeTarget("gbuffer.normal", GL_RGBA16F, width, height)),
+      m_baseColor(makeTarget("gbuffer.base_color", GL_RGBA16F, width, height)),
+      m_emission(makeTarget("gbuffer.emission", GL_RGBA16F, width, height)),
+      m_depth(makeTarget("gbuffer.depth", GL_DEPTH_COMPONENT32F, width, height)),
+      m_framebuffer(GlFramebufferDesc{"gbuffer.framebuffer"}),
+      m_program(ShaderProgram::fromFiles("gbuffer", {"gbuffer.vert.glsl", "gbuffer.frag.glsl"})) {
+    SVOGI_CHECK(width > 0 && height > 0, "G-buffer size {}x{} is not positive", width, height);
+    m_framebuffer.attachColor(0, m_position);
+    m_framebuffer.attachColor(1, m_normal);
+    m_framebuffer.attachColor(2, m_baseColor);
+    m_framebuffer.attachColor(3, m_emission);
+    m_framebuffer.attachDepth(m_depth);
+    m_framebuffer.checkComplete();
+}
+
+void GBufferStage::run(const GpuScene& scene, const CameraMatrices& camera, GpuTimer* timer) {
+    GpuTimer::Scope scope(timer, "gbuffer");
+    m_framebuffer.bind();
+    for (int i = 0; i < 4; ++i)
+        m_framebuffer.clearColor(i, glm::vec4(0.0f));
+    m_framebuffer.clearDepth(1.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    m_program.setUniform("uViewProjection", camera.viewProjection);
+    m_program.use();
+    scene.draw();
+    glDisable(GL_DEPTH_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+std::size_t GBufferStage::bytes() const {
+    return m_position.bytes() + m_normal.bytes() + m_baseColor.bytes() + m_emission.bytes() +
+           m_depth.bytes();
+}
+
+}  // namespace svogi

@@ -1,0 +1,210 @@
+#include "gpu/frame/gpu_scene.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace svogi {
+
+namespace {
+
+// Bilinear resampling of an RGBA8 texture to w x h (in the encoded domain: good enough for
+// albedo lookups and done once at load).
+std::vector<std::uint8_t> resample(const Texture& t, int w, int h) {
+    if (t.width == w && t.height == h)
+        return t.rgba8;
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float sx = (static_cast<float>(x) + 0.5f) * static_cast<float>(t.width) /
+                                 static_cast<float>(w) -
+                             0.5f;
+            const float sy = (static_cast<float>(y) + 0.5f) * static_cast<float>(t.height) /
+                                 static_cast<float>(h) -
+                             0.5f;
+            const int x0 = std::clamp(static_cast<int>(std::floor(sx)), 0, t.width - 1);
+            const int y0 = std::clamp(static_cast<int>(std::floor(sy)), 0, t.height - 1);
+            const int x1 = std::min(x0 + 1, t.width - 1), y1 = std::min(y0 + 1, t.height - 1);
+            const float fx = std::clamp(sx - static_cast<float>(x0), 0.0f, 1.0f);
+            const float fy = std::clamp(sy - static_cast<float>(y0), 0.0f, 1.0f);
+            auto texel = [&](int tx, int ty, int c) {
+                return static_cast<float>(
+                    t.rgba8[(static_cast<std::size_t>(ty) * static_cast<std::size_t>(t.width) +
+                             static_cast<std::size_t>(tx)) *
+                                4 +
+                            static_cast<std::size_t>(c)]);
+            };
+            for (int c = 0; c < 4; ++c) {
+                const float v = (1 - fy) * ((1 - fx) * texel(x0, y0, c) + fx * texel(x1, y0, c)) +
+                                fy * ((1 - fx) * texel(x0, y1, c) + fx * texel(x1, y1, c));
+                out[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                     static_cast<std::size_t>(x)) *
+                        4 +
+                    static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(v));
+            }
+        }
+    return out;
+}
+
+template <typename T>
+GlBuffer makeBuffer(const std::string& label, const std::vector<T>& values) {
+    return GlBuffer::fromValues(label, std::span<const T>(values), 0);
+}
+
+}  // namespace
+
+std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
+    std::vector<GpuMaterial> out;
+    for (const Material& m : scene.materials)
+        out.push_back(
+            GpuMaterial{.baseColor = m.baseColorFactor,
+                        .emission = glm::vec4(m.emission(), m.isLightSurface ? 0.0f : 1.0f),
+                        .roughness = m.roughness,
+                        .metallic = m.metallic,
+                        .alphaCutoff = m.alphaCutoff,
+                        .baseColorLayer = m.baseColorTexture,
+                        .alphaMode = static_cast<std::uint32_t>(m.alphaMode),
+                        .doubleSided = m.doubleSided ? 1u : 0u,
+                        .pad0 = 0,
+                        .pad1 = 0});
+    return out;
+}
+
+GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
+    scene.validate();
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;
+    std::vector<std::uint32_t> materialIds, indices;
+    positions.reserve(scene.vertexCount());
+    for (const Mesh& mesh : scene.meshes) {
+        const auto base = static_cast<std::uint32_t>(positions.size());
+        Mesh withNormals;
+        const Mesh* m = &mesh;
+        if (mesh.normals.empty()) {
+            withNormals = mesh;
+            computeVertexNormals(withNormals);
+            m = &withNormals;
+        }
+        positions.insert(positions.end(), m->positions.begin(), m->positions.end());
+        normals.insert(normals.end(), m->normals.begin(), m->normals.end());
+        if (m->uvs.empty())
+            uvs.insert(uvs.end(), m->positions.size(), glm::vec2(0.0f));
+        else
+            uvs.insert(uvs.end(), m->uvs.begin(), m->uvs.end());
+        materialIds.insert(materialIds.end(), m->positions.size(), m->material);
+        for (std::uint32_t i : m->indices)
+            indices.push_back(base + i);
+        m_meshFirstIndex.push_back(static_cast<std::uint32_t>(indices.size()));
+    }
+    SVOGI_CHECK(positions.size() < (1ull << 32), "scene has too many vertices ({})",
+                positions.size());
+    m_positions = makeBuffer("scene.positions", positions);
+    m_normals = makeBuffer("scene.normals", normals);
+    m_uvs = makeBuffer("scene.uvs", uvs);
+    m_materialIds = makeBuffer("scene.material_ids", materialIds);
+    m_indices = makeBuffer("scene.indices", indices);
+    m_indexCount = static_cast<std::uint32_t>(indices.size());
+
+    m_vertexArray = GlVertexArray(GlVertexArrayDesc{"scene.vertex_array"});
+    const GLuint vao = m_vertexArray.id();
+    const struct {
+        const GlBuffer* buffer;
+        GLint components;
+        GLsizei stride;
+    } attributes[] = {{&m_positions, 3, sizeof(glm::vec3)},
+                      {&m_normals, 3, sizeof(glm::vec3)},
+                      {&m_uvs, 2, sizeof(glm::vec2)}};
+    for (GLuint i = 0; i < 3; ++i) {
+        glVertexArrayVertexBuffer(vao, i, attributes[i].buffer->id(), 0, attributes[i].stride);
+        glVertexArrayAttribFormat(vao, i, attributes[i].components, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(vao, i, i);
+        glEnableVertexArrayAttrib(vao, i);
+    }
+    glVertexArrayVertexBuffer(vao, 3, m_materialIds.id(), 0, sizeof(std::uint32_t));
+    glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, 0);
+    glVertexArrayAttribBinding(vao, 3, 3);
+    glEnableVertexArrayAttrib(vao, 3);
+    glVertexArrayElementBuffer(vao, m_indices.id());
+
+    // One array layer per texture, all at the largest size present (capped).
+    int w = 1, h = 1;
+    for (const Texture& t : scene.textures) {
+        w = std::max(w, std::min(t.width, options.maxTextureSize));
+        h = std::max(h, std::min(t.height, options.maxTextureSize));
+    }
+    const int layers = std::max<int>(1, static_cast<int>(scene.textures.size()));
+    m_baseColors = GlTexture(GlTextureDesc{.label = "scene.base_color_textures",
+                                           .target = GL_TEXTURE_2D_ARRAY,
+                                           .format = GL_SRGB8_ALPHA8,
+                                           .width = w,
+                                           .height = h,
+                                           .depth = layers,
+                                           .levels = 0,
+                                           .wrap = GL_REPEAT});
+    if (scene.textures.empty()) {
+        const std::uint8_t white[4] = {255, 255, 255, 255};
+        m_baseColors.clear(0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    } else {
+        for (std::size_t i = 0; i < scene.textures.size(); ++i) {
+            const std::vector<std::uint8_t> texels = resample(scene.textures[i], w, h);
+            m_baseColors.uploadRegion(std::as_bytes(std::span(texels)), GL_RGBA, GL_UNSIGNED_BYTE,
+                                      0, glm::ivec3(0, 0, static_cast<int>(i)),
+                                      glm::ivec3(w, h, 1));
+        }
+    }
+    m_baseColors.generateMipmaps();
+    updateMaterials(scene);
+}
+
+void GpuScene::updateMaterials(const Scene& scene) {
+    const std::vector<GpuMaterial> materials = toGpuMaterials(scene);
+    if (!m_materials || m_materials.size() != materials.size() * sizeof(GpuMaterial))
+        m_materials =
+            GlBuffer::fromValues("scene.materials", std::span<const GpuMaterial>(materials));
+    else
+        m_materials.uploadValues(std::span<const GpuMaterial>(materials));
+    m_maxEmission = 0.0f;
+    m_hasGlossy = false;
+    for (const Material& m : scene.materials) {
+        const glm::vec3 e = m.voxelEmission();
+        m_maxEmission = std::max({m_maxEmission, e.x, e.y, e.z});
+        m_hasGlossy = m_hasGlossy || m.roughness < 1.0f || m.metallic > 0.0f;
+    }
+}
+
+void GpuScene::bindMaterials() const {
+    m_materials.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_MATERIAL_BINDING);
+    m_baseColors.bindUnit(SVOGI_BASE_COLOR_UNIT);
+}
+
+void GpuScene::draw() const {
+    bindMaterials();
+    m_vertexArray.bind();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m_indexCount), GL_UNSIGNED_INT, nullptr);
+}
+
+std::uint32_t GpuScene::meshTriangleCount(std::size_t mesh) const {
+    SVOGI_CHECK(mesh < meshCount(), "GpuScene: mesh {} out of range (the scene has {} meshes)",
+                mesh, meshCount());
+    return (m_meshFirstIndex[mesh + 1] - m_meshFirstIndex[mesh]) / 3;
+}
+
+void GpuScene::drawMesh(std::size_t mesh) const {
+    SVOGI_CHECK(mesh < meshCount(), "GpuScene: mesh {} out of range (the scene has {} meshes)",
+                mesh, meshCount());
+    bindMaterials();
+    m_vertexArray.bind();
+    const std::uint32_t first = m_meshFirstIndex[mesh];
+    const std::uint32_t count = m_meshFirstIndex[mesh + 1] - first;
+    // The offset into the bound element buffer, in bytes, passed as a pointer (GL's API).
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::uintptr_t{first} * sizeof(std::uint32_t)));
+}
+
+std::size_t GpuScene::bytes() const {
+    return m_positions.size() + m_normals.size() + m_uvs.size() + m_materialIds.size() +
+           m_indices.size() + m_materials.size() + m_baseColors.bytes();
+}
+
+}  // namespace svogi

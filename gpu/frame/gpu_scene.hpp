@@ -1,0 +1,80 @@
+#pragma once
+// The scene on the GPU, shared by every stage that draws it (voxelize, shadow maps,
+// G-buffer): one vertex array over all meshes with the material index per vertex, so that
+// the whole scene is one draw; materials in a shader storage buffer (GpuMaterial, shared
+// with GLSL in shaders/shared/scene_types.h); base-colour textures as layers of one
+// sRGB 2D texture array, resampled to a common size.
+//
+// Vertex attributes: 0 position (vec3, world space), 1 normal (vec3), 2 uv (vec2),
+// 3 material (uint). Bindings: materials at SSBO SVOGI_MATERIAL_BINDING, textures at
+// texture unit SVOGI_BASE_COLOR_UNIT.
+
+#include "core/scene.hpp"
+#include "gpu/platform/gl_objects.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "shaders/shared/scene_types.h"
+
+namespace svogi {
+
+static_assert(sizeof(GpuMaterial) == 64, "GpuMaterial must match its std430 layout");
+
+struct GpuSceneOptions {
+    /// Largest side of a layer of the texture array; larger textures are downsampled.
+    int maxTextureSize = 1024;
+};
+
+class GpuScene {
+  public:
+    /// Uploads the scene. Throws svogi::Error when it is invalid (Scene::validate()).
+    explicit GpuScene(const Scene& scene, const GpuSceneOptions& options = {});
+
+    /// Binds the vertex array, the material buffer and the texture array, and draws every
+    /// triangle with one glDrawElements.
+    void draw() const;
+    /// Meshes of the scene, in Scene::meshes order (each one index range of the one buffer).
+    std::size_t meshCount() const { return m_meshFirstIndex.size() - 1; }
+    /// Triangles of mesh `mesh` (< meshCount(), else svogi::Error).
+    std::uint32_t meshTriangleCount(std::size_t mesh) const;
+    /// As draw(), for the triangles of one mesh only (its index range); svogi::Error for
+    /// mesh >= meshCount(). Stages that need per-mesh results (the solid voxelizer) use it.
+    void drawMesh(std::size_t mesh) const;
+    /// Re-uploads the materials (they are editable after load; the viewer changes them).
+    void updateMaterials(const Scene& scene);
+    /// Binds the material buffer and the texture array only.
+    void bindMaterials() const;
+
+    std::uint32_t triangleCount() const { return m_indexCount / 3; }
+    /// GPU bytes of the vertex, index and material buffers and of the texture array.
+    std::size_t bytes() const;
+    bool hasEmissiveMaterial() const { return m_maxEmission > 0.0f; }
+    /// The largest emitted radiance component of any material (for fixed-point scales).
+    float maxEmission() const { return m_maxEmission; }
+    /// True when some material is glossy enough for a specular cone (roughness < 1 or
+    /// metallic > 0).
+    bool hasGlossyMaterial() const { return m_hasGlossy; }
+
+  private:
+    GlBuffer m_positions;
+    GlBuffer m_normals;
+    GlBuffer m_uvs;
+    GlBuffer m_materialIds;
+    GlBuffer m_indices;
+    GlBuffer m_materials;
+    GlTexture m_baseColors;
+    GlVertexArray m_vertexArray;
+    std::uint32_t m_indexCount = 0;
+    // Mesh i's indices are [m_meshFirstIndex[i], m_meshFirstIndex[i + 1]).
+    std::vector<std::uint32_t> m_meshFirstIndex{0};
+    float m_maxEmission = 0.0f;
+    bool m_hasGlossy = false;
+};
+
+/// The materials as the GPU sees them; texture layers as assigned by GpuScene.
+std::vector<GpuMaterial> toGpuMaterials(const Scene& scene);
+
+}  // namespace svogi

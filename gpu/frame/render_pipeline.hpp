@@ -1,0 +1,143 @@
+#pragma once
+// One frame as a plain sequence of stages (DESIGN.md, pipeline), over one of two volumes:
+//   dense:  voxelize -> shadow_maps -> inject_light -> mip_filter -> gbuffer -> cone_trace
+//   octree: voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours ->
+//           shadow_maps -> octree_inject -> octree_filter -> gbuffer -> cone_trace
+// Only the chosen volume's structures are allocated.
+// A stage runs only when the frame needs it, and the plan says why the others were left out:
+// the static voxel attributes are rebuilt only when geometry changed; shadow maps, injection
+// and filtering only when a light or the geometry changed; the voxel stages not at all for
+// the local-Phong view; the specular cone only for glossy materials; the emission path only
+// for emissive ones; shadow maps only when there are lights.
+
+#include "core/scene.hpp"
+#include "gpu/frame/cone_trace.hpp"
+#include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/gbuffer.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/dense/inject_light.hpp"
+#include "gpu/dense/mip_filter.hpp"
+#include "gpu/octree/octree_inject.hpp"
+#include "gpu/octree/octree_volume.hpp"
+#include "gpu/frame/shadow_map.hpp"
+#include "gpu/dense/voxelize.hpp"
+
+#include "core/image.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace svogi {
+
+/// The voxel structure cone tracing reads: the step-2 dense textures or the sparse octree.
+enum class VolumeKind { Dense, Octree };
+/// "dense", "octree".
+const char* toString(VolumeKind kind);
+/// "dense" or "octree"; throws svogi::Error naming the value otherwise.
+VolumeKind parseVolumeKind(const std::string& name);
+
+struct RenderOptions {
+    /// The voxel structure; mip.anisotropic gives either one 6-direction voxels above the
+    /// finest level (the dense volume's directional mips, the octree's directional bricks).
+    VolumeKind volume = VolumeKind::Octree;
+    int resolution = 128;  ///< voxels per side of the volume, a power of two
+    int width = 512;       ///< image width, pixels
+    int height = 512;      ///< image height, pixels
+    int camera = 0;        ///< index into Scene::cameras
+    /// GPU memory the voxel structures may use, bytes; 0 = 4 GiB.
+    std::size_t memoryBudgetBytes = 0;
+    /// Voxelizer coverage for either volume: thin (plain rasterization) or conservative.
+    VoxelizeMode voxelize = VoxelizeMode::Thin;
+    ConeTraceOptions cone;
+    ShadowMapOptions shadow;
+    InjectLightOptions inject;
+    MipFilterOptions mip;  ///< mip.anisotropic also allocates the directional volume levels
+
+    /// Throws svogi::Error naming the setting for a value that cannot work.
+    void validate() const;
+    nlohmann::json toJson() const;
+};
+
+/// Whether a stage ran in the last frame, and why not when it did not.
+struct StageDecision {
+    std::string stage;
+    bool ran = false;
+    std::string reason;
+};
+
+class RenderPipeline {
+  public:
+    /// Uploads the scene and allocates every structure; throws svogi::Error for bad settings
+    /// before any large allocation.
+    RenderPipeline(const Scene& scene, const RenderOptions& options);
+
+    /// Renders one frame with the stages the frame needs.
+    void renderFrame();
+    /// Lights moved or changed: the next frame re-injects, without re-voxelizing.
+    void markLightsChanged() { m_lightsDirty = true; }
+    /// Geometry or materials changed: the next frame re-voxelizes.
+    void markGeometryChanged() { m_geometryDirty = m_lightsDirty = true; }
+    Scene& scene() { return m_scene; }
+    RenderOptions& options() { return m_options; }
+
+    /// The last frame, linear RGBA (top row first).
+    Image readImage() const;
+    /// The stage decisions of the last frame.
+    const std::vector<StageDecision>& stagePlan() const { return m_plan; }
+    /// The dense volume; throws svogi::Error when the pipeline uses the octree.
+    const DenseVolume& volume() const;
+    /// The octree; throws svogi::Error when the pipeline uses the dense volume.
+    const OctreeVolume& octree() const;
+    const GBufferStage& gbuffer() const { return m_gbuffer; }
+    const CameraMatrices& camera() const { return m_camera; }
+    GpuTimer& timer() { return m_timer; }
+    /// Options, scene statistics, the stage plan, GPU and CPU ms per stage, GPU bytes per
+    /// structure.
+    nlohmann::json report();
+
+  private:
+    // The dense path's structures, allocated only for VolumeKind::Dense.
+    struct DensePath {
+        DensePath(const Scene& scene, const RenderOptions& options);
+        VoxelizeStage voxelize;  // before volume: its limits are checked before allocation
+        DenseVolume volume;
+        InjectLightStage inject;
+        MipFilterStage mipFilter;
+    };
+    // The octree path's structures, allocated only for VolumeKind::Octree.
+    struct OctreePath {
+        OctreePath(const Scene& scene, const RenderOptions& options);
+        OctreeVolume volume;
+        OctreeInjectStage inject;
+    };
+
+    void decide(const std::string& stage, bool run, const std::string& reasonIfSkipped);
+    // The volume's stages of one frame: the static ones when revoxelize, the lighting ones
+    // when relight.
+    void runShadowMaps(bool voxelsNeeded, bool relight);
+    void decideLightStages(const char* inject, const char* filter, bool voxelsNeeded, bool relight);
+    void runDenseStages(bool voxelsNeeded, bool revoxelize, bool relight);
+    void runOctreeStages(bool voxelsNeeded, bool revoxelize, bool relight);
+
+    Scene m_scene;
+    RenderOptions m_options;
+    CameraMatrices m_camera;
+    GpuScene m_gpuScene;
+    std::unique_ptr<DensePath> m_dense;  // exactly one of m_dense and m_octree is set
+    std::unique_ptr<OctreePath> m_octree;
+    ShadowMapStage m_shadowMaps;
+    GBufferStage m_gbuffer;
+    ConeTraceStage m_coneTrace;
+    GlBuffer m_lights;
+    GpuTimer m_timer;
+    std::vector<StageDecision> m_plan;
+    bool m_geometryDirty = true;
+    bool m_lightsDirty = true;
+    int m_frames = 0;
+};
+
+}  // namespace svogi

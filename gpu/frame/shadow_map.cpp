@@ -1,0 +1,320 @@
+#include "gpu/frame/shadow_map.hpp"
+
+#include "core/error.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace svogi {
+
+namespace {
+
+bool addsLight(const Light& light) {
+    return light.intensity > 0.0f && glm::any(glm::greaterThan(light.color, glm::vec3(0.0f)));
+}
+
+bool needsCubeMap(const Light& light) {
+    return light.type == LightType::Point ||
+           (light.type == LightType::Spot &&
+            light.outerConeAngle > ShadowMapStage::kMaxPlanarSpotAngle);
+}
+
+/// An up vector for lookAt that is not parallel to `forward`.
+glm::vec3 upFor(const glm::vec3& forward) {
+    return std::fabs(forward.y) > 0.99f ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+/// Distance from p to the farthest corner of the bounds, with a margin so that the farthest
+/// geometry is inside the far plane; 1 m for empty bounds.
+float farthestCorner(const Bounds3f& bounds, const glm::vec3& p) {
+    if (bounds.isEmpty())
+        return 1.0f;
+    float d = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 corner((c & 1) ? bounds.max.x : bounds.min.x,
+                               (c & 2) ? bounds.max.y : bounds.min.y,
+                               (c & 4) ? bounds.max.z : bounds.min.z);
+        d = std::max(d, glm::length(corner - p));
+    }
+    return d * 1.01f + 1e-3f;
+}
+
+/// Restores the GL state the pass changes, whatever way it is left.
+class RasterStateGuard {
+  public:
+    RasterStateGuard() {
+        glGetIntegerv(GL_VIEWPORT, m_viewport);
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_framebuffer);
+        glGetIntegerv(GL_DEPTH_FUNC, &m_depthFunc);
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &m_depthMask);
+        for (std::size_t i = 0; i < kCaps.size(); ++i)
+            m_enabled[i] = glIsEnabled(kCaps[i]);
+    }
+    ~RasterStateGuard() {
+        glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_framebuffer));
+        glDepthFunc(static_cast<GLenum>(m_depthFunc));
+        glDepthMask(m_depthMask);
+        for (std::size_t i = 0; i < kCaps.size(); ++i)
+            m_enabled[i] == GL_TRUE ? glEnable(kCaps[i]) : glDisable(kCaps[i]);
+    }
+    RasterStateGuard(const RasterStateGuard&) = delete;
+    RasterStateGuard& operator=(const RasterStateGuard&) = delete;
+
+  private:
+    static constexpr std::array<GLenum, 5> kCaps = {GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST,
+                                                    GL_POLYGON_OFFSET_FILL, GL_DEPTH_CLAMP};
+    GLint m_viewport[4] = {0, 0, 0, 0};
+    GLint m_framebuffer = 0;
+    GLint m_depthFunc = GL_LESS;
+    GLboolean m_depthMask = GL_TRUE;
+    std::array<GLboolean, kCaps.size()> m_enabled{};
+};
+
+/// A depth texture that compares in the sampler: sampled through sampler*Shadow it returns the
+/// bilinear (2x2 PCF) fraction of texels with reference <= stored.
+GlTexture makeDepthTexture(const std::string& label, GLenum target, int resolution, int layers) {
+    GlTexture texture(GlTextureDesc{.label = label,
+                                    .target = target,
+                                    .format = GL_DEPTH_COMPONENT32F,
+                                    .width = resolution,
+                                    .height = resolution,
+                                    .depth = layers,
+                                    .levels = 1,
+                                    .minFilter = GL_LINEAR,
+                                    .magFilter = GL_LINEAR,
+                                    .wrap = GL_CLAMP_TO_EDGE});
+    glTextureParameteri(texture.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(texture.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    const float far = 1.0f;
+    texture.clear(0, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
+    return texture;
+}
+
+}  // namespace
+
+std::vector<GpuLight> toGpuLights(std::span<const Light> lights) {
+    std::vector<GpuLight> out;
+    out.reserve(lights.size());
+    for (const Light& l : lights) {
+        glm::vec3 direction = l.direction;
+        const float length = glm::length(direction);
+        if (l.type != LightType::Point) {
+            SVOGI_CHECK(std::isfinite(length) && length > 0.0f, "light '{}' ({}) has no direction",
+                        l.name, toString(l.type));
+        }
+        direction = std::isfinite(length) && length > 0.0f ? direction / length
+                                                           : glm::vec3(0.0f, -1.0f, 0.0f);
+        out.push_back(GpuLight{.positionRadius = glm::vec4(l.position, l.radius),
+                               .directionRange = glm::vec4(direction, l.range),
+                               .radiantIntensity = glm::vec4(l.color * l.intensity, 0.0f),
+                               .cone = glm::vec4(std::cos(l.innerConeAngle),
+                                                 std::cos(l.outerConeAngle), l.spotExponent, 0.0f),
+                               .shadowViewProj = glm::mat4(1.0f),
+                               .shadowTexel = glm::vec4(0.0f),
+                               .lightType = static_cast<std::uint32_t>(l.type),
+                               .cubeShadow = -1,
+                               .planarShadowLayer = -1,
+                               .pad0 = 0});
+    }
+    return out;
+}
+
+std::vector<GpuLight> toGpuLights(const Scene& scene) {
+    return toGpuLights(std::span<const Light>(scene.lights));
+}
+
+nlohmann::json ShadowMapOptions::toJson() const {
+    return {{"resolution", resolution}};
+}
+
+ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(options) {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &maxSize);
+    SVOGI_CHECK(options.resolution >= 1 && options.resolution <= maxSize,
+                "shadow map resolution {} is outside 1..{} (GL_MAX_CUBE_MAP_TEXTURE_SIZE)",
+                options.resolution, maxSize);
+    m_program =
+        ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
+    m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
+    // Depth only: no colour buffer to draw to or read from.
+    glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
+    glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
+    m_unusedCube = makeDepthTexture("shadow_maps.cube_unused", GL_TEXTURE_CUBE_MAP, 1, 1);
+}
+
+const GlTexture& ShadowMapStage::cubeMap(int index) const {
+    SVOGI_CHECK(index >= 0 && index < cubeMapCount(), "shadow maps: no cube map {} (there are {})",
+                index, cubeMapCount());
+    return m_cubes[static_cast<std::size_t>(index)];
+}
+
+std::array<glm::mat4, 6> ShadowMapStage::cubeFaceViewProjections(const glm::vec3& position,
+                                                                 float nearDistance,
+                                                                 float farDistance) {
+    // GL's cube map faces (spec table 8.19) address +x as s = -z, t = -y, and so on; a lookAt
+    // with these forward and up vectors makes window x, y of the face's image equal s, t.
+    static const glm::vec3 kForward[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                          {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    static const glm::vec3 kUp[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                     {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    const glm::mat4 projection =
+        glm::perspective(glm::radians(90.0f), 1.0f, nearDistance, farDistance);
+    std::array<glm::mat4, 6> out;
+    for (int face = 0; face < 6; ++face)
+        out[static_cast<std::size_t>(face)] =
+            projection * glm::lookAt(position, position + kForward[face], kUp[face]);
+    return out;
+}
+
+void ShadowMapStage::allocate(int planarLayers, int cubeMaps) {
+    const int r = m_options.resolution;
+    if (!m_planar || m_planar.levelSize(0).z != planarLayers)
+        m_planar = makeDepthTexture("shadow_maps.planar", GL_TEXTURE_2D_ARRAY, r, planarLayers);
+    if (m_cubes.size() > static_cast<std::size_t>(cubeMaps))
+        m_cubes.resize(static_cast<std::size_t>(cubeMaps));
+    while (m_cubes.size() < static_cast<std::size_t>(cubeMaps))
+        m_cubes.push_back(makeDepthTexture(fmt::format("shadow_maps.cube[{}]", m_cubes.size()),
+                                           GL_TEXTURE_CUBE_MAP, r, 1));
+}
+
+void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
+                                 const glm::vec3& lightPosition, float depthPerMetre, bool radial,
+                                 const GpuScene& gpuScene) {
+    m_framebuffer.attachDepth(texture, 0, layer);
+    m_framebuffer.checkComplete();
+    m_framebuffer.bind();
+    m_framebuffer.clearDepth(1.0f);
+    m_program.setUniform("uViewProj", viewProj);
+    m_program.setUniform("uLightPosition", lightPosition);
+    m_program.setUniform("uDepthPerMetre", depthPerMetre);
+    m_program.setUniform("uRadial", radial ? 1 : 0);
+    m_program.use();
+    gpuScene.draw();
+}
+
+void ShadowMapStage::run(const Scene& scene, const GpuScene& gpuScene, GpuTimer* timer) {
+    run(std::span<const Light>(scene.lights), scene.bounds(), gpuScene, timer);
+}
+
+void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
+                         const GpuScene& gpuScene, GpuTimer* timer) {
+    std::optional<GpuTimer::Scope> scope;
+    if (timer != nullptr)
+        scope.emplace(*timer, "shadow_maps");
+
+    // Assign maps on a copy first, so that a refusal leaves the last run's state intact.
+    std::vector<GpuLight> gpuLights = toGpuLights(lights);
+    std::vector<std::string> names;
+    int planar = 0;
+    int cubes = 0;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& light = lights[i];
+        names.push_back(light.name);
+        if (!addsLight(light)) {
+            spdlog::info("shadow_maps: light {} '{}' has zero intensity or colour: no shadow map",
+                         i, light.name);
+            continue;
+        }
+        if (needsCubeMap(light))
+            gpuLights[i].cubeShadow = cubes++;
+        else
+            gpuLights[i].planarShadowLayer = planar++;
+    }
+    SVOGI_CHECK(cubes <= SVOGI_MAX_CUBE_SHADOW_MAPS,
+                "{} lights need a shadow cube map (point lights and spots wider than {:.0f} deg); "
+                "at most {} are supported (SVOGI_MAX_CUBE_SHADOW_MAPS)",
+                cubes, glm::degrees(kMaxPlanarSpotAngle), SVOGI_MAX_CUBE_SHADOW_MAPS);
+    m_lights = std::move(gpuLights);
+    m_names = std::move(names);
+    m_planarCount = planar;
+    allocate(std::max(planar, 1), cubes);
+    if (planar == 0 && cubes == 0)
+        return;
+
+    const RasterStateGuard guard;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);  // Both sides of every triangle cast shadows.
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);  // Bias is applied at lookup.
+    glDisable(GL_DEPTH_CLAMP);
+
+    const float resolution = static_cast<float>(m_options.resolution);
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& light = lights[i];
+        GpuLight& g = m_lights[i];
+        const glm::vec3 direction(g.directionRange);
+        if (g.cubeShadow >= 0) {
+            const float far = farthestCorner(bounds, light.position);
+            const auto faces = cubeFaceViewProjections(light.position, far * kNearFraction, far);
+            // A 90 deg face: texels are 2 d / resolution wide at distance d along its axis.
+            g.shadowTexel = glm::vec4(0.0f, 2.0f / resolution, 1.0f / far, 0.0f);
+            for (int face = 0; face < 6; ++face)
+                renderLayer(m_cubes[static_cast<std::size_t>(g.cubeShadow)], face,
+                            faces[static_cast<std::size_t>(face)], light.position, 1.0f / far, true,
+                            gpuScene);
+        } else if (g.planarShadowLayer >= 0 && light.type == LightType::Spot) {
+            const float far = farthestCorner(bounds, light.position);
+            const glm::mat4 view =
+                glm::lookAt(light.position, light.position + direction, upFor(direction));
+            const glm::mat4 projection =
+                glm::perspective(2.0f * light.outerConeAngle, 1.0f, far * kNearFraction, far);
+            g.shadowViewProj = projection * view;
+            g.shadowTexel = glm::vec4(0.0f, 2.0f * std::tan(light.outerConeAngle) / resolution,
+                                      1.0f / far, 0.0f);
+            renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position, 1.0f / far,
+                        true, gpuScene);
+        } else if (g.planarShadowLayer >= 0) {
+            // Directional: an orthographic box around the bounds' sphere, so that every
+            // direction fits the same way and nothing in the scene is clipped.
+            const glm::vec3 centre = bounds.isEmpty() ? glm::vec3(0.0f) : bounds.center();
+            const float radius =
+                (bounds.isEmpty() ? 1.0f : 0.5f * glm::length(bounds.extent())) * 1.01f + 1e-3f;
+            const glm::mat4 view =
+                glm::lookAt(centre - direction * radius, centre, upFor(direction));
+            const glm::mat4 projection =
+                glm::ortho(-radius, radius, -radius, radius, 0.0f, 2.0f * radius);
+            g.shadowViewProj = projection * view;
+            g.shadowTexel = glm::vec4(2.0f * radius / resolution, 0.0f, 0.5f / radius, 0.0f);
+            renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position, 1.0f,
+                        false, gpuScene);
+        }
+    }
+}
+
+void ShadowMapStage::bindForSampling() const {
+    m_planar.bindUnit(SVOGI_PLANAR_SHADOW_UNIT);
+    for (std::size_t i = 0; i < SVOGI_MAX_CUBE_SHADOW_MAPS; ++i)
+        (i < m_cubes.size() ? m_cubes[i] : m_unusedCube)
+            .bindUnit(SVOGI_CUBE_SHADOW_UNIT + static_cast<GLuint>(i));
+}
+
+std::size_t ShadowMapStage::bytes() const {
+    std::size_t total = m_planar.bytes() + m_unusedCube.bytes();
+    for (const GlTexture& cube : m_cubes)
+        total += cube.bytes();
+    return total;
+}
+
+nlohmann::json ShadowMapStage::report() const {
+    nlohmann::json lights = nlohmann::json::array();
+    for (std::size_t i = 0; i < m_lights.size(); ++i) {
+        const GpuLight& g = m_lights[i];
+        const char* kind = g.cubeShadow >= 0          ? "cube"
+                           : g.planarShadowLayer >= 0 ? "planar"
+                                                      : "none";
+        lights.push_back({{"name", m_names[i]},
+                          {"map", kind},
+                          {"index", g.cubeShadow >= 0 ? g.cubeShadow : g.planarShadowLayer}});
+    }
+    return {{"options", m_options.toJson()}, {"bytes", bytes()}, {"lights", lights}};
+}
+
+}  // namespace svogi

@@ -1,0 +1,235 @@
+#include "gpu/octree/octree_build.hpp"
+
+#include "gpu/platform/dispatch.hpp"
+
+#include "core/error.hpp"
+#include "shaders/shared/octree_types.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <limits>
+
+namespace svogi {
+
+namespace {
+
+constexpr std::size_t kTileBytes = SVOGI_TILE_NODES * sizeof(std::uint32_t);
+constexpr std::uint32_t kLocalSize = 64;  // of every per-item kernel of the build
+
+/// The device's largest shader storage block: the pool must be bindable as one.
+std::size_t maxStorageBlockBytes() {
+    GLint64 size = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &size);
+    return size > 0 ? static_cast<std::size_t>(size) : std::numeric_limits<std::size_t>::max();
+}
+
+/// Tiles needed at most: one per occupied interior node, and level k has at most
+/// min(8^k, fragmentCount) of them.
+std::uint64_t tileUpperBound(std::uint64_t fragmentCount, int levelCount) {
+    std::uint64_t tiles = 1, cells = 1;
+    for (int level = 0; level + 1 < levelCount; ++level) {
+        tiles += std::min(cells, fragmentCount);
+        cells *= 8;
+    }
+    return tiles;
+}
+
+}  // namespace
+
+nlohmann::json OctreeBuildOptions::toJson() const {
+    return {{"initial_tile_capacity", initialTileCapacity},
+            {"memory_budget_bytes", memoryBudgetBytes},
+            {"max_groups_x", maxGroupsX}};
+}
+
+OctreeBuildStage::OctreeBuildStage(const OctreeBuildOptions& options)
+    : m_options(options),
+      m_flag(ShaderProgram::fromFiles("octree_flag", {"octree_flag.comp.glsl"})),
+      m_allocate(ShaderProgram::fromFiles("octree_allocate", {"octree_allocate.comp.glsl"})),
+      m_args(ShaderProgram::fromFiles("octree_args", {"octree_args.comp.glsl"})),
+      m_init(ShaderProgram::fromFiles("octree_init", {"octree_init.comp.glsl"})),
+      m_info(GlBufferDesc{"octree_info", SVOGI_INFO_WORDS * sizeof(std::uint32_t)}) {
+    SVOGI_CHECK(options.memoryBudgetBytes >= kTileBytes,
+                "octree_build: a budget of {} bytes holds no tile ({} bytes)",
+                options.memoryBudgetBytes, kTileBytes);
+}
+
+void OctreeBuildStage::allocatePool(std::size_t tiles) {
+    m_nodePool = GlBuffer(GlBufferDesc{"octree_node_pool", tiles * kTileBytes});
+    m_capacityTiles = tiles;
+}
+
+std::vector<std::uint32_t> OctreeBuildStage::nodesPerLevel() const {
+    std::vector<std::uint32_t> counts;
+    for (std::size_t l = 0; l + 1 < m_levelFirstNode.size(); ++l)
+        counts.push_back(m_levelFirstNode[l + 1] - m_levelFirstNode[l]);
+    return counts;
+}
+
+nlohmann::json OctreeBuildStage::toJson() const {
+    return {
+        {"stage", "octree_build"}, {"options", m_options.toJson()},     {"levels", m_levelCount},
+        {"tiles", m_tileCount},    {"tile_capacity", m_capacityTiles},  {"rebuilds", m_rebuilds},
+        {"bytes", bytes()},        {"nodes_per_level", nodesPerLevel()}};
+}
+
+void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCount,
+                           std::uint32_t wordsPerFragment, int resolution, GpuTimer* timer) {
+    SVOGI_CHECK(resolution >= 1 && resolution <= 1024 &&
+                    std::has_single_bit(static_cast<unsigned>(resolution)),
+                "octree_build: resolution {} is not a power of two in 1..1024", resolution);
+    SVOGI_CHECK(wordsPerFragment >= 1, "octree_build: {} words per fragment", wordsPerFragment);
+    const std::uint64_t words = std::uint64_t(fragmentCount) * wordsPerFragment;
+    SVOGI_CHECK(words <= std::numeric_limits<std::uint32_t>::max(),
+                "octree_build: {} fragments of {} words exceed 32-bit indexing", fragmentCount,
+                wordsPerFragment);
+    SVOGI_CHECK(fragmentCount == 0 || (fragments && fragments.size() >= words * 4),
+                "octree_build: '{}' holds {} bytes, less than {} fragments of {} words",
+                fragments.label(), fragments.size(), fragmentCount, wordsPerFragment);
+
+    GpuTimer::Scope scope(timer, "octree_build");
+    const int log2N = std::countr_zero(static_cast<unsigned>(resolution));
+    const int levels = log2N + 1;
+    const std::size_t budgetTiles =
+        std::min(m_options.memoryBudgetBytes, maxStorageBlockBytes()) / kTileBytes;
+    const std::uint64_t upperBound = tileUpperBound(fragmentCount, levels);
+
+    std::size_t wanted = m_options.initialTileCapacity;
+    if (wanted == 0) {
+        // Surfaces need about a third of a tile per voxel (each level a quarter of the one
+        // below), and a voxel has one fragment or more, so one tile per fragment is ample for
+        // them and covers sparse scattered sets of small N; an underestimate costs a rebuild.
+        wanted = static_cast<std::size_t>(
+            std::min<std::uint64_t>(upperBound, std::uint64_t(fragmentCount) + 256));
+        wanted = std::min(wanted, budgetTiles);
+    }
+    SVOGI_CHECK(wanted <= budgetTiles,
+                "octree_build: initialTileCapacity {} tiles ({} bytes) exceeds the budget of {} "
+                "bytes",
+                wanted, wanted * kTileBytes, budgetTiles * kTileBytes);
+    wanted = std::max<std::size_t>(wanted, 1);
+    // A pool grown by an earlier run is kept.
+    if (!m_nodePool || m_capacityTiles < wanted)
+        allocatePool(wanted);
+
+    m_rebuilds = 0;
+    std::vector<std::uint32_t> info = build(fragments, fragmentCount, wordsPerFragment, log2N);
+    if (info[SVOGI_INFO_OVERFLOW] != 0) {
+        // Requests counted: exact for every level up to the first that overflowed, too few
+        // below it (nodes without tiles have no children to flag), so a lower bound.
+        const std::uint64_t requested =
+            std::uint64_t(info[SVOGI_INFO_CAPACITY]) + info[SVOGI_INFO_OVERFLOW];
+        // An upper bound: levels whose allocation ended below the capacity are exact; the
+        // first one that reached it had at most the rest of the requests; below it, each
+        // level at most 8 times the one above (and no more than the fragments or cells).
+        const std::uint64_t capacity = info[SVOGI_INFO_CAPACITY];
+        std::uint64_t bound = 1, exactSum = 0, previous = 1, cells = 1;
+        bool exact = true;
+        for (int level = 0; level + 1 < levels; ++level) {
+            const std::uint64_t endTiles =
+                info[SVOGI_INFO_LEVEL_FIRST_NODE + static_cast<std::uint32_t>(level) + 2] /
+                SVOGI_TILE_NODES;
+            const std::uint64_t beginTiles =
+                info[SVOGI_INFO_LEVEL_FIRST_NODE + static_cast<std::uint32_t>(level) + 1] /
+                SVOGI_TILE_NODES;
+            std::uint64_t occupied;
+            if (exact && endTiles < capacity) {
+                occupied = endTiles - beginTiles;
+                exactSum += occupied;
+            } else if (exact) {
+                occupied = requested - 1 - exactSum;
+                exact = false;
+            } else {
+                occupied = std::min({previous * 8, std::uint64_t(fragmentCount), cells});
+            }
+            bound += occupied;
+            previous = occupied;
+            cells *= 8;
+        }
+        bound = std::min(bound, upperBound);
+        const std::uint64_t grown = std::min<std::uint64_t>(bound, budgetTiles);
+        SVOGI_CHECK(grown >= requested,
+                    "octree_build: the node pool needs at least {} tiles ({} bytes), more than "
+                    "the budget of {} bytes ({} tiles)",
+                    requested, requested * kTileBytes, budgetTiles * kTileBytes, budgetTiles);
+        allocatePool(static_cast<std::size_t>(grown));
+        m_rebuilds = 1;
+        info = build(fragments, fragmentCount, wordsPerFragment, log2N);
+        SVOGI_CHECK(info[SVOGI_INFO_OVERFLOW] == 0,
+                    "octree_build: the node pool needs more than {} tiles ({} bytes; at least {} "
+                    "requested), the most the budget of {} bytes allows",
+                    grown, grown * kTileBytes,
+                    std::uint64_t(info[SVOGI_INFO_CAPACITY]) + info[SVOGI_INFO_OVERFLOW],
+                    budgetTiles * kTileBytes);
+    }
+    m_levelCount = levels;
+    m_tileCount = info[SVOGI_INFO_TILE_COUNTER];
+    m_levelFirstNode.assign(info.begin() + SVOGI_INFO_LEVEL_FIRST_NODE,
+                            info.begin() + SVOGI_INFO_LEVEL_FIRST_NODE + levels + 1);
+}
+
+std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,
+                                                   std::uint32_t fragmentCount,
+                                                   std::uint32_t wordsPerFragment, int log2N) {
+    const auto levels = static_cast<std::uint32_t>(log2N + 1);
+    std::array<std::uint32_t, SVOGI_INFO_WORDS> initial{};
+    initial[SVOGI_INFO_TILE_COUNTER] = 1;  // tile 0: the root
+    initial[SVOGI_INFO_CAPACITY] = static_cast<std::uint32_t>(m_capacityTiles);
+    initial[SVOGI_INFO_LEVEL_COUNT] = levels;
+    initial[SVOGI_INFO_LEVEL_FIRST_NODE + 1] = SVOGI_TILE_NODES;
+    // Level 0's range is tile 0: one group of kLocalSize covers it.
+    initial[SVOGI_INFO_DISPATCH + 0] = 1;
+    initial[SVOGI_INFO_DISPATCH + 1] = 1;
+    initial[SVOGI_INFO_DISPATCH + 2] = 1;
+    m_info.uploadValues(std::span<const std::uint32_t>(initial));
+    // Only tile 0 is cleared here; every other tile is cleared by the init pass when allocated.
+    const std::array<std::uint32_t, SVOGI_TILE_NODES> rootTile{};
+    m_nodePool.uploadValues(std::span<const std::uint32_t>(rootTile));
+
+    if (fragmentCount > 0)
+        fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
+    m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+    m_info.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
+
+    m_flag.setUniform("uFragmentCount", fragmentCount);
+    m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
+    m_flag.setUniform("uLog2Resolution", static_cast<unsigned>(log2N));
+    const glm::uvec3 fragmentGroups = deviceDispatchGrid1d(fragmentCount, kLocalSize);
+    const auto dispatchOffset = [](std::uint32_t level) {
+        return static_cast<GLintptr>((SVOGI_INFO_DISPATCH + 3u * level) * sizeof(std::uint32_t));
+    };
+    // The uploads above must land before the shaders read the buffers.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+
+    for (std::uint32_t level = 0; level < levels; ++level) {
+        m_flag.setUniform("uLevel", level);
+        m_flag.dispatch(fragmentGroups);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        if (level + 1 == levels)
+            break;  // leaves keep their flags
+
+        m_allocate.setUniform("uLevel", level);
+        m_allocate.use();
+        glDispatchComputeIndirect(dispatchOffset(level));
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+        m_args.setUniform("uLevel", level);
+        m_args.setUniform("uMaxGroupsX", m_options.maxGroupsX > 0 ? m_options.maxGroupsX : 65535u);
+        m_args.dispatch({1u, 1u, 1u});
+        // The init pass and the next allocate pass take their sizes from what args wrote.
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+
+        m_init.setUniform("uLevel", level + 1);
+        m_init.use();
+        glDispatchComputeIndirect(dispatchOffset(level + 1));
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    // The one read-back of the build: counts, ranges and the overflow word.
+    return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
+}
+
+}  // namespace svogi

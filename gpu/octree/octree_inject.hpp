@@ -1,0 +1,86 @@
+#pragma once
+// Stage "octree_inject": direct light into the octree's leaves (docs/octree.md; the sparse
+// counterpart of InjectLightStage, gpu/dense/inject_light.hpp). One compute pass, one invocation per
+// leaf slot (a 2-D dispatch, gpu/platform/dispatch.hpp); for every leaf with opacity > 0:
+//
+//   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
+//   radiance[leaf] = (L * opacity, opacity)   (premultiplied; empty leaves: 0)
+//
+// at the centre of the leaf's cell (OctreeNeighboursStage::nodeCells()). The shading of one
+// voxel (lights loop, shadow lookup with normal offset and bias, emission) is the dense pass's
+// own code, shaders/include/voxel_lighting.glsl, included by both shaders, so the two paths
+// agree up to the dense texture's RGBA16F rounding (here full floats).
+//
+// Radiance is kept apart from the static attributes (OctreeLeavesStage): a light that moves
+// needs new shadow maps and a new run of this stage only, never a new voxelization or leaf pass.
+//
+// Options (InjectLightOptions, the dense stage's): normalOffsetVoxels (1, voxels),
+// constantBiasTexels (1, shadow texels), slopeBiasTexels (1, shadow texels per unit of
+// tan(theta)), shadows (true).
+//
+// Inputs:  the OctreeLeavesStage (albedo, normal, emission per leaf slot), the
+//          OctreeNeighboursStage (cell of every node), the OctreeBuildStage they came from, the
+//          VoxelGridMap of the fragment list, the lights (GpuLight) and their shadow maps
+//          (ShadowMapStage::bindForSampling()).
+// Outputs: radiance(): vec4 per leaf slot (leaf node index - OctreeLeavesStage::firstLeafNode(),
+//          leafCount() entries): premultiplied outgoing radiance (W m^-2 sr^-1) and opacity,
+//          the `leafValues` input of OctreeFilterStage.
+
+#include "core/voxel_grid_map.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/dense/inject_light.hpp"
+#include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_leaves.hpp"
+#include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/platform/shader_program.hpp"
+#include "gpu/frame/shadow_map.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <span>
+
+namespace svogi {
+
+class OctreeInjectStage {
+  public:
+    /// SSBO binding of radiance() in the pass (the leaves use 8..10, the cells 11).
+    static constexpr unsigned kRadianceBinding = 13;
+
+    explicit OctreeInjectStage(const InjectLightOptions& options = {});
+
+    /// Writes radiance(): per leaf slot (leaf node - first leaf node) the premultiplied
+    /// (L * opacity, opacity), L = emission + albedo / pi * sum(E max(0, n.l) visibility) — the
+    /// dense injection's formula at the leaf's voxel centre; empty leaves 0. Timed "octree_inject".
+    void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
+             const ShadowMapStage& shadows, GpuTimer* timer = nullptr);
+    /// The same with explicit lights and optional shadow maps (no lights: emission only; pass
+    /// std::span<const GpuLight>(), a bare {} is ambiguous with the overload above).
+    void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
+             std::span<const GpuLight> lights, const ShadowMapStage* shadows,
+             GpuTimer* timer = nullptr);
+
+    const InjectLightOptions& options() const { return m_options; }
+    /// vec4 per leaf slot of the last run.
+    const GlBuffer& radiance() const { return m_radiance; }
+    /// Leaf slots of the last run.
+    std::uint32_t leafCount() const { return m_leafCount; }
+    /// GPU bytes held: radiance and the light buffer.
+    std::size_t bytes() const { return m_radiance.size() + m_lightBuffer.size(); }
+    /// {stage, options, leaves, bytes}.
+    nlohmann::json toJson() const;
+
+  private:
+    ShaderProgram& program(bool withEmission);
+
+    InjectLightOptions m_options;
+    ShaderProgram m_programs[2];  // without, with emission
+    GlBuffer m_lightBuffer;
+    GlBuffer m_radiance;
+    std::uint32_t m_leafCount = 0;
+};
+
+}  // namespace svogi

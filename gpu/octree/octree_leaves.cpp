@@ -1,0 +1,125 @@
+#include "gpu/octree/octree_leaves.hpp"
+
+#include "gpu/platform/dispatch.hpp"
+#include "gpu/dense/voxelize.hpp"
+
+#include "core/cpu_voxelizer.hpp"
+#include "core/error.hpp"
+#include "shaders/shared/octree_types.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace svogi {
+
+namespace {
+
+std::vector<ShaderDefine> leafDefines(bool withEmission) {
+    const std::uint32_t words =
+        withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
+    return {{"SVOGI_LEAF_SUM_BINDING", std::to_string(OctreeLeavesStage::kSumBinding)},
+            {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
+            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
+            {"SVOGI_LEAF_EMISSION_BINDING", std::to_string(OctreeLeavesStage::kEmissionBinding)},
+            {"SVOGI_VOXEL_WORDS", std::to_string(words)},
+            {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
+            {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
+            {"SVOGI_VOXEL_NORMAL_SCALE", std::to_string(kVoxelNormalScale)}};
+}
+
+/// Keeps a buffer of at least `bytes` (GL buffers need a size > 0).
+void ensureBuffer(GlBuffer& buffer, const char* label, std::size_t bytes) {
+    bytes = std::max<std::size_t>(bytes, 16);
+    if (!buffer || buffer.size() < bytes)
+        buffer = GlBuffer(GlBufferDesc{label, bytes});
+}
+
+}  // namespace
+
+nlohmann::json OctreeLeavesOptions::toJson() const {
+    return {{"memory_budget_bytes", memoryBudgetBytes}};
+}
+
+OctreeLeavesStage::OctreeLeavesStage(const OctreeLeavesOptions& options)
+    : m_options(options),
+      m_sum{ShaderProgram::fromFiles("octree_leaves_sum", {"octree_leaves_sum.comp.glsl"},
+                                     leafDefines(false)),
+            ShaderProgram::fromFiles("octree_leaves_sum_emission", {"octree_leaves_sum.comp.glsl"},
+                                     leafDefines(true))},
+      m_resolve{ShaderProgram::fromFiles("octree_leaves_resolve",
+                                         {"octree_leaves_resolve.comp.glsl"}, leafDefines(false)),
+                ShaderProgram::fromFiles("octree_leaves_resolve_emission",
+                                         {"octree_leaves_resolve.comp.glsl"}, leafDefines(true))} {}
+
+nlohmann::json OctreeLeavesStage::toJson() const {
+    return {{"stage", "octree_leaves"},
+            {"options", m_options.toJson()},
+            {"leaves", m_leafCount},
+            {"bytes", bytes()}};
+}
+
+void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCount,
+                            std::uint32_t wordsPerFragment, const OctreeBuildStage& octree,
+                            double emissionUnit, GpuTimer* timer) {
+    SVOGI_CHECK(wordsPerFragment == SVOGI_FRAGMENT_WORDS ||
+                    wordsPerFragment == SVOGI_FRAGMENT_WORDS + SVOGI_FRAGMENT_EMISSION_WORDS,
+                "octree_leaves: {} words per fragment (3, or 6 with emission)", wordsPerFragment);
+    SVOGI_CHECK(octree.levelCount() >= 1, "octree_leaves: the octree was not built");
+    SVOGI_CHECK(
+        fragmentCount == 0 ||
+            (fragments && fragments.size() >= std::size_t(fragmentCount) * wordsPerFragment * 4),
+        "octree_leaves: '{}' holds fewer than {} fragments", fragments.label(), fragmentCount);
+    const bool withEmission = wordsPerFragment != SVOGI_FRAGMENT_WORDS;
+    SVOGI_CHECK(!withEmission || emissionUnit > 0.0,
+                "octree_leaves: emission without an emission unit");
+    GpuTimer::Scope scope(timer, "octree_leaves");
+
+    const std::vector<std::uint32_t>& first = octree.levelFirstNode();
+    const auto leafLevel = static_cast<std::size_t>(octree.levelCount() - 1);
+    m_firstLeafNode = first[leafLevel];
+    m_leafCount = first[leafLevel + 1] - first[leafLevel];
+    m_hasEmission = withEmission;
+    m_sumWords =
+        withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
+    const std::size_t sumBytes = std::size_t(m_leafCount) * m_sumWords * 4;
+    const std::size_t attributeBytes =
+        std::size_t(m_leafCount) * (4 + 16 + (withEmission ? 16 : 0));
+    SVOGI_CHECK(sumBytes + attributeBytes <= m_options.memoryBudgetBytes,
+                "octree_leaves: {} leaves need {} bytes, more than the budget of {} bytes",
+                m_leafCount, sumBytes + attributeBytes, m_options.memoryBudgetBytes);
+    ensureBuffer(m_sums, "octree_leaf_sums", sumBytes);
+    ensureBuffer(m_albedo, "octree_leaf_albedo", std::size_t(m_leafCount) * 4);
+    ensureBuffer(m_normal, "octree_leaf_normal", std::size_t(m_leafCount) * 16);
+    if (withEmission)
+        ensureBuffer(m_emission, "octree_leaf_emission", std::size_t(m_leafCount) * 16);
+    m_sums.clearToZero();
+    // The clear must land before the atomics.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    if (fragmentCount > 0)
+        fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
+    octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+    octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
+    m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, kSumBinding);
+    ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
+    sum.setUniform("uFragmentCount", fragmentCount);
+    sum.setUniform("uWordsPerFragment", wordsPerFragment);
+    sum.setUniform("uLog2Resolution", static_cast<unsigned>(leafLevel));
+    sum.setUniform("uFirstLeafNode", m_firstLeafNode);
+    dispatch1d(sum, fragmentCount);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+
+    m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, kAlbedoBinding);
+    m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, kNormalBinding);
+    ShaderProgram& resolve = m_resolve[withEmission ? 1 : 0];
+    if (withEmission) {
+        m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, kEmissionBinding);
+        resolve.setUniform("uEmissionUnit", static_cast<float>(emissionUnit));
+    }
+    resolve.setUniform("uLeafCount", m_leafCount);
+    dispatch1d(resolve, m_leafCount);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+}  // namespace svogi

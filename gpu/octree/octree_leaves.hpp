@@ -1,0 +1,97 @@
+#pragma once
+// Stage "octree_leaves": the attributes of the octree's leaves from the voxel fragment list
+// (docs/octree.md, "Leaves, neighbour links, bricks and filtering"). Two passes:
+//  1. sum (octree_leaves_sum.comp.glsl, one invocation per fragment): descend from the root to
+//     the fragment's leaf and add its quantised attributes to that leaf's fixed-point sums with
+//     integer atomics (the dense accumulator's layout and quantisation, gpu/dense/voxelize.hpp), so
+//     the sums do not depend on fragment order;
+//  2. resolve (octree_leaves_resolve.comp.glsl, one invocation per leaf node): the sums divided
+//     by the count with the dense resolve's arithmetic (shaders/include/fixed_point.glsl).
+// A leaf's attributes therefore equal the dense voxelizer's texel of the same cell: albedo bit
+// for bit, normal and emission up to the dense textures' RGBA16F rounding (here full floats).
+//
+// Options (OctreeLeavesOptions):
+// | key                 | default | unit  | meaning                                  |
+// |---------------------|---------|-------|------------------------------------------|
+// | memory_budget_bytes | 1 GiB   | bytes | most bytes of sums and attribute buffers |
+//
+// Inputs:  the fragment list (SSBO, fragmentCount records of wordsPerFragment words, 6 with
+//          emission; octree_types.h) and the OctreeBuildStage built from it (node pool, level
+//          ranges); emissionUnit: the fragment list's emission unit (0 without emission).
+// Outputs, SoA, indexed by leaf = leaf node index - firstLeafNode() (leafCount() entries;
+//          empty sibling leaves hold 0):
+//   albedo():   uint, RGBA8 as packUnorm4x8: mean linear base colour, a = mean opacity;
+//   normal():   vec4: mean unit normal (renormalised), w = 1 where occupied;
+//   emission(): vec4: mean emitted radiance (clamped to 65504), w = 0; empty without emission.
+// Internal: sums(): the fixed-point sums, VoxelizeStage::kWordsPerVoxel(WithEmission) words
+//   per leaf (kept for tests and reuse).
+
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/octree/octree_build.hpp"
+#include "gpu/platform/shader_program.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace svogi {
+
+struct OctreeLeavesOptions {
+    /// Most bytes the sums and the attribute buffers may take.
+    std::size_t memoryBudgetBytes = std::size_t(1) << 30;
+
+    nlohmann::json toJson() const;
+};
+
+class OctreeLeavesStage {
+  public:
+    /// SSBO bindings (the build's fragment list, node pool and info use 3, 5 and 6).
+    static constexpr unsigned kSumBinding = 7;
+    static constexpr unsigned kAlbedoBinding = 8;
+    static constexpr unsigned kNormalBinding = 9;
+    static constexpr unsigned kEmissionBinding = 10;
+
+    explicit OctreeLeavesStage(const OctreeLeavesOptions& options = {});
+
+    /// Sums and resolves the leaves of `octree` (built from these fragments). Times
+    /// "octree_leaves" when timer is not null. Throws svogi::Error for bad arguments or buffers
+    /// over the budget.
+    void run(const GlBuffer& fragments, std::uint32_t fragmentCount, std::uint32_t wordsPerFragment,
+             const OctreeBuildStage& octree, double emissionUnit, GpuTimer* timer = nullptr);
+
+    const OctreeLeavesOptions& options() const { return m_options; }
+    /// Leaf node slots of the last run (the leaf level's node range).
+    std::uint32_t leafCount() const { return m_leafCount; }
+    /// Node index of leaf slot 0.
+    std::uint32_t firstLeafNode() const { return m_firstLeafNode; }
+    bool hasEmission() const { return m_hasEmission; }
+    /// Words per leaf of sums().
+    std::uint32_t sumWords() const { return m_sumWords; }
+    const GlBuffer& sums() const { return m_sums; }
+    const GlBuffer& albedo() const { return m_albedo; }
+    const GlBuffer& normal() const { return m_normal; }
+    const GlBuffer& emission() const { return m_emission; }
+    /// GPU bytes held: sums and attributes.
+    std::size_t bytes() const {
+        return m_sums.size() + m_albedo.size() + m_normal.size() + m_emission.size();
+    }
+    /// {stage, options, leaves, bytes}.
+    nlohmann::json toJson() const;
+
+  private:
+    OctreeLeavesOptions m_options;
+    ShaderProgram m_sum[2];      // [withEmission]
+    ShaderProgram m_resolve[2];  // [withEmission]
+    GlBuffer m_sums;
+    GlBuffer m_albedo;
+    GlBuffer m_normal;
+    GlBuffer m_emission;
+    std::uint32_t m_leafCount = 0;
+    std::uint32_t m_firstLeafNode = 0;
+    std::uint32_t m_sumWords = 0;
+    bool m_hasEmission = false;
+};
+
+}  // namespace svogi

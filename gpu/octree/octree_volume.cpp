@@ -1,0 +1,114 @@
+#include "gpu/octree/octree_volume.hpp"
+
+#include "core/error.hpp"
+#include "gpu/dense/dense_volume.hpp"
+
+#include "shaders/shared/octree_types.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace svogi {
+
+namespace {
+
+// Every stage of the octree gets the volume's budget as its own.
+template <typename StageOptions>
+StageOptions withBudget(const OctreeVolumeOptions& o) {
+    StageOptions options;
+    options.memoryBudgetBytes = o.memoryBudgetBytes;
+    return options;
+}
+
+OctreeFilterOptions filterOptions(const OctreeVolumeOptions& o) {
+    OctreeFilterOptions options = withBudget<OctreeFilterOptions>(o);
+    options.anisotropic = o.anisotropic;
+    return options;
+}
+
+VoxelFragmentListOptions fragmentListOptions(const OctreeVolumeOptions& o) {
+    VoxelFragmentListOptions options = withBudget<VoxelFragmentListOptions>(o);
+    options.mode = o.voxelize;
+    return options;
+}
+
+}  // namespace
+
+nlohmann::json OctreeVolumeOptions::toJson() const {
+    return {{"memory_budget_bytes", memoryBudgetBytes},
+            {"voxelize", voxelizeModeName(voxelize)},
+            {"anisotropic", anisotropic}};
+}
+
+OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options)
+    : m_grid(grid),
+      m_options(options),
+      m_fragments(fragmentListOptions(options)),
+      m_build(withBudget<OctreeBuildOptions>(options)),
+      m_leaves(withBudget<OctreeLeavesOptions>(options)),
+      m_neighbours(),
+      m_filter(filterOptions(options)) {}
+
+void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
+    m_fragments.run(scene, m_grid, timer);
+    const GlBuffer& list = m_fragments.fragments();
+    const std::uint32_t count = m_fragments.fragmentCount();
+    const std::uint32_t words = m_fragments.wordsPerFragment();
+    m_build.run(list, count, words, m_grid.resolution(), timer);
+    m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
+    m_neighbours.run(m_build, timer);
+}
+
+void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
+    m_filter.run(m_build, m_neighbours, leafValues, timer);
+}
+
+std::size_t OctreeVolume::bytes() const {
+    return m_fragments.bytes() + m_build.bytes() + m_leaves.bytes() + m_neighbours.bytes() +
+           m_filter.bytes();
+}
+
+nlohmann::json OctreeVolume::report() const {
+    const int n = m_grid.resolution();
+    // Occupied leaves are the flagged nodes of the leaf level (empty siblings are leaf slots
+    // too): one read-back, for reports only.
+    std::uint64_t occupied = 0;
+    if (m_build.levelCount() >= 1 && m_leaves.leafCount() > 0) {
+        const std::vector<std::uint32_t> leaves = m_build.nodePool().downloadValues<std::uint32_t>(
+            m_leaves.firstLeafNode(), m_leaves.leafCount());
+        for (const std::uint32_t word : leaves)
+            occupied += (word & SVOGI_NODE_FLAG) != 0 ? 1 : 0;
+    }
+    const bool emission = m_fragments.hasEmission();
+    const std::size_t total = bytes();
+    return {
+        {"kind", "octree"},
+        {"options", m_options.toJson()},
+        {"resolution", n},
+        {"levels", m_build.levelCount()},
+        {"nodes_per_level", m_build.nodesPerLevel()},
+        {"tiles", m_build.tileCount()},
+        {"fragments", m_fragments.fragmentCount()},
+        {"leaf_slots", m_leaves.leafCount()},
+        {"occupied_leaves", occupied},
+        {"bricks_per_axis", m_filter.bricksPerAxis()},
+        {"anisotropic", m_filter.anisotropic()},
+        {"bytes",
+         {{"fragment_list", m_fragments.bytes()},
+          {"node_pool", m_build.bytes()},
+          {"node_cells_and_links", m_neighbours.bytes()},
+          {"leaf_attributes", m_leaves.bytes()},
+          {"node_values", m_filter.nodeValues().size()},
+          {"brick_pool", m_filter.brickPool().bytes()},
+          {"directional_values", m_filter.anisotropic() ? m_filter.directionalValues().size() : 0},
+          {"directional_brick_pool", m_filter.directionalPool().bytes()},
+          {"total", total}}},
+        {"bytes_per_occupied_voxel",
+         occupied > 0 ? static_cast<double>(total) / static_cast<double>(occupied) : 0.0},
+        // What the dense path would allocate over the same grid, computed, never allocated.
+        {"dense_bytes_same_resolution",
+         {{"isotropic", denseVolumeBytes(n, emission, false)},
+          {"anisotropic", denseVolumeBytes(n, emission, true)}}}};
+}
+
+}  // namespace svogi

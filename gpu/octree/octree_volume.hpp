@@ -1,0 +1,76 @@
+#pragma once
+// The sparse voxel octree as one volume (docs/octree.md): the stages that make it, in order,
+// and what cone tracing reads from it. The static part (fragment list, build, leaf attributes,
+// neighbour links) is rebuilt only when geometry changes; light injection into the leaves and
+// the bottom-up filter run when a light moves.
+//
+//   voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours   (static)
+//   octree_inject (leaf radiance) -> octree_filter (node values, bricks)        (per light change)
+//
+// Cone tracing samples it through shaders/include/octree_volume_sampling.glsl (the sampling
+// interface of cone_tracing.glsl): the node pool (SSBO SVOGI_NODE_POOL_BINDING) to descend,
+// the brick pool (3D texture) to filter inside a node.
+
+#include "core/voxel_grid_map.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/octree/octree_bricks.hpp"
+#include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_leaves.hpp"
+#include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/octree/voxel_fragment_list.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace svogi {
+
+struct OctreeVolumeOptions {
+    /// Most bytes each of the octree's structures may take (fragment list, node pool, leaves,
+    /// bricks), passed to each stage's own budget.
+    std::size_t memoryBudgetBytes = std::size_t(1) << 30;
+    /// Coverage of the voxel-fragment draw (gpu/dense/voxelize.hpp).
+    VoxelizeMode voxelize = VoxelizeMode::Thin;
+    /// 6 directional values and bricks per interior node (OctreeFilterOptions::anisotropic).
+    bool anisotropic = true;
+
+    nlohmann::json toJson() const;
+};
+
+class OctreeVolume {
+  public:
+    OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options = {});
+
+    /// The static part: fragments, build, leaf attributes, neighbour links.
+    void build(const GpuScene& scene, GpuTimer* timer = nullptr);
+    /// Node values and bricks from per-leaf premultiplied values (OctreeInjectStage's
+    /// radiance(), or anything of that layout).
+    void filter(const GlBuffer& leafValues, GpuTimer* timer = nullptr);
+
+    const VoxelGridMap& grid() const { return m_grid; }
+    int resolution() const { return m_grid.resolution(); }
+    /// Octree levels, log2(N) + 1; mip level m of the sampling interface is octree level
+    /// levelCount() - 1 - m.
+    int levelCount() const { return m_build.levelCount(); }
+
+    const VoxelFragmentListStage& fragments() const { return m_fragments; }
+    const OctreeBuildStage& octree() const { return m_build; }
+    const OctreeLeavesStage& leaves() const { return m_leaves; }
+    const OctreeNeighboursStage& neighbours() const { return m_neighbours; }
+    const OctreeFilterStage& bricks() const { return m_filter; }
+
+    /// Nodes per level, pool bytes, brick bytes, bytes per occupied voxel, and the dense
+    /// volume's bytes at the same resolution for comparison.
+    nlohmann::json report() const;
+    std::size_t bytes() const;
+
+  private:
+    VoxelGridMap m_grid;
+    OctreeVolumeOptions m_options;
+    VoxelFragmentListStage m_fragments;
+    OctreeBuildStage m_build;
+    OctreeLeavesStage m_leaves;
+    OctreeNeighboursStage m_neighbours;
+    OctreeFilterStage m_filter;
+};
+
+}  // namespace svogi

@@ -1,0 +1,155 @@
+#include "gpu/octree/voxel_fragment_list.hpp"
+
+#include "core/cpu_voxelizer.hpp"
+#include "core/error.hpp"
+#include "core/voxel_fragments.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "shaders/shared/octree_types.h"
+
+namespace svogi {
+
+namespace {
+
+constexpr char kStage[] = "voxelize_fragments";
+// N <= 1024: a record has 10 bits per axis.
+constexpr int kMaxResolution = 1 << SVOGI_FRAGMENT_COORD_BITS;
+
+double mebibytes(std::uint64_t bytes) {
+    return static_cast<double>(bytes) / 1048576.0;
+}
+
+std::vector<ShaderDefine> stageDefines(bool withEmission) {
+    return {{"SVOGI_VOXEL_OUTPUT", "SVOGI_VOXEL_OUTPUT_FRAGMENTS"},
+            {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
+            {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
+            {"SVOGI_VOXEL_NORMAL_SCALE", std::to_string(kVoxelNormalScale)}};
+}
+
+std::uint64_t recordBytes(std::uint32_t words) {
+    return std::uint64_t{words} * sizeof(std::uint32_t);
+}
+
+}  // namespace
+
+nlohmann::json VoxelFragmentListOptions::toJson() const {
+    nlohmann::json json = {{"initial_capacity", initialCapacity},
+                           {"memory_budget_bytes", memoryBudgetBytes}};
+    if (mode != VoxelizeMode::Thin)
+        json["mode"] = voxelizeModeName(mode);
+    return json;
+}
+
+VoxelFragmentListStage::VoxelFragmentListStage(const VoxelFragmentListOptions& options)
+    : m_options(options), m_drawPass(options.mode) {
+    const std::string suffix = options.mode == VoxelizeMode::Conservative ? " (conservative)" : "";
+    for (int e = 0; e < 2; ++e)
+        m_draw[e] = VoxelizeDraw::compile(
+            (e == 1 ? "voxelize_fragments (emission)" : "voxelize_fragments") + suffix,
+            stageDefines(e == 1), options.mode);
+    m_counter = GlBuffer(GlBufferDesc{"voxelize_fragments.counter", 2 * sizeof(std::uint32_t), 0});
+}
+
+std::uint64_t VoxelFragmentListStage::maxCapacity(bool withEmission) const {
+    const std::uint32_t words = voxelFragmentWords(withEmission);
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    const std::uint64_t bytes =
+        std::min<std::uint64_t>(m_options.memoryBudgetBytes, static_cast<std::uint64_t>(maxBlock));
+    // Word indices are uints in the shader, and so is the count.
+    return std::min<std::uint64_t>({bytes / recordBytes(words), 0xFFFFFFFFull / words});
+}
+
+void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words) {
+    const std::uint64_t bytes = capacity * recordBytes(words);
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    SVOGI_CHECK(bytes <= static_cast<std::uint64_t>(maxBlock),
+                "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over this device's {:.1f} MiB "
+                "shader storage block limit (GL_MAX_SHADER_STORAGE_BLOCK_SIZE): use a coarser grid",
+                kStage, capacity, bytes, mebibytes(bytes),
+                mebibytes(static_cast<std::uint64_t>(maxBlock)));
+    SVOGI_CHECK(bytes <= m_options.memoryBudgetBytes,
+                "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over the memory budget of {} "
+                "bytes ({:.1f} MiB, memory_budget_bytes)",
+                kStage, capacity, bytes, mebibytes(bytes), m_options.memoryBudgetBytes,
+                mebibytes(m_options.memoryBudgetBytes));
+    SVOGI_CHECK(capacity * words <= 0xFFFFFFFFull,
+                "{}: {} voxel fragments of {} words exceed 32-bit word indices", kStage, capacity,
+                words);
+    // Free the old list first, so the old and the new never count together against memory.
+    m_fragments = GlBuffer();
+    m_capacity = 0;
+    m_fragments = GlBuffer(GlBufferDesc{"voxelize_fragments.list", bytes, 0});
+    m_capacity = static_cast<std::uint32_t>(capacity);
+    m_wordsPerFragment = words;
+}
+
+std::uint32_t VoxelFragmentListStage::drawPass(const GpuScene& scene, const VoxelGridMap& grid,
+                                               int variant) {
+    m_counter.clearToZero();
+    ShaderProgram& program = m_draw[variant];
+    program.setUniform("u_fragmentCapacity", m_capacity);
+    m_fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
+    m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_COUNTER_BINDING);
+    m_drawPass.draw(scene, grid, program, m_emissionUnit);
+    // Later passes read the records; the read-back below sees the counter.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    const std::vector<std::uint32_t> counter = m_counter.downloadValues<std::uint32_t>();
+    SVOGI_CHECK(counter.at(1) == 0,
+                "{}: more than 2^32 voxel fragments at {}^3 (the counter wrapped); use a coarser "
+                "grid",
+                kStage, grid.resolution());
+    return counter.at(0);
+}
+
+void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer) {
+    const int n = grid.resolution();
+    VoxelizeDraw::checkResolution(n, kStage);
+    SVOGI_CHECK(n <= kMaxResolution,
+                "{}: resolution {} is over {}, the most a fragment record's {} bits per axis hold",
+                kStage, n, kMaxResolution, SVOGI_FRAGMENT_COORD_BITS);
+    const bool withEmission = scene.hasEmissiveMaterial();
+    const std::uint32_t words = voxelFragmentWords(withEmission);
+
+    // The first list: the caller's size (checked: asking for more than fits is an error), or
+    // an estimate cut to what fits (the count decides whether that was enough). Later runs keep
+    // the list, which holds at least the last count.
+    if (!m_fragments || words != m_wordsPerFragment) {
+        std::uint64_t capacity = m_capacity;
+        if (!m_fragments) {
+            const std::uint64_t estimate =
+                6 * std::uint64_t(n) * std::uint64_t(n) + scene.triangleCount();
+            capacity = m_options.initialCapacity > 0
+                           ? m_options.initialCapacity
+                           : std::min(estimate, maxCapacity(withEmission));
+        } else {
+            capacity = std::min<std::uint64_t>(capacity, maxCapacity(withEmission));
+        }
+        allocate(std::max<std::uint64_t>(capacity, 1), words);
+    }
+    m_hasEmission = withEmission;
+    m_emissionUnit = withEmission ? voxelEmissionUnit(scene.maxEmission()) : 0.0;
+    const int variant = withEmission ? 1 : 0;
+
+    const GpuTimer::Scope scope(timer, kStage);
+    m_passes = 1;
+    m_count = drawPass(scene, grid, variant);
+    if (m_count > m_capacity) {
+        // Never silent: the records beyond the capacity were counted, not written; a list of
+        // the counted size holds them all on the second draw (rasterization is deterministic).
+        allocate(m_count, words);
+        m_passes = 2;
+        const std::uint32_t first = m_count;
+        m_count = drawPass(scene, grid, variant);
+        SVOGI_CHECK(m_count <= m_capacity,
+                    "{}: the second pass counted {} voxel fragments, the first {} (the list was "
+                    "grown to {})",
+                    kStage, m_count, first, m_capacity);
+    }
+}
+
+}  // namespace svogi

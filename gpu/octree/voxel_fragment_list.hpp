@@ -1,0 +1,116 @@
+#pragma once
+// Stage "voxelize_fragments" (octree path, step 3): the voxelize stage's draw (gpu/dense/voxelize.hpp:
+// same shaders, same rule, same quantisation) with the fragment-list output
+// (shaders/include/voxel_output_fragments.glsl): every fragment takes an index from an atomic
+// counter and writes one record (shaders/shared/octree_types.h; unpacked on the CPU by
+// core/voxel_fragments.hpp) when the index is below the list's capacity. After the draw the
+// count is read back (one read-back per voxelization); a count over the capacity grows the list
+// to exactly the count and draws again, so an overflow is never silent: passes() says 2.
+// Because the quantisation is the dense voxelizer's, the per-voxel sums of the list equal the
+// dense stage's accumulator sums exactly (the octree's leaves equal the dense voxels).
+//
+// Options (VoxelFragmentListOptions):
+// | key                 | default | unit      | meaning                                          |
+// |---------------------|---------|-----------|--------------------------------------------------|
+// | initial_capacity    | 0       | fragments | first run's list size; 0: estimate 6 N^2 + T     |
+// |                     |         |           | (a closed surface around the grid, T triangles)  |
+// | memory_budget_bytes | 2 GiB   | bytes     | largest fragment list this stage may allocate    |
+// | mode                | "thin"  |           | "thin" or "conservative" (gpu/dense/voxelize.hpp)      |
+// Later runs start from the current list (at least the last count), so a steady scene draws once.
+//
+// Inputs:
+//  - GpuScene: as the voxelize stage (vertex array, materials SSBO at SVOGI_MATERIAL_BINDING,
+//    base-colour texture array at SVOGI_BASE_COLOR_UNIT).
+//  - VoxelGridMap: origin, voxel size, N (a power of two, 2 <= N <= 1024: 10 bits per axis).
+// Outputs:
+//  - fragments(): SSBO (bound at SVOGI_FRAGMENT_LIST_BINDING during the draw) of capacity()
+//    records of wordsPerFragment() uint32 words (3, or 6 with emission); the first
+//    fragmentCount() are valid, in no particular order (scheduling decides it).
+//  - fragmentCount(), hasEmission(), emissionUnit() (the dense path's, voxelEmissionUnit).
+// Internal: the counter buffer (SVOGI_FRAGMENT_COUNTER_BINDING): word 0 the count, word 1 the
+// number of times it wrapped past 2^32 (a run that wraps throws).
+//
+// Limits: the list (capacity * 12 bytes, 24 with emission) must fit
+// GL_MAX_SHADER_STORAGE_BLOCK_SIZE (llvmpipe: 128 MiB, about 11 million fragments with
+// emission) and the memory budget; a scene with more fragments throws svogi::Error naming the
+// count, the bytes and the limit.
+
+#include "core/voxel_grid_map.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/platform/shader_program.hpp"
+#include "gpu/dense/voxelize.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace svogi {
+
+struct VoxelFragmentListOptions {
+    /// Records of the first run's list; 0: estimated from N and the triangle count.
+    std::size_t initialCapacity = 0;
+    /// Largest fragment list the stage may allocate, in bytes.
+    std::size_t memoryBudgetBytes = std::size_t{2} << 30;
+    /// Thin or conservative coverage (VoxelizeMode).
+    VoxelizeMode mode = VoxelizeMode::Thin;
+
+    /// {"initial_capacity": ..., "memory_budget_bytes": ..., "mode": "conservative"} ("mode"
+    /// only when not thin).
+    nlohmann::json toJson() const;
+};
+
+class VoxelFragmentListStage {
+  public:
+    /// Compiles the draw programs (with and without emission).
+    explicit VoxelFragmentListStage(const VoxelFragmentListOptions& options = {});
+
+    /// Voxelizes the scene over `grid` into the fragment list, growing it and drawing again
+    /// when the count exceeds it. Throws svogi::Error for a bad N (not a power of two in
+    /// [2, 1024], beyond the device's projection), an explicit initialCapacity or a count
+    /// beyond the limits above. With a timer, times "voxelize_fragments" (both passes).
+    void run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer = nullptr);
+
+    /// The largest list, in records, that the budget and the device allow with or without
+    /// emission.
+    std::uint64_t maxCapacity(bool withEmission) const;
+
+    const VoxelFragmentListOptions& options() const { return m_options; }
+    /// The fragment list of the last run (empty before the first).
+    const GlBuffer& fragments() const { return m_fragments; }
+    /// Valid records in fragments() after the last run.
+    std::uint32_t fragmentCount() const { return m_count; }
+    /// Whether the last run's records carry emission (the scene has an emissive material).
+    bool hasEmission() const { return m_hasEmission; }
+    /// uint32 words per record of the last run (3, or 6 with emission).
+    std::uint32_t wordsPerFragment() const { return m_wordsPerFragment; }
+    /// The emission fixed-point unit of the last run (0 without emission).
+    double emissionUnit() const { return m_emissionUnit; }
+    /// Records fragments() holds.
+    std::uint32_t capacity() const { return m_capacity; }
+    /// Draws of the last run: 1, or 2 when the list was grown.
+    int passes() const { return m_passes; }
+    /// GPU bytes the stage holds between runs.
+    std::size_t bytes() const { return m_fragments.size() + m_counter.size(); }
+
+  private:
+    void allocate(std::uint64_t capacity, std::uint32_t words);
+    // Clears the counter, draws, and returns the count (the one read-back).
+    std::uint32_t drawPass(const GpuScene& scene, const VoxelGridMap& grid, int variant);
+
+    VoxelFragmentListOptions m_options;
+    VoxelizeDraw m_drawPass;
+    ShaderProgram m_draw[2];  // [withEmission]
+    GlBuffer m_fragments;
+    GlBuffer m_counter;
+    std::uint32_t m_capacity = 0;
+    std::uint32_t m_count = 0;
+    std::uint32_t m_wordsPerFragment = 0;
+    bool m_hasEmission = false;
+    double m_emissionUnit = 0.0;
+    int m_passes = 0;
+};
+
+}  // namespace svogi
