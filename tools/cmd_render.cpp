@@ -3,9 +3,9 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
-#include "gpu/frame/render_pipeline.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 

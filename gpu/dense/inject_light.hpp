@@ -44,10 +44,10 @@
 //          (W m^-2 sr^-1) and opacity. Levels > 0 are left for MipFilterStage.
 
 #include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/shadow_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
-#include "gpu/frame/shadow_map.hpp"
 
 #include <nlohmann/json.hpp>
 

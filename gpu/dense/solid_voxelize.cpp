@@ -2,9 +2,9 @@
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
-#include "gpu/dense/voxelize.hpp"
 
 #include <fmt/format.h>
 

@@ -74,8 +74,8 @@
 // the limit, thrown before anything is allocated.
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/platform/gl_objects.hpp"
 #include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 

@@ -28,12 +28,12 @@
 //          buffer (GpuLight, shaders/shared/light_types.h); the camera.
 // Outputs: RGBA32F image of linear radiance, width x height.
 
-#include "gpu/frame/camera_matrices.hpp"
 #include "gpu/dense/dense_volume.hpp"
+#include "gpu/frame/camera_matrices.hpp"
 #include "gpu/frame/gbuffer.hpp"
+#include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
-#include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/shader_program.hpp"
 
 #include <nlohmann/json.hpp>

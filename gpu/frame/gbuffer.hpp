@@ -13,8 +13,8 @@
 //          | depth    | DEPTH32F|                                                  |
 
 #include "gpu/frame/camera_matrices.hpp"
-#include "gpu/platform/gl_objects.hpp"
 #include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 

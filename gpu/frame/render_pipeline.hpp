@@ -11,17 +11,17 @@
 // for emissive ones; shadow maps only when there are lights.
 
 #include "core/scene.hpp"
-#include "gpu/frame/cone_trace.hpp"
 #include "gpu/dense/dense_volume.hpp"
-#include "gpu/frame/gbuffer.hpp"
-#include "gpu/frame/gpu_scene.hpp"
-#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/dense/mip_filter.hpp"
+#include "gpu/dense/voxelize.hpp"
+#include "gpu/frame/cone_trace.hpp"
+#include "gpu/frame/gbuffer.hpp"
+#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/frame/shadow_map.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"
-#include "gpu/frame/shadow_map.hpp"
-#include "gpu/dense/voxelize.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 
 #include "core/image.hpp"
 

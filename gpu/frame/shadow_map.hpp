@@ -32,8 +32,8 @@
 
 #include "core/bounds.hpp"
 #include "core/scene.hpp"
-#include "gpu/platform/gl_objects.hpp"
 #include "gpu/frame/gpu_scene.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 

@@ -36,10 +36,10 @@
 //          directionalPool(): the same layout as brickPool() for brick d * interiorNodes() + n,
 //          directionalBricksPerAxis() per axis.
 
-#include "gpu/platform/gl_objects.hpp"
-#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 
 #include <nlohmann/json.hpp>

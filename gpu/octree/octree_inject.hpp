@@ -1,7 +1,7 @@
 #pragma once
 // Stage "octree_inject": direct light into the octree's leaves (docs/octree.md; the sparse
-// counterpart of InjectLightStage, gpu/dense/inject_light.hpp). One compute pass, one invocation per
-// leaf slot (a 2-D dispatch, gpu/platform/dispatch.hpp); for every leaf with opacity > 0:
+// counterpart of InjectLightStage, gpu/dense/inject_light.hpp). One compute pass, one invocation
+// per leaf slot (a 2-D dispatch, gpu/platform/dispatch.hpp); for every leaf with opacity > 0:
 //
 //   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
 //   radiance[leaf] = (L * opacity, opacity)   (premultiplied; empty leaves: 0)
@@ -27,14 +27,14 @@
 //          the `leafValues` input of OctreeFilterStage.
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/platform/gl_objects.hpp"
-#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/dense/inject_light.hpp"
+#include "gpu/frame/shadow_map.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
-#include "gpu/frame/shadow_map.hpp"
 
 #include <nlohmann/json.hpp>
 

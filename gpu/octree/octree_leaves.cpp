@@ -1,7 +1,7 @@
 #include "gpu/octree/octree_leaves.hpp"
 
-#include "gpu/platform/dispatch.hpp"
 #include "gpu/dense/voxelize.hpp"
+#include "gpu/platform/dispatch.hpp"
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"

@@ -26,9 +26,9 @@
 // Internal: sums(): the fixed-point sums, VoxelizeStage::kWordsPerVoxel(WithEmission) words
 //   per leaf (kept for tests and reuse).
 
+#include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
-#include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/shader_program.hpp"
 
 #include <nlohmann/json.hpp>

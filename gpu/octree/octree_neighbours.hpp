@@ -17,9 +17,9 @@
 //          its level's grid, 0xFFFFFFFF for the unused nodes 1..7;
 //          links(): 6 uint per node, node * 6 + d for d = +x, -x, +y, -y, +z, -z.
 
+#include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
-#include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/shader_program.hpp"
 
 #include <nlohmann/json.hpp>

@@ -13,12 +13,12 @@
 
 #include "core/voxel_grid_map.hpp"
 #include "gpu/frame/gpu_scene.hpp"
-#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/octree/octree_bricks.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-// 1-D work over 2-D dispatches (gpu/platform/dispatch.hpp, shaders/include/dispatch_1d.glsl): the grid
-// arithmetic, and a list of more than 65,535 work groups (llvmpipe's limit per dimension) whose
-// every index is reached exactly once.
+// 1-D work over 2-D dispatches (gpu/platform/dispatch.hpp, shaders/include/dispatch_1d.glsl): the
+// grid arithmetic, and a list of more than 65,535 work groups (llvmpipe's limit per dimension)
+// whose every index is reached exactly once.
 #include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"

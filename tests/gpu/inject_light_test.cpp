@@ -12,8 +12,8 @@
 #include "core/error.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/frame/gpu_scene.hpp"
-#include "gpu/platform/gpu_timer.hpp"
 #include "gpu/frame/shadow_map.hpp"
+#include "gpu/platform/gpu_timer.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

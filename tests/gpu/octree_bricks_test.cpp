@@ -11,12 +11,12 @@
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_volume.hpp"
+#include "gpu/dense/voxelize.hpp"
 #include "gpu/frame/gpu_scene.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
-#include "gpu/dense/voxelize.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

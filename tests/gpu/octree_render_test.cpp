@@ -9,9 +9,9 @@
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/frame/gpu_scene.hpp"
+#include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"
-#include "gpu/frame/render_pipeline.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -7,8 +7,8 @@
 // radiance is divided by its opacity (the volume stores it premultiplied).
 #include "core/error.hpp"
 #include "core/mitsuba_export.hpp"
-#include "gpu/platform/context.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/platform/context.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 #include "validation/vdb_export.hpp"
