@@ -4,7 +4,8 @@
 - time_<scene>.png: static build, relight, trace and frame (median, with the p25-p75 range as
   error bars) against the voxel resolution, one line per volume and filtering;
 - memory.png: voxel-structure memory against the resolution, per scene, volume and filtering;
-- ratio_<scene>.png: octree over dense (isotropic and anisotropic) per figure and resolution.
+- ratio_<scene>.png: octree over dense, same filtering (isotropic, anisotropic), per figure and
+  resolution.
 
 Only the default-setting cells are plotted; the quality variations are in summary.md.
 Usage: tools/bench_plots.py DIR   (matplotlib; scripts/bench.sh runs it from .venv)
@@ -98,13 +99,13 @@ def plot_memory(records, scenes, out):
 
 def plot_ratios(records, scene, out):
     series = grouped(records, scene)
-    octree = {r["cell"]["resolution"]: r for r in series.get("octree isotropic", [])}
-    if not octree:
+    if not any(k.startswith("octree") for k in series):
         return
     keys = FIGURES + [("voxel_structure_bytes", "voxel memory")]
     fig, axes = plt.subplots(1, 2, figsize=(11, 3.8), sharey=True)
-    for ax, dense_label in zip(axes, ["dense isotropic", "dense anisotropic"]):
-        dense = {r["cell"]["resolution"]: r for r in series.get(dense_label, [])}
+    for ax, filtering in zip(axes, ["isotropic", "anisotropic"]):
+        octree = {r["cell"]["resolution"]: r for r in series.get(f"octree {filtering}", [])}
+        dense = {r["cell"]["resolution"]: r for r in series.get(f"dense {filtering}", [])}
         resolutions = sorted(set(octree) & set(dense))
         width = 0.8 / max(len(resolutions), 1)
         for i, n in enumerate(resolutions):
@@ -118,7 +119,7 @@ def plot_ratios(records, scene, out):
         ax.set_xticks([k + 0.4 - width / 2 for k in range(len(keys))])
         ax.set_xticklabels([name.split(" (")[0] for _, name in keys], rotation=20, fontsize=8)
         ax.set_yscale("log")
-        ax.set_title(f"octree isotropic / {dense_label}")
+        ax.set_title(f"octree / dense, {filtering}")
         ax.grid(True, axis="y", which="both", alpha=0.3)
     axes[0].set_ylabel("ratio (below 1: octree cheaper)")
     axes[0].legend(fontsize=8)

@@ -327,10 +327,10 @@ void writeSummary(const fs::path& dir) {
                 : fmt::format("{:.0f}", r["bytes_per_occupied_voxel"].get<double>()));
     }
 
-    // Octree over dense, same scene, resolution and setting: against each dense filtering.
-    md << "\n## Octree / dense, same run\n\nRatios of medians (octree isotropic over the dense "
-          "volume with the filtering named); below 1: the octree is cheaper.\n\n| scene | res | "
-          "setting | dense filtering | static build | relight | trace | frame | voxel memory "
+    // Octree over dense, same scene, resolution, setting and filtering: the same features.
+    md << "\n## Octree / dense, same run\n\nRatios of medians (the octree over the dense volume "
+          "with the same filtering); below 1: the octree is cheaper.\n\n| scene | res | "
+          "setting | filtering | static build | relight | trace | frame | voxel memory "
           "|\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& oct : records) {
         const auto& oc = oct["cell"];
@@ -339,7 +339,8 @@ void writeSummary(const fs::path& dir) {
         for (const auto& den : records) {
             const auto& dc = den["cell"];
             if (dc["volume"] != "dense" || dc["scene"] != oc["scene"] ||
-                dc["resolution"] != oc["resolution"] || dc["setting"] != oc["setting"])
+                dc["resolution"] != oc["resolution"] || dc["setting"] != oc["setting"] ||
+                dc["filtering"] != oc["filtering"])
                 continue;
             auto ratio = [&](const char* key) {
                 const double d = median(den, key);
