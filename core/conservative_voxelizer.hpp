@@ -1,6 +1,7 @@
 #pragma once
-// CPU references for the conservative voxelizer (gpu/dense/voxelize.hpp, VoxelizeMode::Conservative)
-// and for judging the thin one: exact voxel sets, independent of the GPU code.
+// CPU references for the conservative voxelizer (gpu/dense/voxelize.hpp,
+// VoxelizeMode::Conservative) and for judging the thin one: exact voxel sets, independent of the
+// GPU code.
 //
 // Grid coordinates of the vertices are computed as the GPU computes them (float, see
 // core/cpu_voxelizer.hpp, floatGridCoordinates), so both sides start from the same triangle;

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
+#include <set>
 #include <sstream>
 
 namespace svogi {
@@ -110,7 +110,7 @@ class TextureWriter {
                     white ? byte : encodeSrgb(srgbToLinear(byte / 255.0f) * f[c]);
             }
         writePng8(m_folder / name, t.width, t.height, 3, rgb);
-        m_written[name] = true;
+        m_written.insert(name);
         return name;
     }
 
@@ -125,7 +125,7 @@ class TextureWriter {
         for (std::size_t i = 0; i < n; ++i)
             grey[i] = t.rgba8[i * 4 + 3] / 255.0f * m.baseColorFactor.a >= m.alphaCutoff ? 255 : 0;
         writePng8(m_folder / name, t.width, t.height, 1, grey);
-        m_written[name] = true;
+        m_written.insert(name);
         return name;
     }
 
@@ -134,7 +134,7 @@ class TextureWriter {
   private:
     const Scene& m_scene;
     fs::path m_folder;
-    std::map<std::string, bool> m_written;
+    std::set<std::string> m_written;
 };
 
 std::string bitmapTexture(const char* parameter, const std::string& file, bool raw) {

@@ -1,7 +1,7 @@
 #pragma once
-// CPU reference of the dense radiance volume's mip filter (gpu/dense/mip_filter.hpp) and the half-float
-// rounding that the GPU applies when it stores RGBA16F, so that tests can compare GPU levels with
-// exact CPU values. No GL.
+// CPU reference of the dense radiance volume's mip filter (gpu/dense/mip_filter.hpp) and the
+// half-float rounding that the GPU applies when it stores RGBA16F, so that tests can compare GPU
+// levels with exact CPU values. No GL.
 //
 // The filter rule: a parent voxel is the mean of its 2x2x2 children, taken over PREMULTIPLIED
 // RGBA (rgb = outgoing radiance * opacity, a = opacity). Written out, the parent's colour (rgb / a)

@@ -343,6 +343,24 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
 
 }  // namespace
 
+namespace {
+
+/// A dense n^3 volume, zero but at `voxels`, which get random premultiplied values: opacity a in
+/// [0, 1), colour (r a, g a, blueScale b a) with r, g, b in [0, 1) (blue above 1 for HDR).
+std::vector<glm::vec4> randomPremultipliedValues(const std::vector<glm::uvec3>& voxels, int n,
+                                                 std::mt19937& rng, float blueScale) {
+    std::uniform_real_distribution<float> value(0.0f, 1.0f);
+    std::vector<glm::vec4> dense(std::size_t(n) * n * n, glm::vec4(0.0f));
+    for (const glm::uvec3& v : voxels) {
+        const float a = value(rng);
+        dense[v.x + std::size_t(n) * (v.y + std::size_t(n) * v.z)] =
+            glm::vec4(value(rng) * a, value(rng) * a, blueScale * value(rng) * a, a);
+    }
+    return dense;
+}
+
+}  // namespace
+
 TEST(OctreeFilter, CornellBoxBricksEqualTheDenseMipChain) {
     expectSceneBricksMatchDense(makeCornellBox(), 32);
 }
@@ -363,13 +381,7 @@ TEST(OctreeFilter, RandomSparseDirectionalBricksEqualTheDenseDirectionalChain) {
     const int n = 16;
     const std::vector<glm::uvec3> voxels = randomVoxels(n, 400, 11);
     std::mt19937 rng(5);
-    std::uniform_real_distribution<float> value(0.0f, 1.0f);
-    std::vector<glm::vec4> dense(std::size_t(n) * n * n, glm::vec4(0.0f));
-    for (const glm::uvec3& v : voxels) {
-        const float a = value(rng);
-        dense[v.x + std::size_t(n) * (v.y + std::size_t(n) * v.z)] =
-            glm::vec4(value(rng) * a, value(rng) * a, 3.0f * value(rng) * a, a);
-    }
+    const std::vector<glm::vec4> dense = randomPremultipliedValues(voxels, n, rng, 3.0f);
     Filtered f(true);
     const GlBuffer fragments = positionFragments(voxels);
     buildFiltered(f, fragments, std::uint32_t(voxels.size()), 1, n, [&](const glm::uvec3& c) {
@@ -383,13 +395,7 @@ TEST(OctreeFilter, RandomSparseBricksEqualTheDenseMipChainInAnyOrder) {
     const int n = 32;
     std::vector<glm::uvec3> voxels = randomVoxels(n, 300, 3);
     std::mt19937 rng(9);
-    std::uniform_real_distribution<float> value(0.0f, 1.0f);
-    std::vector<glm::vec4> dense(std::size_t(n) * n * n, glm::vec4(0.0f));
-    for (const glm::uvec3& v : voxels) {
-        const float a = value(rng);
-        dense[v.x + std::size_t(n) * (v.y + std::size_t(n) * v.z)] =
-            glm::vec4(value(rng) * a, value(rng) * a, 4.0f * value(rng) * a, a);
-    }
+    const std::vector<glm::vec4> dense = randomPremultipliedValues(voxels, n, rng, 4.0f);
     const auto valueAt = [&](const glm::uvec3& c) {
         return dense[c.x + std::size_t(n) * (c.y + std::size_t(n) * c.z)];
     };

@@ -3,14 +3,16 @@
 // references (validation/), with every number the command prints and writes as JSON.
 //
 // Per mode, what the GPU produces and what it is held to (docs/validation.md gives the rules):
-//  - thin: the voxel-fragment list (gpu/octree/voxel_fragment_list.hpp, the octree path's input; its
+//  - thin: the voxel-fragment list (gpu/octree/voxel_fragment_list.hpp, the octree path's input;
+//  its
 //    voxels are the dense path's, tested) with plain rasterization. References: the
 //    6-separating set of Schwarz & Seidel (its definition, primary) and CGAL's exact set C. It
 //    must have no extra voxel against either; recall is what it is, and is reported.
 //  - conservative: the same list in conservative mode against CGAL's C: no extra and no missed
 //    voxel outside the tie band (voxels a triangle touches or misses by at most 1e-4 voxel,
 //    core/conservative_voxelizer.hpp). OpenVDB's distance bracket of C is checked alongside.
-//  - solid: gpu/dense/solid_voxelize.hpp (voxel centres inside, by parity) against CGAL's solid set;
+//  - solid: gpu/dense/solid_voxelize.hpp (voxel centres inside, by parity) against CGAL's solid
+//  set;
 //    a difference counts as a tie only when the voxel's centre lies within 0.01 voxel of the
 //    surface (rasterizer snapping). An open mesh has no solid reference: an error.
 // For every mode: counts, extra and missed voxels, precision, recall, IoU, Dice and both
