@@ -1,95 +1,90 @@
 #version 450
-// Stage octree_filter, bricks (gpu/octree/octree_bricks.hpp): one invocation per node of level uLevel
-// writes its 3x3x3 brick. Texel (i, j, k) holds the value at the point cell + (i, j, k) / 2 (in
-// the level's cell units): the mean of the same-level cells whose centres surround it, 1 (the
-// centre), 2 (face centres), 4 (edges) or 8 (corners) of them, cells without a node counting 0.
-// This is the level's trilinear interpolation at that point, so hardware trilinear filtering
-// inside the brick reproduces the dense level exactly, and two bricks sharing a point sum the
-// same cells in the same (absolute z, y, x) order: their border texels are bit-identical.
-// The 3x3x3 neighbourhood: the face neighbours through the links, the 20 diagonal cells by
-// descending from the root (a diagonal cell can have a node when the face cells have none).
-// Directional bricks (uDirection 0..5, interior levels only) apply the same rule to the
-// direction's node values (octree_node_values.comp.glsl) and go to the directional brick pool,
-// brick d * uInteriorNodes + node: the octree's counterpart of a dense directional level.
-// Defines from the host: SVOGI_NODE_VALUE_BINDING, SVOGI_DIRECTIONAL_VALUE_BINDING,
-// SVOGI_NODE_CELL_BINDING, SVOGI_NEIGHBOUR_BINDING.
+// Stage octree_filter, bricks (gpu/octree/octree_bricks.hpp): one invocation per node of level
+// uLevel (-1: the virtual parent of the root, one invocation) with a brick (its pointer
+// nodeBrick[node], gpu/octree/octree_neighbours.hpp; empty nodes just below geometry have one
+// too) writes it. Texel o in {0, 1, 2}^3 holds the value of the child-level cell
+// 2 cell + o: samples 0 and 1 the node's own children, sample 2 on an axis the first child of
+// the neighbour on that side (+x, +y, +z and the diagonals: Crassin and Green's brick border,
+// found by descending from the root), 0 outside the grid or without a node. So the brick's
+// texel centres are the lattice of child-cell centres, and hardware trilinear filtering inside it
+// is the dense child level's trilinear function over [2 cell + 1/2, 2 cell + 5/2] in child cells:
+// the node shifted by half a child cell (octree_volume_sampling.glsl descends with that shift).
+// Texels are copies, so shared borders of adjacent bricks are bit-identical.
+// Directional bricks (uDirection 0..5, levels up to L - 3) take the direction's values and go to
+// the directional pool at d * uDirectionalStride + brick.
+// Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
+// SVOGI_DIRECTIONAL_VALUE_BINDING, SVOGI_NODE_CELL_BINDING.
 
 layout(local_size_x = 64) in;
 
 #define SVOGI_OCTREE_POOL_ACCESS readonly
 #include "include/octree_common.glsl"
+#include "include/octree_filter_values.glsl"
 
-layout(std430, binding = SVOGI_NODE_VALUE_BINDING) readonly buffer NodeValues {
-    vec4 nodeValue[];
-};
-layout(std430, binding = SVOGI_DIRECTIONAL_VALUE_BINDING) readonly buffer DirectionalValues {
-    vec4 directionalValue[];
-};
 layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
     uint nodeCell[];
 };
-layout(std430, binding = SVOGI_NEIGHBOUR_BINDING) readonly buffer NeighbourLinks {
-    uint neighbour[];
+layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
+    uint nodeBrick[];
 };
 
 layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
 
-uniform uint uLevel;
+uniform int uLevel;  // -1: the root's virtual parent
 uniform uint uFirstNode;
 uniform uint uNodeCount;
 uniform uint uLog2Resolution;
 uniform uint uBricksPerAxis;
-uniform int uDirection;       // -1: isotropic (node values); 0..5: directional
-uniform uint uInteriorNodes;  // the directional arrays' stride
+uniform uint uDirectionalStride;  // directional bricks per direction
 
-vec4 valueOf(uint node) {
-    return uDirection < 0 ? nodeValue[node]
-                          : directionalValue[uint(uDirection) * uInteriorNodes + node];
+ivec3 brickOrigin(uint index) {
+    const uint b = uBricksPerAxis;
+    return 3 * ivec3(index % b, (index / b) % b, index / (b * b));
+}
+
+uint brickIndex(uint brick) {
+    return uDirection < 0 ? brick : uint(uDirection) * uDirectionalStride + brick;
 }
 
 void main() {
     const uint i = linearInvocationIndex();
     if (i >= uNodeCount) return;
+    if (uLevel < 0) {
+        // Brick 0: the root at sample 0; the rest of the brick lies outside the grid and keeps
+        // the pool's clear value 0.
+        imageStore(uBrickPool, brickOrigin(brickIndex(0u)), octreeFilterValue(0u, 0u));
+        return;
+    }
+    const uint level = uint(uLevel);
     const uint node = uFirstNode + i;
-    const uint packedCell = nodeCell[node];
-    if (packedCell == kOctreeNoNode) return;  // nodes 1..7 of tile 0
-    const ivec3 cell = ivec3(octreeUnpackPosition(packedCell));
-    const int cells = 1 << int(uLevel);
+    const uint brick = nodeBrick[node];
+    if (brick == 0u) return;
+    const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;  // 0 for an empty node
+    const ivec3 cell = ivec3(octreeUnpackPosition(nodeCell[node]));
+    const int cells = 1 << int(level);
 
-    // values[x + 3 (y + 3 z)] for the cell offsets (x, y, z) - 1.
-    vec4 values[27];
-    for (int k = 0; k < 27; ++k) {
-        const ivec3 o = ivec3(k % 3, (k / 3) % 3, k / 9) - 1;
-        const ivec3 c = cell + o;
-        uint other = kOctreeNoNode;
-        const int nonZero = int(o.x != 0) + int(o.y != 0) + int(o.z != 0);
-        if (nonZero == 0) {
-            other = node;
-        } else if (nonZero == 1) {
-            const int axis = o.x != 0 ? 0 : (o.y != 0 ? 1 : 2);
-            other = neighbour[6u * node + uint(2 * axis + (o[axis] > 0 ? 0 : 1))];
-        } else if (all(greaterThanEqual(c, ivec3(0))) && all(lessThan(c, ivec3(cells)))) {
-            other = octreeDescendToCell(uvec3(c), uLevel, uLog2Resolution);
+    // The child tiles of the node and of its neighbours on the upper sides, by the set e of
+    // axes (bit a: +1 along axis a); 0 where the neighbour is outside, absent or empty.
+    uint tiles[8];
+    tiles[0] = child;
+    for (uint e = 1u; e < 8u; ++e) {
+        const ivec3 c = cell + ivec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
+        uint t = 0u;
+        if (all(lessThan(c, ivec3(cells)))) {
+            const uint other = octreeDescendToCell(uvec3(c), level, uLog2Resolution);
+            if (other != kOctreeNoNode) t = nodeChild[other] & SVOGI_NODE_CHILD_MASK;
         }
-        values[k] = other == kOctreeNoNode ? vec4(0.0) : valueOf(other);
+        tiles[e] = t;
     }
 
-    const uint b = uBricksPerAxis;
-    const uint index = uDirection < 0 ? node : uint(uDirection) * uInteriorNodes + node;
-    const ivec3 brick = 3 * ivec3(index % b, (index / b) % b, index / (b * b));
+    const ivec3 origin = brickOrigin(brickIndex(brick));
     for (int s = 0; s < 27; ++s) {
-        const ivec3 texel = ivec3(s % 3, (s / 3) % 3, s / 9);
-        // Offsets per axis: {-1, 0}, {0} or {0, 1} for sample 0, 1, 2.
-        const ivec3 lo = ivec3(equal(texel, ivec3(0))) * -1;
-        const ivec3 hi = ivec3(equal(texel, ivec3(2)));
-        vec4 sum = vec4(0.0);
-        int count = 0;
-        for (int z = lo.z; z <= hi.z; ++z)
-            for (int y = lo.y; y <= hi.y; ++y)
-                for (int x = lo.x; x <= hi.x; ++x) {
-                    sum += values[(x + 1) + 3 * ((y + 1) + 3 * (z + 1))];
-                    ++count;
-                }
-        imageStore(uBrickPool, brick + texel, sum / float(count));
+        const ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9);
+        const uvec3 side = uvec3(equal(o, ivec3(2)));
+        const uint t = tiles[side.x | (side.y << 1u) | (side.z << 2u)];
+        const uvec3 octant = uvec3(o) & 1u;  // sample 2 is the neighbour's octant 0
+        const uint childNode = t + (octant.x | (octant.y << 1u) | (octant.z << 2u));
+        imageStore(uBrickPool, origin + o,
+                   t == 0u ? vec4(0.0) : octreeFilterValue(childNode, level + 1u));
     }
 }

@@ -11,16 +11,17 @@ layout(local_size_x = 64) in;
 
 #include "include/dispatch_1d.glsl"
 #include "include/voxel_lighting.glsl"
+#include "include/packed_attributes.glsl"
 
 layout(std430, binding = SVOGI_LEAF_ALBEDO_BINDING) readonly buffer LeafAlbedo {
     uint leafAlbedo[];  // packUnorm4x8: rgb albedo, a opacity
 };
 layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) readonly buffer LeafNormal {
-    vec4 leafNormal[];
+    uint leafNormal[];  // packLeafNormal
 };
 #ifdef SVOGI_HAS_EMISSION
 layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) readonly buffer LeafEmission {
-    vec4 leafEmission[];
+    uvec2 leafEmission[];  // packLeafEmission
 };
 #endif
 layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
@@ -46,11 +47,11 @@ void main() {
         return;
     }
 #ifdef SVOGI_HAS_EMISSION
-    const vec3 emission = leafEmission[leaf].rgb;
+    const vec3 emission = unpackLeafEmission(leafEmission[leaf]);
 #else
     const vec3 emission = vec3(0.0);
 #endif
     const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
     const vec3 p = uGridOrigin + (vec3(voxel) + 0.5) * uVoxelSize;
-    leafRadiance[leaf] = shadeVoxel(p, leafNormal[leaf].xyz, albedo.rgb, albedo.a, emission);
+    leafRadiance[leaf] = shadeVoxel(p, unpackLeafNormal(leafNormal[leaf]).xyz, albedo.rgb, albedo.a, emission);
 }

@@ -1,7 +1,8 @@
 #version 450
 // Stage octree_leaves, resolve pass (gpu/octree/octree_leaves.hpp): one invocation per leaf node turns
 // its fixed-point sums into the leaf attribute buffers with the dense resolve's arithmetic
-// (include/fixed_point.glsl), so a leaf equals the dense voxel of its cell. Empty leaves get 0.
+// (include/fixed_point.glsl), so a leaf equals the dense voxel of its cell, and packs the normal
+// and emission (include/packed_attributes.glsl). Empty leaves get 0.
 // Defines from the host: SVOGI_LEAF_SUM_BINDING, SVOGI_LEAF_ALBEDO_BINDING,
 // SVOGI_LEAF_NORMAL_BINDING, SVOGI_LEAF_EMISSION_BINDING, SVOGI_VOXEL_WORDS,
 // SVOGI_VOXEL_EMISSION, SVOGI_VOXEL_ALBEDO_SCALE, SVOGI_VOXEL_NORMAL_SCALE.
@@ -10,6 +11,7 @@ layout(local_size_x = 64) in;
 
 #include "include/dispatch_1d.glsl"
 #include "include/fixed_point.glsl"
+#include "include/packed_attributes.glsl"
 
 layout(std430, binding = SVOGI_LEAF_SUM_BINDING) readonly buffer LeafSums {
     uint leafSums[];
@@ -19,11 +21,11 @@ layout(std430, binding = SVOGI_LEAF_ALBEDO_BINDING) writeonly buffer LeafAlbedo 
     uint leafAlbedo[];
 };
 layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) writeonly buffer LeafNormal {
-    vec4 leafNormal[];
+    uint leafNormal[];  // packLeafNormal
 };
 #if SVOGI_VOXEL_EMISSION
 layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) writeonly buffer LeafEmission {
-    vec4 leafEmission[];
+    uvec2 leafEmission[];  // packLeafEmission
 };
 uniform float uEmissionUnit;
 #endif
@@ -53,8 +55,8 @@ void main() {
 #endif
     }
     leafAlbedo[leaf] = packUnorm4x8(albedo);
-    leafNormal[leaf] = normal;
+    leafNormal[leaf] = packLeafNormal(normal);
 #if SVOGI_VOXEL_EMISSION
-    leafEmission[leaf] = vec4(emission, 0.0);
+    leafEmission[leaf] = packLeafEmission(emission);
 #endif
 }

@@ -1,12 +1,9 @@
 #version 450
-// Stage octree_neighbours (gpu/octree/octree_neighbours.hpp), two passes chosen by SVOGI_NODE_CELLS_PASS:
-//  1 (cells): one invocation per node of level uLevel, top-down: a node with a child tile
-//    writes its 8 children's cells (2 cell + octant, packed as octreePackCell) into nodeCell[],
-//    so each node knows its cell without a descent of its own;
-//  0 (links): one invocation per node of level uLevel: for +x, -x, +y, -y, +z, -z in turn, the
-//    same-level node of the adjacent cell found by descending from the root, or kOctreeNoNode
-//    when the cell is outside the grid or its parent has no tile.
-// Defines from the host: SVOGI_NODE_CELL_BINDING, SVOGI_NEIGHBOUR_BINDING, SVOGI_NODE_CELLS_PASS.
+// Stage octree_neighbours (gpu/octree/octree_neighbours.hpp), the node cells: one invocation per
+// node of level uLevel, top-down: a node with a child tile writes its 8 children's cells
+// (2 cell + octant, packed as octreePackCell) into nodeCell[], so each node knows its cell
+// without a descent of its own.
+// Defines from the host: SVOGI_NODE_CELL_BINDING.
 
 layout(local_size_x = 64) in;
 
@@ -16,11 +13,6 @@ layout(local_size_x = 64) in;
 layout(std430, binding = SVOGI_NODE_CELL_BINDING) buffer NodeCells {
     uint nodeCell[];
 };
-#if !SVOGI_NODE_CELLS_PASS
-layout(std430, binding = SVOGI_NEIGHBOUR_BINDING) writeonly buffer NeighbourLinks {
-    uint neighbour[];
-};
-#endif
 
 uniform uint uLevel;
 uniform uint uFirstNode;
@@ -32,7 +24,6 @@ void main() {
     if (i >= uNodeCount) return;
     const uint node = uFirstNode + i;
     const uint packedCell = nodeCell[node];
-#if SVOGI_NODE_CELLS_PASS
     // Nodes 1..7 of tile 0 are unused and keep the "no cell" mark.
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;
     if (packedCell == kOctreeNoNode || child == 0u || uLevel == uLog2Resolution) return;
@@ -41,17 +32,4 @@ void main() {
         const uvec3 octant = uvec3(c, c >> 1u, c >> 2u) & 1u;
         nodeCell[child + c] = octreePackCell(2u * cell + octant);
     }
-#else
-    const uint cells = 1u << uLevel;
-    for (uint d = 0u; d < 6u; ++d) {
-        uint link = kOctreeNoNode;
-        if (packedCell != kOctreeNoNode) {
-            ivec3 cell = ivec3(octreeUnpackPosition(packedCell));
-            cell[d / 2u] += (d & 1u) == 0u ? 1 : -1;
-            if (all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(cells))))
-                link = octreeDescendToCell(uvec3(cell), uLevel, uLog2Resolution);
-        }
-        neighbour[6u * node + d] = link;
-    }
-#endif
 }

@@ -167,10 +167,12 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     // The directional bricks on unit 15, when the octree has them.
     const bool anisotropic = built && bricks.directionalBricksPerAxis() > 0;
     p.setUniform("uOctreeAnisotropic", anisotropic ? 1 : 0);
-    p.setUniform("uOctreeInteriorNodes", bricks.interiorNodes());
+    p.setUniform("uOctreeDirectionalStride", bricks.directionalStride());
     p.setUniform("uDirectionalBricks", std::max(bricks.directionalBricksPerAxis(), 1u));
     if (built) {
         volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+        volume.neighbours().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER,
+                                                  SVOGI_NODE_BRICK_BINDING);
         bricks.brickPool().bindUnit(10);
         if (anisotropic)
             bricks.directionalPool().bindUnit(15);

@@ -19,8 +19,7 @@ std::vector<ShaderDefine> filterDefines() {
             {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
             {"SVOGI_DIRECTIONAL_VALUE_BINDING",
              std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
-            {"SVOGI_NEIGHBOUR_BINDING", std::to_string(OctreeNeighboursStage::kNeighbourBinding)}};
+            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)}};
 }
 
 // An RGBA16F pool of b^3 bricks (3b texels per axis), linear filtering.
@@ -58,37 +57,41 @@ nlohmann::json OctreeFilterStage::toJson() const {
 void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
                             const GlBuffer& leafValues, GpuTimer* timer) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_filter: the octree was not built");
-    const std::uint32_t nodeCount = octree.tileCount() * SVOGI_TILE_NODES;
-    SVOGI_CHECK(neighbours.nodeCount() == nodeCount,
-                "octree_filter: neighbour links for {} nodes, the octree has {}",
-                neighbours.nodeCount(), nodeCount);
+    const std::uint32_t tiles = octree.tileCount();
+    SVOGI_CHECK(neighbours.nodeCount() == tiles * SVOGI_TILE_NODES,
+                "octree_filter: node cells for {} nodes, the octree has {}", neighbours.nodeCount(),
+                tiles * SVOGI_TILE_NODES);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
-    const auto log2N = static_cast<unsigned>(octree.levelCount() - 1);
-    const std::uint32_t leafCount = first[log2N + 1] - first[log2N];
+    const auto leafLevel = static_cast<unsigned>(octree.levelCount() - 1);
+    const std::uint32_t leafCount = first[leafLevel + 1] - first[leafLevel];
     SVOGI_CHECK(leafValues && leafValues.size() >= std::size_t(leafCount) * 16,
                 "octree_filter: '{}' holds {} bytes, less than {} leaf values", leafValues.label(),
                 leafValues.size(), leafCount);
 
-    const std::uint32_t interior = first[log2N];
-    const std::uint32_t b = brickPoolBricksPerAxis(nodeCount);
+    // The bricks the neighbour stage allotted (brick 0 the root's virtual parent); the
+    // directional ones are the first directionalBrickCount(), those of levels <= L - 3.
+    const std::uint32_t brickCount = std::max(neighbours.brickCount(), 1u);
+    const std::uint32_t directionalStride =
+        m_options.anisotropic ? neighbours.directionalBrickCount() : 0;
+    const std::uint32_t b = brickPoolBricksPerAxis(brickCount);
     const std::uint32_t bd =
-        m_options.anisotropic && interior > 0 ? brickPoolBricksPerAxis(6 * interior) : 0;
+        directionalStride > 0 ? brickPoolBricksPerAxis(6 * directionalStride) : 0;
     GLint max3d = 0;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     SVOGI_CHECK(3 * std::int64_t(std::max(b, bd)) <= max3d,
-                "octree_filter: a brick pool of {}^3 texels for {} nodes exceeds "
+                "octree_filter: a brick pool of {}^3 texels for {} bricks exceeds "
                 "GL_MAX_3D_TEXTURE_SIZE {}",
-                3 * std::max(b, bd), nodeCount, max3d);
+                3 * std::max(b, bd), brickCount, max3d);
     const auto poolBytesOf = [](std::uint32_t bricks) {
         return std::size_t(27) * bricks * bricks * bricks * 8;
     };
-    const std::size_t valueBytes = std::size_t(nodeCount) * 16;
-    const std::size_t directionalBytes = std::size_t(6) * interior * 16;
+    const std::size_t valueBytes = std::size_t(tiles) * 16;
+    const std::size_t directionalBytes = std::size_t(6) * tiles * 16;
     const std::size_t total =
         poolBytesOf(b) + valueBytes + (bd > 0 ? poolBytesOf(bd) + directionalBytes : 0);
     SVOGI_CHECK(total <= m_options.memoryBudgetBytes,
-                "octree_filter: {} nodes need {} bytes, more than the budget of {} bytes",
-                nodeCount, total, m_options.memoryBudgetBytes);
+                "octree_filter: {} tiles need {} bytes, more than the budget of {} bytes", tiles,
+                total, m_options.memoryBudgetBytes);
     GpuTimer::Scope scope(timer, "octree_filter");
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
@@ -105,10 +108,9 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
             bd > 0 ? makeBrickPool("octree_directional_brick_pool", bd) : GlTexture();
         m_directionalBricksPerAxis = bd;
     }
-    m_interiorNodes = interior;
-    // Unused nodes (1..7 of tile 0, the pool's tail) write no brick: their texels read 0.
-    m_nodeValues.clearToZero();
-    m_directionalValues.clearToZero();
+    m_tiles = tiles;
+    m_directionalStride = directionalStride;
+    // Texels no pass writes (the virtual brick's 26, the pool's tail) read 0.
     m_brickPool.clear(0, GL_RGBA, GL_FLOAT);
     if (bd > 0)
         m_directionalPool.clear(0, GL_RGBA, GL_FLOAT);
@@ -118,39 +120,48 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
     neighbours.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
                                     OctreeNeighboursStage::kNodeCellBinding);
-    neighbours.links().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeNeighboursStage::kNeighbourBinding);
+    neighbours.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kLeafValueBinding);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeValueBinding);
     m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectionalValueBinding);
+    for (ShaderProgram* program : {&m_values, &m_bricks}) {
+        program->setUniform("uFirstLeafNode", first[leafLevel]);
+        program->setUniform("uLeafLevel", leafLevel);
+        program->setUniform("uTiles", tiles);
+    }
 
+    // Node values, bottom-up from the level above the leaves; each level reads the one below.
     const int directions = bd > 0 ? 6 : 0;
-    m_values.setUniform("uInteriorNodes", interior);
-    for (unsigned level = log2N + 1; level-- > 0;) {
+    for (unsigned level = leafLevel; level-- > 0;) {
         const std::uint32_t count = first[level + 1] - first[level];
         m_values.setUniform("uFirstNode", first[level]);
         m_values.setUniform("uNodeCount", count);
-        m_values.setUniform("uLeafLevel", level == log2N ? 1u : 0u);
-        m_values.setUniform("uChildrenAreLeaves", level + 1 == log2N ? 1u : 0u);
-        for (int d = -1; d < (level < log2N ? directions : 0); ++d) {
+        m_values.setUniform("uLevel", level);
+        for (int d = -1; d < directions; ++d) {
             m_values.setUniform("uDirection", d);
             dispatch1d(m_values, count);
         }
-        // The level above reads these values.
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
-    m_bricks.setUniform("uLog2Resolution", log2N);
-    m_bricks.setUniform("uInteriorNodes", interior);
+    // Bricks: every level's are independent of each other's.
+    m_bricks.setUniform("uLog2Resolution", leafLevel);
+    m_bricks.setUniform("uDirectionalStride", directionalStride);
     for (int d = -1; d < directions; ++d) {
         const GlTexture& pool = d < 0 ? m_brickPool : m_directionalPool;
         pool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
         m_bricks.setUniform("uDirection", d);
         m_bricks.setUniform("uBricksPerAxis", d < 0 ? b : bd);
-        for (unsigned level = 0; level <= (d < 0 ? log2N : log2N - 1); ++level) {
+        // Isotropic bricks hold the levels below the root down to the leaves (nodes up to
+        // L - 2); directional ones the levels above the leaves (nodes up to L - 3).
+        const int lastLevel = static_cast<int>(leafLevel) - (d < 0 ? 1 : 2);
+        for (int level = -1; level <= lastLevel; ++level) {
+            const std::uint32_t count =
+                level < 0 ? 1u : first[std::size_t(level) + 1] - first[std::size_t(level)];
             m_bricks.setUniform("uLevel", level);
-            m_bricks.setUniform("uFirstNode", first[level]);
-            m_bricks.setUniform("uNodeCount", first[level + 1] - first[level]);
-            dispatch1d(m_bricks, first[level + 1] - first[level]);
+            m_bricks.setUniform("uFirstNode", level < 0 ? 0u : first[std::size_t(level)]);
+            m_bricks.setUniform("uNodeCount", count);
+            dispatch1d(m_bricks, count);
         }
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |

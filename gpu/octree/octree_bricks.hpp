@@ -1,21 +1,30 @@
 #pragma once
-// Stage "octree_filter": bottom-up node values and the brick pool (docs/octree.md, "Leaves,
-// neighbour links, bricks and filtering"; CPU reference core/cpu_octree_bricks.hpp).
-//  1. node values (octree_node_values.comp.glsl, one dispatch per level, leaves first): a leaf
-//     node takes its input value; an interior node the mean of its 8 children (an absent child
-//     is 0), so level l's values equal the dense mip chain's texels of the same cells;
-//  2. bricks (octree_bricks.comp.glsl, one dispatch per level): every node writes a 3x3x3 brick
-//     of the level's trilinear interpolation at cell + (i, j, k) / 2 (means of 1, 2, 4 or 8
-//     same-level cells, found through the neighbour links and, for diagonal cells, by descent),
-//     so trilinear filtering inside a brick equals the dense level's and shared borders of
-//     adjacent bricks are bit-identical by construction.
-// Anisotropic (OctreeFilterOptions::anisotropic, Crassin et al. 2011 section 5.2): every
-// interior node also gets 6 directional values (+x, -x, +y, -y, +z, -z: what a ray travelling
+// Stage "octree_filter": bottom-up node values and the brick pool (docs/octree.md, "Bricks and
+// filtering"; CPU reference core/cpu_octree_bricks.hpp). The layout is Crassin and Green's: a
+// brick per node with children, none for the finest voxels or for empty nodes.
+//  1. node values (octree_node_values.comp.glsl, one dispatch per level, from the level above
+//     the leaves up): a node with children takes the mean of its 8 children's values (the leaves'
+//     are the input; an empty node is 0), so level l's values equal the dense mip chain's texels
+//     of the same cells. Stored per child tile: the value of the node whose child tile is t is
+//     nodeValues()[t].
+//  2. bricks (octree_bricks.comp.glsl, one dispatch per level): every node with a brick pointer
+//     (OctreeNeighboursStage::nodeBricks(): the nodes whose window below holds anything, empty
+//     nodes just below geometry included) writes a 3x3x3 brick of its child level's cells
+//     2 cell + (0..2)^3 (its own 8 children and the first children of its upper neighbours), so the
+//     brick's texel centres lie on the child level's cell centres and hardware trilinear filtering
+//     inside it equals the dense child level's trilinear function (sampled with a half-child-cell
+//     shift, octree_volume_sampling.glsl). Brick 0 belongs to the root's virtual parent: the root's
+//     value at texel 0 (the coarsest level). Texels are copies: bit-identical borders.
+//     The finest level (mip 0) lives in the bricks of the nodes above the leaves, so a finest
+//     voxel costs 27/8 texels in an occupied tile rather than a brick of its own.
+// Anisotropic (OctreeFilterOptions::anisotropic, Crassin et al. 2011 section 5.2): every node
+// with children also gets 6 directional values (+x, -x, +y, -y, +z, -z: what a ray travelling
 // that way sees crossing it), filtered by the dense directional mips' rule from the isotropic
-// leaves one level up and from the children's own directional values above, and 6 directional
-// bricks of them in a second pool. So wherever a node exists its directional bricks equal the
-// dense anisotropic levels as its isotropic bricks equal the dense isotropic ones. Leaves stay
-// isotropic, as the dense volume's finest level is.
+// leaves one level up and from the children's own directional values above, and the nodes up to
+// L - 3 get 6 directional bricks of their children's directional values in a second pool. So
+// wherever a node exists its directional bricks equal the dense anisotropic levels as its
+// isotropic bricks equal the dense isotropic ones. Leaves stay isotropic, as the dense volume's
+// finest level is.
 // The level ranges are the build's (already read back): no read-back here.
 //
 // Options (OctreeFilterOptions):
@@ -24,16 +33,18 @@
 // | memory_budget_bytes | 1 GiB   | bytes | most bytes of node values and the brick pools |
 // | anisotropic         | false   | -     | also the 6 directional values and bricks      |
 //
-// Inputs:  the OctreeBuildStage; the OctreeNeighboursStage run on it (cells, links);
+// Inputs:  the OctreeBuildStage; the OctreeNeighboursStage run on it (node cells, brick
+//          pointers and counts);
 //          leafValues: vec4 per leaf slot (leaf node - first leaf node), premultiplied RGBA
-//          (rgb * a, a); tests use the leaves' albedo, light injection will write radiance.
-// Outputs: nodeValues(): vec4 per node (tileCount() * 8; nodes 1..7 of tile 0 hold 0);
+//          (rgb * a, a); tests use the leaves' albedo, light injection writes radiance.
+// Outputs: nodeValues(): vec4 per tile t (tiles()), the value of the node whose child tile is t
+//          (entry 0 unused);
 //          brickPool(): RGBA16F GL_TEXTURE_3D of 3B per axis (B = bricksPerAxis(), the
-//          smallest with B^3 >= node count), linear filtering; the brick of node n at texel
-//          3 (n % B, (n / B) % B, n / B^2); texels of unused nodes are 0.
-//          Anisotropic only: directionalValues(): vec4 per direction d and interior node n
-//          (n < interiorNodes(), the nodes above the leaf level) at d * interiorNodes() + n;
-//          directionalPool(): the same layout as brickPool() for brick d * interiorNodes() + n,
+//          smallest with B^3 >= the brick count), linear filtering; brick p (a node's pointer)
+//          at texel 3 (p % B, (p / B) % B, p / B^2); unwritten texels are 0.
+//          Anisotropic only: directionalValues(): vec4 at d * tiles() + t for direction d;
+//          directionalPool(): brick d * directionalStride() + p for the pointers p <
+//          directionalStride() (those of the levels <= L - 3), the same texel layout,
 //          directionalBricksPerAxis() per axis.
 
 #include "gpu/octree/octree_build.hpp"
@@ -60,8 +71,7 @@ struct OctreeFilterOptions {
 
 class OctreeFilterStage {
   public:
-    /// SSBO bindings (the node pool 5, info 6, node cells 11 and links 12 are the other
-    /// stages').
+    /// SSBO bindings (the node pool 5, info 6 and node cells 11 are the other stages').
     static constexpr unsigned kLeafValueBinding = 13;
     static constexpr unsigned kNodeValueBinding = 14;
     static constexpr unsigned kDirectionalValueBinding = 15;
@@ -70,9 +80,9 @@ class OctreeFilterStage {
 
     explicit OctreeFilterStage(const OctreeFilterOptions& options = {});
 
-    /// Filters `leafValues` up the octree and writes every node's brick (timed as
-    /// "octree_filter"). Throws svogi::Error for bad arguments or a pool over the budget or
-    /// GL_MAX_3D_TEXTURE_SIZE.
+    /// Filters `leafValues` up the octree and writes the brick of every node with children
+    /// (timed as "octree_filter"). Throws svogi::Error for bad arguments or a pool over the budget
+    /// or GL_MAX_3D_TEXTURE_SIZE.
     void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
              const GlBuffer& leafValues, GpuTimer* timer = nullptr);
 
@@ -82,8 +92,10 @@ class OctreeFilterStage {
     /// B: bricks per axis of the pool.
     std::uint32_t bricksPerAxis() const { return m_bricksPerAxis; }
     bool anisotropic() const { return m_options.anisotropic; }
-    /// Nodes above the leaf level (anisotropic: the directional arrays' stride).
-    std::uint32_t interiorNodes() const { return m_interiorNodes; }
+    /// Tiles of the octree filtered last: the value arrays' stride, and bricks in brickPool().
+    std::uint32_t tiles() const { return m_tiles; }
+    /// Directional bricks per direction (0 when isotropic): those of the levels <= L - 3.
+    std::uint32_t directionalStride() const { return m_directionalStride; }
     const GlBuffer& directionalValues() const { return m_directionalValues; }
     const GlTexture& directionalPool() const { return m_directionalPool; }
     std::uint32_t directionalBricksPerAxis() const { return m_directionalBricksPerAxis; }
@@ -101,7 +113,8 @@ class OctreeFilterStage {
     GlBuffer m_nodeValues;
     GlTexture m_brickPool;
     std::uint32_t m_bricksPerAxis = 0;
-    std::uint32_t m_interiorNodes = 0;
+    std::uint32_t m_tiles = 0;
+    std::uint32_t m_directionalStride = 0;
     GlBuffer m_directionalValues;  // a 16-byte placeholder when isotropic (the shaders bind it)
     GlTexture m_directionalPool;
     std::uint32_t m_directionalBricksPerAxis = 0;

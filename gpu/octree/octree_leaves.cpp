@@ -38,7 +38,7 @@ void ensureBuffer(GlBuffer& buffer, const char* label, std::size_t bytes) {
 }  // namespace
 
 nlohmann::json OctreeLeavesOptions::toJson() const {
-    return {{"memory_budget_bytes", memoryBudgetBytes}};
+    return {{"memory_budget_bytes", memoryBudgetBytes}, {"keep_sums", keepSums}};
 }
 
 OctreeLeavesStage::OctreeLeavesStage(const OctreeLeavesOptions& options)
@@ -83,16 +83,15 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     m_sumWords =
         withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
     const std::size_t sumBytes = std::size_t(m_leafCount) * m_sumWords * 4;
-    const std::size_t attributeBytes =
-        std::size_t(m_leafCount) * (4 + 16 + (withEmission ? 16 : 0));
+    const std::size_t attributeBytes = std::size_t(m_leafCount) * (4 + 4 + (withEmission ? 8 : 0));
     SVOGI_CHECK(sumBytes + attributeBytes <= m_options.memoryBudgetBytes,
                 "octree_leaves: {} leaves need {} bytes, more than the budget of {} bytes",
                 m_leafCount, sumBytes + attributeBytes, m_options.memoryBudgetBytes);
     ensureBuffer(m_sums, "octree_leaf_sums", sumBytes);
     ensureBuffer(m_albedo, "octree_leaf_albedo", std::size_t(m_leafCount) * 4);
-    ensureBuffer(m_normal, "octree_leaf_normal", std::size_t(m_leafCount) * 16);
+    ensureBuffer(m_normal, "octree_leaf_normal", std::size_t(m_leafCount) * 4);
     if (withEmission)
-        ensureBuffer(m_emission, "octree_leaf_emission", std::size_t(m_leafCount) * 16);
+        ensureBuffer(m_emission, "octree_leaf_emission", std::size_t(m_leafCount) * 8);
     m_sums.clearToZero();
     // The clear must land before the atomics.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -120,6 +119,9 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     resolve.setUniform("uLeafCount", m_leafCount);
     dispatch1d(resolve, m_leafCount);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    // The sums are scratch: freed, unless kept for inspection.
+    if (!m_options.keepSums)
+        m_sums = GlBuffer();
 }
 
 }  // namespace svogi

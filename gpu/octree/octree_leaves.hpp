@@ -8,12 +8,15 @@
 //  2. resolve (octree_leaves_resolve.comp.glsl, one invocation per leaf node): the sums divided
 //     by the count with the dense resolve's arithmetic (shaders/include/fixed_point.glsl).
 // A leaf's attributes therefore equal the dense voxelizer's texel of the same cell: albedo bit
-// for bit, normal and emission up to the dense textures' RGBA16F rounding (here full floats).
+// for bit, emission up to fp16 rounding (both sides store halves), the normal up to its
+// 10-10-10-2 quantisation (each component within 1/1023; core/packed_attributes.hpp).
+// The sums are scratch, freed after the resolve (OctreeLeavesOptions::keepSums keeps them).
 //
 // Options (OctreeLeavesOptions):
 // | key                 | default | unit  | meaning                                  |
 // |---------------------|---------|-------|------------------------------------------|
 // | memory_budget_bytes | 1 GiB   | bytes | most bytes of sums and attribute buffers |
+// | keep_sums           | false   | -     | keep the fixed-point sums after the run  |
 //
 // Inputs:  the fragment list (SSBO, fragmentCount records of wordsPerFragment words, 6 with
 //          emission; octree_types.h) and the OctreeBuildStage built from it (node pool, level
@@ -21,10 +24,12 @@
 // Outputs, SoA, indexed by leaf = leaf node index - firstLeafNode() (leafCount() entries;
 //          empty sibling leaves hold 0):
 //   albedo():   uint, RGBA8 as packUnorm4x8: mean linear base colour, a = mean opacity;
-//   normal():   vec4: mean unit normal (renormalised), w = 1 where occupied;
-//   emission(): vec4: mean emitted radiance (clamped to 65504), w = 0; empty without emission.
+//   normal():   uint, packLeafNormal (shaders/include/packed_attributes.glsl): mean unit normal
+//               (renormalised), 10-10-10-2, the occupied bit where a fragment landed;
+//   emission(): 2 uint, packLeafEmission: mean emitted radiance as fp16 RGB (clamped to
+//               65504); empty without emission.
 // Internal: sums(): the fixed-point sums, VoxelizeStage::kWordsPerVoxel(WithEmission) words
-//   per leaf (kept for tests and reuse).
+//   per leaf, only with keepSums (tests).
 
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -41,6 +46,8 @@ namespace svogi {
 struct OctreeLeavesOptions {
     /// Most bytes the sums and the attribute buffers may take.
     std::size_t memoryBudgetBytes = std::size_t(1) << 30;
+    /// Keep the fixed-point sums after the run (for tests; they are scratch otherwise).
+    bool keepSums = false;
 
     nlohmann::json toJson() const;
 };

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "shaders/shared/octree_types.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -13,10 +14,10 @@ namespace svogi {
 
 namespace {
 
-std::vector<ShaderDefine> neighbourDefines(bool cellsPass) {
+std::vector<ShaderDefine> neighbourDefines() {
     return {{"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
-            {"SVOGI_NEIGHBOUR_BINDING", std::to_string(OctreeNeighboursStage::kNeighbourBinding)},
-            {"SVOGI_NODE_CELLS_PASS", cellsPass ? "1" : "0"}};
+            {"SVOGI_BRICK_COUNTER_BINDING",
+             std::to_string(OctreeNeighboursStage::kBrickCounterBinding)}};
 }
 
 }  // namespace
@@ -24,14 +25,17 @@ std::vector<ShaderDefine> neighbourDefines(bool cellsPass) {
 OctreeNeighboursStage::OctreeNeighboursStage(const OctreeNeighboursOptions& options)
     : m_options(options),
       m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_neighbours.comp.glsl"},
-                                           neighbourDefines(true))),
-      m_linksPass(ShaderProgram::fromFiles("octree_neighbours", {"octree_neighbours.comp.glsl"},
-                                           neighbourDefines(false))) {}
+                                           neighbourDefines())),
+      m_brickPass(ShaderProgram::fromFiles(
+          "octree_brick_pointers", {"octree_brick_pointers.comp.glsl"}, neighbourDefines())),
+      m_counter(GlBufferDesc{"octree_brick_counter", 16}) {}
 
 nlohmann::json OctreeNeighboursStage::toJson() const {
     return {{"stage", "octree_neighbours"},
             {"options", m_options.toJson()},
             {"nodes", m_nodeCount},
+            {"bricks", m_brickCount},
+            {"directional_bricks", m_directionalBrickCount},
             {"bytes", bytes()}};
 }
 
@@ -40,10 +44,8 @@ void OctreeNeighboursStage::run(const OctreeBuildStage& octree, GpuTimer* timer)
     GpuTimer::Scope scope(timer, "octree_neighbours");
     m_nodeCount = octree.tileCount() * SVOGI_TILE_NODES;
     const std::size_t cellBytes = std::size_t(m_nodeCount) * 4;
-    if (!m_cells || m_cells.size() < cellBytes) {
+    if (!m_cells || m_cells.size() < cellBytes)
         m_cells = GlBuffer(GlBufferDesc{"octree_node_cells", cellBytes});
-        m_links = GlBuffer(GlBufferDesc{"octree_neighbour_links", cellBytes * kLinksPerNode});
-    }
     m_cells.fillUint32(0xFFFFFFFFu);
     const std::array<std::uint32_t, 1> rootCell{0u};
     m_cells.uploadValues(std::span<const std::uint32_t>(rootCell));
@@ -52,22 +54,48 @@ void OctreeNeighboursStage::run(const OctreeBuildStage& octree, GpuTimer* timer)
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
     m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeCellBinding);
-    m_links.bindBase(GL_SHADER_STORAGE_BUFFER, kNeighbourBinding);
     const auto log2N = static_cast<unsigned>(octree.levelCount() - 1);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
-    for (ShaderProgram* pass : {&m_cellsPass, &m_linksPass}) {
-        pass->setUniform("uLog2Resolution", log2N);
-        for (unsigned level = 0; level <= log2N; ++level) {
-            if (pass == &m_cellsPass && level == log2N)
-                break;  // leaves have no children
-            pass->setUniform("uLevel", level);
-            pass->setUniform("uFirstNode", first[level]);
-            pass->setUniform("uNodeCount", first[level + 1] - first[level]);
-            dispatch1d(*pass, first[level + 1] - first[level]);
-            // The next level's cells read what this level wrote.
-            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        }
+    m_cellsPass.setUniform("uLog2Resolution", log2N);
+    for (unsigned level = 0; level < log2N; ++level) {  // leaves have no children
+        m_cellsPass.setUniform("uLevel", level);
+        m_cellsPass.setUniform("uFirstNode", first[level]);
+        m_cellsPass.setUniform("uNodeCount", first[level + 1] - first[level]);
+        dispatch1d(m_cellsPass, first[level + 1] - first[level]);
+        // The next level's cells read what this level wrote.
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
+
+    // Brick pointers, level by level (the virtual brick 0 first), for the nodes above the leaves.
+    const std::size_t pointerBytes = std::max<std::size_t>(std::size_t(first[log2N]) * 4, 4);
+    if (!m_nodeBricks || m_nodeBricks.size() < pointerBytes)
+        m_nodeBricks = GlBuffer(GlBufferDesc{"octree_node_bricks", pointerBytes});
+    m_nodeBricks.clearToZero();
+    // Words: the counter, then its value after the directional levels (<= L - 3).
+    const std::array<std::uint32_t, 2> start{1u, 1u};
+    m_counter.uploadValues(std::span<const std::uint32_t>(start));
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    m_nodeBricks.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
+    m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, kBrickCounterBinding);
+    m_brickPass.setUniform("uLog2Resolution", log2N);
+    for (unsigned level = 0; level < log2N; ++level) {
+        m_brickPass.setUniform("uLevel", level);
+        m_brickPass.setUniform("uFirstNode", first[level]);
+        m_brickPass.setUniform("uNodeCount", first[level + 1] - first[level]);
+        dispatch1d(m_brickPass, first[level + 1] - first[level]);
+        if (level + 2 == log2N) {  // the last directional level, L - 3
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            glCopyNamedBufferSubData(m_counter.id(), m_counter.id(), 0, 4, 4);
+        }
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    // The pools are sized from these: one read-back, in the static part of the build.
+    const std::vector<std::uint32_t> counts = m_counter.downloadValues<std::uint32_t>(0, 2);
+    m_brickCount = counts[0];
+    // Level L - 3 exists from 3 levels on; with 2, only the virtual brick (the root, mip 1) is
+    // directional; with 1 level there is no level above the leaves.
+    m_directionalBrickCount = log2N >= 2 ? counts[1] : (log2N >= 1 ? 1u : 0u);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 

@@ -1,13 +1,18 @@
 #pragma once
-// Stage "octree_neighbours": per node, its cell and its 6 same-level neighbour links
-// (docs/octree.md, "Leaves, neighbour links, bricks and filtering"; CPU reference
-// core/cpu_octree_bricks.hpp). Two passes, level by level (the level ranges are the build's,
-// already read back, so there is no read-back here):
-//  1. cells (top-down, l = 0 .. L-2): every node with a child tile writes its children's cells
-//     (2 cell + octant); the root's cell is 0, nodes 1..7 of tile 0 keep "no cell";
-//  2. links (every level): for +x, -x, +y, -y, +z, -z, the node of the adjacent cell found by
-//     descending from the root, or 0xFFFFFFFF when that cell is outside the grid or has no node
-//     (its parent has no tile). Empty sibling nodes are nodes: they get links and are linked.
+// Stage "octree_neighbours": per node, its cell, and per node above the leaves its brick pointer
+// (docs/octree.md, "Bricks and filtering"; CPU reference core/cpu_octree_bricks.hpp). Two passes,
+// level by level (the level ranges are the build's, already read back):
+//  1. cells, top-down: every node with a child tile writes its children's cells (2 cell +
+//     octant); the root's cell is 0, nodes 1..7 of tile 0 keep "no cell". The filter finds each
+//     node's upper neighbours by them, and light injection places each leaf;
+//  2. brick pointers (octree_brick_pointers.comp.glsl): a node of level <= L - 2 gets a brick
+//     when its brick's window (its children and its upper neighbours' first children) holds
+//     anything, so empty nodes just below geometry get one (octreeNeedsBrick); indices from an
+//     atomic counter, level after level; one read-back of the count sizes the pools.
+// Why no stored neighbour links (Crassin and Green's 6 per node): only the brick pass read them,
+// for the nodes above the leaves, and the 7 upper neighbours a brick needs (3 faces, 4 diagonals)
+// cost a short descent each there; 6 links per node were 24 bytes per node, 41% of the octree at
+// 128^3 before the compact layout.
 //
 // Options (OctreeNeighboursOptions): none beyond toJson (an empty object), kept for the stage
 // pattern.
@@ -15,7 +20,8 @@
 // Inputs:  the OctreeBuildStage (node pool, level ranges).
 // Outputs: nodeCells(): uint per node (tileCount() * 8), the cell as x | y << 10 | z << 20 in
 //          its level's grid, 0xFFFFFFFF for the unused nodes 1..7;
-//          links(): 6 uint per node, node * 6 + d for d = +x, -x, +y, -y, +z, -z.
+//          nodeBricks(): uint per node of levels <= L - 2, its brick index, 0 for none;
+//          brickCount(), directionalBrickCount(): the pools' sizes.
 
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -37,30 +43,37 @@ class OctreeNeighboursStage {
   public:
     /// SSBO bindings (the node pool and info use 5 and 6).
     static constexpr unsigned kNodeCellBinding = 11;
-    static constexpr unsigned kNeighbourBinding = 12;
-    /// Link words per node.
-    static constexpr std::uint32_t kLinksPerNode = 6;
+    /// The brick pointers use SVOGI_NODE_BRICK_BINDING (12); their counter this one.
+    static constexpr unsigned kBrickCounterBinding = 16;
 
     explicit OctreeNeighboursStage(const OctreeNeighboursOptions& options = {});
 
-    /// Computes the cells and links of `octree` (timed as "octree_neighbours").
+    /// Computes the cells of `octree` (timed as "octree_neighbours").
     void run(const OctreeBuildStage& octree, GpuTimer* timer = nullptr);
 
     const OctreeNeighboursOptions& options() const { return m_options; }
     /// Nodes covered: the built tiles times 8.
     std::uint32_t nodeCount() const { return m_nodeCount; }
     const GlBuffer& nodeCells() const { return m_cells; }
-    const GlBuffer& links() const { return m_links; }
-    std::size_t bytes() const { return m_cells.size() + m_links.size(); }
+    /// Brick pointer per node above the leaf level (shaders/shared/octree_types.h).
+    const GlBuffer& nodeBricks() const { return m_nodeBricks; }
+    /// Bricks the pool needs, the virtual brick 0 included.
+    std::uint32_t brickCount() const { return m_brickCount; }
+    /// Bricks of the levels above the leaves' mip (indices below this): the directional ones.
+    std::uint32_t directionalBrickCount() const { return m_directionalBrickCount; }
+    std::size_t bytes() const { return m_cells.size() + m_nodeBricks.size(); }
     /// {stage, options, nodes, bytes}.
     nlohmann::json toJson() const;
 
   private:
     OctreeNeighboursOptions m_options;
     ShaderProgram m_cellsPass;
-    ShaderProgram m_linksPass;
+    ShaderProgram m_brickPass;
     GlBuffer m_cells;
-    GlBuffer m_links;
+    GlBuffer m_nodeBricks;
+    GlBuffer m_counter;
+    std::uint32_t m_brickCount = 0;
+    std::uint32_t m_directionalBrickCount = 0;
     std::uint32_t m_nodeCount = 0;
 };
 

@@ -96,7 +96,7 @@ nlohmann::json OctreeVolume::report() const {
         {"bytes",
          {{"fragment_list", m_fragments.bytes()},
           {"node_pool", m_build.bytes()},
-          {"node_cells_and_links", m_neighbours.bytes()},
+          {"node_cells", m_neighbours.bytes()},
           {"leaf_attributes", m_leaves.bytes()},
           {"node_values", m_filter.nodeValues().size()},
           {"brick_pool", m_filter.brickPool().bytes()},

@@ -1,19 +1,27 @@
 // The sparse voxel octree's implementation of the cone-tracing sampling interface
 // (cone_tracing.glsl; docs/octree.md, "Cone tracing"): the node pool (SSBO, descended from the
-// root) and the brick pool (RGBA16F 3D texture, one 3x3x3 brick per node at texel
-// 3 (n % B, (n / B) % B, n / B^2), linear filtering; gpu/octree/octree_bricks.hpp) over the grid of a
-// VoxelGridMap. Mip level m of the interface is octree level L - 1 - m (m = 0: the leaves).
-// A sample at fractional level m descends once to the coarser of octree levels L-1-floor(m) and
-// L-1-ceil(m), samples that node's brick, goes one level deeper and samples again, then blends
-// the two linearly by fract(m): trilinear inside a brick, linear across levels, which is the
-// dense texture's GL_LINEAR_MIPMAP_LINEAR (a brick reproduces its level's dense trilinear
-// function inside the node, docs/octree.md). Where the descent meets a node without children
-// the value is 0 (empty space); the dense texture would still blend in the neighbouring cells
-// there (up to half a cell of that level beyond geometry), the one place the two differ.
-// Anisotropic (uOctreeAnisotropic = 1): above the leaves a sample reads the node's directional
-// bricks instead (gpu/octree/octree_bricks.hpp), the three faces the cone's direction sees weighted by
-// the squared direction cosines, as dense_volume_sampling.glsl does; the leaves stay isotropic,
-// as the dense finest level does, so between mip 0 and 1 the two blend in the same way.
+// root) and the brick pool (RGBA16F 3D texture, 3x3x3 bricks at texel 3 (t % B, (t / B) % B,
+// t / B^2), linear filtering; gpu/octree/octree_bricks.hpp) over the grid of a VoxelGridMap.
+// Mip level m of the interface has the cells of octree level L - 1 - m (m = 0: the leaves), and
+// lives in the bricks of their parents, octree level L - 2 - m (the root's virtual parent,
+// brick 0, for m = L - 1): its texel centres are the centres of the node's child cells and of
+// the first ones beyond its upper faces, and every node whose window holds anything has one
+// (empty nodes just below geometry too), found through the node's brick pointer. So a
+// sample of mip m shifts its position down by half a cell of m, descends to the node of level
+// L - 2 - m that holds the shifted point, and filters its brick at 1/2 + 2 f (f the shifted
+// point's position inside the node): hardware trilinear filtering inside the brick is then the
+// dense level's own trilinear function. A fractional m samples floor(m) and ceil(m) and blends
+// them linearly by fract(m), the dense texture's GL_LINEAR_MIPMAP_LINEAR.
+// Where the shifted point's node has no brick (the descent meets a node without children, or a
+// node whose window is empty) the value is 0, as the dense texture's is there, except within
+// half a cell of m beyond geometry on the -x, -y, -z sides when the descent stops above the
+// brick's level (its parent is empty): the one place the two volumes differ. Within half a cell of the grid's lower faces the shifted point leaves the grid;
+// it is clamped to the first cell centre and weighted towards the border's 0, as the dense
+// texture's GL_CLAMP_TO_BORDER does.
+// Anisotropic (uOctreeAnisotropic = 1): above mip 0 a sample reads the directional bricks
+// instead, the three faces the cone's direction sees weighted by the squared direction cosines,
+// as dense_volume_sampling.glsl does; mip 0 (the leaves) stays isotropic, as the dense finest
+// level does.
 // Active only when the program defines SVOGI_VOLUME_OCTREE (includes are expanded textually
 // whether or not the define is set, hence the guard around everything).
 #ifdef SVOGI_VOLUME_OCTREE
@@ -24,6 +32,10 @@
 layout(std430, binding = SVOGI_NODE_POOL_BINDING) readonly buffer OctreeSamplingNodePool {
     uint octreeSamplingNodeChild[];
 };
+// The brick pointer of every node above the leaves (0: none; gpu/octree/octree_neighbours.hpp).
+layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer OctreeSamplingNodeBricks {
+    uint octreeSamplingNodeBrick[];
+};
 // Unit 10, where the dense program has its radiance texture (the octree program does not bind
 // the dense textures); units 0-9: material, shadow maps; 11-14: the G-buffer.
 layout(binding = 10) uniform sampler3D uBrickPool;
@@ -33,11 +45,11 @@ uniform float uVolumeVoxelSize;  // h
 uniform float uVolumeMaxLevel;   // log2(N) = L - 1
 uniform int uOctreeLevelCount;   // L
 uniform uint uBrickPoolBricks;   // B, bricks per axis of the pool
-// The directional bricks: brick d * uOctreeInteriorNodes + node of a pool of uDirectionalBricks
+// The directional bricks: brick d * uOctreeDirectionalStride + t of a pool of uDirectionalBricks
 // per axis; unit 15, where the dense program has its first directional texture.
 layout(binding = 15) uniform sampler3D uDirectionalBrickPool;
 uniform int uOctreeAnisotropic;
-uniform uint uOctreeInteriorNodes;
+uniform uint uOctreeDirectionalStride;  // directional bricks per direction
 uniform uint uDirectionalBricks;
 
 const uint kOctreeSamplingNoNode = 0xFFFFFFFFu;
@@ -61,53 +73,67 @@ vec3 octreeBrickOriginIn(uint index, uint b) {
     return 3.0 * vec3(uvec3(index % b, (index / b) % b, index / (b * b)));
 }
 
-// Texel coordinate of node n's brick origin in the (isotropic) pool.
-vec3 octreeBrickOrigin(uint node) { return octreeBrickOriginIn(node, uBrickPoolBricks); }
-
-// The texel position inside a node's brick of grid position g (finest voxels) on octree level
-// `level`: brickOrigin + 1/2 + 2 f, f the position inside the node in [0, 1]^3, maps the
-// node's lower corner, centre and upper corner onto the brick's texel centres 0, 1 and 2.
-vec3 octreeBrickOffset(vec3 g, uint level) {
-    const float cellSize = exp2(float(uint(uOctreeLevelCount - 1) - level));  // finest voxels
-    const vec3 f = clamp(g / cellSize - floor(g / cellSize), 0.0, 1.0);
-    return 0.5 + 2.0 * f;
-}
-
-// The directional value of an interior node: the faces a cone along unit `direction` sees,
-// weighted by the squared direction cosines (which sum to 1).
-vec4 octreeSampleDirectional(uint node, vec3 g, uint level, vec3 direction) {
-    const vec3 offset = octreeBrickOffset(g, level);
+// What a cone along `direction` sees of brick `tile` (isotropic, or the three faces of its
+// directional bricks weighted by the squared direction cosines, which sum to 1) at texel offset
+// `offset` inside the brick.
+vec4 octreeSampleBrick(uint tile, vec3 offset, bool directional, vec3 direction) {
+    if (!directional) {
+        const vec3 t = octreeBrickOriginIn(tile, uBrickPoolBricks) + offset;
+        return textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
+    }
     const float size = 3.0 * float(uDirectionalBricks);
-    const uint n = uOctreeInteriorNodes;
+    const uint n = uOctreeDirectionalStride;
     const vec3 w = direction * direction;
     const uint dx = direction.x > 0.0 ? 0u : 1u;
     const uint dy = direction.y > 0.0 ? 2u : 3u;
     const uint dz = direction.z > 0.0 ? 4u : 5u;
     const vec4 x = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dx * n + node, uDirectionalBricks) + offset) / size, 0.0);
+                              (octreeBrickOriginIn(dx * n + tile, uDirectionalBricks) + offset) / size, 0.0);
     const vec4 y = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dy * n + node, uDirectionalBricks) + offset) / size, 0.0);
+                              (octreeBrickOriginIn(dy * n + tile, uDirectionalBricks) + offset) / size, 0.0);
     const vec4 z = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dz * n + node, uDirectionalBricks) + offset) / size, 0.0);
+                              (octreeBrickOriginIn(dz * n + tile, uDirectionalBricks) + offset) / size, 0.0);
     return w.x * x + w.y * y + w.z * z;
 }
 
-// Trilinear sample of `node`'s brick at grid position g (finest voxels) on octree level
-// `level`: texel brickOrigin + 1/2 + 2 f, f the position inside the node in [0, 1]^3, maps the
-// node's lower corner, centre and upper corner onto the brick's texel centres 0, 1 and 2.
-vec4 octreeSampleBrick(uint node, vec3 g, uint level) {
-    if (node == kOctreeSamplingNoNode) return vec4(0.0);
-    const vec3 t = octreeBrickOrigin(node) + octreeBrickOffset(g, level);
-    return textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
+// The brick holding mip level `mip` (whole) at grid position g (finest voxels): its tile (0 when
+// the point's node is empty, which brick 0, the root's virtual parent, never is at the coarsest
+// level), the texel offset inside it, and the weight towards the grid's lower border.
+struct OctreeBrickLookup {
+    uint tile;
+    vec3 offset;
+    float weight;
+};
+
+OctreeBrickLookup octreeFindBrick(vec3 g, int mip) {
+    const int log2N = uOctreeLevelCount - 1;
+    const float cell = exp2(float(mip));  // finest voxels per cell of the mip
+    // The brick lattice lies on the mip's cell centres: shift by half a cell.
+    const vec3 shifted = g - 0.5 * cell;
+    const vec3 below = min(shifted, vec3(0.0)) / cell;  // in (-1/2, 0] per axis
+    OctreeBrickLookup result;
+    result.weight = (1.0 + below.x) * (1.0 + below.y) * (1.0 + below.z);
+    const vec3 p = max(shifted, vec3(0.0));
+    const float nodeSize = 2.0 * cell;
+    const vec3 f = p / nodeSize - floor(p / nodeSize);
+    result.offset = 0.5 + 2.0 * f;
+    const int level = log2N - 1 - mip;  // the level of the bricks' nodes
+    result.tile = 0u;
+    if (level >= 0) {
+        const uint n = 1u << uint(log2N);
+        const uint node = octreeSamplingDescend(min(uvec3(p), uvec3(n - 1u)), 0u, 0u, uint(level));
+        if (node != kOctreeSamplingNoNode) result.tile = octreeSamplingNodeBrick[node];
+        if (result.tile == 0u) result.weight = 0.0;
+    }
+    return result;
 }
 
-// What a cone along `direction` sees of `node` at octree level `level`: the directional bricks
-// above the leaves when the octree is anisotropic, else the isotropic brick.
-vec4 octreeSampleNode(uint node, vec3 g, uint level, vec3 direction) {
-    if (node == kOctreeSamplingNoNode) return vec4(0.0);
-    if (uOctreeAnisotropic != 0 && level < uint(uOctreeLevelCount - 1))
-        return octreeSampleDirectional(node, g, level, direction);
-    return octreeSampleBrick(node, g, level);
+// Premultiplied radiance and opacity of whole mip level `mip` at grid position g.
+vec4 octreeSampleMip(vec3 g, int mip, vec3 direction) {
+    const OctreeBrickLookup brick = octreeFindBrick(g, mip);
+    if (brick.weight == 0.0) return vec4(0.0);
+    const bool directional = uOctreeAnisotropic != 0 && mip > 0;
+    return brick.weight * octreeSampleBrick(brick.tile, brick.offset, directional, direction);
 }
 
 // Premultiplied radiance and opacity at a (fractional) mip level, as seen by a cone along unit
@@ -116,24 +142,13 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     const float maxLevel = float(uOctreeLevelCount - 1);
     const float m = clamp(level, 0.0, maxLevel);
     const vec3 g = (worldPosition - uVolumeOrigin) / uVolumeVoxelSize;
-    const uint n = 1u << uint(uOctreeLevelCount - 1);
-    if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(float(n)))))
-        return vec4(0.0);
-    const uvec3 v = min(uvec3(g), uvec3(n - 1u));
+    const float n = exp2(maxLevel);
+    if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(n)))) return vec4(0.0);
     const float mFloor = floor(m);
-    // Octree levels: coarse from ceil(m), fine from floor(m) (equal when m is whole).
-    const uint coarseLevel = uint(maxLevel - ceil(m));
-    const uint fineLevel = uint(maxLevel - mFloor);
-    const uint coarseNode = octreeSamplingDescend(v, 0u, 0u, coarseLevel);
-    const vec4 coarse = octreeSampleNode(coarseNode, g, coarseLevel, direction);
+    const vec4 fine = octreeSampleMip(g, int(mFloor), direction);
     const float w = m - mFloor;
-    if (fineLevel == coarseLevel) return coarse;
-    // One level deeper from the coarse node (an absent coarse node has no children either).
-    const uint fineNode = coarseNode == kOctreeSamplingNoNode
-                              ? kOctreeSamplingNoNode
-                              : octreeSamplingDescend(v, coarseNode, coarseLevel, fineLevel);
-    const vec4 fine = octreeSampleNode(fineNode, g, fineLevel, direction);
-    return mix(fine, coarse, w);
+    if (w == 0.0) return fine;
+    return mix(fine, octreeSampleMip(g, int(mFloor) + 1, direction), w);
 }
 
 float volumeVoxelSize() { return uVolumeVoxelSize; }
@@ -144,16 +159,24 @@ bool volumeContains(vec3 worldPosition) {
     return all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0)));
 }
 
-// The node's own value (no filtering) at an integer mip level, for the voxel view: the centre
-// texel (1, 1, 1) of its brick, which is the node value; 0 where the node is absent.
+// A cell's own value (no filtering) at an integer mip level, for the voxel view: its texel in
+// its parent's brick (the octant's), 0 where the cell has no node.
 vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
     const int maxLevel = uOctreeLevelCount - 1;
     if (level < 0 || level > maxLevel || !volumeContains(worldPosition)) return vec4(0.0);
     const uint n = 1u << uint(maxLevel);
     const uvec3 v =
         min(uvec3((worldPosition - uVolumeOrigin) / uVolumeVoxelSize), uvec3(n - 1u));
-    const uint node = octreeSamplingDescend(v, 0u, 0u, uint(maxLevel - level));
-    if (node == kOctreeSamplingNoNode) return vec4(0.0);
-    return texelFetch(uBrickPool, ivec3(octreeBrickOrigin(node)) + ivec3(1), 0);
+    uint tile = 0u;  // the root's virtual parent
+    uvec3 octant = uvec3(0u);
+    if (level < maxLevel) {
+        const uint parentLevel = uint(maxLevel - level - 1);
+        const uint parent = octreeSamplingDescend(v, 0u, 0u, parentLevel);
+        if (parent == kOctreeSamplingNoNode) return vec4(0.0);
+        tile = octreeSamplingNodeBrick[parent];
+        if (tile == 0u) return vec4(0.0);
+        octant = (v >> uint(level)) & 1u;
+    }
+    return texelFetch(uBrickPool, ivec3(octreeBrickOriginIn(tile, uBrickPoolBricks)) + ivec3(octant), 0);
 }
 #endif  // SVOGI_VOLUME_OCTREE

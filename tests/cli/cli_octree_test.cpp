@@ -31,7 +31,7 @@ TEST(CliRenderOctree, ReportsTheOctreeStagesAndItsMemory) {
     EXPECT_EQ(v["levels"], 6);  // log2(32) + 1
     EXPECT_EQ(v["nodes_per_level"].size(), 6u);
     EXPECT_EQ(v["nodes_per_level"][0], 8);
-    for (const char* key : {"fragment_list", "node_pool", "node_cells_and_links", "leaf_attributes",
+    for (const char* key : {"fragment_list", "node_pool", "node_cells", "leaf_attributes",
                             "node_values", "brick_pool", "total"})
         EXPECT_GT(v["bytes"][key].get<std::size_t>(), 0u) << key;
     EXPECT_GT(v["occupied_leaves"].get<std::size_t>(), 0u);

@@ -1,4 +1,4 @@
-// CPU references of the octree's node cells, neighbour links, node values and brick samples:
+// CPU references of the octree's node cells, node values and brick samples:
 // handmade cases, and agreement with the dense mip chain on random sparse voxel sets.
 #include "core/cpu_octree_bricks.hpp"
 #include "core/cpu_octree.hpp"
@@ -30,34 +30,28 @@ TEST(CpuOctreeBricks, NodeCellsListTheOccupiedCells) {
     }
 }
 
-TEST(CpuOctreeBricks, NeighbourLinksFollowTheCells) {
-    const std::vector<glm::uvec3> voxels{{0, 0, 0}, {1, 0, 0}, {3, 3, 3}};
+TEST(CpuOctreeBricks, BrickSamplesAreTheChildCellsAndTheirUpperNeighbours) {
+    const std::vector<glm::uvec3> voxels{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 3, 3}};
     const CpuOctree tree(voxels, 4);
     const auto& pool = tree.nodeChild();
-    const std::vector<std::uint32_t> links = octreeNeighbourLinks(pool, 3);
-    const std::uint32_t a = octreeFindNode(pool, {0, 0, 0}, 2, 3);
-    const std::uint32_t b = octreeFindNode(pool, {1, 0, 0}, 2, 3);
-    ASSERT_NE(a, kOctreeNoNode);
-    ASSERT_NE(b, kOctreeNoNode);
-    EXPECT_EQ(links[6 * a + 0], b);              // +x
-    EXPECT_EQ(links[6 * a + 1], kOctreeNoNode);  // -x: outside
-    EXPECT_EQ(links[6 * b + 1], a);
-    // (2, 0, 0) lies in the empty level-1 cell (1, 0, 0): no node.
-    EXPECT_EQ(links[6 * b + 0], kOctreeNoNode);
-    EXPECT_EQ(links[6 * a + 2], octreeFindNode(pool, {0, 1, 0}, 2, 3));  // empty sibling
-    EXPECT_EQ(links[0], kOctreeNoNode);  // the root has no neighbours
-    const auto canonical = canonicalNeighbours(pool, 3, links);
-    EXPECT_EQ(canonical[0].size(), 1u);
-    EXPECT_EQ(canonical[2].size(), 16u);
-}
-
-TEST(CpuOctreeBricks, CanonicalNeighboursRejectAWrongLink) {
-    const std::vector<glm::uvec3> voxels{{0, 0, 0}, {3, 3, 3}};
-    const CpuOctree tree(voxels, 4);
-    std::vector<std::uint32_t> links = octreeNeighbourLinks(tree.nodeChild(), 3);
-    const std::uint32_t a = octreeFindNode(tree.nodeChild(), {0, 0, 0}, 2, 3);
-    links[6 * a + 0] = a;
-    EXPECT_ANY_THROW(canonicalNeighbours(tree.nodeChild(), 3, links));
+    std::vector<glm::vec4> values(pool.size(), glm::vec4(0.0f));
+    for (const glm::uvec3& v : voxels)
+        values[octreeFindNode(pool, v, 2, 3)] = glm::vec4(float(v.x + 1), 0.0f, 0.0f, 1.0f);
+    // Level-1 node (0, 0, 0): its children at samples 0 and 1, the +x neighbour's first child
+    // (voxel (2, 0, 0)) at sample 2.
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, 1, {0, 0, 0}).x, 1.0f);
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, 1, {1, 0, 0}).x, 2.0f);
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, 1, {2, 0, 0}).x, 3.0f);
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, 1, {2, 2, 0}), glm::vec4(0.0f));
+    // Outside the grid: 0.
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {1, 1, 1}, 1, {2, 2, 2}), glm::vec4(0.0f));
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {1, 1, 1}, 1, {1, 1, 1}).x, 4.0f);
+    // The virtual parent of the root: the root's value at sample 0, nothing else.
+    const glm::vec4 root(0.25f, 0.5f, 0.75f, 1.0f);
+    values[0] = root;
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, -1, {0, 0, 0}), root);
+    EXPECT_EQ(octreeBrickSample(pool, values, 3, {0, 0, 0}, -1, {1, 0, 0}), glm::vec4(0.0f));
+    EXPECT_ANY_THROW(octreeBrickSample(pool, values, 3, {0, 0, 0}, 2, {0, 0, 0}));
 }
 
 TEST(CpuOctreeBricks, NodeValuesAndBricksEqualTheDenseMipChain) {
@@ -96,15 +90,19 @@ TEST(CpuOctreeBricks, NodeValuesAndBricksEqualTheDenseMipChain) {
             const glm::uvec3 c = cells[node].cell;
             // Same sums in the same order: bit-identical.
             EXPECT_EQ(values[node], mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)]);
+            if (level + 1 >= levels)
+                continue;
+            // The brick of a node: the child level's texels, copied (bit-identical).
+            const auto& childMip = chain[std::size_t(levels - 2 - level)];
             for (int s = 0; s < 27; ++s) {
                 const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
-                const glm::vec4 octree =
-                    octreeBrickSample(tree.nodeChild(), values, levels, c, level, sample);
-                const glm::vec4 reference = denseBrickSample(mip, size, c, sample);
-                for (int k = 0; k < 4; ++k)
-                    EXPECT_NEAR(octree[k], reference[k], 1e-6f);
+                EXPECT_EQ(octreeBrickSample(tree.nodeChild(), values, levels, c, level, sample),
+                          denseBrickSample(childMip, 2 * size, c, sample));
             }
         }
+        // The root's virtual parent holds the coarsest level's one texel.
+        EXPECT_EQ(octreeBrickSample(tree.nodeChild(), values, levels, {0, 0, 0}, -1, {0, 0, 0}),
+                  chain.back()[0]);
     }
 }
 

@@ -1,10 +1,11 @@
-// Stages octree_neighbours and octree_filter: neighbour links of GPU-built octrees against the
-// CPU reference octree (compared by cell), and the brick pool's every texel against the CPU
-// dense mip chain.
+// Stages octree_neighbours and octree_filter: the node cells of GPU-built octrees against the
+// walk from the root, and the node values and the brick pools' every texel against the CPU dense
+// mip chains (isotropic and directional).
 #include "gpu/octree/octree_bricks.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
 #include "core/cpu_octree_bricks.hpp"
+#include "core/packed_attributes.hpp"
 #include "core/scene_loader.hpp"
 #include "core/volume_filter.hpp"
 #include "core/voxel_fragments.hpp"
@@ -17,6 +18,7 @@
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "octree_values_download.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>
@@ -61,7 +63,7 @@ std::vector<glm::uvec3> cornellVoxels(int resolution) {
     return voxels;
 }
 
-void expectLinksMatchCpu(const std::vector<glm::uvec3>& voxels, int resolution) {
+void expectCellsMatchTheWalk(const std::vector<glm::uvec3>& voxels, int resolution) {
     const GlBuffer fragments = positionFragments(voxels);
     OctreeBuildStage build;
     build.run(fragments, static_cast<std::uint32_t>(voxels.size()), 1, resolution);
@@ -69,27 +71,22 @@ void expectLinksMatchCpu(const std::vector<glm::uvec3>& voxels, int resolution) 
     neighbours.run(build);
     const std::vector<std::uint32_t> pool =
         build.nodePool().downloadValues<std::uint32_t>(0, build.tileCount() * 8u);
-    const auto links = neighbours.links().downloadValues<std::uint32_t>(0, pool.size() * 6);
     const auto gpuCells = neighbours.nodeCells().downloadValues<std::uint32_t>(0, pool.size());
-
-    // Each node's cell as the GPU recorded it equals the walk from the root.
+    // Each node's cell as the GPU recorded it equals the walk from the root, and the descent to
+    // that cell finds the node.
     const std::vector<OctreeNodeCell> cells = octreeNodeCells(pool, build.levelCount());
+    std::size_t reached = 0;
     for (std::size_t node = 0; node < cells.size(); ++node) {
         const std::uint32_t expected =
             cells[node].level < 0 ? kOctreeNoNode : packVoxelPosition(cells[node].cell);
         ASSERT_EQ(gpuCells[node], expected) << "node " << node;
+        if (cells[node].level < 0)
+            continue;
+        ++reached;
+        ASSERT_EQ(octreeFindNode(pool, cells[node].cell, cells[node].level, build.levelCount()),
+                  node);
     }
-    // The same rule on the same pool gives the same node indices.
-    EXPECT_EQ(links, octreeNeighbourLinks(pool, build.levelCount()));
-    // And by cell, the CPU reference octree has the same neighbours.
-    const CpuOctree reference(voxels, resolution);
-    const auto gpu = canonicalNeighbours(pool, build.levelCount(), links);
-    const auto cpu =
-        canonicalNeighbours(reference.nodeChild(), reference.levelCount(),
-                            octreeNeighbourLinks(reference.nodeChild(), reference.levelCount()));
-    ASSERT_EQ(gpu.size(), cpu.size());
-    for (std::size_t level = 0; level < gpu.size(); ++level)
-        EXPECT_TRUE(gpu[level] == cpu[level]) << "level " << level;
+    EXPECT_EQ(reached, pool.size() - 7);
 }
 
 /// One octree with bricks, from position fragments and per-leaf values.
@@ -102,7 +99,19 @@ struct Filtered {
     std::vector<std::uint32_t> pool;
     std::vector<OctreeNodeCell> cells;
     std::vector<std::uint16_t> bricks;  // raw RGBA16F, (3B)^3 texels
+    std::vector<glm::vec4> leafValues;
+    std::vector<std::uint32_t> nodeBricks;  // brick pointer per node above the leaves
 };
+
+/// The node's brick pointer (0: none; nodes above the leaves only).
+std::uint32_t brickOf(const Filtered& f, std::uint32_t node) {
+    return node < f.nodeBricks.size() ? f.nodeBricks[node] : 0u;
+}
+
+void downloadNodeBricks(Filtered& f) {
+    const std::uint32_t above = f.build.levelFirstNode()[std::size_t(f.build.levelCount() - 1)];
+    f.nodeBricks = f.neighbours.nodeBricks().downloadValues<std::uint32_t>(0, above);
+}
 
 /// Builds the octree of `voxels`, then filters leaf values given per leaf cell by `valueAt`.
 template <typename ValueAt>
@@ -114,13 +123,14 @@ void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, 
     f.cells = octreeNodeCells(f.pool, f.build.levelCount());
     const auto& first = f.build.levelFirstNode();
     const std::size_t leafLevel = std::size_t(f.build.levelCount() - 1);
-    std::vector<glm::vec4> leafValues;
+    f.leafValues.clear();
     for (std::uint32_t node = first[leafLevel]; node < first[leafLevel + 1]; ++node)
-        leafValues.push_back(valueAt(f.cells[node].cell));
+        f.leafValues.push_back(valueAt(f.cells[node].cell));
     const GlBuffer leafBuffer =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
+        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
     f.filter.run(f.build, f.neighbours, leafBuffer);
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+    downloadNodeBricks(f);
 }
 
 /// The first of a texel's 4 halves: brick `index` of a pool of b bricks per axis.
@@ -131,31 +141,58 @@ std::size_t brickTexelIn(std::uint32_t index, std::uint32_t b, const glm::ivec3&
     return 4 * (t.x + size * (t.y + size * std::size_t(t.z)));
 }
 
-std::size_t brickTexel(const Filtered& f, std::uint32_t node, const glm::ivec3& sample) {
-    return brickTexelIn(node, f.filter.bricksPerAxis(), sample);
+/// The brick of the node with child tile `tile` (0: the root's virtual parent).
+std::size_t brickTexel(const Filtered& f, std::uint32_t tile, const glm::ivec3& sample) {
+    return brickTexelIn(tile, f.filter.bricksPerAxis(), sample);
 }
 
-float halfToFloat(std::uint16_t h) {
-    const std::uint32_t sign = std::uint32_t(h >> 15) << 31;
-    const std::uint32_t exponent = (h >> 10) & 31u, mantissa = h & 1023u;
-    if (exponent == 0)
-        return (sign ? -1.0f : 1.0f) * std::ldexp(static_cast<float>(mantissa), -24);
-    std::uint32_t bits =
-        sign | ((exponent == 31 ? 255u : exponent + 112u) << 23) | (mantissa << 13);
-    float value;
-    std::memcpy(&value, &bits, 4);
-    return value;
+std::uint32_t childTile(const Filtered& f, std::uint32_t node) {
+    return (f.pool[node] & SVOGI_NODE_CHILD_MASK) / SVOGI_TILE_NODES;
 }
 
-/// Every node value equals the dense mip chain's texel (bit for bit); every brick texel equals
-/// the dense level's trilinear interpolation at its point within one half spacing; the shared
-/// border texels of face-adjacent bricks are bit-identical.
+
+/// Every texel of brick `index` (of a pool of b bricks per axis) against its CPU reference,
+/// within one half spacing (RGBA16F, stored rounding toward zero on llvmpipe).
+template <typename Reference>
+std::size_t countTexelErrors(const std::vector<std::uint16_t>& bricks, std::uint32_t index,
+                             std::uint32_t b, Reference reference, const char* what) {
+    std::size_t errors = 0;
+    for (int s = 0; s < 27; ++s) {
+        const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
+        const glm::vec4 expected = reference(sample);
+        const std::size_t t = brickTexelIn(index, b, sample);
+        for (int k = 0; k < 4; ++k) {
+            const float gpu = halfBitsToFloat(bricks[t + std::size_t(k)]);
+            if (!(std::abs(gpu - expected[k]) <= 2.0f * halfRoundingError(expected[k])) &&
+                ++errors <= 3)
+                ADD_FAILURE() << what << " brick " << index << " sample " << sample.x << sample.y
+                              << sample.z << " channel " << k << ": " << gpu << " vs "
+                              << expected[k];
+        }
+    }
+    return errors;
+}
+
+/// Every node value equals the dense mip chain's texel (bit for bit); a node above the leaves has
+/// a brick exactly when its window (the dense child level's 3x3x3 texels 2 cell + (0..2)^3)
+/// holds anything, each brick used once; every brick texel (and the root's virtual parent's
+/// brick 0) equals the dense child level's texel within one half spacing; the shared border
+/// texels of face-adjacent bricks are bit-identical.
 void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& dense, int n) {
     const auto chain = buildMipChain(dense, n);
     const int levels = f.build.levelCount();
-    const auto values = f.filter.nodeValues().downloadValues<glm::vec4>(0, f.pool.size());
-    const auto links = f.neighbours.links().downloadValues<std::uint32_t>(0, f.pool.size() * 6);
-    std::size_t valueErrors = 0, texelErrors = 0, borderErrors = 0, borders = 0;
+    ASSERT_EQ(f.filter.tiles(), f.build.tileCount());
+    const std::uint32_t brickCount = f.neighbours.brickCount();
+    EXPECT_EQ(f.filter.bricksPerAxis(), brickPoolBricksPerAxis(brickCount));
+    const std::uint32_t b = f.filter.bricksPerAxis();
+    std::vector<int> brickUses(brickCount, 0);
+    std::size_t windowErrors = 0, emptyNodeBricks = 0;
+    const auto values = test::octreeValuesPerNode(f.build, f.filter, f.pool, f.leafValues);
+    std::size_t valueErrors = 0, texelErrors = 0, borderErrors = 0, borders = 0, bricks = 0;
+    texelErrors += countTexelErrors(
+        f.bricks, 0, b,
+        [&](const glm::ivec3& s) { return s == glm::ivec3(0) ? chain.back()[0] : glm::vec4(0.0f); },
+        "virtual");
     for (std::uint32_t node = 0; node < f.cells.size(); ++node) {
         const int level = f.cells[node].level;
         if (level < 0)
@@ -163,41 +200,53 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
         const int size = 1 << level;
         const auto& mip = chain[std::size_t(levels - 1 - level)];
         const glm::uvec3 c = f.cells[node].cell;
-        if (values[node] != mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)])
-            ++valueErrors;
-        for (int s = 0; s < 27; ++s) {
-            const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
-            const glm::vec4 reference = denseBrickSample(mip, size, c, sample);
-            const std::size_t t = brickTexel(f, node, sample);
-            for (int k = 0; k < 4; ++k) {
-                const float gpu = halfToFloat(f.bricks[t + std::size_t(k)]);
-                // RGBA16F, stored rounding toward zero on llvmpipe: one half spacing, plus the
-                // float difference between a mean and trilinear weights.
-                const float tolerance =
-                    2.0f * halfRoundingError(reference[k]) + 1e-6f * std::abs(reference[k]);
-                if (!(std::abs(gpu - reference[k]) <= tolerance) && ++texelErrors <= 5)
-                    ADD_FAILURE() << "node " << node << " level " << level << " sample " << sample.x
-                                  << sample.y << sample.z << " channel " << k << ": " << gpu
-                                  << " vs " << reference[k];
-            }
-        }
+        if (values[node] != mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)] &&
+            ++valueErrors <= 3)
+            ADD_FAILURE() << "node " << node << " level " << level << " value";
+        if (level + 1 >= levels)
+            continue;
+        const std::uint32_t brick = brickOf(f, node);
+        const auto& childMip = chain[std::size_t(levels - 2 - level)];
+        bool windowHoldsSomething = false;
+        for (int s = 0; s < 27; ++s)
+            windowHoldsSomething =
+                windowHoldsSomething ||
+                denseBrickSample(childMip, 2 * size, c, glm::ivec3(s % 3, (s / 3) % 3, s / 9)) !=
+                    glm::vec4(0.0f);
+        // A brick where the window holds something (values are opacity-weighted, so a window
+        // of zero-opacity voxels may get one too: the rule looks at occupancy).
+        if (windowHoldsSomething && brick == 0 && ++windowErrors <= 3)
+            ADD_FAILURE() << "node " << node << " level " << level << ": no brick";
+        if (brick == 0)
+            continue;
+        ASSERT_LT(brick, brickCount);
+        ++brickUses[brick];
+        ++bricks;
+        emptyNodeBricks += childTile(f, node) == 0 ? 1 : 0;
+        texelErrors += countTexelErrors(
+            f.bricks, brick, b,
+            [&](const glm::ivec3& s) { return denseBrickSample(childMip, 2 * size, c, s); },
+            "isotropic");
         for (int axis = 0; axis < 3; ++axis) {
-            const std::uint32_t other = links[6 * node + std::size_t(2 * axis)];
-            if (other == kOctreeNoNode)
+            glm::uvec3 next = c;
+            next[axis] += 1;
+            if (next[axis] >= unsigned(size))
+                continue;
+            const std::uint32_t other = octreeFindNode(f.pool, next, level, levels);
+            if (other == kOctreeNoNode || brickOf(f, other) == 0)
                 continue;
             for (int u = 0; u < 3; ++u)
                 for (int v = 0; v < 3; ++v) {
-                    glm::ivec3 mine(u, v, 0), theirs(u, v, 0);
                     // The face between them: sample 2 of this node, sample 0 of the other.
+                    glm::ivec3 mine(0), theirs(0);
                     const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-                    mine = theirs = glm::ivec3(0);
                     mine[a1] = theirs[a1] = u;
                     mine[a2] = theirs[a2] = v;
                     mine[axis] = 2;
                     theirs[axis] = 0;
                     ++borders;
-                    if (std::memcmp(&f.bricks[brickTexel(f, node, mine)],
-                                    &f.bricks[brickTexel(f, other, theirs)], 8) != 0)
+                    if (std::memcmp(&f.bricks[brickTexel(f, brick, mine)],
+                                    &f.bricks[brickTexel(f, brickOf(f, other), theirs)], 8) != 0)
                         ++borderErrors;
                 }
         }
@@ -205,57 +254,63 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
     EXPECT_EQ(valueErrors, 0u);
     EXPECT_EQ(texelErrors, 0u);
     EXPECT_EQ(borderErrors, 0u);
+    EXPECT_EQ(windowErrors, 0u);
     EXPECT_GT(borders, 0u);
+    EXPECT_GT(bricks, 8u);
+    EXPECT_GT(emptyNodeBricks, 0u) << "empty nodes below geometry need bricks";
+    for (std::uint32_t i = 1; i < brickCount; ++i)
+        EXPECT_EQ(brickUses[i], 1) << "brick " << i;
 }
 
-/// Anisotropic: for each of the 6 directions, every interior node's directional value equals the
-/// CPU dense directional chain's texel of its cell (the chain's first directional level filtered
-/// from the isotropic finest level, each coarser one from the one below in the same direction,
-/// as DenseVolume's), bit for bit, and every texel of its directional brick that level's
-/// trilinear interpolation within one half spacing.
+/// Anisotropic: for each of the 6 directions, every node above the leaves with children has its
+/// directional value equal to the CPU dense directional chain's texel of its cell (the chain's
+/// first directional level filtered from the isotropic finest level, each coarser one from the
+/// one below in the same direction, as DenseVolume's), bit for bit, and the nodes up to L - 3
+/// (and the root's virtual parent) a directional brick of the child level's texels within one
+/// half spacing.
 void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& dense,
                                        int n) {
     ASSERT_TRUE(f.filter.anisotropic());
     const int levels = f.build.levelCount();
-    const std::uint32_t interior = f.filter.interiorNodes();
-    ASSERT_EQ(interior, f.build.levelFirstNode()[std::size_t(levels - 1)]);
-    const auto values = f.filter.directionalValues().downloadValues<glm::vec4>(0, 6u * interior);
+    const std::uint32_t stride = f.filter.directionalStride();
+    ASSERT_EQ(stride, f.neighbours.directionalBrickCount());
     const auto bricks =
         f.filter.directionalPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
     const std::uint32_t b = f.filter.directionalBricksPerAxis();
-    EXPECT_EQ(b, brickPoolBricksPerAxis(6u * interior));
+    EXPECT_EQ(b, brickPoolBricksPerAxis(6u * stride));
     std::size_t checked = 0, valueErrors = 0, texelErrors = 0;
     for (int d = 0; d < 6; ++d) {
         // chain[m]: mip level m (m = 0 the finest, isotropic).
         std::vector<std::vector<glm::vec4>> chain{dense};
         for (int size = n; size > 1; size /= 2)
             chain.push_back(downsampleDirectional(chain.back(), size, VolumeDirection(d)));
-        for (std::uint32_t node = 0; node < interior; ++node) {
+        const auto values = test::octreeValuesPerNode(f.build, f.filter, f.pool, f.leafValues, d);
+        texelErrors += countTexelErrors(
+            bricks, std::uint32_t(d) * stride, b,
+            [&](const glm::ivec3& s) {
+                return s == glm::ivec3(0) ? chain.back()[0] : glm::vec4(0.0f);
+            },
+            "directional virtual");
+        for (std::uint32_t node = 0; node < f.cells.size(); ++node) {
             const int level = f.cells[node].level;
-            if (level < 0)
+            if (level < 0 || level + 1 >= levels)
                 continue;
             const int size = 1 << level;
             const auto& mip = chain[std::size_t(levels - 1 - level)];
             const glm::uvec3 c = f.cells[node].cell;
-            const std::uint32_t index = std::uint32_t(d) * interior + node;
             ++checked;
-            if (values[index] != mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)] &&
+            if (values[node] != mip[c.x + std::size_t(size) * (c.y + std::size_t(size) * c.z)] &&
                 ++valueErrors <= 5)
                 ADD_FAILURE() << "direction " << d << " node " << node << " level " << level;
-            for (int s = 0; s < 27; ++s) {
-                const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
-                const glm::vec4 reference = denseBrickSample(mip, size, c, sample);
-                const std::size_t t = brickTexelIn(index, b, sample);
-                for (int k = 0; k < 4; ++k) {
-                    const float gpu = halfToFloat(bricks[t + std::size_t(k)]);
-                    const float tolerance =
-                        2.0f * halfRoundingError(reference[k]) + 1e-6f * std::abs(reference[k]);
-                    if (!(std::abs(gpu - reference[k]) <= tolerance) && ++texelErrors <= 5)
-                        ADD_FAILURE() << "direction " << d << " node " << node << " level " << level
-                                      << " sample " << sample.x << sample.y << sample.z
-                                      << " channel " << k << ": " << gpu << " vs " << reference[k];
-                }
-            }
+            const std::uint32_t brick = brickOf(f, node);
+            if (level + 2 >= levels || brick == 0)
+                continue;
+            ASSERT_LT(brick, stride);
+            const auto& childMip = chain[std::size_t(levels - 2 - level)];
+            texelErrors += countTexelErrors(
+                bricks, std::uint32_t(d) * stride + brick, b,
+                [&](const glm::ivec3& s) { return denseBrickSample(childMip, 2 * size, c, s); },
+                "directional");
         }
     }
     EXPECT_GT(checked, 6u);
@@ -277,11 +332,12 @@ std::map<CellKey, std::vector<std::uint16_t>> bricksByCell(const Filtered& f) {
     std::map<CellKey, std::vector<std::uint16_t>> result;
     for (std::uint32_t node = 0; node < f.cells.size(); ++node) {
         const OctreeNodeCell& nc = f.cells[node];
-        if (nc.level < 0)
+        if (nc.level < 0 || nc.level + 1 >= f.build.levelCount() || brickOf(f, node) == 0)
             continue;
         std::vector<std::uint16_t>& texels = result[{nc.level, nc.cell.x, nc.cell.y, nc.cell.z}];
         for (int s = 0; s < 27; ++s) {
-            const std::size_t t = brickTexel(f, node, glm::ivec3(s % 3, (s / 3) % 3, s / 9));
+            const std::size_t t =
+                brickTexel(f, brickOf(f, node), glm::ivec3(s % 3, (s / 3) % 3, s / 9));
             texels.insert(texels.end(), f.bricks.begin() + std::ptrdiff_t(t),
                           f.bricks.begin() + std::ptrdiff_t(t + 4));
         }
@@ -291,14 +347,14 @@ std::map<CellKey, std::vector<std::uint16_t>> bricksByCell(const Filtered& f) {
 
 }  // namespace
 
-TEST(OctreeNeighbours, CornellBoxLinksMatchTheCpuOctree) {
-    expectLinksMatchCpu(cornellVoxels(32), 32);
-    expectLinksMatchCpu(cornellVoxels(64), 64);
+TEST(OctreeNeighbours, CornellBoxCellsMatchTheWalkFromTheRoot) {
+    expectCellsMatchTheWalk(cornellVoxels(32), 32);
+    expectCellsMatchTheWalk(cornellVoxels(64), 64);
 }
 
-TEST(OctreeNeighbours, RandomSparseLinksMatchTheCpuOctree) {
-    expectLinksMatchCpu(randomVoxels(32, 200, 11), 32);
-    expectLinksMatchCpu(randomVoxels(16, 3, 5), 16);
+TEST(OctreeNeighbours, RandomSparseCellsMatchTheWalkFromTheRoot) {
+    expectCellsMatchTheWalk(randomVoxels(32, 200, 11), 32);
+    expectCellsMatchTheWalk(randomVoxels(16, 3, 5), 16);
 }
 
 namespace {
@@ -325,17 +381,16 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
     leaves.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
                f.build, fragments.emissionUnit());
     const auto leafAlbedo = leaves.albedo().downloadValues<std::uint32_t>(0, leaves.leafCount());
-    std::vector<glm::vec4> leafValues;
     for (std::uint32_t a : leafAlbedo)
-        leafValues.push_back(premultipliedAlbedo(a));
+        f.leafValues.push_back(premultipliedAlbedo(a));
     const GlBuffer leafBuffer =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
+        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
     f.neighbours.run(f.build);
     f.filter.run(f.build, f.neighbours, leafBuffer);
     f.pool = f.build.nodePool().downloadValues<std::uint32_t>(0, f.build.tileCount() * 8u);
     f.cells = octreeNodeCells(f.pool, f.build.levelCount());
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
-    EXPECT_EQ(brickPoolBricksPerAxis(f.build.tileCount() * 8u), f.filter.bricksPerAxis());
+    downloadNodeBricks(f);
     expectBricksMatchDense(f, dense, n);
     if (anisotropic)
         expectDirectionalBricksMatchDense(f, dense, n);

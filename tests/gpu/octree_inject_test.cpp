@@ -17,6 +17,7 @@
 #include "gpu/octree/octree_inject.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree_bricks.hpp"
+#include "core/packed_attributes.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_volume.hpp"
@@ -31,6 +32,7 @@
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "octree_values_download.hpp"
 #include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -54,7 +56,8 @@ struct Chain {
     GpuScene gpuScene;
     VoxelFragmentListStage fragments;
     OctreeBuildStage build;
-    OctreeLeavesStage leaves;
+    // The sums kept: MovingTheLight... compares every leaf buffer before and after.
+    OctreeLeavesStage leaves{OctreeLeavesOptions{.keepSums = true}};
     OctreeNeighboursStage neighbours;
     DenseVolume volume;  // with emission: the Cornell box has an emissive quad
     std::vector<OctreeNodeCell> cells;
@@ -88,6 +91,23 @@ bool close(float a, float b, int levelsAbove, float inputBound) {
            float(levelsAbove + 2) * (std::ldexp(x, -10) + std::ldexp(1.0f, -24)) + inputBound;
 }
 
+/// The leaves' packed normals and emission, decoded (core/packed_attributes.hpp).
+std::vector<glm::vec4> leafNormals(const OctreeLeavesStage& leaves) {
+    std::vector<glm::vec4> result;
+    for (std::uint32_t word : leaves.normal().downloadValues<std::uint32_t>(0, leaves.leafCount()))
+        result.push_back(unpackLeafNormal(word));
+    return result;
+}
+
+std::vector<glm::vec4> leafEmissions(const OctreeLeavesStage& leaves) {
+    const auto words =
+        leaves.emission().downloadValues<std::uint32_t>(0, 2 * std::size_t(leaves.leafCount()));
+    std::vector<glm::vec4> result;
+    for (std::size_t i = 0; i + 1 < words.size(); i += 2)
+        result.emplace_back(unpackLeafEmission(words[i], words[i + 1]), 0.0f);
+    return result;
+}
+
 /// Per dense texel (level 0), the bound on |octree - dense| that comes from the dense path's
 /// RGBA16F normal: the leaf's unit normal n and the dense texel's n' differ by dn = |n - n'|
 /// (up to ~2^-10 on tilted faces), which changes n.l by up to dn, i.e. L relatively by
@@ -97,7 +117,7 @@ std::vector<float> normalInputBounds(const Chain& c, const glm::vec3& lightPosit
                                      const std::vector<glm::vec4>& dense) {
     const int n = c.n();
     const auto denseNormal = c.volume.normal.downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT, 0);
-    const auto leafNormal = c.leaves.normal().downloadValues<glm::vec4>(0, c.leaves.leafCount());
+    const auto leafNormal = leafNormals(c.leaves);
     std::vector<float> bound(dense.size(), 0.0f);
     for (std::uint32_t leaf = 0; leaf < c.leaves.leafCount(); ++leaf) {
         const glm::uvec3 cell = c.cells[c.leaves.firstLeafNode() + leaf].cell;
@@ -155,16 +175,16 @@ std::size_t expectLeavesMatchDense(const Chain& c, const OctreeInjectStage& inje
 }
 
 struct AttributeBytes {
-    std::vector<std::uint32_t> sums, albedo;
-    std::vector<glm::vec4> normal, emission;
+    std::vector<std::uint32_t> sums, albedo, normal, emission;
 
     explicit AttributeBytes(const OctreeLeavesStage& l)
         : sums(
               l.sums().downloadValues<std::uint32_t>(0, std::size_t(l.leafCount()) * l.sumWords())),
           albedo(l.albedo().downloadValues<std::uint32_t>(0, l.leafCount())),
-          normal(l.normal().downloadValues<glm::vec4>(0, l.leafCount())),
-          emission(l.hasEmission() ? l.emission().downloadValues<glm::vec4>(0, l.leafCount())
-                                   : std::vector<glm::vec4>{}) {}
+          normal(l.normal().downloadValues<std::uint32_t>(0, l.leafCount())),
+          emission(l.hasEmission() ? l.emission().downloadValues<std::uint32_t>(
+                                         0, 2 * std::size_t(l.leafCount()))
+                                   : std::vector<std::uint32_t>{}) {}
 
     bool operator==(const AttributeBytes& o) const {
         const auto same = [](const auto& a, const auto& b) {
@@ -239,7 +259,7 @@ TEST(OctreeInject, WithoutLightsOnlyEmissionIsInjected) {
     const std::uint32_t count = c.leaves.leafCount();
     const auto radiance = inject.radiance().downloadValues<glm::vec4>(0, count);
     const auto albedo = c.leaves.albedo().downloadValues<std::uint32_t>(0, count);
-    const auto emission = c.leaves.emission().downloadValues<glm::vec4>(0, count);
+    const auto emission = leafEmissions(c.leaves);
     std::size_t errors = 0, emissive = 0;
     for (std::uint32_t leaf = 0; leaf < count; ++leaf) {
         const float opacity = float(albedo[leaf] >> 24) / 255.0f;
@@ -294,7 +314,11 @@ TEST(OctreeInject, FilteredRadianceEqualsTheDenseMipChain) {
                         }
             bounds.push_back(std::move(next));
         }
-        const auto values = filter.nodeValues().downloadValues<glm::vec4>(0, c.cells.size());
+        const std::vector<std::uint32_t> pool =
+            c.build.nodePool().downloadValues<std::uint32_t>(0, c.cells.size());
+        const auto values = test::octreeValuesPerNode(
+            c.build, filter, pool,
+            inject.radiance().downloadValues<glm::vec4>(0, inject.leafCount()));
         std::vector<std::size_t> errors(std::size_t(levels), 0), nodes(std::size_t(levels), 0);
         for (std::uint32_t node = 0; node < c.cells.size(); ++node) {
             const int level = c.cells[node].level;

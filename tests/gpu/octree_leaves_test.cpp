@@ -4,6 +4,7 @@
 #include "gpu/octree/octree_leaves.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree_bricks.hpp"
+#include "core/packed_attributes.hpp"
 #include "core/volume_filter.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
@@ -43,10 +44,15 @@ std::map<CellKey, Leaf> leavesByCell(const OctreeBuildStage& build,
         build.nodePool().downloadValues<std::uint32_t>(0, build.tileCount() * 8u);
     const std::vector<OctreeNodeCell> cells = octreeNodeCells(pool, build.levelCount());
     const auto albedo = leaves.albedo().downloadValues<std::uint32_t>(0, leaves.leafCount());
-    const auto normal = leaves.normal().downloadValues<glm::vec4>(0, leaves.leafCount());
-    std::vector<glm::vec4> emission(leaves.leafCount(), glm::vec4(0.0f));
-    if (leaves.hasEmission())
-        emission = leaves.emission().downloadValues<glm::vec4>(0, leaves.leafCount());
+    std::vector<glm::vec4> normal, emission(leaves.leafCount(), glm::vec4(0.0f));
+    for (std::uint32_t word : leaves.normal().downloadValues<std::uint32_t>(0, leaves.leafCount()))
+        normal.push_back(unpackLeafNormal(word));
+    if (leaves.hasEmission()) {
+        const auto words =
+            leaves.emission().downloadValues<std::uint32_t>(0, 2 * std::size_t(leaves.leafCount()));
+        for (std::uint32_t i = 0; i < leaves.leafCount(); ++i)
+            emission[i] = glm::vec4(unpackLeafEmission(words[2 * i], words[2 * i + 1]), 0.0f);
+    }
     std::map<CellKey, Leaf> result;
     for (std::uint32_t i = 0; i < leaves.leafCount(); ++i) {
         const OctreeNodeCell& nc = cells[leaves.firstLeafNode() + i];
@@ -105,8 +111,10 @@ void expectLeavesMatchDense(int resolution) {
                 for (int c = 0; c < 4; ++c) {
                     // The dense textures are RGBA16F and llvmpipe's image store rounds toward
                     // zero, not to nearest: within one half spacing (2 x halfRoundingError).
+                    // The leaf normal is 10-10-10-2: each component within 1/1022 before
+                    // the renormalisation (core/packed_attributes.hpp), 2/1022 after.
                     ok = ok && std::abs(leaf.normal[c] - normal[t][c]) <=
-                                   2.0f * halfRoundingError(leaf.normal[c]);
+                                   2.0f * halfRoundingError(leaf.normal[c]) + 2.0f / 1022.0f;
                     ok = ok && std::abs(leaf.emission[c] - emission[t][c]) <=
                                    2.0f * halfRoundingError(leaf.emission[c]);
                 }

@@ -51,6 +51,7 @@ struct Volumes {
     OctreeNeighboursStage neighbours;
     OctreeFilterStage filter;
     std::vector<std::uint32_t> pool;
+    std::vector<std::uint32_t> nodeBricks;
     /// The CPU mip chain of the dense level 0 (fp32, unrounded), for local magnitudes.
     std::vector<std::vector<glm::vec4>> chain;
 };
@@ -60,6 +61,8 @@ void buildOctree(Volumes& v, const GlBuffer& fragments, std::uint32_t count, std
     v.build.run(fragments, count, words, v.grid.resolution());
     v.neighbours.run(v.build);
     v.pool = v.build.nodePool().downloadValues<std::uint32_t>(0, v.build.tileCount() * 8u);
+    v.nodeBricks = v.neighbours.nodeBricks().downloadValues<std::uint32_t>(
+        0, v.build.levelFirstNode()[std::size_t(v.build.levelCount() - 1)]);
 }
 
 /// Takes each leaf slot's value from `leafValue(slot, cell)` rounded to fp16 (so that the dense
@@ -111,6 +114,7 @@ std::vector<glm::vec4> sampleVolume(const Volumes& v, bool octree, bool fetchVox
         program.setUniform("uOctreeLevelCount", v.build.levelCount());
         program.setUniform("uBrickPoolBricks", v.filter.bricksPerAxis());
         v.build.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+        v.neighbours.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
         v.filter.brickPool().bindUnit(10);
     } else {
         // The isotropic chain only: the directional samplers stay unused.
@@ -149,11 +153,22 @@ glm::uvec3 queryVoxel(const Volumes& v, const glm::vec4& q) {
     return glm::uvec3(glm::clamp(glm::floor(g), glm::vec3(0.0f), glm::vec3(n)));
 }
 
-/// Whether the descent to mip level `mip`'s node of voxel `voxel` meets no missing child.
-bool nodeExists(const Volumes& v, const glm::uvec3& voxel, int mip) {
+/// Whether the brick that holds mip level `mip` at the query point exists: the node of octree
+/// level L - 2 - mip holding the point shifted down by half a cell of the mip (clamped into the
+/// grid) has a brick pointer (octree_volume_sampling.glsl; float arithmetic as there). The coarsest
+/// level's brick, the root's virtual parent's, always exists.
+bool brickExists(const Volumes& v, const glm::vec4& q, int mip) {
     const int levels = v.build.levelCount();
-    const int level = levels - 1 - mip;
-    return octreeFindNode(v.pool, voxel >> unsigned(mip), level, levels) != kOctreeNoNode;
+    const int level = levels - 2 - mip;
+    if (level < 0)
+        return true;
+    const glm::vec3 g =
+        (glm::vec3(q) - glm::vec3(v.grid.origin())) / static_cast<float>(v.grid.voxelSize());
+    const glm::vec3 p = glm::max(g - 0.5f * std::ldexp(1.0f, mip), glm::vec3(0.0f));
+    const auto n = static_cast<unsigned>(v.grid.resolution() - 1);
+    const glm::uvec3 voxel = glm::min(glm::uvec3(p), glm::uvec3(n));
+    const std::uint32_t node = octreeFindNode(v.pool, voxel >> unsigned(mip + 1), level, levels);
+    return node != kOctreeNoNode && v.nodeBricks.at(node) != 0;
 }
 
 /// Per channel, the largest |texel| of the CPU chain in the 2x2x2 dense trilinear footprint of
@@ -174,16 +189,15 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
     return m;
 }
 
-/// Compares the two implementations at random points. Where the point's node exists at both
-/// levels (no missing child on the way: a wider set than the points whose whole trilinear
-/// footprint lies in occupied nodes, since a brick counts absent neighbour cells as 0 exactly
-/// as the dense texture does), the brick reproduces the dense level's trilinear function
-/// exactly, so the values agree up to fp16 rounding: the dense chain rounds to fp16 at
-/// every level (llvmpipe truncates: up to one ulp each, so ceil(m) + 1 ulps at mip ceil(m)), a
-/// brick once from exact fp32 node values (one ulp); tolerance (ceil(m) + 2) 2^-10 times the
-/// largest texel of the footprint, per channel, plus 2^-24. Elsewhere the octree returns 0 at the
-/// absent level(s) where the dense texture still blends in the neighbouring cells: reported, not
-/// bounded, except that without the coarse node the octree must give exactly 0.
+/// Compares the two implementations at random points. Where the point's brick exists at both
+/// levels (a brick counts absent cells as 0 exactly as the dense texture does), the brick
+/// reproduces the dense level's trilinear function exactly, so the values agree up to fp16
+/// rounding: the dense chain rounds to fp16 at every level (llvmpipe truncates: up to one ulp
+/// each, so ceil(m) + 1 ulps at mip ceil(m)), a brick once from exact fp32 node values (one
+/// ulp); tolerance (ceil(m) + 2) 2^-10 times the largest texel of the footprint, per channel,
+/// plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the dense texture
+/// still blends in the cells beyond the brick's lower faces: reported, not bounded, except that
+/// without either brick the octree must give exactly 0.
 void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsigned seed) {
     const std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     const std::vector<glm::vec4> dense = sampleVolume(v, false, false, queries);
@@ -195,8 +209,9 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
         const float m = q.w;
         const int fine = static_cast<int>(std::floor(m)), coarse = static_cast<int>(std::ceil(m));
         const glm::uvec3 voxel = queryVoxel(v, q);
-        const bool coarseExists = nodeExists(v, voxel, coarse);
-        const bool exists = coarseExists && nodeExists(v, voxel, fine);
+        const bool coarseExists = brickExists(v, q, coarse);
+        const bool fineExists = brickExists(v, q, fine);
+        const bool exists = coarseExists && fineExists;
         const glm::vec4 scale =
             glm::max(footprintMagnitude(v, q, fine), footprintMagnitude(v, q, coarse));
         double diff = 0.0;
@@ -224,9 +239,9 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
                               << octree[i].y << " " << octree[i].z << " " << octree[i].w;
         } else {
             ++absent;
-            // Without the coarse node there is no fine one: 0 at both levels. (With the coarse
-            // node only, the value is fract(m) times the coarse brick's.)
-            if (!coarseExists && octree[i] != glm::vec4(0.0f) && ++outOfTolerance <= 5)
+            // Without either brick: 0 at both levels.
+            if (!coarseExists && !fineExists && octree[i] != glm::vec4(0.0f) &&
+                ++outOfTolerance <= 5)
                 ADD_FAILURE() << name << ": absent node, point " << q.x << " " << q.y << " " << q.z
                               << " level " << m << " voxel " << voxel.x << " " << voxel.y << " "
                               << voxel.z << ": octree " << octree[i].x << " " << octree[i].w;
@@ -248,11 +263,11 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
         absentDiffering, 100.0 * double(absentDiffering) / double(count));
 }
 
-/// volumeFetchVoxel at whole levels: the octree's brick centre (the node value, 0 where the node
-/// is absent) against the dense texel, which is 0 for a cell without a node too, so they agree
-/// everywhere within the same fp16 tolerance. One dispatch per level: the level is uniform, as
-/// in the voxel view (llvmpipe's textureSize, which the dense fetch calls, takes one level per
-/// SIMD batch, so a level varying between invocations would read other texels).
+/// volumeFetchVoxel at whole levels: the octree's texel of the cell in its parent's brick (the
+/// node value, 0 where the node is absent) against the dense texel, which is 0 for a cell without a
+/// node too, so they agree everywhere within the same fp16 tolerance. One dispatch per level: the
+/// level is uniform, as in the voxel view (llvmpipe's textureSize, which the dense fetch calls,
+/// takes one level per SIMD batch, so a level varying between invocations would read other texels).
 void compareFetchedVoxels(const Volumes& v, const char* name, int count, unsigned seed) {
     std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     std::size_t failures = 0;

@@ -7,6 +7,7 @@
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/packed_attributes.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gpu_timer.hpp"
@@ -31,19 +32,8 @@ namespace {
 
 constexpr std::size_t kBudget = std::size_t{1} << 30;
 
-// Decodes an IEEE half (the normal and emission textures are read back raw, for bit-exact
-// comparison, and decoded here).
-float halfToFloat(std::uint16_t h) {
-    const int sign = (h >> 15) & 1, exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
-    float v = 0.0f;
-    if (exponent == 0)
-        v = std::ldexp(static_cast<float>(mantissa), -24);
-    else if (exponent == 31)
-        v = mantissa == 0 ? INFINITY : NAN;
-    else
-        v = std::ldexp(static_cast<float>(mantissa | 0x400), exponent - 25);
-    return sign != 0 ? -v : v;
-}
+// The normal and emission textures are read back raw, for bit-exact comparison, and decoded
+// with halfBitsToFloat.
 
 // Everything the stage wrote, read back.
 struct Readback {
@@ -64,12 +54,12 @@ struct Readback {
     std::uint32_t count(std::size_t i) const { return sums[i * words]; }
     std::uint32_t word(std::size_t i, std::uint32_t w) const { return sums[i * words + w]; }
     glm::vec4 normalAt(std::size_t i) const {
-        return {halfToFloat(normal[4 * i]), halfToFloat(normal[4 * i + 1]),
-                halfToFloat(normal[4 * i + 2]), halfToFloat(normal[4 * i + 3])};
+        return {halfBitsToFloat(normal[4 * i]), halfBitsToFloat(normal[4 * i + 1]),
+                halfBitsToFloat(normal[4 * i + 2]), halfBitsToFloat(normal[4 * i + 3])};
     }
     glm::vec3 emissionAt(std::size_t i) const {
-        return {halfToFloat(emission[4 * i]), halfToFloat(emission[4 * i + 1]),
-                halfToFloat(emission[4 * i + 2])};
+        return {halfBitsToFloat(emission[4 * i]), halfBitsToFloat(emission[4 * i + 1]),
+                halfBitsToFloat(emission[4 * i + 2])};
     }
     std::uint64_t emissionSum(std::size_t i, int c) const {
         const std::uint32_t w = VoxelizeStage::kWordEmission + 2 * static_cast<std::uint32_t>(c);

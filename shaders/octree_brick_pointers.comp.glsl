@@ -1,0 +1,64 @@
+#version 450
+// Stage octree_neighbours, brick pointers (gpu/octree/octree_neighbours.hpp): one invocation per
+// node of level uLevel (<= L - 2). A node gets a brick when any cell of its brick's 3x3x3 window
+// at the child level (its own 8 children and the first children of its 7 upper neighbours: +x,
+// +y, +z and the diagonals) is non-empty: an interior cell with children, or an occupied leaf.
+// So an empty node just below geometry gets one too, which the half-cell shift of the brick
+// lattice needs (octree_volume_sampling.glsl). Indices come from an atomic counter, level after
+// level (the host copies the counter after each level, so the bricks of levels <= L - 3, the
+// directional ones, are the first ones).
+// Defines from the host: SVOGI_NODE_CELL_BINDING, SVOGI_BRICK_COUNTER_BINDING.
+
+layout(local_size_x = 64) in;
+
+#define SVOGI_OCTREE_POOL_ACCESS readonly
+#include "include/octree_common.glsl"
+
+layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
+    uint nodeCell[];
+};
+layout(std430, binding = SVOGI_NODE_BRICK_BINDING) writeonly buffer NodeBricks {
+    uint nodeBrick[];
+};
+layout(std430, binding = SVOGI_BRICK_COUNTER_BINDING) buffer BrickCounter {
+    uint brickCounter;
+};
+
+uniform uint uLevel;
+uniform uint uFirstNode;
+uniform uint uNodeCount;
+uniform uint uLog2Resolution;
+
+// Whether child-level node n (of level uLevel + 1) holds anything.
+bool nonEmpty(uint n) {
+    const uint word = nodeChild[n];
+    return uLevel + 1u == uLog2Resolution ? (word & SVOGI_NODE_FLAG) != 0u
+                                          : (word & SVOGI_NODE_CHILD_MASK) != 0u;
+}
+
+void main() {
+    const uint i = linearInvocationIndex();
+    if (i >= uNodeCount) return;
+    const uint node = uFirstNode + i;
+    const uint packedCell = nodeCell[node];
+    bool needed = false;
+    if (packedCell != kOctreeNoNode) {
+        needed = (nodeChild[node] & SVOGI_NODE_CHILD_MASK) != 0u;
+        const ivec3 cell = ivec3(octreeUnpackPosition(packedCell));
+        const int cells = 1 << int(uLevel);
+        for (uint e = 1u; e < 8u && !needed; ++e) {
+            const uvec3 side = uvec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
+            const ivec3 c = cell + ivec3(side);
+            if (any(greaterThanEqual(c, ivec3(cells)))) continue;
+            const uint other = octreeDescendToCell(uvec3(c), uLevel, uLog2Resolution);
+            if (other == kOctreeNoNode) continue;
+            const uint child = nodeChild[other] & SVOGI_NODE_CHILD_MASK;
+            if (child == 0u) continue;
+            // The window holds the neighbour's children at octant 0 along the sides in e and
+            // both octants along the others.
+            for (uint o = 0u; o < 8u && !needed; ++o)
+                if ((o & e) == 0u) needed = nonEmpty(child + o);
+        }
+    }
+    nodeBrick[node] = needed ? atomicAdd(brickCounter, 1u) : 0u;
+}
