@@ -126,6 +126,9 @@ void addRenderCommand(CLI::App& app) {
     command->add_flag_callback(
         "--isotropic", [c] { c->options.mip.anisotropic = false; },
         "Isotropic mip levels only (no 6-direction anisotropic voxels)");
+    command->add_flag_callback(
+        "--no-empty-space-skipping", [c] { c->options.cone.emptySpaceSkipping = false; },
+        "Sample every cone step, also in empty octree regions (the same image, slower)");
     CLI::Option* eye = c->scene.addViewTo(*command);
     command->add_option("--camera", c->options.camera, "Camera index")
         ->capture_default_str()

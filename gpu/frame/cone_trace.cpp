@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace svogi {
 
@@ -68,6 +69,7 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"min_specular_aperture_deg", minSpecularApertureDeg},
             {"voxel_level", voxelLevel},
             {"specular", specular},
+            {"empty_space_skipping", emptySpaceSkipping},
             {"emission", emission},
             {"background", {background.x, background.y, background.z}}};
 }
@@ -84,6 +86,13 @@ ConeTraceStage::ConeTraceStage(int width, int height)
                                               {{"SVOGI_VOLUME_DENSE", "1"}})),
       m_octreeProgram(ShaderProgram::fromFiles("cone_trace.octree", {"cone_trace.comp.glsl"},
                                                {{"SVOGI_VOLUME_OCTREE", "1"}})) {}
+
+ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
+    if (!m_counted)
+        return {};
+    const std::vector<std::uint32_t> counts = m_sampleCounts.downloadValues<std::uint32_t>(0, 2);
+    return {counts[0], counts[1]};
+}
 
 void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
                                const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
@@ -102,6 +111,8 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uVolumeVoxelSize", h);
     p.setUniform("uVolumeMaxLevel", static_cast<float>(levels - 1));
     p.setUniform("uStepFactor", options.stepFactor);
+    p.setUniform("uEmptySpaceSkipping", options.emptySpaceSkipping ? 1 : 0);
+    p.setUniform("uCountSamples", options.countSamples ? 1 : 0);
     p.setUniform("uMode", static_cast<int>(options.mode));
     p.setUniform("uLightCount", lightCount);
     p.setUniform("uDiffuseConeCount", options.diffuseCones);
@@ -124,7 +135,15 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     gbuffer.emission().bindUnit(14);
 }
 
-void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffer) {
+void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffer,
+                              bool countSamples) {
+    m_counted = countSamples;
+    if (countSamples) {
+        if (!m_sampleCounts)
+            m_sampleCounts = GlBuffer(GlBufferDesc{"cone_trace.sample_counts", 8});
+        m_sampleCounts.clearToZero();
+        m_sampleCounts.bindBase(GL_SHADER_STORAGE_BUFFER, kSampleCountBinding);
+    }
     m_output.bindImage(0, 0, GL_WRITE_ONLY);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     p.dispatchInvocations(glm::uvec3(static_cast<unsigned>(gbuffer.width()),
@@ -145,7 +164,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     if (volume.anisotropic())
         for (std::size_t d = 0; d < volume.directional.size(); ++d)
             volume.directional[d].bindUnit(15 + static_cast<GLuint>(d));
-    dispatch(p, gbuffer);
+    dispatch(p, gbuffer, options.countSamples);
 }
 
 void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
@@ -177,7 +196,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
         if (anisotropic)
             bricks.directionalPool().bindUnit(15);
     }
-    dispatch(p, gbuffer);
+    dispatch(p, gbuffer, options.countSamples);
 }
 
 }  // namespace svogi

@@ -38,6 +38,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <string>
 
 namespace svogi {
@@ -60,9 +61,13 @@ struct ConeTraceOptions {
     float stepFactor = 0.5f;            ///< sample spacing in footprint diameters
     float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
     float minSpecularApertureDeg = 2.0f;
-    int voxelLevel = 0;          ///< mip level shown by mode voxels
-    bool specular = true;        ///< the specular cone (skipped when no glossy material)
-    bool emission = true;        ///< material emission (skipped when none is emissive)
+    int voxelLevel = 0;    ///< mip level shown by mode voxels
+    bool specular = true;  ///< the specular cone (skipped when no glossy material)
+    bool emission = true;  ///< material emission (skipped when none is emissive)
+    /// Skip the samples of empty octree regions (bit-identical; cone_tracing.glsl).
+    bool emptySpaceSkipping = true;
+    /// Count the samples taken and skipped (ConeTraceStage::sampleCounts(); costs atomics).
+    bool countSamples = false;
     glm::vec3 background{0.0f};  ///< radiance where no surface is seen
 
     /// Throws svogi::Error naming the option for a value out of range.
@@ -87,6 +92,14 @@ class ConeTraceStage {
     /// The shaded image (RGBA32F).
     const GlTexture& output() const { return m_output; }
 
+    /// Samples taken and skipped by the cones of the last run, when it counted them
+    /// (ConeTraceOptions::countSamples; a read-back), else {0, 0}.
+    struct SampleCounts {
+        std::uint64_t taken = 0;
+        std::uint64_t skipped = 0;
+    };
+    SampleCounts sampleCounts() const;
+
   private:
     /// Sets the uniforms both programs share (options, camera, grid of `grid` with `levels`
     /// mip levels) and binds the lights and the G-buffer.
@@ -94,9 +107,13 @@ class ConeTraceStage {
                           const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
                           const GlBuffer& lights, int lightCount, const CameraMatrices& camera);
     /// Dispatches one invocation per pixel, with the barriers around it.
-    void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer);
+    void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
+    /// SSBO binding of the sample counts (cone_tracing.glsl).
+    static constexpr unsigned kSampleCountBinding = 2;
 
     GlTexture m_output;
+    GlBuffer m_sampleCounts;
+    bool m_counted = false;
     ShaderProgram m_denseProgram;
     ShaderProgram m_octreeProgram;
 };

@@ -93,6 +93,7 @@ class RenderPipeline {
     /// The octree; throws svogi::Error when the pipeline uses the dense volume.
     const OctreeVolume& octree() const;
     const GBufferStage& gbuffer() const { return m_gbuffer; }
+    const ConeTraceStage& coneTrace() const { return m_coneTrace; }
     const CameraMatrices& camera() const { return m_camera; }
     GpuTimer& timer() { return m_timer; }
     /// Options, scene statistics, the stage plan, GPU and CPU ms per stage, GPU bytes per

@@ -54,6 +54,15 @@ bool volumeContains(vec3 worldPosition) {
     return all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0)));
 }
 
+// The dense volume keeps no record of empty space: no region to skip.
+bool volumeEmptyBox(vec3 worldPosition, out vec3 lo, out vec3 hi) {
+    lo = vec3(1.0);
+    hi = vec3(0.0);
+    return false;
+}
+
+bool volumeSampleIsEmpty(vec3 worldPosition, float level, vec3 lo, vec3 hi) { return false; }
+
 // The voxel itself (no filtering) at an integer level, for the voxel view (isotropic).
 vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
     ivec3 size = textureSize(uRadianceVolume, level);

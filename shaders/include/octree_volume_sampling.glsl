@@ -159,6 +159,48 @@ bool volumeContains(vec3 worldPosition) {
     return all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0)));
 }
 
+// The empty region around a point, in finest voxels: the node without children where the
+// descent from the root stops (above the leaf level), whose region holds no geometry, so every
+// cell inside it is 0 at every level (cone_tracing.glsl's empty-space skipping).
+bool volumeEmptyBox(vec3 worldPosition, out vec3 lo, out vec3 hi) {
+    lo = vec3(1.0);
+    hi = vec3(0.0);
+    if (!volumeContains(worldPosition)) return false;
+    const uint log2N = uint(uOctreeLevelCount - 1);
+    const uint n = 1u << log2N;
+    const uvec3 v =
+        min(uvec3((worldPosition - uVolumeOrigin) / uVolumeVoxelSize), uvec3(n - 1u));
+    uint node = 0u;
+    for (uint l = 0u; l < log2N; ++l) {
+        const uint child = octreeSamplingNodeChild[node] & SVOGI_NODE_CHILD_MASK;
+        if (child == 0u) {
+            const uint size = n >> l;  // the node's edge, finest voxels
+            lo = vec3((v / size) * size);
+            hi = lo + float(size);
+            return true;
+        }
+        const uvec3 bit = (v >> (log2N - 1u - l)) & 1u;
+        node = child + (bit.x | (bit.y << 1u) | (bit.z << 2u));
+    }
+    return false;  // a leaf: one voxel, never worth a skip
+}
+
+// Whether volumeSample(worldPosition, level) reads only cells inside the box [lo, hi) (finest
+// voxels, from volumeEmptyBox): at each of the two mips it blends, the 2x2x2 cells its trilinear
+// filter weights are those from floor(g / s - 1/2) (s the mip's cell edge), the same cells the
+// shifted brick lookup filters, so if they all lie in the box the sample is exactly 0.
+bool volumeSampleIsEmpty(vec3 worldPosition, float level, vec3 lo, vec3 hi) {
+    const float maxLevel = float(uOctreeLevelCount - 1);
+    const float m = clamp(level, 0.0, maxLevel);
+    const vec3 g = (worldPosition - uVolumeOrigin) / uVolumeVoxelSize;
+    for (int k = 0; k < 2; ++k) {
+        const float s = exp2(k == 0 ? floor(m) : ceil(m));
+        const vec3 first = floor(g / s - 0.5) * s;  // lower corner of the first cell
+        if (any(lessThan(first, lo)) || any(greaterThan(first + 2.0 * s, hi))) return false;
+    }
+    return true;
+}
+
 // A cell's own value (no filtering) at an integer mip level, for the voxel view: its texel in
 // its parent's brick (the octant's), 0 where the cell has no node.
 vec4 volumeFetchVoxel(vec3 worldPosition, int level) {

@@ -158,11 +158,10 @@ TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
 }
 
 // The octree's point: the bunny in its box takes less memory as an octree than as the dense
-// volume of the same resolution, isotropic both. The static part plus the filter of the
+// volume of the same resolution and filtering. The static part plus the filter of the
 // emission-only radiance is every structure the octree path holds (lights change only the
-// values). The anisotropic octree's bytes are printed beside the dense anisotropic volume's but
-// not asserted: with a directional brick per interior node and direction it is the larger one
-// (issue 11's compact layout is what would change that).
+// values), the fragment list included. Bounds: about 1.25 times the shares measured at 256^3
+// with the compact layout (0.20 isotropic, 0.28 anisotropic on llvmpipe, Mesa 22).
 TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
     const std::filesystem::path bunny = test::testMeshPath("bunny00");
     if (!std::filesystem::exists(bunny))
@@ -174,26 +173,80 @@ TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
     const int resolution = kMemoryTestResolution;
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
     const GpuScene gpuScene(scene);
-    OctreeVolume volume(grid, OctreeVolumeOptions{.anisotropic = false});
-    volume.build(gpuScene);
-    OctreeInjectStage inject;
-    inject.run(volume.octree(), volume.neighbours(), volume.leaves(), volume.grid(),
-               std::span<const GpuLight>(), nullptr);
-    volume.filter(inject.radiance());
+    for (const bool anisotropic : {false, true}) {
+        OctreeVolume volume(grid, OctreeVolumeOptions{.anisotropic = anisotropic});
+        volume.build(gpuScene);
+        OctreeInjectStage inject;
+        inject.run(volume.octree(), volume.neighbours(), volume.leaves(), volume.grid(),
+                   std::span<const GpuLight>(), nullptr);
+        volume.filter(inject.radiance());
 
-    const nlohmann::json r = volume.report();
-    const std::size_t octreeBytes = volume.bytes() + inject.bytes();
-    // The box's light quad carries no voxel emission, so the dense volume has no emission
-    // texture either.
-    const std::size_t dense = denseVolumeBytes(resolution, hasVoxelEmission(scene), false);
-    EXPECT_EQ(r["dense_bytes_same_resolution"]["isotropic"].get<std::size_t>(), dense);
-    std::printf(
-        "bunny in box at %d^3: octree %zu bytes (+ radiance), dense isotropic %zu, "
-        "anisotropic %zu\n%s\n",
-        resolution, octreeBytes, dense, denseVolumeBytes(resolution, hasVoxelEmission(scene), true),
-        r.dump(2).c_str());
-    RecordProperty("resolution", resolution);
-    RecordProperty("octree_bytes", std::to_string(octreeBytes));
-    RecordProperty("dense_bytes", std::to_string(dense));
-    EXPECT_LT(octreeBytes, dense);
+        const nlohmann::json r = volume.report();
+        const std::size_t octreeBytes = volume.bytes() + inject.bytes();
+        // The box's light quad carries no voxel emission, so the dense volume has no emission
+        // texture either.
+        const std::size_t dense =
+            denseVolumeBytes(resolution, hasVoxelEmission(scene), anisotropic);
+        EXPECT_EQ(r["dense_bytes_same_resolution"][anisotropic ? "anisotropic" : "isotropic"]
+                      .get<std::size_t>(),
+                  dense);
+        const double share = double(octreeBytes) / double(dense);
+        std::printf(
+            "bunny in box at %d^3, %s: octree %zu bytes (radiance included), dense %zu: "
+            "%.3f\n%s\n",
+            resolution, anisotropic ? "anisotropic" : "isotropic", octreeBytes, dense, share,
+            r["bytes"].dump().c_str());
+        RecordProperty(anisotropic ? "anisotropic_share" : "isotropic_share",
+                       std::to_string(share));
+        EXPECT_LT(share, anisotropic ? 0.35 : 0.25);
+    }
+}
+
+namespace {
+
+// The bunny in the Cornell box through the anisotropic octree, counting the cone samples.
+RenderPipeline bunnyPipeline(ConeTraceMode mode) {
+    const std::filesystem::path bunny = test::testMeshPath("bunny00");
+    CornellBoxOptions box;
+    if (std::filesystem::exists(bunny)) {
+        box.blocks = false;
+        box.inserts.push_back({.path = bunny});
+    }
+    RenderOptions o = cornellOptions(VolumeKind::Octree, mode, true);
+    o.cone.countSamples = true;
+    return RenderPipeline(makeCornellBox(box), o);
+}
+
+}  // namespace
+
+// Empty-space skipping leaves out only samples that read exactly 0 (cone_tracing.glsl), so the
+// frame is bit-identical to the plain march (diffuse, shadow and occlusion cones); and it does
+// skip (2.8% of the samples here, 64^3: wide cones soon have footprints larger than the empty
+// nodes; the share is printed).
+TEST(OctreeRender, EmptySpaceSkippingIsBitIdenticalToThePlainDescent) {
+    for (ConeTraceMode mode : {ConeTraceMode::Gi, ConeTraceMode::Direct, ConeTraceMode::Ao}) {
+        // One pipeline, so that both frames read the same octree (two builds allocate bricks
+        // in other pool positions, which moves the filter's weights by rounding).
+        RenderPipeline p = bunnyPipeline(mode);
+        p.options().cone.emptySpaceSkipping = false;
+        p.renderFrame();
+        const Image a = p.readImage();
+        const ConeTraceStage::SampleCounts plain = p.coneTrace().sampleCounts();
+        p.options().cone.emptySpaceSkipping = true;
+        p.renderFrame();
+        const Image b = p.readImage();
+        const ConeTraceStage::SampleCounts skipping = p.coneTrace().sampleCounts();
+        ASSERT_TRUE(a.isFinite());
+        EXPECT_GT(meanRadiance(a), 1e-3) << toString(mode);
+        EXPECT_TRUE(a.pixels() == b.pixels()) << toString(mode) << ": rmse " << rmse(a, b);
+        EXPECT_EQ(plain.skipped, 0u);
+        EXPECT_GT(plain.taken, 0u);
+        // The same sample positions: taken plus skipped is the plain march's count.
+        EXPECT_EQ(skipping.taken + skipping.skipped, plain.taken) << toString(mode);
+        EXPECT_GT(skipping.skipped, plain.taken / 100) << toString(mode);
+        std::printf("mode %s: %llu samples, %llu (%.1f%%) skipped\n", toString(mode),
+                    static_cast<unsigned long long>(plain.taken),
+                    static_cast<unsigned long long>(skipping.skipped),
+                    100.0 * double(skipping.skipped) / double(plain.taken));
+    }
 }
