@@ -10,8 +10,10 @@
 // is the dense child level's trilinear function over [2 cell + 1/2, 2 cell + 5/2] in child cells:
 // the node shifted by half a child cell (octree_volume_sampling.glsl descends with that shift).
 // Texels are copies, so shared borders of adjacent bricks are bit-identical.
-// Directional bricks (uDirection 0..5, levels up to L - 3) take the direction's values and go to
-// the directional pool at d * uDirectionalStride + brick.
+// One dispatch per level writes the isotropic brick and (the SVOGI_FILTER_DIRECTIONAL variant,
+// levels up to L - 3) the 6
+// directional bricks of the direction's values, in the directional pool at
+// d * uDirectionalStride + brick: the neighbour descents are made once for all 7.
 // Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
 // SVOGI_DIRECTIONAL_VALUE_BINDING, SVOGI_NODE_CELL_BINDING.
 
@@ -29,30 +31,42 @@ layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
 };
 
 layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
+#if SVOGI_FILTER_DIRECTIONAL
+layout(binding = 1, rgba16f) uniform writeonly image3D uDirectionalBrickPool;
+#endif
 
 uniform int uLevel;  // -1: the root's virtual parent
 uniform uint uFirstNode;
 uniform uint uNodeCount;
 uniform uint uLog2Resolution;
 uniform uint uBricksPerAxis;
+uniform uint uDirectionalBricksPerAxis;
 uniform uint uDirectionalStride;  // directional bricks per direction
 
-ivec3 brickOrigin(uint index) {
-    const uint b = uBricksPerAxis;
-    return 3 * ivec3(index % b, (index / b) % b, index / (b * b));
-}
+ivec3 brickOrigin(uint index, uint b) { return 3 * ivec3(index % b, (index / b) % b, index / (b * b)); }
 
-uint brickIndex(uint brick) {
-    return uDirection < 0 ? brick : uint(uDirection) * uDirectionalStride + brick;
+// Writes texel o of brick `brick` in the isotropic pool (d = -1) or direction d's.
+void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
+#if SVOGI_FILTER_DIRECTIONAL
+    if (d >= 0) {
+        imageStore(uDirectionalBrickPool,
+                   brickOrigin(uint(d) * uDirectionalStride + brick, uDirectionalBricksPerAxis) + o,
+                   value);
+        return;
+    }
+#endif
+    imageStore(uBrickPool, brickOrigin(brick, uBricksPerAxis) + o, value);
 }
 
 void main() {
     const uint i = linearInvocationIndex();
     if (i >= uNodeCount) return;
+    const int lastDirection = SVOGI_FILTER_DIRECTIONAL != 0 ? 5 : -1;
     if (uLevel < 0) {
         // Brick 0: the root at sample 0; the rest of the brick lies outside the grid and keeps
         // the pool's clear value 0.
-        imageStore(uBrickPool, brickOrigin(brickIndex(0u)), octreeFilterValue(0u, 0u));
+        for (int d = -1; d <= lastDirection; ++d)
+            storeTexel(0u, d, ivec3(0), octreeFilterValue(0u, 0u, d));
         return;
     }
     const uint level = uint(uLevel);
@@ -77,14 +91,14 @@ void main() {
         tiles[e] = t;
     }
 
-    const ivec3 origin = brickOrigin(brickIndex(brick));
     for (int s = 0; s < 27; ++s) {
         const ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9);
         const uvec3 side = uvec3(equal(o, ivec3(2)));
         const uint t = tiles[side.x | (side.y << 1u) | (side.z << 2u)];
         const uvec3 octant = uvec3(o) & 1u;  // sample 2 is the neighbour's octant 0
         const uint childNode = t + (octant.x | (octant.y << 1u) | (octant.z << 2u));
-        imageStore(uBrickPool, origin + o,
-                   t == 0u ? vec4(0.0) : octreeFilterValue(childNode, level + 1u));
+        for (int d = -1; d <= lastDirection; ++d)
+            storeTexel(brick, d, o,
+                       t == 0u ? vec4(0.0) : octreeFilterValue(childNode, level + 1u, d));
     }
 }

@@ -1,12 +1,13 @@
 #version 450
 // Stage octree_filter, node values (gpu/octree/octree_bricks.hpp): one invocation per node of level
-// uLevel (< L - 1), bottom-up. Values are stored per child tile: a node with child tile t keeps
+// uLevel (< L - 1), bottom-up, one dispatch per level for the isotropic value and (compiled with
+// SVOGI_FILTER_DIRECTIONAL 1) the 6 directional ones together. Values are stored per child tile: a node with child tile t keeps
 // its value at index t (nodeValue[t], directionalValue[d * uTiles + t]); a node without
 // children is empty and stores nothing (its value is 0). The leaves' values are the input,
 // leafValue[leaf node - uFirstLeafNode].
-// Isotropic (uDirection < 0): the mean of the 8 children's values (summed in octant order, x
+// Isotropic: the mean of the 8 children's values (summed in octant order, x
 // fastest, times 1/8: the dense mip filter's order, core/volume_filter.hpp).
-// Directional (uDirection 0..5: +x, -x, +y, -y, +z, -z, the way a ray travels): what a ray
+// Directional (d = 0..5: +x, -x, +y, -y, +z, -z, the way a ray travels): what a ray
 // along that direction sees crossing the node, the rule of the dense directional mips
 // (mip_filter_directional.comp.glsl, core/volume_filter.hpp downsampleDirectional): the 4
 // columns of children along the axis, each composited front to back (premultiplied "over"),
@@ -27,6 +28,34 @@ uniform uint uFirstNode;
 uniform uint uNodeCount;
 uniform uint uLevel;
 
+// Direction d's value of a node with children at `child`: the 4 columns along the axis,
+// front child over back child, averaged.
+vec4 directionalMean(uint child, uint childLevel, int d) {
+    precise vec4 sum = vec4(0.0);
+    const int axis = d / 2;
+    // A ray along +axis meets the child at offset 0 first; along -axis, offset 1.
+    const int front = (d % 2) == 0 ? 0 : 1;
+    const int u = axis == 0 ? 1 : 0;
+    const int v = axis == 2 ? 1 : 2;
+    for (int dv = 0; dv < 2; ++dv)
+        for (int du = 0; du < 2; ++du) {
+            ivec3 p = ivec3(0);
+            p[u] = du;
+            p[v] = dv;
+            ivec3 q = p;
+            p[axis] = front;
+            q[axis] = 1 - front;
+            const vec4 f =
+                octreeFilterValue(child + uint(p.x | (p.y << 1) | (p.z << 2)), childLevel, d);
+            const vec4 b =
+                octreeFilterValue(child + uint(q.x | (q.y << 1) | (q.z << 2)), childLevel, d);
+            precise vec4 column = (1.0 - f.a) * b;
+            column = f + column;
+            sum += column;
+        }
+    return sum * 0.25;
+}
+
 void main() {
     const uint i = linearInvocationIndex();
     if (i >= uNodeCount) return;
@@ -35,33 +64,11 @@ void main() {
     if (child == 0u) return;
     const uint tile = child / SVOGI_TILE_NODES;
     const uint childLevel = uLevel + 1u;
-    if (uDirection >= 0) {
-        precise vec4 sum = vec4(0.0);
-        const int axis = uDirection / 2;
-        // A ray along +axis meets the child at offset 0 first; along -axis, offset 1.
-        const int front = (uDirection % 2) == 0 ? 0 : 1;
-        const int u = axis == 0 ? 1 : 0;
-        const int v = axis == 2 ? 1 : 2;
-        for (int dv = 0; dv < 2; ++dv)
-            for (int du = 0; du < 2; ++du) {
-                ivec3 p = ivec3(0);
-                p[u] = du;
-                p[v] = dv;
-                ivec3 q = p;
-                p[axis] = front;
-                q[axis] = 1 - front;
-                const vec4 f = octreeFilterValue(child + uint(p.x | (p.y << 1) | (p.z << 2)),
-                                                 childLevel);
-                const vec4 b = octreeFilterValue(child + uint(q.x | (q.y << 1) | (q.z << 2)),
-                                                 childLevel);
-                precise vec4 column = (1.0 - f.a) * b;
-                column = f + column;
-                sum += column;
-            }
-        directionalValue[uint(uDirection) * uTiles + tile] = sum * 0.25;
-        return;
-    }
     vec4 sum = vec4(0.0);
-    for (uint c = 0u; c < SVOGI_TILE_NODES; ++c) sum += octreeFilterValue(child + c, childLevel);
+    for (uint c = 0u; c < SVOGI_TILE_NODES; ++c) sum += octreeFilterValue(child + c, childLevel, -1);
     nodeValue[tile] = sum * 0.125;
+#if SVOGI_FILTER_DIRECTIONAL
+    for (int d = 0; d < 6; ++d)
+        directionalValue[uint(d) * uTiles + tile] = directionalMean(child, childLevel, d);
+#endif
 }

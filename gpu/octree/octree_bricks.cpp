@@ -14,8 +14,9 @@ namespace svogi {
 
 namespace {
 
-std::vector<ShaderDefine> filterDefines() {
-    return {{"SVOGI_LEAF_VALUE_BINDING", std::to_string(OctreeFilterStage::kLeafValueBinding)},
+std::vector<ShaderDefine> filterDefines(bool directional) {
+    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"},
+            {"SVOGI_LEAF_VALUE_BINDING", std::to_string(OctreeFilterStage::kLeafValueBinding)},
             {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
             {"SVOGI_DIRECTIONAL_VALUE_BINDING",
              std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
@@ -39,12 +40,21 @@ nlohmann::json OctreeFilterOptions::toJson() const {
     return {{"memory_budget_bytes", memoryBudgetBytes}, {"anisotropic", anisotropic}};
 }
 
-OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
-    : m_options(options),
-      m_values(ShaderProgram::fromFiles("octree_node_values", {"octree_node_values.comp.glsl"},
-                                        filterDefines())),
-      m_bricks(ShaderProgram::fromFiles("octree_bricks", {"octree_bricks.comp.glsl"},
-                                        filterDefines())) {}
+OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options) : m_options(options) {
+    // The directional work is a compile-time variant: llvmpipe runs the isotropic programs at
+    // half the cost when they do not carry the directional code behind a uniform branch.
+    for (const bool directional : {false, true}) {
+        if (directional && !options.anisotropic)
+            break;
+        const int v = directional ? 1 : 0;
+        m_values[v] = ShaderProgram::fromFiles(
+            directional ? "octree_node_values.directional" : "octree_node_values",
+            {"octree_node_values.comp.glsl"}, filterDefines(directional));
+        m_bricks[v] =
+            ShaderProgram::fromFiles(directional ? "octree_bricks.directional" : "octree_bricks",
+                                     {"octree_bricks.comp.glsl"}, filterDefines(directional));
+    }
+}
 
 nlohmann::json OctreeFilterStage::toJson() const {
     return {{"stage", "octree_filter"},
@@ -124,45 +134,46 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kLeafValueBinding);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeValueBinding);
     m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectionalValueBinding);
-    for (ShaderProgram* program : {&m_values, &m_bricks}) {
+    for (ShaderProgram* program : {&m_values[0], &m_bricks[0], &m_values[1], &m_bricks[1]}) {
+        if (!*program)
+            continue;
         program->setUniform("uFirstLeafNode", first[leafLevel]);
         program->setUniform("uLeafLevel", leafLevel);
         program->setUniform("uTiles", tiles);
     }
 
     // Node values, bottom-up from the level above the leaves; each level reads the one below.
-    const int directions = bd > 0 ? 6 : 0;
+    // One dispatch per level: the isotropic value and the 6 directional ones together.
+    const bool directional = bd > 0;
+    ShaderProgram& values = m_values[directional ? 1 : 0];
     for (unsigned level = leafLevel; level-- > 0;) {
         const std::uint32_t count = first[level + 1] - first[level];
-        m_values.setUniform("uFirstNode", first[level]);
-        m_values.setUniform("uNodeCount", count);
-        m_values.setUniform("uLevel", level);
-        for (int d = -1; d < directions; ++d) {
-            m_values.setUniform("uDirection", d);
-            dispatch1d(m_values, count);
-        }
+        values.setUniform("uFirstNode", first[level]);
+        values.setUniform("uNodeCount", count);
+        values.setUniform("uLevel", level);
+        dispatch1d(values, count);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
 
-    // Bricks: every level's are independent of each other's.
-    m_bricks.setUniform("uLog2Resolution", leafLevel);
-    m_bricks.setUniform("uDirectionalStride", directionalStride);
-    for (int d = -1; d < directions; ++d) {
-        const GlTexture& pool = d < 0 ? m_brickPool : m_directionalPool;
-        pool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
-        m_bricks.setUniform("uDirection", d);
-        m_bricks.setUniform("uBricksPerAxis", d < 0 ? b : bd);
-        // Isotropic bricks hold the levels below the root down to the leaves (nodes up to
-        // L - 2); directional ones the levels above the leaves (nodes up to L - 3).
-        const int lastLevel = static_cast<int>(leafLevel) - (d < 0 ? 1 : 2);
-        for (int level = -1; level <= lastLevel; ++level) {
-            const std::uint32_t count =
-                level < 0 ? 1u : first[std::size_t(level) + 1] - first[std::size_t(level)];
-            m_bricks.setUniform("uLevel", level);
-            m_bricks.setUniform("uFirstNode", level < 0 ? 0u : first[std::size_t(level)]);
-            m_bricks.setUniform("uNodeCount", count);
-            dispatch1d(m_bricks, count);
-        }
+    // Bricks, one dispatch per level (levels are independent of each other): the isotropic
+    // ones hold the levels below the root down to the leaves (nodes up to L - 2), the
+    // directional ones the levels above the leaves (nodes up to L - 3).
+    m_brickPool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
+    if (directional)
+        m_directionalPool.bindImage(kDirectionalPoolUnit, 0, GL_WRITE_ONLY);
+    for (int level = -1; level <= static_cast<int>(leafLevel) - 1; ++level) {
+        const std::uint32_t count =
+            level < 0 ? 1u : first[std::size_t(level) + 1] - first[std::size_t(level)];
+        ShaderProgram& bricks =
+            m_bricks[directional && level <= static_cast<int>(leafLevel) - 2 ? 1 : 0];
+        bricks.setUniform("uLog2Resolution", leafLevel);
+        bricks.setUniform("uDirectionalStride", directionalStride);
+        bricks.setUniform("uBricksPerAxis", b);
+        bricks.setUniform("uDirectionalBricksPerAxis", std::max(bd, 1u));
+        bricks.setUniform("uLevel", level);
+        bricks.setUniform("uFirstNode", level < 0 ? 0u : first[std::size_t(level)]);
+        bricks.setUniform("uNodeCount", count);
+        dispatch1d(bricks, count);
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -3,11 +3,12 @@
 // filtering"; CPU reference core/cpu_octree_bricks.hpp). The layout is Crassin and Green's: a
 // brick per node with children, none for the finest voxels or for empty nodes.
 //  1. node values (octree_node_values.comp.glsl, one dispatch per level, from the level above
-//     the leaves up): a node with children takes the mean of its 8 children's values (the leaves'
-//     are the input; an empty node is 0), so level l's values equal the dense mip chain's texels
-//     of the same cells. Stored per child tile: the value of the node whose child tile is t is
-//     nodeValues()[t].
-//  2. bricks (octree_bricks.comp.glsl, one dispatch per level): every node with a brick pointer
+//     the leaves up, the isotropic and the 6 directional values together): a node with children
+//     takes the mean of its 8 children's values (the leaves' are the input; an empty node is 0), so
+//     level l's values equal the dense mip chain's texels of the same cells. Stored per child tile:
+//     the value of the node whose child tile is t is nodeValues()[t].
+//  2. bricks (octree_bricks.comp.glsl, one dispatch per level, all 7 bricks of a node together,
+//     so its neighbour descents are made once): every node with a brick pointer
 //     (OctreeNeighboursStage::nodeBricks(): the nodes whose window below holds anything, empty
 //     nodes just below geometry included) writes a 3x3x3 brick of its child level's cells
 //     2 cell + (0..2)^3 (its own 8 children and the first children of its upper neighbours), so the
@@ -75,8 +76,9 @@ class OctreeFilterStage {
     static constexpr unsigned kLeafValueBinding = 13;
     static constexpr unsigned kNodeValueBinding = 14;
     static constexpr unsigned kDirectionalValueBinding = 15;
-    /// Image unit of the brick pool.
+    /// Image units of the brick pools.
     static constexpr unsigned kBrickPoolUnit = 0;
+    static constexpr unsigned kDirectionalPoolUnit = 1;
 
     explicit OctreeFilterStage(const OctreeFilterOptions& options = {});
 
@@ -108,8 +110,8 @@ class OctreeFilterStage {
 
   private:
     OctreeFilterOptions m_options;
-    ShaderProgram m_values;
-    ShaderProgram m_bricks;
+    ShaderProgram m_values[2];  // [directional]; the directional ones only when anisotropic
+    ShaderProgram m_bricks[2];
     GlBuffer m_nodeValues;
     GlTexture m_brickPool;
     std::uint32_t m_bricksPerAxis = 0;

@@ -109,7 +109,7 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
                 "bytes",
                 wanted, wanted * kTileBytes, budgetTiles * kTileBytes);
     wanted = std::max<std::size_t>(wanted, 1);
-    // A pool grown by an earlier run is kept.
+    // A pool from an earlier run is kept when large enough.
     if (!m_nodePool || m_capacityTiles < wanted)
         allocatePool(wanted);
 
@@ -167,6 +167,15 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
     m_tileCount = info[SVOGI_INFO_TILE_COUNTER];
     m_levelFirstNode.assign(info.begin() + SVOGI_INFO_LEVEL_FIRST_NODE,
                             info.begin() + SVOGI_INFO_LEVEL_FIRST_NODE + levels + 1);
+    // The capacity is an estimate (a tile per fragment, or the rebuild's bound, often 3 times
+    // what is used): what stays allocated is the tiles built, copied into a pool of that size.
+    if (m_capacityTiles > m_tileCount && m_tileCount > 0) {
+        GlBuffer compact(GlBufferDesc{"octree_node_pool", std::size_t(m_tileCount) * kTileBytes});
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        glCopyNamedBufferSubData(m_nodePool.id(), compact.id(), 0, 0, compact.size());
+        m_nodePool = std::move(compact);
+        m_capacityTiles = m_tileCount;
+    }
 }
 
 std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,

@@ -24,8 +24,9 @@
 //
 // Options (OctreeBuildOptions):
 //   initialTileCapacity (0): node pool capacity in tiles of 8 nodes (32 bytes each) for the
-//     first build; 0 estimates it from the fragment count. The pool is kept (and grown) across
-//     runs.
+//     first build; 0 estimates it from the fragment count. After the build the pool is copied
+//     into one of exactly the tiles built (what stays allocated); the next run reuses it when it
+//     is large enough, else allocates its estimate again.
 //   memoryBudgetBytes (1 GiB): most bytes the node pool may take.
 //
 // Inputs:  fragments: SSBO of fragmentCount records of wordsPerFragment uint32 words; word 0 is
