@@ -37,7 +37,8 @@ VoxelFragmentListOptions fragmentListOptions(const OctreeVolumeOptions& o) {
 nlohmann::json OctreeVolumeOptions::toJson() const {
     return {{"memory_budget_bytes", memoryBudgetBytes},
             {"voxelize", voxelizeModeName(voxelize)},
-            {"anisotropic", anisotropic}};
+            {"anisotropic", anisotropic},
+            {"keep_fragments", keepFragments}};
 }
 
 OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options)
@@ -57,6 +58,8 @@ void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
     m_build.run(list, count, words, m_grid.resolution(), timer);
     m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
     m_neighbours.run(m_build, timer);
+    if (!m_options.keepFragments)
+        m_fragments.release();
 }
 
 void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
@@ -95,6 +98,9 @@ nlohmann::json OctreeVolume::report() const {
         {"anisotropic", m_filter.anisotropic()},
         {"bytes",
          {{"fragment_list", m_fragments.bytes()},
+          // The list's size while the static part ran (freed after it unless keepFragments).
+          {"fragment_list_during_build",
+           std::size_t(m_fragments.capacity()) * m_fragments.wordsPerFragment() * 4},
           {"node_pool", m_build.bytes()},
           {"node_cells", m_neighbours.bytes()},
           {"leaf_attributes", m_leaves.bytes()},

@@ -32,6 +32,9 @@ struct OctreeVolumeOptions {
     VoxelizeMode voxelize = VoxelizeMode::Thin;
     /// 6 directional values and bricks per interior node (OctreeFilterOptions::anisotropic).
     bool anisotropic = true;
+    /// Keep the voxel fragment list after the build (for tests or incremental updates); by
+    /// default it is freed, since nothing after the build reads it.
+    bool keepFragments = false;
 
     nlohmann::json toJson() const;
 };

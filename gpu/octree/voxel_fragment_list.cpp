@@ -63,6 +63,10 @@ std::uint64_t VoxelFragmentListStage::maxCapacity(bool withEmission) const {
     return std::min<std::uint64_t>({bytes / recordBytes(words), 0xFFFFFFFFull / words});
 }
 
+void VoxelFragmentListStage::release() {
+    m_fragments = GlBuffer();
+}
+
 void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words) {
     const std::uint64_t bytes = capacity * recordBytes(words);
     GLint64 maxBlock = 0;
@@ -117,10 +121,10 @@ void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid
 
     // The first list: the caller's size (checked: asking for more than fits is an error), or
     // an estimate cut to what fits (the count decides whether that was enough). Later runs keep
-    // the list, which holds at least the last count.
+    // the list, which holds at least the last count (after release(), its capacity).
     if (!m_fragments || words != m_wordsPerFragment) {
         std::uint64_t capacity = m_capacity;
-        if (!m_fragments) {
+        if (m_capacity == 0) {
             const std::uint64_t estimate =
                 6 * std::uint64_t(n) * std::uint64_t(n) + scene.triangleCount();
             capacity = m_options.initialCapacity > 0

@@ -92,6 +92,9 @@ class VoxelFragmentListStage {
     std::uint32_t capacity() const { return m_capacity; }
     /// Draws of the last run: 1, or 2 when the list was grown.
     int passes() const { return m_passes; }
+    /// Frees the list (the octree keeps only what it built from it); the next run allocates
+    /// one of the same capacity. Counts and flags of the last run stay.
+    void release();
     /// GPU bytes the stage holds between runs.
     std::size_t bytes() const { return m_fragments.size() + m_counter.size(); }
 

@@ -96,16 +96,19 @@ vec4 octreeSampleBrick(uint tile, vec3 offset, bool directional, vec3 direction)
     return w.x * x + w.y * y + w.z * z;
 }
 
-// The brick holding mip level `mip` (whole) at grid position g (finest voxels): its tile (0 when
-// the point's node is empty, which brick 0, the root's virtual parent, never is at the coarsest
-// level), the texel offset inside it, and the weight towards the grid's lower border.
+// The brick holding mip level `mip` (whole) at grid position g (finest voxels): the shifted
+// point's voxel and the level of the bricks' nodes (-1: the root's virtual parent, brick 0), the
+// texel offset inside the brick, the weight towards the grid's lower border, and, once
+// octreeResolveBrick has descended, the brick (0 with weight 0 where the node has none).
 struct OctreeBrickLookup {
-    uint tile;
+    uvec3 voxel;
+    int level;
     vec3 offset;
     float weight;
+    uint tile;
 };
 
-OctreeBrickLookup octreeFindBrick(vec3 g, int mip) {
+OctreeBrickLookup octreeBrickLattice(vec3 g, int mip) {
     const int log2N = uOctreeLevelCount - 1;
     const float cell = exp2(float(mip));  // finest voxels per cell of the mip
     // The brick lattice lies on the mip's cell centres: shift by half a cell.
@@ -117,20 +120,58 @@ OctreeBrickLookup octreeFindBrick(vec3 g, int mip) {
     const float nodeSize = 2.0 * cell;
     const vec3 f = p / nodeSize - floor(p / nodeSize);
     result.offset = 0.5 + 2.0 * f;
-    const int level = log2N - 1 - mip;  // the level of the bricks' nodes
+    result.level = log2N - 1 - mip;
+    result.voxel = min(uvec3(p), uvec3((1u << uint(log2N)) - 1u));
     result.tile = 0u;
-    if (level >= 0) {
-        const uint n = 1u << uint(log2N);
-        const uint node = octreeSamplingDescend(min(uvec3(p), uvec3(n - 1u)), 0u, 0u, uint(level));
-        if (node != kOctreeSamplingNoNode) result.tile = octreeSamplingNodeBrick[node];
-        if (result.tile == 0u) result.weight = 0.0;
-    }
     return result;
 }
 
-// Premultiplied radiance and opacity of whole mip level `mip` at grid position g.
-vec4 octreeSampleMip(vec3 g, int mip, vec3 direction) {
-    const OctreeBrickLookup brick = octreeFindBrick(g, mip);
+// The descent restarts from the deepest common ancestor of the last one (Crassin et al.'s
+// consecutive samples): gOctreePath[l] is the node of level l on the way to gOctreePathVoxel,
+// valid for l <= gOctreePathDepth (level 0 is the root, node 0). Per invocation, so each
+// shading invocation's cones reuse their own last path; any query is answered correctly, the
+// cache only saves the reads above the common ancestor.
+uint gOctreePath[SVOGI_MAX_LEVELS + 1u];
+uvec3 gOctreePathVoxel = uvec3(0u);
+int gOctreePathDepth = 0;
+
+// The node of octree level `level` that holds finest voxel v, or kOctreeSamplingNoNode when a
+// node on the way has no children: the same answer as octreeSamplingDescend from the root.
+uint octreeCachedDescend(uvec3 v, int level) {
+    const int log2N = uOctreeLevelCount - 1;
+    const uvec3 differing = v ^ gOctreePathVoxel;
+    const uint x = max(differing.x, max(differing.y, differing.z));
+    // Levels 0 .. sameUpTo hold the same nodes for both voxels.
+    const int sameUpTo = x == 0u ? log2N : log2N - 1 - findMSB(x);
+    const int start = min(min(sameUpTo, gOctreePathDepth), level);
+    uint node = start == 0 ? 0u : gOctreePath[start];
+    if (start == level) return node;
+    for (int l = start; l < level; ++l) {
+        const uint child = octreeSamplingNodeChild[node] & SVOGI_NODE_CHILD_MASK;
+        if (child == 0u) {
+            gOctreePathVoxel = v;
+            gOctreePathDepth = l;
+            return kOctreeSamplingNoNode;
+        }
+        const uvec3 bit = (v >> uint(log2N - 1 - l)) & 1u;
+        node = child + (bit.x | (bit.y << 1u) | (bit.z << 2u));
+        gOctreePath[l + 1] = node;
+    }
+    gOctreePathVoxel = v;
+    gOctreePathDepth = level;
+    return node;
+}
+
+// The brick of a lookup from octreeBrickLattice (0 with weight 0 where its node has none).
+void octreeResolveBrick(inout OctreeBrickLookup brick) {
+    if (brick.level < 0) return;  // the root's virtual parent: brick 0
+    const uint node = octreeCachedDescend(brick.voxel, brick.level);
+    brick.tile = node == kOctreeSamplingNoNode ? 0u : octreeSamplingNodeBrick[node];
+    if (brick.tile == 0u) brick.weight = 0.0;
+}
+
+// What a cone along `direction` sees of a resolved lookup of whole mip level `mip`.
+vec4 octreeSampleLookup(OctreeBrickLookup brick, int mip, vec3 direction) {
     if (brick.weight == 0.0) return vec4(0.0);
     const bool directional = uOctreeAnisotropic != 0 && mip > 0;
     return brick.weight * octreeSampleBrick(brick.tile, brick.offset, directional, direction);
@@ -144,11 +185,16 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     const vec3 g = (worldPosition - uVolumeOrigin) / uVolumeVoxelSize;
     const float n = exp2(maxLevel);
     if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(n)))) return vec4(0.0);
-    const float mFloor = floor(m);
-    const vec4 fine = octreeSampleMip(g, int(mFloor), direction);
-    const float w = m - mFloor;
-    if (w == 0.0) return fine;
-    return mix(fine, octreeSampleMip(g, int(mFloor) + 1, direction), w);
+    const int mFine = int(floor(m));
+    const float w = m - float(mFine);
+    // The coarse level first: the fine one's path then mostly continues it.
+    OctreeBrickLookup coarse = octreeBrickLattice(g, mFine + 1);
+    if (w > 0.0) octreeResolveBrick(coarse);
+    OctreeBrickLookup fine = octreeBrickLattice(g, mFine);
+    octreeResolveBrick(fine);
+    const vec4 f = octreeSampleLookup(fine, mFine, direction);
+    if (w == 0.0) return f;
+    return mix(f, octreeSampleLookup(coarse, mFine + 1, direction), w);
 }
 
 float volumeVoxelSize() { return uVolumeVoxelSize; }
