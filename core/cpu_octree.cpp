@@ -95,10 +95,11 @@ OctreeCells canonicalCells(std::span<const std::uint32_t> nodeChild, int levelCo
                 next.push_back({node, e.cell * 2u + glm::uvec3(c & 1u, (c >> 1) & 1u, c >> 2)});
             }
         }
-        // Every tile must hold at least one occupied node: a tile whose nodes are all empty
-        // would be octree in space where no fragment fell.
-        if (level + 1 < levelCount) {
-            const bool nextIsLeaf = level + 1 == levelCount - 1;
+        // Every tile of leaves must hold at least one occupied leaf: one whose leaves are all
+        // empty would be octree where no fragment fell. (Interior tiles may be all empty: the
+        // brick-support margin subdivides nodes next to geometry, whose children hold none.)
+        if (level + 1 == levelCount - 1) {
+            const bool nextIsLeaf = true;
             for (std::size_t t = 0; t < next.size(); t += SVOGI_TILE_NODES) {
                 bool any = false;
                 for (std::size_t c = 0; c < SVOGI_TILE_NODES; ++c) {
@@ -139,7 +140,8 @@ CpuOctree::CpuOctree(std::span<const glm::uvec3> voxels, int resolution)
     std::sort(codes.begin(), codes.end());
     codes.erase(std::unique(codes.begin(), codes.end()), codes.end());
 
-    // Per level, the occupied cells' codes (sorted, unique).
+    // Per level, the occupied cells' codes (sorted, unique); interior levels then gain the
+    // brick-support margin below.
     std::vector<std::vector<std::uint64_t>> levelCodes(static_cast<std::size_t>(levels));
     for (int level = 0; level < levels; ++level) {
         const int shift = 3 * (log2N - level);
@@ -149,6 +151,31 @@ CpuOctree::CpuOctree(std::span<const glm::uvec3> voxels, int resolution)
             if (lc.empty() || lc.back() != cell)
                 lc.push_back(cell);
         }
+    }
+
+    // The brick-support margin (docs/octree.md, "Which nodes get a brick"): a node's brick
+    // holds its children and the first children of its upper neighbours, and is read for the
+    // lower half of those cells, so for every occupied cell c of level l + 2 whose coordinates
+    // are even along a set e of axes, the node of level l + 1 at (c >> 1) - e must exist: its
+    // parent, of level l, is subdivided too. Those parents lie in the subdivided set of their
+    // own level already (by the same rule one level up), so each level's set stays a subset of
+    // the children of the one above.
+    for (int level = 0; level + 2 < levels; ++level) {
+        std::vector<std::uint64_t>& lc = levelCodes[static_cast<std::size_t>(level)];
+        for (std::uint64_t code : levelCodes[static_cast<std::size_t>(level) + 2]) {
+            const glm::uvec3 c = mortonDecode(code);
+            const glm::uvec3 half = c >> 1u;
+            for (unsigned e = 1; e < 8; ++e) {
+                const glm::uvec3 side(e & 1u, (e >> 1) & 1u, (e >> 2) & 1u);
+                bool usable = true;
+                for (int a = 0; a < 3; ++a)
+                    usable = usable && (side[a] == 0 || ((c[a] & 1u) == 0 && half[a] >= 1u));
+                if (usable)
+                    lc.push_back(mortonCode((half - side) >> 1u));
+            }
+        }
+        std::sort(lc.begin(), lc.end());
+        lc.erase(std::unique(lc.begin(), lc.end()), lc.end());
     }
 
     m_levelFirstNode.assign(static_cast<std::size_t>(levels) + 1, 0u);

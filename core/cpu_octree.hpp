@@ -9,7 +9,10 @@
 //  - L = log2(N) + 1 levels; level l's nodes are the contiguous range
 //    [levelFirstNode[l], levelFirstNode[l + 1]) (level 0 is tile 0: [0, 8));
 //  - nodeChild[node]: first node of the child tile (a multiple of 8), 0 = none. An interior
-//    node (levels 0 .. L-2) has a tile exactly when a voxel lies inside it;
+//    node (levels 0 .. L-2) has a tile exactly when a voxel lies inside it, or when a node its
+//    children's bricks need must exist: the brick-support margin (docs/octree.md, "Which nodes
+//    get a brick"): for every occupied cell c of level l + 2 even along the axes of a set e,
+//    the node (c >> 1) - e of level l + 1 exists, so its parent of level l has a tile;
 //  - leaves (level L-1) keep the build's flag bit (SVOGI_NODE_FLAG) when a voxel lies inside
 //    them: a leaf never gets a tile, so without it the pool could not tell an occupied leaf
 //    from its empty siblings. Interior nodes have no flag bit after the build.
@@ -36,8 +39,8 @@ void sortCellsCanonically(std::vector<glm::uvec3>& cells);
 /// cells (canonical order), so that pools whose tiles were allocated in different orders can be
 /// compared. Checks on the way, throwing svogi::Error naming the node: child pointers are
 /// multiples of 8 and inside the pool, no node is reached twice, no interior node keeps a flag
-/// bit, no leaf has a child, and every tile reached has at least one occupied node (no tile in
-/// empty space). An empty pool is an error; levelCount in 1..SVOGI_MAX_LEVELS.
+/// bit, no leaf has a child, and every tile of leaves reached has at least one occupied leaf (no
+/// leaf tile in empty space; interior tiles may be all empty: the brick-support margin). An empty pool is an error; levelCount in 1..SVOGI_MAX_LEVELS.
 OctreeCells canonicalCells(std::span<const std::uint32_t> nodeChild, int levelCount);
 
 class CpuOctree {
@@ -58,9 +61,10 @@ class CpuOctree {
     const std::vector<std::uint32_t>& levelFirstNode() const { return m_levelFirstNode; }
     /// Tiles allocated, tile 0 included.
     std::uint32_t tileCount() const { return m_levelFirstNode.back() / 8u; }
-    /// The occupied cells of a level, canonical order.
+    /// The cells of a level whose nodes have a tile (interior levels: the occupied cells and the
+    /// brick-support margin) or are occupied (the leaf level), canonical order.
     const std::vector<glm::uvec3>& occupiedCells(int level) const;
-    /// All levels' occupied cells (compare with canonicalCells of a GPU pool).
+    /// All levels' cells as occupiedCells gives them (compare with canonicalCells of a GPU pool).
     const OctreeCells& cells() const { return m_cells; }
     /// The node pool words, tileCount() * 8 of them.
     const std::vector<std::uint32_t>& nodeChild() const { return m_nodeChild; }

@@ -2,6 +2,10 @@
 // Octree build, flag pass (gpu/octree/octree_build.hpp): one invocation per fragment descends to level
 // uLevel and sets the flag bit of the node it lands in. At interior levels the flag asks for a
 // child tile; at the leaf level it stays, marking the leaf occupied.
+// The brick-support margin (core/cpu_octree.hpp, docs/octree.md "Which nodes get a brick"): at
+// levels up to L - 3 the fragment's cell c of level uLevel + 2 also flags, for every set e of
+// axes along which c is even, the parent of node (c >> 1) - e of level uLevel + 1, so that the
+// node whose brick serves the lower half of c's cells exists.
 
 layout(local_size_x = 64) in;
 
@@ -16,12 +20,27 @@ uniform uint uWordsPerFragment;
 uniform uint uLevel;
 uniform uint uLog2Resolution;
 
+void flagNode(uint node) {
+    if (node == 0xFFFFFFFFu) return;
+    // Many fragments share a node: a plain read first spares most of them the atomic.
+    if ((nodeChild[node] & SVOGI_NODE_FLAG) == 0u) atomicOr(nodeChild[node], SVOGI_NODE_FLAG);
+}
+
 void main() {
     const uint i = linearInvocationIndex();
     if (i >= uFragmentCount) return;
     const uvec3 p = octreeUnpackPosition(fragmentWords[i * uWordsPerFragment]);
-    const uint node = octreeDescend(p, uLevel, uLog2Resolution);
-    if (node == 0xFFFFFFFFu) return;
-    // Many fragments share a node: a plain read first spares most of them the atomic.
-    if ((nodeChild[node] & SVOGI_NODE_FLAG) == 0u) atomicOr(nodeChild[node], SVOGI_NODE_FLAG);
+    flagNode(octreeDescend(p, uLevel, uLog2Resolution));
+    if (uLevel + 2u > uLog2Resolution) return;
+    const uvec3 c = p >> (uLog2Resolution - uLevel - 2u);  // the cell of level uLevel + 2
+    const uvec3 upper = c >> 1u;  // of level uLevel + 1
+    for (uint e = 1u; e < 8u; ++e) {
+        const uvec3 side = uvec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
+        const bvec3 usable = bvec3(uvec3(equal(side, uvec3(0u))) |
+                                   (uvec3(equal(c & 1u, uvec3(0u))) &
+                                    uvec3(greaterThanEqual(upper, uvec3(1u)))));
+        if (!all(usable)) continue;
+        const uvec3 parentCell = (upper - side) >> 1u;  // of level uLevel
+        flagNode(octreeDescend(parentCell << (uLog2Resolution - uLevel), uLevel, uLog2Resolution));
+    }
 }

@@ -26,10 +26,12 @@ std::size_t maxStorageBlockBytes() {
 
 /// Tiles needed at most: one per occupied interior node, and level k has at most
 /// min(8^k, fragmentCount) of them.
+// Each fragment subdivides at most 8 nodes of a level: its own and 7 of the brick-support
+// margin (octree_flag.comp.glsl).
 std::uint64_t tileUpperBound(std::uint64_t fragmentCount, int levelCount) {
     std::uint64_t tiles = 1, cells = 1;
     for (int level = 0; level + 1 < levelCount; ++level) {
-        tiles += std::min(cells, fragmentCount);
+        tiles += std::min(cells, 8 * fragmentCount);
         cells *= 8;
     }
     return tiles;
@@ -141,7 +143,7 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
                 occupied = requested - 1 - exactSum;
                 exact = false;
             } else {
-                occupied = std::min({previous * 8, std::uint64_t(fragmentCount), cells});
+                occupied = std::min({previous * 8, 8 * std::uint64_t(fragmentCount), cells});
             }
             bound += occupied;
             previous = occupied;

@@ -119,6 +119,10 @@ OctreeBrickLookup octreeBrickLattice(vec3 g, int mip) {
     const vec3 p = max(shifted, vec3(0.0));
     const float nodeSize = 2.0 * cell;
     const vec3 f = p / nodeSize - floor(p / nodeSize);
+    // At f = 0 (and near 1) the normalised coordinate's rounding, about 1e-5 texel in a pool of
+    // a few hundred texels, can give the next brick in the pool that weight (llvmpipe filters
+    // with fp32 weights; GPUs quantise them to 8 bits and give it none). A guard band would
+    // move every border sample instead; the sampling tests bound this effect.
     result.offset = 0.5 + 2.0 * f;
     result.level = log2N - 1 - mip;
     result.voxel = min(uvec3(p), uvec3((1u << uint(log2N)) - 1u));

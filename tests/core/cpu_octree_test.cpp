@@ -71,11 +71,27 @@ TEST(CpuOctree, CanonicalWalkMatchesTheBuilderOnRandomSets) {
             v = {coord(rng), coord(rng), coord(rng)};
         const CpuOctree tree(voxels, n);
         EXPECT_EQ(canonicalCells(tree.nodeChild(), tree.levelCount()), tree.cells()) << n;
-        // Leaves are the distinct voxels; each level is the set of voxels >> shift.
-        for (int l = 0; l < tree.levelCount(); ++l) {
+        // Leaves are the distinct voxels; each interior level is the set of voxels >> shift and
+        // the brick-support margin: for each cell c two levels down, even along the axes of e,
+        // the parent of (c >> 1) - e.
+        const int levels = tree.levelCount();
+        for (int l = 0; l < levels; ++l) {
             std::vector<glm::uvec3> expected;
-            for (const glm::uvec3& v : voxels)
-                expected.push_back(v >> static_cast<unsigned>(tree.levelCount() - 1 - l));
+            for (const glm::uvec3& v : voxels) {
+                expected.push_back(v >> static_cast<unsigned>(levels - 1 - l));
+                if (l + 2 >= levels)
+                    continue;
+                const glm::uvec3 c = v >> static_cast<unsigned>(levels - 3 - l);
+                for (unsigned e = 1; e < 8; ++e) {
+                    const glm::uvec3 side(e & 1u, (e >> 1) & 1u, (e >> 2) & 1u);
+                    const glm::uvec3 upper = c / 2u;
+                    bool usable = true;
+                    for (int a = 0; a < 3; ++a)
+                        usable = usable && (side[a] == 0 || (c[a] % 2 == 0 && upper[a] > 0));
+                    if (usable)
+                        expected.push_back((upper - side) / 2u);
+                }
+            }
             sortCellsCanonically(expected);
             EXPECT_EQ(tree.occupiedCells(l), expected) << n << " level " << l;
             if (l > 0) {

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <tuple>
 #include <vector>
 
 namespace svogi {
@@ -180,14 +181,23 @@ TEST(OctreeBuild, LeavesAreTheVoxelsAndNoNodeIsEmpty) {
         dense.push_back(glm::uvec3(v.voxel));
     sortCellsCanonically(dense);
     EXPECT_TRUE(gpu.cells.back() == dense) << gpu.cells.back().size() << " vs " << dense.size();
-    // Every occupied cell at every level has a fragment below it, and every fragment's cell is
-    // occupied: each level's cells are exactly the fragments' voxels >> (L - 1 - l).
+    // Every fragment's cell is subdivided, and every subdivided cell has a fragment below it or
+    // is in the brick-support margin: each level's cells equal the CPU reference's (the
+    // fragments' voxels >> (L - 1 - l) and the margin, core/cpu_octree.hpp), and include the
+    // fragments' own cells.
+    const CpuOctree reference(list.positions, 32);
     for (int l = 0; l < levels; ++l) {
-        std::vector<glm::uvec3> expected;
+        std::vector<glm::uvec3> own;
         for (const glm::uvec3& p : list.positions)
-            expected.push_back(p >> static_cast<unsigned>(levels - 1 - l));
-        sortCellsCanonically(expected);
-        EXPECT_TRUE(gpu.cells[static_cast<std::size_t>(l)] == expected) << "level " << l;
+            own.push_back(p >> static_cast<unsigned>(levels - 1 - l));
+        sortCellsCanonically(own);
+        const auto& cells = gpu.cells[static_cast<std::size_t>(l)];
+        EXPECT_TRUE(std::includes(cells.begin(), cells.end(), own.begin(), own.end(),
+                                  [](const glm::uvec3& a, const glm::uvec3& b) {
+                                      return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
+                                  }))
+            << "level " << l;
+        EXPECT_TRUE(cells == reference.occupiedCells(l)) << "level " << l;
         // Tiles exist only under occupied cells (canonicalCells also checked each tile holds an
         // occupied node).
         if (l > 0) {

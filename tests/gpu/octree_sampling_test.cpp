@@ -195,13 +195,22 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
 /// rounding: the dense chain rounds to fp16 at every level (llvmpipe truncates: up to one ulp
 /// each, so ceil(m) + 1 ulps at mip ceil(m)), a brick once from exact fp32 node values (one
 /// ulp); tolerance (ceil(m) + 2) 2^-10 times the largest texel of the footprint, per channel,
-/// plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the dense texture
+/// plus 2^-13 of the largest texel of any level (the filter's coordinate rounding at a brick's
+/// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the dense texture
 /// still blends in the cells beyond the brick's lower faces: reported, not bounded, except that
 /// without either brick the octree must give exactly 0.
 void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsigned seed) {
     const std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     const std::vector<glm::vec4> dense = sampleVolume(v, false, false, queries);
     const std::vector<glm::vec4> octree = sampleVolume(v, true, false, queries);
+    // Per channel, the largest |texel| of any level: on a brick's outer texel centre (f = 0,
+    // e.g. where the grid's lower border clamps the shifted point) the normalised coordinate's
+    // rounding, about 1e-5 texel, gives the next brick in the pool, whatever it holds, that
+    // weight under llvmpipe's fp32 filter weights; 2^-13 of the largest texel bounds it.
+    glm::vec4 largest(0.0f);
+    for (const auto& level : v.chain)
+        for (const glm::vec4& t : level)
+            largest = glm::max(largest, glm::abs(t));
     std::size_t inside = 0, outOfTolerance = 0, absent = 0, absentDiffering = 0, nonZero = 0;
     double maxInside = 0.0, maxAll = 0.0, sumAll = 0.0, worstRatio = 0.0;
     for (std::size_t i = 0; i < queries.size(); ++i) {
@@ -218,8 +227,8 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
         bool within = true;
         for (int k = 0; k < 4; ++k) {
             const double d = std::abs(double(dense[i][k]) - double(octree[i][k]));
-            const double tolerance =
-                (coarse + 2) * std::ldexp(1.0, -10) * scale[k] + std::ldexp(1.0, -24);
+            const double tolerance = (coarse + 2) * std::ldexp(1.0, -10) * scale[k] +
+                                     std::ldexp(1.0, -13) * largest[k] + std::ldexp(1.0, -24);
             diff = std::max(diff, d);
             within = within && d <= tolerance;
             if (exists)
