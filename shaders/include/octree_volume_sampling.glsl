@@ -13,11 +13,9 @@
 // dense level's own trilinear function. A fractional m samples floor(m) and ceil(m) and blends
 // them linearly by fract(m), the dense texture's GL_LINEAR_MIPMAP_LINEAR.
 // Where the shifted point's node has no brick (the descent meets a node without children, or a
-// node whose window is empty) the value is 0, as the dense texture's is there, except within
-// half a cell of m beyond geometry on the -x, -y, -z sides when the descent stops above the
-// brick's level (its parent is empty): the one place the two volumes differ. Within half a cell of the grid's lower faces the shifted point leaves the grid;
-// it is clamped to the first cell centre and weighted towards the border's 0, as the dense
-// texture's GL_CLAMP_TO_BORDER does.
+// node whose window is empty) the value is 0, as the dense texture's is there: the build's
+// brick-support margin makes every node whose window holds geometry exist (core/cpu_octree.hpp),
+// so the two volumes agree everywhere up to RGBA16F rounding.
 // Anisotropic (uOctreeAnisotropic = 1): above mip 0 a sample reads the directional bricks
 // instead, the three faces the cone's direction sees weighted by the squared direction cosines,
 // as dense_volume_sampling.glsl does; mip 0 (the leaves) stays isotropic, as the dense finest
