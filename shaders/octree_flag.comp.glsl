@@ -33,14 +33,17 @@ void main() {
     flagNode(octreeDescend(p, uLevel, uLog2Resolution));
     if (uLevel + 2u > uLog2Resolution) return;
     const uvec3 c = p >> (uLog2Resolution - uLevel - 2u);  // the cell of level uLevel + 2
-    const uvec3 upper = c >> 1u;  // of level uLevel + 1
+    // Along an axis where c >> 1 is odd, (c >> 1) - 1 has the same parent as c >> 1: the margin
+    // node's parent differs from the fragment's own level-uLevel node only along the axes
+    // where c is a multiple of 4, so only those subsets need a descent.
+    const uvec3 shifts = uvec3(equal(c & 3u, uvec3(0u))) & uvec3(greaterThanEqual(c, uvec3(4u)));
+    const uint axes = shifts.x | (shifts.y << 1u) | (shifts.z << 2u);
+    if (axes == 0u) return;
+    const uvec3 own = c >> 2u;  // the fragment's cell of level uLevel
     for (uint e = 1u; e < 8u; ++e) {
+        if ((e & ~axes) != 0u) continue;
         const uvec3 side = uvec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
-        const bvec3 usable = bvec3(uvec3(equal(side, uvec3(0u))) |
-                                   (uvec3(equal(c & 1u, uvec3(0u))) &
-                                    uvec3(greaterThanEqual(upper, uvec3(1u)))));
-        if (!all(usable)) continue;
-        const uvec3 parentCell = (upper - side) >> 1u;  // of level uLevel
+        const uvec3 parentCell = own - side;
         flagNode(octreeDescend(parentCell << (uLog2Resolution - uLevel), uLevel, uLog2Resolution));
     }
 }
