@@ -1,6 +1,6 @@
 #pragma once
 // Stage "octree_leaves": the attributes of the octree's leaves from the voxel fragment list
-// (docs/octree.md, "Leaves, neighbour links, bricks and filtering"). Two passes:
+// (docs/octree.md, "Leaves, node cells, bricks and filtering"). Two passes:
 //  1. sum (octree_leaves_sum.comp.glsl, one invocation per fragment): descend from the root to
 //     the fragment's leaf and add its quantised attributes to that leaf's fixed-point sums with
 //     integer atomics (the dense accumulator's layout and quantisation, gpu/dense/voxelize.hpp), so

@@ -1,8 +1,8 @@
 #pragma once
 // The sparse voxel octree as one volume (docs/octree.md): the stages that make it, in order,
 // and what cone tracing reads from it. The static part (fragment list, build, leaf attributes,
-// neighbour links) is rebuilt only when geometry changes; light injection into the leaves and
-// the bottom-up filter run when a light moves.
+// node cells and brick pointers) is rebuilt only when geometry changes; light injection into the
+// leaves and the bottom-up filter run when a light moves.
 //
 //   voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours   (static)
 //   octree_inject (leaf radiance) -> octree_filter (node values, bricks)        (per light change)
@@ -43,7 +43,8 @@ class OctreeVolume {
   public:
     OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options = {});
 
-    /// The static part: fragments, build, leaf attributes, neighbour links.
+    /// The static part: fragments, build, leaf attributes, node cells and brick pointers; the
+    /// fragment list is freed after it unless OctreeVolumeOptions::keepFragments.
     void build(const GpuScene& scene, GpuTimer* timer = nullptr);
     /// Node values and bricks from per-leaf premultiplied values (OctreeInjectStage's
     /// radiance(), or anything of that layout).

@@ -45,7 +45,7 @@ uint octreeDescend(uvec3 p, uint level, uint log2N) {
     return node;
 }
 
-// ---- Added for the leaves, neighbour links and bricks (gpu/octree/octree_leaves.hpp,
+// ---- Added for the leaves, node cells and bricks (gpu/octree/octree_leaves.hpp,
 // gpu/octree/octree_bricks.hpp) ----
 
 // No node (a missing child, a neighbour cell outside the grid or in empty space).
