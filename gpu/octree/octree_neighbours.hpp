@@ -11,8 +11,8 @@
 //     atomic counter, level after level; one read-back of the count sizes the pools.
 // Why no stored neighbour links (Crassin and Green's 6 per node): only the brick pass read them,
 // for the nodes above the leaves, and the 7 upper neighbours a brick needs (3 faces, 4 diagonals)
-// cost a short descent each there; 6 links per node were 24 bytes per node, 41% of the octree at
-// 128^3 before the compact layout.
+// cost a short descent each there; 6 links per node were 24 bytes per node (5.5 MB for the
+// bunny in the Cornell box at 128^3, which would be 18% of the compact octree).
 //
 // Options (OctreeNeighboursOptions): none beyond toJson (an empty object), kept for the stage
 // pattern.
