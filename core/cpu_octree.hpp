@@ -40,7 +40,8 @@ void sortCellsCanonically(std::vector<glm::uvec3>& cells);
 /// compared. Checks on the way, throwing svogi::Error naming the node: child pointers are
 /// multiples of 8 and inside the pool, no node is reached twice, no interior node keeps a flag
 /// bit, no leaf has a child, and every tile of leaves reached has at least one occupied leaf (no
-/// leaf tile in empty space; interior tiles may be all empty: the brick-support margin). An empty pool is an error; levelCount in 1..SVOGI_MAX_LEVELS.
+/// leaf tile in empty space; interior tiles may be all empty: the brick-support margin). An empty
+/// pool is an error; levelCount in 1..SVOGI_MAX_LEVELS.
 OctreeCells canonicalCells(std::span<const std::uint32_t> nodeChild, int levelCount);
 
 class CpuOctree {

@@ -150,7 +150,6 @@ std::uint32_t childTile(const Filtered& f, std::uint32_t node) {
     return (f.pool[node] & SVOGI_NODE_CHILD_MASK) / SVOGI_TILE_NODES;
 }
 
-
 /// Every texel of brick `index` (of a pool of b bricks per axis) against its CPU reference,
 /// within one half spacing (RGBA16F, stored rounding toward zero on llvmpipe).
 template <typename Reference>

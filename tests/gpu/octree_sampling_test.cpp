@@ -196,9 +196,9 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
 /// each, so ceil(m) + 1 ulps at mip ceil(m)), a brick once from exact fp32 node values (one
 /// ulp); tolerance (ceil(m) + 2) 2^-10 times the largest texel of the footprint, per channel,
 /// plus 2^-13 of the largest texel of any level (the filter's coordinate rounding at a brick's
-/// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the dense texture
-/// still blends in the cells beyond the brick's lower faces: reported, not bounded, except that
-/// without either brick the octree must give exactly 0.
+/// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the
+/// dense texture still blends in the cells beyond the brick's lower faces: reported, not bounded,
+/// except that without either brick the octree must give exactly 0.
 void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsigned seed) {
     const std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     const std::vector<glm::vec4> dense = sampleVolume(v, false, false, queries);
