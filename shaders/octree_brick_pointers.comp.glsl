@@ -44,15 +44,9 @@ void main() {
     bool needed = false;
     if (packedCell != kOctreeNoNode) {
         needed = (nodeChild[node] & SVOGI_NODE_CHILD_MASK) != 0u;
-        const ivec3 cell = ivec3(octreeUnpackPosition(packedCell));
-        const int cells = 1 << int(uLevel);
+        const uvec3 cell = octreeUnpackPosition(packedCell);
         for (uint e = 1u; e < 8u && !needed; ++e) {
-            const uvec3 side = uvec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
-            const ivec3 c = cell + ivec3(side);
-            if (any(greaterThanEqual(c, ivec3(cells)))) continue;
-            const uint other = octreeDescendToCell(uvec3(c), uLevel, uLog2Resolution);
-            if (other == kOctreeNoNode) continue;
-            const uint child = nodeChild[other] & SVOGI_NODE_CHILD_MASK;
+            const uint child = octreeUpperNeighbourChild(cell, e, uLevel, uLog2Resolution);
             if (child == 0u) continue;
             // The window holds the neighbour's children at octant 0 along the sides in e and
             // both octants along the others.

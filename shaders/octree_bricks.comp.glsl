@@ -74,22 +74,14 @@ void main() {
     const uint brick = nodeBrick[node];
     if (brick == 0u) return;
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;  // 0 for an empty node
-    const ivec3 cell = ivec3(octreeUnpackPosition(nodeCell[node]));
-    const int cells = 1 << int(level);
+    const uvec3 cell = octreeUnpackPosition(nodeCell[node]);
 
     // The child tiles of the node and of its neighbours on the upper sides, by the set e of
     // axes (bit a: +1 along axis a); 0 where the neighbour is outside, absent or empty.
     uint tiles[8];
     tiles[0] = child;
-    for (uint e = 1u; e < 8u; ++e) {
-        const ivec3 c = cell + ivec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
-        uint t = 0u;
-        if (all(lessThan(c, ivec3(cells)))) {
-            const uint other = octreeDescendToCell(uvec3(c), level, uLog2Resolution);
-            if (other != kOctreeNoNode) t = nodeChild[other] & SVOGI_NODE_CHILD_MASK;
-        }
-        tiles[e] = t;
-    }
+    for (uint e = 1u; e < 8u; ++e)
+        tiles[e] = octreeUpperNeighbourChild(cell, e, level, uLog2Resolution);
 
     for (int s = 0; s < 27; ++s) {
         const ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9);

@@ -62,3 +62,14 @@ uint octreePackCell(uvec3 cell) {
     return cell.x | (cell.y << SVOGI_FRAGMENT_COORD_BITS) |
            (cell.z << (2u * SVOGI_FRAGMENT_COORD_BITS));
 }
+
+// The brick window's neighbours (gpu/octree/octree_bricks.hpp): the child tile of the
+// same-level neighbour of `cell` (level `level`) on the upper side of every axis in the set e
+// (bit a: +1 along axis a, e in 1..7), found by descending from the root; 0 when that cell is
+// outside the grid, has no node or has no children.
+uint octreeUpperNeighbourChild(uvec3 cell, uint e, uint level, uint log2N) {
+    const uvec3 c = cell + uvec3(e & 1u, (e >> 1u) & 1u, (e >> 2u) & 1u);
+    if (any(greaterThanEqual(c, uvec3(1u << level)))) return 0u;
+    const uint other = octreeDescendToCell(c, level, log2N);
+    return other == kOctreeNoNode ? 0u : nodeChild[other] & SVOGI_NODE_CHILD_MASK;
+}

@@ -214,23 +214,16 @@ bool volumeEmptyBox(vec3 worldPosition, out vec3 lo, out vec3 hi) {
     lo = vec3(1.0);
     hi = vec3(0.0);
     if (!volumeContains(worldPosition)) return false;
-    const uint log2N = uint(uOctreeLevelCount - 1);
-    const uint n = 1u << log2N;
+    const int log2N = uOctreeLevelCount - 1;
+    const uint n = 1u << uint(log2N);
     const uvec3 v =
         min(uvec3((worldPosition - uVolumeOrigin) / uVolumeVoxelSize), uvec3(n - 1u));
-    uint node = 0u;
-    for (uint l = 0u; l < log2N; ++l) {
-        const uint child = octreeSamplingNodeChild[node] & SVOGI_NODE_CHILD_MASK;
-        if (child == 0u) {
-            const uint size = n >> l;  // the node's edge, finest voxels
-            lo = vec3((v / size) * size);
-            hi = lo + float(size);
-            return true;
-        }
-        const uvec3 bit = (v >> (log2N - 1u - l)) & 1u;
-        node = child + (bit.x | (bit.y << 1u) | (bit.z << 2u));
-    }
-    return false;  // a leaf: one voxel, never worth a skip
+    // A descent that stops records the level of the node without children.
+    if (octreeCachedDescend(v, log2N) != kOctreeSamplingNoNode) return false;  // a leaf
+    const uint size = n >> uint(gOctreePathDepth);  // the empty node's edge, finest voxels
+    lo = vec3((v / size) * size);
+    hi = lo + float(size);
+    return true;
 }
 
 // Whether volumeSample(worldPosition, level) reads only cells inside the box [lo, hi) (finest
