@@ -27,7 +27,9 @@ uniform int uLightCount;
 uniform int uDiffuseConeCount;
 uniform float uDiffuseAperture;    // radians, full angle
 uniform float uDiffuseTilt;        // radians between the normal and the outer cones
-uniform float uConeOffset;         // start offset along the normal, world units
+uniform float uConeOffset;         // diffuse, specular and AO cones: start offset along the
+                                   // normal, world units per voxel of the surface's layer
+uniform float uShadowConeOffset;   // shadow cones: the same
 uniform float uMaxDistance;        // world units
 uniform float uAoDistance;         // world units: occlusion falloff distance
 uniform float uMinShadowAperture;  // radians
@@ -105,8 +107,11 @@ void main() {
     vec3 v = normalize(uCameraPosition - p);
     vec3 diffuseColor = albedo * (1.0 - metallic);
     vec3 f0 = mix(vec3(0.04), albedo, metallic);
-    // Cones start off the surface, so that they do not sample the surface's own voxels.
-    vec3 origin = p + n * uConeOffset;
+    // Cones start off the surface, by as many voxels as its layer is thick along n, so that
+    // they do not sample the surface's own voxels (cone_tracing.glsl).
+    float layer = surfaceLayerVoxels(n);
+    float offset = uConeOffset * layer;
+    float shadowOffset = uShadowConeOffset * layer;
 
     // Direct light, with a soft shadow cone towards each (sphere) light.
     vec3 direct = vec3(0.0);
@@ -123,7 +128,7 @@ void main() {
                                  ? uMinShadowAperture
                                  : max(uMinShadowAperture, 2.0 * asin(clamp(radius / max(d, 1e-6), 0.0, 1.0)));
             float reach = min(d - radius, uMaxDistance);
-            visibility = traceVisibility(origin, l, aperture, reach);
+            visibility = traceVisibility(p, n, shadowOffset, l, aperture, reach);
         }
         vec3 brdf = diffuseColor / kPi;
         if (uSpecularEnabled != 0) {
@@ -158,7 +163,7 @@ void main() {
                             sin(uDiffuseTilt) * (cos(phi) * t + sin(phi) * b));
             w = cos(uDiffuseTilt);
         }
-        ConeResult r = traceCone(origin, dir, uDiffuseAperture, uMaxDistance, uAoDistance);
+        ConeResult r = traceCone(p, n, offset, dir, uDiffuseAperture, uMaxDistance, uAoDistance);
         indirect += w * r.radiance;
         occlusion += w * r.occlusion;
         weightSum += w;
@@ -173,7 +178,7 @@ void main() {
     if (uSpecularEnabled != 0) {
         vec3 r = reflect(-v, n);
         float aperture = max(uMinSpecularAperture, 0.5 * kPi * roughness * roughness);
-        ConeResult s = traceCone(origin, r, aperture, uMaxDistance, uAoDistance);
+        ConeResult s = traceCone(p, n, offset, r, aperture, uMaxDistance, uAoDistance);
         specular = fresnelSchlick(f0, dot(n, v)) * s.radiance;
     }
 

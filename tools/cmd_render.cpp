@@ -115,7 +115,12 @@ void addRenderCommand(CLI::App& app) {
         ->capture_default_str();
     command
         ->add_option("--cone-offset", c->options.cone.coneOffsetVoxels,
-                     "Cone start offset along the normal, voxels")
+                     "Diffuse, specular and AO cone start offset along the normal, voxels of "
+                     "the surface's layer")
+        ->capture_default_str();
+    command
+        ->add_option("--shadow-cone-offset", c->options.cone.shadowConeOffsetVoxels,
+                     "Shadow cone start offset along the normal, voxels of the surface's layer")
         ->capture_default_str();
     command
         ->add_option("--step-factor", c->options.cone.stepFactor,

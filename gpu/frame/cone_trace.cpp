@@ -45,6 +45,8 @@ void ConeTraceOptions::validate() const {
     SVOGI_CHECK(diffuseTiltDeg >= 0.0f && diffuseTiltDeg < 90.0f,
                 "cone tilt {} deg must be in [0, 90)", diffuseTiltDeg);
     SVOGI_CHECK(coneOffsetVoxels >= 0.0f, "cone offset {} voxels is negative", coneOffsetVoxels);
+    SVOGI_CHECK(shadowConeOffsetVoxels >= 0.0f, "shadow cone offset {} voxels is negative",
+                shadowConeOffsetVoxels);
     SVOGI_CHECK(maxDistance > 0.0f, "cone max distance {} must be positive", maxDistance);
     SVOGI_CHECK(aoDistance > 0.0f, "AO distance {} must be positive", aoDistance);
     SVOGI_CHECK(stepFactor > 0.0f && stepFactor <= 1.0f, "cone step factor {} must be in (0, 1]",
@@ -62,6 +64,7 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"diffuse_aperture_deg", diffuseApertureDeg},
             {"diffuse_tilt_deg", diffuseTiltDeg},
             {"cone_offset_voxels", coneOffsetVoxels},
+            {"shadow_cone_offset_voxels", shadowConeOffsetVoxels},
             {"max_distance", maxDistance},
             {"ao_distance", aoDistance},
             {"step_factor", stepFactor},
@@ -119,6 +122,7 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uDiffuseAperture", radians(options.diffuseApertureDeg));
     p.setUniform("uDiffuseTilt", radians(options.diffuseTiltDeg));
     p.setUniform("uConeOffset", options.coneOffsetVoxels * h);
+    p.setUniform("uShadowConeOffset", options.shadowConeOffsetVoxels * h);
     p.setUniform("uMaxDistance", options.maxDistance * extent);
     p.setUniform("uAoDistance", options.aoDistance * extent);
     p.setUniform("uMinShadowAperture", radians(options.minShadowApertureDeg));

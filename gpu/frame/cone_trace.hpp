@@ -19,9 +19,12 @@
 // - glossy specular from one cone along the reflected view direction, aperture
 //   max(minSpecularApertureDeg, pi/2 roughness^2), times Schlick Fresnel;
 // - emission from the material.
-// Each cone sample sits at mip level log2(d / h), d = max(h, 2 t tan(aperture / 2)); cones
-// start at coneOffset voxels along the normal (against self-sampling) and stop at
-// maxDistance (a fraction of the volume's extent) or when opaque.
+// Each cone sample sits at mip level log2(D / h), D = max(h, min(d, z / (1.5 |n|_1))), where
+// d = 2 t tan(aperture / 2) is the cone's footprint and z the sample's height above the
+// surface, so that no sample reads the receiving surface's own voxels (cone_tracing.glsl,
+// docs/cone_model.md); cones start coneOffset (shadow cones: shadowConeOffset) voxels of the
+// surface's layer along the normal and stop at maxDistance (a fraction of the volume's
+// extent) or when opaque.
 //
 // Inputs:  G-buffer (position, normal, base colour, emission); the volume's premultiplied
 //          radiance (the dense mip chain, or the octree's node pool and brick pool); the light
@@ -52,14 +55,18 @@ ConeTraceMode parseConeTraceMode(const std::string& name);
 
 struct ConeTraceOptions {
     ConeTraceMode mode = ConeTraceMode::Gi;
-    int diffuseCones = 6;               ///< count, >= 1
-    float diffuseApertureDeg = 60.0f;   ///< full cone angle, degrees
-    float diffuseTiltDeg = 60.0f;       ///< angle of the outer cones from the normal
-    float coneOffsetVoxels = 1.5f;      ///< start offset along the normal, finest voxels
-    float maxDistance = 1.0f;           ///< fraction of the volume's extent
-    float aoDistance = 0.15f;           ///< fraction of the volume's extent
-    float stepFactor = 0.5f;            ///< sample spacing in footprint diameters
-    float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
+    int diffuseCones = 6;              ///< count, >= 1
+    float diffuseApertureDeg = 60.0f;  ///< full cone angle, degrees
+    float diffuseTiltDeg = 60.0f;      ///< angle of the outer cones from the normal
+    /// Start offset along the normal of the diffuse, specular and AO cones, in finest voxels of
+    /// the surface's voxel layer (times |n|_1 along n; cone_tracing.glsl): 1.5 keeps even
+    /// level 0 from reading the surface's own voxels.
+    float coneOffsetVoxels = 1.5f;
+    float shadowConeOffsetVoxels = 1.5f;  ///< the same for the shadow cones
+    float maxDistance = 1.0f;             ///< fraction of the volume's extent
+    float aoDistance = 0.15f;             ///< fraction of the volume's extent
+    float stepFactor = 0.5f;              ///< sample spacing in footprint diameters
+    float minShadowApertureDeg = 1.0f;    ///< a point light still gets a thin cone
     float minSpecularApertureDeg = 2.0f;
     int voxelLevel = 0;    ///< mip level shown by mode voxels
     bool specular = true;  ///< the specular cone (skipped when no glossy material)

@@ -16,12 +16,29 @@
 //                        // true when volumeSample at that point and level reads only cells
 //                        // inside that box, hence exactly 0
 //
-// A cone of full aperture theta from `origin` along `direction` is sampled at distances t
-// with footprint diameter d = max(h, 2 t tan(theta / 2)) at mip level log2(d / h), where h
-// is the finest voxel size (a level-l voxel is h 2^l wide). Samples are d * uStepFactor
-// apart; each sample's opacity is corrected for that spacing, a' = 1 - (1 - a)^uStepFactor,
-// so that a step of a whole voxel counts the voxel once whatever the step factor. Samples
-// are composited front to back: c += (1 - A) c', A += (1 - A) a'.
+// A cone of full aperture theta from a surface point x0 with unit normal n leaves from
+// origin = x0 + offset n along `direction` and is sampled at distances t with footprint diameter
+// d = max(h, 2 t tan(theta / 2)), where h is the finest voxel size (a level-l voxel is h 2^l
+// wide).
+//
+// The receiving surface's own voxels (docs/cone_model.md). Trilinear filtering at level l reads
+// texels whose centres lie within one texel D = h 2^l of the sample, so a sample at height
+// z = dot(p - x0, n) above the surface whose D is larger than about z reads the texels that hold
+// the surface itself: a lit floor then lights itself (a plane alone gets 0.68 of its direct light
+// as "indirect" light at 60 degrees) and shadows itself (rings on a grazing-lit floor). The
+// surface's voxels have centres within h/2 |n|_1 of its tangent plane, a level-l texel's children
+// lie within (D - h)/2 |n|_1 of its centre, and the texels read lie within D |n|_1 of the sample
+// along n, so every texel a sample reads lies wholly in front of the surface's voxels when
+//   D <= z / (1.5 |n|_1).
+// A fractional level l blends levels floor(l) and ceil(l), so the bound holds for the coarser
+// one: the sample's level is min(log2(d / h), floor(log2(max(h, z / (1.5 |n|_1)) / h))) and its
+// diameter D = h 2^level: near the surface a cone is read at a finer level than its footprint (a narrower
+// core of the cone), and the caller's offset of 1.5 |n|_1 h makes z >= 1.5 |n|_1 h, so that even
+// level 0 does not read the surface. Samples are s = stepFactor min(d, 2 D) apart (never further
+// than the trilinear support of the sample, so no gap opens between samples), and each
+// sample's opacity is corrected for that spacing, a' = 1 - (1 - a)^(s / D), so that a path of
+// one texel counts the texel once whatever the step factor. Samples are composited front to
+// back: c += (1 - A) c', A += (1 - A) a'.
 //
 // Empty-space skipping (Crassin et al. 2011; uEmptySpaceSkipping): a sample that reads 0 asks
 // the volume for the empty region around it; later samples of the cone whose trilinear
@@ -44,11 +61,18 @@ struct ConeResult {
     float occlusion;   // opacity weighted by 1 / (1 + t / falloffDistance), for AO
 };
 
-ConeResult traceCone(vec3 origin, vec3 direction, float aperture, float maxDistance,
-                     float falloffDistance) {
+// |n|_1: how many voxels thick, along n, a surface of normal n is in the voxel grid.
+float surfaceLayerVoxels(vec3 n) {
+    return abs(n.x) + abs(n.y) + abs(n.z);
+}
+
+ConeResult traceCone(vec3 surfacePoint, vec3 normal, float offset, vec3 direction, float aperture,
+                     float maxDistance, float falloffDistance) {
     float h = volumeVoxelSize();
     float tanHalf = tan(0.5 * aperture);
     float maxLevel = volumeMaxLevel();
+    vec3 origin = surfacePoint + offset * normal;
+    float surfaceReach = 1.0 / (1.5 * surfaceLayerVoxels(normal));
     ConeResult r = ConeResult(vec3(0.0), 0.0, 0.0);
     // The last empty region met (none yet: an inverted box).
     vec3 emptyLo = vec3(1.0), emptyHi = vec3(0.0);
@@ -56,14 +80,19 @@ ConeResult traceCone(vec3 origin, vec3 direction, float aperture, float maxDista
     // Start one voxel out: the caller has already offset the origin along the normal.
     float t = h;
     while (t < maxDistance && r.opacity < 0.995) {
-        float diameter = max(h, 2.0 * t * tanHalf);
-        float level = log2(diameter / h);
-        if (level > maxLevel) break;
+        float footprint = max(h, 2.0 * t * tanHalf);
         vec3 p = origin + t * direction;
+        float height = dot(p - surfacePoint, normal);
+        // A fractional level blends two levels: the coarser one must keep off the surface too.
+        float levelCap = floor(log2(max(height * surfaceReach, h) / h));
+        float level = min(log2(footprint / h), levelCap);
+        float diameter = h * exp2(level);
+        float step = uStepFactor * min(footprint, 2.0 * diameter);
+        if (level > maxLevel) break;
         if (!volumeContains(p)) break;
         if (uEmptySpaceSkipping != 0 && volumeSampleIsEmpty(p, level, emptyLo, emptyHi)) {
             ++skipped;
-            t += diameter * uStepFactor;
+            t += step;
             continue;
         }
         ++taken;
@@ -73,14 +102,14 @@ ConeResult traceCone(vec3 origin, vec3 direction, float aperture, float maxDista
             emptyHi = vec3(0.0);
         }
         if (s.a > 0.0) {
-            float a = 1.0 - pow(1.0 - min(s.a, 1.0), uStepFactor);
+            float a = 1.0 - pow(1.0 - min(s.a, 1.0), step / diameter);
             vec3 c = s.rgb * (a / s.a);
             float w = 1.0 - r.opacity;
             r.radiance += w * c;
             r.occlusion += w * a / (1.0 + t / falloffDistance);
             r.opacity += w * a;
         }
-        t += diameter * uStepFactor;
+        t += step;
     }
     if (uCountSamples != 0) {
         atomicAdd(coneSampleCounts[0], taken);
@@ -94,8 +123,9 @@ ConeResult traceCone(vec3 origin, vec3 direction, float aperture, float maxDista
 // tan(aperture/2)) would touch the light's end: t + d <= distance. Otherwise the last samples
 // pick up whatever surrounds the light (the ceiling around a ceiling light), with an opacity
 // that depends on the step's phase, which shows as rings of shadow around the light.
-float traceVisibility(vec3 origin, vec3 direction, float aperture, float distance) {
+float traceVisibility(vec3 surfacePoint, vec3 normal, float offset, vec3 direction,
+                      float aperture, float distance) {
     float reach = distance / (1.0 + 2.0 * tan(0.5 * aperture));
-    ConeResult r = traceCone(origin, direction, aperture, reach, 1.0);
+    ConeResult r = traceCone(surfacePoint, normal, offset, direction, aperture, reach, 1.0);
     return 1.0 - r.opacity;
 }
