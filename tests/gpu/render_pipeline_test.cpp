@@ -7,6 +7,7 @@
 #include "core/image_metrics.hpp"
 #include "gl_test_environment.hpp"
 #include "surface_pixels.hpp"
+#include "test_geometry.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>
@@ -16,22 +17,12 @@
 #include <filesystem>
 
 using namespace svogi;
+using test::addBox;
+using test::addQuad;
 
 namespace {
 
 constexpr float kPi = glm::pi<float>();
-
-// A quad with corners a, b, c, d (counter-clockwise seen from where `normal` points).
-void addQuad(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 normal,
-             uint32_t material) {
-    Mesh m;
-    m.name = "quad" + std::to_string(s.meshes.size());
-    m.positions = {a, b, c, d};
-    m.normals.assign(4, normal);
-    m.indices = {0, 1, 2, 0, 2, 3};
-    m.material = material;
-    s.meshes.push_back(m);
-}
 
 // A 2 m x 2 m floor at y = 0, albedo 0.5, under a point light 1 m above its centre, seen from
 // above at an angle.
@@ -71,19 +62,6 @@ float lambert(const glm::vec3& p, const glm::vec3& light, float albedo, float in
     const glm::vec3 v = light - p;
     const float d2 = glm::dot(v, v);
     return albedo / kPi * intensity / d2 * std::max(0.0f, v.y / std::sqrt(d2));
-}
-
-// A closed axis-aligned box, outward normals.
-void addBox(Scene& s, glm::vec3 lo, glm::vec3 hi, uint32_t material) {
-    const glm::vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
-                            {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
-                            {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
-    addQuad(s, c[4], c[5], c[6], c[7], {0, 0, 1}, material);
-    addQuad(s, c[1], c[0], c[3], c[2], {0, 0, -1}, material);
-    addQuad(s, c[5], c[1], c[2], c[6], {1, 0, 0}, material);
-    addQuad(s, c[0], c[4], c[7], c[3], {-1, 0, 0}, material);
-    addQuad(s, c[7], c[6], c[2], c[3], {0, 1, 0}, material);
-    addQuad(s, c[0], c[1], c[5], c[4], {0, -1, 0}, material);
 }
 
 }  // namespace

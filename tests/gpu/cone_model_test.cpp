@@ -1,0 +1,119 @@
+// The cone model's rules (docs/cone_model.md) on scenes whose answer is known exactly: a plane
+// alone under a sun receives no indirect light, is not occluded, and is not shadowed by itself,
+// whatever its orientation, the volume, the filtering and the angle of the light.
+#include "gl_test_environment.hpp"
+#include "gpu/frame/render_pipeline.hpp"
+#include "surface_pixels.hpp"
+#include "test_geometry.hpp"
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+using namespace svogi;
+using test::addQuad;
+using test::SurfacePixel;
+using test::surfacePixels;
+
+namespace {
+
+// A 2 m square plane through the origin with unit normal n, albedo 0.8, under a sun at
+// `elevationDeg` above the plane (its azimuth along the plane's first tangent), seen from
+// 2.5 m along n + the tangent.
+Scene planeScene(glm::vec3 n, float elevationDeg) {
+    n = glm::normalize(n);
+    const glm::vec3 helper = std::abs(n.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 t = glm::normalize(glm::cross(helper, n));
+    const glm::vec3 b = glm::cross(n, t);
+    Scene s;
+    s.name = "plane";
+    s.materials.push_back({.name = "white", .baseColorFactor = {0.8f, 0.8f, 0.8f, 1.0f}});
+    addQuad(s, -t - b, t - b, t + b, -t + b, n, 0);
+    const float e = glm::radians(elevationDeg);
+    s.lights.push_back({.name = "sun",
+                        .type = LightType::Directional,
+                        .intensity = 3.0f,
+                        .direction = -(std::sin(e) * n + std::cos(e) * t)});
+    s.cameras.push_back({.name = "view",
+                         .position = 2.0f * n + 1.2f * t,
+                         .target = {0.0f, 0.0f, 0.0f},
+                         .yfov = glm::radians(50.0f)});
+    return s;
+}
+
+struct Case {
+    VolumeKind volume;
+    bool anisotropic;
+    glm::vec3 normal;
+    float elevationDeg;
+};
+
+std::string describe(const Case& c) {
+    return std::string(c.volume == VolumeKind::Dense ? "dense" : "octree") +
+           (c.anisotropic ? " anisotropic" : " isotropic") + ", normal (" +
+           std::to_string(c.normal.x) + ", " + std::to_string(c.normal.y) + ", " +
+           std::to_string(c.normal.z) + "), sun " + std::to_string(c.elevationDeg) + " deg";
+}
+
+std::vector<SurfacePixel> render(const Case& c, ConeTraceMode mode) {
+    RenderOptions o;
+    o.volume = c.volume;
+    o.resolution = 64;
+    o.width = o.height = 96;
+    o.shadow.resolution = 256;
+    o.mip.anisotropic = c.anisotropic;
+    o.cone.mode = mode;
+    RenderPipeline p(planeScene(c.normal, c.elevationDeg), o);
+    p.renderFrame();
+    return surfacePixels(p);
+}
+
+}  // namespace
+
+// The trilinear reach of a cone sample at a level coarser than its height above the surface
+// covers the surface's own voxels: before the level cap, a lit plane alone received 0.68 of
+// its direct light as indirect light (60-degree cones, 64^3), its AO was 0.74 and a grazing
+// sun drew rings of self-shadow on it. With the cap, every term is exact.
+TEST(ConeModel, APlaneAloneNeitherLightsNorOccludesNorShadowsItself) {
+    const Case cases[] = {
+        {VolumeKind::Dense, true, {0, 1, 0}, 60.0f},
+        {VolumeKind::Octree, true, {0, 1, 0}, 60.0f},
+        {VolumeKind::Dense, false, {0, 1, 0}, 60.0f},
+        {VolumeKind::Octree, false, {0, 1, 0}, 60.0f},
+        // A diagonal plane: its voxel layer is |n|_1 = sqrt(3) voxels thick along n.
+        {VolumeKind::Dense, true, {1, 1, 1}, 45.0f},
+        {VolumeKind::Octree, true, {1, 1, 1}, 45.0f},
+        {VolumeKind::Dense, true, {1, 2, 0}, 30.0f},
+        // Grazing light: the case that drew concentric shadow rings.
+        {VolumeKind::Dense, true, {0, 1, 0}, 8.0f},
+        {VolumeKind::Octree, true, {0, 1, 0}, 8.0f},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(describe(c));
+        const auto indirect = render(c, ConeTraceMode::Indirect);
+        const auto ao = render(c, ConeTraceMode::Ao);
+        const auto direct = render(c, ConeTraceMode::Direct);
+        const auto phong = render(c, ConeTraceMode::Phong);
+        ASSERT_GT(indirect.size(), 1500u);
+        ASSERT_EQ(direct.size(), phong.size());
+        float maxIndirect = 0.0f, minAo = 1.0f, worstShadow = 0.0f;
+        for (const SurfacePixel& px : indirect)
+            maxIndirect = std::max(maxIndirect, px.radiance.x);
+        for (const SurfacePixel& px : ao)
+            minAo = std::min(minAo, px.radiance.x);
+        for (std::size_t i = 0; i < direct.size(); ++i)
+            worstShadow =
+                std::max(worstShadow, std::abs(direct[i].radiance.x - phong[i].radiance.x) /
+                                          std::max(phong[i].radiance.x, 1e-6f));
+        // Exactly 0 and 1 through the dense volume; the octree's brick lookups may give a
+        // neighbouring brick's texel a weight of the filter's rounding (2^-13 or less,
+        // octree_sampling_test.cpp), hence the bound of 1e-4 (the direct light is about 0.7).
+        EXPECT_LE(maxIndirect, 1e-4f);
+        EXPECT_GE(minAo, 1.0f - 1e-4f);
+        // Visibility exactly 1: the direct term is the unshadowed one (up to float rounding).
+        EXPECT_LT(worstShadow, 1e-5f);
+    }
+}
