@@ -1,8 +1,10 @@
 #include "core/cpu_octree_bricks.hpp"
+#include "core/volume_filter.hpp"
 
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace svogi {
@@ -78,10 +80,10 @@ std::vector<glm::vec4> octreeNodeValues(std::span<const std::uint32_t> nodeChild
         const std::uint32_t child = nodeChild[node] & kChildMask;
         if (child == 0)
             continue;
-        glm::vec4 sum(0.0f);
+        std::array<glm::vec4, 8> children;
         for (std::uint32_t c = 0; c < 8; ++c)
-            sum += values[child + c];
-        values[node] = sum * 0.125f;
+            children[c] = values[child + c];
+        values[node] = isotropicParent(children);
     }
     return values;
 }

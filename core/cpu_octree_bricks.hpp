@@ -35,8 +35,8 @@ std::uint32_t octreeFindNode(std::span<const std::uint32_t> nodeChild, const glm
                              int level, int levelCount);
 
 /// Bottom-up node values: a leaf node's value is leafValues[node - levelFirstNode[L-1]]; an
-/// interior node's is the mean of its 8 children (octant order, summed in float, times 1/8:
-/// the order of downsampleVolume), a node without a tile 0. So each level's values equal the
+/// interior node's is isotropicParent of its 8 children (core/volume_filter.hpp, the rule of
+/// downsampleVolume), a node without a tile 0. So each level's values equal the
 /// dense mip chain's texels of the same cells. Returns one value per node of the pool.
 std::vector<glm::vec4> octreeNodeValues(std::span<const std::uint32_t> nodeChild,
                                         std::span<const std::uint32_t> levelFirstNode,

@@ -21,6 +21,23 @@ std::size_t cube(int n) {
 
 }  // namespace
 
+glm::vec4 isotropicParent(const std::array<glm::vec4, 8>& children) {
+    glm::vec4 sum(0.0f);
+    for (int axis = 0; axis < 3; ++axis) {
+        const int u = axis == 0 ? 1 : 0;
+        const int v = axis == 2 ? 1 : 2;
+        for (int dv = 0; dv < 2; ++dv)
+            for (int du = 0; du < 2; ++du) {
+                const int lower = (du << u) | (dv << v);
+                const glm::vec4 c0 = children[static_cast<std::size_t>(lower)];
+                const glm::vec4 c1 = children[static_cast<std::size_t>(lower | (1 << axis))];
+                sum += c0 + (1.0f - c0.a) * c1;
+                sum += c1 + (1.0f - c1.a) * c0;
+            }
+    }
+    return sum * (1.0f / 24.0f);
+}
+
 std::vector<glm::vec4> downsampleVolume(const std::vector<glm::vec4>& level, int n) {
     SVOGI_CHECK(n >= 2 && std::has_single_bit(static_cast<unsigned>(n)),
                 "downsampleVolume: resolution {} is not a power of two >= 2", n);
@@ -37,12 +54,11 @@ std::vector<glm::vec4> downsampleVolume(const std::vector<glm::vec4>& level, int
     for (int k = 0; k < m; ++k)
         for (int j = 0; j < m; ++j)
             for (int i = 0; i < m; ++i) {
-                glm::vec4 sum(0.0f);
-                for (int dz = 0; dz < 2; ++dz)
-                    for (int dy = 0; dy < 2; ++dy)
-                        for (int dx = 0; dx < 2; ++dx)
-                            sum += level[index(2 * i + dx, 2 * j + dy, 2 * k + dz, n)];
-                parent[index(i, j, k, m)] = sum * 0.125f;
+                std::array<glm::vec4, 8> children;
+                for (int c = 0; c < 8; ++c)
+                    children[static_cast<std::size_t>(c)] =
+                        level[index(2 * i + (c & 1), 2 * j + ((c >> 1) & 1), 2 * k + (c >> 2), n)];
+                parent[index(i, j, k, m)] = isotropicParent(children);
             }
     return parent;
 }

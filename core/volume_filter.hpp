@@ -3,13 +3,20 @@
 // half-float rounding that the GPU applies when it stores RGBA16F, so that tests can compare GPU
 // levels with exact CPU values. No GL.
 //
-// The filter rule: a parent voxel is the mean of its 2x2x2 children, taken over PREMULTIPLIED
-// RGBA (rgb = outgoing radiance * opacity, a = opacity). Written out, the parent's colour (rgb / a)
-// is the opacity-weighted average of the children's colours and its alpha is their mean opacity
-// (the fraction of the parent's volume the children cover). Averaging unpremultiplied colour
-// instead would blend in the black of empty children and darken every surface that does not fill
-// its parent; this weighting is also what front-to-back cone compositing, which treats a sample
-// as (premultiplied colour, coverage), expects.
+// The isotropic rule: a parent is what a ray along one of the 6 axis directions sees crossing
+// it, averaged over the 6 directions. Each of the 12 columns of 2 children (4 per axis) is
+// composited both ways in PREMULTIPLIED RGBA (rgb = outgoing radiance * opacity, a = opacity;
+// "over": f + (1 - f.a) b), and the 24 composites are averaged. Why not the mean of the 8
+// children: the mean dilutes a one-voxel wall to opacity 2^-l at level l, so wide cones see
+// every wall at about (voxel size / cone diameter) of its opacity, and the indirect light fell
+// by half with each doubling of the resolution. Under this rule a one-voxel wall keeps the
+// opacity 1 along its normal and its coverage across, so its isotropic opacity follows
+// a(l + 1) = a(l) - a(l)^2 / 3 (1, 2/3, 0.52, 0.43, 0.37, 0.32, 0.29 at levels 0 to 6) instead
+// of 2^-l, and a uniform medium of opacity a per voxel gets 1 - (1 - a)^2 per parent, the
+// opacity of the parent's longer path. The colour (rgb / a) of a region of one colour is kept,
+// so empty children, whose colour means nothing, do not darken a surface; and the sample stays
+// (premultiplied colour, coverage), what front-to-back cone compositing (C += (1 - A) c,
+// A += (1 - A) a) and the hardware trilinear filter (linear in premultiplied values) expect.
 //
 // The directional (anisotropic) rule, Crassin et al. 2011 section 5.2: a mean of 8 children
 // dilutes a one-voxel-thick wall to 1/2 opacity per level (1/2^l at level l), so a wide cone sees
@@ -23,14 +30,20 @@
 
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <vector>
 
 namespace svogi {
 
+/// The isotropic rule on one parent's 8 children in octant order (c = x | y << 1 | z << 2): for
+/// the axes x, y, z and each axis's 4 columns (the lower of the two other axes fastest), the
+/// column's lower child over its upper one, then the upper over the lower, summed in float in
+/// that order, times 1/24: the order of the GPU kernels (shaders/include/isotropic_filter.glsl).
+glm::vec4 isotropicParent(const std::array<glm::vec4, 8>& children);
+
 /// One level of a cubic volume, texel (i, j, k) at i + n*(j + n*k) (VoxelGridMap::linearIndex),
-/// in premultiplied RGBA. Returns the (n/2)^3 level above: each texel the mean of its 8 children,
-/// summed in the order z, y, x (x fastest) in float, as the GPU kernel does. Throws svogi::Error
-/// unless n is a power of two >= 2 and level.size() == n^3.
+/// in premultiplied RGBA. Returns the (n/2)^3 level above, each texel isotropicParent of its 8
+/// children. Throws svogi::Error unless n is a power of two >= 2 and level.size() == n^3.
 std::vector<glm::vec4> downsampleVolume(const std::vector<glm::vec4>& level, int n);
 
 /// The 6 directions of the anisotropic levels, in the order of DenseVolume::directional. A

@@ -5,8 +5,8 @@
 // its value at index t (nodeValue[t], directionalValue[d * uTiles + t]); a node without
 // children is empty and stores nothing (its value is 0). The leaves' values are the input,
 // leafValue[leaf node - uFirstLeafNode].
-// Isotropic: the mean of the 8 children's values (summed in octant order, x
-// fastest, times 1/8: the dense mip filter's order, core/volume_filter.hpp).
+// Isotropic: the isotropic rule of the 8 children's values (include/isotropic_filter.glsl, the
+// dense mip filter's and core/volume_filter.hpp's isotropicParent, in the same order).
 // Directional (d = 0..5: +x, -x, +y, -y, +z, -z, the way a ray travels): what a ray
 // along that direction sees crossing the node, the rule of the dense directional mips
 // (mip_filter_directional.comp.glsl, core/volume_filter.hpp downsampleDirectional): the 4
@@ -23,6 +23,7 @@ layout(local_size_x = 64) in;
 #define SVOGI_OCTREE_POOL_ACCESS readonly
 #include "include/octree_common.glsl"
 #include "include/octree_filter_values.glsl"
+#include "include/isotropic_filter.glsl"
 
 uniform uint uFirstNode;
 uniform uint uNodeCount;
@@ -64,9 +65,10 @@ void main() {
     if (child == 0u) return;
     const uint tile = child / SVOGI_TILE_NODES;
     const uint childLevel = uLevel + 1u;
-    vec4 sum = vec4(0.0);
-    for (uint c = 0u; c < SVOGI_TILE_NODES; ++c) sum += octreeFilterValue(child + c, childLevel, -1);
-    nodeValue[tile] = sum * 0.125;
+    vec4 children[8];
+    for (uint c = 0u; c < SVOGI_TILE_NODES; ++c)
+        children[c] = octreeFilterValue(child + c, childLevel, -1);
+    nodeValue[tile] = isotropicParent(children);
 #if SVOGI_FILTER_DIRECTIONAL
     for (int d = 0; d < 6; ++d)
         directionalValue[uint(d) * uTiles + tile] = directionalMean(child, childLevel, d);

@@ -21,67 +21,119 @@ std::size_t at(int i, int j, int k, int n) {
     return static_cast<std::size_t>(i + n * (j + n * k));
 }
 
-TEST(VolumeFilter, ParentIsTheOpacityWeightedAverageOfItsChildren) {
-    // One parent from 8 children: two opaque red ones, one half-transparent green one, the rest
-    // empty. Colour = (2 * red * 1 + green * 0.5) / 2.5, opacity = 2.5 / 8.
-    std::vector<glm::vec4> level(8, glm::vec4(0.0f));
-    level[at(0, 0, 0, 2)] = {1.0f, 0.0f, 0.0f, 1.0f};
-    level[at(1, 1, 0, 2)] = {1.0f, 0.0f, 0.0f, 1.0f};
-    level[at(0, 1, 1, 2)] = glm::vec4(0.0f, 1.0f, 0.0f, 1.0f) * 0.5f;
-    const std::vector<glm::vec4> parent = downsampleVolume(level, 2);
-    ASSERT_EQ(parent.size(), 1u);
-    EXPECT_FLOAT_EQ(parent[0].a, 2.5f / 8.0f);
-    const glm::vec3 colour = glm::vec3(parent[0]) / parent[0].a;
-    EXPECT_FLOAT_EQ(colour.r, 2.0f / 2.5f);
-    EXPECT_FLOAT_EQ(colour.g, 0.5f / 2.5f);
-    EXPECT_FLOAT_EQ(colour.b, 0.0f);
+// The isotropic rule written out for one column pair: over(c0, c1) + over(c1, c0).
+glm::vec4 bothWays(const glm::vec4& c0, const glm::vec4& c1) {
+    return c0 + (1.0f - c0.a) * c1 + c1 + (1.0f - c1.a) * c0;
 }
 
-TEST(VolumeFilter, AnOpaqueSurfaceKeepsItsColourWhateverItsCoverage) {
-    // A surface of colour c filling 1, 2, ... 8 of the children: the parent's colour stays c (no
-    // darkening by empty space), only the opacity falls.
+TEST(VolumeFilter, IsotropicParentIsTheMeanOfWhatAxisRaysSee) {
+    // One opaque red child at (0, 0, 0) and a half-transparent green one at (1, 1, 0): they
+    // share no column, so each column pair with one of them gives 2 x it, the red one in 3
+    // columns, the green one in 3; the parent is (3 * 2 red + 3 * 2 green) / 24.
+    std::vector<glm::vec4> level(8, glm::vec4(0.0f));
+    const glm::vec4 red(1.0f, 0.0f, 0.0f, 1.0f), green(0.0f, 0.5f, 0.0f, 0.5f);
+    level[at(0, 0, 0, 2)] = red;
+    level[at(1, 1, 0, 2)] = green;
+    const std::vector<glm::vec4> parent = downsampleVolume(level, 2);
+    ASSERT_EQ(parent.size(), 1u);
+    const glm::vec4 expect = (6.0f * red + 6.0f * green) / 24.0f;
+    for (int c = 0; c < 4; ++c)
+        EXPECT_FLOAT_EQ(parent[0][c], expect[c]);
+    // Two children in one x column: red in front of green composited both ways.
+    level.assign(8, glm::vec4(0.0f));
+    level[at(0, 0, 0, 2)] = green;
+    level[at(1, 0, 0, 2)] = red;
+    const glm::vec4 p = downsampleVolume(level, 2)[0];
+    const glm::vec4 want = (bothWays(green, red) + 4.0f * green + 4.0f * red) / 24.0f;
+    for (int c = 0; c < 4; ++c)
+        EXPECT_FLOAT_EQ(p[c], want[c]);
+}
+
+TEST(VolumeFilter, IsotropicRuleKeepsTheColourOfARegionOfOneColour) {
+    // A surface of colour c filling 1, 2, ... 8 of the children, opaque or half-transparent: the
+    // parent's colour stays c (no darkening by empty space); only the opacity changes.
     const glm::vec3 c(0.3f, 0.6f, 0.9f);
-    for (int filled = 1; filled <= 8; ++filled) {
-        std::vector<glm::vec4> level(8, glm::vec4(0.0f));
-        for (int i = 0; i < filled; ++i)
-            level[static_cast<std::size_t>(i)] = glm::vec4(c, 1.0f);
+    for (float alpha : {1.0f, 0.5f})
+        for (int filled = 1; filled <= 8; ++filled) {
+            std::vector<glm::vec4> level(8, glm::vec4(0.0f));
+            for (int i = 0; i < filled; ++i)
+                level[static_cast<std::size_t>(i)] = glm::vec4(c * alpha, alpha);
+            const glm::vec4 p = downsampleVolume(level, 2)[0];
+            EXPECT_GT(p.a, 0.0f);
+            EXPECT_NEAR(p.r / p.a, c.r, 1e-6f);
+            EXPECT_NEAR(p.g / p.a, c.g, 1e-6f);
+            EXPECT_NEAR(p.b / p.a, c.b, 1e-6f);
+        }
+}
+
+TEST(VolumeFilter, AUniformMediumGetsTheOpacityOfTheParentsLongerPath) {
+    // Every child of opacity a: a ray crossing the parent crosses two of them, 1 - (1 - a)^2.
+    for (float a : {0.1f, 0.5f, 0.9f, 1.0f}) {
+        const std::vector<glm::vec4> level(8, glm::vec4(0.5f * a, 0.25f * a, a, a));
         const glm::vec4 p = downsampleVolume(level, 2)[0];
-        EXPECT_FLOAT_EQ(p.a, static_cast<float>(filled) / 8.0f);
-        EXPECT_NEAR(p.r / p.a, c.r, 1e-6f);
-        EXPECT_NEAR(p.g / p.a, c.g, 1e-6f);
-        EXPECT_NEAR(p.b / p.a, c.b, 1e-6f);
+        EXPECT_NEAR(p.a, 1.0f - (1.0f - a) * (1.0f - a), 1e-6f);
+        EXPECT_NEAR(p.b / p.a, 1.0f, 1e-6f);
     }
 }
 
-TEST(VolumeFilter, ChainGoesDownToOneTexelAndPreservesTheMean) {
+TEST(VolumeFilter, AOneVoxelWallKeepsItsOpacityAtEveryLevel) {
+    // An opaque one-voxel wall x = 0 in a 64^3 volume. The mean of 8 children gave it 2^-l at
+    // level l (1/64 at level 6): wide cones saw walls as nearly transparent. Now, at every
+    // level, the directional value along the wall's normal stays 1 and the isotropic value
+    // follows a(l + 1) = a(l) - a(l)^2 / 3, above 0.28 at level 6.
+    const int n = 64;
+    std::vector<glm::vec4> level0(static_cast<std::size_t>(n) * n * n, glm::vec4(0.0f));
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            level0[at(0, j, k, n)] = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    const auto chain = buildMipChain(level0, n);
+    std::vector<glm::vec4> directional = level0;
+    double a = 1.0;
+    for (int l = 1; l < static_cast<int>(chain.size()); ++l) {
+        const int size = n >> l;
+        directional = downsampleDirectional(directional, 2 * size, VolumeDirection::kPosX);
+        a = a - a * a / 3.0;
+        for (int k = 0; k < size; ++k)
+            for (int j = 0; j < size; ++j) {
+                EXPECT_EQ(directional[at(0, j, k, size)].a, 1.0f) << "level " << l;
+                EXPECT_NEAR(chain[static_cast<std::size_t>(l)][at(0, j, k, size)].a, a, 1e-5)
+                    << "level " << l;
+                EXPECT_NEAR(chain[static_cast<std::size_t>(l)][at(0, j, k, size)].r /
+                                chain[static_cast<std::size_t>(l)][at(0, j, k, size)].a,
+                            0.5f, 1e-6f);
+            }
+    }
+    EXPECT_GT(chain[6][0].a, 0.28f);
+    EXPECT_GT(chain[6][0].a, 18.0f / 64.0f);  // 18 times the mean's 1/64
+}
+
+TEST(VolumeFilter, ChainGoesDownToOneTexelByTheIsotropicRule) {
     const int n = 8;
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     std::vector<glm::vec4> level0(static_cast<std::size_t>(n * n * n));
-    glm::dvec4 sum(0.0);
     for (glm::vec4& v : level0) {
         const float a = u(rng) < 0.3f ? 0.0f : u(rng);
         v = glm::vec4(u(rng) * a, u(rng) * a, u(rng) * a, a);
-        sum += glm::dvec4(v);
     }
     const auto chain = buildMipChain(level0, n);
     ASSERT_EQ(chain.size(), 4u);
     EXPECT_EQ(chain[1].size(), 64u);
     EXPECT_EQ(chain[2].size(), 8u);
     ASSERT_EQ(chain[3].size(), 1u);
-    // The box filter keeps the mean: the 1^3 level is the mean of level 0.
-    const glm::dvec4 mean = sum / static_cast<double>(level0.size());
-    for (int c = 0; c < 4; ++c)
-        EXPECT_NEAR(chain[3][0][c], mean[c], 1e-6);
-    // A texel of level 1 is the mean of its own children, here (1, 0, 1) from (2..3, 0..1, 2..3).
-    glm::vec4 expect(0.0f);
-    for (int dz = 0; dz < 2; ++dz)
-        for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx)
-                expect += level0[at(2 + dx, dy, 2 + dz, n)];
-    expect *= 0.125f;
-    for (int c = 0; c < 4; ++c)
-        EXPECT_FLOAT_EQ(chain[1][at(1, 0, 1, 4)][c], expect[c]);
+    // A texel of level 1 is the rule of its own children, here (1, 0, 1) from (2..3, 0..1, 2..3).
+    std::array<glm::vec4, 8> children;
+    for (int c = 0; c < 8; ++c)
+        children[static_cast<std::size_t>(c)] =
+            level0[at(2 + (c & 1), (c >> 1) & 1, 2 + (c >> 2), n)];
+    const glm::vec4 expect = isotropicParent(children);
+    EXPECT_EQ(chain[1][at(1, 0, 1, 4)], expect);
+    // Opacity stays in [0, 1].
+    for (const auto& level : chain)
+        for (const glm::vec4& v : level) {
+            EXPECT_GE(v.a, 0.0f);
+            EXPECT_LE(v.a, 1.0f + 1e-6f);
+        }
 }
 
 TEST(VolumeFilter, RejectsBadSizes) {
@@ -136,7 +188,10 @@ TEST(VolumeFilter, AWallAcrossARayStaysOpaqueAndAlongItKeepsItsCoverage) {
         EXPECT_FLOAT_EQ(p[static_cast<std::size_t>(d)].a, 0.5f) << "direction " << d;
         EXPECT_FLOAT_EQ(p[static_cast<std::size_t>(d)].b / 0.5f, c.b) << "direction " << d;
     }
-    EXPECT_FLOAT_EQ(downsampleVolume(block, 2)[0].a, 0.5f);
+    // The isotropic rule: the 4 x columns give 8 opaque composites, the 2 y and 2 z columns at
+    // x = 0 give 4 each, the columns at x = 1 nothing: opacity (8 + 4 + 4) / 24 = 2/3 (the mean
+    // of 8 children gave 1/2).
+    EXPECT_FLOAT_EQ(downsampleVolume(block, 2)[0].a, 2.0f / 3.0f);
 }
 
 TEST(VolumeFilter, EachDirectionSeesTheSideItMeetsFirst) {

@@ -109,7 +109,9 @@ TEST(MipFilter, SmallestVolumeHasOneFilteredLevel) {
 
 TEST(MipFilter, CoarseLevelsKeepTheColourOfPartlyCoveredSurfaces) {
     // One opaque voxel of colour c in an otherwise empty 8^3 volume: every coarser level
-    // holds colour c (rgb / a) with opacity 8^-level, so a cone sees c, only fainter.
+    // holds colour c (rgb / a) with opacity 8^-level (the isotropic rule: the voxel is one of
+    // the 8 children, in 3 column pairs, each both ways: 6/24 = 1/4 per level), so a cone sees
+    // c, only fainter.
     const int n = 8;
     DenseVolume volume =
         DenseVolume::allocate(VoxelGridMap(glm::dvec3(0.0), 1.0, n), false, kBudget);
@@ -120,7 +122,7 @@ TEST(MipFilter, CoarseLevelsKeepTheColourOfPartlyCoveredSurfaces) {
     MipFilterStage().run(volume);
     for (int level = 1; level < volume.levels(); ++level) {
         const glm::vec4 t = volume.radiance.downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT, level)[0];
-        const float a = std::pow(0.125f, static_cast<float>(level));
+        const float a = std::pow(0.25f, static_cast<float>(level));
         EXPECT_NEAR(t.a, a, a * 1e-3f) << "level " << level;
         for (int ch = 0; ch < 3; ++ch)
             EXPECT_NEAR(t[ch] / t.a, c[ch], c[ch] * 2e-3f);
@@ -183,8 +185,7 @@ TEST(MipFilter, EveryDirectionalLevelIsTheCpuFilterOfTheLevelBelow) {
 
 TEST(MipFilter, AThinWallStaysOpaqueForRaysCrossingItAtEveryLevel) {
     // Opaque one-voxel planes at x = 0 (red) and x = 1 (green) of an 8^3 volume: a ray along +x
-    // meets red first at every level, one along -x green, both fully opaque; the isotropic chain
-    // thins the pair to opacity 2 / 2^level.
+    // meets red first at every level, one along -x green, both fully opaque.
     const int n = 8;
     DenseVolume volume =
         DenseVolume::allocate(VoxelGridMap(glm::dvec3(0.0), 1.0, n), false, kBudget, true);
@@ -205,7 +206,11 @@ TEST(MipFilter, AThinWallStaysOpaqueForRaysCrossingItAtEveryLevel) {
         EXPECT_EQ(nx, glm::vec4(0.0f, 1.0f, 0.0f, 1.0f)) << "-x, volume level " << level + 1;
         const glm::vec4 iso =
             volume.radiance.downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT, level + 1)[0];
-        EXPECT_FLOAT_EQ(iso.a, 2.0f / static_cast<float>(2 << level));
+        // The isotropic rule keeps the wall far more opaque than the mean's 2 / 2^level: the
+        // pair fills its level-1 texel (opacity 1), and above, opacity 1 along x and the
+        // coverage across keep it above 1/3.
+        EXPECT_GE(iso.a, 1.0f / 3.0f) << "volume level " << level + 1;
+        EXPECT_GE(iso.a, 2.0f / static_cast<float>(2 << level)) << "volume level " << level + 1;
     }
 }
 
