@@ -4,7 +4,10 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "camera.glsl"
-#include "light_eval.glsl"
+#include "orthonormal_basis.glsl"
+#define SVOGI_SHADOW_DEPTH_SAMPLERS 1
+#include "shadow_lookup.glsl"
+#include "soft_shadow.glsl"
 // The volume kind is chosen by a define (SVOGI_VOLUME_DENSE or SVOGI_VOLUME_OCTREE);
 // each sampling file is active only under its own define.
 #include "dense_volume_sampling.glsl"
@@ -30,6 +33,7 @@ uniform float uDiffuseTilt;        // radians between the normal and the outer c
 uniform float uConeOffset;         // diffuse, specular and AO cones: start offset along the
                                    // normal, world units per voxel of the surface's layer
 uniform float uShadowConeOffset;   // shadow cones: the same
+uniform int uShadowMapShadows;     // 1: direct light's visibility from the shadow maps
 uniform float uMaxDistance;        // world units
 uniform float uAoDistance;         // world units: occlusion falloff distance
 uniform float uMinShadowAperture;  // radians
@@ -40,15 +44,6 @@ uniform int uVoxelLevel;
 uniform vec3 uBackground;
 
 const float kPi = 3.14159265358979;
-
-// An orthonormal basis around n (Duff et al. 2017, branchless).
-void basis(vec3 n, out vec3 t, out vec3 b) {
-    float s = n.z >= 0.0 ? 1.0 : -1.0;
-    float a = -1.0 / (s + n.z);
-    float c = n.x * n.y * a;
-    t = vec3(1.0 + s * n.x * n.x * a, s * c, -s * n.x);
-    b = vec3(c, s + n.y * n.y * a, -n.y);
-}
 
 vec3 fresnelSchlick(vec3 f0, float cosTheta) {
     return f0 + (1.0 - f0) * pow(1.0 - clamp(cosTheta, 0.0, 1.0), 5.0);
@@ -113,7 +108,8 @@ void main() {
     float offset = uConeOffset * layer;
     float shadowOffset = uShadowConeOffset * layer;
 
-    // Direct light, with a soft shadow cone towards each (sphere) light.
+    // Direct light, with a soft shadow towards each (sphere) light: from its shadow map
+    // (soft_shadow.glsl) or from a cone (cone_tracing.glsl).
     vec3 direct = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
         vec3 l;
@@ -122,7 +118,9 @@ void main() {
         float ndl = max(dot(n, l), 0.0);
         if (ndl <= 0.0 || all(equal(e, vec3(0.0)))) continue;
         float visibility = 1.0;
-        if (uMode != kModePhong) {
+        if (uMode != kModePhong && uShadowMapShadows != 0) {
+            visibility = shadowMapVisibility(lights[i], p, n, l, d);
+        } else if (uMode != kModePhong) {
             float radius = lights[i].positionRadius.w;
             float aperture = lights[i].lightType == SVOGI_LIGHT_DIRECTIONAL
                                  ? uMinShadowAperture

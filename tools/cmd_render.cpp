@@ -29,6 +29,7 @@ struct RenderCommand {
     std::string out;
     std::string mode = "gi";
     std::string voxelize = "thin";
+    std::string shadows = "maps";
     std::string report;
     double memoryBudgetMiB = 0.0;
     RenderOptions options;
@@ -45,6 +46,7 @@ void RenderCommand::run() {
     std::tie(options.width, options.height) = parseImageSize(size);
     options.cone.mode = parseConeTraceMode(mode);
     options.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
+    options.cone.directShadows = parseDirectShadows(shadows);
     SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
     options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     if (!out.empty()) {
@@ -117,6 +119,11 @@ void addRenderCommand(CLI::App& app) {
         ->add_option("--cone-offset", c->options.cone.coneOffsetVoxels,
                      "Diffuse, specular and AO cone start offset along the normal, voxels of "
                      "the surface's layer")
+        ->capture_default_str();
+    command
+        ->add_option("--shadows", c->shadows,
+                     "Direct light's shadows: maps (the lights' shadow maps, soft for sphere "
+                     "lights) or cones (cone-traced through the voxels)")
         ->capture_default_str();
     command
         ->add_option("--shadow-cone-offset", c->options.cone.shadowConeOffsetVoxels,

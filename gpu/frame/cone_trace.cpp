@@ -1,6 +1,7 @@
 #include "gpu/frame/cone_trace.hpp"
 
 #include "core/error.hpp"
+#include "gpu/dense/inject_light.hpp"
 
 #include "shaders/shared/light_types.h"
 #include "shaders/shared/octree_types.h"
@@ -37,6 +38,18 @@ ConeTraceMode parseConeTraceMode(const std::string& name) {
         "unknown mode '{}' (expected gi, direct, indirect, specular, ao, phong or voxels)", name));
 }
 
+const char* toString(DirectShadows shadows) {
+    return shadows == DirectShadows::ShadowMaps ? "maps" : "cones";
+}
+
+DirectShadows parseDirectShadows(const std::string& name) {
+    if (name == "maps")
+        return DirectShadows::ShadowMaps;
+    if (name == "cones")
+        return DirectShadows::Cones;
+    throw Error(fmt::format("unknown shadow source '{}' (expected maps or cones)", name));
+}
+
 void ConeTraceOptions::validate() const {
     SVOGI_CHECK(diffuseCones >= 1 && diffuseCones <= 64,
                 "cones = {}: the number of diffuse cones must be between 1 and 64", diffuseCones);
@@ -47,6 +60,10 @@ void ConeTraceOptions::validate() const {
     SVOGI_CHECK(coneOffsetVoxels >= 0.0f, "cone offset {} voxels is negative", coneOffsetVoxels);
     SVOGI_CHECK(shadowConeOffsetVoxels >= 0.0f, "shadow cone offset {} voxels is negative",
                 shadowConeOffsetVoxels);
+    SVOGI_CHECK(shadowNormalOffsetTexels >= 0.0f && shadowConstantBiasTexels >= 0.0f &&
+                    shadowSlopeBiasTexels >= 0.0f,
+                "shadow-map offsets and biases must not be negative ({}, {}, {} texels)",
+                shadowNormalOffsetTexels, shadowConstantBiasTexels, shadowSlopeBiasTexels);
     SVOGI_CHECK(maxDistance > 0.0f, "cone max distance {} must be positive", maxDistance);
     SVOGI_CHECK(aoDistance > 0.0f, "AO distance {} must be positive", aoDistance);
     SVOGI_CHECK(stepFactor > 0.0f && stepFactor <= 1.0f, "cone step factor {} must be in (0, 1]",
@@ -65,6 +82,10 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"diffuse_tilt_deg", diffuseTiltDeg},
             {"cone_offset_voxels", coneOffsetVoxels},
             {"shadow_cone_offset_voxels", shadowConeOffsetVoxels},
+            {"direct_shadows", toString(directShadows)},
+            {"shadow_normal_offset_texels", shadowNormalOffsetTexels},
+            {"shadow_constant_bias_texels", shadowConstantBiasTexels},
+            {"shadow_slope_bias_texels", shadowSlopeBiasTexels},
             {"max_distance", maxDistance},
             {"ao_distance", aoDistance},
             {"step_factor", stepFactor},
@@ -100,7 +121,7 @@ ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
 void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
                                const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
                                const GlBuffer& lights, int lightCount,
-                               const CameraMatrices& camera) {
+                               const ShadowMapStage* shadowMaps, const CameraMatrices& camera) {
     options.validate();
     SVOGI_CHECK(options.voxelLevel < levels,
                 "voxel level {} does not exist: the volume has levels 0 to {}", options.voxelLevel,
@@ -123,6 +144,19 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uDiffuseTilt", radians(options.diffuseTiltDeg));
     p.setUniform("uConeOffset", options.coneOffsetVoxels * h);
     p.setUniform("uShadowConeOffset", options.shadowConeOffsetVoxels * h);
+    // Shadow maps for the direct light when asked for and made (a frame without lights, or of
+    // a mode without shadows, has none).
+    const bool mapShadows = options.directShadows == DirectShadows::ShadowMaps &&
+                            shadowMaps != nullptr && lightCount > 0;
+    p.setUniform("uShadowMapShadows", mapShadows ? 1 : 0);
+    p.setUniform("uShadowNormalOffsetTexels", options.shadowNormalOffsetTexels);
+    p.setUniform("uShadowConstantBiasTexels", options.shadowConstantBiasTexels);
+    p.setUniform("uShadowSlopeBiasTexels", options.shadowSlopeBiasTexels);
+    p.setUniform("uShadowMaxSlope", InjectLightStage::kMaxSlope);
+    if (mapShadows) {
+        shadowMaps->bindForSampling();
+        shadowMaps->bindDepthForSampling();
+    }
     p.setUniform("uMaxDistance", options.maxDistance * extent);
     p.setUniform("uAoDistance", options.aoDistance * extent);
     p.setUniform("uMinShadowAperture", radians(options.minShadowApertureDeg));
@@ -154,13 +188,16 @@ void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffe
                                      static_cast<unsigned>(gbuffer.height()), 1u));
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_TEXTURE_UPDATE_BARRIER_BIT);
+    ShadowMapStage::releaseDepthSampling();
 }
 
 void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
                          const DenseVolume& volume, const GlBuffer& lights, int lightCount,
-                         const CameraMatrices& camera, GpuTimer* timer) {
+                         const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
+                         GpuTimer* timer) {
     ShaderProgram& p = m_denseProgram;
-    setCommon(p, options, gbuffer, volume.grid, volume.levels(), lights, lightCount, camera);
+    setCommon(p, options, gbuffer, volume.grid, volume.levels(), lights, lightCount, shadowMaps,
+              camera);
     GpuTimer::Scope scope(timer, "cone_trace");
     volume.radiance.bindUnit(10);
     // The directional levels on units 15-20 (+x, -x, +y, -y, +z, -z), when the volume has them.
@@ -173,7 +210,8 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
 
 void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
                          const OctreeVolume& volume, const GlBuffer& lights, int lightCount,
-                         const CameraMatrices& camera, GpuTimer* timer) {
+                         const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
+                         GpuTimer* timer) {
     const OctreeFilterStage& bricks = volume.bricks();
     // Phong reads no voxel, and a Phong-only render skips the octree's stages: an octree not
     // built yet is fine then (nothing is bound for it), and an error in every other mode.
@@ -183,7 +221,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
                 volume.levelCount(), bricks.bricksPerAxis());
     ShaderProgram& p = m_octreeProgram;
     setCommon(p, options, gbuffer, volume.grid(), std::max(volume.levelCount(), 1), lights,
-              lightCount, camera);
+              lightCount, shadowMaps, camera);
     GpuTimer::Scope scope(timer, "cone_trace");
     p.setUniform("uOctreeLevelCount", volume.levelCount());
     p.setUniform("uBrickPoolBricks", bricks.bricksPerAxis());

@@ -34,6 +34,7 @@
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/frame/camera_matrices.hpp"
 #include "gpu/frame/gbuffer.hpp"
+#include "gpu/frame/shadow_map.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
@@ -53,6 +54,14 @@ const char* toString(ConeTraceMode mode);
 /// "gi", "direct", ...; throws svogi::Error for an unknown name.
 ConeTraceMode parseConeTraceMode(const std::string& name);
 
+/// Where the direct light's visibility comes from: the lights' shadow maps (percentage-closer
+/// soft shadows for sphere lights, shaders/include/soft_shadow.glsl) or a cone traced through the
+/// voxels towards each light (cone_tracing.glsl traceVisibility).
+enum class DirectShadows { ShadowMaps, Cones };
+const char* toString(DirectShadows shadows);
+/// "maps" or "cones"; throws svogi::Error for another name.
+DirectShadows parseDirectShadows(const std::string& name);
+
 struct ConeTraceOptions {
     ConeTraceMode mode = ConeTraceMode::Gi;
     int diffuseCones = 6;              ///< count, >= 1
@@ -63,10 +72,17 @@ struct ConeTraceOptions {
     /// level 0 from reading the surface's own voxels.
     float coneOffsetVoxels = 1.5f;
     float shadowConeOffsetVoxels = 1.5f;  ///< the same for the shadow cones
-    float maxDistance = 1.0f;             ///< fraction of the volume's extent
-    float aoDistance = 0.15f;             ///< fraction of the volume's extent
-    float stepFactor = 0.5f;              ///< sample spacing in footprint diameters
-    float minShadowApertureDeg = 1.0f;    ///< a point light still gets a thin cone
+    DirectShadows directShadows = DirectShadows::ShadowMaps;
+    /// Shadow-map lookups of the camera view (DirectShadows::ShadowMaps): the lookup point moves
+    /// this many shadow texels along the normal, and each comparison is biased by the constant
+    /// and slope-scaled texels (tan capped at InjectLightStage::kMaxSlope), as the injection's.
+    float shadowNormalOffsetTexels = 1.0f;
+    float shadowConstantBiasTexels = 1.0f;
+    float shadowSlopeBiasTexels = 1.0f;
+    float maxDistance = 1.0f;           ///< fraction of the volume's extent
+    float aoDistance = 0.15f;           ///< fraction of the volume's extent
+    float stepFactor = 0.5f;            ///< sample spacing in footprint diameters
+    float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
     float minSpecularApertureDeg = 2.0f;
     int voxelLevel = 0;    ///< mip level shown by mode voxels
     bool specular = true;  ///< the specular cone (skipped when no glossy material)
@@ -86,15 +102,18 @@ class ConeTraceStage {
   public:
     ConeTraceStage(int width, int height);
 
-    /// Shades the G-buffer with the dense volume. `lights` holds lightCount GpuLight records.
+    /// Shades the G-buffer with the dense volume. `lights` holds lightCount GpuLight records;
+    /// `shadowMaps` made them (null when lightCount is 0 or the mode shades no shadow).
     void run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
              const DenseVolume& volume, const GlBuffer& lights, int lightCount,
-             const CameraMatrices& camera, GpuTimer* timer = nullptr);
+             const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
+             GpuTimer* timer = nullptr);
     /// Shades the G-buffer with the octree (its node pool and brick pool, after filter());
     /// mip level m is octree level levelCount() - 1 - m, and the voxel view shows node values.
     void run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
              const OctreeVolume& volume, const GlBuffer& lights, int lightCount,
-             const CameraMatrices& camera, GpuTimer* timer = nullptr);
+             const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
+             GpuTimer* timer = nullptr);
 
     /// The shaded image (RGBA32F).
     const GlTexture& output() const { return m_output; }
@@ -112,8 +131,10 @@ class ConeTraceStage {
     /// mip levels) and binds the lights and the G-buffer.
     static void setCommon(ShaderProgram& program, const ConeTraceOptions& options,
                           const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
-                          const GlBuffer& lights, int lightCount, const CameraMatrices& camera);
-    /// Dispatches one invocation per pixel, with the barriers around it.
+                          const GlBuffer& lights, int lightCount, const ShadowMapStage* shadowMaps,
+                          const CameraMatrices& camera);
+    /// Dispatches one invocation per pixel, with the barriers around it, then releases the
+    /// shadow maps' depth sampling.
     void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
     /// SSBO binding of the sample counts (cone_tracing.glsl).
     static constexpr unsigned kSampleCountBinding = 2;

@@ -258,11 +258,14 @@ void RenderPipeline::renderFrame() {
         m_gbuffer.run(m_gpuScene, m_camera, &m_timer);
     decide("cone_trace", true, "");
     const int lightCount = static_cast<int>(lights.size());
+    const ShadowMapStage* shadowMaps =
+        hasLights && !m_shadowMaps.lights().empty() ? &m_shadowMaps : nullptr;
     if (m_dense)
-        m_coneTrace.run(cone, m_gbuffer, m_dense->volume, m_lights, lightCount, m_camera, &m_timer);
+        m_coneTrace.run(cone, m_gbuffer, m_dense->volume, m_lights, lightCount, shadowMaps,
+                        m_camera, &m_timer);
     else
-        m_coneTrace.run(cone, m_gbuffer, m_octree->volume, m_lights, lightCount, m_camera,
-                        &m_timer);
+        m_coneTrace.run(cone, m_gbuffer, m_octree->volume, m_lights, lightCount, shadowMaps,
+                        m_camera, &m_timer);
     m_timer.collect(false);
     ++m_frames;
 }

@@ -146,6 +146,10 @@ ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(opti
     glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
     glNamedFramebufferReadBuffer(m_framebuffer.id(), GL_NONE);
     m_unusedCube = makeDepthTexture("shadow_maps.cube_unused", GL_TEXTURE_CUBE_MAP, 1, 1);
+    m_depthSampler = GlSampler(GlSamplerDesc{.label = "shadow_maps.depth_sampler",
+                                             .minFilter = GL_NEAREST,
+                                             .magFilter = GL_NEAREST,
+                                             .compareMode = GL_NONE});
 }
 
 const GlTexture& ShadowMapStage::cubeMap(int index) const {
@@ -294,6 +298,22 @@ void ShadowMapStage::bindForSampling() const {
     for (std::size_t i = 0; i < SVOGI_MAX_CUBE_SHADOW_MAPS; ++i)
         (i < m_cubes.size() ? m_cubes[i] : m_unusedCube)
             .bindUnit(SVOGI_CUBE_SHADOW_UNIT + static_cast<GLuint>(i));
+}
+
+void ShadowMapStage::bindDepthForSampling() const {
+    m_planar.bindUnit(SVOGI_PLANAR_DEPTH_UNIT);
+    m_depthSampler.bindUnit(SVOGI_PLANAR_DEPTH_UNIT);
+    for (std::size_t i = 0; i < SVOGI_MAX_CUBE_SHADOW_MAPS; ++i) {
+        const auto unit = SVOGI_CUBE_DEPTH_UNIT + static_cast<GLuint>(i);
+        (i < m_cubes.size() ? m_cubes[i] : m_unusedCube).bindUnit(unit);
+        m_depthSampler.bindUnit(unit);
+    }
+}
+
+void ShadowMapStage::releaseDepthSampling() {
+    glBindSampler(SVOGI_PLANAR_DEPTH_UNIT, 0);
+    for (GLuint i = 0; i < SVOGI_MAX_CUBE_SHADOW_MAPS; ++i)
+        glBindSampler(SVOGI_CUBE_DEPTH_UNIT + i, 0);
 }
 
 std::size_t ShadowMapStage::bytes() const {

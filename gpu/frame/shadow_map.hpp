@@ -99,6 +99,13 @@ class ShadowMapStage {
     /// (GL_COMPARE_REF_TO_TEXTURE, GL_LEQUAL, bilinear), so no sampler object is left bound to
     /// those units for later stages to trip over; sample them with shadow samplers only.
     void bindForSampling() const;
+    /// Binds the same maps as plain depth textures (no comparison, nearest texel: a sampler
+    /// object of this stage's) at SVOGI_PLANAR_DEPTH_UNIT and SVOGI_CUBE_DEPTH_UNIT + i, for the
+    /// blocker search of soft shadows (shaders/include/soft_shadow.glsl). The sampler object
+    /// overrides the maps' compare state on those units only; releaseDepthSampling() unbinds it
+    /// again, so that no later stage inherits it.
+    void bindDepthForSampling() const;
+    static void releaseDepthSampling();
     /// Per light: name, map kind ("cube", "planar", "none"), index; resolution and bytes.
     nlohmann::json report() const;
     /// GPU bytes of all maps.
@@ -122,7 +129,8 @@ class ShadowMapStage {
     GlTexture m_planar;
     int m_planarCount = 0;
     std::vector<GlTexture> m_cubes;
-    GlTexture m_unusedCube;  // bound to the cube units no light uses (see bindForSampling)
+    GlTexture m_unusedCube;    // bound to the cube units no light uses (see bindForSampling)
+    GlSampler m_depthSampler;  // plain depth reads (bindDepthForSampling)
     std::vector<GpuLight> m_lights;
     std::vector<std::string> m_names;
 };

@@ -5,6 +5,8 @@
 // gpu/dense/mip_filter.hpp gives their rule). Trilinear filtering inside a level, linear between
 // levels (GL_LINEAR_MIPMAP_LINEAR); outside the grid the border is empty.
 // Active only when the program defines SVOGI_VOLUME_DENSE.
+// Outside the guard: the include is expanded once per program, and both volumes use it.
+#include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_DENSE
 
 // Units 0-9: material, shadow maps; 11-14: the G-buffer (cone_trace.comp.glsl).
@@ -25,25 +27,33 @@ uniform float uVolumeVoxelSize;  // h
 uniform float uVolumeMaxLevel;   // log2(N)
 
 // The directional value at texture lod `lod` for a cone travelling along unit `direction`:
-// the faces facing the cone weighted by the squared direction cosines (which sum to 1), so
-// that an axis-aligned cone sees exactly one face.
+// the faces facing the cone blended by directionalBlend (cone_tracing.glsl).
 vec4 volumeSampleDirectional(vec3 g, float lod, vec3 direction) {
-    vec3 w = direction * direction;
     vec4 x = direction.x > 0.0 ? textureLod(uVolumePosX, g, lod) : textureLod(uVolumeNegX, g, lod);
     vec4 y = direction.y > 0.0 ? textureLod(uVolumePosY, g, lod) : textureLod(uVolumeNegY, g, lod);
     vec4 z = direction.z > 0.0 ? textureLod(uVolumePosZ, g, lod) : textureLod(uVolumeNegZ, g, lod);
-    return w.x * x + w.y * y + w.z * z;
+    return directionalBlend(x, y, z, direction);
+}
+// One whole level `lod` as a cone along `direction` reads it (cone_sample_rules.glsl): at the
+// centre of the texel layer along the cone's dominant axis, isotropic at level 0 or without
+// directional levels, else the directional faces blended.
+vec4 volumeSampleLevel(vec3 g, int lod, vec3 direction) {
+    // A texel of level lod is 2^(lod - log2 N) of the volume's normalised extent.
+    const vec3 c = coneLayerCentre(g, exp2(float(lod) - uVolumeMaxLevel), direction);
+    if (uVolumeAnisotropic == 0 || lod == 0) return textureLod(uRadianceVolume, c, float(lod));
+    return volumeSampleDirectional(c, float(lod - 1), direction);
 }
 
 // Premultiplied radiance and opacity at a (fractional) level as seen by a cone travelling
-// along unit `direction`.
+// along unit `direction`: the two whole levels around it blended linearly.
 vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     vec3 g = (worldPosition - uVolumeOrigin) / uVolumeExtent;
-    if (uVolumeAnisotropic == 0 || level <= 0.0) return textureLod(uRadianceVolume, g, level);
-    if (level >= 1.0) return volumeSampleDirectional(g, level - 1.0, direction);
-    // Between the finest level, isotropic, and the first directional one.
-    return mix(textureLod(uRadianceVolume, g, 0.0), volumeSampleDirectional(g, 0.0, direction),
-               level);
+    const float m = clamp(level, 0.0, uVolumeMaxLevel);
+    const int fine = int(floor(m));
+    const float w = m - float(fine);
+    const vec4 f = volumeSampleLevel(g, fine, direction);
+    if (w == 0.0) return f;
+    return mix(f, volumeSampleLevel(g, fine + 1, direction), w);
 }
 
 float volumeVoxelSize() { return uVolumeVoxelSize; }

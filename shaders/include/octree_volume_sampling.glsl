@@ -17,11 +17,13 @@
 // brick-support margin makes every node whose window holds geometry exist (core/cpu_octree.hpp),
 // so the two volumes agree everywhere up to RGBA16F rounding.
 // Anisotropic (uOctreeAnisotropic = 1): above mip 0 a sample reads the directional bricks
-// instead, the three faces the cone's direction sees weighted by the squared direction cosines,
-// as dense_volume_sampling.glsl does; mip 0 (the leaves) stays isotropic, as the dense finest
+// instead, the three faces the cone's direction sees blended by directionalBlend, as
+// dense_volume_sampling.glsl does; mip 0 (the leaves) stays isotropic, as the dense finest
 // level does.
 // Active only when the program defines SVOGI_VOLUME_OCTREE (includes are expanded textually
 // whether or not the define is set, hence the guard around everything).
+// Outside the guard: the include is expanded once per program, and both volumes use it.
+#include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_OCTREE
 #include "../shared/octree_types.h"
 
@@ -72,16 +74,15 @@ vec3 octreeBrickOriginIn(uint index, uint b) {
 }
 
 // What a cone along `direction` sees of brick `tile` (isotropic, or the three faces of its
-// directional bricks weighted by the squared direction cosines, which sum to 1) at texel offset
-// `offset` inside the brick.
-vec4 octreeSampleBrick(uint tile, vec3 offset, bool directional, vec3 direction) {
+// directional bricks blended by directionalBlend, cone_sample_rules.glsl) at texel offset
+// `offset` inside the brick, with the lookup's border weight.
+vec4 octreeSampleBrick(uint tile, vec3 offset, float weight, bool directional, vec3 direction) {
     if (!directional) {
         const vec3 t = octreeBrickOriginIn(tile, uBrickPoolBricks) + offset;
-        return textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
+        return weight * textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
     }
     const float size = 3.0 * float(uDirectionalBricks);
     const uint n = uOctreeDirectionalStride;
-    const vec3 w = direction * direction;
     const uint dx = direction.x > 0.0 ? 0u : 1u;
     const uint dy = direction.y > 0.0 ? 2u : 3u;
     const uint dz = direction.z > 0.0 ? 4u : 5u;
@@ -91,7 +92,9 @@ vec4 octreeSampleBrick(uint tile, vec3 offset, bool directional, vec3 direction)
                               (octreeBrickOriginIn(dy * n + tile, uDirectionalBricks) + offset) / size, 0.0);
     const vec4 z = textureLod(uDirectionalBrickPool,
                               (octreeBrickOriginIn(dz * n + tile, uDirectionalBricks) + offset) / size, 0.0);
-    return w.x * x + w.y * y + w.z * z;
+    // The border weight applies to each face before the (non-linear) blend, as the dense
+    // texture's border does.
+    return directionalBlend(weight * x, weight * y, weight * z, direction);
 }
 
 // The brick holding mip level `mip` (whole) at grid position g (finest voxels): the shifted
@@ -176,7 +179,7 @@ void octreeResolveBrick(inout OctreeBrickLookup brick) {
 vec4 octreeSampleLookup(OctreeBrickLookup brick, int mip, vec3 direction) {
     if (brick.weight == 0.0) return vec4(0.0);
     const bool directional = uOctreeAnisotropic != 0 && mip > 0;
-    return brick.weight * octreeSampleBrick(brick.tile, brick.offset, directional, direction);
+    return octreeSampleBrick(brick.tile, brick.offset, brick.weight, directional, direction);
 }
 
 // Premultiplied radiance and opacity at a (fractional) mip level, as seen by a cone along unit
@@ -189,10 +192,12 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(n)))) return vec4(0.0);
     const int mFine = int(floor(m));
     const float w = m - float(mFine);
-    // The coarse level first: the fine one's path then mostly continues it.
-    OctreeBrickLookup coarse = octreeBrickLattice(g, mFine + 1);
+    // Each level at the centre of its texel layer along the cone (cone_sample_rules.glsl). The
+    // coarse level first: the fine one's path then mostly continues it.
+    OctreeBrickLookup coarse =
+        octreeBrickLattice(coneLayerCentre(g, exp2(float(mFine + 1)), direction), mFine + 1);
     if (w > 0.0) octreeResolveBrick(coarse);
-    OctreeBrickLookup fine = octreeBrickLattice(g, mFine);
+    OctreeBrickLookup fine = octreeBrickLattice(coneLayerCentre(g, exp2(float(mFine)), direction), mFine);
     octreeResolveBrick(fine);
     const vec4 f = octreeSampleLookup(fine, mFine, direction);
     if (w == 0.0) return f;

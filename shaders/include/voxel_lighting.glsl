@@ -10,15 +10,11 @@
 // SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT, and the uniforms below. The shadow lookup
 // and its offsets are explained in gpu/dense/inject_light.hpp.
 
-#include "light_eval.glsl"
+#include "shadow_lookup.glsl"
 
 layout(std430, binding = SVOGI_LIGHT_BINDING) readonly buffer Lights {
     GpuLight lights[];
 };
-
-layout(binding = SVOGI_PLANAR_SHADOW_UNIT) uniform sampler2DArrayShadow uPlanarShadows;
-layout(binding = SVOGI_CUBE_SHADOW_UNIT) uniform samplerCubeShadow
-    uCubeShadows[SVOGI_MAX_CUBE_SHADOW_MAPS];
 
 uniform uint uLightCount;
 uniform float uNormalOffset;  // m
@@ -29,39 +25,13 @@ uniform int uUseShadows;
 
 const float kInvPi = 0.31830988618379067;
 
-// texture(uCubeShadows[index], coord) with constant indices only. Indexing the array by a
-// dynamically uniform value is legal GLSL 4.5, but Mesa 22's llvmpipe then returns wrong results
-// from the OTHER shadow sampler (uPlanarShadows) in the same shader; a switch is portable.
-#if SVOGI_MAX_CUBE_SHADOW_MAPS != 8
-#error "sampleCubeShadow lists 8 cube maps"
-#endif
-float sampleCubeShadow(int index, vec4 coord) {
-    switch (index) {
-        case 0: return texture(uCubeShadows[0], coord);
-        case 1: return texture(uCubeShadows[1], coord);
-        case 2: return texture(uCubeShadows[2], coord);
-        case 3: return texture(uCubeShadows[3], coord);
-        case 4: return texture(uCubeShadows[4], coord);
-        case 5: return texture(uCubeShadows[5], coord);
-        case 6: return texture(uCubeShadows[6], coord);
-        case 7: return texture(uCubeShadows[7], coord);
-    }
-    return 1.0;
-}
-
 // Fraction of the light that reaches q (1: lit), from the light's shadow map.
 float shadowVisibility(GpuLight light, vec3 q, float cosTheta) {
     const float distanceToLight =
         light.lightType == SVOGI_LIGHT_DIRECTIONAL ? 0.0 : distance(q, light.positionRadius.xyz);
-    const float tanTheta = min(sqrt(max(1.0 - cosTheta * cosTheta, 0.0)) / cosTheta, uMaxSlope);
-    const float bias = shadowTexelSize(light, distanceToLight) *
-                       (uConstantBiasTexels + uSlopeBiasTexels * tanTheta);
-    if (light.cubeShadow >= 0)
-        return sampleCubeShadow(light.cubeShadow, cubeShadowCoord(light, q, bias));
-    vec4 coord;
-    if (light.planarShadowLayer >= 0 && planarShadowCoord(light, q, bias, coord))
-        return texture(uPlanarShadows, coord);
-    return 1.0;
+    return shadowMapCompare(light, q,
+                            shadowBias(light, distanceToLight, cosTheta, uConstantBiasTexels,
+                                       uSlopeBiasTexels, uMaxSlope));
 }
 
 // The premultiplied (L * opacity, opacity) of a voxel centred at `position` (world, m) with the

@@ -34,6 +34,11 @@
 // Units start at 1: unit 0 is SVOGI_BASE_COLOR_UNIT.
 #define SVOGI_PLANAR_SHADOW_UNIT 1
 #define SVOGI_CUBE_SHADOW_UNIT 2
+// The same maps as plain depth samplers (sampler2DArray, samplerCube[]) for the blocker search of
+// soft shadows in the camera view (ShadowMapStage::bindDepthForSampling): units 21 and 22 ...
+// 22 + max - 1, after the cone tracer's own units (0-20).
+#define SVOGI_PLANAR_DEPTH_UNIT 21
+#define SVOGI_CUBE_DEPTH_UNIT 22
 #define SVOGI_MAX_CUBE_SHADOW_MAPS 8
 
 // One light, 160 bytes in std430.

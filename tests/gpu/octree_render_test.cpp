@@ -221,13 +221,15 @@ RenderPipeline bunnyPipeline(ConeTraceMode mode) {
 
 // Empty-space skipping leaves out only samples that read exactly 0 (cone_tracing.glsl), so the
 // frame is bit-identical to the plain march (diffuse, shadow and occlusion cones); and it does
-// skip (2.8% of the samples here, 64^3: wide cones soon have footprints larger than the empty
+// skip (7.7% of the samples here, 64^3: wide cones soon have footprints larger than the empty
 // nodes; the share is printed).
 TEST(OctreeRender, EmptySpaceSkippingIsBitIdenticalToThePlainDescent) {
     for (ConeTraceMode mode : {ConeTraceMode::Gi, ConeTraceMode::Direct, ConeTraceMode::Ao}) {
         // One pipeline, so that both frames read the same octree (two builds allocate bricks
         // in other pool positions, which moves the filter's weights by rounding).
         RenderPipeline p = bunnyPipeline(mode);
+        // The shadow cones, not the shadow maps: the direct mode then traces cones too.
+        p.options().cone.directShadows = DirectShadows::Cones;
         p.options().cone.emptySpaceSkipping = false;
         p.renderFrame();
         const Image a = p.readImage();

@@ -111,27 +111,41 @@ TEST(RenderPipeline, BlockerCastsAShadow) {
     EXPECT_GT(lit, 500);
 }
 
+namespace {
+
+// A blocker edge along z at x = 0, 0.4 m above the floor, the light 1 m up at x = 0: the
+// shadow boundary runs along x = 0 on the floor. The visibility (rendered / Lambert) of the
+// floor strip |z| < 0.2, |x| < 0.6, sorted by x.
+std::vector<std::pair<float, float>> edgeShadowProfile(float radius, DirectShadows shadows,
+                                                       int shadowResolution = 256) {
+    Scene s = floorScene(radius);
+    s.materials.push_back({.name = "black", .baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f}});
+    addBox(s, {-1.0f, 0.4f, -0.5f}, {0.0f, 0.45f, 0.5f}, 1);
+    s.cameras[0] = {.name = "side",
+                    .position = {1.5f, 1.6f, 0.0f},
+                    .target = {0.0f, 0.0f, 0.0f},
+                    .yfov = glm::radians(60.0f)};
+    RenderOptions o = smallOptions(ConeTraceMode::Direct);
+    o.cone.directShadows = shadows;
+    o.shadow.resolution = shadowResolution;
+    RenderPipeline p(s, o);
+    p.renderFrame();
+    std::vector<std::pair<float, float>> profile;
+    for (const SurfacePixel& px : surfacePixels(p))
+        if (px.position.y < 0.01f && std::abs(px.position.z) < 0.2f && px.position.x > -0.6f &&
+            px.position.x < 0.6f)
+            profile.emplace_back(px.position.x,
+                                 px.radiance.x / lambert(px.position, {0, 1, 0}, 0.5f, 1.0f));
+    std::sort(profile.begin(), profile.end());
+    return profile;
+}
+
+}  // namespace
+
 TEST(RenderPipeline, LargerLightGivesAWiderPenumbra) {
-    // A blocker edge along z at x = 0, 0.4 m above the floor; the light 1 m up at x = 0: the
-    // shadow boundary runs along x = 0 on the floor, its width grows with the light's radius.
+    // The shadow cones': the penumbra's width grows with the light's radius.
     auto penumbraWidth = [](float radius) {
-        Scene s = floorScene(radius);
-        s.materials.push_back({.name = "black", .baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f}});
-        addBox(s, {-1.0f, 0.4f, -0.5f}, {0.0f, 0.45f, 0.5f}, 1);
-        s.cameras[0] = {.name = "side",
-                        .position = {1.5f, 1.6f, 0.0f},
-                        .target = {0.0f, 0.0f, 0.0f},
-                        .yfov = glm::radians(60.0f)};
-        RenderPipeline p(s, smallOptions(ConeTraceMode::Direct));
-        p.renderFrame();
-        // Visibility = rendered / Lambert along the strip |z| < 0.2 of the floor.
-        std::vector<std::pair<float, float>> profile;
-        for (const SurfacePixel& px : surfacePixels(p))
-            if (px.position.y < 0.01f && std::abs(px.position.z) < 0.2f && px.position.x > -0.6f &&
-                px.position.x < 0.6f)
-                profile.emplace_back(px.position.x,
-                                     px.radiance.x / lambert(px.position, {0, 1, 0}, 0.5f, 1.0f));
-        std::sort(profile.begin(), profile.end());
+        const auto profile = edgeShadowProfile(radius, DirectShadows::Cones);
         float x10 = 1e9f, x90 = -1e9f;
         for (const auto& [x, v] : profile) {
             if (v > 0.1f)
@@ -150,6 +164,44 @@ TEST(RenderPipeline, LargerLightGivesAWiderPenumbra) {
     // Geometry: a light of radius r at height 1 over an edge at height 0.4 casts a penumbra of
     // about 2 r 0.4 / 0.6 on the floor; the wide one should be of that order.
     EXPECT_GT(wide, 0.5f * 2.0f * 0.25f * 0.4f / 0.6f);
+}
+
+TEST(RenderPipeline, ShadowMapSoftShadowIsTheVisibleFractionOfTheLight) {
+    // Direct light from the shadow maps (soft_shadow.glsl). A floor point at x sees the light
+    // (a sphere of radius R at height 1, nearly a disc from below) past the edge at (0, 0.4)
+    // where the light's points satisfy x_light > -1.5 x: the visible fraction of a disc beyond
+    // a chord at u = -1.5 x / R from its centre, (acos(u) - u sqrt(1 - u^2)) / pi. A hard
+    // shadow (R = 0) is the step at x = 0, within a pixel and a shadow texel.
+    auto visibleFraction = [](float x, float radius) {
+        if (radius <= 0.0f)
+            return x > 0.0f ? 1.0f : 0.0f;
+        const float u = std::clamp(-1.5f * x / radius, -1.0f, 1.0f);
+        return (std::acos(u) - u * std::sqrt(1.0f - u * u)) / kPi;
+    };
+    for (const float radius : {0.0f, 0.1f, 0.25f}) {
+        SCOPED_TRACE("light radius " + std::to_string(radius));
+        const auto profile = edgeShadowProfile(radius, DirectShadows::ShadowMaps, 1024);
+        ASSERT_GT(profile.size(), 200u);
+        double sumError = 0.0;
+        float worst = 0.0f;
+        int counted = 0;
+        for (const auto& [x, v] : profile) {
+            // A pixel (about 2.2 cm here) around the hard shadow's step is either value.
+            if (radius == 0.0f && std::abs(x) < 0.03f)
+                continue;
+            const float error = std::abs(v - visibleFraction(x, radius));
+            sumError += error;
+            worst = std::max(worst, error);
+            ++counted;
+        }
+        const double mean = sumError / counted;
+        RecordProperty("mean_error_r" + std::to_string(radius), std::to_string(mean));
+        // 32 filter taps quantise the fraction in steps of 1/32; the shadow map's texels and the
+        // sphere-as-disc approximation (the light is seen up to 31 degrees off its axis) add a
+        // little more.
+        EXPECT_LT(mean, 0.02) << "worst " << worst;
+        EXPECT_LT(worst, 0.1f);
+    }
 }
 
 TEST(RenderPipeline, WhiteWallFacingAnEmissiveWallTakesItsColour) {

@@ -1,0 +1,95 @@
+// Direct-light visibility for the camera view from the shadow maps (cone_trace.comp.glsl,
+// docs/cone_model.md "Direct light"): percentage-closer soft shadows (Fernando 2005) for a
+// sphere light of radius R, hard shadows with the hardware's 2x2 filtering for a point or
+// directional light. Needs shadow_lookup.glsl with SVOGI_SHADOW_DEPTH_SAMPLERS.
+//
+// Every tap is a point of the receiver's tangent plane: a disc across the light's direction
+// around the lookup point q, each of its points moved along its ray from the light onto the
+// plane. So a tap's own depth is the receiver's there (no self-shadowing of a tilted receiver
+// by its own slope), and the disc is stretched on the receiver as a penumbra is.
+//   1. Blocker search: kBlockerTaps taps within 2 R of q; the casters found nearer the light
+//      than the receiver give the mean blocker distance d_b (none: fully lit).
+//   2. Penumbra: a blocker edge at d_b shadows a receiver at d_r over a width w = R (d_r - d_b)
+//      / d_b on either side of its hard shadow (the light's disc seen through the edge), so the
+//      percentage-closer filter averages kFilterTaps comparisons over a disc of radius
+//      max(w, one shadow texel). For parallel planes that average is the visible fraction of
+//      the light's disc. The comparisons are made on the stored depths (castsShadow), so that
+//      casters inside the light's sphere are left out in both steps.
+// q = p + n * normalOffsetTexels shadow texels, and each comparison has the injection's bias
+// (constant plus slope-scaled, in shadow texels at the tap).
+
+uniform float uShadowNormalOffsetTexels;
+uniform float uShadowConstantBiasTexels;
+uniform float uShadowSlopeBiasTexels;
+uniform float uShadowMaxSlope;
+
+const int kBlockerTaps = 16;
+const int kFilterTaps = 32;
+
+// Point i of count on the unit disc, evenly spread (Vogel's golden-angle spiral).
+vec2 vogelDisc(int i, int count) {
+    const float r = sqrt((float(i) + 0.5) / float(count));
+    const float theta = float(i) * 2.39996323;
+    return r * vec2(cos(theta), sin(theta));
+}
+
+// Whether the caster the map stores (at `stored` metres from the light) shadows a receiver at
+// `receiver` metres: it must lie nearer the light than the receiver, by more than the bias, and
+// outside the light's sphere. Geometry inside the sphere (the ceiling around a light set into
+// it, as the Cornell box's) cannot hide the light's emission from anything.
+bool castsShadow(float stored, float receiver, float bias, float radius) {
+    return stored < receiver - bias && stored > radius;
+}
+
+// The point q + offset (offset across the light's direction) moved along its ray from the
+// light onto the plane through q with normal n.
+vec3 tapOnReceiverPlane(GpuLight light, vec3 q, vec3 n, vec3 toLight, vec3 offset) {
+    const vec3 x = q + offset;
+    if (light.lightType == SVOGI_LIGHT_DIRECTIONAL)
+        return x - (dot(offset, n) / max(dot(toLight, n), 1e-3)) * toLight;
+    const vec3 c = light.positionRadius.xyz;
+    const float denominator = dot(x - c, n);
+    const float s = denominator != 0.0 ? dot(q - c, n) / denominator : -1.0;
+    return s > 0.0 ? c + s * (x - c) : x;
+}
+
+// Visibility in [0, 1] of `light` from the surface point p with unit normal n; toLight and
+// lightDistance as lightIncidentRadiance gives them.
+float shadowMapVisibility(GpuLight light, vec3 p, vec3 n, vec3 toLight, float lightDistance) {
+    if (light.cubeShadow < 0 && light.planarShadowLayer < 0) return 1.0;
+    const bool directional = light.lightType == SVOGI_LIGHT_DIRECTIONAL;
+    const float cosTheta = max(dot(n, toLight), 1e-4);
+    const float d = directional ? 0.0 : lightDistance;
+    const float texel = shadowTexelSize(light, d);
+    const vec3 q = p + n * (uShadowNormalOffsetTexels * texel);
+    const float bias = shadowBias(light, d, cosTheta, uShadowConstantBiasTexels,
+                                  uShadowSlopeBiasTexels, uShadowMaxSlope);
+    const float radius = directional ? 0.0 : light.positionRadius.w;
+    if (radius <= 0.0) return shadowMapCompare(light, q, bias);
+    vec3 t, b;
+    basis(toLight, t, b);
+    float blockerSum = 0.0;
+    int blockers = 0;
+    for (int i = 0; i < kBlockerTaps; ++i) {
+        const vec2 o = 2.0 * radius * vogelDisc(i, kBlockerTaps);
+        const vec3 x = tapOnReceiverPlane(light, q, n, toLight, o.x * t + o.y * b);
+        float stored, receiver;
+        if (shadowMapDepths(light, x, stored, receiver) && castsShadow(stored, receiver, bias, radius)) {
+            blockerSum += stored;
+            ++blockers;
+        }
+    }
+    if (blockers == 0) return 1.0;
+    const float blocker = blockerSum / float(blockers);
+    const float receiver = distance(q, light.positionRadius.xyz);
+    const float penumbra = max(radius * max(receiver - blocker, 0.0) / blocker, texel);
+    float lit = 0.0;
+    for (int i = 0; i < kFilterTaps; ++i) {
+        const vec2 o = penumbra * vogelDisc(i, kFilterTaps);
+        const vec3 x = tapOnReceiverPlane(light, q, n, toLight, o.x * t + o.y * b);
+        float stored, receiver;
+        if (!shadowMapDepths(light, x, stored, receiver) || !castsShadow(stored, receiver, bias, radius))
+            lit += 1.0;
+    }
+    return lit / float(kFilterTaps);
+}
