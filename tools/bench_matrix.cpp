@@ -28,6 +28,7 @@ nlohmann::json BenchCell::toJson() const {
             {"cones", cones},
             {"aperture_deg", apertureDeg},
             {"step_factor", stepFactor},
+            {"shadows", shadows},
             {"width", width},
             {"height", height}};
 }
@@ -39,13 +40,19 @@ struct Variation {
     int cones = 6;
     float apertureDeg = 60.0f;
     float stepFactor = 0.5f;
+    std::string shadows = "maps";
 };
 
-// One setting at a time around the defaults (cones 6, aperture 60, step factor 0.5).
+// One setting at a time around the defaults (cones 6, aperture 60, step factor 0.5, shadows
+// from the shadow maps).
 const Variation kVariations[] = {
-    {"cones=3", 3, 60.0f, 0.5f},           {"cones=12", 12, 60.0f, 0.5f},
-    {"aperture=30", 6, 30.0f, 0.5f},       {"aperture=90", 6, 90.0f, 0.5f},
-    {"step_factor=0.25", 6, 60.0f, 0.25f}, {"step_factor=1", 6, 60.0f, 1.0f},
+    {"cones=3", 3, 60.0f, 0.5f},
+    {"cones=12", 12, 60.0f, 0.5f},
+    {"aperture=30", 6, 30.0f, 0.5f},
+    {"aperture=90", 6, 90.0f, 0.5f},
+    {"step_factor=0.25", 6, 60.0f, 0.25f},
+    {"step_factor=1", 6, 60.0f, 1.0f},
+    {"shadows=cones", 6, 60.0f, 0.5f, "cones"},
 };
 
 // The (volume, anisotropic) pairs of the matrix: both volumes have both filterings.
@@ -102,7 +109,8 @@ std::vector<BenchCell> benchMatrix(const BenchMatrixOptions& o) {
                          .setting = v.name,
                          .cones = v.cones,
                          .apertureDeg = v.apertureDeg,
-                         .stepFactor = v.stepFactor});
+                         .stepFactor = v.stepFactor,
+                         .shadows = v.shadows});
     }
     SVOGI_CHECK(!cells.empty(), "bench: the matrix has no cells");
     return cells;

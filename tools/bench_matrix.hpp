@@ -24,6 +24,7 @@ struct BenchCell {
     int cones = 6;              ///< diffuse cones
     float apertureDeg = 60.0f;  ///< diffuse cone aperture
     float stepFactor = 0.5f;    ///< sample spacing in footprint diameters
+    std::string shadows = "maps";  ///< direct light's shadows: "maps" or "cones"
     int width = 256;            ///< image size
     int height = 256;
 

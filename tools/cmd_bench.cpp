@@ -150,6 +150,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
     o.cone.diffuseCones = cell.cones;
     o.cone.diffuseApertureDeg = cell.apertureDeg;
     o.cone.stepFactor = cell.stepFactor;
+    o.cone.directShadows = parseDirectShadows(cell.shadows);
     o.validate();
     RenderPipeline pipeline(scene, o);
     GpuTimer& timer = pipeline.timer();

@@ -169,6 +169,12 @@ def main(argv=None) -> int:
                 for metric, value in image_error.errors(image, ref[term]).items():
                     if metric != "k":
                         row[f"{term}_{metric}"] = value
+                if term == "indirect":
+                    unlit = image_error.unlit_regions(image, ref["indirect"], ref["direct"])
+                    row["unlit_regions"] = unlit["count"]
+                    row["unlit_ratio_min"] = unlit["min"]
+                    row["unlit_ratio_max"] = unlit["max"]
+                    row["unlit_within_25"] = unlit["within_25"]
             rows.append(row)
             mitsuba_render.progress(
                 f"  cell {c['index']} {cell_label(cell)}: FLIP gi {row['gi_flip_ldr']:.3f}, "
@@ -189,7 +195,10 @@ def main(argv=None) -> int:
           "`path`; direct: max_depth 2, gi: max_depth 3, indirect: their difference). FLIP is "
           "LDR-FLIP of sRGB(clamp(k x)), k = 1 / the reference's 99th-percentile luminance; "
           "HDR-FLIP of the linear images beside it. Mean ratio: svogi's mean luminance / the "
-          "reference's (below 1: too dark). * marks the Pareto front (frame time, FLIP gi).", ""]
+          "reference's (below 1: too dark). Unlit regions: the indirect term's mean ratio in each "
+          "32x32-pixel region that sees no direct light (75% of its pixels below 2% of the "
+          "reference direct's 99th percentile), min to max, and the share within 25%. "
+          "* marks the Pareto front (frame time, FLIP gi).", ""]
     for scene in scenes:
         i2, i3 = info[scene]["direct"], info[scene]["gi"]
         nz = noise[scene]
@@ -199,15 +208,18 @@ def main(argv=None) -> int:
                f"against it), LDR-FLIP: gi {nz['gi']['flip_ldr']:.3f}, direct "
                f"{nz['direct']['flip_ldr']:.3f}, indirect {nz['indirect']['flip_ldr']:.3f}.", "",
                "| cell | volume | filtering | res | setting | frame ms | FLIP gi | FLIP direct | "
-               "FLIP indirect | HDR-FLIP gi | relMSE gi | SSIM gi | mean ratio gi | direct | indirect |",
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+               "FLIP indirect | HDR-FLIP gi | relMSE gi | SSIM gi | mean ratio gi | direct | indirect | "
+               "unlit regions: ratio | within 25% |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in [r for r in rows if r["scene"] == scene]:
             md.append(
                 f"| {r['index']}{' *' if r['pareto'] else ''} | {r['volume']} | {r['filtering']} | "
                 f"{r['resolution']} | {r['setting']} | {r['frame_ms']:.0f} | {r['gi_flip_ldr']:.3f} | "
                 f"{r['direct_flip_ldr']:.3f} | {r['indirect_flip_ldr']:.3f} | {r['gi_flip_hdr']:.3f} | "
                 f"{r['gi_rel_mse']:.3f} | {r['gi_ssim']:.3f} | {r['gi_mean_ratio']:.2f} | "
-                f"{r['direct_mean_ratio']:.2f} | {r['indirect_mean_ratio']:.2f} |")
+                f"{r['direct_mean_ratio']:.2f} | {r['indirect_mean_ratio']:.2f} | "
+                f"{r['unlit_ratio_min']:.2f} to {r['unlit_ratio_max']:.2f} ({r['unlit_regions']}) | "
+                f"{100.0 * r['unlit_within_25']:.0f}% |")
         md.append("")
         plot(scene, [r for r in rows if r["scene"] == scene], nz["gi"]["flip_ldr"],
              out / f"error_vs_time_{scene}.png")

@@ -118,13 +118,16 @@ TEST(CliBench, ListsTheCellsOfTheMatrix) {
               "0\tcornell res 16 dense isotropic default\n"
               "1\tcornell res 16 octree isotropic default\n");
     // The default matrix: 3 scenes x 3 resolutions x (dense, octree) x (anisotropic,
-    // isotropic) plus 6 one-at-a-time variations of the bunny scene x 4.
+    // isotropic) plus 7 one-at-a-time variations of the bunny scene x 4.
     r = runSvogi({"bench", "--list-cells"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 36 + 24);
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 36 + 28);
     EXPECT_NE(r.out.find("2\tcornell res 64 octree anisotropic default\n"), std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("59\tcornell_bunny res 128 octree isotropic step_factor=1\n"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("63\tcornell_bunny res 128 octree isotropic shadows=cones\n"),
               std::string::npos)
         << r.out;
 }

@@ -56,6 +56,25 @@ class ImageError(unittest.TestCase):
         with self.assertRaises(ValueError):
             image_error.errors(self.ref[:10], self.ref)
 
+    def test_unlit_regions_are_compared_one_by_one(self):
+        # A 64x64 reference: direct light on the left half only, indirect 1 everywhere. A test
+        # image twice too bright in the unlit top-right region and right in the unlit
+        # bottom-right one: two regions, ratios 2 and 1, one of them within 25%.
+        direct = np.zeros((64, 64, 3), np.float32)
+        direct[:, :32] = 1.0
+        indirect = np.ones((64, 64, 3), np.float32)
+        test = indirect.copy()
+        test[:32, 32:] = 2.0
+        u = image_error.unlit_regions(test, indirect, direct, tile=32)
+        self.assertEqual(u["count"], 2)
+        self.assertAlmostEqual(u["min"], 1.0, places=6)
+        self.assertAlmostEqual(u["max"], 2.0, places=6)
+        self.assertAlmostEqual(u["within_25"], 0.5)
+        # No global scale brings both regions within 25%.
+        for scale in (0.5, 0.6, 0.7, 0.8, 1.25):
+            scaled = image_error.unlit_regions(test * scale, indirect, direct, tile=32)
+            self.assertLess(scaled["within_25"], 1.0)
+
 
 if __name__ == "__main__":
     unittest.main()

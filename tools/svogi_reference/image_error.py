@@ -8,6 +8,9 @@ The metrics, all computed from arrays (FLIP's own EXR reader misreads PIZ-compre
              so that it does not depend on the scene's units
   ssim       SSIM of the two sRGB(clamp(k x)) images (scikit-image, data range 1)
   mean_ratio mean luminance of the test image / the reference's: below 1 too dark
+
+unlit_regions() compares the indirect term region by region where no direct light falls (the
+target of step 7: a global scale factor cannot meet it).
 """
 
 from __future__ import annotations
@@ -54,6 +57,34 @@ def errors(test: np.ndarray, reference: np.ndarray) -> dict:
     return {"flip_ldr": float(flip_ldr), "flip_hdr": float(flip_hdr), "rel_mse": rel_mse,
             "ssim": ssim, "mean_ratio": float(luminance(t).mean()) / ref_mean if ref_mean > 0 else float("nan"),
             "k": k}
+
+
+def unlit_regions(test_indirect: np.ndarray, reference_indirect: np.ndarray,
+                  reference_direct: np.ndarray, tile: int = 32, unlit_share: float = 0.75,
+                  dark: float = 0.02) -> dict:
+    """The indirect term's mean-luminance ratio, test / reference, per tile x tile region of the
+    image that sees (almost) no direct light: at least `unlit_share` of its pixels have a
+    reference direct luminance below `dark` times the reference direct's 99th percentile, and
+    the reference's indirect light there is not 0. Returns the ratios (row-major tiles) and
+    their summary: count, min, max, and the share within 25% of 1."""
+    ti, ri = luminance(np.maximum(np.nan_to_num(test_indirect), 0.0)), luminance(reference_indirect)
+    rd = luminance(reference_direct)
+    threshold = dark * float(np.percentile(rd, 99.0))
+    ratios = []
+    h, w = ri.shape
+    for y in range(0, h - tile + 1, tile):
+        for x in range(0, w - tile + 1, tile):
+            window = (slice(y, y + tile), slice(x, x + tile))
+            if (rd[window] < threshold).mean() < unlit_share:
+                continue
+            ref_mean = float(ri[window].mean())
+            if ref_mean <= 0.0:
+                continue
+            ratios.append(float(ti[window].mean()) / ref_mean)
+    within = [r for r in ratios if abs(r - 1.0) <= 0.25]
+    return {"count": len(ratios), "min": min(ratios) if ratios else float("nan"),
+            "max": max(ratios) if ratios else float("nan"),
+            "within_25": len(within) / len(ratios) if ratios else float("nan"), "ratios": ratios}
 
 
 def pareto_front(points: list[tuple[float, float]]) -> list[int]:
