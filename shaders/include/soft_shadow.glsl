@@ -24,6 +24,10 @@ uniform float uShadowSlopeBiasTexels;
 uniform float uShadowMaxSlope;
 
 const int kBlockerTaps = 16;
+// A curved receiver leaves its tangent plane: a surface of curvature radius about the tap's
+// distance r from q lies up to r / 2 from the plane, so a caster counts only when it lies that
+// much nearer the light than the tap (a concave receiver otherwise shadows itself).
+const float kCurvatureSlack = 0.5;
 const int kFilterTaps = 32;
 
 // Point i of count on the unit disc, evenly spread (Vogel's golden-angle spiral).
@@ -74,7 +78,8 @@ float shadowMapVisibility(GpuLight light, vec3 p, vec3 n, vec3 toLight, float li
         const vec2 o = 2.0 * radius * vogelDisc(i, kBlockerTaps);
         const vec3 x = tapOnReceiverPlane(light, q, n, toLight, o.x * t + o.y * b);
         float stored, receiver;
-        if (shadowMapDepths(light, x, stored, receiver) && castsShadow(stored, receiver, bias, radius)) {
+        if (shadowMapDepths(light, x, stored, receiver) &&
+            castsShadow(stored, receiver, bias + kCurvatureSlack * distance(x, q), radius)) {
             blockerSum += stored;
             ++blockers;
         }
@@ -88,7 +93,8 @@ float shadowMapVisibility(GpuLight light, vec3 p, vec3 n, vec3 toLight, float li
         const vec2 o = penumbra * vogelDisc(i, kFilterTaps);
         const vec3 x = tapOnReceiverPlane(light, q, n, toLight, o.x * t + o.y * b);
         float stored, receiver;
-        if (!shadowMapDepths(light, x, stored, receiver) || !castsShadow(stored, receiver, bias, radius))
+        if (!shadowMapDepths(light, x, stored, receiver) ||
+            !castsShadow(stored, receiver, bias + kCurvatureSlack * distance(x, q), radius))
             lit += 1.0;
     }
     return lit / float(kFilterTaps);
