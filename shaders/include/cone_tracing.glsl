@@ -73,6 +73,11 @@ ConeResult traceCone(vec3 surfacePoint, vec3 normal, float offset, vec3 directio
     float maxLevel = volumeMaxLevel();
     vec3 origin = surfacePoint + offset * normal;
     float surfaceReach = 1.0 / (1.5 * surfaceLayerVoxels(normal));
+    // The ray's path between two texel layers across its dominant axis, in texels
+    // (cone_sample_rules.glsl): samples stepFactor of it apart read each layer 1 / stepFactor
+    // times.
+    vec3 absDirection = abs(direction);
+    float layerSpacing = 1.0 / max(absDirection.x, max(absDirection.y, absDirection.z));
     ConeResult r = ConeResult(vec3(0.0), 0.0, 0.0);
     // The last empty region met (none yet: an inverted box).
     vec3 emptyLo = vec3(1.0), emptyHi = vec3(0.0);
@@ -87,7 +92,7 @@ ConeResult traceCone(vec3 surfacePoint, vec3 normal, float offset, vec3 directio
         float levelCap = floor(log2(max(height * surfaceReach, h) / h));
         float level = min(log2(footprint / h), levelCap);
         float diameter = h * exp2(level);
-        float step = uStepFactor * min(footprint, 2.0 * diameter);
+        float step = uStepFactor * diameter * layerSpacing;
         if (level > maxLevel) break;
         if (!volumeContains(p)) break;
         if (uEmptySpaceSkipping != 0 && volumeSampleIsEmpty(p, level, emptyLo, emptyHi)) {

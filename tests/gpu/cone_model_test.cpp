@@ -1,6 +1,8 @@
 // The cone model's rules (docs/cone_model.md) on scenes whose answer is known exactly: a plane
 // alone under a sun receives no indirect light, is not occluded, and is not shadowed by itself,
 // whatever its orientation, the volume, the filtering and the angle of the light.
+#include "core/cornell_box.hpp"
+#include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "surface_pixels.hpp"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace svogi;
 using test::addQuad;
@@ -116,4 +119,72 @@ TEST(ConeModel, APlaneAloneNeitherLightsNorOccludesNorShadowsItself) {
         // Visibility exactly 1: the direct term is the unshadowed one (up to float rounding).
         EXPECT_LT(worstShadow, 1e-5f);
     }
+}
+
+// A closed box alone under a sun: a convex body cannot light itself, so the path-traced answer
+// is no indirect light anywhere on it, in particular none on the faces the sun does not see.
+// Every sample lies in front of its surface's tangent plane, and the box's other faces lie
+// behind it, so the cones read nothing of the box.
+TEST(ConeModel, AClosedBoxLitFromOneSideGetsNoIndirectLight) {
+    for (VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
+        SCOPED_TRACE(volume == VolumeKind::Dense ? "dense" : "octree");
+        Scene s;
+        s.name = "box";
+        s.materials.push_back({.name = "white", .baseColorFactor = {0.8f, 0.8f, 0.8f, 1.0f}});
+        test::addBox(s, {-0.4f, -0.4f, -0.4f}, {0.4f, 0.4f, 0.4f}, 0);
+        s.lights.push_back({.name = "sun",
+                            .type = LightType::Directional,
+                            .intensity = 3.0f,
+                            .direction = glm::normalize(glm::vec3(1.0f, -0.3f, 0.2f))});
+        // From the side the sun does not reach, seeing three faces.
+        s.cameras.push_back({.name = "view",
+                             .position = {1.6f, 1.2f, -1.4f},
+                             .target = {0.0f, 0.0f, 0.0f},
+                             .yfov = glm::radians(50.0f)});
+        RenderOptions o;
+        o.volume = volume;
+        o.resolution = 64;
+        o.width = o.height = 96;
+        o.shadow.resolution = 256;
+        o.cone.mode = ConeTraceMode::Indirect;
+        RenderPipeline p(s, o);
+        p.renderFrame();
+        const auto pixels = surfacePixels(p);
+        ASSERT_GT(pixels.size(), 1500u);
+        float worst = 0.0f;
+        for (const SurfacePixel& px : pixels)
+            worst = std::max(worst, px.radiance.x);
+        // The lit face's direct radiance is 0.8 / pi * 3 * cos, about 0.7.
+        EXPECT_LE(worst, 1e-4f);
+    }
+}
+
+// The cone model's step rule (cone_tracing.glsl): samples stepFactor of a texel layer apart,
+// each corrected to its share of the path, so the indirect light does not change with the step
+// factor. Before it, the Cornell box's indirect light at 64^3 was 0.0575, 0.0596 and 0.0624
+// (mean red) for step factors 0.25, 0.5 and 1 (issue 12), and 0.0188, 0.0192 and 0.0151 for the
+// bunny scene after the level cap.
+TEST(ConeModel, IndirectLightDoesNotDependOnTheStepFactor) {
+    std::vector<double> means;
+    for (float stepFactor : {0.25f, 0.5f, 1.0f}) {
+        RenderOptions o;
+        o.volume = VolumeKind::Octree;
+        o.resolution = 64;
+        o.width = o.height = 64;
+        o.shadow.resolution = 256;
+        o.cone.mode = ConeTraceMode::Indirect;
+        o.cone.stepFactor = stepFactor;
+        RenderPipeline p(makeCornellBox(), o);
+        p.renderFrame();
+        double sum = 0.0;
+        const Image image = p.readImage();
+        for (const glm::vec4& px : image.pixels())
+            sum += px.x;
+        means.push_back(sum / static_cast<double>(image.pixels().size()));
+        RecordProperty("indirect_mean_step_" + std::to_string(stepFactor),
+                       std::to_string(means.back()));
+    }
+    const auto [lo, hi] = std::minmax_element(means.begin(), means.end());
+    EXPECT_GT(*lo, 0.01);
+    EXPECT_LT(*hi / *lo, 1.03) << means[0] << " " << means[1] << " " << means[2];
 }

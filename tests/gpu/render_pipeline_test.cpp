@@ -84,31 +84,49 @@ TEST(RenderPipeline, DiffusePlaneUnderAPointLightMatchesLambert) {
     RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
-TEST(RenderPipeline, BlockerCastsAShadow) {
+// A blocker halfway up between the light and the floor: umbra on the floor within about |x|,
+// |z| < 0.25, through either shadow source. Returns the worst umbra and lit-ring ratios.
+void expectBlockerShadow(bool oneQuad, DirectShadows shadows, float umbraBound) {
     Scene s = floorScene(0.0f);
     s.materials.push_back({.name = "black", .baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f}});
-    // A solid 0.3 m x 0.1 m x 0.3 m box halfway up: umbra on the floor within about |x|,
-    // |z| < 0.25. (A single quad, one voxel thick, lets about 16% through at 64^3: cone
-    // samples trilinearly blur a one-voxel layer; solid blockers are two layers or more.)
-    addBox(s, {-0.15f, 0.45f, -0.15f}, {0.15f, 0.55f, 0.15f}, 1);
-    RenderPipeline p(s, smallOptions(ConeTraceMode::Direct));
+    if (oneQuad)  // one finest voxel thick
+        addQuad(s, {-0.15f, 0.5f, 0.15f}, {0.15f, 0.5f, 0.15f}, {0.15f, 0.5f, -0.15f},
+                {-0.15f, 0.5f, -0.15f}, {0, 1, 0}, 1);
+    else  // a solid 0.3 m x 0.1 m x 0.3 m box
+        addBox(s, {-0.15f, 0.45f, -0.15f}, {0.15f, 0.55f, 0.15f}, 1);
+    RenderOptions o = smallOptions(ConeTraceMode::Direct);
+    o.cone.directShadows = shadows;
+    RenderPipeline p(s, o);
     p.renderFrame();
     int shadowed = 0, lit = 0;
+    float worstUmbra = 0.0f;
     for (const SurfacePixel& px : surfacePixels(p)) {
         if (px.position.y > 0.01f)
             continue;  // the floor only
         const float want = lambert(px.position, {0, 1, 0}, 0.5f, 1.0f);
         const float r = std::max(std::abs(px.position.x), std::abs(px.position.z));
         if (r < 0.2f) {
-            EXPECT_LT(px.radiance.x, 0.1f * want) << px.position.x << ", " << px.position.z;
+            worstUmbra = std::max(worstUmbra, px.radiance.x / want);
             ++shadowed;
         } else if (r > 0.45f && r < 0.8f) {
             EXPECT_NEAR(px.radiance.x, want, 0.03f * want);
             ++lit;
         }
     }
+    EXPECT_LT(worstUmbra, umbraBound);
     EXPECT_GT(shadowed, 50);
     EXPECT_GT(lit, 500);
+}
+
+TEST(RenderPipeline, BlockerCastsAShadow) {
+    for (DirectShadows shadows : {DirectShadows::ShadowMaps, DirectShadows::Cones}) {
+        SCOPED_TRACE(toString(shadows));
+        expectBlockerShadow(false, shadows, 0.05f);
+        // A one-voxel quad: trilinear filtering along the cone once blurred it over two texel
+        // layers, and it let 16% of a narrow cone through at 64^3; a sample now reads its
+        // texel layer (cone_sample_rules.glsl), so it blocks at least 95%.
+        expectBlockerShadow(true, shadows, 0.05f);
+    }
 }
 
 namespace {
