@@ -2,8 +2,10 @@
 
 #include "core/error.hpp"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -104,6 +106,27 @@ std::vector<glm::vec4> downsampleDirectional(const std::vector<glm::vec4>& level
                 parent[index(glm::ivec3(i, j, k), m)] = sum * 0.25f;
             }
     return parent;
+}
+
+float facingWeight(const glm::vec3& n, const glm::vec3& direction) {
+    if (glm::dot(n, n) < 0.25f)
+        return 1.0f;
+    return std::clamp(0.5f - glm::dot(n, direction), 0.0f, 1.0f);
+}
+
+std::vector<glm::vec4> downsampleDirectionalFacing(const std::vector<glm::vec4>& level,
+                                                   const std::vector<glm::vec3>& normals, int n,
+                                                   VolumeDirection direction) {
+    SVOGI_CHECK(normals.size() == level.size(),
+                "downsampleDirectionalFacing: {} normals for {} texels", normals.size(),
+                level.size());
+    glm::vec3 d(0.0f);
+    const int axis = static_cast<int>(direction) / 2;
+    d[axis] = static_cast<int>(direction) % 2 == 0 ? 1.0f : -1.0f;
+    std::vector<glm::vec4> seen(level.size());
+    for (std::size_t i = 0; i < level.size(); ++i)
+        seen[i] = glm::vec4(glm::vec3(level[i]) * facingWeight(normals[i], d), level[i].a);
+    return downsampleDirectional(seen, n, direction);
 }
 
 std::vector<std::vector<glm::vec4>> buildMipChain(const std::vector<glm::vec4>& level0, int n) {

@@ -28,6 +28,7 @@
 // -x, while a wall parallel to x keeps its coverage (1/2 of the columns); the colour seen is the
 // front one's, so the two sides of a wall may differ. Likewise for the other 5 directions.
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <array>
@@ -58,6 +59,19 @@ enum class VolumeDirection { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
 /// >= 2 and level.size() == n^3.
 std::vector<glm::vec4> downsampleDirectional(const std::vector<glm::vec4>& level, int n,
                                              VolumeDirection direction);
+
+/// Which side of a surface voxel a ray sees (shaders/include/facing_radiance.glsl, the same rule):
+/// the share of the voxel's radiance that a ray travelling along unit `direction` sees, for a
+/// voxel of unit mean normal n: clamp(1/2 - n . direction, 0, 1), so all of it from the front,
+/// half edge-on, none from behind; 1 for a voxel without a normal (|n| < 1/2).
+float facingWeight(const glm::vec3& n, const glm::vec3& direction);
+
+/// The first directional level from the finest, isotropic one and its voxels' unit normals
+/// (same layout): as downsampleDirectional, each child's radiance (rgb) first weighted by
+/// facingWeight(normal, direction) (opacity kept). `normals` must hold n^3 values.
+std::vector<glm::vec4> downsampleDirectionalFacing(const std::vector<glm::vec4>& level,
+                                                   const std::vector<glm::vec3>& normals, int n,
+                                                   VolumeDirection direction);
 
 /// All levels from `level0` (n^3) down to 1^3: result[0] is level0 itself.
 std::vector<std::vector<glm::vec4>> buildMipChain(const std::vector<glm::vec4>& level0, int n);

@@ -7,9 +7,20 @@
 
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
+#include "include/facing_radiance.glsl"
+
 layout(binding = 0, rgba16f) uniform readonly image3D uSource;       // level below
 layout(binding = 1, rgba16f) uniform writeonly image3D uDestination;  // level above
+layout(binding = 2, rgba16f) uniform readonly image3D uNormals;       // finest unit normals
 uniform int uDirection;  // 0..5: +x, -x, +y, -y, +z, -z (the way the ray travels)
+uniform int uFacing;     // 1: weight the finest voxels' radiance by facingWeight (level 1)
+
+// A child as the ray sees it.
+vec4 seen(ivec3 p, vec3 direction) {
+    vec4 v = imageLoad(uSource, p);
+    if (uFacing != 0) v.rgb *= facingWeight(imageLoad(uNormals, p).xyz, direction);
+    return v;
+}
 
 void main() {
     const ivec3 parent = ivec3(gl_GlobalInvocationID);
@@ -20,6 +31,7 @@ void main() {
     const int u = axis == 0 ? 1 : 0;
     const int v = axis == 2 ? 1 : 2;
     const ivec3 base = 2 * parent;
+    const vec3 direction = directionVector(uDirection);
     vec4 sum = vec4(0.0);
     for (int dv = 0; dv < 2; ++dv)
         for (int du = 0; du < 2; ++du) {
@@ -29,8 +41,8 @@ void main() {
             ivec3 q = p;
             p[axis] += front;
             q[axis] += 1 - front;
-            const vec4 f = imageLoad(uSource, p);
-            const vec4 b = imageLoad(uSource, q);
+            const vec4 f = seen(p, direction);
+            const vec4 b = seen(q, direction);
             sum += f + (1.0 - f.a) * b;
         }
     imageStore(uDestination, parent, sum * 0.25);

@@ -14,7 +14,8 @@
 // averaged, summed with the lower of the two other axes fastest. The children's values are the
 // isotropic leaf values one level above the leaves (as the dense chain's first directional
 // level is filtered from the isotropic finest level) and the children's own directional values
-// above that.
+// above that; with uFacing the leaves' radiance as the side a ray meets shows it
+// (include/facing_radiance.glsl).
 // Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
 // SVOGI_DIRECTIONAL_VALUE_BINDING.
 
@@ -24,6 +25,28 @@ layout(local_size_x = 64) in;
 #include "include/octree_common.glsl"
 #include "include/octree_filter_values.glsl"
 #include "include/isotropic_filter.glsl"
+#include "include/facing_radiance.glsl"
+#include "include/packed_attributes.glsl"
+
+#if SVOGI_FILTER_DIRECTIONAL
+// The leaves' packed unit normals (gpu/octree/octree_leaves.hpp), leaf slot = node - uFirstLeafNode.
+layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) readonly buffer LeafNormals {
+    uint leafNormal[];
+};
+#endif
+uniform int uFacing;  // 1: the leaves' radiance as the side a ray meets shows it (facingWeight)
+
+// A child's value for direction d as a ray along it sees the child: a leaf's radiance weighted
+// by facingWeight of its normal (with uFacing), any other node's directional value.
+vec4 seenValue(uint node, uint level, int d) {
+    vec4 v = octreeFilterValue(node, level, d);
+#if SVOGI_FILTER_DIRECTIONAL
+    if (uFacing != 0 && level == uLeafLevel)
+        v.rgb *= facingWeight(unpackLeafNormal(leafNormal[node - uFirstLeafNode]).xyz,
+                              directionVector(d));
+#endif
+    return v;
+}
 
 uniform uint uFirstNode;
 uniform uint uNodeCount;
@@ -46,10 +69,8 @@ vec4 directionalMean(uint child, uint childLevel, int d) {
             ivec3 q = p;
             p[axis] = front;
             q[axis] = 1 - front;
-            const vec4 f =
-                octreeFilterValue(child + uint(p.x | (p.y << 1) | (p.z << 2)), childLevel, d);
-            const vec4 b =
-                octreeFilterValue(child + uint(q.x | (q.y << 1) | (q.z << 2)), childLevel, d);
+            const vec4 f = seenValue(child + uint(p.x | (p.y << 1) | (p.z << 2)), childLevel, d);
+            const vec4 b = seenValue(child + uint(q.x | (q.y << 1) | (q.z << 2)), childLevel, d);
             precise vec4 column = (1.0 - f.a) * b;
             column = f + column;
             sum += column;

@@ -23,7 +23,8 @@ MipFilterStage::MipFilterStage(const MipFilterOptions& options)
 void MipFilterStage::run(DenseVolume& volume, GpuTimer* timer) {
     run(volume.radiance, timer);
     if (m_options.anisotropic && volume.anisotropic())
-        runDirectional(volume.radiance, volume.directional, timer);
+        runDirectional(volume.radiance, volume.directional, timer,
+                       volume.normal ? &volume.normal : nullptr);
 }
 
 void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
@@ -52,7 +53,12 @@ void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
 }
 
 void MipFilterStage::runDirectional(const GlTexture& radiance,
-                                    std::array<GlTexture, 6>& directional, GpuTimer* timer) {
+                                    std::array<GlTexture, 6>& directional, GpuTimer* timer,
+                                    const GlTexture* normals) {
+    SVOGI_CHECK(normals == nullptr || (normals->format() == GL_RGBA16F &&
+                                       normals->levelSize(0) == radiance.levelSize(0)),
+                "mip_filter: '{}' is not a normal texture of '{}'",
+                normals != nullptr ? normals->label() : "", radiance.label());
     const glm::ivec3 size = radiance.levelSize(0);
     for (const GlTexture& d : directional)
         SVOGI_CHECK(d && d.target() == GL_TEXTURE_3D && d.format() == GL_RGBA16F &&
@@ -69,12 +75,17 @@ void MipFilterStage::runDirectional(const GlTexture& radiance,
     for (int level = 0; level < volumeLast; ++level) {
         for (int d = 0; d < 6; ++d) {
             GlTexture& destination = directional[static_cast<std::size_t>(d)];
-            // Level 1 from the isotropic level 0 (a single voxel looks the same from every
-            // side); above, each direction from its own level below.
-            if (level == 0)
+            // Level 1 from the isotropic level 0, each voxel's radiance as the side the direction
+            // meets shows it (with normals); above, each direction from its own level below.
+            // Unit 2 always holds an image of the declared format.
+            if (level == 0) {
                 radiance.bindImage(0, 0, GL_READ_ONLY);
-            else
+                (normals != nullptr ? *normals : radiance).bindImage(2, 0, GL_READ_ONLY);
+            } else {
                 destination.bindImage(0, level - 1, GL_READ_ONLY);
+                radiance.bindImage(2, 0, GL_READ_ONLY);
+            }
+            m_directionalProgram.setUniform("uFacing", level == 0 && normals != nullptr ? 1 : 0);
             destination.bindImage(1, level, GL_WRITE_ONLY);
             m_directionalProgram.setUniform("uDirection", d);
             const auto n = static_cast<unsigned>(destination.levelSize(level).x);

@@ -76,8 +76,11 @@ class MipFilterStage {
     void run(GlTexture& radiance, GpuTimer* timer = nullptr);
     /// Builds the 6 directional textures (RGBA16F, half the size of radiance, its levels minus
     /// one) from radiance level 0.
+    /// `normals` (the volume's unit normal texture, RGBA16F, or null): the first directional
+    /// level weights each finest voxel's radiance by the side a ray sees (facingWeight,
+    /// core/volume_filter.hpp); null leaves it out (the CPU reference downsampleDirectional).
     void runDirectional(const GlTexture& radiance, std::array<GlTexture, 6>& directional,
-                        GpuTimer* timer = nullptr);
+                        GpuTimer* timer = nullptr, const GlTexture* normals = nullptr);
 
     const MipFilterOptions& options() const { return m_options; }
 

@@ -20,7 +20,8 @@ std::vector<ShaderDefine> filterDefines(bool directional) {
             {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
             {"SVOGI_DIRECTIONAL_VALUE_BINDING",
              std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)}};
+            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
+            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeFilterStage::kLeafNormalBinding)}};
 }
 
 // An RGBA16F pool of b^3 bricks (3b texels per axis), linear filtering.
@@ -65,7 +66,8 @@ nlohmann::json OctreeFilterStage::toJson() const {
 }
 
 void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
-                            const GlBuffer& leafValues, GpuTimer* timer) {
+                            const GlBuffer& leafValues, GpuTimer* timer,
+                            const GlBuffer* leafNormals) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_filter: the octree was not built");
     const std::uint32_t tiles = octree.tileCount();
     SVOGI_CHECK(neighbours.nodeCount() == tiles * SVOGI_TILE_NODES,
@@ -146,6 +148,10 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     // One dispatch per level: the isotropic value and the 6 directional ones together.
     const bool directional = bd > 0;
     ShaderProgram& values = m_values[directional ? 1 : 0];
+    const bool facing = directional && leafNormals != nullptr;
+    values.setUniform("uFacing", facing ? 1 : 0);
+    if (facing)
+        leafNormals->bindBase(GL_SHADER_STORAGE_BUFFER, kLeafNormalBinding);
     for (unsigned level = leafLevel; level-- > 0;) {
         const std::uint32_t count = first[level + 1] - first[level];
         values.setUniform("uFirstNode", first[level]);

@@ -76,6 +76,8 @@ class OctreeFilterStage {
     static constexpr unsigned kLeafValueBinding = 13;
     static constexpr unsigned kNodeValueBinding = 14;
     static constexpr unsigned kDirectionalValueBinding = 15;
+    /// The leaves' packed normals, at the leaves stage's own binding (OctreeLeavesStage).
+    static constexpr unsigned kLeafNormalBinding = 9;
     /// Image units of the brick pools.
     static constexpr unsigned kBrickPoolUnit = 0;
     static constexpr unsigned kDirectionalPoolUnit = 1;
@@ -83,10 +85,13 @@ class OctreeFilterStage {
     explicit OctreeFilterStage(const OctreeFilterOptions& options = {});
 
     /// Filters `leafValues` up the octree and writes the brick of every node with children
-    /// (timed as "octree_filter"). Throws svogi::Error for bad arguments or a pool over the budget
-    /// or GL_MAX_3D_TEXTURE_SIZE.
+    /// (timed as "octree_filter"). `leafNormals` (the leaves' packed normals, or null): the
+    /// first directional level weights each leaf's radiance by the side a ray sees
+    /// (facingWeight, core/volume_filter.hpp); null leaves it out. Throws svogi::Error for bad
+    /// arguments or a pool over the budget or GL_MAX_3D_TEXTURE_SIZE.
     void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
-             const GlBuffer& leafValues, GpuTimer* timer = nullptr);
+             const GlBuffer& leafValues, GpuTimer* timer = nullptr,
+             const GlBuffer* leafNormals = nullptr);
 
     const OctreeFilterOptions& options() const { return m_options; }
     const GlBuffer& nodeValues() const { return m_nodeValues; }

@@ -63,7 +63,7 @@ void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
 }
 
 void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
-    m_filter.run(m_build, m_neighbours, leafValues, timer);
+    m_filter.run(m_build, m_neighbours, leafValues, timer, &m_leaves.normal());
 }
 
 std::size_t OctreeVolume::bytes() const {
