@@ -251,6 +251,37 @@ TEST(VolumeFilter, OpposedDirectionsAreMirrorImages) {
     }
 }
 
+TEST(VolumeFilter, AOneVoxelWallShowsItsRadianceOnlyFromItsFront) {
+    // An opaque lit wall x = 0 whose surface faces -x (the lit room's side) in a 2^3 block: a
+    // ray travelling +x meets its front and sees its radiance, one travelling -x meets its back
+    // and sees an opaque black wall; rays along the wall see half of it (edge-on).
+    std::vector<glm::vec4> block(8, glm::vec4(0.0f));
+    std::vector<glm::vec3> normals(8, glm::vec3(0.0f));
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j) {
+            block[at(0, j, k, 2)] = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
+            normals[at(0, j, k, 2)] = glm::vec3(-1.0f, 0.0f, 0.0f);
+        }
+    const auto seen = [&](VolumeDirection d) {
+        return downsampleDirectionalFacing(block, normals, 2, d)[0];
+    };
+    EXPECT_EQ(seen(VolumeDirection::kPosX), glm::vec4(0.6f, 0.6f, 0.6f, 1.0f));
+    EXPECT_EQ(seen(VolumeDirection::kNegX), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (VolumeDirection d : {VolumeDirection::kPosY, VolumeDirection::kNegZ}) {
+        const glm::vec4 v = seen(d);
+        EXPECT_FLOAT_EQ(v.a, 0.5f);
+        EXPECT_FLOAT_EQ(v.r / v.a, 0.3f);
+    }
+    // The weight itself: front, edge-on, back, and a voxel without a normal.
+    EXPECT_EQ(facingWeight({-1, 0, 0}, {1, 0, 0}), 1.0f);
+    EXPECT_EQ(facingWeight({0, 1, 0}, {1, 0, 0}), 0.5f);
+    EXPECT_EQ(facingWeight({1, 0, 0}, {1, 0, 0}), 0.0f);
+    EXPECT_EQ(facingWeight({0, 0, 0}, {1, 0, 0}), 1.0f);
+    EXPECT_THROW(
+        downsampleDirectionalFacing(block, std::vector<glm::vec3>(7), 2, VolumeDirection::kPosX),
+        Error);
+}
+
 TEST(VolumeFilter, DirectionalFilterRejectsBadSizes) {
     EXPECT_THROW(downsampleDirectional(std::vector<glm::vec4>(27), 3, VolumeDirection::kPosX),
                  Error);

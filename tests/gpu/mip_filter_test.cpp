@@ -183,6 +183,43 @@ TEST(MipFilter, EveryDirectionalLevelIsTheCpuFilterOfTheLevelBelow) {
     checkDirectionalChainMatchesCpu(2, 14);
 }
 
+TEST(MipFilter, FirstDirectionalLevelSeesEachVoxelFromTheSideItsNormalShows) {
+    // With the volume's normal texture the first directional level weights each finest voxel's
+    // radiance by facingWeight: the CPU reference downsampleDirectionalFacing, within fp16.
+    const int n = 16;
+    const VoxelGridMap grid(glm::dvec3(0.0), 1.0, n);
+    DenseVolume volume = DenseVolume::allocate(grid, true, kBudget, true);
+    ASSERT_TRUE(volume.normal);
+    const std::vector<glm::vec4> level0 = randomPremultiplied(n, 21);
+    std::mt19937 rng(22);
+    std::normal_distribution<float> g(0.0f, 1.0f);
+    std::vector<glm::vec4> normalTexels(level0.size());
+    std::vector<glm::vec3> normals(level0.size());
+    for (std::size_t i = 0; i < level0.size(); ++i) {
+        glm::vec3 v = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
+        for (int c = 0; c < 3; ++c)
+            v[c] = roundToHalf(v[c]);
+        normals[i] = level0[i].a > 0.0f ? v : glm::vec3(0.0f);
+        normalTexels[i] = glm::vec4(normals[i], level0[i].a > 0.0f ? 1.0f : 0.0f);
+    }
+    volume.radiance.uploadValues(std::span<const glm::vec4>(level0), GL_RGBA, GL_FLOAT, 0);
+    volume.normal.uploadValues(std::span<const glm::vec4>(normalTexels), GL_RGBA, GL_FLOAT, 0);
+    MipFilterStage().run(volume);
+    for (int d = 0; d < 6; ++d) {
+        const std::vector<glm::vec4> gpu =
+            volume.directional[static_cast<std::size_t>(d)].downloadValues<glm::vec4>(GL_RGBA,
+                                                                                      GL_FLOAT, 0);
+        const std::vector<glm::vec4> cpu =
+            downsampleDirectionalFacing(level0, normals, n, static_cast<VolumeDirection>(d));
+        EXPECT_EQ(compareLevel(gpu, cpu).failures, 0) << "direction " << d;
+        // And it is not the plain rule: some voxels are seen from behind.
+        EXPECT_GT(
+            compareLevel(gpu, downsampleDirectional(level0, n, static_cast<VolumeDirection>(d)))
+                .failures,
+            0);
+    }
+}
+
 TEST(MipFilter, AThinWallStaysOpaqueForRaysCrossingItAtEveryLevel) {
     // Opaque one-voxel planes at x = 0 (red) and x = 1 (green) of an 8^3 volume: a ray along +x
     // meets red first at every level, one along -x green, both fully opaque.
