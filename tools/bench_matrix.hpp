@@ -15,17 +15,17 @@ namespace svogi::tools {
 
 /// One benchmark run: a scene and the render settings that matter to the figures.
 struct BenchCell {
-    int index = 0;              ///< 0-based place in the matrix
-    std::string scene;          ///< "cornell", "cornell_bunny", "sponza" or a file path
-    int resolution = 64;        ///< voxels per side
-    std::string volume;         ///< "dense" or "octree"
-    bool anisotropic = true;    ///< 6-direction filtering
-    std::string setting;        ///< "default", or the one varied setting ("cones=3", ...)
-    int cones = 6;              ///< diffuse cones
-    float apertureDeg = 60.0f;  ///< diffuse cone aperture
-    float stepFactor = 0.5f;    ///< sample spacing in footprint diameters
+    int index = 0;                 ///< 0-based place in the matrix
+    std::string scene;             ///< "cornell", "cornell_bunny", "sponza" or a file path
+    int resolution = 64;           ///< voxels per side
+    std::string volume;            ///< "dense" or "octree"
+    bool anisotropic = true;       ///< 6-direction filtering
+    std::string setting;           ///< "default", or the one varied setting ("cones=3", ...)
+    int cones = 6;                 ///< diffuse cones
+    float apertureDeg = 60.0f;     ///< diffuse cone aperture
+    float stepFactor = 0.5f;       ///< sample spacing in texel layers
     std::string shadows = "maps";  ///< direct light's shadows: "maps" or "cones"
-    int width = 256;            ///< image size
+    int width = 256;               ///< image size
     int height = 256;
 
     /// "cornell_bunny res 128 octree isotropic default".

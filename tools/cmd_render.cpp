@@ -130,8 +130,9 @@ void addRenderCommand(CLI::App& app) {
                      "Shadow cone start offset along the normal, voxels of the surface's layer")
         ->capture_default_str();
     command
-        ->add_option("--step-factor", c->options.cone.stepFactor,
-                     "Cone sample spacing, in footprint diameters")
+        ->add_option(
+            "--step-factor", c->options.cone.stepFactor,
+            "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
         ->capture_default_str();
     command->add_option("--voxel-level", c->options.cone.voxelLevel, "Mip level for --mode voxels")
         ->capture_default_str();

@@ -3,7 +3,9 @@
 // over the grid of a VoxelGridMap (gpu/dense/dense_volume.hpp), and, when the volume is anisotropic,
 // 6 directional textures for the levels above the finest (Crassin et al. 2011, section 5.2;
 // gpu/dense/mip_filter.hpp gives their rule). Trilinear filtering inside a level, linear between
-// levels (GL_LINEAR_MIPMAP_LINEAR); outside the grid the border is empty.
+// levels, each level read at the centre of the sample's texel layer across the cone's dominant
+// axis and the directional faces blended (cone_sample_rules.glsl); outside the grid the border
+// is empty.
 // Active only when the program defines SVOGI_VOLUME_DENSE.
 // Outside the guard: the include is expanded once per program, and both volumes use it.
 #include "cone_sample_rules.glsl"

@@ -11,7 +11,8 @@
 // L - 2 - m that holds the shifted point, and filters its brick at 1/2 + 2 f (f the shifted
 // point's position inside the node): hardware trilinear filtering inside the brick is then the
 // dense level's own trilinear function. A fractional m samples floor(m) and ceil(m) and blends
-// them linearly by fract(m), the dense texture's GL_LINEAR_MIPMAP_LINEAR.
+// them linearly by fract(m), each at the centre of the sample's texel layer across the cone's
+// dominant axis (cone_sample_rules.glsl), as the dense volume does.
 // Where the shifted point's node has no brick (the descent meets a node without children, or a
 // node whose window is empty) the value is 0, as the dense texture's is there: the build's
 // brick-support margin makes every node whose window holds geometry exist (core/cpu_octree.hpp),

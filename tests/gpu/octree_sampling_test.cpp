@@ -198,7 +198,7 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
 /// plus 2^-13 of the largest texel of any level (the filter's coordinate rounding at a brick's
 /// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the
 /// dense texture still blends in the cells beyond the brick's lower faces: reported, not bounded,
-/// except that without either brick the octree must give exactly 0.
+/// except that without either brick the octree must give 0 up to that coordinate rounding.
 void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsigned seed) {
     const std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     const std::vector<glm::vec4> dense = sampleVolume(v, false, false, queries);
@@ -248,9 +248,16 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
                               << octree[i].y << " " << octree[i].z << " " << octree[i].w;
         } else {
             ++absent;
-            // Without either brick: 0 at both levels.
-            if (!coarseExists && !fineExists && octree[i] != glm::vec4(0.0f) &&
-                ++outOfTolerance <= 5)
+            // Without either brick: 0 at both levels, but for the filter's coordinate rounding
+            // at a texel centre (the layer sampling of cone_sample_rules.glsl puts every sample
+            // on one along the cone's axis), which can weight a texel of the brick before it in
+            // the pool by about 1e-5: bounded by 2^-13 of the largest texel, as above.
+            bool nearZero = true;
+            for (int k = 0; k < 4; ++k)
+                nearZero =
+                    nearZero && std::abs(octree[i][k]) <=
+                                    std::ldexp(1.0f, -13) * largest[k] + std::ldexp(1.0f, -24);
+            if (!coarseExists && !fineExists && !nearZero && ++outOfTolerance <= 5)
                 ADD_FAILURE() << name << ": absent node, point " << q.x << " " << q.y << " " << q.z
                               << " level " << m << " voxel " << voxel.x << " " << voxel.y << " "
                               << voxel.z << ": octree " << octree[i].x << " " << octree[i].w;
