@@ -111,7 +111,7 @@ std::vector<glm::vec4> downsampleDirectional(const std::vector<glm::vec4>& level
 float facingWeight(const glm::vec3& n, const glm::vec3& direction) {
     if (glm::dot(n, n) < 0.25f)
         return 1.0f;
-    return std::clamp(0.5f - glm::dot(n, direction), 0.0f, 1.0f);
+    return std::clamp(1.0f - 2.0f * glm::dot(n, direction), 0.0f, 1.0f);
 }
 
 std::vector<glm::vec4> downsampleDirectionalFacing(const std::vector<glm::vec4>& level,

@@ -62,8 +62,9 @@ std::vector<glm::vec4> downsampleDirectional(const std::vector<glm::vec4>& level
 
 /// Which side of a surface voxel a ray sees (shaders/include/facing_radiance.glsl, the same rule):
 /// the share of the voxel's radiance that a ray travelling along unit `direction` sees, for a
-/// voxel of unit mean normal n: clamp(1/2 - n . direction, 0, 1), so all of it from the front,
-/// half edge-on, none from behind; 1 for a voxel without a normal (|n| < 1/2).
+/// voxel of unit mean normal n: clamp(1 - 2 n . direction, 0, 1), so all of it from the front
+/// and edge-on (an axis view along a surface stands for rays meeting it from either side), none
+/// from behind at 30 degrees or more; 1 for a voxel without a normal (|n| < 1/2).
 float facingWeight(const glm::vec3& n, const glm::vec3& direction);
 
 /// The first directional level from the finest, isotropic one and its voxels' unit normals

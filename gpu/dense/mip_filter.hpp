@@ -3,17 +3,12 @@
 // One compute pass per level l -> l + 1 (local size 4^3; a barrier between levels), down to
 // 1x1x1.
 //
-// Rule: each parent texel is the mean of its 2x2x2 children, over the premultiplied RGBA that
-// the radiance texture stores (rgb = outgoing radiance * opacity, a = opacity). Hence:
-//   - the parent's alpha is the children's mean opacity, i.e. the fraction of the parent's
-//     volume they cover;
-//   - the parent's colour (rgb / a) is the opacity-weighted average of the children's colours,
-//     so that empty children, whose colour means nothing, have no weight: a surface that fills
-//     a quarter of its parent keeps its colour and becomes a quarter opaque instead of being
-//     averaged with the black of empty space (which would darken every coarse level);
-//   - a sample is (premultiplied colour, coverage), exactly what front-to-back cone compositing
-//     (C += (1 - A) * c, A += (1 - A) * a) consumes, and what the hardware trilinear filter between
-//     texels and levels keeps consistent (it is linear in premultiplied values too).
+// Rule (core/volume_filter.hpp isotropicParent, docs/cone_model.md): each parent texel is what
+// a ray along one of the 6 axis directions sees crossing it, averaged over the 6: the 12
+// column pairs of its 2x2x2 children composited both ways in premultiplied RGBA
+// (rgb = outgoing radiance * opacity, a = opacity), the 24 composites averaged. A one-voxel wall
+// keeps the opacity 1 along its normal and its coverage across (0.29 at level 6, against the
+// mean's 1/64); a region of one colour keeps its colour (empty children have no weight).
 // The sum is taken in fp32 in a fixed order and rounded to fp16 once per level; the CPU reference
 // is core/volume_filter.hpp (downsampleVolume), which the tests compare every level with.
 //
@@ -31,7 +26,9 @@
 // parallel to the ray gives 1/2, 3/8, 0.30, 0.26 at levels 1-4 against a coverage of 2^-l), the
 // price of Crassin et al.'s scheme for keeping walls across the cone opaque. Directional level 1
 // (texture level 0) is built from the isotropic radiance level 0; level k + 1 of direction D
-// from level k of D. The CPU reference is downsampleDirectional (core/volume_filter.hpp).
+// from level k of D; with the volume's normal texture, level 1 weights each finest voxel's
+// radiance by the side of its surface the direction meets (facingWeight). The CPU references
+// are downsampleDirectional and downsampleDirectionalFacing (core/volume_filter.hpp).
 //
 // Options (MipFilterOptions): lastLevel (-1: down to 1^3), also the last directional level
 // (volume level numbering); anisotropic (true): build the directional levels.

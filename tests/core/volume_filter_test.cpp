@@ -254,7 +254,7 @@ TEST(VolumeFilter, OpposedDirectionsAreMirrorImages) {
 TEST(VolumeFilter, AOneVoxelWallShowsItsRadianceOnlyFromItsFront) {
     // An opaque lit wall x = 0 whose surface faces -x (the lit room's side) in a 2^3 block: a
     // ray travelling +x meets its front and sees its radiance, one travelling -x meets its back
-    // and sees an opaque black wall; rays along the wall see half of it (edge-on).
+    // and sees an opaque black wall; rays along the wall see it in full (edge-on).
     std::vector<glm::vec4> block(8, glm::vec4(0.0f));
     std::vector<glm::vec3> normals(8, glm::vec3(0.0f));
     for (int k = 0; k < 2; ++k)
@@ -270,11 +270,13 @@ TEST(VolumeFilter, AOneVoxelWallShowsItsRadianceOnlyFromItsFront) {
     for (VolumeDirection d : {VolumeDirection::kPosY, VolumeDirection::kNegZ}) {
         const glm::vec4 v = seen(d);
         EXPECT_FLOAT_EQ(v.a, 0.5f);
-        EXPECT_FLOAT_EQ(v.r / v.a, 0.3f);
+        EXPECT_FLOAT_EQ(v.r / v.a, 0.6f);
     }
     // The weight itself: front, edge-on, back, and a voxel without a normal.
     EXPECT_EQ(facingWeight({-1, 0, 0}, {1, 0, 0}), 1.0f);
-    EXPECT_EQ(facingWeight({0, 1, 0}, {1, 0, 0}), 0.5f);
+    EXPECT_EQ(facingWeight({0, 1, 0}, {1, 0, 0}), 1.0f);
+    EXPECT_NEAR(facingWeight(glm::normalize(glm::vec3(1, 2, 0)), {1, 0, 0}),
+                1.0 - 2.0 / std::sqrt(5.0), 1e-6);
     EXPECT_EQ(facingWeight({1, 0, 0}, {1, 0, 0}), 0.0f);
     EXPECT_EQ(facingWeight({0, 0, 0}, {1, 0, 0}), 1.0f);
     EXPECT_THROW(
