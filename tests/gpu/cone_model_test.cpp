@@ -69,6 +69,8 @@ std::vector<SurfacePixel> render(const Case& c, ConeTraceMode mode) {
     o.shadow.resolution = 256;
     o.mip.anisotropic = c.anisotropic;
     o.cone.mode = mode;
+    // The shadow cones: the direct term then tests the cone model too (the rings).
+    o.cone.directShadows = DirectShadows::Cones;
     RenderPipeline p(planeScene(c.normal, c.elevationDeg), o);
     p.renderFrame();
     return surfacePixels(p);
