@@ -61,19 +61,31 @@ std::string describe(const Case& c) {
            std::to_string(c.normal.z) + "), sun " + std::to_string(c.elevationDeg) + " deg";
 }
 
-std::vector<SurfacePixel> render(const Case& c, ConeTraceMode mode) {
+// The four terms of one case from one pipeline: a mode change re-runs only the G-buffer and the
+// cone trace, so the volume is built and lit once.
+struct Terms {
+    std::vector<SurfacePixel> indirect, ao, direct, phong;
+};
+
+Terms render(const Case& c) {
     RenderOptions o;
     o.volume = c.volume;
     o.resolution = 64;
     o.width = o.height = 96;
     o.shadow.resolution = 256;
     o.mip.anisotropic = c.anisotropic;
-    o.cone.mode = mode;
     // The shadow cones: the direct term then tests the cone model too (the rings).
     o.cone.directShadows = DirectShadows::Cones;
     RenderPipeline p(planeScene(c.normal, c.elevationDeg), o);
-    p.renderFrame();
-    return surfacePixels(p);
+    Terms t;
+    for (auto [mode, out] :
+         {std::pair{ConeTraceMode::Indirect, &t.indirect}, std::pair{ConeTraceMode::Ao, &t.ao},
+          std::pair{ConeTraceMode::Direct, &t.direct}, std::pair{ConeTraceMode::Phong, &t.phong}}) {
+        p.options().cone.mode = mode;
+        p.renderFrame();
+        *out = surfacePixels(p);
+    }
+    return t;
 }
 
 }  // namespace
@@ -98,10 +110,11 @@ TEST(ConeModel, APlaneAloneNeitherLightsNorOccludesNorShadowsItself) {
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(describe(c));
-        const auto indirect = render(c, ConeTraceMode::Indirect);
-        const auto ao = render(c, ConeTraceMode::Ao);
-        const auto direct = render(c, ConeTraceMode::Direct);
-        const auto phong = render(c, ConeTraceMode::Phong);
+        const Terms terms = render(c);
+        const auto& indirect = terms.indirect;
+        const auto& ao = terms.ao;
+        const auto& direct = terms.direct;
+        const auto& phong = terms.phong;
         ASSERT_GT(indirect.size(), 1500u);
         ASSERT_EQ(direct.size(), phong.size());
         float maxIndirect = 0.0f, minAo = 1.0f, worstShadow = 0.0f;
