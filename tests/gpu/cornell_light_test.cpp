@@ -99,10 +99,13 @@ TEST(CornellLight, DirectLightMatchesTheDiffuseQuadEmitter) {
 }
 
 // The quad's voxels carry no emission: the indirect term of the box equals that of the same box
-// with the quad's emission removed: bit for bit through the dense volume, and within 1e-6
-// through the octree (there the two frames differ by about 1e-7 in a few pixels, a float
-// round-off whose cause is not isolated; the same scene rendered twice is bit-identical).
-// Counting the quad twice had doubled it. The camera still sees the quad emit.
+// with the quad's emission removed: bit for bit through the dense volume. Through the octree
+// the tiles and bricks are placed by atomic counters, so with several llvmpipe threads their
+// places in the pools change from run to run and trilinear weights round differently: on
+// llvmpipe with 2 to 16 threads the two frames differ by at most 1.8e-4 in a pixel (of a
+// brightest pixel of 1.03) and 1.3e-6 on average (of a mean of 0.031); with one thread they are
+// equal. Bounds 1e-3 of the brightest pixel and 1e-4 of the mean. Counting the quad twice had
+// doubled the term. The camera still sees the quad emit.
 TEST(CornellLight, IndirectTermHoldsNoLightEmission) {
     const Scene box = makeCornellBox();
     Scene dark = box;
@@ -120,13 +123,21 @@ TEST(CornellLight, IndirectTermHoldsNoLightEmission) {
         for (const glm::vec4& px : ia.pixels())
             mean += px.x;
         EXPECT_GT(mean / static_cast<double>(ia.pixels().size()), 0.005) << "no indirect light";
-        float largest = 0.0f;
-        for (std::size_t i = 0; i < ia.pixels().size(); ++i)
-            largest = std::max(largest, glm::length(ia.pixels()[i] - ib.pixels()[i]));
-        if (volume == VolumeKind::Dense)
+        float largest = 0.0f, brightest = 0.0f;
+        double meanDifference = 0.0;
+        for (std::size_t i = 0; i < ia.pixels().size(); ++i) {
+            const float d = glm::length(ia.pixels()[i] - ib.pixels()[i]);
+            largest = std::max(largest, d);
+            brightest = std::max(brightest, glm::length(ia.pixels()[i]));
+            meanDifference += d;
+        }
+        meanDifference /= static_cast<double>(ia.pixels().size());
+        if (volume == VolumeKind::Dense) {
             EXPECT_TRUE(ia.pixels() == ib.pixels()) << "largest difference " << largest;
-        else
-            EXPECT_LT(largest, 1e-6f);
+        } else {
+            EXPECT_LT(largest, 1e-3f * brightest);
+            EXPECT_LT(meanDifference, 1e-4 * mean / static_cast<double>(ia.pixels().size()));
+        }
     }
 
     RenderPipeline gi(box, options(ConeTraceMode::Gi, VolumeKind::Dense));
