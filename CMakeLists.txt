@@ -14,12 +14,16 @@ option(SVOGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SVOGI_BUILD_TESTS "Build the GoogleTest suites" ON)
 
 # Compiler flags for the project's own targets only (third-party headers are SYSTEM).
-add_library(svogi_warnings INTERFACE)
-target_compile_options(svogi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                                                -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+# svogi_warnings_only: the warnings; svogi_warnings: the warnings and, with SVOGI_SANITIZE, the
+# sanitizers (every target but svogi_validation, see validation/CMakeLists.txt).
+add_library(svogi_warnings_only INTERFACE)
+target_compile_options(svogi_warnings_only INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                     -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
 if(SVOGI_WARNINGS_AS_ERRORS)
-    target_compile_options(svogi_warnings INTERFACE -Werror)
+    target_compile_options(svogi_warnings_only INTERFACE -Werror)
 endif()
+add_library(svogi_warnings INTERFACE)
+target_link_libraries(svogi_warnings INTERFACE svogi_warnings_only)
 if(SVOGI_SANITIZE)
     target_compile_options(svogi_warnings INTERFACE -fsanitize=address,undefined
                                                     -fno-omit-frame-pointer -fno-sanitize-recover=all)
