@@ -7,6 +7,7 @@
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
 #include "tools/commands.hpp"
+#include "tools/render_arguments.hpp"
 #include "tools/scene_arguments.hpp"
 
 #include <spdlog/spdlog.h>
@@ -24,15 +25,10 @@ namespace {
 
 struct RenderCommand {
     SceneArguments scene;
-    std::string volume = "octree";
+    RenderArguments render;
     std::string size = "512x512";
     std::string out;
-    std::string mode = "gi";
-    std::string voxelize = "thin";
-    std::string shadows = "maps";
     std::string report;
-    double memoryBudgetMiB = 0.0;
-    RenderOptions options;
 
     void run();
 };
@@ -42,13 +38,8 @@ std::string formatBytes(std::size_t bytes) {
 }
 
 void RenderCommand::run() {
-    options.volume = parseVolumeKind(volume);
+    RenderOptions options = render.resolve();
     std::tie(options.width, options.height) = parseImageSize(size);
-    options.cone.mode = parseConeTraceMode(mode);
-    options.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
-    options.cone.directShadows = parseDirectShadows(shadows);
-    SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
-    options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     if (!out.empty()) {
         const std::string ext = std::filesystem::path(out).extension().string();
         SVOGI_CHECK(ext == ".exr" || ext == ".png", "--out {}: expected a .exr or .png file", out);
@@ -99,57 +90,10 @@ void addRenderCommand(CLI::App& app) {
         app.add_subcommand("render", "Render a frame headless with voxel cone tracing");
     c->scene.addTo(*command);
     c->scene.addLightingTo(*command);
-    command->add_option("--volume", c->volume, "Voxel structure: octree|dense")
-        ->capture_default_str();
-    command->add_option("--res", c->options.resolution, "Voxels per side (a power of two)")
-        ->capture_default_str();
+    CLI::Option* eye = c->scene.addViewTo(*command);
+    c->render.addTo(*command, eye);
     command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command->add_option("--out", c->out, "Image to write (.exr linear, .png sRGB)");
-    command->add_option("--mode", c->mode, "gi|direct|indirect|specular|ao|phong|voxels")
-        ->capture_default_str();
-    command->add_option("--voxelize", c->voxelize, "Voxelizer coverage: thin|conservative")
-        ->capture_default_str();
-    command->add_option("--cones", c->options.cone.diffuseCones, "Diffuse cones")
-        ->capture_default_str();
-    command
-        ->add_option("--aperture", c->options.cone.diffuseApertureDeg,
-                     "Diffuse cone aperture, degrees")
-        ->capture_default_str();
-    command
-        ->add_option("--cone-offset", c->options.cone.coneOffsetVoxels,
-                     "Diffuse, specular and AO cone start offset along the normal, voxels of "
-                     "the surface's layer")
-        ->capture_default_str();
-    command
-        ->add_option("--shadows", c->shadows,
-                     "Direct light's shadows: maps (the lights' shadow maps, soft for sphere "
-                     "lights) or cones (cone-traced through the voxels)")
-        ->capture_default_str();
-    command
-        ->add_option("--shadow-cone-offset", c->options.cone.shadowConeOffsetVoxels,
-                     "Shadow cone start offset along the normal, voxels of the surface's layer")
-        ->capture_default_str();
-    command
-        ->add_option(
-            "--step-factor", c->options.cone.stepFactor,
-            "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
-        ->capture_default_str();
-    command->add_option("--voxel-level", c->options.cone.voxelLevel, "Mip level for --mode voxels")
-        ->capture_default_str();
-    command->add_flag_callback(
-        "--isotropic", [c] { c->options.mip.anisotropic = false; },
-        "Isotropic mip levels only (no 6-direction anisotropic voxels)");
-    command->add_flag_callback(
-        "--no-empty-space-skipping", [c] { c->options.cone.emptySpaceSkipping = false; },
-        "Sample every cone step, also in empty octree regions (the same image, slower)");
-    CLI::Option* eye = c->scene.addViewTo(*command);
-    command->add_option("--camera", c->options.camera, "Camera index")
-        ->capture_default_str()
-        ->excludes(eye);
-    command->add_option("--shadow-res", c->options.shadow.resolution, "Shadow map texels per side")
-        ->capture_default_str();
-    command->add_option("--memory-budget", c->memoryBudgetMiB,
-                        "GPU memory for voxel structures, MiB (0: 4096)");
     command->add_option("--report", c->report, "Write a JSON report");
     command->callback([c] { c->run(); });
 }

@@ -13,6 +13,7 @@ void addInfoCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);  // tools/cmd_view.cpp, the viewer in tools/viewer/
 #ifdef SVOGI_HAVE_VALIDATION
 void addValidateCommand(CLI::App& app);  // tools/validation/cmd_validate.cpp
 void addExportCommand(CLI::App& app);    // tools/validation/cmd_export.cpp

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     svogi::tools::addSceneCommand(app);
     svogi::tools::addRenderCommand(app);
     svogi::tools::addBenchCommand(app);
+    svogi::tools::addViewCommand(app);
 #ifdef SVOGI_HAVE_VALIDATION
     svogi::tools::addValidateCommand(app);
     svogi::tools::addExportCommand(app);

@@ -98,18 +98,31 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"background", {background.x, background.y, background.z}}};
 }
 
+namespace {
+
+GlTexture makeOutput(int width, int height) {
+    return GlTexture(GlTextureDesc{.label = "cone_trace.output",
+                                   .target = GL_TEXTURE_2D,
+                                   .format = GL_RGBA32F,
+                                   .width = width,
+                                   .height = height,
+                                   .minFilter = GL_NEAREST,
+                                   .magFilter = GL_NEAREST});
+}
+
+}  // namespace
+
 ConeTraceStage::ConeTraceStage(int width, int height)
-    : m_output(GlTextureDesc{.label = "cone_trace.output",
-                             .target = GL_TEXTURE_2D,
-                             .format = GL_RGBA32F,
-                             .width = width,
-                             .height = height,
-                             .minFilter = GL_NEAREST,
-                             .magFilter = GL_NEAREST}),
+    : m_output(makeOutput(width, height)),
       m_denseProgram(ShaderProgram::fromFiles("cone_trace.dense", {"cone_trace.comp.glsl"},
                                               {{"SVOGI_VOLUME_DENSE", "1"}})),
       m_octreeProgram(ShaderProgram::fromFiles("cone_trace.octree", {"cone_trace.comp.glsl"},
                                                {{"SVOGI_VOLUME_OCTREE", "1"}})) {}
+
+void ConeTraceStage::resize(int width, int height) {
+    if (width != m_output.desc().width || height != m_output.desc().height)
+        m_output = makeOutput(width, height);
+}
 
 ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
     if (!m_counted)

@@ -117,6 +117,8 @@ class ConeTraceStage {
 
     /// The shaded image (RGBA32F).
     const GlTexture& output() const { return m_output; }
+    /// Reallocates the output image for a new size (the programs are kept).
+    void resize(int width, int height);
 
     /// Samples taken and skipped by the cones of the last run, when it counted them
     /// (ConeTraceOptions::countSamples; a read-back), else {0, 0}.

@@ -19,16 +19,27 @@ GlTexture makeTarget(const std::string& label, GLenum format, int w, int h) {
 }  // namespace
 
 GBufferStage::GBufferStage(int width, int height)
-    : m_width(width),
-      m_height(height),
-      m_position(makeTarget("gbuffer.position", GL_RGBA32F, width, height)),
-      m_normal(makeTarget("gbuffer.normal", GL_RGBA16F, width, height)),
-      m_baseColor(makeTarget("gbuffer.base_color", GL_RGBA16F, width, height)),
-      m_emission(makeTarget("gbuffer.emission", GL_RGBA16F, width, height)),
-      m_depth(makeTarget("gbuffer.depth", GL_DEPTH_COMPONENT32F, width, height)),
-      m_framebuffer(GlFramebufferDesc{"gbuffer.framebuffer"}),
+    : m_width(0),
+      m_height(0),
       m_program(ShaderProgram::fromFiles("gbuffer", {"gbuffer.vert.glsl", "gbuffer.frag.glsl"})) {
+    allocate(width, height);
+}
+
+void GBufferStage::resize(int width, int height) {
+    if (width != m_width || height != m_height)
+        allocate(width, height);
+}
+
+void GBufferStage::allocate(int width, int height) {
     SVOGI_CHECK(width > 0 && height > 0, "G-buffer size {}x{} is not positive", width, height);
+    m_width = width;
+    m_height = height;
+    m_position = makeTarget("gbuffer.position", GL_RGBA32F, width, height);
+    m_normal = makeTarget("gbuffer.normal", GL_RGBA16F, width, height);
+    m_baseColor = makeTarget("gbuffer.base_color", GL_RGBA16F, width, height);
+    m_emission = makeTarget("gbuffer.emission", GL_RGBA16F, width, height);
+    m_depth = makeTarget("gbuffer.depth", GL_DEPTH_COMPONENT32F, width, height);
+    m_framebuffer = GlFramebuffer(GlFramebufferDesc{"gbuffer.framebuffer"});
     m_framebuffer.attachColor(0, m_position);
     m_framebuffer.attachColor(1, m_normal);
     m_framebuffer.attachColor(2, m_baseColor);

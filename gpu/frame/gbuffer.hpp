@@ -25,6 +25,9 @@ class GBufferStage {
     GBufferStage(int width, int height);
 
     void run(const GpuScene& scene, const CameraMatrices& camera, GpuTimer* timer = nullptr);
+    /// Reallocates the targets for a new image size (the viewer traces fewer pixels while the
+    /// camera moves); the program is kept.
+    void resize(int width, int height);
 
     const GlTexture& position() const { return m_position; }
     const GlTexture& normal() const { return m_normal; }
@@ -35,6 +38,8 @@ class GBufferStage {
     std::size_t bytes() const;
 
   private:
+    void allocate(int width, int height);
+
     int m_width;
     int m_height;
     GlTexture m_position;

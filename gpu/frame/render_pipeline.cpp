@@ -132,8 +132,8 @@ RenderPipeline::OctreePath::OctreePath(const Scene& scene, const RenderOptions& 
 RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
     : m_scene(validated(scene)),
       m_options(validated(options)),
-      m_camera(
-          makeCameraMatrices(selectCamera(scene, options.camera), options.width, options.height)),
+      m_viewCamera(selectCamera(scene, options.camera)),
+      m_camera(makeCameraMatrices(m_viewCamera, options.width, options.height)),
       m_gpuScene(scene),
       m_shadowMaps(options.shadow),
       m_gbuffer(options.width, options.height),
@@ -142,6 +142,25 @@ RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
         m_dense = std::make_unique<DensePath>(m_scene, m_options);
     else
         m_octree = std::make_unique<OctreePath>(m_scene, m_options);
+}
+
+void RenderPipeline::markMaterialsChanged() {
+    m_gpuScene.updateMaterials(m_scene);
+    markGeometryChanged();
+}
+
+void RenderPipeline::setCamera(const Camera& camera) {
+    m_viewCamera = camera;
+    m_camera = makeCameraMatrices(m_viewCamera, m_options.width, m_options.height);
+}
+
+void RenderPipeline::setImageSize(int width, int height) {
+    SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
+    m_options.width = width;
+    m_options.height = height;
+    m_gbuffer.resize(width, height);
+    m_coneTrace.resize(width, height);
+    m_camera = makeCameraMatrices(m_viewCamera, width, height);
 }
 
 const DenseVolume& RenderPipeline::volume() const {
@@ -270,6 +289,20 @@ void RenderPipeline::renderFrame() {
     ++m_frames;
 }
 
+nlohmann::json RenderPipeline::memoryBytes() const {
+    nlohmann::json memory = {{"scene", m_gpuScene.bytes()}};
+    if (m_dense) {
+        memory["dense_volume"] = m_dense->volume.bytes();
+        memory["voxelize_accumulator"] = m_dense->voxelize.bytes();
+    } else {
+        memory["octree_volume"] = m_octree->volume.bytes();
+        memory["octree_inject"] = m_octree->inject.bytes();
+    }
+    memory["shadow_maps"] = m_shadowMaps.bytes();
+    memory["gbuffer"] = m_gbuffer.bytes();
+    return memory;
+}
+
 Image RenderPipeline::readImage() const {
     const GlTexture& out = m_coneTrace.output();
     const std::vector<float> texels = out.downloadValues<float>(GL_RGBA, GL_FLOAT);
@@ -285,19 +318,9 @@ nlohmann::json RenderPipeline::report() {
     for (const StageDecision& d : m_plan)
         plan.push_back({{"stage", d.stage}, {"ran", d.ran}, {"reason", d.reason}});
     const nlohmann::json sceneStats = describeScene(m_scene);
-    nlohmann::json memory = {{"scene", m_gpuScene.bytes()}};
-    nlohmann::json volume;
-    if (m_dense) {
-        memory["dense_volume"] = m_dense->volume.bytes();
-        memory["voxelize_accumulator"] = m_dense->voxelize.bytes();
-        volume = m_dense->volume.memoryReport();
-    } else {
-        memory["octree_volume"] = m_octree->volume.bytes();
-        memory["octree_inject"] = m_octree->inject.bytes();
-        volume = m_octree->volume.report();
-    }
-    memory["shadow_maps"] = m_shadowMaps.bytes();
-    memory["gbuffer"] = m_gbuffer.bytes();
+    const nlohmann::json memory = memoryBytes();
+    const nlohmann::json volume =
+        m_dense ? m_dense->volume.memoryReport() : m_octree->volume.report();
     const VoxelGridMap& grid = m_dense ? m_dense->volume.grid : m_octree->volume.grid();
     return {{"options", m_options.toJson()},
             {"scene",

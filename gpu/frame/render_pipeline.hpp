@@ -81,6 +81,17 @@ class RenderPipeline {
     void markLightsChanged() { m_lightsDirty = true; }
     /// Geometry or materials changed: the next frame re-voxelizes.
     void markGeometryChanged() { m_geometryDirty = m_lightsDirty = true; }
+    /// Materials of scene() were edited: re-uploads them, and the next frame re-voxelizes
+    /// (the voxels hold albedo and emission).
+    void markMaterialsChanged();
+    /// The camera of the next frames (the viewer's orbit and fly camera); only the G-buffer
+    /// and the trace depend on it.
+    void setCamera(const Camera& camera);
+    /// The camera of the frames: options().camera of the scene until setCamera.
+    const Camera& viewCamera() const { return m_viewCamera; }
+    /// Renders the next frames at width x height (the viewer traces fewer pixels while the
+    /// camera moves): reallocates the G-buffer and the trace image, nothing else.
+    void setImageSize(int width, int height);
     Scene& scene() { return m_scene; }
     RenderOptions& options() { return m_options; }
 
@@ -99,6 +110,8 @@ class RenderPipeline {
     /// Options, scene statistics, the stage plan, GPU and CPU ms per stage, GPU bytes per
     /// structure.
     nlohmann::json report();
+    /// GPU bytes per structure (report()'s "memory_bytes").
+    nlohmann::json memoryBytes() const;
 
   private:
     // The dense path's structures, allocated only for VolumeKind::Dense.
@@ -126,6 +139,7 @@ class RenderPipeline {
 
     Scene m_scene;
     RenderOptions m_options;
+    Camera m_viewCamera;
     CameraMatrices m_camera;
     GpuScene m_gpuScene;
     std::unique_ptr<DensePath> m_dense;  // exactly one of m_dense and m_octree is set

@@ -1,0 +1,69 @@
+#include "tools/render_arguments.hpp"
+
+#include "core/error.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace svogi::tools {
+
+void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
+    command.add_option("--volume", volume, "Voxel structure: octree|dense")->capture_default_str();
+    command.add_option("--res", options.resolution, "Voxels per side (a power of two)")
+        ->capture_default_str();
+    command.add_option("--mode", mode, "gi|direct|indirect|specular|ao|phong|voxels")
+        ->capture_default_str();
+    command.add_option("--voxelize", voxelize, "Voxelizer coverage: thin|conservative")
+        ->capture_default_str();
+    command.add_option("--cones", options.cone.diffuseCones, "Diffuse cones")
+        ->capture_default_str();
+    command
+        .add_option("--aperture", options.cone.diffuseApertureDeg, "Diffuse cone aperture, degrees")
+        ->capture_default_str();
+    command
+        .add_option("--cone-offset", options.cone.coneOffsetVoxels,
+                    "Diffuse, specular and AO cone start offset along the normal, voxels of "
+                    "the surface's layer")
+        ->capture_default_str();
+    command
+        .add_option("--shadows", shadows,
+                    "Direct light's shadows: maps (the lights' shadow maps, soft for sphere "
+                    "lights) or cones (cone-traced through the voxels)")
+        ->capture_default_str();
+    command
+        .add_option("--shadow-cone-offset", options.cone.shadowConeOffsetVoxels,
+                    "Shadow cone start offset along the normal, voxels of the surface's layer")
+        ->capture_default_str();
+    command
+        .add_option("--step-factor", options.cone.stepFactor,
+                    "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
+        ->capture_default_str();
+    command.add_option("--voxel-level", options.cone.voxelLevel, "Mip level for --mode voxels")
+        ->capture_default_str();
+    command.add_flag_callback(
+        "--isotropic", [this] { options.mip.anisotropic = false; },
+        "Isotropic mip levels only (no 6-direction anisotropic voxels)");
+    command.add_flag_callback(
+        "--no-empty-space-skipping", [this] { options.cone.emptySpaceSkipping = false; },
+        "Sample every cone step, also in empty octree regions (the same image, slower)");
+    CLI::Option* camera =
+        command.add_option("--camera", options.camera, "Camera index")->capture_default_str();
+    if (eye != nullptr)
+        camera->excludes(eye);
+    command.add_option("--shadow-res", options.shadow.resolution, "Shadow map texels per side")
+        ->capture_default_str();
+    command.add_option("--memory-budget", memoryBudgetMiB,
+                       "GPU memory for voxel structures, MiB (0: 4096)");
+}
+
+RenderOptions RenderArguments::resolve() const {
+    RenderOptions o = options;
+    o.volume = parseVolumeKind(volume);
+    o.cone.mode = parseConeTraceMode(mode);
+    o.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
+    o.cone.directShadows = parseDirectShadows(shadows);
+    SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
+    o.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
+    return o;
+}
+
+}  // namespace svogi::tools

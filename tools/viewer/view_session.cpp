@@ -1,0 +1,387 @@
+#include "tools/viewer/view_session.hpp"
+
+#include "core/error.hpp"
+#include "core/scene_lighting.hpp"
+#include "gpu/dense/voxelize.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+namespace svogi::viewer {
+
+namespace {
+
+float toFloat(const std::string& key, const std::string& value) {
+    float v = 0.0f;
+    const char* end = value.data() + value.size();
+    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
+    SVOGI_CHECK(ec == std::errc() && ptr == end && std::isfinite(v),
+                "set {} {}: expected a finite number", key, value);
+    return v;
+}
+
+int toInt(const std::string& key, const std::string& value) {
+    int v = 0;
+    const char* end = value.data() + value.size();
+    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
+    SVOGI_CHECK(ec == std::errc() && ptr == end, "set {} {}: expected an integer", key, value);
+    return v;
+}
+
+glm::vec3 toVec3(const std::string& key, const std::string& value) {
+    glm::vec3 v(0.0f);
+    std::size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::size_t comma = value.find(',', start);
+        SVOGI_CHECK((i < 2) == (comma != std::string::npos), "set {} {}: expected X,Y,Z", key,
+                    value);
+        v[i] = toFloat(key, value.substr(start, comma == std::string::npos ? std::string::npos
+                                                                           : comma - start));
+        start = comma + 1;
+    }
+    return v;
+}
+
+bool toSwitch(const std::string& key, const std::string& value) {
+    SVOGI_CHECK(value == "on" || value == "off", "set {} {}: expected on or off", key, value);
+    return value == "on";
+}
+
+// "light.2.radius" -> (2, "radius"), for a prefix "light".
+bool indexed(const std::string& key, const char* prefix, std::size_t count, std::size_t& index,
+             std::string& field) {
+    const std::string p = std::string(prefix) + ".";
+    if (key.rfind(p, 0) != 0)
+        return false;
+    const std::size_t dot = key.find('.', p.size());
+    SVOGI_CHECK(dot != std::string::npos, "set {}: expected {}.INDEX.FIELD", key, prefix);
+    const int i = toInt(key, key.substr(p.size(), dot - p.size()));
+    SVOGI_CHECK(i >= 0 && static_cast<std::size_t>(i) < count,
+                "set {}: the scene has {} {}s (indices 0 to {})", key, count, prefix,
+                static_cast<int>(count) - 1);
+    index = static_cast<std::size_t>(i);
+    field = key.substr(dot + 1);
+    return true;
+}
+
+// The direction a sun travels, from where it stands (azimuth, elevation in degrees).
+glm::vec3 sunDirection(float azimuthDeg, float elevationDeg) {
+    return makeSun(azimuthDeg, elevationDeg, 1.0f).direction;
+}
+
+}  // namespace
+
+ViewSession::ViewSession(const Scene& scene, const ViewSessionOptions& options)
+    : m_scene(scene), m_options(options), m_camera(selectCamera(scene, options.render.camera)) {
+    m_scene.validate();
+    m_options.render.validate();
+    SVOGI_CHECK(m_options.movingScale > 0.0f && m_options.movingScale <= 1.0f,
+                "--moving-scale {}: expected a fraction in (0, 1]", m_options.movingScale);
+}
+
+std::unique_ptr<RenderPipeline>& ViewSession::slot(VolumeKind kind) {
+    return kind == VolumeKind::Dense ? m_dense : m_octree;
+}
+
+bool ViewSession::hasPipeline(VolumeKind kind) const {
+    return (kind == VolumeKind::Dense ? m_dense : m_octree) != nullptr;
+}
+
+RenderPipeline& ViewSession::pipeline(VolumeKind kind) {
+    std::unique_ptr<RenderPipeline>& p = slot(kind);
+    SVOGI_CHECK(p != nullptr, "the viewer shows no {} pipeline", toString(kind));
+    return *p;
+}
+
+void ViewSession::setFullSize(int width, int height) {
+    SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
+    if (width == m_options.render.width && height == m_options.render.height)
+        return;
+    m_options.render.width = width;
+    m_options.render.height = height;
+    markChanged(Change::Camera);
+    m_why = "window resized";
+}
+
+std::pair<int, int> ViewSession::movingSize() const {
+    const int w = m_options.render.width, h = m_options.render.height;
+    const float s = std::min(1.0f, std::max({m_options.movingScale, 320.0f / static_cast<float>(w),
+                                             180.0f / static_cast<float>(h)}));
+    return {std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * s))),
+            std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * s)))};
+}
+
+void ViewSession::apply(const ViewCommand& c) {
+    try {
+        switch (c.kind) {
+            case ViewCommandKind::Orbit:
+                m_camera.orbit(c.values[0], c.values[1]);
+                break;
+            case ViewCommandKind::Look:
+                m_camera.look(c.values[0], c.values[1]);
+                break;
+            case ViewCommandKind::Move:
+                m_camera.move(c.values[0], c.values[1], c.values[2]);
+                break;
+            case ViewCommandKind::Dolly:
+                m_camera.dolly(c.values[0]);
+                break;
+            case ViewCommandKind::Camera:
+                SVOGI_CHECK(static_cast<std::size_t>(c.count) < m_scene.cameras.size() ||
+                                (c.count == 0 && m_scene.cameras.empty()),
+                            "camera {}: the scene has {} cameras", c.count, m_scene.cameras.size());
+                m_camera.setStart(selectCamera(m_scene, c.count));
+                break;
+            case ViewCommandKind::Reset:
+                m_camera.reset();
+                break;
+            case ViewCommandKind::Set:
+                set(c.key, c.value);
+                return;
+            default:
+                throw Error(
+                    fmt::format("{} is not a camera move or a setting", formatViewCommand(c)));
+        }
+    } catch (const Error& e) {
+        if (c.source.empty())
+            throw;
+        throw Error(fmt::format("{}: {}", c.source, e.what()));
+    }
+    markChanged(Change::Camera);
+    m_why = "camera moved";
+}
+
+void ViewSession::set(const std::string& key, const std::string& value) {
+    // Applied to copies first: a bad value leaves the session as it was.
+    const Scene sceneBefore = m_scene;
+    const ViewSessionOptions optionsBefore = m_options;
+    Change change = Change::None;
+    try {
+        change = applySetting(key, value);
+        m_options.render.validate();
+        m_scene.validate();
+    } catch (...) {
+        m_scene = sceneBefore;
+        m_options = optionsBefore;
+        throw;
+    }
+    markChanged(change);
+    m_why = fmt::format("set {} {}", key, value);
+}
+
+ViewSession::Change ViewSession::applySetting(const std::string& key, const std::string& value) {
+    RenderOptions& o = m_options.render;
+    ConeTraceOptions& cone = o.cone;
+    std::size_t i = 0;
+    std::string field;
+    if (key == "volume") {
+        o.volume = parseVolumeKind(value);
+        return Change::Shown;
+    }
+    if (key == "split") {
+        m_options.split = toSwitch(key, value);
+        return Change::Shown;
+    }
+    if (key == "moving-scale") {
+        const float s = toFloat(key, value);
+        SVOGI_CHECK(s > 0.0f && s <= 1.0f, "set moving-scale {}: expected a fraction in (0, 1]",
+                    value);
+        m_options.movingScale = s;
+        return Change::Camera;
+    }
+    if (key == "mode") {
+        cone.mode = parseConeTraceMode(value);
+        return Change::Trace;
+    }
+    if (key == "voxel-level") {
+        cone.voxelLevel = toInt(key, value);
+        SVOGI_CHECK(cone.voxelLevel >= 0, "set voxel-level {}: the level is negative", value);
+        return Change::Trace;
+    }
+    if (key == "cones") {
+        cone.diffuseCones = toInt(key, value);
+        return Change::Trace;
+    }
+    if (key == "aperture") {
+        cone.diffuseApertureDeg = toFloat(key, value);
+        return Change::Trace;
+    }
+    if (key == "step-factor") {
+        cone.stepFactor = toFloat(key, value);
+        return Change::Trace;
+    }
+    if (key == "cone-offset") {
+        cone.coneOffsetVoxels = toFloat(key, value);
+        return Change::Trace;
+    }
+    if (key == "shadow-cone-offset") {
+        cone.shadowConeOffsetVoxels = toFloat(key, value);
+        return Change::Trace;
+    }
+    if (key == "shadows") {
+        cone.directShadows = parseDirectShadows(value);
+        return Change::Trace;
+    }
+    if (key == "res") {
+        o.resolution = toInt(key, value);
+        return Change::Rebuild;
+    }
+    if (key == "voxelize") {
+        o.voxelize = parseVoxelizeMode(value, "set voxelize");
+        return Change::Rebuild;
+    }
+    if (key == "filtering") {
+        SVOGI_CHECK(value == "anisotropic" || value == "isotropic",
+                    "set filtering {}: expected anisotropic or isotropic", value);
+        o.mip.anisotropic = value == "anisotropic";
+        return Change::Rebuild;
+    }
+    if (indexed(key, "light", m_scene.lights.size(), i, field)) {
+        Light& l = m_scene.lights[i];
+        if (field == "radius") {
+            l.radius = toFloat(key, value);
+            SVOGI_CHECK(l.radius >= 0.0f, "set {} {}: the radius is negative", key, value);
+        } else if (field == "intensity") {
+            l.intensity = toFloat(key, value);
+            SVOGI_CHECK(l.intensity >= 0.0f, "set {} {}: the intensity is negative", key, value);
+        } else if (field == "color") {
+            l.color = toVec3(key, value);
+        } else if (field == "position") {
+            l.position = toVec3(key, value);
+        } else if (field == "sun") {
+            // AZIMUTH,ELEVATION in degrees (the --sun of svogi render); directional lights only.
+            SVOGI_CHECK(l.type == LightType::Directional, "set {}: light {} is not a sun", key, i);
+            const std::size_t comma = value.find(',');
+            SVOGI_CHECK(comma != std::string::npos, "set {} {}: expected AZIMUTH,ELEVATION", key,
+                        value);
+            l.direction = sunDirection(toFloat(key, value.substr(0, comma)),
+                                       toFloat(key, value.substr(comma + 1)));
+        } else {
+            throw Error(
+                fmt::format("set {}: unknown light field '{}' (expected radius, "
+                            "intensity, color, position or sun)",
+                            key, field));
+        }
+        return Change::Lights;
+    }
+    if (indexed(key, "material", m_scene.materials.size(), i, field)) {
+        Material& m = m_scene.materials[i];
+        const bool emittedBefore = hasVoxelEmission(m_scene);
+        if (field == "base") {
+            const glm::vec3 c = toVec3(key, value);
+            m.baseColorFactor = glm::vec4(c, m.baseColorFactor.a);
+        } else if (field == "emission") {
+            m.emissiveFactor = toVec3(key, value);
+            m.emissiveStrength = 1.0f;
+        } else if (field == "roughness") {
+            m.roughness = std::clamp(toFloat(key, value), 0.0f, 1.0f);
+        } else if (field == "metallic") {
+            m.metallic = std::clamp(toFloat(key, value), 0.0f, 1.0f);
+        } else {
+            throw Error(
+                fmt::format("set {}: unknown material field '{}' (expected base, "
+                            "emission, roughness or metallic)",
+                            key, field));
+        }
+        // The volumes allocate their emission storage only for a scene with emission.
+        return hasVoxelEmission(m_scene) != emittedBefore ? Change::Rebuild : Change::Materials;
+    }
+    throw Error(fmt::format("set {}: unknown setting (docs/viewer.md lists them)", key));
+}
+
+void ViewSession::markChanged(Change change) {
+    switch (change) {
+        case Change::None:
+            return;
+        case Change::Camera:
+            m_cameraMoved = true;
+            return;
+        case Change::Trace:
+            for (auto* p : {&m_dense, &m_octree})
+                if (*p)
+                    (*p)->options().cone = m_options.render.cone;
+            break;
+        case Change::Lights:
+            for (auto* p : {&m_dense, &m_octree})
+                if (*p) {
+                    (*p)->scene().lights = m_scene.lights;
+                    (*p)->markLightsChanged();
+                }
+            break;
+        case Change::Materials:
+            for (auto* p : {&m_dense, &m_octree})
+                if (*p) {
+                    (*p)->scene().materials = m_scene.materials;
+                    (*p)->markMaterialsChanged();
+                }
+            break;
+        case Change::Rebuild:
+            m_dense.reset();
+            m_octree.reset();
+            break;
+        case Change::Shown:
+            break;
+    }
+    m_dirty = true;
+}
+
+void ViewSession::ensurePipelines() {
+    for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree}) {
+        const bool shown = m_options.split || m_options.render.volume == kind;
+        std::unique_ptr<RenderPipeline>& p = slot(kind);
+        if (shown && !p) {
+            RenderOptions o = m_options.render;
+            o.volume = kind;
+            p = std::make_unique<RenderPipeline>(m_scene, o);
+            p->timer().setFinishBrackets(m_options.profile);
+        }
+    }
+}
+
+const ViewFrame& ViewSession::renderFrame() {
+    const bool moving = m_cameraMoved;
+    if (!moving && !m_dirty && !m_last.reduced) {
+        m_last.rendered = false;
+        return m_last;
+    }
+    ensurePipelines();
+    const auto [w, h] = moving ? movingSize() : fullSize();
+    for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree}) {
+        if (!(m_options.split || m_options.render.volume == kind))
+            continue;
+        RenderPipeline& p = *slot(kind);
+        p.setImageSize(w, h);
+        p.setCamera(m_camera.camera());
+        p.renderFrame();
+    }
+    m_last.rendered = true;
+    m_last.moving = moving;
+    m_last.reduced = w != m_options.render.width || h != m_options.render.height;
+    m_last.width = w;
+    m_last.height = h;
+    m_last.why = moving || m_dirty ? m_why : "refining after the camera stopped";
+    m_cameraMoved = false;
+    m_dirty = false;
+    return m_last;
+}
+
+Image ViewSession::readImage() {
+    if (m_last.reduced || m_dirty || m_cameraMoved || m_last.width == 0)
+        while (renderFrame().reduced) {
+        }
+    if (!m_options.split)
+        return pipeline(m_options.render.volume).readImage();
+    const Image dense = pipeline(VolumeKind::Dense).readImage();
+    Image image = pipeline(VolumeKind::Octree).readImage();
+    // The left half (x < width / 2) from the dense volume, as the window shows it.
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width() / 2; ++x)
+            image.at(x, y) = dense.at(x, y);
+    return image;
+}
+
+}  // namespace svogi::viewer

@@ -1,0 +1,258 @@
+#include "tools/viewer/viewer_panel.hpp"
+
+#include "gpu/dense/voxelize.hpp"
+
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace svogi::viewer {
+
+namespace {
+
+std::string num(float v) {
+    return fmt::format("{:.9g}", v);
+}
+std::string vec3(const glm::vec3& v) {
+    return fmt::format("{:.9g},{:.9g},{:.9g}", v.x, v.y, v.z);
+}
+
+ViewCommand setCommand(std::string key, std::string value) {
+    ViewCommand c;
+    c.kind = ViewCommandKind::Set;
+    c.key = std::move(key);
+    c.value = std::move(value);
+    return c;
+}
+
+// A combo over fixed words; true (and `current` changed) when one was picked.
+bool wordCombo(const char* label, std::string& current, const std::vector<const char*>& words) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, current.c_str())) {
+        for (const char* w : words) {
+            const bool selected = current == w;
+            if (ImGui::Selectable(w, selected) && !selected) {
+                current = w;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+std::string mib(std::size_t bytes) {
+    return fmt::format("{:.2f} MiB", static_cast<double>(bytes) / 1048576.0);
+}
+
+}  // namespace
+
+std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFrameStats& stats,
+                                           bool& screenshot) {
+    std::vector<ViewCommand> out;
+    auto set = [&](std::string key, std::string value) {
+        out.push_back(setCommand(std::move(key), std::move(value)));
+    };
+    const ViewSessionOptions& o = session.options();
+    const ConeTraceOptions& cone = o.render.cone;
+    const ViewFrame& frame = session.lastFrame();
+
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 600), ImGuiCond_FirstUseEver);
+    ImGui::Begin("svogi");
+    ImGui::Text("%.1f fps, %.1f ms", static_cast<double>(stats.fps),
+                stats.frameMs.empty() ? 0.0 : static_cast<double>(stats.frameMs.back()));
+    ImGui::Text("trace %dx%d%s", frame.width, frame.height,
+                frame.reduced ? " (moving: reduced)" : "");
+    ImGui::TextWrapped("last frame: %s", frame.why.c_str());
+    if (!stats.frameMs.empty()) {
+        const std::vector<float> ms(stats.frameMs.begin(), stats.frameMs.end());
+        const float top = *std::max_element(ms.begin(), ms.end());
+        ImGui::PlotLines("frame ms", ms.data(), static_cast<int>(ms.size()), 0, nullptr, 0.0f,
+                         std::max(top, 16.0f), ImVec2(0, 50));
+    }
+    screenshot = ImGui::Button("Screenshot (F2)");
+
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+        std::string mode = toString(cone.mode);
+        if (wordCombo("mode", mode,
+                      {"gi", "direct", "indirect", "specular", "ao", "phong", "voxels"}))
+            set("mode", mode);
+        if (cone.mode == ConeTraceMode::Voxels) {
+            int level = cone.voxelLevel;
+            if (ImGui::SliderInt("voxel level", &level, 0, 8))
+                set("voxel-level", std::to_string(level));
+        }
+        int volume = o.render.volume == VolumeKind::Dense ? 0 : 1;
+        bool changed = ImGui::RadioButton("dense", &volume, 0);
+        ImGui::SameLine();
+        changed = ImGui::RadioButton("octree", &volume, 1) || changed;
+        if (changed)
+            set("volume", volume == 0 ? "dense" : "octree");
+        bool split = o.split;
+        if (ImGui::Checkbox("split: dense | octree", &split))
+            set("split", split ? "on" : "off");
+        float scale = o.movingScale;
+        if (ImGui::SliderFloat("moving scale", &scale, 0.1f, 1.0f, "%.2f"))
+            set("moving-scale", num(scale));
+    }
+    if (ImGui::CollapsingHeader("Cones")) {
+        int cones = cone.diffuseCones;
+        if (ImGui::SliderInt("diffuse cones", &cones, 1, 16))
+            set("cones", std::to_string(cones));
+        float aperture = cone.diffuseApertureDeg;
+        if (ImGui::SliderFloat("aperture (deg)", &aperture, 10.0f, 90.0f, "%.1f"))
+            set("aperture", num(aperture));
+        float step = cone.stepFactor;
+        if (ImGui::SliderFloat("step factor", &step, 0.1f, 2.0f, "%.2f"))
+            set("step-factor", num(step));
+        float offset = cone.coneOffsetVoxels;
+        if (ImGui::SliderFloat("cone offset (voxels)", &offset, 0.0f, 4.0f, "%.2f"))
+            set("cone-offset", num(offset));
+        float shadowOffset = cone.shadowConeOffsetVoxels;
+        if (ImGui::SliderFloat("shadow cone offset", &shadowOffset, 0.0f, 4.0f, "%.2f"))
+            set("shadow-cone-offset", num(shadowOffset));
+        std::string shadows = cone.directShadows == DirectShadows::ShadowMaps ? "maps" : "cones";
+        if (wordCombo("shadows", shadows, {"maps", "cones"}))
+            set("shadows", shadows);
+    }
+    if (ImGui::CollapsingHeader("Voxels")) {
+        std::string res = std::to_string(o.render.resolution);
+        if (wordCombo("resolution", res, {"16", "32", "64", "128", "256", "512"}))
+            set("res", res);
+        std::string vox = voxelizeModeName(o.render.voxelize);
+        if (wordCombo("voxelizer", vox, {"thin", "conservative"}))
+            set("voxelize", vox);
+        std::string filtering = o.render.mip.anisotropic ? "anisotropic" : "isotropic";
+        if (wordCombo("filtering", filtering, {"anisotropic", "isotropic"}))
+            set("filtering", filtering);
+    }
+    if (ImGui::CollapsingHeader("Lights")) {
+        for (std::size_t i = 0; i < session.scene().lights.size(); ++i) {
+            const Light& l = session.scene().lights[i];
+            const std::string prefix = fmt::format("light.{}.", i);
+            ImGui::PushID(static_cast<int>(i));
+            ImGui::Text("%zu: %s (%s)", i, l.name.c_str(), toString(l.type));
+            float intensity = l.intensity;
+            if (ImGui::DragFloat("intensity", &intensity, std::max(0.01f, intensity * 0.01f), 0.0f,
+                                 1e6f))
+                set(prefix + "intensity", num(intensity));
+            glm::vec3 color = l.color;
+            if (ImGui::ColorEdit3("colour", &color.x))
+                set(prefix + "color", vec3(color));
+            if (l.type == LightType::Directional) {
+                // The sun's angles, kept here (a direction straight down has no azimuth).
+                auto [it, fresh] = m_sunAngles.try_emplace(i);
+                if (fresh) {
+                    const glm::vec3 from = -l.direction;
+                    it->second = {glm::degrees(std::atan2(from.x, from.z)),
+                                  glm::degrees(std::asin(std::clamp(from.y, -1.0f, 1.0f)))};
+                }
+                if (ImGui::SliderFloat2("azimuth, elevation", &it->second.x, -180.0f, 180.0f,
+                                        "%.1f")) {
+                    it->second.y = std::clamp(it->second.y, -90.0f, 90.0f);
+                    set(prefix + "sun", fmt::format("{:.9g},{:.9g}", it->second.x, it->second.y));
+                }
+            } else {
+                float radius = l.radius;
+                if (ImGui::SliderFloat("radius (m)", &radius, 0.0f, 1.0f, "%.3f"))
+                    set(prefix + "radius", num(radius));
+                glm::vec3 p = l.position;
+                if (ImGui::DragFloat3("position", &p.x, 0.01f))
+                    set(prefix + "position", vec3(p));
+            }
+            ImGui::PopID();
+        }
+    }
+    if (ImGui::CollapsingHeader("Materials")) {
+        for (std::size_t i = 0; i < session.scene().materials.size(); ++i) {
+            const Material& m = session.scene().materials[i];
+            const std::string prefix = fmt::format("material.{}.", i);
+            ImGui::PushID(1000 + static_cast<int>(i));
+            if (ImGui::TreeNode(fmt::format("{}: {}", i, m.name).c_str())) {
+                glm::vec3 base = glm::vec3(m.baseColorFactor);
+                if (ImGui::ColorEdit3("base colour", &base.x))
+                    set(prefix + "base", vec3(base));
+                glm::vec3 emission = m.emission();
+                if (ImGui::ColorEdit3("emission", &emission.x,
+                                      ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_Float))
+                    set(prefix + "emission", vec3(emission));
+                float roughness = m.roughness;
+                if (ImGui::SliderFloat("roughness", &roughness, 0.0f, 1.0f, "%.2f"))
+                    set(prefix + "roughness", num(roughness));
+                float metallic = m.metallic;
+                if (ImGui::SliderFloat("metallic", &metallic, 0.0f, 1.0f, "%.2f"))
+                    set(prefix + "metallic", num(metallic));
+                ImGui::TreePop();
+            }
+            ImGui::PopID();
+        }
+    }
+    if (ImGui::CollapsingHeader("Stages and memory", ImGuiTreeNodeFlags_DefaultOpen))
+        drawStages(session);
+    ImGui::End();
+    return out;
+}
+
+void ViewerPanel::drawStages(ViewSession& session) {
+    for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree}) {
+        if (!session.hasPipeline(kind) || !(session.split() || session.volume() == kind))
+            continue;
+        RenderPipeline& p = session.pipeline(kind);
+        ImGui::Text("%s", toString(kind));
+        // The latest sample of each stage, from the change of the timer's running totals.
+        std::map<std::string, const StageTiming*> byStage;
+        const std::vector<StageTiming> timings = p.timer().results();
+        for (const StageTiming& t : timings) {
+            LastTiming& last = m_last[fmt::format("{}/{}", toString(kind), t.stage)];
+            if (t.samples > last.gpuSamples)
+                last.gpuMs = (t.gpuMsTotal - last.gpuTotal) /
+                             static_cast<double>(t.samples - last.gpuSamples);
+            if (t.cpuSamples > last.cpuSamples)
+                last.cpuMs = (t.cpuMsTotal - last.cpuTotal) /
+                             static_cast<double>(t.cpuSamples - last.cpuSamples);
+            last.gpuTotal = t.gpuMsTotal;
+            last.cpuTotal = t.cpuMsTotal;
+            last.gpuSamples = t.samples;
+            last.cpuSamples = t.cpuSamples;
+        }
+        if (ImGui::BeginTable(toString(kind), 4,
+                              ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
+            ImGui::TableSetupColumn("stage");
+            ImGui::TableSetupColumn("last frame");
+            ImGui::TableSetupColumn("GPU ms");
+            ImGui::TableSetupColumn("CPU ms");
+            ImGui::TableHeadersRow();
+            for (const StageDecision& d : p.stagePlan()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(d.stage.c_str());
+                ImGui::TableNextColumn();
+                if (d.ran)
+                    ImGui::TextUnformatted("ran");
+                else
+                    ImGui::TextDisabled("skipped: %s", d.reason.c_str());
+                const auto it = m_last.find(fmt::format("{}/{}", toString(kind), d.stage));
+                ImGui::TableNextColumn();
+                if (it != m_last.end())
+                    ImGui::Text("%.2f", it->second.gpuMs);
+                ImGui::TableNextColumn();
+                if (it != m_last.end())
+                    ImGui::Text("%.2f", it->second.cpuMs);
+            }
+            ImGui::EndTable();
+        }
+        std::size_t total = 0;
+        const nlohmann::json memory = p.memoryBytes();
+        for (const auto& [name, bytes] : memory.items()) {
+            ImGui::BulletText("%s: %s", name.c_str(), mib(bytes.get<std::size_t>()).c_str());
+            total += bytes.get<std::size_t>();
+        }
+        ImGui::Text("GPU memory: %s", mib(total).c_str());
+    }
+}
+
+}  // namespace svogi::viewer

@@ -1,0 +1,43 @@
+#pragma once
+// The viewer's ImGui panel: every edit becomes a `set KEY VALUE` command (core/view_script.hpp),
+// applied by the caller through ViewSession, so that the panel and a replayed script change
+// the session the same way and --record can write the panel's edits. It also shows what the
+// last frame did: the stages that ran and why the others did not, per-stage times, the frame
+// time graph and the memory of each structure.
+
+#include "core/view_script.hpp"
+#include "tools/viewer/view_session.hpp"
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace svogi::viewer {
+
+struct PanelFrameStats {
+    std::deque<float> frameMs;  ///< the latest frame times, oldest first
+    float fps = 0.0f;           ///< over the latest frames
+};
+
+class ViewerPanel {
+  public:
+    /// Draws the panel (between ImGui::NewFrame and ImGui::Render) and returns the commands of
+    /// the edits made in it this frame; `screenshot` is set when its button was pressed.
+    std::vector<ViewCommand> draw(ViewSession& session, const PanelFrameStats& stats,
+                                  bool& screenshot);
+
+  private:
+    void drawStages(ViewSession& session);
+    // Per pipeline and stage: the GPU and CPU totals and samples at the last change, for the
+    // time of the latest sample (the timer keeps running means).
+    struct LastTiming {
+        double gpuTotal = 0.0, cpuTotal = 0.0;
+        std::uint64_t gpuSamples = 0, cpuSamples = 0;
+        double gpuMs = 0.0, cpuMs = 0.0;
+    };
+    std::map<std::string, LastTiming> m_last;
+    std::map<std::size_t, glm::vec2> m_sunAngles;  // light index -> azimuth, elevation (deg)
+};
+
+}  // namespace svogi::viewer
