@@ -14,6 +14,7 @@ SVOGI_PACKAGES=(
     libcli11-dev libspdlog-dev libfmt-dev libgtest-dev libgmock-dev
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libcgal-dev libcgal-demo
     libegl-mesa0 libgl1-mesa-dri libglx-mesa0 clang-format
+    libimgui-dev xvfb
 )
 
 svogi_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
