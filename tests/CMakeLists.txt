@@ -17,8 +17,8 @@ gtest_discover_tests(svogi_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 6
 
 file(GLOB SVOGI_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 add_executable(svogi_gpu_tests ${SVOGI_GPU_TESTS})
-target_link_libraries(svogi_gpu_tests PRIVATE svogi_gpu svogi_test_support svogi_warnings
-                                              GTest::gtest)
+target_link_libraries(svogi_gpu_tests PRIVATE svogi_gpu svogi_viewer svogi_test_support
+                                              svogi_warnings GTest::gtest)
 gtest_discover_tests(svogi_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: the svogi program itself, including bad input (exit code and message).
