@@ -61,7 +61,7 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
     const ViewFrame& frame = session.lastFrame();
 
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 600), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(520, 700), ImGuiCond_FirstUseEver);
     ImGui::Begin("svogi");
     ImGui::Text("%.1f fps, %.1f ms", static_cast<double>(stats.fps),
                 stats.frameMs.empty() ? 0.0 : static_cast<double>(stats.frameMs.back()));
@@ -220,9 +220,9 @@ void ViewerPanel::drawStages(ViewSession& session) {
             last.cpuSamples = t.cpuSamples;
         }
         if (ImGui::BeginTable(toString(kind), 4,
-                              ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
+                              ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
             ImGui::TableSetupColumn("stage");
-            ImGui::TableSetupColumn("last frame");
+            ImGui::TableSetupColumn("last frame", ImGuiTableColumnFlags_WidthStretch);
             ImGui::TableSetupColumn("GPU ms");
             ImGui::TableSetupColumn("CPU ms");
             ImGui::TableHeadersRow();
