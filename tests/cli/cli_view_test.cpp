@@ -126,9 +126,9 @@ class ScopedDisplay {
 
 // The light's radius changes and the volume switches in one replayed session; each screenshot
 // equals svogi render with the same settings: through the dense volume within an RMSE of 1e-5
-// of the image's mean (measured 4e-7: the orbit there and back moves the camera by a float
+// of the image's mean (measured 2.5e-7: the orbit there and back moves the camera by a float
 // round-off), through the octree within 1% (its tiles and bricks are placed by atomic
-// counters, so trilinear weights round differently between runs; measured 0).
+// counters, so trilinear weights round differently between runs; measured 0 and 2.4e-7).
 TEST(CliViewer, ReplayedScriptMatchesSvogiRender) {
     XvfbServer xvfb;
     ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start (scripts/setup.sh installs xvfb)";
