@@ -210,6 +210,42 @@ TEST(CliViewer, ReplayedScriptMatchesSvogiRender) {
     EXPECT_TRUE(fs::exists(dir / "stats.json"));
 }
 
+// --record writes what a session did; --script replays it: the same moves and edits on the same
+// frames give the same image, bit for bit (the dense volume: its build is deterministic).
+// Also --screenshot FILE --frames N: N frames, the image, and the viewer quits.
+TEST(CliViewer, RecordedSessionReplaysExactly) {
+    XvfbServer xvfb;
+    ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start (scripts/setup.sh installs xvfb)";
+    ScopedDisplay display(xvfb.display());
+    const fs::path dir = tempDir() / "record";
+    fs::create_directories(dir);
+    std::ofstream(dir / "session.txt") << "repeat 3 orbit 2 1\n"
+                                          "set light.0.radius 0.05\n"
+                                          "move 0.01 0 0.02\n"
+                                          "frames 1\n";
+    const std::vector<std::string> common = {"view",       "cornell",  "--volume", "dense",
+                                             "--res",      "16",       "--size",   "64x64",
+                                             "--no-panel", "--frames", "6"};
+    std::vector<std::string> first = common;
+    first.insert(first.end(),
+                 {"--script", (dir / "session.txt").string(), "--record",
+                  (dir / "recorded.txt").string(), "--screenshot", (dir / "first.exr").string()});
+    const RunResult a = runSvogi(first);
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    const std::string recorded = readFile(dir / "recorded.txt");
+    EXPECT_NE(recorded.find("orbit 2 1"), std::string::npos) << recorded;
+    EXPECT_NE(recorded.find("set light.0.radius 0.05"), std::string::npos) << recorded;
+    std::vector<std::string> second = common;
+    second.insert(second.end(), {"--script", (dir / "recorded.txt").string(), "--screenshot",
+                                 (dir / "second.exr").string()});
+    const RunResult b = runSvogi(second);
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    const Image x = readImage(dir / "first.exr"), y = readImage(dir / "second.exr");
+    EXPECT_EQ(x.width(), 64);
+    EXPECT_GT(meanRgb(x).x, 0.01);
+    EXPECT_TRUE(x.pixels() == y.pixels()) << "RMSE " << rmse(x, y);
+}
+
 // No display: one line that says so and points at svogi render, exit code 1.
 TEST(CliViewer, WithoutADisplayPointsAtSvogiRender) {
     ScopedDisplay display("");

@@ -52,8 +52,9 @@ class Recorder {
     void close() {
         if (!m_file.is_open())
             return;
+        // No `quit`: a replay ends where the recording did and the viewer goes on (or quits
+        // after --frames).
         flushFrames();
-        m_file << "quit\n";
         m_file.close();
         std::printf("wrote %s\n", m_path.c_str());
     }
