@@ -78,3 +78,8 @@ if(SVOGI_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+# The loaders' fuzz harnesses (tests/fuzz, scripts/fuzz.sh): only with the `fuzz` preset.
+option(SVOGI_FUZZ "Build the libFuzzer harnesses of the scene loaders (needs clang)" OFF)
+if(SVOGI_FUZZ)
+    add_subdirectory(tests/fuzz)
+endif()

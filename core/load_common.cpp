@@ -8,14 +8,25 @@
 
 namespace svogi {
 
-std::string readInputFile(const std::filesystem::path& path) {
-    const FileLoc loc{path.string()};
+std::optional<std::string> whyNotAnInputFile(const std::filesystem::path& path) {
     std::error_code ec;
     const std::filesystem::file_status status = std::filesystem::status(path, ec);
-    if (!std::filesystem::exists(status))
-        throw Error(loc, "file not found");
+    if (status.type() == std::filesystem::file_type::not_found)
+        return "file not found";
+    if (ec)
+        return fmt::format("cannot be examined: {}", ec.message());
     if (std::filesystem::is_directory(status))
-        throw Error(loc, "is a directory, not a file");
+        return "is a directory, not a file";
+    // A device (/dev/zero, a terminal) never ends or blocks; pipes are read to their end.
+    if (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status))
+        return "is a device, not a file";
+    return std::nullopt;
+}
+
+std::string readInputFile(const std::filesystem::path& path) {
+    const FileLoc loc{path.string()};
+    if (const auto why = whyNotAnInputFile(path))
+        throw Error(loc, *why);
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw Error(loc, "cannot open file for reading");

@@ -5,9 +5,16 @@
 #include "core/scene.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace svogi {
+
+/// Why `path` cannot be read as an input file ("file not found", "is a directory, not a
+/// file", "is a device, not a file", or why it could not be examined, e.g. a name too long),
+/// or nothing for a regular file or a pipe. Never throws: a path an input names (mtllib,
+/// map_Kd) can be anything.
+std::optional<std::string> whyNotAnInputFile(const std::filesystem::path& path);
 
 /// The file's bytes. Throws Error(FileLoc{path}, "file not found") when it does not exist,
 /// and an Error naming the file when it cannot be read.

@@ -98,8 +98,9 @@ int loadMapTexture(const TextReader& reader, const std::filesystem::path& mtlPat
     const auto it = out.textureByPath.find(texturePath.string());
     if (it != out.textureByPath.end())
         return it->second;
-    if (!std::filesystem::exists(texturePath))
-        reader.fail(fmt::format("texture file '{}' not found", texturePath.string()));
+    // A name the fuzz harness found can be anything: a directory, a device, too long a path.
+    if (const auto why = whyNotAnInputFile(texturePath))
+        reader.fail(fmt::format("texture file '{}': {}", texturePath.string(), *why));
     Texture texture = loadTextureFile(texturePath);
     texture.name = file;
     const int index = static_cast<int>(out.scene.textures.size());

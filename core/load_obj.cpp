@@ -249,15 +249,20 @@ void ObjLoader::loadLibraries(std::string_view rest) {
         m_reader.fail("'mtllib' needs a file name");
     // One name with blanks in it, or several names.
     std::vector<std::string_view> names{rest};
-    if (!std::filesystem::exists(m_path.parent_path() / std::string(rest)))
+    if (whyNotAnInputFile(m_path.parent_path() / std::string(rest)))
         splitTokens(rest, names);
     for (const std::string_view name : names) {
         const std::filesystem::path mtl = m_path.parent_path() / std::string(name);
-        if (!std::filesystem::exists(mtl)) {
+        const std::optional<std::string> why = whyNotAnInputFile(mtl);
+        if (why == "file not found") {
             spdlog::warn("{}: material library '{}' not found; using default materials",
                          m_reader.loc().toString(), mtl.string());
             continue;
         }
+        // Said here, with this file's line: "mtllib /" or a name too long (found by the fuzz
+        // harness) would otherwise be an error about the library alone, or no svogi::Error.
+        if (why)
+            m_reader.fail(fmt::format("material library '{}' {}", mtl.string(), *why));
         loadMtl(mtl, m_materials);
     }
 }

@@ -1,6 +1,7 @@
 #include "core/load_texture.hpp"
 
 #include "core/error.hpp"
+#include "core/load_common.hpp"
 
 #include <OpenImageIO/imageio.h>
 
@@ -51,8 +52,8 @@ std::vector<uint8_t> convertToRgba8(const uint8_t* pixels, int width, int height
 
 Texture loadTextureFile(const std::filesystem::path& path) {
     const FileLoc loc{path.string()};
-    if (!std::filesystem::exists(path))
-        throw Error(loc, "texture file not found");
+    if (const auto why = whyNotAnInputFile(path))
+        throw Error(loc, "texture " + *why);
     // Straight alpha, as glTF and the renderer expect: OpenImageIO would premultiply PNGs.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);

@@ -10,7 +10,8 @@ target_compile_definitions(svogi_test_support INTERFACE
     SVOGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB SVOGI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(svogi_core_tests ${SVOGI_CORE_TESTS})
+# The fuzz harnesses' loader contract (tests/fuzz) serves the regression test over their corpus.
+add_executable(svogi_core_tests ${SVOGI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/loader_contract.cpp)
 target_link_libraries(svogi_core_tests PRIVATE svogi_core svogi_test_support svogi_warnings
                                                GTest::gtest GTest::gtest_main)
 gtest_discover_tests(svogi_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

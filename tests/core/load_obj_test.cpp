@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace svogi {
 namespace {
@@ -266,6 +267,36 @@ TEST(LoadObj, MalformedMtlNumberThrowsWithLine) {
                                     "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
                                     "f 1 2 3\n");
     expectError([&] { loadObj(path); }, {mtl.string() + ":2", "malformed number 'zero'"});
+}
+
+// Fuzz findings (tests/fuzz/regressions/obj, mtl): a library or texture name that resolves to a
+// directory ("mtllib //") named only the directory in its error, and a name longer than the
+// system allows threw std::filesystem's error instead of svogi::Error.
+TEST(LoadObj, MaterialLibraryThatIsNotAFileThrowsWithTheObjLine) {
+    TempDir dir;
+    fs::create_directories(dir.path() / "folder.mtl");
+    const std::string tooLong(5000, 'm');
+    const std::pair<std::string, std::string> cases[] = {
+        {"folder.mtl", "is a directory, not a file"},
+        {"//", "is a directory, not a file"},
+        {tooLong + ".mtl", "cannot be examined"}};
+    for (const auto& [name, problem] : cases) {
+        const fs::path path = dir.write("notfile.obj", "v 0 0 0\nmtllib " + name + "\n");
+        expectError([&] { loadObj(path); }, {path.string() + ":2", "material library", problem});
+    }
+}
+
+TEST(LoadObj, TextureThatIsNotAFileThrowsWithTheMtlLine) {
+    TempDir dir;
+    fs::create_directories(dir.path() / "folder.png");
+    const std::string tooLong(5000, 't');
+    const std::pair<std::string, std::string> cases[] = {
+        {"folder.png", "is a directory, not a file"}, {tooLong + ".png", "cannot be examined"}};
+    for (const auto& [name, problem] : cases) {
+        const fs::path mtl = dir.write("maps.mtl", "newmtl m\nmap_Kd " + name + "\n");
+        const fs::path path = dir.write("maps.obj", "mtllib maps.mtl\nv 0 0 0\n");
+        expectError([&] { loadObj(path); }, {mtl.string() + ":2", "texture file", problem});
+    }
 }
 
 }  // namespace

@@ -77,6 +77,13 @@ TEST(LoadScene, DirectoryThrows) {
                 {(dir.path() / "folder.obj").string(), "directory"});
 }
 
+// A device never ends (/dev/zero) or blocks (a terminal): refused before it is read.
+TEST(LoadScene, DeviceThrows) {
+    if (!fs::exists("/dev/zero"))
+        GTEST_SKIP() << "no /dev/zero";
+    expectError([&] { loadOff("/dev/zero"); }, {"/dev/zero", "is a device, not a file"});
+}
+
 TEST(LoadScene, GlbExtensionWithoutMagicThrows) {
     TempDir dir;
     const fs::path path = dir.write("text.glb", kGltf);
