@@ -113,14 +113,17 @@ Camera makeDefaultCamera(const Bounds3f& bounds) {
     Camera c;
     c.name = "default";
     const glm::vec3 centre = bounds.center();
-    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-3f);
+    // Relative floors only: a scene 1e-4 m across is framed as one 1 m across (an absolute
+    // floor of 1 mm framed it at a seventh of the image). A scene that is one point gets 1 mm.
+    const float size = 0.5f * glm::length(bounds.extent());
+    const float radius = size > 0.0f ? size : 1e-3f;
     c.yfov = 0.6981317f;  // 40 degrees
     // The bounding sphere fits the vertical field of view at this distance.
     const float distance = radius / std::sin(0.5f * c.yfov);
     const glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
     c.position = centre + dir * distance;
     c.target = centre;
-    c.znear = std::max(1e-4f, 0.01f * radius);
+    c.znear = 0.01f * radius;
     return c;
 }
 

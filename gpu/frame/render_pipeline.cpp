@@ -1,6 +1,7 @@
 #include "gpu/frame/render_pipeline.hpp"
 
 #include "core/error.hpp"
+#include "core/position_precision.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_report.hpp"
 #include "core/voxel_grid_map.hpp"
@@ -36,6 +37,29 @@ VoxelizeOptions voxelizeOptions(const RenderOptions& o) {
     return v;
 }
 
+// The grid around the scene, for a scene that float positions can hold at this resolution and
+// shadow-map size (core/position_precision.hpp). A scene it cannot be placed around is its
+// file's problem, so the error names the file.
+VoxelGridMap gridAround(const Scene& scene, const RenderOptions& o) {
+    try {
+        const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), o.resolution);
+        // A shadow-map texel across the scene: the directional map's box is the bounds' sphere.
+        const double texel = 1.01 * static_cast<double>(glm::length(scene.bounds().extent())) /
+                             static_cast<double>(o.shadow.resolution);
+        const bool voxelIsFiner = grid.voxelSize() <= texel;
+        checkPositionPrecision(
+            scene.bounds(),
+            {voxelIsFiner ? grid.voxelSize() : texel,
+             voxelIsFiner ? fmt::format("a voxel at {}^3", o.resolution)
+                          : fmt::format("a shadow-map texel at {}^2", o.shadow.resolution)});
+        return grid;
+    } catch (const Error& e) {
+        if (scene.source.empty() || e.input() || !e.failedCheck().empty())
+            throw;
+        throw Error(FileLoc{scene.source.string()}, e.message());
+    }
+}
+
 // The dense grid, checked before anything is allocated: a bad resolution fails here, with the
 // voxelizer's and the volume's limits, rather than halfway through the set-up.
 VoxelGridMap checkedDenseGrid(const Scene& scene, const RenderOptions& o,
@@ -49,7 +73,7 @@ VoxelGridMap checkedDenseGrid(const Scene& scene, const RenderOptions& o,
                 "budget of {:.1f} MiB",
                 o.resolution, static_cast<double>(need) / 1048576.0,
                 static_cast<double>(budgetOf(o)) / 1048576.0);
-    return VoxelGridMap::around(scene.bounds(), o.resolution);
+    return gridAround(scene, o);
 }
 
 // The octree's size is known only once it is built, so before allocation only the
@@ -59,7 +83,7 @@ VoxelGridMap checkedOctreeGrid(const Scene& scene, const RenderOptions& o) {
     SVOGI_CHECK(o.resolution <= 1024,
                 "--res {}: the octree holds at most 1024 voxels per side (10 bits per axis)",
                 o.resolution);
-    return VoxelGridMap::around(scene.bounds(), o.resolution);
+    return gridAround(scene, o);
 }
 
 // Bad settings and scenes fail before anything is uploaded or allocated.
@@ -96,8 +120,9 @@ VolumeKind parseVolumeKind(const std::string& name) {
 }
 
 void RenderOptions::validate() const {
-    SVOGI_CHECK(resolution >= 2 && std::has_single_bit(static_cast<unsigned>(resolution)),
-                "--res {}: the voxel resolution must be a power of two (16, 32, ..., 1024)",
+    SVOGI_CHECK(resolution >= 4 && std::has_single_bit(static_cast<unsigned>(resolution)),
+                "--res {}: the voxel resolution must be a power of two of at least 4 (the grid "
+                "keeps one empty voxel on each side)",
                 resolution);
     SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
     SVOGI_CHECK(shadow.resolution >= 1, "shadow map resolution {} is not positive",

@@ -41,7 +41,8 @@ float farthestCorner(const Bounds3f& bounds, const glm::vec3& p) {
                                (c & 4) ? bounds.max.z : bounds.min.z);
         d = std::max(d, glm::length(corner - p));
     }
-    return d * 1.01f + 1e-3f;
+    // Relative margin only: an absolute one (it was 1 mm) outgrows a scene 1e-4 m across.
+    return d > 0.0f ? d * 1.01f : 1.0f;
 }
 
 /// Restores the GL state the pass changes, whatever way it is left.
@@ -279,8 +280,10 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
             // Directional: an orthographic box around the bounds' sphere, so that every
             // direction fits the same way and nothing in the scene is clipped.
             const glm::vec3 centre = bounds.isEmpty() ? glm::vec3(0.0f) : bounds.center();
-            const float radius =
-                (bounds.isEmpty() ? 1.0f : 0.5f * glm::length(bounds.extent())) * 1.01f + 1e-3f;
+            // Relative margin only: an absolute one (it was 1 mm) made the map of a scene 1e-4
+            // m across seven times too coarse.
+            const float sceneRadius = bounds.isEmpty() ? 0.0f : 0.5f * glm::length(bounds.extent());
+            const float radius = sceneRadius > 0.0f ? sceneRadius * 1.01f : 1.0f;
             const glm::mat4 view =
                 glm::lookAt(centre - direction * radius, centre, upFor(direction));
             const glm::mat4 projection =

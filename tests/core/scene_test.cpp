@@ -120,3 +120,21 @@ TEST(Scene, DefaultCameraSeesTheWholeBounds) {
         EXPECT_GT(cosAngle, std::cos(0.5f * c.yfov) - 1e-5f);
     }
 }
+
+// A scene 1e-4 m across is framed as the same scene 1 m across, scaled (there was an absolute
+// floor of 1 mm on the framing radius).
+TEST(SceneDefaultCamera, FramingIsScaleInvariant) {
+    svogi::Bounds3f metre, tiny;
+    metre.expand(glm::vec3(-1.0f, -0.05f, -1.0f));
+    metre.expand(glm::vec3(1.0f, 0.5f, 1.0f));
+    tiny.expand(glm::vec3(-1e-4f, -0.05e-4f, -1e-4f));
+    tiny.expand(glm::vec3(1e-4f, 0.5e-4f, 1e-4f));
+    const svogi::Camera a = svogi::makeDefaultCamera(metre);
+    const svogi::Camera b = svogi::makeDefaultCamera(tiny);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(b.position[i], 1e-4f * a.position[i], 1e-9f);
+        EXPECT_NEAR(b.target[i], 1e-4f * a.target[i], 1e-9f);
+    }
+    EXPECT_NEAR(b.znear, 1e-4f * a.znear, 1e-10f);
+    EXPECT_EQ(b.yfov, a.yfov);
+}

@@ -1,0 +1,110 @@
+// Scenes at the edges of what float positions hold (issue 14's stability cases): a room 1e-4 m
+// across renders as the same room 1 m across, a room 1 km from the origin as the room at it,
+// and a room 1,000 km away (where float32 positions are 6 cm apart) is refused with a message
+// that names the file and how near the origin it must be. Both volumes.
+#include "cli_test_support.hpp"
+#include "core/image.hpp"
+#include "core/image_metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace svogi::clitest;
+
+namespace {
+
+// A 2 m floor slab with a 0.4 x 0.5 x 0.4 m box on it, scaled by `scale` and moved by `offset`
+// along every axis (written with 17 digits, so the file holds the positions exactly as doubles).
+fs::path room(const std::string& name, double scale, double offset) {
+    const fs::path path = tempDir() / (name + ".obj");
+    std::ofstream out(path);
+    const double boxes[2][2][3] = {{{-1.0, -0.05, -1.0}, {1.0, 0.0, 1.0}},
+                                   {{-0.2, 0.0, -0.2}, {0.2, 0.5, 0.2}}};
+    int base = 1;
+    for (const auto& box : boxes) {
+        for (int c = 0; c < 8; ++c) {
+            char line[160];
+            std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n",
+                          box[(c >> 2) & 1][0] * scale + offset,
+                          box[(c >> 1) & 1][1] * scale + offset, box[c & 1][2] * scale + offset);
+            out << line;
+        }
+        const int faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                 {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+        for (const auto& f : faces)
+            out << "f " << base + f[0] << ' ' << base + f[1] << ' ' << base + f[2] << ' '
+                << base + f[3] << '\n';
+        base += 8;
+    }
+    return path;
+}
+
+svogi::Image render(const fs::path& scene, const std::string& volume) {
+    const fs::path out = tempDir() / (scene.stem().string() + "_" + volume + ".exr");
+    const RunResult r = runSvogi({"render", scene.string(), "--res", "32", "--volume", volume,
+                                  "--size", "48x48", "--out", out.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return svogi::readImage(out);
+}
+
+double relativeRmse(const svogi::Image& test, const svogi::Image& reference) {
+    return svogi::rmse(test, reference) / svogi::meanRgb(reference).x;
+}
+
+// Every length the frame uses is relative (voxels, shadow texels, the default camera's framing):
+// an absolute 1 mm in the default camera and the shadow maps' margins made the tiny room's
+// mean 0.0027 instead of 0.125 before. Measured: RMSE 5e-5 of the mean, both volumes.
+TEST(CliStability, RoomATenthOfAMillimetreAcrossRendersAsTheRoomOneMetreAcross) {
+    const fs::path metre = room("room_metre", 1.0, 0.0);
+    const fs::path tiny = room("room_tiny", 1e-4, 0.0);
+    for (const char* volume : {"octree", "dense"}) {
+        const svogi::Image reference = render(metre, volume);
+        ASSERT_GT(svogi::meanRgb(reference).x, 0.05) << volume;
+        EXPECT_LT(relativeRmse(render(tiny, volume), reference), 1e-3) << volume;
+    }
+}
+
+// 1 km away floats are 61 um apart, 1/47 of the shadow maps' texel: the same image but for the
+// grazing faces' shadow-map tests. Measured: mean within 0.16%, RMSE 2.4% of the mean.
+TEST(CliStability, RoomAKilometreFromTheOriginRendersAsTheRoomAtIt) {
+    const fs::path atOrigin = room("room_origin", 1.0, 0.0);
+    const fs::path far = room("room_km", 1.0, 1000.0);
+    for (const char* volume : {"octree", "dense"}) {
+        const svogi::Image reference = render(atOrigin, volume);
+        const svogi::Image image = render(far, volume);
+        EXPECT_NEAR(svogi::meanRgb(image).x / svogi::meanRgb(reference).x, 1.0, 0.01) << volume;
+        EXPECT_LT(relativeRmse(image, reference), 0.05) << volume;
+    }
+}
+
+TEST(CliStability, RoomTooFarFromTheOriginForFloatPositionsIsRefused) {
+    const fs::path far = room("room_far", 1.0, 1e6);
+    for (const char* volume : {"octree", "dense"}) {
+        const RunResult r =
+            runSvogi({"render", far.string(), "--res", "32", "--volume", volume, "--size", "16x16",
+                      "--out", (tempDir() / "far.exr").string()});
+        EXPECT_NE(r.exitCode, 0) << volume;
+        EXPECT_NE(r.err.find(far.string()), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("float32 positions are 0.0625 m apart"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("move the scene to within"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(tempDir() / "far.exr"));
+    }
+}
+
+TEST(CliStability, ResolutionBelowFourIsRefusedWithTheSmallestThatWorks) {
+    for (const char* res : {"1", "2", "3"}) {
+        const RunResult r = runSvogi({"render", "cornell", "--res", res, "--size", "16x16"});
+        EXPECT_NE(r.exitCode, 0) << res;
+        EXPECT_NE(r.err.find("power of two of at least 4"), std::string::npos) << r.err;
+    }
+    const RunResult r = runSvogi({"render", "cornell", "--res", "4", "--size", "16x16", "--out",
+                                  (tempDir() / "res4.exr").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+}  // namespace
