@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -86,9 +87,23 @@ VoxelGridMap checkedOctreeGrid(const Scene& scene, const RenderOptions& o) {
     return gridAround(scene, o);
 }
 
+// The voxels keep radiance as fp16 (RGBA16F textures, the leaves' packed emission): more
+// than this would be stored as infinity, so it was clamped to it without a word.
+constexpr float kLargestVoxelRadiance = 65504.0f;
+
 // Bad settings and scenes fail before anything is uploaded or allocated.
 const Scene& validated(const Scene& scene) {
     scene.validate();
+    for (const Material& m : scene.materials) {
+        const glm::vec3 e = m.voxelEmission();
+        const float peak = std::max(e.r, std::max(e.g, e.b));
+        if (peak > kLargestVoxelRadiance)
+            throw Error(FileLoc{scene.source.empty() ? scene.name : scene.source.string()},
+                        fmt::format("material '{}' emits {:.6g} W/(m^2 sr), over {:.0f}, the "
+                                    "largest radiance the voxels' fp16 values hold: scale the "
+                                    "scene's emission down",
+                                    m.name, peak, kLargestVoxelRadiance));
+    }
     return scene;
 }
 

@@ -25,7 +25,8 @@ vec4 fixedPointMeanNormal(uvec3 sums, uint count) {
 }
 
 // Mean emission of one channel from its 64-bit sum (low, high) in units of `unit`, clamped to
-// the largest half (65504) so that an RGBA16F store never gives infinity.
+// the largest half (65504) so that an RGBA16F store never gives infinity (a material above it
+// is refused before the frame, render_pipeline.cpp, so only round-off can reach it).
 float fixedPointMeanEmission(uint low, uint high, float unit, uint count) {
     return min((float(high) * 4294967296.0 + float(low)) * (unit / float(count)), 65504.0);
 }

@@ -8,10 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 namespace fs = std::filesystem;
 using namespace svogi::clitest;
@@ -105,6 +107,36 @@ TEST(CliStability, ResolutionBelowFourIsRefusedWithTheSmallestThatWorks) {
     const RunResult r = runSvogi({"render", "cornell", "--res", "4", "--size", "16x16", "--out",
                                   (tempDir() / "res4.exr").string()});
     EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+// An emitter brighter than fp16's largest value (65504) cannot be voxelized: it was clamped to
+// it without a word; now the frame is refused, naming the file and the material. Just below it
+// renders, finite.
+TEST(CliStability, EmissionAboveTheLargestHalfIsRefusedAndBelowItRenders) {
+    const fs::path mtl = tempDir() / "glow.mtl";
+    const fs::path obj = tempDir() / "glow.obj";
+    std::ofstream(obj) << "mtllib glow.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\n"
+                          "v -0.2 0.5 0\nv 0.2 0.5 0\nv 0 0.9 0\nusemtl floor\nf 1 2 3 4\n"
+                          "usemtl lamp\nf 5 6 7\n";
+    for (const auto& [ke, refused] : {std::pair{"100000", true}, std::pair{"60000", false}}) {
+        std::ofstream(mtl) << "newmtl floor\nKd 0.8 0.8 0.8\nnewmtl lamp\nKd 0 0 0\nKe " << ke
+                           << " " << ke << " " << ke << "\n";
+        const fs::path out = tempDir() / "glow.exr";
+        fs::remove(out);
+        const RunResult r = runSvogi(
+            {"render", obj.string(), "--res", "16", "--size", "16x16", "--out", out.string()});
+        if (refused) {
+            EXPECT_NE(r.exitCode, 0);
+            EXPECT_NE(r.err.find(obj.string()), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("material 'lamp' emits 100000"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("65504"), std::string::npos) << r.err;
+            EXPECT_FALSE(fs::exists(out));
+        } else {
+            ASSERT_EQ(r.exitCode, 0) << r.err;
+            const glm::dvec3 mean = svogi::meanRgb(svogi::readImage(out));
+            EXPECT_TRUE(std::isfinite(mean.x) && mean.x > 0.0) << mean.x;
+        }
+    }
 }
 
 }  // namespace
