@@ -17,6 +17,7 @@
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
+#include "tools/stability_suite.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -62,6 +63,8 @@ struct BenchCommand {
     std::string sponza;
     bool summarizeOnly = false;
     bool saveImages = false;
+    bool stability = false;
+    StabilityOptions stabilityOptions;
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* sizeOption = nullptr;
@@ -69,6 +72,7 @@ struct BenchCommand {
     CLI::Option* variationResOption = nullptr;
 
     void run();
+    void runStability();
 };
 
 std::string gitCommit() {
@@ -361,7 +365,35 @@ void writeSummary(const fs::path& dir) {
                 (dir / "summary.csv").string().c_str(), records.size());
 }
 
+// svogi bench --stability: the edge cases of tools/stability_suite.hpp, a line per case and
+// volume as it is done, then the table in OUT/stability.md; fails when a row fails.
+void BenchCommand::runStability() {
+    if (stabilityOptions.meshDir.empty())
+        stabilityOptions.meshDir = (fs::path(SVOGI_SOURCE_DIR) / "data" / "meshes").string();
+    auto context = createHeadlessContext();
+    int done = 0, failed = 0;
+    const std::vector<StabilityRow> rows =
+        runStabilitySuite(stabilityOptions, [&](const StabilityRow& row) {
+            ++done;
+            failed += row.passed ? 0 : 1;
+            std::printf("[%3d] %-6s %-18s %s: %s\n", done, row.volume.c_str(), row.group.c_str(),
+                        row.name.c_str(), row.outcome.c_str());
+            std::fflush(stdout);
+        });
+    const fs::path dir(out);
+    fs::create_directories(dir);
+    const fs::path table = dir / "stability.md";
+    std::ofstream(table) << stabilityTable(rows);
+    std::printf("wrote %s (%zu rows, %d failed)\n", table.string().c_str(), rows.size(), failed);
+    SVOGI_CHECK(failed == 0, "bench --stability: {} of {} rows failed (see {})", failed,
+                rows.size(), table.string());
+}
+
 void BenchCommand::run() {
+    if (stability) {
+        runStability();
+        return;
+    }
     if (gpu) {
         // For an NVIDIA machine (bench/README.md): larger grids and images, more repeats;
         // options given on the command line keep their values.
@@ -481,6 +513,13 @@ void addBenchCommand(CLI::App& app) {
                       "scene as a Mitsuba 3 scene (OUT/mitsuba/NAME), for tools/error_vs_time.py");
     command->add_flag("--summarize", c->summarizeOnly,
                       "Only write summary.md and summary.csv from the records in --out");
+    command->add_flag("--stability", c->stability,
+                      "Run the stability suite (edge cases of geometry, grid, cones, lights, "
+                      "emission; both volumes) instead of the matrix; writes OUT/stability.md");
+    command
+        ->add_option("--stability-max-res", c->stabilityOptions.maxResolution,
+                     "Largest grid of the stability suite's grid rows (4, 8, ... up to it)")
+        ->capture_default_str();
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

@@ -140,3 +140,24 @@ TEST(CliStability, EmissionAboveTheLargestHalfIsRefusedAndBelowItRenders) {
 }
 
 }  // namespace
+
+namespace {
+
+// svogi bench --stability: every edge case through both volumes (tools/stability_suite.cpp),
+// the grid rows up to 16^3 here. Each row renders finite (or black, or as the case it must
+// equal) or is refused with the words it must say; the table holds one line per case.
+TEST(CliStability, BenchStabilitySuitePassesEveryRow) {
+    const fs::path dir = tempDir() / "stability";
+    const RunResult r =
+        runSvogi({"bench", "--stability", "--stability-max-res", "16", "--out", dir.string()});
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("0 failed"), std::string::npos) << r.out;
+    const std::string table = readFile(dir / "stability.md");
+    EXPECT_EQ(table.find("FAILED"), std::string::npos) << table;
+    for (const char* row : {"| geometry | the room 1e6 m from the origin", "| grid | 16^3 |",
+                            "| cones | aperture 180 degrees |", "| emission |",
+                            "| lights and camera | a point light inside the closed box |"})
+        EXPECT_NE(table.find(row), std::string::npos) << row;
+}
+
+}  // namespace
