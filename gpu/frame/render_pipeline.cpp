@@ -87,10 +87,6 @@ VoxelGridMap checkedOctreeGrid(const Scene& scene, const RenderOptions& o) {
     return gridAround(scene, o);
 }
 
-// The voxels keep radiance as fp16 (RGBA16F textures, the leaves' packed emission): more
-// than this would be stored as infinity, so it was clamped to it without a word.
-constexpr float kLargestVoxelRadiance = 65504.0f;
-
 // Bad settings and scenes fail before anything is uploaded or allocated.
 const Scene& validated(const Scene& scene) {
     scene.validate();

@@ -40,6 +40,11 @@ const char* toString(VolumeKind kind);
 /// "dense" or "octree"; throws svogi::Error naming the value otherwise.
 VolumeKind parseVolumeKind(const std::string& name);
 
+/// The largest radiance the voxels hold: they keep it as fp16 (RGBA16F textures, the leaves'
+/// packed emission), where more is infinity. A material emitting more is refused before the
+/// frame (it used to be clamped to this without a word), and so is the viewer's edit.
+inline constexpr float kLargestVoxelRadiance = 65504.0f;
+
 struct RenderOptions {
     /// The voxel structure; mip.anisotropic gives either one 6-direction voxels above the
     /// finest level (the dense volume's directional mips, the octree's directional bricks).

@@ -136,6 +136,9 @@ TEST(ViewSession, ABadSettingIsRefusedAndChangesNothing) {
     EXPECT_THROW(s.set("res", "33"), Error);
     EXPECT_THROW(s.set("mode", "sepia"), Error);
     EXPECT_THROW(s.set("no-such-setting", "1"), Error);
+    const glm::vec3 emission = s.scene().materials[0].emission();
+    EXPECT_THROW(s.set("material.0.emission", "1e5,0,0"), Error);  // past fp16
+    EXPECT_EQ(s.scene().materials[0].emission(), emission);
     EXPECT_FLOAT_EQ(s.scene().lights[0].radius, radius);
     EXPECT_EQ(s.options().render.resolution, 16);
     EXPECT_FALSE(s.renderFrame().rendered);

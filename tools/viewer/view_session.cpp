@@ -275,7 +275,13 @@ ViewSession::Change ViewSession::applySetting(const std::string& key, const std:
             const glm::vec3 c = toVec3(key, value);
             m.baseColorFactor = glm::vec4(c, m.baseColorFactor.a);
         } else if (field == "emission") {
-            m.emissiveFactor = toVec3(key, value);
+            const glm::vec3 e = toVec3(key, value);
+            if (std::max(e.r, std::max(e.g, e.b)) > kLargestVoxelRadiance)
+                throw Error(
+                    fmt::format("set {} {}: over {:.0f}, the largest radiance the "
+                                "voxels' fp16 values hold",
+                                key, value, kLargestVoxelRadiance));
+            m.emissiveFactor = e;
             m.emissiveStrength = 1.0f;
         } else if (field == "roughness") {
             m.roughness = std::clamp(toFloat(key, value), 0.0f, 1.0f);
