@@ -4,8 +4,10 @@
 // (include/fixed_point.glsl), so a leaf equals the dense voxel of its cell, and packs the normal
 // and emission (include/packed_attributes.glsl). Empty leaves get 0.
 // Defines from the host: SVOGI_LEAF_SUM_BINDING, SVOGI_LEAF_ALBEDO_BINDING,
-// SVOGI_LEAF_NORMAL_BINDING, SVOGI_LEAF_EMISSION_BINDING, SVOGI_VOXEL_WORDS,
-// SVOGI_VOXEL_EMISSION, SVOGI_VOXEL_ALBEDO_SCALE, SVOGI_VOXEL_NORMAL_SCALE.
+// SVOGI_LEAF_NORMAL_BINDING, SVOGI_LEAF_EMISSION_BINDING, SVOGI_LEAF_STATUS_BINDING,
+// SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION, SVOGI_VOXEL_MAX_FRAGMENTS, SVOGI_VOXEL_ALBEDO_SCALE,
+// SVOGI_VOXEL_NORMAL_SCALE. A leaf with more fragments than its 32-bit sums hold is counted in
+// the status buffer (the host throws), as the dense resolve does.
 
 layout(local_size_x = 64) in;
 
@@ -30,6 +32,10 @@ layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) writeonly buffer LeafEmiss
 uniform float uEmissionUnit;
 #endif
 
+layout(std430, binding = SVOGI_LEAF_STATUS_BINDING) buffer LeafStatus {
+    uint overflowedLeaves;
+};
+
 uniform uint uLeafCount;
 
 void main() {
@@ -41,6 +47,9 @@ void main() {
     vec4 normal = vec4(0.0);
     vec3 emission = vec3(0.0);
     if (count > 0u) {
+        if (count > SVOGI_VOXEL_MAX_FRAGMENTS) {
+            atomicAdd(overflowedLeaves, 1u);
+        }
         albedo = fixedPointMeanAlbedo(uvec4(leafSums[base + 1u], leafSums[base + 2u],
                                             leafSums[base + 3u], leafSums[base + 4u]),
                                       count);

@@ -22,6 +22,8 @@ std::vector<ShaderDefine> leafDefines(bool withEmission) {
             {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
             {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
             {"SVOGI_LEAF_EMISSION_BINDING", std::to_string(OctreeLeavesStage::kEmissionBinding)},
+            {"SVOGI_LEAF_STATUS_BINDING", std::to_string(OctreeLeavesStage::kStatusBinding)},
+            {"SVOGI_VOXEL_MAX_FRAGMENTS", std::to_string(kVoxelMaxFragments) + "u"},
             {"SVOGI_VOXEL_WORDS", std::to_string(words)},
             {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
             {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
@@ -116,9 +118,22 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
         m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, kEmissionBinding);
         resolve.setUniform("uEmissionUnit", static_cast<float>(emissionUnit));
     }
+    ensureBuffer(m_status, "octree_leaf_status", 16);
+    m_status.clearToZero();
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
     resolve.setUniform("uLeafCount", m_leafCount);
     dispatch1d(resolve, m_leafCount);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    // A leaf's count is at most the list's length, so only a list longer than a leaf's sums
+    // hold can overflow one (as in the dense voxelizer); only such a list pays the read-back.
+    if (fragmentCount > kVoxelMaxFragments) {
+        const std::uint32_t overflowed = m_status.downloadValues<std::uint32_t>().at(0);
+        SVOGI_CHECK(overflowed == 0,
+                    "octree_leaves: {} leaves received more than {} fragments, beyond their "
+                    "32-bit sums; use a finer grid",
+                    overflowed, kVoxelMaxFragments);
+    }
     // The sums are scratch: freed, unless kept for inspection.
     if (!m_options.keepSums)
         m_sums = GlBuffer();

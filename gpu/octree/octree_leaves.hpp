@@ -59,12 +59,15 @@ class OctreeLeavesStage {
     static constexpr unsigned kAlbedoBinding = 8;
     static constexpr unsigned kNormalBinding = 9;
     static constexpr unsigned kEmissionBinding = 10;
+    /// The overflow counter: leaves whose fragments passed kVoxelMaxFragments.
+    static constexpr unsigned kStatusBinding = 11;
 
     explicit OctreeLeavesStage(const OctreeLeavesOptions& options = {});
 
     /// Sums and resolves the leaves of `octree` (built from these fragments). Times
-    /// "octree_leaves" when timer is not null. Throws svogi::Error for bad arguments or buffers
-    /// over the budget.
+    /// "octree_leaves" when timer is not null. Throws svogi::Error for bad arguments, buffers
+    /// over the budget, or a leaf with more fragments than its 32-bit sums hold
+    /// (kVoxelMaxFragments; read back only when the list has more fragments than that).
     void run(const GlBuffer& fragments, std::uint32_t fragmentCount, std::uint32_t wordsPerFragment,
              const OctreeBuildStage& octree, double emissionUnit, GpuTimer* timer = nullptr);
 
@@ -95,6 +98,7 @@ class OctreeLeavesStage {
     GlBuffer m_albedo;
     GlBuffer m_normal;
     GlBuffer m_emission;
+    GlBuffer m_status;  // 16 bytes: the overflowed leaves' count
     std::uint32_t m_leafCount = 0;
     std::uint32_t m_firstLeafNode = 0;
     std::uint32_t m_sumWords = 0;

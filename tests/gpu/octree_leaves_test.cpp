@@ -4,6 +4,8 @@
 #include "gpu/octree/octree_leaves.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree_bricks.hpp"
+#include "core/cpu_voxelizer.hpp"
+#include "core/error.hpp"
 #include "core/packed_attributes.hpp"
 #include "core/volume_filter.hpp"
 #include "core/voxel_grid_map.hpp"
@@ -175,4 +177,61 @@ TEST(OctreeLeaves, ShuffledFragmentsGiveBitIdenticalLeaves) {
             ++differing;
     }
     EXPECT_EQ(differing, 0u);
+}
+
+// One fragment record repeated n times, all in one leaf (a synthetic list: no scene holds 4.2
+// million triangles in one voxel at a test's size): the leaf is the one-fragment leaf for 256,
+// 65,536 and kVoxelMaxFragments fragments (past the 8- and 16-bit ranges, and the most the
+// 32-bit normal sums hold, 1022 per fragment), and one fragment more is refused, never wrapped.
+TEST(OctreeLeaves, ManyFragmentsInOneLeafAverageExactlyUpToTheSumsLimitAndAreRefusedPastIt) {
+    const Scene scene = makeCornellBox();
+    const int resolution = 16;
+    const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
+    const GpuScene gpuScene(scene);
+    VoxelFragmentListStage fragments;
+    fragments.run(gpuScene, grid);
+    const std::uint32_t words = fragments.wordsPerFragment();
+    ASSERT_EQ(words, 3u);  // no voxel emission: the Cornell light's quad is its light's surface
+    const auto records = fragments.fragments().downloadValues<std::uint32_t>(0, words);
+
+    const auto leavesOf = [&](std::uint32_t n) {
+        std::vector<std::uint32_t> repeated(std::size_t(n) * words);
+        for (std::size_t i = 0; i < n; ++i)
+            std::copy_n(records.begin(), words, repeated.begin() + std::ptrdiff_t(i * words));
+        const GlBuffer list =
+            GlBuffer::fromValues("repeated_fragment", std::span<const std::uint32_t>(repeated));
+        Built b;
+        buildLeaves(b, list, n, words, resolution, 0.0);
+        return leavesByCell(b.build, b.leaves);
+    };
+    const auto one = leavesOf(1);
+    std::size_t occupied = 0;
+    Leaf single{};
+    for (const auto& [cell, leaf] : one)
+        if (leaf.normal.w > 0.0f) {
+            ++occupied;
+            single = leaf;
+        }
+    ASSERT_EQ(occupied, 1u);
+    for (const std::uint32_t n : {256u, 65536u, kVoxelMaxFragments}) {
+        std::size_t matching = 0, others = 0;
+        for (const auto& [cell, leaf] : leavesOf(n)) {
+            if (leaf.normal.w == 0.0f)
+                continue;
+            ++others;
+            bool same = leaf.albedo == single.albedo;
+            for (int c = 0; c < 3; ++c)
+                same = same && std::abs(leaf.normal[c] - single.normal[c]) <= 1.0f / 1022.0f;
+            matching += same ? 1 : 0;
+        }
+        EXPECT_EQ(others, 1u) << n;
+        EXPECT_EQ(matching, 1u) << n << " fragments";
+    }
+    try {
+        leavesOf(kVoxelMaxFragments + 1);
+        FAIL() << "a leaf past its sums' range was resolved";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("beyond their 32-bit sums"), std::string::npos)
+            << e.what();
+    }
 }
