@@ -221,4 +221,25 @@ Scene makeCornellBox(const CornellBoxOptions& options) {
     return scene;
 }
 
+Scene makeStagePlanCornellBox() {
+    Scene s = makeCornellBox();
+    Material glossy = s.materials[kWhite];
+    glossy.name = "glossy_white";
+    glossy.roughness = 0.3f;
+    s.materials.push_back(glossy);
+    const int glossyIndex = static_cast<int>(s.materials.size()) - 1;
+    for (Mesh& mesh : s.meshes)
+        if (mesh.name == "tall_block")
+            mesh.material = glossyIndex;
+    s.lights.push_back({.name = "ranged_spot",
+                        .type = LightType::Spot,
+                        .color = {1.0f, 0.8f, 0.6f},
+                        .intensity = 0.05f,
+                        .position = {0.15f, 0.30f, 0.25f},
+                        .direction = {0.0f, -1.0f, 0.0f},
+                        .range = 0.2f,
+                        .outerConeAngle = glm::radians(35.0f)});
+    return s;
+}
+
 }  // namespace svogi

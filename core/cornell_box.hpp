@@ -34,4 +34,11 @@ struct CornellBoxOptions {
 /// emission and the diffuse cones do not gather the same light again.
 Scene makeCornellBox(const CornellBoxOptions& options = {});
 
+/// The Cornell box in which every skip of the renderer's stage plan applies (docs/stage_plan.md,
+/// tests/gpu/stage_plan_test.cpp, svogi bench --stage-plan): the tall block is glossy (white,
+/// roughness 0.3), so that a specular cone runs, and a second light has a range, a spot of
+/// outer angle 35 degrees and 0.2 m of reach at the left of the box (light 1, "ranged_spot"),
+/// so that moving it re-injects only the box it reaches. The ceiling light reaches everywhere.
+Scene makeStagePlanCornellBox();
+
 }  // namespace svogi

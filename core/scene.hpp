@@ -79,6 +79,9 @@ struct Light {
     /// ceiling quad, Material::isLightSurface), -1 for none. A path-traced reference renders
     /// that surface as the emitter instead of this light (svogi export --mitsuba).
     int surfaceMaterial = -1;
+
+    /// Field by field (the renderer finds the lights that moved by comparing them).
+    bool operator==(const Light&) const = default;
 };
 
 /// A perspective camera.

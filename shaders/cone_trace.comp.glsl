@@ -33,12 +33,18 @@ uniform float uDiffuseTilt;        // radians between the normal and the outer c
 uniform float uConeOffset;         // diffuse, specular and AO cones: start offset along the
                                    // normal, world units per voxel of the surface's layer
 uniform float uShadowConeOffset;   // shadow cones: the same
+uniform int uShadowConesEnabled;   // 1: visibility from cones (neither: unshadowed)
 uniform int uShadowMapShadows;     // 1: direct light's visibility from the shadow maps
 uniform float uMaxDistance;        // world units
 uniform float uAoDistance;         // world units: occlusion falloff distance
 uniform float uMinShadowAperture;  // radians
 uniform float uMinSpecularAperture;
-uniform int uSpecularEnabled;
+uniform int uSpecularEnabled;      // 1: glossy pixels get a specular lobe and cone
+// The terms the frame's mode shows (RenderPipeline's stage plan; all 1 in a full plan): the
+// others are not computed, so that no cone is traced for a term the image does not show.
+uniform int uDirectEnabled;        // direct light (and its shadow cones or map lookups)
+uniform int uDiffuseConesEnabled;  // indirect diffuse and AO cones
+uniform int uSpecularConeEnabled;  // the specular cone
 uniform int uEmissionEnabled;
 uniform int uVoxelLevel;
 uniform vec3 uBackground;
@@ -101,6 +107,9 @@ void main() {
     vec3 emission = uEmissionEnabled != 0 ? texelFetch(uGEmission, pixel, 0).rgb : vec3(0.0);
     vec3 v = normalize(uCameraPosition - p);
     vec3 diffuseColor = albedo * (1.0 - metallic);
+    // A material without a specular lobe worth a cone (Material::isGlossy: roughness 1 and no
+    // metal) is shaded as the reference's diffuse BSDF, whatever the other materials are.
+    bool glossy = uSpecularEnabled != 0 && (roughness < 1.0 || metallic > 0.0);
     vec3 f0 = mix(vec3(0.04), albedo, metallic);
     // Cones start off the surface, by as many voxels as its layer is thick along n, so that
     // they do not sample the surface's own voxels (cone_tracing.glsl).
@@ -111,7 +120,7 @@ void main() {
     // Direct light, with a soft shadow towards each (sphere) light: from its shadow map
     // (soft_shadow.glsl) or from a cone (cone_tracing.glsl).
     vec3 direct = vec3(0.0);
-    for (int i = 0; i < uLightCount; ++i) {
+    for (int i = 0; uDirectEnabled != 0 && i < uLightCount; ++i) {
         vec3 l;
         float d;
         vec3 e = lightIncidentRadiance(lights[i], p, l, d);
@@ -120,7 +129,7 @@ void main() {
         float visibility = 1.0;
         if (uMode != kModePhong && uShadowMapShadows != 0) {
             visibility = shadowMapVisibility(lights[i], p, n, l, d);
-        } else if (uMode != kModePhong) {
+        } else if (uMode != kModePhong && uShadowConesEnabled != 0) {
             float radius = lights[i].positionRadius.w;
             float aperture = lights[i].lightType == SVOGI_LIGHT_DIRECTIONAL
                                  ? uMinShadowAperture
@@ -129,7 +138,7 @@ void main() {
             visibility = traceVisibility(p, n, shadowOffset, l, aperture, reach);
         }
         vec3 brdf = diffuseColor / kPi;
-        if (uSpecularEnabled != 0) {
+        if (glossy) {
             vec3 h = normalize(l + v);
             brdf += fresnelSchlick(f0, dot(h, v)) * blinnPhong(n, h, roughness);
         }
@@ -152,7 +161,7 @@ void main() {
     vec3 indirect = vec3(0.0);
     float occlusion = 0.0;
     float weightSum = 0.0;
-    for (int i = 0; i < uDiffuseConeCount; ++i) {
+    for (int i = 0; uDiffuseConesEnabled != 0 && i < uDiffuseConeCount; ++i) {
         vec3 dir = n;
         float w = 1.0;
         if (i > 0) {
@@ -166,14 +175,16 @@ void main() {
         occlusion += w * r.occlusion;
         weightSum += w;
     }
-    indirect /= weightSum;
-    occlusion /= weightSum;
+    if (weightSum > 0.0) {
+        indirect /= weightSum;
+        occlusion /= weightSum;
+    }
     // Outgoing diffuse radiance: albedo / pi * E, E = pi * sum(w L) / sum(w).
     vec3 indirectDiffuse = diffuseColor * indirect;
     float ao = 1.0 - clamp(occlusion, 0.0, 1.0);
 
     vec3 specular = vec3(0.0);
-    if (uSpecularEnabled != 0) {
+    if (glossy && uSpecularConeEnabled != 0) {
         vec3 r = reflect(-v, n);
         float aperture = max(uMinSpecularAperture, 0.5 * kPi * roughness * roughness);
         ConeResult s = traceCone(p, n, offset, r, aperture, uMaxDistance, uAoDistance);

@@ -17,10 +17,12 @@ layout(binding = 3, rgba16f) uniform writeonly image3D uRadiance;  // level 0
 uniform vec3 uGridOrigin;  // world position of voxel (0, 0, 0)'s minimum corner
 uniform float uVoxelSize;  // m
 uniform int uResolution;
+uniform ivec3 uRegionLo;  // the voxels injected: [uRegionLo, uRegionHi), the others are kept
+uniform ivec3 uRegionHi;
 
 void main() {
-    const ivec3 voxel = ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(voxel, ivec3(uResolution)))) return;
+    const ivec3 voxel = uRegionLo + ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(voxel, min(uRegionHi, ivec3(uResolution))))) return;
 
     const vec4 albedo = imageLoad(uAlbedo, voxel);
     if (albedo.a <= 0.0) {  // Empty: no other texel is read.

@@ -11,6 +11,9 @@ layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(binding = 0, rgba16f) uniform readonly image3D uSource;       // level below
 layout(binding = 1, rgba16f) uniform writeonly image3D uDestination;  // level above
+// The texels written: [uRegionLo, uRegionHi) (MipFilterScope; the whole level by default).
+uniform ivec3 uRegionLo;
+uniform ivec3 uRegionHi;
 layout(binding = 2, rgba16f) uniform readonly image3D uNormals;       // finest unit normals
 uniform int uDirection;  // 0..5: +x, -x, +y, -y, +z, -z (the way the ray travels)
 uniform int uFacing;     // 1: weight the finest voxels' radiance by facingWeight (level 1)
@@ -23,8 +26,8 @@ vec4 seen(ivec3 p, vec3 direction) {
 }
 
 void main() {
-    const ivec3 parent = ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(parent, imageSize(uDestination)))) return;
+    const ivec3 parent = uRegionLo + ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(parent, min(uRegionHi, imageSize(uDestination))))) return;
     const int axis = uDirection / 2;
     // A ray along +axis meets the child at offset 0 first; along -axis, the one at offset 1.
     const int front = (uDirection % 2) == 0 ? 0 : 1;

@@ -35,6 +35,8 @@ uniform uint uLeafCount;
 uniform uint uFirstLeafNode;
 uniform vec3 uGridOrigin;  // world position of voxel (0, 0, 0)'s minimum corner
 uniform float uVoxelSize;  // m, the leaf level's
+uniform uvec3 uRegionLo;   // the leaves written: cells in [uRegionLo, uRegionHi); others kept
+uniform uvec3 uRegionHi;
 
 void main() {
     const uint leaf = linearInvocationIndex();
@@ -42,6 +44,11 @@ void main() {
     // unpackUnorm4x8 gives x / 255, what the dense RGBA8 imageLoad returns.
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
     const uint cell = nodeCells[uFirstLeafNode + leaf];
+    const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
+    // A leaf whose cell lies outside the region keeps its radiance; a slot without a cell
+    // (0xFFFFFFFF) is written 0 below, as in a full run.
+    const bool outside = any(lessThan(voxel, uRegionLo)) || any(greaterThanEqual(voxel, uRegionHi));
+    if (cell != 0xFFFFFFFFu && outside) return;
     if (albedo.a <= 0.0 || cell == 0xFFFFFFFFu) {
         leafRadiance[leaf] = vec4(0.0);
         return;
@@ -51,7 +58,6 @@ void main() {
 #else
     const vec3 emission = vec3(0.0);
 #endif
-    const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
     const vec3 p = uGridOrigin + (vec3(voxel) + 0.5) * uVoxelSize;
     leafRadiance[leaf] = shadeVoxel(p, unpackLeafNormal(leafNormal[leaf]).xyz, albedo.rgb, albedo.a, emission);
 }

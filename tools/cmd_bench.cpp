@@ -18,6 +18,7 @@
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/stability_suite.hpp"
+#include "tools/stage_plan_bench.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -65,6 +66,7 @@ struct BenchCommand {
     bool saveImages = false;
     bool stability = false;
     StabilityOptions stabilityOptions;
+    bool stagePlan = false;
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* sizeOption = nullptr;
@@ -73,6 +75,7 @@ struct BenchCommand {
 
     void run();
     void runStability();
+    void runStagePlan();
 };
 
 std::string gitCommit() {
@@ -389,9 +392,37 @@ void BenchCommand::runStability() {
                 rows.size(), table.string());
 }
 
+// svogi bench --stage-plan: the time and memory each skip of the stage plan saves, a line per
+// scenario and volume as it is done, then the table in OUT/stage_plan.md.
+void BenchCommand::runStagePlan() {
+    auto context = createHeadlessContext();
+    StagePlanBenchOptions o;
+    if (resOption->count() > 0)
+        o.resolution = matrix.resolutions.front();
+    o.repeats = repeats;
+    const std::vector<StagePlanBenchRow> rows =
+        runStagePlanBench(o, [](const StagePlanBenchRow& r) {
+            std::printf(
+                "%-6s %-52s full %7.1f ms (voxels %7.1f) %6.2f MiB, with skips %7.1f ms "
+                "(voxels %7.1f) %6.2f MiB\n",
+                r.volume.c_str(), r.skip.c_str(), r.fullMs, r.fullVoxelMs, r.fullMiB, r.skippedMs,
+                r.skippedVoxelMs, r.skippedMiB);
+            std::fflush(stdout);
+        });
+    const fs::path dir(out);
+    fs::create_directories(dir);
+    const fs::path table = dir / "stage_plan.md";
+    std::ofstream(table) << stagePlanTable(rows, o);
+    std::printf("wrote %s (%zu rows)\n", table.string().c_str(), rows.size());
+}
+
 void BenchCommand::run() {
     if (stability) {
         runStability();
+        return;
+    }
+    if (stagePlan) {
+        runStagePlan();
         return;
     }
     if (gpu) {
@@ -520,6 +551,10 @@ void addBenchCommand(CLI::App& app) {
         ->add_option("--stability-max-res", c->stabilityOptions.maxResolution,
                      "Largest grid of the stability suite's grid rows (4, 8, ... up to it)")
         ->capture_default_str();
+    command->add_flag("--stage-plan", c->stagePlan,
+                      "Measure the time and memory each skip of the stage plan saves (full plan "
+                      "against the plan, both volumes; --res sets the grid, --repeats the frames); "
+                      "writes OUT/stage_plan.md");
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

@@ -62,9 +62,19 @@ void RenderCommand::run() {
     for (const StageDecision& d : pipeline.stagePlan())
         std::printf(" %s%s", d.stage.c_str(), d.ran ? "" : " (skipped)");
     std::printf("\n");
-    for (const StageDecision& d : pipeline.stagePlan())
+    for (const StageDecision& d : pipeline.stagePlan()) {
         if (!d.ran)
-            std::printf("  skipped %-14s %s\n", d.stage.c_str(), d.reason.c_str());
+            std::printf("  skipped %-18s %s\n", d.stage.c_str(), d.reason.c_str());
+        else if (!d.detail.empty())
+            std::printf("  partly  %-18s %s\n", d.stage.c_str(), d.detail.c_str());
+    }
+    if (!pipeline.memoryLeftOut().empty()) {
+        std::printf("GPU memory left out:\n");
+        for (const MemoryLeftOut& m : pipeline.memoryLeftOut())
+            std::printf("  %-22s %s: %s\n", m.structure.c_str(),
+                        m.bytes ? formatBytes(*m.bytes).c_str() : "(sized when built)",
+                        m.reason.c_str());
+    }
     std::printf("GPU memory:\n");
     for (const auto& [name, bytes] : r["memory_bytes"].items())
         std::printf("  %-22s %s\n", name.c_str(), formatBytes(bytes.get<std::size_t>()).c_str());

@@ -27,7 +27,7 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
     command
         .add_option("--shadows", shadows,
                     "Direct light's shadows: maps (the lights' shadow maps, soft for sphere "
-                    "lights) or cones (cone-traced through the voxels)")
+                    "lights), cones (cone-traced through the voxels) or none (unshadowed)")
         ->capture_default_str();
     command
         .add_option("--shadow-cone-offset", options.cone.shadowConeOffsetVoxels,
@@ -37,11 +37,19 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
         .add_option("--step-factor", options.cone.stepFactor,
                     "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
         ->capture_default_str();
+    command
+        .add_option("--cone-max-distance", options.cone.maxDistance,
+                    "How far cones go, as a fraction of the volume's side")
+        ->capture_default_str();
     command.add_option("--voxel-level", options.cone.voxelLevel, "Mip level for --mode voxels")
         ->capture_default_str();
     command.add_flag_callback(
         "--isotropic", [this] { options.mip.anisotropic = false; },
         "Isotropic mip levels only (no 6-direction anisotropic voxels)");
+    command.add_flag_callback(
+        "--full-plan", [this] { options.skipUnneeded = false; },
+        "Run every stage, cone and mip level, also those the image does not read (the same "
+        "image, slower: a check of the stage plan)");
     command.add_flag_callback(
         "--no-empty-space-skipping", [this] { options.cone.emptySpaceSkipping = false; },
         "Sample every cone step, also in empty octree regions (the same image, slower)");

@@ -42,12 +42,13 @@ ShaderProgram& InjectLightStage::program(bool withEmission) {
     return p;
 }
 
-void InjectLightStage::run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer) {
-    run(volume, shadows.lights(), &shadows, timer);
+void InjectLightStage::run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer,
+                           const VoxelBox& region) {
+    run(volume, shadows.lights(), &shadows, timer, region);
 }
 
 void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights,
-                           const ShadowMapStage* shadows, GpuTimer* timer) {
+                           const ShadowMapStage* shadows, GpuTimer* timer, const VoxelBox& region) {
     SVOGI_CHECK(volume.albedo && volume.normal && volume.radiance,
                 "inject_light: the dense volume is not allocated");
     ShaderProgram& p = program(static_cast<bool>(volume.emission));
@@ -67,8 +68,10 @@ void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights
     if (volume.emission)
         volume.emission.bindImage(kEmissionImage, 0, GL_READ_ONLY);
     volume.radiance.bindImage(kRadianceImage, 0, GL_WRITE_ONLY);
-    const auto n = static_cast<unsigned>(grid.resolution());
-    p.dispatchInvocations({n, n, n});
+    const VoxelBox box = region.isEmpty() ? VoxelBox::whole(grid.resolution()) : region;
+    p.setUniform("uRegionLo", box.lo);
+    p.setUniform("uRegionHi", box.hi);
+    p.dispatchInvocations(glm::uvec3(box.size()));
     // Readers of the radiance: the mip filter (images), tracers (texture fetches), downloads.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_TEXTURE_UPDATE_BARRIER_BIT);

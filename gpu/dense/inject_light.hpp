@@ -43,6 +43,7 @@
 // Outputs: volume.radiance level 0 RGBA16F (image, write): premultiplied outgoing radiance
 //          (W m^-2 sr^-1) and opacity. Levels > 0 are left for MipFilterStage.
 
+#include "core/voxel_box.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/frame/shadow_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -78,11 +79,14 @@ class InjectLightStage {
     explicit InjectLightStage(const InjectLightOptions& options = {});
 
     /// Injects the lights of `shadows` (ShadowMapStage::lights()) with their shadow maps.
-    void run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer = nullptr);
+    /// `region`: only these voxels (empty: all); the others keep their radiance, so it must
+    /// hold every voxel where the result can differ from the last run's (docs/stage_plan.md).
+    void run(DenseVolume& volume, const ShadowMapStage& shadows, GpuTimer* timer = nullptr,
+             const VoxelBox& region = {});
     /// Injects `lights`; shadows may be null (then every light is unshadowed), else it must be
     /// the stage whose maps the lights' shadow indices refer to. Timed as "inject_light".
     void run(DenseVolume& volume, std::span<const GpuLight> lights, const ShadowMapStage* shadows,
-             GpuTimer* timer = nullptr);
+             GpuTimer* timer = nullptr, const VoxelBox& region = {});
 
     const InjectLightOptions& options() const { return m_options; }
 

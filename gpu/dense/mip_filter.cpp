@@ -20,21 +20,45 @@ MipFilterStage::MipFilterStage(const MipFilterOptions& options)
                 options.lastLevel);
 }
 
-void MipFilterStage::run(DenseVolume& volume, GpuTimer* timer) {
-    run(volume.radiance, timer);
-    if (m_options.anisotropic && volume.anisotropic())
-        runDirectional(volume.radiance, volume.directional, timer,
-                       volume.normal ? &volume.normal : nullptr);
+namespace {
+
+// The texels of one destination level a run writes: the parents of the source level's box.
+VoxelBox dispatchRegion(ShaderProgram& program, const VoxelBox& sourceBox) {
+    const VoxelBox box = sourceBox.parent();
+    program.setUniform("uRegionLo", box.lo);
+    program.setUniform("uRegionHi", box.hi);
+    const glm::uvec3 size(box.size());
+    if (size.x > 0 && size.y > 0 && size.z > 0)
+        program.dispatchInvocations(size);
+    return box;
 }
 
-void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
+}  // namespace
+
+int MipFilterStage::lastLevel(int levels, const MipFilterScope& part) const {
+    int last = levels - 1;
+    if (m_options.lastLevel >= 0)
+        last = std::min(last, m_options.lastLevel);
+    if (part.lastLevel >= 0)
+        last = std::min(last, part.lastLevel);
+    return last;
+}
+
+void MipFilterStage::run(DenseVolume& volume, GpuTimer* timer, const MipFilterScope& part) {
+    run(volume.radiance, timer, part);
+    if (m_options.anisotropic && volume.anisotropic())
+        runDirectional(volume.radiance, volume.directional, timer,
+                       volume.normal ? &volume.normal : nullptr, part);
+}
+
+void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer, const MipFilterScope& part) {
     SVOGI_CHECK(radiance && radiance.target() == GL_TEXTURE_3D && radiance.format() == GL_RGBA16F,
                 "mip_filter: '{}' is not a 3D RGBA16F texture", radiance.label());
     const glm::ivec3 size = radiance.levelSize(0);
     SVOGI_CHECK(size.x == size.y && size.y == size.z, "mip_filter: '{}' is {}x{}x{}, not a cube",
                 radiance.label(), size.x, size.y, size.z);
-    const int last = m_options.lastLevel < 0 ? radiance.levels() - 1
-                                             : std::min(m_options.lastLevel, radiance.levels() - 1);
+    const int last = lastLevel(radiance.levels(), part);
+    VoxelBox box = part.region.isEmpty() ? VoxelBox::whole(size.x) : part.region;
 
     std::optional<GpuTimer::Scope> scope;
     if (timer != nullptr)
@@ -44,8 +68,7 @@ void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
     for (int level = 0; level < last; ++level) {
         radiance.bindImage(0, level, GL_READ_ONLY);
         radiance.bindImage(1, level + 1, GL_WRITE_ONLY);
-        const auto n = static_cast<unsigned>(radiance.levelSize(level + 1).x);
-        m_program.dispatchInvocations({n, n, n});
+        box = dispatchRegion(m_program, box);
         // The next level reads what this one wrote.
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
@@ -54,7 +77,7 @@ void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer) {
 
 void MipFilterStage::runDirectional(const GlTexture& radiance,
                                     std::array<GlTexture, 6>& directional, GpuTimer* timer,
-                                    const GlTexture* normals) {
+                                    const GlTexture* normals, const MipFilterScope& part) {
     SVOGI_CHECK(normals == nullptr || (normals->format() == GL_RGBA16F &&
                                        normals->levelSize(0) == radiance.levelSize(0)),
                 "mip_filter: '{}' is not a normal texture of '{}'",
@@ -66,13 +89,13 @@ void MipFilterStage::runDirectional(const GlTexture& radiance,
                     "mip_filter: '{}' is not a directional level set of '{}'", d.label(),
                     radiance.label());
     // Volume levels 1 .. last are directional texture levels 0 .. last - 1.
-    const int volumeLast = m_options.lastLevel < 0
-                               ? radiance.levels() - 1
-                               : std::min(m_options.lastLevel, radiance.levels() - 1);
+    const int volumeLast = lastLevel(radiance.levels(), part);
+    VoxelBox source = part.region.isEmpty() ? VoxelBox::whole(size.x) : part.region;
 
     GpuTimer::Scope scope(timer, "mip_filter_directional");
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     for (int level = 0; level < volumeLast; ++level) {
+        VoxelBox written;
         for (int d = 0; d < 6; ++d) {
             GlTexture& destination = directional[static_cast<std::size_t>(d)];
             // Level 1 from the isotropic level 0, each voxel's radiance as the side the direction
@@ -88,9 +111,9 @@ void MipFilterStage::runDirectional(const GlTexture& radiance,
             m_directionalProgram.setUniform("uFacing", level == 0 && normals != nullptr ? 1 : 0);
             destination.bindImage(1, level, GL_WRITE_ONLY);
             m_directionalProgram.setUniform("uDirection", d);
-            const auto n = static_cast<unsigned>(destination.levelSize(level).x);
-            m_directionalProgram.dispatchInvocations({n, n, n});
+            written = dispatchRegion(m_directionalProgram, source);
         }
+        source = written;
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);

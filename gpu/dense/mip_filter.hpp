@@ -38,6 +38,7 @@
 // Outputs: radiance levels 1 .. last RGBA16F (image, write); directional levels for volume
 //          levels 1 .. last, 6 textures, RGBA16F (image, write).
 
+#include "core/voxel_box.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
@@ -61,6 +62,15 @@ struct MipFilterOptions {
     nlohmann::json toJson() const;
 };
 
+/// What one run filters (the stage plan's choice, frame by frame): the levels up to lastLevel
+/// (-1: all; the options' lastLevel still caps it), and only the texels above `region`, the
+/// level-0 voxels whose radiance changed (empty: all). Texels outside are left as they are, so
+/// they must hold what a full run would write.
+struct MipFilterScope {
+    int lastLevel = -1;
+    VoxelBox region;
+};
+
 class MipFilterStage {
   public:
     explicit MipFilterStage(const MipFilterOptions& options = {});
@@ -68,20 +78,24 @@ class MipFilterStage {
     /// Filters volume.radiance (timed as "mip_filter" when timer is not null), then, when
     /// options().anisotropic and the volume has them, the directional levels (timed as
     /// "mip_filter_directional").
-    void run(DenseVolume& volume, GpuTimer* timer = nullptr);
+    void run(DenseVolume& volume, GpuTimer* timer = nullptr, const MipFilterScope& scope = {});
     /// Filters any cubic 3D RGBA16F texture with a full mip chain, from level 0.
-    void run(GlTexture& radiance, GpuTimer* timer = nullptr);
+    void run(GlTexture& radiance, GpuTimer* timer = nullptr, const MipFilterScope& scope = {});
     /// Builds the 6 directional textures (RGBA16F, half the size of radiance, its levels minus
     /// one) from radiance level 0.
     /// `normals` (the volume's unit normal texture, RGBA16F, or null): the first directional
     /// level weights each finest voxel's radiance by the side a ray sees (facingWeight,
     /// core/volume_filter.hpp); null leaves it out (the CPU reference downsampleDirectional).
     void runDirectional(const GlTexture& radiance, std::array<GlTexture, 6>& directional,
-                        GpuTimer* timer = nullptr, const GlTexture* normals = nullptr);
+                        GpuTimer* timer = nullptr, const GlTexture* normals = nullptr,
+                        const MipFilterScope& scope = {});
 
     const MipFilterOptions& options() const { return m_options; }
 
   private:
+    /// The last volume level a run writes, for a chain of `levels` levels.
+    int lastLevel(int levels, const MipFilterScope& scope) const;
+
     MipFilterOptions m_options;
     ShaderProgram m_program;
     ShaderProgram m_directionalProgram;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <vector>
 
@@ -39,7 +40,15 @@ ConeTraceMode parseConeTraceMode(const std::string& name) {
 }
 
 const char* toString(DirectShadows shadows) {
-    return shadows == DirectShadows::ShadowMaps ? "maps" : "cones";
+    switch (shadows) {
+        case DirectShadows::ShadowMaps:
+            return "maps";
+        case DirectShadows::Cones:
+            return "cones";
+        case DirectShadows::None:
+            break;
+    }
+    return "none";
 }
 
 DirectShadows parseDirectShadows(const std::string& name) {
@@ -47,7 +56,9 @@ DirectShadows parseDirectShadows(const std::string& name) {
         return DirectShadows::ShadowMaps;
     if (name == "cones")
         return DirectShadows::Cones;
-    throw Error(fmt::format("unknown shadow source '{}' (expected maps or cones)", name));
+    if (name == "none")
+        return DirectShadows::None;
+    throw Error(fmt::format("unknown shadow source '{}' (expected maps, cones or none)", name));
 }
 
 void ConeTraceOptions::validate() const {
@@ -95,6 +106,10 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"specular", specular},
             {"empty_space_skipping", emptySpaceSkipping},
             {"emission", emission},
+            {"terms",
+             {{"direct", terms.direct},
+              {"diffuse_cones", terms.diffuse},
+              {"specular_cone", terms.specularCone}}},
             {"background", {background.x, background.y, background.z}}};
 }
 
@@ -162,6 +177,7 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     const bool mapShadows = options.directShadows == DirectShadows::ShadowMaps &&
                             shadowMaps != nullptr && lightCount > 0;
     p.setUniform("uShadowMapShadows", mapShadows ? 1 : 0);
+    p.setUniform("uShadowConesEnabled", options.directShadows == DirectShadows::Cones ? 1 : 0);
     p.setUniform("uShadowNormalOffsetTexels", options.shadowNormalOffsetTexels);
     p.setUniform("uShadowConstantBiasTexels", options.shadowConstantBiasTexels);
     p.setUniform("uShadowSlopeBiasTexels", options.shadowSlopeBiasTexels);
@@ -176,6 +192,9 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uMinSpecularAperture", radians(options.minSpecularApertureDeg));
     p.setUniform("uSpecularEnabled", options.specular ? 1 : 0);
     p.setUniform("uEmissionEnabled", options.emission ? 1 : 0);
+    p.setUniform("uDirectEnabled", options.terms.direct ? 1 : 0);
+    p.setUniform("uDiffuseConesEnabled", options.terms.diffuse ? 1 : 0);
+    p.setUniform("uSpecularConeEnabled", options.terms.specularCone ? 1 : 0);
     p.setUniform("uVoxelLevel", options.voxelLevel);
     p.setUniform("uBackground", options.background);
     if (lightCount > 0)
@@ -251,6 +270,24 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
         if (anisotropic)
             bricks.directionalPool().bindUnit(15);
     }
+    dispatch(p, gbuffer, options.countSamples);
+}
+
+void ConeTraceStage::runWithoutVoxels(bool denseProgram, const ConeTraceOptions& options,
+                                      const GBufferStage& gbuffer, const VoxelGridMap& grid,
+                                      const GlBuffer& lights, int lightCount,
+                                      const ShadowMapStage* shadowMaps,
+                                      const CameraMatrices& camera, GpuTimer* timer) {
+    const bool shadowCones = options.terms.direct && options.mode != ConeTraceMode::Phong &&
+                             options.directShadows == DirectShadows::Cones;
+    SVOGI_CHECK(!options.terms.diffuse && !options.terms.specularCone && !shadowCones &&
+                    options.mode != ConeTraceMode::Voxels,
+                "cone tracing in mode {} reads voxels, and no volume was given",
+                toString(options.mode));
+    ShaderProgram& p = denseProgram ? m_denseProgram : m_octreeProgram;
+    const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
+    setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
+    GpuTimer::Scope scope(timer, "cone_trace");
     dispatch(p, gbuffer, options.countSamples);
 }
 

@@ -55,11 +55,11 @@ const char* toString(ConeTraceMode mode);
 ConeTraceMode parseConeTraceMode(const std::string& name);
 
 /// Where the direct light's visibility comes from: the lights' shadow maps (percentage-closer
-/// soft shadows for sphere lights, shaders/include/soft_shadow.glsl) or a cone traced through the
-/// voxels towards each light (cone_tracing.glsl traceVisibility).
-enum class DirectShadows { ShadowMaps, Cones };
+/// soft shadows for sphere lights, shaders/include/soft_shadow.glsl), a cone traced through the
+/// voxels towards each light (cone_tracing.glsl traceVisibility), or nowhere (unshadowed).
+enum class DirectShadows { ShadowMaps, Cones, None };
 const char* toString(DirectShadows shadows);
-/// "maps" or "cones"; throws svogi::Error for another name.
+/// "maps", "cones" or "none"; throws svogi::Error for another name.
 DirectShadows parseDirectShadows(const std::string& name);
 
 struct ConeTraceOptions {
@@ -87,6 +87,14 @@ struct ConeTraceOptions {
     int voxelLevel = 0;    ///< mip level shown by mode voxels
     bool specular = true;  ///< the specular cone (skipped when no glossy material)
     bool emission = true;  ///< material emission (skipped when none is emissive)
+    /// The terms traced: RenderPipeline's stage plan turns off those the mode does not show
+    /// (frame_needs.hpp), so that no cone is traced for them; all on, every mode's image is the
+    /// same.
+    struct Terms {
+        bool direct = true;        ///< direct light with its shadow cones or map lookups
+        bool diffuse = true;       ///< the indirect diffuse and AO cones
+        bool specularCone = true;  ///< the specular cone
+    } terms;
     /// Skip the samples of empty octree regions (bit-identical; cone_tracing.glsl).
     bool emptySpaceSkipping = true;
     /// Count the samples taken and skipped (ConeTraceStage::sampleCounts(); costs atomics).
@@ -114,6 +122,15 @@ class ConeTraceStage {
              const OctreeVolume& volume, const GlBuffer& lights, int lightCount,
              const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
              GpuTimer* timer = nullptr);
+
+    /// Shades a frame whose options read no voxel (RenderPipeline's plan: the terms that need
+    /// cones are off, no shadow cones, not the voxel view) with the program of the dense volume
+    /// (`denseProgram`) or of the octree, over `grid`, without any volume allocated. Throws
+    /// svogi::Error for options that would read voxels.
+    void runWithoutVoxels(bool denseProgram, const ConeTraceOptions& options,
+                          const GBufferStage& gbuffer, const VoxelGridMap& grid,
+                          const GlBuffer& lights, int lightCount, const ShadowMapStage* shadowMaps,
+                          const CameraMatrices& camera, GpuTimer* timer = nullptr);
 
     /// The shaded image (RGBA32F).
     const GlTexture& output() const { return m_output; }

@@ -1,6 +1,7 @@
 #include "gpu/frame/render_pipeline.hpp"
 
 #include "core/error.hpp"
+#include "core/light_reach.hpp"
 #include "core/position_precision.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_report.hpp"
@@ -16,19 +17,18 @@ namespace svogi {
 
 namespace {
 
-constexpr const char* kNoVoxels = "mode phong uses no voxels";
+// Why a frame reads no voxel (frame_needs.hpp), for the stage plan.
+std::string noVoxelsReason(const ConeTraceOptions& cone) {
+    if (cone.mode == ConeTraceMode::Phong)
+        return "mode phong reads no voxel";
+    return fmt::format("mode {} with shadows {} reads no voxel", toString(cone.mode),
+                       toString(cone.directShadows));
+}
 
 constexpr std::size_t kDefaultMemoryBudget = std::size_t{4} << 30;
 
 std::size_t budgetOf(const RenderOptions& o) {
     return o.memoryBudgetBytes > 0 ? o.memoryBudgetBytes : kDefaultMemoryBudget;
-}
-
-bool hasGlossyMaterial(const Scene& scene) {
-    for (const Material& m : scene.materials)
-        if (m.isGlossy())
-            return true;
-    return false;
 }
 
 VoxelizeOptions voxelizeOptions(const RenderOptions& o) {
@@ -152,15 +152,24 @@ nlohmann::json RenderOptions::toJson() const {
             {"cone_trace", cone.toJson()},
             {"shadow_maps", shadow.toJson()},
             {"inject_light", inject.toJson()},
-            {"mip_filter", mip.toJson()}};
+            {"mip_filter", mip.toJson()},
+            {"skip_unneeded", skipUnneeded}};
 }
 
 RenderPipeline::DensePath::DensePath(const Scene& scene, const RenderOptions& o)
     : voxelize(voxelizeOptions(o)),
-      volume(DenseVolume::allocate(checkedDenseGrid(scene, o, voxelize), hasVoxelEmission(scene),
-                                   budgetOf(o), o.mip.anisotropic)),
+      grid(checkedDenseGrid(scene, o, voxelize)),
+      emission(hasVoxelEmission(scene)),
+      budget(budgetOf(o)),
+      anisotropic(o.mip.anisotropic),
       inject(o.inject),
       mipFilter(o.mip) {}
+
+DenseVolume& RenderPipeline::DensePath::allocated() {
+    if (!volume)
+        volume = DenseVolume::allocate(grid, emission, budget, anisotropic);
+    return *volume;
+}
 
 RenderPipeline::OctreePath::OctreePath(const Scene& scene, const RenderOptions& o)
     : volume(checkedOctreeGrid(scene, o), octreeOptions(o)), inject(o.inject) {}
@@ -201,7 +210,9 @@ void RenderPipeline::setImageSize(int width, int height) {
 
 const DenseVolume& RenderPipeline::volume() const {
     SVOGI_CHECK(m_dense != nullptr, "the pipeline renders with the octree, not the dense volume");
-    return m_dense->volume;
+    SVOGI_CHECK(m_dense->volume.has_value(),
+                "the dense volume is not allocated: no frame has read voxels yet");
+    return *m_dense->volume;
 }
 
 const OctreeVolume& RenderPipeline::octree() const {
@@ -209,118 +220,315 @@ const OctreeVolume& RenderPipeline::octree() const {
     return m_octree->volume;
 }
 
-void RenderPipeline::decide(const std::string& stage, bool run, const std::string& reason) {
-    m_plan.push_back({stage, run, run ? std::string() : reason});
+const VoxelGridMap& RenderPipeline::grid() const {
+    return m_dense ? m_dense->grid : m_octree->volume.grid();
+}
+
+int RenderPipeline::volumeLevels() const {
+    return std::bit_width(static_cast<unsigned>(grid().resolution()));
+}
+
+const StageDecision& RenderPipeline::decision(const std::string& stage) const {
+    for (const StageDecision& d : m_plan)
+        if (d.stage == stage)
+            return d;
+    throw Error(fmt::format("the last frame's plan has no stage '{}'", stage));
+}
+
+void RenderPipeline::decide(const std::string& stage, bool run, const std::string& reason,
+                            const std::string& detail) {
+    m_plan.push_back({stage, run, run ? std::string() : reason, run ? detail : std::string()});
     // Progress for the long first frame (voxelizing a large scene takes a while on llvmpipe);
     // later frames stay quiet.
     if (run && m_frames == 0)
         spdlog::info("{}: {}", m_scene.name, stage);
 }
 
-// The stages both volumes share when a light changes: shadow maps (only when there are
-// lights), then the volume's own injection and filter.
-void RenderPipeline::runShadowMaps(bool voxelsNeeded, bool relight) {
-    const bool hasLights = !m_scene.lights.empty();
-    decide("shadow_maps", relight && hasLights,
-           !voxelsNeeded ? kNoVoxels
-           : !hasLights  ? "the scene has no lights"
-                         : "no light moved");
-    if (relight && hasLights)
-        m_shadowMaps.run(m_scene, m_gpuScene, &m_timer);
-}
-
-void RenderPipeline::decideLightStages(const char* inject, const char* filter, bool voxelsNeeded,
-                                       bool relight) {
-    decide(inject, relight, voxelsNeeded ? "no light moved" : kNoVoxels);
-    decide(filter, relight, voxelsNeeded ? "the radiance did not change" : kNoVoxels);
-}
-
-void RenderPipeline::runDenseStages(bool voxelsNeeded, bool revoxelize, bool relight) {
-    const bool hasLights = !m_scene.lights.empty();
-    decide("voxelize", revoxelize,
-           voxelsNeeded ? "nothing moved since the last voxelization" : kNoVoxels);
-    if (revoxelize)
-        m_dense->voxelize.run(m_gpuScene, m_dense->volume, &m_timer);
-    runShadowMaps(voxelsNeeded, relight);
-    decideLightStages("inject_light", "mip_filter", voxelsNeeded, relight);
-    if (relight) {
-        if (hasLights)
-            m_dense->inject.run(m_dense->volume, m_shadowMaps, &m_timer);
-        else
-            m_dense->inject.run(m_dense->volume, std::span<const GpuLight>(), nullptr, &m_timer);
-        m_dense->mipFilter.run(m_dense->volume, &m_timer);
+RenderPipeline::RelightPlan RenderPipeline::planRelight(const FrameNeeds& needs,
+                                                        bool revoxelize) const {
+    RelightPlan r;
+    r.lastLevel = needs.coarsestLevel;
+    if (!needs.voxels) {
+        r.injectReason = r.filterReason = noVoxelsReason(m_options.cone);
+        return r;
     }
+    const bool injected = m_filteredLevel >= 0 && !revoxelize;
+    const nlohmann::json settings = {m_options.inject.toJson(), m_options.shadow.toJson()};
+    if (!needs.radiance) {
+        // Opacity is all mode ao reads, and no light changes it.
+        r.inject = !injected;
+        r.opacityOnly = true;
+        r.injectReason = "mode ao reads only opacity, which no light changes";
+    } else if (injected && !m_injectedOpacityOnly && !m_lightsDirty) {
+        r.injectReason = "no light moved";
+    } else {
+        r.inject = true;
+        // A moved light re-injects only the box it reached and reaches, when that is bounded
+        // (core/light_reach.hpp): the other voxels' radiance cannot differ.
+        if (injected && !m_injectedOpacityOnly && m_options.skipUnneeded &&
+            settings == m_injectedSettings) {
+            if (const std::optional<Bounds3f> reach =
+                    changedLightRegion(m_injectedLights, m_scene.lights)) {
+                r.region = voxelBoxOf(grid(), *reach, 1);
+                if (r.region.isEmpty()) {
+                    r.inject = false;
+                    r.injectReason = reach->isEmpty() ? "no light differs from the injected ones"
+                                                      : "the lights that changed reach no voxel";
+                } else {
+                    const glm::ivec3 size = r.region.size();
+                    const int n = grid().resolution();
+                    r.injectDetail = fmt::format(
+                        "{}x{}x{} voxels of {}^3 ({:.1f}%): the box the changed lights reach",
+                        size.x, size.y, size.z, n,
+                        100.0 * static_cast<double>(r.region.voxelCount()) /
+                            static_cast<double>(VoxelBox::whole(n).voxelCount()));
+                }
+            }
+        }
+    }
+    if (r.inject && r.opacityOnly)
+        r.injectDetail = "opacity only, without light: mode ao reads nothing else";
+    if (r.inject) {
+        r.filter = true;
+    } else if (needs.coarsestLevel > m_filteredLevel) {
+        r.filter = true;  // a cone now reaches a level not filtered yet
+    } else {
+        r.filterReason = "the radiance did not change";
+    }
+    if (r.filter) {
+        const int last = std::max(volumeLevels() - 1, 0);
+        std::string levels;
+        if (m_dense && r.lastLevel < last)
+            levels =
+                fmt::format("levels 1 to {} of {}: no cone reads a coarser one", r.lastLevel, last);
+        std::string where;
+        if (!r.region.isEmpty())
+            where = m_dense ? "the texels above the injected box"
+                            : "every node (the octree's filter is not limited to a region)";
+        r.filterDetail = levels.empty() || where.empty() ? levels + where : levels + "; " + where;
+    }
+    return r;
 }
 
-void RenderPipeline::runOctreeStages(bool voxelsNeeded, bool revoxelize, bool relight) {
-    const bool hasLights = !m_scene.lights.empty();
-    const std::string unchanged = "nothing moved since the last voxelization";
+// Shadow maps: only when a light's shadows are read (frame_needs.hpp) and a light or the
+// geometry changed since they were made.
+void RenderPipeline::runShadowMaps(const FrameNeeds& needs) {
+    const bool run = needs.shadowMaps && m_shadowMapsDirty;
+    std::string reason = "no light moved";
+    if (m_scene.lights.empty())
+        reason = "the scene has no lights";
+    else if (!needs.shadowMaps)
+        reason =
+            fmt::format("no light's shadows are read: the direct light {}, and the voxels {}",
+                        !needs.directLight ? "is not shown"
+                        : m_options.cone.mode == ConeTraceMode::Phong
+                            ? "is local Phong, unshadowed"
+                            : fmt::format("has shadows {}", toString(m_options.cone.directShadows)),
+                        !needs.voxels     ? "are not read"
+                        : !needs.radiance ? "need only opacity"
+                                          : "are lit without shadows");
+    if (!run) {
+        decide("shadow_maps", false, reason);
+        return;
+    }
+    // Over unchanged geometry, only the lights that differ from those of the maps draw theirs.
+    const bool partial = m_options.skipUnneeded && !m_shadowGeometryDirty;
+    m_shadowMaps.run(
+        m_scene.lights, m_scene.bounds(), m_gpuScene, &m_timer,
+        partial ? std::span<const Light>(m_shadowMapLights) : std::span<const Light>());
+    const int drawn = m_shadowMaps.renderedLightCount();
+    const int total = static_cast<int>(m_scene.lights.size());
+    decide("shadow_maps", true, "",
+           drawn < total
+               ? fmt::format("{} of {} lights' maps: the others did not change", drawn, total)
+               : std::string());
+    m_shadowMapLights = m_scene.lights;
+    m_shadowMapsDirty = m_shadowGeometryDirty = false;
+}
+
+void RenderPipeline::runDenseStages(const FrameNeeds& needs, bool revoxelize,
+                                    const RelightPlan& relight) {
+    decide("voxelize", revoxelize,
+           needs.voxels ? "nothing moved since the last voxelization"
+                        : noVoxelsReason(m_options.cone));
+    DenseVolume* volume = needs.voxels ? &m_dense->allocated() : nullptr;
+    if (revoxelize)
+        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer);
+    runShadowMaps(needs);
+    decide("inject_light", relight.inject, relight.injectReason, relight.injectDetail);
+    decide("mip_filter", relight.filter, relight.filterReason, relight.filterDetail);
+    if (relight.inject) {
+        const bool lit = !relight.opacityOnly && !m_scene.lights.empty();
+        if (lit && !m_shadowMapsDirty)
+            m_dense->inject.run(*volume, m_shadowMaps, &m_timer, relight.region);
+        else if (lit)
+            m_dense->inject.run(*volume, toGpuLights(m_scene), nullptr, &m_timer, relight.region);
+        else
+            m_dense->inject.run(*volume, std::span<const GpuLight>(), nullptr, &m_timer,
+                                relight.region);
+    }
+    if (relight.filter)
+        m_dense->mipFilter.run(*volume, &m_timer,
+                               MipFilterScope{relight.lastLevel, relight.region});
+}
+
+void RenderPipeline::runOctreeStages(const FrameNeeds& needs, bool revoxelize,
+                                     const RelightPlan& relight) {
+    const std::string unchanged =
+        needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone);
     for (const char* stage :
          {"voxelize_fragments", "octree_build", "octree_leaves", "octree_neighbours"})
-        decide(stage, revoxelize, voxelsNeeded ? unchanged : kNoVoxels);
+        decide(stage, revoxelize, unchanged);
     OctreeVolume& octree = m_octree->volume;
     if (revoxelize)
         octree.build(m_gpuScene, &m_timer);
-    runShadowMaps(voxelsNeeded, relight);
-    decideLightStages("octree_inject", "octree_filter", voxelsNeeded, relight);
-    if (relight) {
-        OctreeInjectStage& inject = m_octree->inject;
-        if (hasLights)
-            inject.run(octree.octree(), octree.neighbours(), octree.leaves(), octree.grid(),
-                       m_shadowMaps, &m_timer);
+    runShadowMaps(needs);
+    decide("octree_inject", relight.inject, relight.injectReason, relight.injectDetail);
+    decide("octree_filter", relight.filter, relight.filterReason, relight.filterDetail);
+    OctreeInjectStage& inject = m_octree->inject;
+    if (relight.inject) {
+        const bool lit = !relight.opacityOnly && !m_scene.lights.empty();
+        const OctreeBuildStage& nodes = octree.octree();
+        if (lit && !m_shadowMapsDirty)
+            inject.run(nodes, octree.neighbours(), octree.leaves(), octree.grid(), m_shadowMaps,
+                       &m_timer, relight.region);
         else
-            inject.run(octree.octree(), octree.neighbours(), octree.leaves(), octree.grid(),
-                       std::span<const GpuLight>(), nullptr, &m_timer);
+            inject.run(
+                nodes, octree.neighbours(), octree.leaves(), octree.grid(),
+                lit ? std::span<const GpuLight>(toGpuLights(m_scene)) : std::span<const GpuLight>(),
+                nullptr, &m_timer, relight.region);
+    }
+    if (relight.filter)
         octree.filter(inject.radiance(), &m_timer);
+}
+
+// What the radiance holds after this frame's light stages.
+void RenderPipeline::noteRelight(const RelightPlan& relight) {
+    if (relight.inject) {
+        m_injectedOpacityOnly = relight.opacityOnly;
+        if (!relight.opacityOnly) {
+            m_injectedLights = m_scene.lights;
+            m_injectedSettings = {m_options.inject.toJson(), m_options.shadow.toJson()};
+            m_lightsDirty = false;
+        }
+    } else if (!relight.opacityOnly && !relight.injectReason.empty() &&
+               relight.injectReason != noVoxelsReason(m_options.cone)) {
+        // Nothing the changed lights reach: the radiance is current for them.
+        m_injectedLights = m_scene.lights;
+        m_lightsDirty = false;
+    }
+    if (relight.filter) {
+        const int level = m_dense ? relight.lastLevel : volumeLevels() - 1;
+        m_filteredLevel = relight.inject && !relight.region.isEmpty() && m_filteredLevel >= 0
+                              ? std::min(m_filteredLevel, level)
+                              : level;
     }
 }
 
-void RenderPipeline::renderFrame() {
-    m_plan.clear();
-    const bool voxelsNeeded = m_options.cone.mode != ConeTraceMode::Phong;
-    const bool hasLights = !m_scene.lights.empty();
-    const bool revoxelize = voxelsNeeded && m_geometryDirty;
-    const bool relight = voxelsNeeded && (m_lightsDirty || m_geometryDirty);
+// The structures no stage of this frame read, and what they would take.
+void RenderPipeline::noteMemoryLeftOut(const FrameNeeds& needs) {
+    m_leftOut.clear();
+    const int n = grid().resolution();
+    const auto voxels =
+        static_cast<std::size_t>(n) * static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
+    if (m_dense && !m_dense->volume) {
+        const std::size_t bytes = denseVolumeBytes(n, m_dense->emission, m_dense->anisotropic) +
+                                  m_dense->voxelize.accumulatorBytesFor(n, m_dense->emission);
+        m_leftOut.push_back({"dense_volume", bytes, noVoxelsReason(m_options.cone)});
+    }
+    if (m_octree && m_octree->volume.levelCount() == 0)
+        m_leftOut.push_back({"octree_volume", std::nullopt,
+                             noVoxelsReason(m_options.cone) + " (the octree is sized when built)"});
+    if (!hasVoxelEmission(m_scene)) {
+        const std::string reason = "no material of the voxels emits";
+        if (m_dense) {
+            // RGBA16F per voxel, and the voxelizer's emission sums.
+            const std::size_t accumulator = m_dense->voxelize.accumulatorBytesFor(n, true) -
+                                            m_dense->voxelize.accumulatorBytesFor(n, false);
+            m_leftOut.push_back({"emission_voxels", voxels * 8 + accumulator, reason});
+        } else if (m_octree->volume.levelCount() > 0) {
+            // Two words of packed fp16 per leaf slot (packLeafEmission).
+            m_leftOut.push_back(
+                {"emission_voxels",
+                 static_cast<std::size_t>(m_octree->volume.leaves().leafCount()) * 8, reason});
+        }
+    }
+    if (!m_scene.lights.empty() && !m_shadowMaps.allocated() && !needs.shadowMaps)
+        m_leftOut.push_back({"shadow_maps",
+                             ShadowMapStage::bytesFor(m_scene.lights, m_options.shadow),
+                             decision("shadow_maps").reason});
+}
 
-    if (m_dense)
-        runDenseStages(voxelsNeeded, revoxelize, relight);
-    else
-        runOctreeStages(voxelsNeeded, revoxelize, relight);
-    if (revoxelize)
-        m_geometryDirty = false;
-    if (relight)
-        m_lightsDirty = false;
-
+void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
     ConeTraceOptions cone = m_options.cone;
-    const bool glossy = hasGlossyMaterial(m_scene);
-    const bool emissive = hasEmissiveMaterial(m_scene);
-    cone.specular = cone.specular && glossy;
-    cone.emission = cone.emission && emissive;
-    decide("specular_cone", cone.specular && voxelsNeeded,
-           !glossy         ? "no glossy material (all roughness 1, metallic 0)"
-           : !voxelsNeeded ? kNoVoxels
-                           : "disabled by option");
-    decide("emission", cone.emission, emissive ? "disabled by option" : "no emissive material");
+    cone.specular = needs.glossy;
+    cone.emission = needs.emission;
+    cone.terms = {needs.directLight, needs.diffuseCones, needs.specularCone};
+    const std::string omitted = modeOmits(cone.mode);
+    const bool directShown = needs.directLight;
+    const bool shadowed = directShown && cone.mode != ConeTraceMode::Phong;
+    decide("direct_light", directShown, omitted);
+    const std::string source =
+        cone.directShadows == DirectShadows::None
+            ? std::string("shadows are off (--shadows none)")
+            : fmt::format("the shadows come from {} (--shadows {})",
+                          cone.directShadows == DirectShadows::Cones ? "cones" : "the shadow maps",
+                          toString(cone.directShadows));
+    const std::string unshadowed = !directShown                        ? omitted
+                                   : cone.mode == ConeTraceMode::Phong ? "mode phong is unshadowed"
+                                                                       : source;
+    decide("shadow_map_lookups", shadowed && cone.directShadows == DirectShadows::ShadowMaps,
+           shadowed && m_scene.lights.empty() ? "the scene has no lights" : unshadowed);
+    decide("shadow_cones", needs.shadowCones, unshadowed);
+    decide("diffuse_cones", needs.diffuseCones, omitted);
+    decide("specular_cone", needs.specularCone,
+           !needs.glossy
+               ? (m_options.cone.specular ? "no glossy material (all roughness 1, metallic 0)"
+                                          : "disabled by option")
+               : omitted);
+    decide("emission", needs.emission,
+           hasEmissiveMaterial(m_scene) ? "disabled by option" : "no emissive material");
 
-    // The light records the shading reads; with shadow maps when they were made.
-    const std::vector<GpuLight> lights =
-        hasLights && !m_shadowMaps.lights().empty() ? m_shadowMaps.lights() : toGpuLights(m_scene);
+    // The light records the shading reads; with shadow maps when they are current.
+    const bool hasLights = !m_scene.lights.empty();
+    const bool mapsCurrent = hasLights && !m_shadowMapsDirty && !m_shadowMaps.lights().empty();
+    const std::vector<GpuLight> lights = mapsCurrent ? m_shadowMaps.lights() : toGpuLights(m_scene);
     if (!lights.empty())
         m_lights = GlBuffer::fromValues("render.lights", std::span<const GpuLight>(lights), 0);
-    const bool gbufferNeeded = m_options.cone.mode != ConeTraceMode::Voxels;
+    const bool gbufferNeeded = cone.mode != ConeTraceMode::Voxels;
     decide("gbuffer", gbufferNeeded, "mode voxels ray-marches the volume from the camera");
     if (gbufferNeeded)
         m_gbuffer.run(m_gpuScene, m_camera, &m_timer);
     decide("cone_trace", true, "");
     const int lightCount = static_cast<int>(lights.size());
-    const ShadowMapStage* shadowMaps =
-        hasLights && !m_shadowMaps.lights().empty() ? &m_shadowMaps : nullptr;
-    if (m_dense)
-        m_coneTrace.run(cone, m_gbuffer, m_dense->volume, m_lights, lightCount, shadowMaps,
+    const ShadowMapStage* shadowMaps = mapsCurrent ? &m_shadowMaps : nullptr;
+    if (!needs.voxels)
+        m_coneTrace.runWithoutVoxels(m_dense != nullptr, cone, m_gbuffer, grid(), m_lights,
+                                     lightCount, shadowMaps, m_camera, &m_timer);
+    else if (m_dense)
+        m_coneTrace.run(cone, m_gbuffer, *m_dense->volume, m_lights, lightCount, shadowMaps,
                         m_camera, &m_timer);
     else
         m_coneTrace.run(cone, m_gbuffer, m_octree->volume, m_lights, lightCount, shadowMaps,
                         m_camera, &m_timer);
+}
+
+void RenderPipeline::renderFrame() {
+    m_plan.clear();
+    const double h = grid().voxelSize();
+    const FrameNeeds needs = frameNeeds(m_scene, m_options.cone, m_options.inject,
+                                        m_options.skipUnneeded, volumeLevels(), h, grid().extent());
+    const bool revoxelize = needs.voxels && m_geometryDirty;
+    const RelightPlan relight = planRelight(needs, revoxelize);
+    if (m_dense)
+        runDenseStages(needs, revoxelize, relight);
+    else
+        runOctreeStages(needs, revoxelize, relight);
+    if (revoxelize)
+        m_geometryDirty = false;
+    noteRelight(relight);
+    runConeTrace(needs);
+    noteMemoryLeftOut(needs);
     m_timer.collect(false);
     ++m_frames;
 }
@@ -328,7 +536,7 @@ void RenderPipeline::renderFrame() {
 nlohmann::json RenderPipeline::memoryBytes() const {
     nlohmann::json memory = {{"scene", m_gpuScene.bytes()}};
     if (m_dense) {
-        memory["dense_volume"] = m_dense->volume.bytes();
+        memory["dense_volume"] = m_dense->volume ? m_dense->volume->bytes() : 0;
         memory["voxelize_accumulator"] = m_dense->voxelize.bytes();
     } else {
         memory["octree_volume"] = m_octree->volume.bytes();
@@ -351,13 +559,26 @@ Image RenderPipeline::readImage() const {
 nlohmann::json RenderPipeline::report() {
     m_timer.collect(true);
     nlohmann::json plan = nlohmann::json::array();
-    for (const StageDecision& d : m_plan)
-        plan.push_back({{"stage", d.stage}, {"ran", d.ran}, {"reason", d.reason}});
+    for (const StageDecision& d : m_plan) {
+        nlohmann::json entry = {{"stage", d.stage}, {"ran", d.ran}, {"reason", d.reason}};
+        if (!d.detail.empty())
+            entry["detail"] = d.detail;
+        plan.push_back(entry);
+    }
+    nlohmann::json leftOut = nlohmann::json::array();
+    for (const MemoryLeftOut& m : m_leftOut)
+        leftOut.push_back({{"structure", m.structure},
+                           {"bytes", m.bytes ? nlohmann::json(*m.bytes) : nlohmann::json()},
+                           {"reason", m.reason}});
     const nlohmann::json sceneStats = describeScene(m_scene);
     const nlohmann::json memory = memoryBytes();
-    const nlohmann::json volume =
-        m_dense ? m_dense->volume.memoryReport() : m_octree->volume.report();
-    const VoxelGridMap& grid = m_dense ? m_dense->volume.grid : m_octree->volume.grid();
+    nlohmann::json volume;
+    if (m_dense)
+        volume = m_dense->volume ? m_dense->volume->memoryReport()
+                                 : nlohmann::json{{"kind", "dense"}, {"allocated", false}};
+    else
+        volume = m_octree->volume.report();
+    const VoxelGridMap& g = grid();
     return {{"options", m_options.toJson()},
             {"scene",
              {{"name", sceneStats["name"]},
@@ -367,13 +588,14 @@ nlohmann::json RenderPipeline::report() {
               {"lights", sceneStats["lights"].size()}}},
             {"frames", m_frames},
             {"stage_plan", plan},
+            {"memory_left_out", leftOut},
             {"timings", m_timer.toJson()},
             {"memory_bytes", memory},
             {"volume", volume},
             {"grid",
-             {{"resolution", grid.resolution()},
-              {"voxel_size", grid.voxelSize()},
-              {"origin", {grid.origin().x, grid.origin().y, grid.origin().z}}}}};
+             {{"resolution", g.resolution()},
+              {"voxel_size", g.voxelSize()},
+              {"origin", {g.origin().x, g.origin().y, g.origin().z}}}}};
 }
 
 }  // namespace svogi

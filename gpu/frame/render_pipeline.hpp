@@ -3,19 +3,25 @@
 //   dense:  voxelize -> shadow_maps -> inject_light -> mip_filter -> gbuffer -> cone_trace
 //   octree: voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours ->
 //           shadow_maps -> octree_inject -> octree_filter -> gbuffer -> cone_trace
-// Only the chosen volume's structures are allocated.
-// A stage runs only when the frame needs it, and the plan says why the others were left out:
-// the static voxel attributes are rebuilt only when geometry changed; shadow maps, injection
-// and filtering only when a light or the geometry changed; the voxel stages not at all for
-// the local-Phong view; the specular cone only for glossy materials; the emission path only
-// for emissive ones; shadow maps only when there are lights.
+// Only the chosen volume's structures are allocated, and only once a frame reads them.
+// A stage, a cone and a mip level run only when the frame's image reads them
+// (gpu/frame/frame_needs.hpp, docs/stage_plan.md), and the plan says why the others were left
+// out and what memory that saved: the static voxel attributes are rebuilt only when geometry
+// changed; shadow maps, injection and filtering only when a light or the geometry changed, and a
+// moved light with a bounded reach re-injects and re-filters only the box it reaches; the voxel
+// stages not at all for the views that read no voxel; the terms a mode does not show are not
+// traced; the specular cone only for glossy materials; the emission path only for emissive
+// ones; shadow maps only when a light's shadows are read. A full plan (skipUnneeded false)
+// runs everything, to check that the skips leave the image as it is.
 
 #include "core/scene.hpp"
+#include "core/voxel_box.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/dense/voxelize.hpp"
 #include "gpu/frame/cone_trace.hpp"
+#include "gpu/frame/frame_needs.hpp"
 #include "gpu/frame/gbuffer.hpp"
 #include "gpu/frame/gpu_scene.hpp"
 #include "gpu/frame/shadow_map.hpp"
@@ -28,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,16 +68,28 @@ struct RenderOptions {
     ShadowMapOptions shadow;
     InjectLightOptions inject;
     MipFilterOptions mip;  ///< mip.anisotropic also allocates the directional volume levels
+    /// Leave out the stages, cones, levels and voxels the image does not read (the stage
+    /// plan); false runs the full plan, every stage and cone (the same image, for checking).
+    bool skipUnneeded = true;
 
     /// Throws svogi::Error naming the setting for a value that cannot work.
     void validate() const;
     nlohmann::json toJson() const;
 };
 
-/// Whether a stage ran in the last frame, and why not when it did not.
+/// Whether a stage ran in the last frame, and why not when it did not; `detail` says what part
+/// of its work a stage that ran did, when it did not do all of it.
 struct StageDecision {
     std::string stage;
     bool ran = false;
+    std::string reason;
+    std::string detail;
+};
+
+/// GPU memory the plan did not allocate: a structure that only a left-out stage reads.
+struct MemoryLeftOut {
+    std::string structure;
+    std::optional<std::size_t> bytes;  ///< none when it is sized only when built (the octree)
     std::string reason;
 };
 
@@ -82,10 +101,13 @@ class RenderPipeline {
 
     /// Renders one frame with the stages the frame needs.
     void renderFrame();
-    /// Lights moved or changed: the next frame re-injects, without re-voxelizing.
-    void markLightsChanged() { m_lightsDirty = true; }
+    /// Lights moved or changed: the next frame re-injects, without re-voxelizing (only the
+    /// box of the lights that differ from the injected ones, when that box is bounded).
+    void markLightsChanged() { m_lightsDirty = m_shadowMapsDirty = true; }
     /// Geometry or materials changed: the next frame re-voxelizes.
-    void markGeometryChanged() { m_geometryDirty = m_lightsDirty = true; }
+    void markGeometryChanged() {
+        m_geometryDirty = m_lightsDirty = m_shadowMapsDirty = m_shadowGeometryDirty = true;
+    }
     /// Materials of scene() were edited: re-uploads them, and the next frame re-voxelizes
     /// (the voxels hold albedo and emission).
     void markMaterialsChanged();
@@ -104,7 +126,12 @@ class RenderPipeline {
     Image readImage() const;
     /// The stage decisions of the last frame.
     const std::vector<StageDecision>& stagePlan() const { return m_plan; }
-    /// The dense volume; throws svogi::Error when the pipeline uses the octree.
+    /// The decision about `stage` in the last frame; throws svogi::Error when it has none.
+    const StageDecision& decision(const std::string& stage) const;
+    /// What the last frame's plan left unallocated.
+    const std::vector<MemoryLeftOut>& memoryLeftOut() const { return m_leftOut; }
+    /// The dense volume; throws svogi::Error when the pipeline uses the octree or has not
+    /// allocated it (no frame has read voxels yet).
     const DenseVolume& volume() const;
     /// The octree; throws svogi::Error when the pipeline uses the dense volume.
     const OctreeVolume& octree() const;
@@ -119,11 +146,18 @@ class RenderPipeline {
     nlohmann::json memoryBytes() const;
 
   private:
-    // The dense path's structures, allocated only for VolumeKind::Dense.
+    // The dense path's structures, made only for VolumeKind::Dense; the volume's textures are
+    // allocated at the first frame that reads voxels (its size is checked at construction).
     struct DensePath {
         DensePath(const Scene& scene, const RenderOptions& options);
-        VoxelizeStage voxelize;  // before volume: its limits are checked before allocation
-        DenseVolume volume;
+        /// The volume, allocated on the first call.
+        DenseVolume& allocated();
+        VoxelizeStage voxelize;  // before grid: its limits are checked before allocation
+        VoxelGridMap grid;
+        bool emission;
+        std::size_t budget;
+        bool anisotropic;
+        std::optional<DenseVolume> volume;
         InjectLightStage inject;
         MipFilterStage mipFilter;
     };
@@ -134,13 +168,28 @@ class RenderPipeline {
         OctreeInjectStage inject;
     };
 
-    void decide(const std::string& stage, bool run, const std::string& reasonIfSkipped);
-    // The volume's stages of one frame: the static ones when revoxelize, the lighting ones
-    // when relight.
-    void runShadowMaps(bool voxelsNeeded, bool relight);
-    void decideLightStages(const char* inject, const char* filter, bool voxelsNeeded, bool relight);
-    void runDenseStages(bool voxelsNeeded, bool revoxelize, bool relight);
-    void runOctreeStages(bool voxelsNeeded, bool revoxelize, bool relight);
+    // What one frame's light stages do: re-inject (all, a box, or only opacity), re-filter.
+    struct RelightPlan {
+        bool inject = false;
+        bool filter = false;
+        bool opacityOnly = false;  // mode ao: no light injected
+        VoxelBox region;           // empty: the whole volume
+        int lastLevel = 0;         // coarsest mip level filtered (the dense volume)
+        std::string injectReason, filterReason, injectDetail, filterDetail;
+    };
+
+    void decide(const std::string& stage, bool run, const std::string& reasonIfSkipped,
+                const std::string& detail = {});
+    const VoxelGridMap& grid() const;
+    int volumeLevels() const;
+    // The light stages' plan for this frame (frame_needs.hpp, core/light_reach.hpp).
+    RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize) const;
+    void runShadowMaps(const FrameNeeds& needs);
+    void runDenseStages(const FrameNeeds& needs, bool revoxelize, const RelightPlan& relight);
+    void runOctreeStages(const FrameNeeds& needs, bool revoxelize, const RelightPlan& relight);
+    void noteRelight(const RelightPlan& relight);
+    void noteMemoryLeftOut(const FrameNeeds& needs);
+    void runConeTrace(const FrameNeeds& needs);
 
     Scene m_scene;
     RenderOptions m_options;
@@ -155,8 +204,20 @@ class RenderPipeline {
     GlBuffer m_lights;
     GpuTimer m_timer;
     std::vector<StageDecision> m_plan;
-    bool m_geometryDirty = true;
-    bool m_lightsDirty = true;
+    std::vector<MemoryLeftOut> m_leftOut;
+    bool m_geometryDirty = true;    // the voxels' static attributes are stale
+    bool m_lightsDirty = true;      // the voxels' radiance is stale (a light or the geometry)
+    bool m_shadowMapsDirty = true;  // the shadow maps are stale
+    // The geometry changed since the shadow maps were made (else only the lights that differ
+    // from m_shadowMapLights need a new map).
+    bool m_shadowGeometryDirty = true;
+    std::vector<Light> m_shadowMapLights;
+    // What the voxels' radiance holds: the lights and the settings it was injected with,
+    // whether it is opacity only, and the coarsest mip level filtered everywhere (-1: none).
+    std::vector<Light> m_injectedLights;
+    nlohmann::json m_injectedSettings;
+    bool m_injectedOpacityOnly = false;
+    int m_filteredLevel = -1;
     int m_frames = 0;
 };
 

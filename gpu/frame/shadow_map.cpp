@@ -177,6 +177,17 @@ std::array<glm::mat4, 6> ShadowMapStage::cubeFaceViewProjections(const glm::vec3
     return out;
 }
 
+std::size_t ShadowMapStage::bytesFor(std::span<const Light> lights,
+                                     const ShadowMapOptions& options) {
+    std::size_t planar = 0;
+    std::size_t cubes = 0;
+    for (const Light& light : lights)
+        if (addsLight(light))
+            ++(needsCubeMap(light) ? cubes : planar);
+    const auto r = static_cast<std::size_t>(options.resolution);
+    return (std::max<std::size_t>(planar, 1) + 6 * cubes) * r * r * sizeof(float);
+}
+
 void ShadowMapStage::allocate(int planarLayers, int cubeMaps) {
     const int r = m_options.resolution;
     if (!m_planar || m_planar.levelSize(0).z != planarLayers)
@@ -208,7 +219,8 @@ void ShadowMapStage::run(const Scene& scene, const GpuScene& gpuScene, GpuTimer*
 }
 
 void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
-                         const GpuScene& gpuScene, GpuTimer* timer) {
+                         const GpuScene& gpuScene, GpuTimer* timer,
+                         std::span<const Light> previous) {
     std::optional<GpuTimer::Scope> scope;
     if (timer != nullptr)
         scope.emplace(*timer, "shadow_maps");
@@ -235,10 +247,18 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
                 "{} lights need a shadow cube map (point lights and spots wider than {:.0f} deg); "
                 "at most {} are supported (SVOGI_MAX_CUBE_SHADOW_MAPS)",
                 cubes, glm::degrees(kMaxPlanarSpotAngle), SVOGI_MAX_CUBE_SHADOW_MAPS);
+    // The maps kept are valid only where every light keeps the map it had.
+    bool sameLayout = previous.size() == lights.size() && m_lights.size() == lights.size() &&
+                      m_planar && m_planar.levelSize(0).z == std::max(planar, 1) &&
+                      m_cubes.size() == static_cast<std::size_t>(cubes);
+    for (std::size_t i = 0; sameLayout && i < lights.size(); ++i)
+        sameLayout = m_lights[i].cubeShadow == gpuLights[i].cubeShadow &&
+                     m_lights[i].planarShadowLayer == gpuLights[i].planarShadowLayer;
     m_lights = std::move(gpuLights);
     m_names = std::move(names);
     m_planarCount = planar;
     allocate(std::max(planar, 1), cubes);
+    m_rendered = 0;
     if (planar == 0 && cubes == 0)
         return;
 
@@ -256,12 +276,15 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
         const Light& light = lights[i];
         GpuLight& g = m_lights[i];
         const glm::vec3 direction(g.directionRange);
+        // The matrices are set for every light; the depth is drawn only where it changed.
+        const bool draw = !(sameLayout && previous[i] == light);
+        m_rendered += draw && (g.cubeShadow >= 0 || g.planarShadowLayer >= 0) ? 1 : 0;
         if (g.cubeShadow >= 0) {
             const float far = farthestCorner(bounds, light.position);
             const auto faces = cubeFaceViewProjections(light.position, far * kNearFraction, far);
             // A 90 deg face: texels are 2 d / resolution wide at distance d along its axis.
             g.shadowTexel = glm::vec4(0.0f, 2.0f / resolution, 1.0f / far, 0.0f);
-            for (int face = 0; face < 6; ++face)
+            for (int face = 0; draw && face < 6; ++face)
                 renderLayer(m_cubes[static_cast<std::size_t>(g.cubeShadow)], face,
                             faces[static_cast<std::size_t>(face)], light.position, 1.0f / far, true,
                             gpuScene);
@@ -274,8 +297,9 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
             g.shadowViewProj = projection * view;
             g.shadowTexel = glm::vec4(0.0f, 2.0f * std::tan(light.outerConeAngle) / resolution,
                                       1.0f / far, 0.0f);
-            renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position, 1.0f / far,
-                        true, gpuScene);
+            if (draw)
+                renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position,
+                            1.0f / far, true, gpuScene);
         } else if (g.planarShadowLayer >= 0) {
             // Directional: an orthographic box around the bounds' sphere, so that every
             // direction fits the same way and nothing in the scene is clipped.
@@ -290,8 +314,9 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
                 glm::ortho(-radius, radius, -radius, radius, 0.0f, 2.0f * radius);
             g.shadowViewProj = projection * view;
             g.shadowTexel = glm::vec4(2.0f * radius / resolution, 0.0f, 0.5f / radius, 0.0f);
-            renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position, 1.0f,
-                        false, gpuScene);
+            if (draw)
+                renderLayer(m_planar, g.planarShadowLayer, g.shadowViewProj, light.position, 1.0f,
+                            false, gpuScene);
         }
     }
 }

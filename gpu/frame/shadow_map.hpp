@@ -79,8 +79,13 @@ class ShadowMapStage {
     void run(const Scene& scene, const GpuScene& gpuScene, GpuTimer* timer = nullptr);
     /// The same for explicit lights, with `bounds` the bounds of all geometry that casts shadows
     /// (directional maps are fitted around it; perspective maps reach its farthest corner).
+    /// `previous`: the lights the maps were last rendered for, over the same geometry and
+    /// bounds, or empty. A light equal to its previous state keeps its map (when every light
+    /// keeps the map it had), so that a moved light re-renders its own map only.
     void run(std::span<const Light> lights, const Bounds3f& bounds, const GpuScene& gpuScene,
-             GpuTimer* timer = nullptr);
+             GpuTimer* timer = nullptr, std::span<const Light> previous = {});
+    /// Lights whose map the last run rendered (the others kept theirs).
+    int renderedLightCount() const { return m_rendered; }
 
     const ShadowMapOptions& options() const { return m_options; }
     /// One GpuLight per light of the last run, with its shadow data.
@@ -110,6 +115,11 @@ class ShadowMapStage {
     nlohmann::json report() const;
     /// GPU bytes of all maps.
     std::size_t bytes() const;
+    /// Whether a run has allocated the maps (a frame that reads no shadow makes none).
+    bool allocated() const { return static_cast<bool>(m_planar); }
+    /// What run() would allocate for these lights: the planar layers (at least one) and the
+    /// cube maps, 4 bytes per texel (the stage plan reports it when the stage is left out).
+    static std::size_t bytesFor(std::span<const Light> lights, const ShadowMapOptions& options);
 
     /// The view-projection matrices of the six cube faces (+x, -x, +y, -y, +z, -z, as GL's cube
     /// map faces) of a light at `position`: rendering a face with its matrix gives the image that
@@ -127,6 +137,7 @@ class ShadowMapStage {
     ShaderProgram m_program;
     GlFramebuffer m_framebuffer;
     GlTexture m_planar;
+    int m_rendered = 0;
     int m_planarCount = 0;
     std::vector<GlTexture> m_cubes;
     GlTexture m_unusedCube;    // bound to the cube units no light uses (see bindForSampling)

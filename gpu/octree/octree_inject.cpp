@@ -46,14 +46,15 @@ ShaderProgram& OctreeInjectStage::program(bool withEmission) {
 
 void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
                             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
-                            const ShadowMapStage& shadows, GpuTimer* timer) {
-    run(octree, neighbours, leaves, grid, shadows.lights(), &shadows, timer);
+                            const ShadowMapStage& shadows, GpuTimer* timer,
+                            const VoxelBox& region) {
+    run(octree, neighbours, leaves, grid, shadows.lights(), &shadows, timer, region);
 }
 
 void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
                             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
                             std::span<const GpuLight> lights, const ShadowMapStage* shadows,
-                            GpuTimer* timer) {
+                            GpuTimer* timer, const VoxelBox& region) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_inject: the octree was not built");
     SVOGI_CHECK(grid.resolution() == (1 << (octree.levelCount() - 1)),
                 "octree_inject: the grid has N = {}, the octree {} levels", grid.resolution(),
@@ -72,8 +73,13 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     m_leafCount = leaves.leafCount();
     // GL buffers need a size > 0; the buffer only grows, so re-injection reuses it.
     const std::size_t radianceBytes = std::max<std::size_t>(16, std::size_t(m_leafCount) * 16);
+    SVOGI_CHECK(region.isEmpty() || (m_radiance && m_radiance.size() >= radianceBytes),
+                "octree_inject: a region needs the radiance of a full run of this octree");
     if (!m_radiance || m_radiance.size() < radianceBytes)
         m_radiance = GlBuffer(GlBufferDesc{"octree_leaf_radiance", radianceBytes});
+    const VoxelBox box = region.isEmpty() ? VoxelBox::whole(grid.resolution()) : region;
+    p.setUniform("uRegionLo", glm::uvec3(box.lo));
+    p.setUniform("uRegionHi", glm::uvec3(box.hi));
     // The same lighting set-up as InjectLightStage: voxel_lighting.glsl is the same code.
     prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lightBuffer, "octree_inject");
     p.setUniform("uLeafCount", m_leafCount);

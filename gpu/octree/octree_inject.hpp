@@ -26,6 +26,7 @@
 //          leafCount() entries): premultiplied outgoing radiance (W m^-2 sr^-1) and opacity,
 //          the `leafValues` input of OctreeFilterStage.
 
+#include "core/voxel_box.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/frame/shadow_map.hpp"
@@ -50,18 +51,20 @@ class OctreeInjectStage {
 
     explicit OctreeInjectStage(const InjectLightOptions& options = {});
 
+    /// `region` (leaf-level voxels; empty: all): only the leaves whose cell lies in it are
+    /// written, the others keep the last run's radiance (a moved light, docs/stage_plan.md).
     /// Writes radiance(): per leaf slot (leaf node - first leaf node) the premultiplied
     /// (L * opacity, opacity), L = emission + albedo / pi * sum(E max(0, n.l) visibility) — the
     /// dense injection's formula at the leaf's voxel centre; empty leaves 0. Timed "octree_inject".
     void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
              const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
-             const ShadowMapStage& shadows, GpuTimer* timer = nullptr);
+             const ShadowMapStage& shadows, GpuTimer* timer = nullptr, const VoxelBox& region = {});
     /// The same with explicit lights and optional shadow maps (no lights: emission only; pass
     /// std::span<const GpuLight>(), a bare {} is ambiguous with the overload above).
     void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
              const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
              std::span<const GpuLight> lights, const ShadowMapStage* shadows,
-             GpuTimer* timer = nullptr);
+             GpuTimer* timer = nullptr, const VoxelBox& region = {});
 
     const InjectLightOptions& options() const { return m_options; }
     /// vec4 per leaf slot of the last run.

@@ -45,6 +45,11 @@ ViewCommand command(ViewCommandKind kind, float a = 0.0f, float b = 0.0f) {
 
 }  // namespace
 
+// What a frame without voxel work runs: the G-buffer and the trace, with the trace's terms
+// of mode gi (the Cornell box is not glossy: no specular cone; its light surface emits).
+const std::set<std::string> kTraceOnly = {"gbuffer",      "cone_trace",         "emission",
+                                          "direct_light", "shadow_map_lookups", "diffuse_cones"};
+
 TEST(ViewSession, EachEditRerunsOnlyTheStagesItChanges) {
     for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
         SCOPED_TRACE(toString(volume));
@@ -62,12 +67,12 @@ TEST(ViewSession, EachEditRerunsOnlyTheStagesItChanges) {
         // A camera move: the G-buffer and the trace only.
         s.apply(command(ViewCommandKind::Orbit, 5.0f, 0.0f));
         EXPECT_TRUE(s.renderFrame().moving);
-        EXPECT_EQ(ran(s, volume), (std::set<std::string>{"gbuffer", "cone_trace", "emission"}));
+        EXPECT_EQ(ran(s, volume), kTraceOnly);
 
         // A cone setting: the same.
         s.set("cones", "2");
         ASSERT_TRUE(s.renderFrame().rendered);
-        EXPECT_EQ(ran(s, volume), (std::set<std::string>{"gbuffer", "cone_trace", "emission"}));
+        EXPECT_EQ(ran(s, volume), kTraceOnly);
 
         // A light: shadow maps, injection and filtering, no voxelization.
         s.set("light.0.radius", "0.2");

@@ -231,7 +231,9 @@ void ViewerPanel::drawStages(ViewSession& session) {
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(d.stage.c_str());
                 ImGui::TableNextColumn();
-                if (d.ran)
+                if (d.ran && !d.detail.empty())
+                    ImGui::Text("ran: %s", d.detail.c_str());
+                else if (d.ran)
                     ImGui::TextUnformatted("ran");
                 else
                     ImGui::TextDisabled("skipped: %s", d.reason.c_str());
