@@ -13,6 +13,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "dense_volume_sampling.glsl"
 #include "octree_volume_sampling.glsl"
 #include "cone_tracing.glsl"
+#include "diffuse_gather.glsl"
 
 layout(std430, binding = SVOGI_LIGHT_BINDING) readonly buffer Lights { GpuLight lights[]; };
 layout(binding = 11) uniform sampler2D uGPosition;
@@ -153,31 +154,14 @@ void main() {
         return;
     }
 
-    // Indirect diffuse and ambient occlusion: one cone along the normal and the others tilted
-    // by uDiffuseTilt at even azimuths; weights cos(tilt), normalised (cosine-weighted
-    // hemisphere, so that a uniform radiance L gives irradiance pi L exactly).
-    vec3 t, b;
-    basis(n, t, b);
+    // Indirect diffuse and ambient occlusion (diffuse_gather.glsl).
     vec3 indirect = vec3(0.0);
     float occlusion = 0.0;
-    float weightSum = 0.0;
-    for (int i = 0; uDiffuseConesEnabled != 0 && i < uDiffuseConeCount; ++i) {
-        vec3 dir = n;
-        float w = 1.0;
-        if (i > 0) {
-            float phi = 2.0 * kPi * float(i - 1) / float(uDiffuseConeCount - 1);
-            dir = normalize(cos(uDiffuseTilt) * n +
-                            sin(uDiffuseTilt) * (cos(phi) * t + sin(phi) * b));
-            w = cos(uDiffuseTilt);
-        }
-        ConeResult r = traceCone(p, n, offset, dir, uDiffuseAperture, uMaxDistance, uAoDistance);
-        indirect += w * r.radiance;
-        occlusion += w * r.occlusion;
-        weightSum += w;
-    }
-    if (weightSum > 0.0) {
-        indirect /= weightSum;
-        occlusion /= weightSum;
+    if (uDiffuseConesEnabled != 0) {
+        vec4 gathered = gatherDiffuse(p, n, offset, uDiffuseConeCount, uDiffuseAperture,
+                                      uDiffuseTilt, uMaxDistance, uAoDistance);
+        indirect = gathered.rgb;
+        occlusion = gathered.a;
     }
     // Outgoing diffuse radiance: albedo / pi * E, E = pi * sum(w L) / sum(w).
     vec3 indirectDiffuse = diffuseColor * indirect;

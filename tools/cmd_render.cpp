@@ -66,7 +66,7 @@ void RenderCommand::run() {
         if (!d.ran)
             std::printf("  skipped %-18s %s\n", d.stage.c_str(), d.reason.c_str());
         else if (!d.detail.empty())
-            std::printf("  partly  %-18s %s\n", d.stage.c_str(), d.detail.c_str());
+            std::printf("  ran     %-18s %s\n", d.stage.c_str(), d.detail.c_str());
     }
     if (!pipeline.memoryLeftOut().empty()) {
         std::printf("GPU memory left out:\n");

@@ -41,6 +41,11 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
         .add_option("--cone-max-distance", options.cone.maxDistance,
                     "How far cones go, as a fraction of the volume's side")
         ->capture_default_str();
+    command
+        .add_option("--bounces", options.bounces,
+                    "Bounces of light the voxels hold: 1 the direct light, each more one gather "
+                    "of the voxels' own light (1 to 8)")
+        ->capture_default_str();
     command.add_option("--voxel-level", options.cone.voxelLevel, "Mip level for --mode voxels")
         ->capture_default_str();
     command.add_flag_callback(

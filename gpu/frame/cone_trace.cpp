@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "gpu/dense/inject_light.hpp"
+#include "gpu/frame/volume_sampling.hpp"
 
 #include "shaders/shared/light_types.h"
 #include "shaders/shared/octree_types.h"
@@ -158,13 +159,8 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     const auto extent = static_cast<float>(grid.extent());
     p.setUniform("uInverseViewProjection", camera.inverseViewProjection);
     p.setUniform("uCameraPosition", camera.position);
-    p.setUniform("uVolumeOrigin", glm::vec3(grid.origin()));
-    p.setUniform("uVolumeExtent", extent);
-    p.setUniform("uVolumeVoxelSize", h);
-    p.setUniform("uVolumeMaxLevel", static_cast<float>(levels - 1));
-    p.setUniform("uStepFactor", options.stepFactor);
-    p.setUniform("uEmptySpaceSkipping", options.emptySpaceSkipping ? 1 : 0);
-    p.setUniform("uCountSamples", options.countSamples ? 1 : 0);
+    setConeMarchUniforms(p, grid, levels, options.stepFactor, options.emptySpaceSkipping,
+                         options.countSamples);
     p.setUniform("uMode", static_cast<int>(options.mode));
     p.setUniform("uLightCount", lightCount);
     p.setUniform("uDiffuseConeCount", options.diffuseCones);
@@ -231,12 +227,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     setCommon(p, options, gbuffer, volume.grid, volume.levels(), lights, lightCount, shadowMaps,
               camera);
     GpuTimer::Scope scope(timer, "cone_trace");
-    volume.radiance.bindUnit(10);
-    // The directional levels on units 15-20 (+x, -x, +y, -y, +z, -z), when the volume has them.
-    p.setUniform("uVolumeAnisotropic", volume.anisotropic() ? 1 : 0);
-    if (volume.anisotropic())
-        for (std::size_t d = 0; d < volume.directional.size(); ++d)
-            volume.directional[d].bindUnit(15 + static_cast<GLuint>(d));
+    bindForSampling(p, volume);
     dispatch(p, gbuffer, options.countSamples);
 }
 
@@ -255,21 +246,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     setCommon(p, options, gbuffer, volume.grid(), std::max(volume.levelCount(), 1), lights,
               lightCount, shadowMaps, camera);
     GpuTimer::Scope scope(timer, "cone_trace");
-    p.setUniform("uOctreeLevelCount", volume.levelCount());
-    p.setUniform("uBrickPoolBricks", bricks.bricksPerAxis());
-    // The directional bricks on unit 15, when the octree has them.
-    const bool anisotropic = built && bricks.directionalBricksPerAxis() > 0;
-    p.setUniform("uOctreeAnisotropic", anisotropic ? 1 : 0);
-    p.setUniform("uOctreeDirectionalStride", bricks.directionalStride());
-    p.setUniform("uDirectionalBricks", std::max(bricks.directionalBricksPerAxis(), 1u));
-    if (built) {
-        volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-        volume.neighbours().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER,
-                                                  SVOGI_NODE_BRICK_BINDING);
-        bricks.brickPool().bindUnit(10);
-        if (anisotropic)
-            bricks.directionalPool().bindUnit(15);
-    }
+    bindForSampling(p, volume);
     dispatch(p, gbuffer, options.countSamples);
 }
 

@@ -139,6 +139,9 @@ void RenderOptions::validate() const {
     SVOGI_CHECK(shadow.resolution >= 1, "shadow map resolution {} is not positive",
                 shadow.resolution);
     cone.validate();
+    SVOGI_CHECK(bounces >= 1 && bounces <= VoxelBounceStage::kMaxBounces,
+                "--bounces {}: the voxels take 1 to {} bounces of light", bounces,
+                VoxelBounceStage::kMaxBounces);
 }
 
 nlohmann::json RenderOptions::toJson() const {
@@ -153,7 +156,8 @@ nlohmann::json RenderOptions::toJson() const {
             {"shadow_maps", shadow.toJson()},
             {"inject_light", inject.toJson()},
             {"mip_filter", mip.toJson()},
-            {"skip_unneeded", skipUnneeded}};
+            {"skip_unneeded", skipUnneeded},
+            {"bounces", bounces}};
 }
 
 RenderPipeline::DensePath::DensePath(const Scene& scene, const RenderOptions& o)
@@ -247,7 +251,10 @@ void RenderPipeline::decide(const std::string& stage, bool run, const std::strin
 RenderPipeline::RelightPlan RenderPipeline::planRelight(const FrameNeeds& needs,
                                                         bool revoxelize) const {
     RelightPlan r;
-    r.lastLevel = needs.coarsestLevel;
+    // More bounces gather through every level, and spread a moved light everywhere.
+    const bool bounces = m_options.bounces > 1;
+    r.lastLevel = bounces ? std::max(volumeLevels() - 1, 0) : needs.coarsestLevel;
+    r.bounceReason = "one bounce: the voxels hold the direct light (--bounces 1)";
     if (!needs.voxels) {
         r.injectReason = r.filterReason = noVoxelsReason(m_options.cone);
         return r;
@@ -265,7 +272,7 @@ RenderPipeline::RelightPlan RenderPipeline::planRelight(const FrameNeeds& needs,
         r.inject = true;
         // A moved light re-injects only the box it reached and reaches, when that is bounded
         // (core/light_reach.hpp): the other voxels' radiance cannot differ.
-        if (injected && !m_injectedOpacityOnly && m_options.skipUnneeded &&
+        if (injected && !m_injectedOpacityOnly && m_options.skipUnneeded && !bounces &&
             settings == m_injectedSettings) {
             if (const std::optional<Bounds3f> reach =
                     changedLightRegion(m_injectedLights, m_scene.lights)) {
@@ -286,11 +293,17 @@ RenderPipeline::RelightPlan RenderPipeline::planRelight(const FrameNeeds& needs,
             }
         }
     }
+    if (bounces) {
+        r.bounce = r.inject && !r.opacityOnly;
+        r.bounceReason = !needs.voxels   ? r.injectReason
+                         : r.opacityOnly ? "mode ao reads only opacity"
+                                         : "the radiance did not change";
+    }
     if (r.inject && r.opacityOnly)
         r.injectDetail = "opacity only, without light: mode ao reads nothing else";
     if (r.inject) {
         r.filter = true;
-    } else if (needs.coarsestLevel > m_filteredLevel) {
+    } else if (r.lastLevel > m_filteredLevel) {
         r.filter = true;  // a cone now reaches a level not filtered yet
     } else {
         r.filterReason = "the radiance did not change";
@@ -370,6 +383,10 @@ void RenderPipeline::runDenseStages(const FrameNeeds& needs, bool revoxelize,
     if (relight.filter)
         m_dense->mipFilter.run(*volume, &m_timer,
                                MipFilterScope{relight.lastLevel, relight.region});
+    decide("voxel_bounce", relight.bounce, relight.bounceReason,
+           fmt::format("{} more bounces", m_options.bounces - 1));
+    if (relight.bounce)
+        m_bounce.run(*volume, m_dense->mipFilter, m_options.cone, m_options.bounces, &m_timer);
 }
 
 void RenderPipeline::runOctreeStages(const FrameNeeds& needs, bool revoxelize,
@@ -400,6 +417,10 @@ void RenderPipeline::runOctreeStages(const FrameNeeds& needs, bool revoxelize,
     }
     if (relight.filter)
         octree.filter(inject.radiance(), &m_timer);
+    decide("voxel_bounce", relight.bounce, relight.bounceReason,
+           fmt::format("{} more bounces", m_options.bounces - 1));
+    if (relight.bounce)
+        m_bounce.run(octree, inject.radiance(), m_options.cone, m_options.bounces, &m_timer);
 }
 
 // What the radiance holds after this frame's light stages.
@@ -543,6 +564,7 @@ nlohmann::json RenderPipeline::memoryBytes() const {
         memory["octree_inject"] = m_octree->inject.bytes();
     }
     memory["shadow_maps"] = m_shadowMaps.bytes();
+    memory["voxel_bounce"] = m_bounce.bytes();
     memory["gbuffer"] = m_gbuffer.bytes();
     return memory;
 }

@@ -25,6 +25,7 @@
 #include "gpu/frame/gbuffer.hpp"
 #include "gpu/frame/gpu_scene.hpp"
 #include "gpu/frame/shadow_map.hpp"
+#include "gpu/frame/voxel_bounce.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/gpu_timer.hpp"
@@ -71,6 +72,9 @@ struct RenderOptions {
     /// Leave out the stages, cones, levels and voxels the image does not read (the stage
     /// plan); false runs the full plan, every stage and cone (the same image, for checking).
     bool skipUnneeded = true;
+    /// Bounces of light the voxels hold (VoxelBounceStage): 1, the injected direct light; each
+    /// more gathers the voxels' own light once more (--bounces, at most 8).
+    int bounces = 1;
 
     /// Throws svogi::Error naming the setting for a value that cannot work.
     void validate() const;
@@ -173,9 +177,10 @@ class RenderPipeline {
         bool inject = false;
         bool filter = false;
         bool opacityOnly = false;  // mode ao: no light injected
+        bool bounce = false;       // more bounces after the filter (RenderOptions::bounces)
         VoxelBox region;           // empty: the whole volume
         int lastLevel = 0;         // coarsest mip level filtered (the dense volume)
-        std::string injectReason, filterReason, injectDetail, filterDetail;
+        std::string injectReason, filterReason, injectDetail, filterDetail, bounceReason;
     };
 
     void decide(const std::string& stage, bool run, const std::string& reasonIfSkipped,
@@ -201,6 +206,7 @@ class RenderPipeline {
     ShadowMapStage m_shadowMaps;
     GBufferStage m_gbuffer;
     ConeTraceStage m_coneTrace;
+    VoxelBounceStage m_bounce;
     GlBuffer m_lights;
     GpuTimer m_timer;
     std::vector<StageDecision> m_plan;
