@@ -115,8 +115,8 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         float shadowOffset = cone.shadowConeOffsetVoxels;
         if (ImGui::SliderFloat("shadow cone offset", &shadowOffset, 0.0f, 4.0f, "%.2f"))
             set("shadow-cone-offset", num(shadowOffset));
-        std::string shadows = cone.directShadows == DirectShadows::ShadowMaps ? "maps" : "cones";
-        if (wordCombo("shadows", shadows, {"maps", "cones"}))
+        std::string shadows = toString(cone.directShadows);
+        if (wordCombo("shadows", shadows, {"maps", "cones", "none"}))
             set("shadows", shadows);
     }
     if (ImGui::CollapsingHeader("Voxels")) {
