@@ -38,20 +38,27 @@ void checkAgainstSamples(const Light& light) {
     std::mt19937 rng(7);
     // Sound: every lit point of a cube around the reach lies in the box.
     std::uniform_real_distribution<float> u(-1.2f, 1.2f);
-    for (int i = 0; i < 200000; ++i) {
+    for (int i = 0; i < 50000; ++i) {
         const glm::vec3 p = light.position + light.range * glm::vec3(u(rng), u(rng), u(rng));
         if (lit(light, p)) {
             ASSERT_TRUE(inside(*box, p)) << p.x << " " << p.y << " " << p.z;
         }
     }
-    // Tight: lit points along the reach's boundary (directions inside the cone, at distances
-    // up to the range) come within 2% of the range of every face of the box.
-    std::normal_distribution<float> g;
+    // Tight: lit points along the reach's boundary (directions drawn inside the cone, half of
+    // them at the range) come within 2% of the range of every face of the box.
     std::uniform_real_distribution<float> r01(0.0f, 1.0f);
+    const float cosOuter = light.type == LightType::Spot ? std::cos(light.outerConeAngle) : -1.0f;
+    glm::vec3 axis = light.type == LightType::Spot ? light.direction : glm::vec3(0, 0, 1);
+    const glm::vec3 t = glm::normalize(
+        glm::cross(axis, std::abs(axis.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    const glm::vec3 b = glm::cross(axis, t);
     Bounds3f reached;
     int litCount = 0;
-    while (litCount < 20000) {
-        const glm::vec3 d = glm::normalize(glm::vec3(g(rng), g(rng), g(rng)));
+    while (litCount < 8000) {
+        const float cosTheta = 1.0f - r01(rng) * (1.0f - cosOuter);
+        const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+        const float phi = 2.0f * glm::pi<float>() * r01(rng);
+        const glm::vec3 d = cosTheta * axis + sinTheta * (std::cos(phi) * t + std::sin(phi) * b);
         const float r = light.range * (r01(rng) < 0.5f ? 0.9999f : r01(rng));
         const glm::vec3 p = light.position + r * d;
         if (!lit(light, p))

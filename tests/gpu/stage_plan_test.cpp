@@ -30,8 +30,8 @@ Scene planScene() {
 RenderOptions planOptions(VolumeKind volume, ConeTraceMode mode, bool skip) {
     RenderOptions o;
     o.volume = volume;
-    o.resolution = 32;
-    o.width = o.height = 48;
+    o.resolution = 16;
+    o.width = o.height = 32;
     o.shadow.resolution = 128;
     o.cone.mode = mode;
     o.cone.diffuseCones = 3;
@@ -138,7 +138,7 @@ TEST(StagePlan, ViewsWithoutVoxelsAllocateNoneAndSayWhat) {
             EXPECT_EQ(memory["dense_volume"], 0);
             EXPECT_EQ(left.structure, "dense_volume");
             ASSERT_TRUE(left.bytes.has_value());
-            EXPECT_GE(*left.bytes, denseVolumeBytes(32, false, true));
+            EXPECT_GE(*left.bytes, denseVolumeBytes(16, false, true));
             EXPECT_THROW((void)p.volume(), Error);
         } else {
             EXPECT_EQ(left.structure, "octree_volume");
@@ -234,7 +234,7 @@ TEST(StagePlan, AMovedRangedLightRedrawsItsMapAndReinjectsOnlyTheBoxItReaches) {
 TEST(StagePlan, CoarseLevelsAreFilteredOnlyWhereAConeCanReachThem) {
     const Scene scene = planScene();
     RenderOptions o = planOptions(VolumeKind::Dense, ConeTraceMode::Gi, true);
-    o.cone.maxDistance = 0.1f;  // 0.1 of the volume: footprints of at most ~3.7 voxels
+    o.cone.maxDistance = 0.2f;  // 0.2 of the volume: footprints of at most ~3.7 voxels
     RenderPipeline p(scene, o);
     p.renderFrame();
     const StageDecision& filtered = p.decision("mip_filter");

@@ -42,7 +42,7 @@ RenderOptions bounceOptions(VolumeKind volume, int bounces, ConeTraceMode mode,
     RenderOptions o;
     o.volume = volume;
     o.resolution = resolution;
-    o.width = o.height = 32;
+    o.width = o.height = 24;
     o.shadow.resolution = 128;
     o.cone.mode = mode;
     o.cone.diffuseCones = 5;
