@@ -128,12 +128,18 @@ GlTexture makeOutput(int width, int height) {
 
 }  // namespace
 
-ConeTraceStage::ConeTraceStage(int width, int height)
-    : m_output(makeOutput(width, height)),
-      m_denseProgram(ShaderProgram::fromFiles("cone_trace.dense", {"cone_trace.comp.glsl"},
-                                              {{"SVOGI_VOLUME_DENSE", "1"}})),
-      m_octreeProgram(ShaderProgram::fromFiles("cone_trace.octree", {"cone_trace.comp.glsl"},
-                                               {{"SVOGI_VOLUME_OCTREE", "1"}})) {}
+ConeTraceStage::ConeTraceStage(int width, int height) : m_output(makeOutput(width, height)) {}
+
+// Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
+// a good part of a small frame's set-up.
+ShaderProgram& ConeTraceStage::program(bool dense) {
+    ShaderProgram& p = dense ? m_denseProgram : m_octreeProgram;
+    if (!p)
+        p = ShaderProgram::fromFiles(dense ? "cone_trace.dense" : "cone_trace.octree",
+                                     {"cone_trace.comp.glsl"},
+                                     {{dense ? "SVOGI_VOLUME_DENSE" : "SVOGI_VOLUME_OCTREE", "1"}});
+    return p;
+}
 
 void ConeTraceStage::resize(int width, int height) {
     if (width != m_output.desc().width || height != m_output.desc().height)
@@ -223,7 +229,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
                          const DenseVolume& volume, const GlBuffer& lights, int lightCount,
                          const ShadowMapStage* shadowMaps, const CameraMatrices& camera,
                          GpuTimer* timer) {
-    ShaderProgram& p = m_denseProgram;
+    ShaderProgram& p = program(true);
     setCommon(p, options, gbuffer, volume.grid, volume.levels(), lights, lightCount, shadowMaps,
               camera);
     GpuTimer::Scope scope(timer, "cone_trace");
@@ -242,7 +248,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     SVOGI_CHECK(built || options.mode == ConeTraceMode::Phong,
                 "cone tracing needs a built and filtered octree (levels {}, bricks per axis {})",
                 volume.levelCount(), bricks.bricksPerAxis());
-    ShaderProgram& p = m_octreeProgram;
+    ShaderProgram& p = program(false);
     setCommon(p, options, gbuffer, volume.grid(), std::max(volume.levelCount(), 1), lights,
               lightCount, shadowMaps, camera);
     GpuTimer::Scope scope(timer, "cone_trace");
@@ -261,7 +267,7 @@ void ConeTraceStage::runWithoutVoxels(bool denseProgram, const ConeTraceOptions&
                     options.mode != ConeTraceMode::Voxels,
                 "cone tracing in mode {} reads voxels, and no volume was given",
                 toString(options.mode));
-    ShaderProgram& p = denseProgram ? m_denseProgram : m_octreeProgram;
+    ShaderProgram& p = program(denseProgram);
     const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
     setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
     GpuTimer::Scope scope(timer, "cone_trace");

@@ -161,7 +161,9 @@ class ConeTraceStage {
     GlTexture m_output;
     GlBuffer m_sampleCounts;
     bool m_counted = false;
-    ShaderProgram m_denseProgram;
+    ShaderProgram& program(bool dense);
+
+    ShaderProgram m_denseProgram;  // compiled on first use, as m_octreeProgram
     ShaderProgram m_octreeProgram;
 };
 
