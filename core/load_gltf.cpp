@@ -59,6 +59,16 @@ const tinygltf::Value* findMember(const tinygltf::Value& object, const char* key
     return &object.Get(key);
 }
 
+// extras {"svogi_dynamic": true} (or a non-zero number) on a node or a mesh.
+bool isMarkedDynamic(const tinygltf::Value& extras) {
+    const tinygltf::Value* v = findMember(extras, "svogi_dynamic");
+    if (v == nullptr)
+        return false;
+    if (v->IsBool())
+        return v->Get<bool>();
+    return v->IsNumber() && v->GetNumberAsDouble() != 0.0;
+}
+
 class GltfConverter {
   public:
     GltfConverter(const std::filesystem::path& path, const tinygltf::Model& model)
@@ -72,7 +82,8 @@ class GltfConverter {
     Texture decodeTexture(int gltfTexture, int imageIndex) const;
     void walkNodes();
     void addNode(const tinygltf::Node& node, const glm::mat4& world);
-    void addPrimitive(const tinygltf::Primitive& p, std::string name, const glm::mat4& world);
+    void addPrimitive(const tinygltf::Primitive& p, std::string name, const glm::mat4& world,
+                      bool dynamic);
     void addLight(int index, const std::string& nodeName, const glm::mat4& world);
     void addCamera(int index, const std::string& nodeName, const glm::mat4& world);
     uint32_t defaultMaterial();
@@ -254,9 +265,12 @@ void GltfConverter::addNode(const tinygltf::Node& node, const glm::mat4& world) 
             fail(fmt::format("node '{}': mesh {} does not exist", node.name, node.mesh));
         const tinygltf::Mesh& mesh = m_model.meshes[static_cast<size_t>(node.mesh)];
         const std::string base = mesh.name.empty() ? fmt::format("mesh{}", node.mesh) : mesh.name;
+        // A dynamic object (docs/dynamic_objects.md): the node's or the mesh's extras say so.
+        const bool dynamic = isMarkedDynamic(node.extras) || isMarkedDynamic(mesh.extras);
         for (size_t p = 0; p < mesh.primitives.size(); ++p)
             addPrimitive(mesh.primitives[p],
-                         mesh.primitives.size() == 1 ? base : fmt::format("{}#{}", base, p), world);
+                         mesh.primitives.size() == 1 ? base : fmt::format("{}#{}", base, p), world,
+                         dynamic);
     }
     if (node.camera >= 0)
         addCamera(node.camera, node.name, world);
@@ -275,7 +289,7 @@ uint32_t GltfConverter::defaultMaterial() {
 }
 
 void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
-                                 const glm::mat4& world) {
+                                 const glm::mat4& world, bool dynamic) {
     if (p.mode != TINYGLTF_MODE_TRIANGLES) {
         spdlog::warn("{}: primitive '{}' has mode {}, not triangles (4); it is skipped",
                      m_path.string(), name, p.mode);
@@ -292,6 +306,7 @@ void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
         fail(fmt::format("primitive '{}' has no POSITION attribute", name));
     Mesh mesh;
     mesh.name = std::move(name);
+    mesh.dynamic = dynamic;
     const std::vector<float> pos =
         m_accessors.readFloats(position, 3, Components::FloatOnly, "POSITION");
     const size_t n = pos.size() / 3;

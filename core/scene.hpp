@@ -105,6 +105,9 @@ struct Mesh {
     std::vector<glm::vec2> uvs;
     std::vector<uint32_t> indices;  ///< three per triangle
     uint32_t material = 0;          ///< index into Scene::materials
+    /// A dynamic object (core/dynamic_objects.hpp): re-voxelized each frame it moves, while
+    /// the static meshes are voxelized once. glTF extras "svogi_dynamic", or --dynamic NAME.
+    bool dynamic = false;
 
     size_t triangleCount() const { return indices.size() / 3; }
     Bounds3f bounds() const;

@@ -63,6 +63,8 @@ uniform float u_inverseVoxelSize;
 // N: read by the output include too.
 uniform int u_resolution;
 uniform uint u_triangleCount;
+// The part of the scene voxelized (GpuScene::triangles): triangles u_firstTriangle onwards.
+uniform uint u_firstTriangle;
 // 0: every triangle, small ones voxelized at once; 1: one work group per listed large triangle.
 uniform int u_pass;
 uniform uint u_largeColumns;
@@ -246,8 +248,9 @@ void voxelizeColumns(Triangle t, uint first, uint stride) {
 void main() {
     Triangle t;
     if (u_pass == 0) {
-        const uint index = linearInvocationIndex();
-        if (index >= u_triangleCount || !loadTriangle(index, t)) {
+        const uint i = linearInvocationIndex();
+        const uint index = u_firstTriangle + i;
+        if (i >= u_triangleCount || !loadTriangle(index, t)) {
             return;
         }
         if (columnCount(t) > u_largeColumns) {

@@ -119,9 +119,9 @@ void VoxelizeDraw::checkResolution(int resolution, std::string_view stage) {
 }
 
 void VoxelizeDraw::draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-                        double emissionUnit) {
+                        double emissionUnit, ScenePart part) {
     if (m_method == VoxelizeMethod::Compute) {
-        m_compute.run(scene, grid, program, emissionUnit);
+        m_compute.run(scene, grid, program, emissionUnit, part);
         return;
     }
     const int n = grid.resolution();
@@ -147,7 +147,7 @@ void VoxelizeDraw::draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderP
     if (hardware)
         glEnable(GL_CONSERVATIVE_RASTERIZATION_NV);
     program.use();
-    scene.draw();
+    scene.draw(part);
     if (hardware)
         glDisable(GL_CONSERVATIVE_RASTERIZATION_NV);
 }
@@ -274,10 +274,12 @@ void VoxelizeStage::checkSettings(int resolution, bool withEmission) const {
 
 void VoxelizeStage::releaseAccumulator() {
     m_accumulator = GlBuffer();
+    m_staticSums = GlBuffer();
     m_wordsPerVoxel = 0;
 }
 
-void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer) {
+void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer,
+                        VoxelizeUpdate update, VoxelSlices dynamicSlices) {
     const int n = volume.grid.resolution();
     const bool withEmission = scene.hasEmissiveMaterial();
     checkSettings(n, withEmission);
@@ -300,16 +302,59 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
     ShaderProgram& resolve = m_resolve[variant];
     m_status.clearToZero();
 
+    // Dynamic objects: the static meshes' sums of the whole grid are kept (a plain buffer, only
+    // copied, so the storage-block limit does not bound it) and copied back under each slab
+    // that the dynamic meshes reach before they add theirs: integer sums, so the volume is
+    // bit-identical to a full run over the moved scene.
+    const std::size_t wholeBytes = accumulatorBytes(n, withEmission, n);
+    if (update == VoxelizeUpdate::KeepStatic) {
+        SVOGI_CHECK(bytes + wholeBytes <= m_options.memoryBudgetBytes,
+                    "voxelize: keeping the static meshes' sums of {}^3 for the dynamic objects "
+                    "needs {:.1f} MiB beside the {:.1f} MiB accumulation buffer, over the memory "
+                    "budget of {:.1f} MiB (memory_budget_bytes)",
+                    n, mebibytes(wholeBytes), mebibytes(bytes),
+                    mebibytes(m_options.memoryBudgetBytes));
+        if (m_staticSums.size() != wholeBytes)
+            m_staticSums = GlBuffer(GlBufferDesc{"voxelize.static_sums", wholeBytes, 0});
+    }
+    SVOGI_CHECK(update != VoxelizeUpdate::Dynamic || m_staticSums.size() == wholeBytes,
+                "voxelize: a dynamic update needs the static sums of a KeepStatic run at {}^3", n);
+    const std::size_t slabBytes = bytes;
+    m_lastSlabs = 0;
+
     for (int z0 = 0; z0 < n; z0 += depth) {
+        if (update == VoxelizeUpdate::Dynamic &&
+            (z0 + depth <= dynamicSlices.begin || z0 >= dynamicSlices.end))
+            continue;  // no dynamic voxel in this slab, before or after the move
+        ++m_lastSlabs;
+        const std::size_t slabOffset = std::size_t(z0) * (wholeBytes / std::size_t(n));
         {
             std::optional<GpuTimer::Scope> scope;
             if (timer != nullptr)
                 scope.emplace(*timer, "voxelize");
-            m_accumulator.clearToZero();
+            if (update == VoxelizeUpdate::Dynamic) {
+                glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+                glCopyNamedBufferSubData(m_staticSums.id(), m_accumulator.id(),
+                                         static_cast<GLintptr>(slabOffset), 0,
+                                         static_cast<GLsizeiptr>(slabBytes));
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+            } else {
+                m_accumulator.clearToZero();
+            }
             m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
             draw.setUniform("u_slabZ0", z0);
             draw.setUniform("u_slabDepth", depth);
-            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit);
+            if (update == VoxelizeUpdate::KeepStatic) {
+                m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit, ScenePart::Static);
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+                glCopyNamedBufferSubData(m_accumulator.id(), m_staticSums.id(), 0,
+                                         static_cast<GLintptr>(slabOffset),
+                                         static_cast<GLsizeiptr>(slabBytes));
+                glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+                m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            }
+            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit,
+                            update == VoxelizeUpdate::Full ? ScenePart::All : ScenePart::Dynamic);
             // The resolve reads the sums; the next slab's clear overwrites them.
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
         }

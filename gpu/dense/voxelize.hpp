@@ -147,9 +147,9 @@ class VoxelizeDraw {
     /// Sets the grid uniforms (u_gridOrigin, u_inverseVoxelSize, u_resolution and, when
     /// emissionUnit > 0, u_emissionScale = 1 / emissionUnit) and voxelizes the scene once with
     /// `program` (compiled for mode() and method()). The caller binds the output's buffers
-    /// first and issues the barrier after.
+    /// first and issues the barrier after. `part` chooses the meshes (all, static or dynamic).
     void draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-              double emissionUnit);
+              double emissionUnit, ScenePart part = ScenePart::All);
 
     /// The mode given at construction.
     VoxelizeMode mode() const { return m_mode; }
@@ -164,6 +164,19 @@ class VoxelizeDraw {
     VoxelizeCompute m_compute;
     GlFramebuffer m_framebuffer;
     int m_framebufferSize = 0;
+};
+
+/// What a VoxelizeStage run voxelizes (dynamic objects, core/dynamic_objects.hpp).
+enum class VoxelizeUpdate {
+    Full,        ///< every mesh
+    KeepStatic,  ///< every mesh, keeping the static meshes' sums of the whole grid
+    Dynamic,     ///< the kept static sums plus the dynamic meshes, in the slabs they reach
+};
+
+/// The z-slices [begin, end) of a grid.
+struct VoxelSlices {
+    int begin = 0;
+    int end = 1 << 30;
 };
 
 struct VoxelizeOptions {
@@ -213,7 +226,18 @@ class VoxelizeStage {
     /// volume.grid. Throws svogi::Error (before any GPU work) for settings that cannot work:
     /// see checkSettings, and a volume whose textures do not match its grid or the scene.
     /// With a timer, times "voxelize" (clear and draw) and "voxelize_resolve".
-    void run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer = nullptr);
+    ///
+    /// Dynamic objects: a KeepStatic run also keeps the static meshes' sums of the whole grid
+    /// (staticSumsBytes(), checked against the memory budget); a Dynamic run after it copies
+    /// them back under each slab that meets the z-slices [dynamicSlices.begin, end) (where the
+    /// dynamic meshes were and are), adds the dynamic meshes and resolves only those slabs. The
+    /// integer sums make the volume bit-identical to a Full run over the moved scene.
+    void run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer = nullptr,
+             VoxelizeUpdate update = VoxelizeUpdate::Full, VoxelSlices dynamicSlices = {});
+    /// Slabs the last run voxelized and resolved.
+    int lastSlabs() const { return m_lastSlabs; }
+    /// Bytes of the kept static sums (0 until a KeepStatic run).
+    std::size_t staticSumsBytes() const { return m_staticSums.size(); }
 
     /// Throws svogi::Error naming the problem when N^3 cannot be voxelized on this device:
     /// N not a power of two >= 2, beyond the viewport or 3D-texture limits, a slab_depth that
@@ -244,7 +268,8 @@ class VoxelizeStage {
     void releaseAccumulator();
     /// GPU bytes the stage holds between runs.
     std::size_t bytes() const {
-        return m_accumulator.size() + m_status.size() + m_drawPass.compute().bytes();
+        return m_accumulator.size() + m_staticSums.size() + m_status.size() +
+               m_drawPass.compute().bytes();
     }
 
   private:
@@ -253,7 +278,9 @@ class VoxelizeStage {
     ShaderProgram m_resolve[2];  // [withEmission]
     VoxelizeDraw m_drawPass;
     GlBuffer m_accumulator;
+    GlBuffer m_staticSums;  // KeepStatic: the static meshes' sums of the whole grid
     GlBuffer m_status;
+    int m_lastSlabs = 0;
     std::uint32_t m_wordsPerVoxel = 0;
     double m_emissionUnit = 0.0;
 };

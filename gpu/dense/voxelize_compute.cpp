@@ -47,8 +47,9 @@ void VoxelizeCompute::checkDevice(std::string_view stage) {
 }
 
 void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-                          double emissionUnit) {
-    const std::uint32_t triangles = scene.triangleCount();
+                          double emissionUnit, ScenePart part) {
+    const GpuScene::TriangleRange range = scene.triangles(part);
+    const std::uint32_t triangles = range.count;
     const std::uint32_t capacity = std::max<std::uint32_t>(std::min(triangles, kMaxGroups), 1);
     if (m_capacity != capacity) {
         m_largeTriangles = GlBuffer(GlBufferDesc{
@@ -65,6 +66,7 @@ void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, Shade
     if (emissionUnit > 0.0)
         program.setUniform("u_emissionScale", static_cast<float>(1.0 / emissionUnit));
     program.setUniform("u_triangleCount", triangles);
+    program.setUniform("u_firstTriangle", range.first);
     program.setUniform("u_largeColumns", m_largeTriangleColumns);
     program.setUniform("u_largeCapacity", m_capacity);
     scene.bindMaterials();

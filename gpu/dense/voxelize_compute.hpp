@@ -62,11 +62,11 @@ class VoxelizeCompute {
     /// Throws svogi::Error, prefixed with `stage`, when this device cannot run the program.
     static void checkDevice(std::string_view stage);
 
-    /// Sets the grid uniforms (as VoxelizeDraw::draw) and runs both passes over every triangle
-    /// of the scene with `program`; the caller binds the output's buffers first and issues the
-    /// barrier after.
+    /// Sets the grid uniforms (as VoxelizeDraw::draw) and runs both passes over the triangles
+    /// of `part` of the scene with `program`; the caller binds the output's buffers first and
+    /// issues the barrier after.
     void run(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-             double emissionUnit);
+             double emissionUnit, ScenePart part = ScenePart::All);
 
     std::uint32_t largeTriangleColumns() const { return m_largeTriangleColumns; }
     /// Triangles the last run() gave to pass 1 (reads the list's header back: for tests and

@@ -77,8 +77,28 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     std::vector<glm::vec2> uvs;
     std::vector<std::uint32_t> materialIds, indices;
     positions.reserve(scene.vertexCount());
-    for (const Mesh& mesh : scene.meshes) {
+    // Static meshes first, dynamic ones after (core/dynamic_objects.hpp), so that each part is
+    // one range of the index buffer (drawn with one call, dispatched over one range); the
+    // mesh-index order of drawMesh stays Scene::meshes'.
+    const std::size_t meshes = scene.meshes.size();
+    m_meshFirstIndex.assign(meshes, 0);
+    m_meshVertexCount.assign(meshes, 0);
+    m_meshIndexCount.assign(meshes, 0);
+    m_meshFirstVertex.assign(meshes, 0);
+    std::vector<std::size_t> order;
+    for (int dynamicPass = 0; dynamicPass < 2; ++dynamicPass)
+        for (std::size_t i = 0; i < meshes; ++i)
+            if (scene.meshes[i].dynamic == (dynamicPass == 1))
+                order.push_back(i);
+    for (const std::size_t meshIndex : order) {
+        const Mesh& mesh = scene.meshes[meshIndex];
+        if (mesh.dynamic && m_dynamicFirstIndex == kNoDynamicPart)
+            m_dynamicFirstIndex = static_cast<std::uint32_t>(indices.size());
+        m_meshFirstIndex[meshIndex] = static_cast<std::uint32_t>(indices.size());
+        m_meshIndexCount[meshIndex] = static_cast<std::uint32_t>(mesh.indices.size());
         const auto base = static_cast<std::uint32_t>(positions.size());
+        m_meshFirstVertex[meshIndex] = base;
+        m_meshVertexCount[meshIndex] = static_cast<std::uint32_t>(mesh.positions.size());
         Mesh withNormals;
         const Mesh* m = &mesh;
         if (mesh.normals.empty()) {
@@ -95,16 +115,18 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         materialIds.insert(materialIds.end(), m->positions.size(), m->material);
         for (std::uint32_t i : m->indices)
             indices.push_back(base + i);
-        m_meshFirstIndex.push_back(static_cast<std::uint32_t>(indices.size()));
     }
     SVOGI_CHECK(positions.size() < (1ull << 32), "scene has too many vertices ({})",
                 positions.size());
-    m_positions = makeBuffer("scene.positions", positions);
+    // Positions are rewritten when a dynamic object moves (updatePositions).
+    m_positions = GlBuffer::fromValues("scene.positions", std::span<const glm::vec3>(positions));
     m_normals = makeBuffer("scene.normals", normals);
     m_uvs = makeBuffer("scene.uvs", uvs);
     m_materialIds = makeBuffer("scene.material_ids", materialIds);
     m_indices = makeBuffer("scene.indices", indices);
     m_indexCount = static_cast<std::uint32_t>(indices.size());
+    if (m_dynamicFirstIndex == kNoDynamicPart)
+        m_dynamicFirstIndex = m_indexCount;
 
     m_vertexArray = GlVertexArray(GlVertexArrayDesc{"scene.vertex_array"});
     const GLuint vao = m_vertexArray.id();
@@ -178,12 +200,6 @@ void GpuScene::bindMaterials() const {
     m_baseColors.bindUnit(SVOGI_BASE_COLOR_UNIT);
 }
 
-void GpuScene::draw() const {
-    bindMaterials();
-    m_vertexArray.bind();
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m_indexCount), GL_UNSIGNED_INT, nullptr);
-}
-
 void GpuScene::bindTrianglesForCompute() const {
     m_positions.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_POSITION_BINDING);
     m_normals.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_NORMAL_BINDING);
@@ -195,19 +211,50 @@ void GpuScene::bindTrianglesForCompute() const {
 std::uint32_t GpuScene::meshTriangleCount(std::size_t mesh) const {
     SVOGI_CHECK(mesh < meshCount(), "GpuScene: mesh {} out of range (the scene has {} meshes)",
                 mesh, meshCount());
-    return (m_meshFirstIndex[mesh + 1] - m_meshFirstIndex[mesh]) / 3;
+    return m_meshIndexCount[mesh] / 3;
 }
 
 void GpuScene::drawMesh(std::size_t mesh) const {
     SVOGI_CHECK(mesh < meshCount(), "GpuScene: mesh {} out of range (the scene has {} meshes)",
                 mesh, meshCount());
+    drawIndices(m_meshFirstIndex[mesh], m_meshIndexCount[mesh]);
+}
+
+void GpuScene::draw(ScenePart part) const {
+    const TriangleRange range = triangles(part);
+    drawIndices(range.first * 3, range.count * 3);
+}
+
+void GpuScene::drawIndices(std::uint32_t first, std::uint32_t count) const {
     bindMaterials();
     m_vertexArray.bind();
-    const std::uint32_t first = m_meshFirstIndex[mesh];
-    const std::uint32_t count = m_meshFirstIndex[mesh + 1] - first;
+    if (count == 0)
+        return;
     // The offset into the bound element buffer, in bytes, passed as a pointer (GL's API).
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(std::uintptr_t{first} * sizeof(std::uint32_t)));
+}
+
+GpuScene::TriangleRange GpuScene::triangles(ScenePart part) const {
+    switch (part) {
+        case ScenePart::Static:
+            return {0, m_dynamicFirstIndex / 3};
+        case ScenePart::Dynamic:
+            return {m_dynamicFirstIndex / 3, (m_indexCount - m_dynamicFirstIndex) / 3};
+        case ScenePart::All:
+            break;
+    }
+    return {0, m_indexCount / 3};
+}
+
+void GpuScene::updatePositions(const Scene& scene, std::size_t mesh) {
+    SVOGI_CHECK(mesh < meshCount() && mesh < scene.meshes.size(),
+                "GpuScene: mesh {} out of range (the scene has {} meshes)", mesh, meshCount());
+    const std::vector<glm::vec3>& positions = scene.meshes[mesh].positions;
+    SVOGI_CHECK(positions.size() == m_meshVertexCount[mesh],
+                "GpuScene: mesh {} has {} positions, {} were uploaded", mesh, positions.size(),
+                m_meshVertexCount[mesh]);
+    m_positions.uploadValues(std::span<const glm::vec3>(positions), m_meshFirstVertex[mesh]);
 }
 
 std::size_t GpuScene::bytes() const {

@@ -21,6 +21,10 @@
 
 namespace svogi {
 
+/// Which meshes a draw or a voxelization covers: all, the static ones (voxelized once) or the
+/// dynamic ones (re-voxelized when they move; core/dynamic_objects.hpp).
+enum class ScenePart { All, Static, Dynamic };
+
 static_assert(sizeof(GpuMaterial) == 64, "GpuMaterial must match its std430 layout");
 
 struct GpuSceneOptions {
@@ -33,11 +37,23 @@ class GpuScene {
     /// Uploads the scene. Throws svogi::Error when it is invalid (Scene::validate()).
     explicit GpuScene(const Scene& scene, const GpuSceneOptions& options = {});
 
-    /// Binds the vertex array, the material buffer and the texture array, and draws every
-    /// triangle with one glDrawElements.
-    void draw() const;
+    /// A range of triangles of the index buffer (first triangle, count).
+    struct TriangleRange {
+        std::uint32_t first = 0;
+        std::uint32_t count = 0;
+    };
+
+    /// Binds the vertex array, the material buffer and the texture array, and draws the
+    /// triangles of `part` with one glDrawElements (static meshes come first in the index
+    /// buffer, dynamic ones after, so each part is one range).
+    void draw(ScenePart part = ScenePart::All) const;
+    /// The triangles of `part` in the index buffer.
+    TriangleRange triangles(ScenePart part) const;
+    /// Re-uploads the positions of mesh `mesh` from `scene` (a dynamic object moved); its
+    /// vertex count must be the uploaded one (svogi::Error otherwise).
+    void updatePositions(const Scene& scene, std::size_t mesh);
     /// Meshes of the scene, in Scene::meshes order (each one index range of the one buffer).
-    std::size_t meshCount() const { return m_meshFirstIndex.size() - 1; }
+    std::size_t meshCount() const { return m_meshIndexCount.size(); }
     /// Triangles of mesh `mesh` (< meshCount(), else svogi::Error).
     std::uint32_t meshTriangleCount(std::size_t mesh) const;
     /// As draw(), for the triangles of one mesh only (its index range); svogi::Error for
@@ -71,8 +87,17 @@ class GpuScene {
     GlTexture m_baseColors;
     GlVertexArray m_vertexArray;
     std::uint32_t m_indexCount = 0;
-    // Mesh i's indices are [m_meshFirstIndex[i], m_meshFirstIndex[i + 1]).
-    std::vector<std::uint32_t> m_meshFirstIndex{0};
+    void drawIndices(std::uint32_t first, std::uint32_t count) const;
+
+    static constexpr std::uint32_t kNoDynamicPart = 0xFFFFFFFFu;
+    // Mesh i's indices are [m_meshFirstIndex[i], + m_meshIndexCount[i]), its vertices
+    // [m_meshFirstVertex[i], + m_meshVertexCount[i]); the dynamic part's indices start at
+    // m_dynamicFirstIndex (m_indexCount when there is none).
+    std::vector<std::uint32_t> m_meshFirstIndex;
+    std::vector<std::uint32_t> m_meshIndexCount;
+    std::vector<std::uint32_t> m_meshFirstVertex;
+    std::vector<std::uint32_t> m_meshVertexCount;
+    std::uint32_t m_dynamicFirstIndex = kNoDynamicPart;
     float m_maxEmission = 0.0f;
     bool m_hasGlossy = false;
 };

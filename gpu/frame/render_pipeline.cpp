@@ -1,5 +1,6 @@
 #include "gpu/frame/render_pipeline.hpp"
 
+#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/light_reach.hpp"
 #include "core/position_precision.hpp"
@@ -44,7 +45,10 @@ VoxelizeOptions voxelizeOptions(const RenderOptions& o) {
 // file's problem, so the error names the file.
 VoxelGridMap gridAround(const Scene& scene, const RenderOptions& o) {
     try {
-        const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), o.resolution);
+        // A dynamic object's sweep widens the grid (RenderOptions::gridBounds).
+        Bounds3f bounds = scene.bounds();
+        bounds.expand(o.gridBounds);
+        const VoxelGridMap grid = VoxelGridMap::around(bounds, o.resolution);
         // A shadow-map texel across the scene: the directional map's box is the bounds' sphere.
         const double texel = 1.01 * static_cast<double>(glm::length(scene.bounds().extent())) /
                              static_cast<double>(o.shadow.resolution);
@@ -67,9 +71,14 @@ VoxelGridMap gridAround(const Scene& scene, const RenderOptions& o) {
 VoxelGridMap checkedDenseGrid(const Scene& scene, const RenderOptions& o,
                               const VoxelizeStage& vox) {
     vox.checkSettings(o.resolution, hasVoxelEmission(scene));
+    // Dynamic objects updated in part keep the static meshes' sums of the whole grid.
+    const bool keepsStatic = hasDynamicMeshes(scene) && o.dynamicUpdate == DynamicUpdate::Partial;
     const std::size_t need =
         denseVolumeBytes(o.resolution, hasVoxelEmission(scene), o.mip.anisotropic) +
-        vox.accumulatorBytesFor(o.resolution, hasVoxelEmission(scene));
+        vox.accumulatorBytesFor(o.resolution, hasVoxelEmission(scene)) +
+        (keepsStatic
+             ? VoxelizeStage::accumulatorBytes(o.resolution, hasVoxelEmission(scene), o.resolution)
+             : 0);
     SVOGI_CHECK(need <= budgetOf(o),
                 "--res {}: the dense volume and its voxelization need {:.1f} MiB, over the memory "
                 "budget of {:.1f} MiB",
@@ -120,6 +129,19 @@ OctreeVolumeOptions octreeOptions(const RenderOptions& o) {
 
 }  // namespace
 
+const char* toString(DynamicUpdate update) {
+    return update == DynamicUpdate::Partial ? "partial" : "full";
+}
+
+DynamicUpdate parseDynamicUpdate(const std::string& name) {
+    if (name == "partial")
+        return DynamicUpdate::Partial;
+    if (name == "full")
+        return DynamicUpdate::Full;
+    throw Error(
+        fmt::format("--dynamic-update {}: unknown update (expected partial or full)", name));
+}
+
 const char* toString(VolumeKind kind) {
     return kind == VolumeKind::Dense ? "dense" : "octree";
 }
@@ -147,20 +169,25 @@ void RenderOptions::validate() const {
 }
 
 nlohmann::json RenderOptions::toJson() const {
-    return {{"volume", toString(volume)},
-            {"resolution", resolution},
-            {"width", width},
-            {"height", height},
-            {"camera", camera},
-            {"memory_budget_bytes", budgetOf(*this)},
-            {"voxelize", voxelizeModeName(voxelize)},
-            {"voxelizer", voxelizeMethodName(voxelizer)},
-            {"cone_trace", cone.toJson()},
-            {"shadow_maps", shadow.toJson()},
-            {"inject_light", inject.toJson()},
-            {"mip_filter", mip.toJson()},
-            {"skip_unneeded", skipUnneeded},
-            {"bounces", bounces}};
+    nlohmann::json json = {{"volume", toString(volume)},
+                           {"resolution", resolution},
+                           {"width", width},
+                           {"height", height},
+                           {"camera", camera},
+                           {"memory_budget_bytes", budgetOf(*this)},
+                           {"voxelize", voxelizeModeName(voxelize)},
+                           {"voxelizer", voxelizeMethodName(voxelizer)},
+                           {"cone_trace", cone.toJson()},
+                           {"shadow_maps", shadow.toJson()},
+                           {"inject_light", inject.toJson()},
+                           {"mip_filter", mip.toJson()},
+                           {"skip_unneeded", skipUnneeded},
+                           {"bounces", bounces},
+                           {"dynamic_update", toString(dynamicUpdate)}};
+    if (!gridBounds.isEmpty())
+        json["grid_bounds"] = {{"min", {gridBounds.min.x, gridBounds.min.y, gridBounds.min.z}},
+                               {"max", {gridBounds.max.x, gridBounds.max.y, gridBounds.max.z}}};
+    return json;
 }
 
 RenderPipeline::DensePath::DensePath(const Scene& scene, const RenderOptions& o)
@@ -194,6 +221,37 @@ RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
         m_dense = std::make_unique<DensePath>(m_scene, m_options);
     else
         m_octree = std::make_unique<OctreePath>(m_scene, m_options);
+    m_dynamicOffsets.assign(m_scene.meshes.size(), glm::vec3(0.0f));
+}
+
+void RenderPipeline::translateDynamic(std::size_t mesh, const glm::vec3& delta) {
+    SVOGI_CHECK(mesh < m_scene.meshes.size(), "mesh {} does not exist (the scene has {})", mesh,
+                m_scene.meshes.size());
+    Mesh& m = m_scene.meshes[mesh];
+    SVOGI_CHECK(m.dynamic, "mesh '{}' is static: only dynamic meshes move (--dynamic {})", m.name,
+                m.name);
+    SVOGI_CHECK(std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z),
+                "mesh '{}': the move is not finite", m.name);
+    // The voxels the mesh leaves and those it enters change.
+    m_dynamicRegion.expand(m.bounds());
+    translateMesh(m, delta);
+    m_dynamicRegion.expand(m.bounds());
+    m_dynamicOffsets[mesh] += delta;
+    m_gpuScene.updatePositions(m_scene, mesh);
+    m_dynamicMoved = true;
+    m_lightsDirty = m_shadowMapsDirty = m_shadowGeometryDirty = true;
+}
+
+void RenderPipeline::setDynamicOffset(const glm::vec3& offset) {
+    for (const std::size_t mesh : dynamicMeshIndices(m_scene))
+        if (offset != m_dynamicOffsets[mesh])
+            translateDynamic(mesh, offset - m_dynamicOffsets[mesh]);
+}
+
+glm::vec3 RenderPipeline::dynamicOffset(std::size_t mesh) const {
+    SVOGI_CHECK(mesh < m_dynamicOffsets.size(), "mesh {} does not exist (the scene has {})", mesh,
+                m_dynamicOffsets.size());
+    return m_dynamicOffsets[mesh];
 }
 
 void RenderPipeline::markMaterialsChanged() {
@@ -362,14 +420,45 @@ void RenderPipeline::runShadowMaps(const FrameNeeds& needs) {
     m_shadowMapsDirty = m_shadowGeometryDirty = false;
 }
 
-void RenderPipeline::runDenseStages(const FrameNeeds& needs, bool revoxelize,
+RenderPipeline::Revoxelize RenderPipeline::planRevoxelize(const FrameNeeds& needs) const {
+    if (!needs.voxels)
+        return Revoxelize::None;
+    if (m_geometryDirty || (m_dynamicMoved && m_options.dynamicUpdate == DynamicUpdate::Full))
+        return Revoxelize::Full;
+    return m_dynamicMoved ? Revoxelize::Dynamic : Revoxelize::None;
+}
+
+// What a dynamic update voxelizes, for the stage plan.
+std::string RenderPipeline::dynamicDetail() const {
+    const std::size_t dynamic = dynamicTriangleCount(m_scene);
+    return fmt::format("the dynamic meshes only: {} of {} triangles (the static part is kept)",
+                       dynamic, m_scene.triangleCount());
+}
+
+void RenderPipeline::runDenseStages(const FrameNeeds& needs, Revoxelize revoxelize,
                                     const RelightPlan& relight) {
-    decide("voxelize", revoxelize,
-           needs.voxels ? "nothing moved since the last voxelization"
-                        : noVoxelsReason(m_options.cone));
     DenseVolume* volume = needs.voxels ? &m_dense->allocated() : nullptr;
-    if (revoxelize)
-        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer);
+    std::string detail;
+    if (revoxelize == Revoxelize::Full) {
+        // A scene with dynamic meshes keeps its static sums for the partial updates.
+        const bool keep =
+            hasDynamicMeshes(m_scene) && m_options.dynamicUpdate == DynamicUpdate::Partial;
+        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer,
+                              keep ? VoxelizeUpdate::KeepStatic : VoxelizeUpdate::Full);
+        if (m_dynamicMoved && !keep)
+            detail = "everything: a dynamic mesh moved (--dynamic-update full)";
+    } else if (revoxelize == Revoxelize::Dynamic) {
+        const VoxelBox box = voxelBoxOf(grid(), m_dynamicRegion, 1);
+        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer, VoxelizeUpdate::Dynamic,
+                              VoxelSlices{box.lo.z, box.hi.z});
+        const int depth = m_dense->voxelize.slabDepth(grid().resolution(), m_dense->emission);
+        detail = fmt::format("{}; {} of {} slabs of {} z-slices", dynamicDetail(),
+                             m_dense->voxelize.lastSlabs(), grid().resolution() / depth, depth);
+    }
+    decide(
+        "voxelize", revoxelize != Revoxelize::None,
+        needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone),
+        detail);
     runShadowMaps(needs);
     decide("inject_light", relight.inject, relight.injectReason, relight.injectDetail);
     decide("mip_filter", relight.filter, relight.filterReason, relight.filterDetail);
@@ -392,16 +481,24 @@ void RenderPipeline::runDenseStages(const FrameNeeds& needs, bool revoxelize,
         m_bounce.run(*volume, m_dense->mipFilter, m_options.cone, m_options.bounces, &m_timer);
 }
 
-void RenderPipeline::runOctreeStages(const FrameNeeds& needs, bool revoxelize,
+void RenderPipeline::runOctreeStages(const FrameNeeds& needs, Revoxelize revoxelize,
                                      const RelightPlan& relight) {
     const std::string unchanged =
         needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone);
-    for (const char* stage :
-         {"voxelize_fragments", "octree_build", "octree_leaves", "octree_neighbours"})
-        decide(stage, revoxelize, unchanged);
     OctreeVolume& octree = m_octree->volume;
-    if (revoxelize)
+    // A partial update needs a build that kept the static fragments (full mode keeps none).
+    if (revoxelize == Revoxelize::Dynamic && !octree.hasDynamicPart())
+        revoxelize = Revoxelize::Full;
+    const bool ran = revoxelize != Revoxelize::None;
+    const bool dynamic = revoxelize == Revoxelize::Dynamic;
+    decide("voxelize_fragments", ran, unchanged, dynamic ? dynamicDetail() : std::string());
+    for (const char* stage : {"octree_build", "octree_leaves", "octree_neighbours"})
+        decide(stage, ran, unchanged,
+               dynamic ? "from the kept static fragments and the dynamic ones" : std::string());
+    if (revoxelize == Revoxelize::Full)
         octree.build(m_gpuScene, &m_timer);
+    else if (dynamic)
+        octree.updateDynamic(m_gpuScene, &m_timer);
     runShadowMaps(needs);
     decide("octree_inject", relight.inject, relight.injectReason, relight.injectDetail);
     decide("octree_filter", relight.filter, relight.filterReason, relight.filterDetail);
@@ -542,14 +639,16 @@ void RenderPipeline::renderFrame() {
     const double h = grid().voxelSize();
     const FrameNeeds needs = frameNeeds(m_scene, m_options.cone, m_options.inject,
                                         m_options.skipUnneeded, volumeLevels(), h, grid().extent());
-    const bool revoxelize = needs.voxels && m_geometryDirty;
-    const RelightPlan relight = planRelight(needs, revoxelize);
+    const Revoxelize revoxelize = planRevoxelize(needs);
+    const RelightPlan relight = planRelight(needs, revoxelize != Revoxelize::None);
     if (m_dense)
         runDenseStages(needs, revoxelize, relight);
     else
         runOctreeStages(needs, revoxelize, relight);
-    if (revoxelize)
-        m_geometryDirty = false;
+    if (revoxelize != Revoxelize::None) {
+        m_geometryDirty = m_dynamicMoved = false;
+        m_dynamicRegion = Bounds3f();
+    }
     noteRelight(relight);
     runConeTrace(needs);
     noteMemoryLeftOut(needs);
@@ -561,7 +660,10 @@ nlohmann::json RenderPipeline::memoryBytes() const {
     nlohmann::json memory = {{"scene", m_gpuScene.bytes()}};
     if (m_dense) {
         memory["dense_volume"] = m_dense->volume ? m_dense->volume->bytes() : 0;
-        memory["voxelize_accumulator"] = m_dense->voxelize.bytes();
+        const std::size_t kept = m_dense->voxelize.staticSumsBytes();
+        memory["voxelize_accumulator"] = m_dense->voxelize.bytes() - kept;
+        if (kept > 0)
+            memory["voxelize_static_sums"] = kept;  // dynamic objects: the static part's sums
     } else {
         memory["octree_volume"] = m_octree->volume.bytes();
         memory["octree_inject"] = m_octree->inject.bytes();

@@ -53,6 +53,15 @@ VolumeKind parseVolumeKind(const std::string& name);
 /// frame (it used to be clamped to this without a word), and so is the viewer's edit.
 inline constexpr float kLargestVoxelRadiance = 65504.0f;
 
+/// How a frame takes a moved dynamic object (core/dynamic_objects.hpp): partial re-voxelizes
+/// only the dynamic meshes into their own part of the volume (the static part is kept); full
+/// re-voxelizes and rebuilds everything, as any other geometry change (for comparison).
+enum class DynamicUpdate { Partial, Full };
+/// "partial", "full".
+const char* toString(DynamicUpdate update);
+/// "partial" or "full"; throws svogi::Error naming the value otherwise.
+DynamicUpdate parseDynamicUpdate(const std::string& name);
+
 struct RenderOptions {
     /// The voxel structure; mip.anisotropic gives either one 6-direction voxels above the
     /// finest level (the dense volume's directional mips, the octree's directional bricks).
@@ -79,6 +88,12 @@ struct RenderOptions {
     /// Bounces of light the voxels hold (VoxelBounceStage): 1, the injected direct light; each
     /// more gathers the voxels' own light once more (--bounces, at most 8).
     int bounces = 1;
+    /// How a moved dynamic object is voxelized again (--dynamic-update).
+    DynamicUpdate dynamicUpdate = DynamicUpdate::Partial;
+    /// The box the voxel grid is placed around instead of the scene's bounds (it must hold
+    /// them): the box a dynamic object's path sweeps (ObjectPath::sweep), so that it stays in
+    /// the grid wherever it moves. Empty: the scene's bounds.
+    Bounds3f gridBounds;
 
     /// Throws svogi::Error naming the setting for a value that cannot work.
     void validate() const;
@@ -119,6 +134,14 @@ class RenderPipeline {
     /// Materials of scene() were edited: re-uploads them, and the next frame re-voxelizes
     /// (the voxels hold albedo and emission).
     void markMaterialsChanged();
+    /// Moves dynamic mesh `mesh` (Mesh::dynamic) by `delta` metres, in scene() and on the GPU;
+    /// the next frame that reads voxels re-voxelizes only the dynamic meshes (partial) or
+    /// everything (full), and re-lights. svogi::Error for a mesh that is not dynamic.
+    void translateDynamic(std::size_t mesh, const glm::vec3& delta);
+    /// Places every dynamic mesh at `offset` from where it was loaded (a path's point).
+    void setDynamicOffset(const glm::vec3& offset);
+    /// The offset of the dynamic meshes from where they were loaded (of mesh `mesh`).
+    glm::vec3 dynamicOffset(std::size_t mesh) const;
     /// The camera of the next frames (the viewer's orbit and fly camera); only the G-buffer
     /// and the trace depend on it.
     void setCamera(const Camera& camera);
@@ -194,8 +217,13 @@ class RenderPipeline {
     // The light stages' plan for this frame (frame_needs.hpp, core/light_reach.hpp).
     RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize) const;
     void runShadowMaps(const FrameNeeds& needs);
-    void runDenseStages(const FrameNeeds& needs, bool revoxelize, const RelightPlan& relight);
-    void runOctreeStages(const FrameNeeds& needs, bool revoxelize, const RelightPlan& relight);
+    // What the voxel stages do this frame: nothing, a full voxelization, or the dynamic part.
+    enum class Revoxelize { None, Full, Dynamic };
+    Revoxelize planRevoxelize(const FrameNeeds& needs) const;
+    void runDenseStages(const FrameNeeds& needs, Revoxelize revoxelize, const RelightPlan& relight);
+    void runOctreeStages(const FrameNeeds& needs, Revoxelize revoxelize,
+                         const RelightPlan& relight);
+    std::string dynamicDetail() const;
     void noteRelight(const RelightPlan& relight);
     void noteMemoryLeftOut(const FrameNeeds& needs);
     void runConeTrace(const FrameNeeds& needs);
@@ -222,6 +250,11 @@ class RenderPipeline {
     // from m_shadowMapLights need a new map).
     bool m_shadowGeometryDirty = true;
     std::vector<Light> m_shadowMapLights;
+    // Dynamic objects: moved since the last voxelization, the box they were and are in since
+    // then, and each mesh's offset from where it was loaded.
+    bool m_dynamicMoved = false;
+    Bounds3f m_dynamicRegion;
+    std::vector<glm::vec3> m_dynamicOffsets;
     // What the voxels' radiance holds: the lights and the settings it was injected with,
     // whether it is opacity only, and the coarsest mip level filtered everywhere (-1: none).
     std::vector<Light> m_injectedLights;

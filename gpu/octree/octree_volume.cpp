@@ -53,14 +53,34 @@ OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& 
       m_filter(filterOptions(options)) {}
 
 void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
-    m_fragments.run(scene, m_grid, timer);
+    m_hasDynamicPart = scene.triangles(ScenePart::Dynamic).count > 0;
+    if (m_hasDynamicPart) {
+        // The static meshes' fragments are kept; the dynamic ones go behind them.
+        m_fragments.run(scene, m_grid, timer, ScenePart::Static);
+        m_staticFragments = m_fragments.fragmentCount();
+        m_fragments.run(scene, m_grid, timer, ScenePart::Dynamic, m_staticFragments);
+    } else {
+        m_staticFragments = 0;
+        m_fragments.run(scene, m_grid, timer);
+    }
+    buildStructure(timer);
+}
+
+void OctreeVolume::updateDynamic(const GpuScene& scene, GpuTimer* timer) {
+    SVOGI_CHECK(m_hasDynamicPart && m_fragments.fragments(),
+                "octree: a dynamic update needs a build of a scene with dynamic meshes first");
+    m_fragments.run(scene, m_grid, timer, ScenePart::Dynamic, m_staticFragments);
+    buildStructure(timer);
+}
+
+void OctreeVolume::buildStructure(GpuTimer* timer) {
     const GlBuffer& list = m_fragments.fragments();
     const std::uint32_t count = m_fragments.fragmentCount();
     const std::uint32_t words = m_fragments.wordsPerFragment();
     m_build.run(list, count, words, m_grid.resolution(), timer);
     m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
     m_neighbours.run(m_build, timer);
-    if (!m_options.keepFragments)
+    if (!m_options.keepFragments && !m_hasDynamicPart)
         m_fragments.release();
 }
 
@@ -94,6 +114,7 @@ nlohmann::json OctreeVolume::report() const {
         {"nodes_per_level", m_build.nodesPerLevel()},
         {"tiles", m_build.tileCount()},
         {"fragments", m_fragments.fragmentCount()},
+        {"static_fragments", m_hasDynamicPart ? m_staticFragments : m_fragments.fragmentCount()},
         {"leaf_slots", m_leaves.leafCount()},
         {"occupied_leaves", occupied},
         {"bricks_per_axis", m_filter.bricksPerAxis()},

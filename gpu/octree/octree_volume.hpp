@@ -47,7 +47,19 @@ class OctreeVolume {
 
     /// The static part: fragments, build, leaf attributes, node cells and brick pointers; the
     /// fragment list is freed after it unless OctreeVolumeOptions::keepFragments.
+    ///
+    /// Dynamic objects (a scene with a dynamic part, GpuScene::triangles): the static meshes'
+    /// fragments are voxelized first and kept, the dynamic meshes' after them, and the list
+    /// is kept for updateDynamic.
     void build(const GpuScene& scene, GpuTimer* timer = nullptr);
+    /// The dynamic meshes moved: re-voxelizes only them, behind the kept static fragments, and
+    /// rebuilds the node pool, the leaves and the cells from the whole list (the static meshes
+    /// are not drawn again). Needs a build() of a scene with a dynamic part (svogi::Error).
+    void updateDynamic(const GpuScene& scene, GpuTimer* timer = nullptr);
+    /// Whether the last build kept the static fragments for dynamic updates.
+    bool hasDynamicPart() const { return m_hasDynamicPart; }
+    /// Fragments of the static meshes (the kept ones) in the last build.
+    std::uint32_t staticFragmentCount() const { return m_staticFragments; }
     /// Node values and bricks from per-leaf premultiplied values (OctreeInjectStage's
     /// radiance(), or anything of that layout).
     void filter(const GlBuffer& leafValues, GpuTimer* timer = nullptr);
@@ -70,7 +82,12 @@ class OctreeVolume {
     std::size_t bytes() const;
 
   private:
+    // The node pool, the leaves and the cells from the fragment list.
+    void buildStructure(GpuTimer* timer);
+
     VoxelGridMap m_grid;
+    bool m_hasDynamicPart = false;
+    std::uint32_t m_staticFragments = 0;
     OctreeVolumeOptions m_options;
     VoxelFragmentListStage m_fragments;
     OctreeBuildStage m_build;

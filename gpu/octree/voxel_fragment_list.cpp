@@ -5,6 +5,7 @@
 #include "core/voxel_fragments.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,7 @@ VoxelFragmentListStage::VoxelFragmentListStage(const VoxelFragmentListOptions& o
         m_draw[e] = VoxelizeDraw::compile(
             (e == 1 ? "voxelize_fragments (emission)" : "voxelize_fragments") + suffix,
             stageDefines(e == 1), options.mode, options.method);
-    m_counter = GlBuffer(GlBufferDesc{"voxelize_fragments.counter", 2 * sizeof(std::uint32_t), 0});
+    m_counter = GlBuffer(GlBufferDesc{"voxelize_fragments.counter", 2 * sizeof(std::uint32_t)});
 }
 
 std::uint64_t VoxelFragmentListStage::maxCapacity(bool withEmission) const {
@@ -71,7 +72,8 @@ void VoxelFragmentListStage::release() {
     m_fragments = GlBuffer();
 }
 
-void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words) {
+void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words,
+                                      std::uint32_t keep) {
     const std::uint64_t bytes = capacity * recordBytes(words);
     GLint64 maxBlock = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
@@ -88,6 +90,18 @@ void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t word
     SVOGI_CHECK(capacity * words <= 0xFFFFFFFFull,
                 "{}: {} voxel fragments of {} words exceed 32-bit word indices", kStage, capacity,
                 words);
+    if (keep > 0) {
+        // The kept (static) records move into the new list.
+        GlBuffer grown(GlBufferDesc{"voxelize_fragments.list", bytes, 0});
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        glCopyNamedBufferSubData(m_fragments.id(), grown.id(), 0, 0,
+                                 static_cast<GLsizeiptr>(std::uint64_t(keep) * recordBytes(words)));
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        m_fragments = std::move(grown);
+        m_capacity = static_cast<std::uint32_t>(capacity);
+        m_wordsPerFragment = words;
+        return;
+    }
     // Free the old list first, so the old and the new never count together against memory.
     m_fragments = GlBuffer();
     m_capacity = 0;
@@ -97,13 +111,15 @@ void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t word
 }
 
 std::uint32_t VoxelFragmentListStage::drawPass(const GpuScene& scene, const VoxelGridMap& grid,
-                                               int variant) {
-    m_counter.clearToZero();
+                                               int variant, ScenePart part, std::uint32_t first) {
+    const std::array<std::uint32_t, 2> counter0{first, 0u};
+    m_counter.uploadValues(std::span<const std::uint32_t>(counter0));
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     ShaderProgram& program = m_draw[variant];
     program.setUniform("u_fragmentCapacity", m_capacity);
     m_fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
     m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_COUNTER_BINDING);
-    m_drawPass.draw(scene, grid, program, m_emissionUnit);
+    m_drawPass.draw(scene, grid, program, m_emissionUnit, part);
     // Later passes read the records; the read-back below sees the counter.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     const std::vector<std::uint32_t> counter = m_counter.downloadValues<std::uint32_t>();
@@ -114,7 +130,8 @@ std::uint32_t VoxelFragmentListStage::drawPass(const GpuScene& scene, const Voxe
     return counter.at(0);
 }
 
-void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer) {
+void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer,
+                                 ScenePart part, std::uint32_t keepFirst) {
     const int n = grid.resolution();
     VoxelizeDraw::checkResolution(n, kStage);
     SVOGI_CHECK(n <= kMaxResolution,
@@ -126,6 +143,12 @@ void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid
     // The first list: the caller's size (checked: asking for more than fits is an error), or
     // an estimate cut to what fits (the count decides whether that was enough). Later runs keep
     // the list, which holds at least the last count (after release(), its capacity).
+    SVOGI_CHECK(keepFirst == 0 || (m_fragments && words == m_wordsPerFragment &&
+                                   keepFirst <= m_count && grid.resolution() == m_resolution),
+                "{}: cannot keep {} records of the last run (it held {} at {}^3; a list freed or "
+                "of another layout or grid keeps none)",
+                kStage, keepFirst, m_fragments ? m_count : 0, m_resolution);
+    m_resolution = grid.resolution();
     if (!m_fragments || words != m_wordsPerFragment) {
         std::uint64_t capacity = m_capacity;
         if (m_capacity == 0) {
@@ -145,14 +168,14 @@ void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid
 
     const GpuTimer::Scope scope(timer, kStage);
     m_passes = 1;
-    m_count = drawPass(scene, grid, variant);
+    m_count = drawPass(scene, grid, variant, part, keepFirst);
     if (m_count > m_capacity) {
         // Never silent: the records beyond the capacity were counted, not written; a list of
         // the counted size holds them all on the second draw (rasterization is deterministic).
-        allocate(m_count, words);
+        allocate(m_count, words, keepFirst);
         m_passes = 2;
         const std::uint32_t first = m_count;
-        m_count = drawPass(scene, grid, variant);
+        m_count = drawPass(scene, grid, variant, part, keepFirst);
         SVOGI_CHECK(m_count <= m_capacity,
                     "{}: the second pass counted {} voxel fragments, the first {} (the list was "
                     "grown to {})",

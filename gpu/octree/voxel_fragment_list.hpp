@@ -79,7 +79,12 @@ class VoxelFragmentListStage {
     /// when the count exceeds it. Throws svogi::Error for a bad N (not a power of two in
     /// [2, 1024], beyond the device's projection), an explicit initialCapacity or a count
     /// beyond the limits above. With a timer, times "voxelize_fragments" (both passes).
-    void run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer = nullptr);
+    ///
+    /// Dynamic objects: `part` chooses the meshes, and `keepFirst` > 0 keeps the first keepFirst
+    /// records of the last run (the static meshes' fragments) and appends behind them, so that
+    /// only the dynamic meshes are drawn again (a grown list copies the kept records over).
+    void run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer = nullptr,
+             ScenePart part = ScenePart::All, std::uint32_t keepFirst = 0);
 
     /// The largest list, in records, that the budget and the device allow with or without
     /// emission.
@@ -107,9 +112,11 @@ class VoxelFragmentListStage {
     std::size_t bytes() const { return m_fragments.size() + m_counter.size(); }
 
   private:
-    void allocate(std::uint64_t capacity, std::uint32_t words);
-    // Clears the counter, draws, and returns the count (the one read-back).
-    std::uint32_t drawPass(const GpuScene& scene, const VoxelGridMap& grid, int variant);
+    // A list of `capacity` records; the first `keep` records of the old one are copied over.
+    void allocate(std::uint64_t capacity, std::uint32_t words, std::uint32_t keep = 0);
+    // Sets the counter to `first`, draws `part`, and returns the count (the one read-back).
+    std::uint32_t drawPass(const GpuScene& scene, const VoxelGridMap& grid, int variant,
+                           ScenePart part, std::uint32_t first);
 
     VoxelFragmentListOptions m_options;
     VoxelizeDraw m_drawPass;
@@ -118,6 +125,7 @@ class VoxelFragmentListStage {
     GlBuffer m_counter;
     std::uint32_t m_capacity = 0;
     std::uint32_t m_count = 0;
+    int m_resolution = 0;  // of the last run's grid
     std::uint32_t m_wordsPerFragment = 0;
     bool m_hasEmission = false;
     double m_emissionUnit = 0.0;

@@ -392,6 +392,35 @@ TEST(LoadGltf, NodeCycleIsVisitedOnce) {
     EXPECT_EQ(s.meshes.size(), 2u);
 }
 
+TEST(LoadGltf, SvogiDynamicExtrasMarkTheMeshesOfANodeOrAMeshDynamic) {
+    // Three nodes over one two-primitive mesh and one plain mesh: the node's extras mark its
+    // instance, the mesh's extras every instance of it, and nothing else is marked.
+    GltfBuilder b;
+    const int pos = b.addVec3({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const json prim = {{"attributes", {{"POSITION", pos}}}};
+    b.doc["meshes"] = json::array({{{"name", "pair"}, {"primitives", json::array({prim, prim})}},
+                                   {{"name", "marked"},
+                                    {"primitives", json::array({prim})},
+                                    {"extras", {{"svogi_dynamic", true}}}},
+                                   {{"name", "plain"}, {"primitives", json::array({prim})}}});
+    b.doc["nodes"] = json::array({{{"mesh", 0}, {"extras", {{"svogi_dynamic", 1}}}},
+                                  {{"mesh", 0}, {"extras", {{"svogi_dynamic", false}}}},
+                                  {{"mesh", 1}},
+                                  {{"mesh", 2}, {"extras", {{"radius", 2}}}}});
+    b.doc["scenes"] = json::array({{{"nodes", {0, 1, 2, 3}}}});
+    b.doc["scene"] = 0;
+    const TempDir dir;
+    const Scene s = loadGltf(b.writeDataUri(dir, "dynamic.gltf"));
+    ASSERT_EQ(s.meshes.size(), 6u);
+    std::vector<std::pair<std::string, bool>> marks;
+    for (const Mesh& m : s.meshes)
+        marks.emplace_back(m.name, m.dynamic);
+    const std::vector<std::pair<std::string, bool>> expected = {
+        {"pair#0", true},  {"pair#1", true}, {"pair#0", false},
+        {"pair#1", false}, {"marked", true}, {"plain", false}};
+    EXPECT_EQ(marks, expected);
+}
+
 TEST(LoadGltf, MissingFileThrows) {
     TempDir dir;
     const fs::path path = dir.path() / "absent.gltf";

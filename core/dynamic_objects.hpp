@@ -1,0 +1,58 @@
+#pragma once
+// Dynamic objects (docs/dynamic_objects.md): the meshes marked dynamic (glTF extras
+// "svogi_dynamic", or svogi render --dynamic NAME) are re-voxelized each frame they move, into
+// their own part of the voxel structures, while the static meshes are voxelized once. They
+// move by translation along a path of points (--path) or by the viewer's drag. Plain data, no GL.
+
+#include "core/bounds.hpp"
+#include "core/scene.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace svogi {
+
+/// Marks the meshes that `names` name dynamic: a name matches a mesh's name, or every
+/// primitive "NAME#k" of a glTF mesh NAME. Throws svogi::Error naming a name that matches no
+/// mesh (and listing the scene's mesh names), before marking anything.
+void markDynamicMeshes(Scene& scene, std::span<const std::string> names);
+/// Indices of the dynamic meshes, in Scene::meshes order.
+std::vector<std::size_t> dynamicMeshIndices(const Scene& scene);
+bool hasDynamicMeshes(const Scene& scene);
+/// Triangles of the dynamic meshes.
+std::size_t dynamicTriangleCount(const Scene& scene);
+/// The box of the dynamic meshes (empty when there are none).
+Bounds3f dynamicBounds(const Scene& scene);
+/// Moves every position of `mesh` by `delta` (normals stay: a translation turns none).
+void translateMesh(Mesh& mesh, const glm::vec3& delta);
+
+/// A path of translations at evenly spaced times, linear in between: point 0 at t = 0, the last
+/// at t = 1. Offsets are from where the objects were loaded.
+class ObjectPath {
+  public:
+    ObjectPath() = default;
+    /// Takes at least one point; svogi::Error for none or for a non-finite coordinate.
+    explicit ObjectPath(std::vector<glm::vec3> points);
+    /// "X,Y,Z;X,Y,Z;...": metres; `what` names the argument in errors.
+    static ObjectPath parse(std::string_view text, std::string_view what);
+
+    /// The translation at t, clamped to [0, 1].
+    glm::vec3 at(double t) const;
+    /// The translation of frame `frame` of `frames` (frame 0 at t = 0, the last at t = 1).
+    glm::vec3 atFrame(int frame, int frames) const;
+    /// The box that `bounds` sweeps along the path (each segment's sweep lies in the box of its
+    /// two ends).
+    Bounds3f sweep(const Bounds3f& bounds) const;
+    const std::vector<glm::vec3>& points() const { return m_points; }
+    bool isEmpty() const { return m_points.empty(); }
+
+  private:
+    std::vector<glm::vec3> m_points;
+};
+
+}  // namespace svogi

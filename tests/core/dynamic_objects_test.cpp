@@ -1,0 +1,107 @@
+// Dynamic objects (core/dynamic_objects.hpp): marking meshes by name, paths parsed and sampled
+// exactly at their points and linearly between them, and the box a path sweeps.
+#include "core/dynamic_objects.hpp"
+#include "core/cornell_box.hpp"
+#include "core/error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using namespace svogi;
+
+namespace {
+
+std::string errorOf(const auto& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return {};
+}
+
+}  // namespace
+
+TEST(DynamicObjects, MarkingByNameMarksThatMeshAndAGltfMeshsPrimitives) {
+    Scene scene = makeCornellBox();
+    Mesh a = scene.meshes.back();
+    a.name = "statue#0";
+    Mesh b = a;
+    b.name = "statue#1";
+    Mesh c = a;
+    c.name = "statues";  // a longer name with the same start is another mesh
+    scene.meshes.insert(scene.meshes.end(), {a, b, c});
+    const std::vector<std::string> names = {"short_block", "statue"};
+    markDynamicMeshes(scene, names);
+    std::vector<std::string> marked;
+    for (const std::size_t i : dynamicMeshIndices(scene))
+        marked.push_back(scene.meshes[i].name);
+    EXPECT_EQ(marked, (std::vector<std::string>{"short_block", "statue#0", "statue#1"}));
+    EXPECT_TRUE(hasDynamicMeshes(scene));
+    std::size_t triangles = 0;
+    for (const std::size_t i : dynamicMeshIndices(scene))
+        triangles += scene.meshes[i].triangleCount();
+    EXPECT_EQ(dynamicTriangleCount(scene), triangles);
+    EXPECT_FALSE(hasDynamicMeshes(makeCornellBox()));
+}
+
+TEST(DynamicObjects, AnUnknownNameIsAClearErrorAndMarksNothing) {
+    Scene scene = makeCornellBox();
+    const std::vector<std::string> names = {"short_block", "teapot"};
+    const std::string message = errorOf([&] { markDynamicMeshes(scene, names); });
+    EXPECT_NE(message.find("--dynamic teapot"), std::string::npos) << message;
+    EXPECT_NE(message.find("tall_block"), std::string::npos) << message;  // lists the meshes
+    EXPECT_FALSE(hasDynamicMeshes(scene));
+}
+
+TEST(DynamicObjects, TranslateMovesEveryPositionAndKeepsTheNormals) {
+    Scene scene = makeCornellBox();
+    Mesh& mesh = scene.meshes.back();
+    const Mesh before = mesh;
+    translateMesh(mesh, {0.25f, -0.5f, 0.125f});
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+        EXPECT_EQ(mesh.positions[v], before.positions[v] + glm::vec3(0.25f, -0.5f, 0.125f));
+    EXPECT_EQ(mesh.normals, before.normals);
+}
+
+TEST(DynamicObjects, APathPassesThroughItsPointsAndIsLinearBetweenThem) {
+    const ObjectPath path = ObjectPath::parse("0,0,0;1,0,0;1,2,-4", "--path");
+    ASSERT_EQ(path.points().size(), 3u);
+    EXPECT_EQ(path.at(0.0), glm::vec3(0.0f));
+    EXPECT_EQ(path.at(0.5), glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(path.at(1.0), glm::vec3(1.0f, 2.0f, -4.0f));
+    EXPECT_EQ(path.at(0.25), glm::vec3(0.5f, 0.0f, 0.0f));
+    EXPECT_EQ(path.at(0.75), glm::vec3(1.0f, 1.0f, -2.0f));
+    EXPECT_EQ(path.at(-1.0), path.at(0.0));  // clamped
+    EXPECT_EQ(path.at(7.0), path.at(1.0));
+    // Frames: the first at the start, the last at the end, evenly between.
+    EXPECT_EQ(path.atFrame(0, 5), path.at(0.0));
+    EXPECT_EQ(path.atFrame(2, 5), path.at(0.5));
+    EXPECT_EQ(path.atFrame(4, 5), path.at(1.0));
+    EXPECT_EQ(ObjectPath::parse("1,2,3", "--path").at(0.3), glm::vec3(1.0f, 2.0f, 3.0f));
+}
+
+TEST(DynamicObjects, TheSweepHoldsTheBoxAtEverySampleOfThePath) {
+    const ObjectPath path = ObjectPath::parse("0,0,0;1,0.5,0;-1,0,2", "--path");
+    const Bounds3f box{{-0.1f, 0.0f, 0.0f}, {0.1f, 0.3f, 0.2f}};
+    const Bounds3f sweep = path.sweep(box);
+    for (int i = 0; i <= 100; ++i) {
+        const glm::vec3 t = path.at(i / 100.0);
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(sweep.min, box.min + t)) &&
+                    glm::all(glm::greaterThanEqual(sweep.max, box.max + t)))
+            << "sample " << i;
+    }
+    EXPECT_EQ(sweep.min, glm::vec3(-1.1f, 0.0f, 0.0f));
+    EXPECT_EQ(sweep.max, glm::vec3(1.1f, 0.8f, 2.2f));
+    EXPECT_TRUE(path.sweep(Bounds3f{}).isEmpty());
+}
+
+TEST(DynamicObjects, MalformedPathsAreClearErrors) {
+    for (const char* text :
+         {"", "1,2", "1,2,3,4", "1,2,3;", "a,b,c", "1,2,nan", "1,2,inf", "1,,3"}) {
+        const std::string message = errorOf([&] { (void)ObjectPath::parse(text, "--path"); });
+        EXPECT_NE(message.find("--path"), std::string::npos) << "'" << text << "': " << message;
+    }
+}
