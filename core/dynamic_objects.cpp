@@ -147,4 +147,10 @@ Bounds3f ObjectPath::sweep(const Bounds3f& bounds) const {
     return b;
 }
 
+Bounds3f sceneBoundsAlong(const Scene& scene, const ObjectPath& path) {
+    Bounds3f b = scene.bounds();
+    b.expand(path.sweep(dynamicBounds(scene)));
+    return b;
+}
+
 }  // namespace svogi

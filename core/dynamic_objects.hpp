@@ -55,4 +55,8 @@ class ObjectPath {
     std::vector<glm::vec3> m_points;
 };
 
+/// The scene's bounds with the box its dynamic meshes sweep along `path` (a voxel grid placed
+/// around it keeps them inside wherever they go: RenderOptions::gridBounds).
+Bounds3f sceneBoundsAlong(const Scene& scene, const ObjectPath& path);
+
 }  // namespace svogi

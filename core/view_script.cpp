@@ -27,6 +27,7 @@ constexpr CommandSpec kCommands[] = {
     {"camera", ViewCommandKind::Camera, 0},
     {"reset", ViewCommandKind::Reset, 0},
     {"set", ViewCommandKind::Set, 0},
+    {"drag", ViewCommandKind::Drag, 3},
     {"frames", ViewCommandKind::Frames, 0},
     {"still", ViewCommandKind::Still, 0},
     {"screenshot", ViewCommandKind::Screenshot, 0},
@@ -70,7 +71,7 @@ ViewCommand parseCommand(const TextReader& r, std::vector<std::string_view> t) {
     if (spec == nullptr)
         r.fail(
             fmt::format("unknown command '{}' (expected orbit, look, move, dolly, camera, "
-                        "reset, set, frames, still, screenshot, windowshot, repeat or quit)",
+                        "reset, set, drag, frames, still, screenshot, windowshot, repeat or quit)",
                         t[0]));
     ViewCommand c;
     c.kind = spec->kind;
@@ -111,6 +112,15 @@ ViewCommand parseCommand(const TextReader& r, std::vector<std::string_view> t) {
             c.count = args == 0 ? 1 : static_cast<int>(r.parseInt(t[1]));
             if (c.count < 1)
                 r.fail(fmt::format("frames {}: the count must be at least 1", t[1]));
+            break;
+        case ViewCommandKind::Drag:
+            expectArgs(4, "a mesh name and three numbers");
+            c.key = std::string(t[1]);
+            for (std::size_t i = 0; i < 3; ++i) {
+                c.values[i] = r.parseFloat(t[i + 2]);
+                if (!std::isfinite(c.values[i]))
+                    r.fail(fmt::format("drag: '{}' is not a finite number", t[i + 2]));
+            }
             break;
         case ViewCommandKind::Set:
             expectArgs(2, "a setting and a value");
@@ -201,6 +211,9 @@ std::string formatViewCommand(const ViewCommand& c) {
             return fmt::format("{} {}", spec.name, c.count);
         case ViewCommandKind::Set:
             return fmt::format("{} {} {}", spec.name, c.key, c.value);
+        case ViewCommandKind::Drag:
+            return fmt::format("{} {} {} {} {}", spec.name, c.key, number(c.values[0]),
+                               number(c.values[1]), number(c.values[2]));
         case ViewCommandKind::Screenshot:
         case ViewCommandKind::WindowShot:
             return fmt::format("{} {}", spec.name, c.value);

@@ -11,6 +11,7 @@
 //   camera INDEX           the scene's camera INDEX
 //   reset                  back to the start camera
 //   set KEY VALUE          a setting (light radius, volume, mode, ...)
+//   drag MESH DX DY DZ     dynamic mesh MESH (its name) moves by DX DY DZ (metres, world)
 //   frames [N]             render N frames (1)
 //   still                  render until the full-resolution frame is shown
 //   screenshot FILE        the rendered image (.exr linear, .png sRGB), at full resolution
@@ -36,6 +37,7 @@ enum class ViewCommandKind {
     Camera,
     Reset,
     Set,
+    Drag,
     Frames,
     Still,
     Screenshot,
@@ -45,9 +47,9 @@ enum class ViewCommandKind {
 
 struct ViewCommand {
     ViewCommandKind kind = ViewCommandKind::Frames;
-    std::array<float, 3> values{};  ///< orbit, look: 2; move: 3; dolly: 1
+    std::array<float, 3> values{};  ///< orbit, look: 2; move, drag: 3; dolly: 1
     int count = 1;                  ///< frames: N; camera: the index
-    std::string key;                ///< set: the setting
+    std::string key;                ///< set: the setting; drag: the mesh's name
     std::string value;              ///< set: its value; screenshot, windowshot: the file
     std::string source;             ///< "file:line", for the messages of errors it causes
 

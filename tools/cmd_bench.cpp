@@ -16,6 +16,7 @@
 #include "gpu/platform/device_info.hpp"
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
+#include "tools/dynamic_bench.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/stability_suite.hpp"
 #include "tools/stage_plan_bench.hpp"
@@ -69,6 +70,7 @@ struct BenchCommand {
     StabilityOptions stabilityOptions;
     bool stagePlan = false;
     bool voxelizers = false;
+    bool dynamic = false;
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* scenesOption = nullptr;
@@ -80,6 +82,7 @@ struct BenchCommand {
     void runStability();
     void runStagePlan();
     void runVoxelizers();
+    void runDynamic();
 };
 
 std::string gitCommit() {
@@ -448,6 +451,34 @@ void BenchCommand::runVoxelizers() {
     std::printf("wrote %s and voxelizers.json (%zu rows)\n", table.string().c_str(), rows.size());
 }
 
+// svogi bench --dynamic: the per-frame cost of a moving dynamic object, partial against full
+// update, both volumes, a line per row as it is done, then OUT/dynamic.md and .json.
+void BenchCommand::runDynamic() {
+    auto context = createHeadlessContext();
+    DynamicBenchOptions o;
+    if (resOption->count() > 0)
+        o.resolutions = matrix.resolutions;
+    if (scenesOption->count() > 0)
+        o.scenes = matrix.scenes;
+    if (repeatsOption->count() > 0)
+        o.frames = repeats;
+    o.sponzaPath = sponza;
+    const std::vector<DynamicBenchRow> rows = runDynamicBench(o, [](const DynamicBenchRow& r) {
+        std::printf(
+            "%-8s %4d^3 %-6s %-7s voxels %8.1f ms, light %8.1f ms, frame %8.1f ms, "
+            "%7.2f MiB (kept %6.2f), vs full %.1e\n",
+            r.scene.c_str(), r.resolution, r.volume.c_str(), r.update.c_str(), r.voxelMs, r.lightMs,
+            r.frameMs, r.mib, r.keptMiB, r.differenceFromFull);
+        std::fflush(stdout);
+    });
+    const fs::path dir(out);
+    fs::create_directories(dir);
+    const fs::path table = dir / "dynamic.md";
+    std::ofstream(table) << dynamicTable(rows, o);
+    std::ofstream(dir / "dynamic.json") << dynamicJson(rows, o);
+    std::printf("wrote %s and dynamic.json (%zu rows)\n", table.string().c_str(), rows.size());
+}
+
 void BenchCommand::run() {
     if (stability) {
         runStability();
@@ -464,6 +495,10 @@ void BenchCommand::run() {
                 .string();
     if (voxelizers) {
         runVoxelizers();
+        return;
+    }
+    if (dynamic) {
+        runDynamic();
         return;
     }
     if (gpu) {
@@ -597,6 +632,10 @@ void addBenchCommand(CLI::App& app) {
         "Compare the rasterizer and the compute voxelizer per scene (--scenes, "
         "default cornell, cornell_bunny, sponza), resolution (--res, default 64 to "
         "256) and mode: time, voxels, fragments, memory; writes OUT/voxelizers.md and .json");
+    command->add_flag("--dynamic", c->dynamic,
+                      "Measure a moving dynamic object's per-frame cost, partial against full "
+                      "update, both volumes (--scenes cornell,sponza, --res 64 and 128, --repeats: "
+                      "moved frames, 4); writes OUT/dynamic.md and .json");
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

@@ -1,11 +1,13 @@
 // svogi render SCENE: a headless frame of voxel cone tracing, written as EXR or PNG, with a
 // per-stage table (GPU and CPU ms), GPU memory per structure, and an optional JSON report.
+#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
+#include "gpu/platform/gl.hpp"
 #include "tools/commands.hpp"
 #include "tools/render_arguments.hpp"
 #include "tools/scene_arguments.hpp"
@@ -14,10 +16,12 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace svogi::tools {
 
@@ -29,6 +33,8 @@ struct RenderCommand {
     std::string size = "512x512";
     std::string out;
     std::string report;
+    std::string path;  // the dynamic meshes' path, "X,Y,Z;..."
+    int frames = 1;
 
     void run();
 };
@@ -45,13 +51,45 @@ void RenderCommand::run() {
         SVOGI_CHECK(ext == ".exr" || ext == ".png", "--out {}: expected a .exr or .png file", out);
     }
     options.validate();  // before loading: bad settings fail fast
+    SVOGI_CHECK(frames >= 1 && frames <= 100000, "--frames {}: expected 1 to 100000 frames",
+                frames);
+    const std::optional<ObjectPath> motion =
+        path.empty() ? std::nullopt : std::optional(ObjectPath::parse(path, "--path"));
 
     const Scene loaded = scene.load();
+    SVOGI_CHECK(!motion || hasDynamicMeshes(loaded),
+                "--path moves the dynamic meshes, and scene '{}' has none: mark them with "
+                "--dynamic NAME or the glTF extras \"svogi_dynamic\"",
+                scene.scene);
+    if (motion)
+        options.gridBounds = sceneBoundsAlong(loaded, *motion);
     auto context = createHeadlessContext();
     RenderPipeline pipeline(loaded, options);
-    pipeline.renderFrame();
+    // Frames along the path: frame f puts the dynamic meshes at its point f / (frames - 1);
+    // each frame's wall time (glFinish on both sides) and what its voxel stages did.
+    nlohmann::json frameLog = nlohmann::json::array();
+    for (int f = 0; f < frames; ++f) {
+        if (motion)
+            pipeline.setDynamicOffset(motion->atFrame(f, frames));
+        glFinish();
+        const auto t0 = std::chrono::steady_clock::now();
+        pipeline.renderFrame();
+        glFinish();
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        const StageDecision& voxels = pipeline.decision(
+            options.volume == VolumeKind::Dense ? "voxelize" : "voxelize_fragments");
+        const std::string did = !voxels.ran             ? "no voxelization"
+                                : voxels.detail.empty() ? "full voxelization"
+                                                        : voxels.detail;
+        if (frames > 1)
+            std::printf("frame %d/%d: %.1f ms, %s\n", f + 1, frames, ms, did.c_str());
+        frameLog.push_back({{"frame", f}, {"ms", ms}, {"voxelization", did}});
+    }
     const Image image = pipeline.readImage();
     nlohmann::json r = pipeline.report();
+    r["frame_times"] = frameLog;
     const glm::dvec3 mean = meanRgb(image);
     r["image"] = {{"width", image.width()},
                   {"height", image.height()},
@@ -105,6 +143,12 @@ void addRenderCommand(CLI::App& app) {
     command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command->add_option("--out", c->out, "Image to write (.exr linear, .png sRGB)");
     command->add_option("--report", c->report, "Write a JSON report");
+    c->scene.addDynamicTo(*command);
+    command->add_option("--path", c->path,
+                        "Move the dynamic meshes along X,Y,Z;X,Y,Z;... (metres from where they "
+                        "were loaded), one point per frame evenly over --frames");
+    command->add_option("--frames", c->frames, "Frames to render (the image is the last one)")
+        ->capture_default_str();
     command->callback([c] { c->run(); });
 }
 

@@ -52,6 +52,7 @@ void addViewCommand(CLI::App& app) {
         "view", "Explore a scene in a window: orbit and fly, edit lights, materials and cones");
     c->scene.addTo(*command);
     c->scene.addLightingTo(*command);
+    c->scene.addDynamicTo(*command);
     CLI::Option* eye = c->scene.addViewTo(*command);
     c->render.addTo(*command, eye);
     command->add_option("--size", c->size, "Window size WIDTHxHEIGHT")->capture_default_str();

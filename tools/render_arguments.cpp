@@ -19,6 +19,11 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
                     "How voxels are found: raster (the rasterizer on each triangle's dominant "
                     "axis) or compute (triangle-parallel, Schwarz-Seidel tests)")
         ->capture_default_str();
+    command
+        .add_option("--dynamic-update", dynamicUpdate,
+                    "How a moved dynamic mesh is voxelized again: partial (only the dynamic "
+                    "meshes, into their own part) or full (everything, for comparison)")
+        ->capture_default_str();
     command.add_option("--cones", options.cone.diffuseCones, "Diffuse cones")
         ->capture_default_str();
     command
@@ -79,6 +84,7 @@ RenderOptions RenderArguments::resolve() const {
     o.cone.mode = parseConeTraceMode(mode);
     o.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
     o.voxelizer = parseVoxelizeMethod(voxelizer, "--voxelizer");
+    o.dynamicUpdate = parseDynamicUpdate(dynamicUpdate);
     o.cone.directShadows = parseDirectShadows(shadows);
     SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
     o.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);

@@ -19,6 +19,7 @@ struct RenderArguments {
     std::string mode = "gi";
     std::string voxelize = "thin";
     std::string voxelizer = "raster";
+    std::string dynamicUpdate = "partial";
     std::string shadows = "maps";
     double memoryBudgetMiB = 0.0;
     RenderOptions options;

@@ -1,6 +1,7 @@
 #include "tools/scene_arguments.hpp"
 
 #include "core/cornell_box.hpp"
+#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
@@ -109,6 +110,13 @@ std::pair<int, int> parseImageSize(const std::string& text) {
     return {w, h};
 }
 
+void SceneArguments::addDynamicTo(CLI::App& command) {
+    command.add_option(
+        "--dynamic", dynamicMeshes,
+        "Mark mesh NAME dynamic (repeatable; a glTF mesh's name marks all its "
+        "primitives): it is re-voxelized alone when it moves (docs/dynamic_objects.md)");
+}
+
 Scene SceneArguments::load() const {
     Scene loaded;
     if (scene == "cornell") {
@@ -123,6 +131,7 @@ Scene SceneArguments::load() const {
                     "--insert works with the built-in 'cornell' scene only, not {}", scene);
         loaded = loadScene(scene);
     }
+    markDynamicMeshes(loaded, dynamicMeshes);
     if (m_lighting)
         applyLighting(loaded);
     if (!eye.empty())

@@ -33,6 +33,9 @@ struct SceneArguments {
     bool defaultLight = true;         ///< a scene with no light source gets the default sun
     float lightRadius = -1.0f;        ///< >= 0: every point and spot light's radius (m)
 
+    // Dynamic objects (addDynamicTo): meshes marked dynamic by name.
+    std::vector<std::string> dynamicMeshes;
+
     // A camera from the command line (addViewTo): becomes camera 0.
     std::string eye;       ///< "X,Y,Z", empty for none
     std::string target;    ///< "X,Y,Z"
@@ -46,6 +49,8 @@ struct SceneArguments {
     /// Registers --eye, --target and --fov (a camera placed from the command line); returns
     /// the --eye option so that a command can make it exclude its own camera choice.
     CLI::Option* addViewTo(CLI::App& command);
+    /// Registers --dynamic NAME (repeatable) and makes load() mark those meshes dynamic.
+    void addDynamicTo(CLI::App& command);
     /// Builds or loads the scene, then adds the lights and the camera asked for (when
     /// addLightingTo or addViewTo was called). Throws svogi::Error for bad input.
     Scene load() const;

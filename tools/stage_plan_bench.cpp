@@ -55,11 +55,7 @@ std::vector<Scenario> scenarios() {
 }
 
 double totalMiB(const RenderPipeline& p) {
-    std::size_t bytes = 0;
-    const nlohmann::json memory = p.memoryBytes();
-    for (const nlohmann::json& value : memory)
-        bytes += value.get<std::size_t>();
-    return static_cast<double>(bytes) / 1048576.0;
+    return static_cast<double>(p.memoryTotalBytes()) / 1048576.0;
 }
 
 struct Measured {

@@ -124,6 +124,7 @@ OctreeVolumeOptions octreeOptions(const RenderOptions& o) {
     v.voxelize = o.voxelize;
     v.voxelizer = o.voxelizer;
     v.anisotropic = o.mip.anisotropic;
+    v.keepStaticPart = o.dynamicUpdate == DynamicUpdate::Partial;
     return v;
 }
 
@@ -672,6 +673,13 @@ nlohmann::json RenderPipeline::memoryBytes() const {
     memory["voxel_bounce"] = m_bounce.bytes();
     memory["gbuffer"] = m_gbuffer.bytes();
     return memory;
+}
+
+std::size_t RenderPipeline::memoryTotalBytes() const {
+    std::size_t bytes = 0;
+    for (const nlohmann::json& value : memoryBytes())
+        bytes += value.get<std::size_t>();
+    return bytes;
 }
 
 Image RenderPipeline::readImage() const {

@@ -175,6 +175,8 @@ class RenderPipeline {
     nlohmann::json report();
     /// GPU bytes per structure (report()'s "memory_bytes").
     nlohmann::json memoryBytes() const;
+    /// The sum of memoryBytes().
+    std::size_t memoryTotalBytes() const;
 
   private:
     // The dense path's structures, made only for VolumeKind::Dense; the volume's textures are

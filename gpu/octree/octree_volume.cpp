@@ -40,7 +40,8 @@ nlohmann::json OctreeVolumeOptions::toJson() const {
             {"voxelize", voxelizeModeName(voxelize)},
             {"voxelizer", voxelizeMethodName(voxelizer)},
             {"anisotropic", anisotropic},
-            {"keep_fragments", keepFragments}};
+            {"keep_fragments", keepFragments},
+            {"keep_static_part", keepStaticPart}};
 }
 
 OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& options)
@@ -53,7 +54,7 @@ OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& 
       m_filter(filterOptions(options)) {}
 
 void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
-    m_hasDynamicPart = scene.triangles(ScenePart::Dynamic).count > 0;
+    m_hasDynamicPart = m_options.keepStaticPart && scene.triangles(ScenePart::Dynamic).count > 0;
     if (m_hasDynamicPart) {
         // The static meshes' fragments are kept; the dynamic ones go behind them.
         m_fragments.run(scene, m_grid, timer, ScenePart::Static);

@@ -37,6 +37,9 @@ struct OctreeVolumeOptions {
     /// Keep the voxel fragment list after the build (for tests or incremental updates); by
     /// default it is freed, since nothing after the build reads it.
     bool keepFragments = false;
+    /// Dynamic objects: a scene with dynamic meshes keeps its static fragments for
+    /// updateDynamic (false: builds it as any other scene, for a full-rebuild comparison).
+    bool keepStaticPart = true;
 
     nlohmann::json toJson() const;
 };

@@ -166,3 +166,47 @@ TEST(ViewSession, ABadSettingIsRefusedAndChangesNothing) {
         EXPECT_NE(std::string(e.what()).find("script.txt:4"), std::string::npos) << e.what();
     }
 }
+
+TEST(ViewSession, DraggingADynamicMeshReVoxelizesOnlyItInBothVolumes) {
+    Scene scene = makeCornellBox();
+    for (Mesh& m : scene.meshes)
+        m.dynamic = m.name == "short_block";
+    ViewSessionOptions o = smallOptions(VolumeKind::Octree);
+    o.split = true;
+    ViewSession s(scene, o);
+    ASSERT_TRUE(s.renderFrame().rendered);
+    EXPECT_EQ(s.dynamicMeshNames(), std::vector<std::string>{"short_block"});
+
+    // A script line, as the viewer's Ctrl + drag records it.
+    const std::vector<ViewCommand> script =
+        parseViewScript("drag short_block 0.05 0 0.02\n", "test");
+    ASSERT_EQ(script.size(), 1u);
+    EXPECT_EQ(formatViewCommand(script[0]), "drag short_block 0.0500000007 0 0.0199999996");
+    s.apply(script[0]);
+    ASSERT_TRUE(s.renderFrame().rendered);
+    EXPECT_EQ(s.lastFrame().why, "dragged short_block");
+    for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
+        const char* stage = volume == VolumeKind::Dense ? "voxelize" : "voxelize_fragments";
+        const StageDecision& d = s.pipeline(volume).decision(stage);
+        EXPECT_TRUE(d.ran) << toString(volume);
+        EXPECT_NE(d.detail.find("dynamic meshes only"), std::string::npos) << d.detail;
+        // The session's scene and the pipeline's moved together.
+        std::size_t block = 0;
+        for (std::size_t i = 0; i < scene.meshes.size(); ++i)
+            if (scene.meshes[i].name == "short_block")
+                block = i;
+        EXPECT_EQ(s.pipeline(volume).scene().meshes[block].positions,
+                  s.scene().meshes[block].positions);
+        EXPECT_EQ(s.pipeline(volume).dynamicOffset(block), glm::vec3(0.05f, 0.0f, 0.02f));
+    }
+    // A static mesh or an unknown one: refused, naming the dynamic meshes.
+    try {
+        s.drag("tall_block", glm::vec3(0.1f));
+        ADD_FAILURE() << "a static mesh was dragged";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("dynamic meshes: short_block"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW((void)parseViewScript("drag short_block 1 2\n", "test"), Error);
+    EXPECT_THROW((void)parseViewScript("drag short_block 1 2 nan\n", "test"), Error);
+}

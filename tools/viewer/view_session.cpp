@@ -1,5 +1,6 @@
 #include "tools/viewer/view_session.hpp"
 
+#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "gpu/dense/voxelize.hpp"
@@ -142,6 +143,9 @@ void ViewSession::apply(const ViewCommand& c) {
             case ViewCommandKind::Set:
                 set(c.key, c.value);
                 return;
+            case ViewCommandKind::Drag:
+                drag(c.key, glm::vec3(c.values[0], c.values[1], c.values[2]));
+                return;
             default:
                 throw Error(
                     fmt::format("{} is not a camera move or a setting", formatViewCommand(c)));
@@ -153,6 +157,38 @@ void ViewSession::apply(const ViewCommand& c) {
     }
     markChanged(Change::Camera);
     m_why = "camera moved";
+}
+
+std::vector<std::string> ViewSession::dynamicMeshNames() const {
+    std::vector<std::string> names;
+    for (const std::size_t i : dynamicMeshIndices(m_scene))
+        if (std::find(names.begin(), names.end(), m_scene.meshes[i].name) == names.end())
+            names.push_back(m_scene.meshes[i].name);
+    return names;
+}
+
+void ViewSession::drag(const std::string& mesh, const glm::vec3& delta) {
+    // Every dynamic mesh of that name moves (a glTF mesh's instances share it).
+    std::vector<std::size_t> moved;
+    for (const std::size_t i : dynamicMeshIndices(m_scene))
+        if (m_scene.meshes[i].name == mesh)
+            moved.push_back(i);
+    if (moved.empty()) {
+        std::string names;
+        for (const std::string& n : dynamicMeshNames())
+            names += (names.empty() ? "" : ", ") + n;
+        throw Error(fmt::format("drag {}: no dynamic mesh of that name ({})", mesh,
+                                names.empty() ? "the scene has none: mark one with --dynamic NAME"
+                                              : "dynamic meshes: " + names));
+    }
+    for (const std::size_t i : moved) {
+        translateMesh(m_scene.meshes[i], delta);
+        for (auto* p : {&m_dense, &m_octree})
+            if (*p)
+                (*p)->translateDynamic(i, delta);
+    }
+    m_dirty = true;
+    m_why = fmt::format("dragged {}", mesh);
 }
 
 void ViewSession::set(const std::string& key, const std::string& value) {
@@ -196,6 +232,10 @@ ViewSession::Change ViewSession::applySetting(const std::string& key, const std:
     if (key == "mode") {
         cone.mode = parseConeTraceMode(value);
         return Change::Trace;
+    }
+    if (key == "dynamic-update") {
+        o.dynamicUpdate = parseDynamicUpdate(value);
+        return Change::Rebuild;
     }
     if (key == "voxel-level") {
         cone.voxelLevel = toInt(key, value);

@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace svogi::viewer {
 
@@ -53,6 +54,12 @@ class ViewSession {
     void apply(const ViewCommand& command);
     /// A `set KEY VALUE` command (for the panel).
     void set(const std::string& key, const std::string& value);
+    /// A `drag MESH DX DY DZ` command: the dynamic meshes named `mesh` move by `delta` (the
+    /// pipelines re-voxelize only them). svogi::Error naming the dynamic meshes for a name
+    /// that is none of them.
+    void drag(const std::string& mesh, const glm::vec3& delta);
+    /// The names of the scene's dynamic meshes (each once), for the panel.
+    std::vector<std::string> dynamicMeshNames() const;
 
     /// Renders one frame when something changed or the last frame was a reduced one; returns
     /// what it did.

@@ -173,7 +173,7 @@ std::unique_ptr<GpuContext> openWindow(const ViewerOptions& o) {
 // The commands of the mouse and the keys this frame (not those ImGui takes).
 void pollInput(GLFWwindow* window, float dt, float sceneSize, std::vector<ViewCommand>& out,
                double& lastX, double& lastY, float& scroll, bool& screenshot, bool& togglePanel,
-               int& cycleCamera) {
+               int& cycleCamera, const std::string& dragMesh, const Camera& camera) {
     const ImGuiIO& io = ImGui::GetIO();
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window, &x, &y);
@@ -186,10 +186,25 @@ void pollInput(GLFWwindow* window, float dt, float sceneSize, std::vector<ViewCo
         cmd.values = {a, b, c};
         out.push_back(cmd);
     };
+    const bool control = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                         glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     if (!io.WantCaptureMouse) {
-        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
-            (dx != 0 || dy != 0))
+        const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        if (left && control && !dragMesh.empty() && (dx != 0 || dy != 0)) {
+            // Ctrl + left drag: the dynamic mesh moves in the view plane, a thousandth of the
+            // scene per pixel.
+            const glm::vec3 forward = glm::normalize(camera.target - camera.position);
+            const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+            const glm::vec3 up = glm::cross(right, forward);
+            const glm::vec3 delta = 1e-3f * sceneSize * (dx * right - dy * up);
+            ViewCommand cmd;
+            cmd.kind = ViewCommandKind::Drag;
+            cmd.key = dragMesh;
+            cmd.values = {delta.x, delta.y, delta.z};
+            out.push_back(cmd);
+        } else if (left && (dx != 0 || dy != 0)) {
             push(ViewCommandKind::Orbit, -0.3f * dx, 0.3f * dy);
+        }
         if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS &&
             (dx != 0 || dy != 0))
             push(ViewCommandKind::Look, -0.2f * dx, -0.2f * dy);
@@ -324,7 +339,8 @@ void runViewer(const Scene& scene, const ViewerOptions& options) {
         int cycle = 0;
         if (!scripted)
             pollInput(window, std::min(dt, 0.1f), sceneSize, commands, lastX, lastY, g_scroll,
-                      screenshot, togglePanel, cycle);
+                      screenshot, togglePanel, cycle, panel.dragMesh(session),
+                      session.camera().camera());
         if (cycle > 0 && !scene.cameras.empty()) {
             cameraIndex = (cameraIndex + 1) % static_cast<int>(scene.cameras.size());
             ViewCommand c;

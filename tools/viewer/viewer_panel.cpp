@@ -133,6 +133,32 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         if (wordCombo("filtering", filtering, {"anisotropic", "isotropic"}))
             set("filtering", filtering);
     }
+    const std::vector<std::string> dynamicNames = session.dynamicMeshNames();
+    if (!dynamicNames.empty() && ImGui::CollapsingHeader("Dynamic objects")) {
+        std::string current = dragMesh(session);
+        if (ImGui::BeginCombo("drag", current.c_str())) {
+            for (const std::string& name : dynamicNames)
+                if (ImGui::Selectable(name.c_str(), name == current))
+                    m_dragMesh = name;
+            ImGui::EndCombo();
+        }
+        ImGui::TextWrapped("Ctrl + left drag moves it in the view plane; the buttons by 5 cm.");
+        const char* labels[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+        for (int b = 0; b < 6; ++b) {
+            if (b > 0)
+                ImGui::SameLine();
+            if (ImGui::Button(labels[b])) {
+                ViewCommand c;
+                c.kind = ViewCommandKind::Drag;
+                c.key = dragMesh(session);
+                c.values[static_cast<std::size_t>(b / 2)] = b % 2 == 0 ? -0.05f : 0.05f;
+                out.push_back(c);
+            }
+        }
+        std::string update = toString(o.render.dynamicUpdate);
+        if (wordCombo("update", update, {"partial", "full"}))
+            set("dynamic-update", update);
+    }
     if (ImGui::CollapsingHeader("Lights")) {
         for (std::size_t i = 0; i < session.scene().lights.size(); ++i) {
             const Light& l = session.scene().lights[i];
@@ -258,6 +284,13 @@ void ViewerPanel::drawStages(ViewSession& session) {
         }
         ImGui::Text("GPU memory: %s", mib(total).c_str());
     }
+}
+
+std::string ViewerPanel::dragMesh(const ViewSession& session) const {
+    const std::vector<std::string> names = session.dynamicMeshNames();
+    if (std::find(names.begin(), names.end(), m_dragMesh) != names.end())
+        return m_dragMesh;
+    return names.empty() ? std::string() : names.front();
 }
 
 }  // namespace svogi::viewer

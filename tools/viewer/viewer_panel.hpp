@@ -26,6 +26,9 @@ class ViewerPanel {
     /// the edits made in it this frame; `screenshot` is set when its button was pressed.
     std::vector<ViewCommand> draw(ViewSession& session, const PanelFrameStats& stats,
                                   bool& screenshot);
+    /// The dynamic mesh that Ctrl + left drag moves (chosen in the panel; the first dynamic
+    /// mesh until then), empty when the scene has none.
+    std::string dragMesh(const ViewSession& session) const;
 
   private:
     void drawStages(ViewSession& session);
@@ -38,6 +41,7 @@ class ViewerPanel {
     };
     std::map<std::string, LastTiming> m_last;
     std::map<std::size_t, glm::vec2> m_sunAngles;  // light index -> azimuth, elevation (deg)
+    std::string m_dragMesh;                        // empty: the first dynamic mesh
 };
 
 }  // namespace svogi::viewer
