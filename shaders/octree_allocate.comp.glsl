@@ -9,14 +9,27 @@ layout(local_size_x = 64) in;
 #include "include/octree_common.glsl"
 
 uniform uint uLevel;
+// A dynamic insert (OctreeBuildStage::insert) also allocates over a static level's nodes,
+// [uRangeFirst, + uRangeCount), given by the host instead of the info buffer.
+uniform uint uUniformRange;
+uniform uint uRangeFirst;
+uniform uint uRangeCount;
 
 void main() {
-    const uint first = octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel];
-    const uint end = octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel + 1u];
+    const uint first =
+        uUniformRange != 0u ? uRangeFirst : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel];
+    const uint end = uUniformRange != 0u ? uRangeFirst + uRangeCount
+                                         : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel + 1u];
     const uint i = linearInvocationIndex();
     if (i >= end - first) return;
     const uint node = first + i;
-    if ((nodeChild[node] & SVOGI_NODE_FLAG) == 0u) return;
+    const uint word = nodeChild[node];
+    if ((word & SVOGI_NODE_FLAG) == 0u) return;
+    // A static node that has its tile already (a dynamic insert): it keeps it.
+    if ((word & SVOGI_NODE_CHILD_MASK) != 0u) {
+        nodeChild[node] = word & SVOGI_NODE_CHILD_MASK;
+        return;
+    }
     const uint tile = atomicAdd(octreeInfo[SVOGI_INFO_TILE_COUNTER], 1u);
     if (tile < octreeInfo[SVOGI_INFO_CAPACITY]) {
         nodeChild[node] = tile * SVOGI_TILE_NODES;

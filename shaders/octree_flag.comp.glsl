@@ -16,6 +16,8 @@ layout(std430, binding = SVOGI_FRAGMENT_LIST_BINDING) readonly buffer Fragments 
 };
 
 uniform uint uFragmentCount;
+// Fragments uFirstFragment .. + uFragmentCount (a dynamic insert: the dynamic meshes' only).
+uniform uint uFirstFragment;
 uniform uint uWordsPerFragment;
 uniform uint uLevel;
 uniform uint uLog2Resolution;
@@ -27,8 +29,9 @@ void flagNode(uint node) {
 }
 
 void main() {
-    const uint i = linearInvocationIndex();
-    if (i >= uFragmentCount) return;
+    const uint invocation = linearInvocationIndex();
+    if (invocation >= uFragmentCount) return;
+    const uint i = uFirstFragment + invocation;
     const uvec3 p = octreeUnpackPosition(fragmentWords[i * uWordsPerFragment]);
     flagNode(octreeDescend(p, uLevel, uLog2Resolution));
     if (uLevel + 2u > uLog2Resolution) return;

@@ -19,6 +19,9 @@ layout(std430, binding = SVOGI_LEAF_SUM_BINDING) buffer LeafSums {
 };
 
 uniform uint uFragmentCount;
+// Fragments uFirstFragment .. + uFragmentCount (a dynamic update: the dynamic meshes' only,
+// over the static leaves' kept sums).
+uniform uint uFirstFragment;
 uniform uint uWordsPerFragment;
 uniform uint uLog2Resolution;
 uniform uint uFirstLeafNode;
@@ -35,9 +38,9 @@ void addToWideSum(uint word, uint value) {
 #endif
 
 void main() {
-    const uint i = linearInvocationIndex();
-    if (i >= uFragmentCount) return;
-    const uint record = i * uWordsPerFragment;
+    const uint invocation = linearInvocationIndex();
+    if (invocation >= uFragmentCount) return;
+    const uint record = (uFirstFragment + invocation) * uWordsPerFragment;
     const uvec3 p = octreeUnpackPosition(fragmentWords[record]);
     const uint leaf = octreeDescend(p, uLog2Resolution, uLog2Resolution);
     if (leaf == kOctreeNoNode) return;  // only when the build ran out of tiles

@@ -9,6 +9,8 @@
 #include <array>
 #include <bit>
 #include <limits>
+#include <span>
+#include <string>
 
 namespace svogi {
 
@@ -16,6 +18,8 @@ namespace {
 
 constexpr std::size_t kTileBytes = SVOGI_TILE_NODES * sizeof(std::uint32_t);
 constexpr std::uint32_t kLocalSize = 64;  // of every per-item kernel of the build
+// The relayout pass's target pool (the fragment list, pool and info use 3, 5 and 6).
+constexpr unsigned kRelayoutTargetBinding = 7;
 
 /// The device's largest shader storage block: the pool must be bindable as one.
 std::size_t maxStorageBlockBytes() {
@@ -51,6 +55,9 @@ OctreeBuildStage::OctreeBuildStage(const OctreeBuildOptions& options)
       m_allocate(ShaderProgram::fromFiles("octree_allocate", {"octree_allocate.comp.glsl"})),
       m_args(ShaderProgram::fromFiles("octree_args", {"octree_args.comp.glsl"})),
       m_init(ShaderProgram::fromFiles("octree_init", {"octree_init.comp.glsl"})),
+      m_relayout(ShaderProgram::fromFiles(
+          "octree_relayout", {"octree_relayout.comp.glsl"},
+          {{"SVOGI_RELAYOUT_TARGET_BINDING", std::to_string(kRelayoutTargetBinding)}})),
       m_info(GlBufferDesc{"octree_info", SVOGI_INFO_WORDS * sizeof(std::uint32_t)}) {
     SVOGI_CHECK(options.memoryBudgetBytes >= kTileBytes,
                 "octree_build: a budget of {} bytes holds no tile ({} bytes)",
@@ -205,15 +212,24 @@ std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
 
     m_flag.setUniform("uFragmentCount", fragmentCount);
+    m_flag.setUniform("uFirstFragment", 0u);
     m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
     m_flag.setUniform("uLog2Resolution", static_cast<unsigned>(log2N));
+    // The uploads above must land before the shaders read the buffers.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    runLevels(levels, fragmentCount, nullptr);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    // The one read-back of the build: counts, ranges and the overflow word.
+    return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
+}
+
+void OctreeBuildStage::runLevels(std::uint32_t levels, std::uint32_t fragmentCount,
+                                 const OctreeSnapshot* base) {
     const glm::uvec3 fragmentGroups = deviceDispatchGrid1d(fragmentCount, kLocalSize);
     const auto dispatchOffset = [](std::uint32_t level) {
         return static_cast<GLintptr>((SVOGI_INFO_DISPATCH + 3u * level) * sizeof(std::uint32_t));
     };
-    // The uploads above must land before the shaders read the buffers.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-
     for (std::uint32_t level = 0; level < levels; ++level) {
         m_flag.setUniform("uLevel", level);
         m_flag.dispatch(fragmentGroups);
@@ -222,6 +238,18 @@ std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,
             break;  // leaves keep their flags
 
         m_allocate.setUniform("uLevel", level);
+        if (base != nullptr) {
+            // The restored static nodes of this level: those the inserted fragments flagged get
+            // a tile (or keep theirs).
+            const std::uint32_t first = base->levelFirstNode[level];
+            const std::uint32_t count = base->levelFirstNode[level + 1] - first;
+            m_allocate.setUniform("uUniformRange", 1u);
+            m_allocate.setUniform("uRangeFirst", first);
+            m_allocate.setUniform("uRangeCount", count);
+            m_allocate.dispatch(deviceDispatchGrid1d(count, kLocalSize));
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        }
+        m_allocate.setUniform("uUniformRange", 0u);
         m_allocate.use();
         glDispatchComputeIndirect(dispatchOffset(level));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -237,10 +265,142 @@ std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,
         glDispatchComputeIndirect(dispatchOffset(level + 1));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
+}
+
+OctreeSnapshot OctreeBuildStage::snapshot() const {
+    SVOGI_CHECK(m_levelCount >= 1 && m_nodePool, "octree_build: no build to keep");
+    OctreeSnapshot s;
+    s.tileCount = m_tileCount;
+    s.levelFirstNode = m_levelFirstNode;
+    s.levelCount = m_levelCount;
+    s.pool =
+        GlBuffer(GlBufferDesc{"octree_static_node_pool", std::size_t(m_tileCount) * kTileBytes});
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glCopyNamedBufferSubData(m_nodePool.id(), s.pool.id(), 0, 0,
+                             static_cast<GLsizeiptr>(s.pool.size()));
+    return s;
+}
+
+std::vector<std::uint32_t> OctreeBuildStage::insertPass(const OctreeSnapshot& base,
+                                                        const GlBuffer& fragments,
+                                                        std::uint32_t firstFragment,
+                                                        std::uint32_t fragmentCount,
+                                                        std::uint32_t wordsPerFragment) {
+    const auto levels = static_cast<std::uint32_t>(base.levelCount);
+    // The static nodes as the static build left them.
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    glCopyNamedBufferSubData(base.pool.id(), m_nodePool.id(), 0, 0,
+                             static_cast<GLsizeiptr>(base.pool.size()));
+    // New tiles continue after the static ones; level 0 (the root) gets none of its own, so
+    // the chain of new levels starts with an empty level-0 range.
+    std::array<std::uint32_t, SVOGI_INFO_WORDS> initial{};
+    initial[SVOGI_INFO_TILE_COUNTER] = base.tileCount;
+    initial[SVOGI_INFO_CAPACITY] = static_cast<std::uint32_t>(m_capacityTiles);
+    initial[SVOGI_INFO_LEVEL_COUNT] = levels;
+    initial[SVOGI_INFO_LEVEL_FIRST_NODE + 0] = base.tileCount * SVOGI_TILE_NODES;
+    initial[SVOGI_INFO_LEVEL_FIRST_NODE + 1] = base.tileCount * SVOGI_TILE_NODES;
+    initial[SVOGI_INFO_DISPATCH + 0] = 0;
+    initial[SVOGI_INFO_DISPATCH + 1] = 1;
+    initial[SVOGI_INFO_DISPATCH + 2] = 1;
+    m_info.uploadValues(std::span<const std::uint32_t>(initial));
+
+    if (fragmentCount > 0)
+        fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
+    m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+    m_info.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
+    m_flag.setUniform("uFragmentCount", fragmentCount);
+    m_flag.setUniform("uFirstFragment", firstFragment);
+    m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
+    m_flag.setUniform("uLog2Resolution", levels - 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
+                    GL_BUFFER_UPDATE_BARRIER_BIT);
+    runLevels(levels, fragmentCount, &base);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    // The one read-back of the build: counts, ranges and the overflow word.
     return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
+}
+
+void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragments,
+                              std::uint32_t firstFragment, std::uint32_t fragmentCount,
+                              std::uint32_t wordsPerFragment, GpuTimer* timer) {
+    SVOGI_CHECK(base.levelCount >= 1 && base.pool &&
+                    base.levelFirstNode.size() == std::size_t(base.levelCount) + 1,
+                "octree_build: insert needs a kept build");
+    SVOGI_CHECK(
+        fragmentCount == 0 ||
+            (fragments && fragments.size() >= (std::uint64_t(firstFragment) + fragmentCount) *
+                                                  wordsPerFragment * 4),
+        "octree_build: '{}' holds fewer than {} fragments", fragments.label(),
+        std::uint64_t(firstFragment) + fragmentCount);
+    GpuTimer::Scope scope(timer, "octree_build");
+    const int levels = base.levelCount;
+    const std::size_t budgetTiles =
+        std::min(m_options.memoryBudgetBytes, maxStorageBlockBytes()) / kTileBytes;
+    // New tiles: at most one per inserted fragment's node per level (tileUpperBound), first
+    // estimated as the fragments' count, as a build does.
+    const std::uint64_t bound = base.tileCount + tileUpperBound(fragmentCount, levels) - 1;
+    std::size_t wanted = static_cast<std::size_t>(std::min<std::uint64_t>(
+        {bound, std::uint64_t(base.tileCount) + fragmentCount + 256, budgetTiles}));
+    m_rebuilds = 0;
+    std::vector<std::uint32_t> info;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        SVOGI_CHECK(wanted >= base.tileCount,
+                    "octree_build: the static octree's {} tiles exceed the budget of {} tiles",
+                    base.tileCount, budgetTiles);
+        if (!m_nodePool || m_capacityTiles < wanted)
+            allocatePool(wanted);
+        info = insertPass(base, fragments, firstFragment, fragmentCount, wordsPerFragment);
+        if (info[SVOGI_INFO_OVERFLOW] == 0)
+            break;
+        const std::uint64_t requested =
+            std::uint64_t(info[SVOGI_INFO_CAPACITY]) + info[SVOGI_INFO_OVERFLOW];
+        SVOGI_CHECK(attempt == 0 && std::min<std::uint64_t>(bound, budgetTiles) >= requested,
+                    "octree_build: the dynamic insert needs at least {} tiles ({} bytes), more "
+                    "than the budget of {} bytes allows",
+                    requested, requested * kTileBytes, budgetTiles * kTileBytes);
+        wanted = static_cast<std::size_t>(std::min<std::uint64_t>(bound, budgetTiles));
+        m_rebuilds = 1;
+    }
+    const std::uint32_t tiles = info[SVOGI_INFO_TILE_COUNTER];
+    // The two chains of level ranges, and the level-contiguous layout they go to.
+    std::vector<std::uint32_t> dynamicFirst(std::size_t(levels) + 1),
+        target(std::size_t(levels) + 1);
+    for (int l = 0; l <= levels; ++l)
+        dynamicFirst[std::size_t(l)] =
+            info[SVOGI_INFO_LEVEL_FIRST_NODE + static_cast<std::uint32_t>(l)];
+    target[0] = 0;
+    for (std::size_t l = 0; l < std::size_t(levels); ++l)
+        target[l + 1] = target[l] + (base.levelFirstNode[l + 1] - base.levelFirstNode[l]) +
+                        (dynamicFirst[l + 1] - dynamicFirst[l]);
+    SVOGI_CHECK(target[std::size_t(levels)] == tiles * SVOGI_TILE_NODES,
+                "octree_build: the insert's level ranges cover {} nodes, its tiles {}",
+                target[std::size_t(levels)], tiles * SVOGI_TILE_NODES);
+
+    GlBuffer laidOut(GlBufferDesc{"octree_node_pool", std::size_t(tiles) * kTileBytes});
+    m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+    laidOut.bindBase(GL_SHADER_STORAGE_BUFFER, kRelayoutTargetBinding);
+    m_relayout.setUniform("uNodeCount", tiles * SVOGI_TILE_NODES);
+    m_relayout.setUniform("uLevelCount", static_cast<unsigned>(levels));
+    m_relayout.setUniform("uStatic", std::span<const unsigned>(base.levelFirstNode));
+    m_relayout.setUniform("uDynamic", std::span<const unsigned>(dynamicFirst));
+    m_relayout.setUniform("uTarget", std::span<const unsigned>(target));
+    dispatch1d(m_relayout, tiles * SVOGI_TILE_NODES);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+
+    m_nodePool = std::move(laidOut);
+    m_capacityTiles = tiles;
+    m_tileCount = tiles;
+    m_levelCount = levels;
+    m_levelFirstNode = target;
+    // The info buffer as a build of the same octree would leave it.
+    std::array<std::uint32_t, SVOGI_INFO_WORDS> laidOutInfo{};
+    laidOutInfo[SVOGI_INFO_TILE_COUNTER] = tiles;
+    laidOutInfo[SVOGI_INFO_CAPACITY] = tiles;
+    laidOutInfo[SVOGI_INFO_LEVEL_COUNT] = static_cast<std::uint32_t>(levels);
+    for (std::size_t l = 0; l <= std::size_t(levels); ++l)
+        laidOutInfo[SVOGI_INFO_LEVEL_FIRST_NODE + l] = target[l];
+    m_info.uploadValues(std::span<const std::uint32_t>(laidOutInfo));
 }
 
 }  // namespace svogi

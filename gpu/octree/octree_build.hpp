@@ -60,6 +60,15 @@ struct OctreeBuildOptions {
     nlohmann::json toJson() const;
 };
 
+/// A node pool kept for dynamic updates (OctreeBuildStage::snapshot): the static meshes'
+/// octree, into which insert() puts the dynamic meshes' fragments each frame.
+struct OctreeSnapshot {
+    GlBuffer pool;  ///< tileCount * 8 nodeChild words
+    std::uint32_t tileCount = 0;
+    std::vector<std::uint32_t> levelFirstNode;  ///< levelCount + 1 entries
+    int levelCount = 0;
+};
+
 class OctreeBuildStage {
   public:
     explicit OctreeBuildStage(const OctreeBuildOptions& options = {});
@@ -68,6 +77,20 @@ class OctreeBuildStage {
     /// Throws svogi::Error for bad arguments or a pool that cannot fit the budget.
     void run(const GlBuffer& fragments, std::uint32_t fragmentCount, std::uint32_t wordsPerFragment,
              int resolution, GpuTimer* timer = nullptr);
+
+    /// A copy of the last build's pool and level ranges.
+    OctreeSnapshot snapshot() const;
+    /// Dynamic objects (docs/dynamic_objects.md): a copy of `base` (a build of the static
+    /// fragments) with fragments [firstFragment, firstFragment + fragmentCount) of `fragments`
+    /// inserted. The static nodes are restored, not rebuilt: the flag and allocate passes run
+    /// over the inserted fragments only, a flagged static node that has its tile keeps it, and
+    /// new tiles go after the static ones. A relayout pass then puts each level's static nodes
+    /// first and its new nodes after them, the layout every later stage reads, so that the
+    /// static leaves keep their leaf slots (0 .. base's leaf count - 1). Timed as
+    /// "octree_build". The result equals a build of all the fragments up to node order.
+    void insert(const OctreeSnapshot& base, const GlBuffer& fragments, std::uint32_t firstFragment,
+                std::uint32_t fragmentCount, std::uint32_t wordsPerFragment,
+                GpuTimer* timer = nullptr);
 
     const OctreeBuildOptions& options() const { return m_options; }
     /// The node pool (nodeChild words); valid after run.
@@ -97,12 +120,20 @@ class OctreeBuildStage {
     std::vector<std::uint32_t> build(const GlBuffer& fragments, std::uint32_t fragmentCount,
                                      std::uint32_t wordsPerFragment, int log2N);
     void allocatePool(std::size_t tiles);
+    /// One insert pass over all levels into the restored pool; returns the info words.
+    std::vector<std::uint32_t> insertPass(const OctreeSnapshot& base, const GlBuffer& fragments,
+                                          std::uint32_t firstFragment, std::uint32_t fragmentCount,
+                                          std::uint32_t wordsPerFragment);
+    /// Sets the level-loop uniforms and runs levels 0 .. L-1: flag, allocate (over `base`'s
+    /// static range too when not null), args, init.
+    void runLevels(std::uint32_t levels, std::uint32_t fragmentCount, const OctreeSnapshot* base);
 
     OctreeBuildOptions m_options;
     ShaderProgram m_flag;
     ShaderProgram m_allocate;
     ShaderProgram m_args;
     ShaderProgram m_init;
+    ShaderProgram m_relayout;
     GlBuffer m_nodePool;
     GlBuffer m_info;
     std::size_t m_capacityTiles = 0;

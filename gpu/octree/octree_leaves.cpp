@@ -63,7 +63,7 @@ nlohmann::json OctreeLeavesStage::toJson() const {
 
 void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCount,
                             std::uint32_t wordsPerFragment, const OctreeBuildStage& octree,
-                            double emissionUnit, GpuTimer* timer) {
+                            double emissionUnit, GpuTimer* timer, const OctreeLeavesReuse& reuse) {
     SVOGI_CHECK(wordsPerFragment == SVOGI_FRAGMENT_WORDS ||
                     wordsPerFragment == SVOGI_FRAGMENT_WORDS + SVOGI_FRAGMENT_EMISSION_WORDS,
                 "octree_leaves: {} words per fragment (3, or 6 with emission)", wordsPerFragment);
@@ -94,9 +94,20 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     ensureBuffer(m_normal, "octree_leaf_normal", std::size_t(m_leafCount) * 4);
     if (withEmission)
         ensureBuffer(m_emission, "octree_leaf_emission", std::size_t(m_leafCount) * 8);
+    SVOGI_CHECK(reuse.firstFragment <= fragmentCount, "octree_leaves: first fragment {} of {}",
+                reuse.firstFragment, fragmentCount);
     m_sums.clearToZero();
-    // The clear must land before the atomics.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    if (reuse.keptSums != nullptr && reuse.keptLeaves > 0) {
+        const std::size_t kept = std::size_t(reuse.keptLeaves) * m_sumWords * 4;
+        SVOGI_CHECK(reuse.keptLeaves <= m_leafCount && reuse.keptSums->size() >= kept,
+                    "octree_leaves: {} kept leaves do not fit the {} leaf slots", reuse.keptLeaves,
+                    m_leafCount);
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        glCopyNamedBufferSubData(reuse.keptSums->id(), m_sums.id(), 0, 0,
+                                 static_cast<GLsizeiptr>(kept));
+    }
+    // The clear and the copy must land before the atomics.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 
     if (fragmentCount > 0)
         fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
@@ -104,12 +115,20 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
     m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, kSumBinding);
     ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
-    sum.setUniform("uFragmentCount", fragmentCount);
+    const std::uint32_t summed = fragmentCount - reuse.firstFragment;
+    sum.setUniform("uFragmentCount", summed);
+    sum.setUniform("uFirstFragment", reuse.firstFragment);
     sum.setUniform("uWordsPerFragment", wordsPerFragment);
     sum.setUniform("uLog2Resolution", static_cast<unsigned>(leafLevel));
     sum.setUniform("uFirstLeafNode", m_firstLeafNode);
-    dispatch1d(sum, fragmentCount);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    dispatch1d(sum, summed);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    if (reuse.saveSums != nullptr && sumBytes > 0) {
+        *reuse.saveSums = GlBuffer(GlBufferDesc{"octree_static_leaf_sums", sumBytes});
+        glCopyNamedBufferSubData(m_sums.id(), reuse.saveSums->id(), 0, 0,
+                                 static_cast<GLsizeiptr>(sumBytes));
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    }
 
     m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, kAlbedoBinding);
     m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, kNormalBinding);

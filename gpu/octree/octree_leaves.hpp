@@ -52,6 +52,18 @@ struct OctreeLeavesOptions {
     nlohmann::json toJson() const;
 };
 
+/// Dynamic objects (docs/dynamic_objects.md): what a run keeps of an earlier one.
+struct OctreeLeavesReuse {
+    /// The first fragment summed (the dynamic meshes' first, behind the kept static ones).
+    std::uint32_t firstFragment = 0;
+    /// Sums that leaf slots [0, keptLeaves) start from (the static leaves' sums of a run over
+    /// the static fragments; OctreeBuildStage::insert keeps those slots in place).
+    const GlBuffer* keptSums = nullptr;
+    std::uint32_t keptLeaves = 0;
+    /// When not null, receives a copy of this run's sums before they are resolved.
+    GlBuffer* saveSums = nullptr;
+};
+
 class OctreeLeavesStage {
   public:
     /// SSBO bindings (the build's fragment list, node pool and info use 3, 5 and 6).
@@ -68,8 +80,11 @@ class OctreeLeavesStage {
     /// "octree_leaves" when timer is not null. Throws svogi::Error for bad arguments, buffers
     /// over the budget, or a leaf with more fragments than its 32-bit sums hold
     /// (kVoxelMaxFragments; read back only when the list has more fragments than that).
+    /// With `reuse`, only fragments [reuse.firstFragment, fragmentCount) are summed, over the
+    /// kept sums.
     void run(const GlBuffer& fragments, std::uint32_t fragmentCount, std::uint32_t wordsPerFragment,
-             const OctreeBuildStage& octree, double emissionUnit, GpuTimer* timer = nullptr);
+             const OctreeBuildStage& octree, double emissionUnit, GpuTimer* timer = nullptr,
+             const OctreeLeavesReuse& reuse = {});
 
     const OctreeLeavesOptions& options() const { return m_options; }
     /// Leaf node slots of the last run (the leaf level's node range).

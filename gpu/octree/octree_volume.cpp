@@ -55,34 +55,53 @@ OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& 
 
 void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
     m_hasDynamicPart = m_options.keepStaticPart && scene.triangles(ScenePart::Dynamic).count > 0;
-    if (m_hasDynamicPart) {
-        // The static meshes' fragments are kept; the dynamic ones go behind them.
-        m_fragments.run(scene, m_grid, timer, ScenePart::Static);
-        m_staticFragments = m_fragments.fragmentCount();
-        m_fragments.run(scene, m_grid, timer, ScenePart::Dynamic, m_staticFragments);
-    } else {
+    if (!m_hasDynamicPart) {
         m_staticFragments = 0;
+        m_staticOctree = OctreeSnapshot();
+        m_staticLeafSums = GlBuffer();
         m_fragments.run(scene, m_grid, timer);
+        const GlBuffer& list = m_fragments.fragments();
+        const std::uint32_t count = m_fragments.fragmentCount();
+        const std::uint32_t words = m_fragments.wordsPerFragment();
+        m_build.run(list, count, words, m_grid.resolution(), timer);
+        m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
+        m_neighbours.run(m_build, timer);
+        if (!m_options.keepFragments)
+            m_fragments.release();
+        return;
     }
-    buildStructure(timer);
+    // The static part, once: the static meshes' fragments, their octree and their leaves'
+    // sums, all kept; then the dynamic meshes go in as on every move.
+    m_fragments.run(scene, m_grid, timer, ScenePart::Static);
+    m_staticFragments = m_fragments.fragmentCount();
+    const std::uint32_t words = m_fragments.wordsPerFragment();
+    m_build.run(m_fragments.fragments(), m_staticFragments, words, m_grid.resolution(), timer);
+    m_staticOctree = m_build.snapshot();
+    OctreeLeavesReuse save;
+    save.saveSums = &m_staticLeafSums;
+    m_leaves.run(m_fragments.fragments(), m_staticFragments, words, m_build,
+                 m_fragments.emissionUnit(), timer, save);
+    m_staticLeaves = m_leaves.leafCount();
+    updateDynamic(scene, timer);
 }
 
 void OctreeVolume::updateDynamic(const GpuScene& scene, GpuTimer* timer) {
-    SVOGI_CHECK(m_hasDynamicPart && m_fragments.fragments(),
+    SVOGI_CHECK(m_hasDynamicPart && m_fragments.fragments() && m_staticOctree.pool,
                 "octree: a dynamic update needs a build of a scene with dynamic meshes first");
+    // The dynamic meshes' fragments behind the static ones, inserted into the static octree:
+    // the static nodes and leaf sums are restored, not rebuilt.
     m_fragments.run(scene, m_grid, timer, ScenePart::Dynamic, m_staticFragments);
-    buildStructure(timer);
-}
-
-void OctreeVolume::buildStructure(GpuTimer* timer) {
     const GlBuffer& list = m_fragments.fragments();
     const std::uint32_t count = m_fragments.fragmentCount();
     const std::uint32_t words = m_fragments.wordsPerFragment();
-    m_build.run(list, count, words, m_grid.resolution(), timer);
-    m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
+    m_build.insert(m_staticOctree, list, m_staticFragments, count - m_staticFragments, words,
+                   timer);
+    OctreeLeavesReuse reuse;
+    reuse.firstFragment = m_staticFragments;
+    reuse.keptSums = &m_staticLeafSums;
+    reuse.keptLeaves = m_staticLeaves;
+    m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer, reuse);
     m_neighbours.run(m_build, timer);
-    if (!m_options.keepFragments && !m_hasDynamicPart)
-        m_fragments.release();
 }
 
 void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
@@ -91,7 +110,7 @@ void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
 
 std::size_t OctreeVolume::bytes() const {
     return m_fragments.bytes() + m_build.bytes() + m_leaves.bytes() + m_neighbours.bytes() +
-           m_filter.bytes();
+           m_filter.bytes() + staticPartBytes();
 }
 
 nlohmann::json OctreeVolume::report() const {
@@ -132,6 +151,7 @@ nlohmann::json OctreeVolume::report() const {
           {"brick_pool", m_filter.brickPool().bytes()},
           {"directional_values", m_filter.anisotropic() ? m_filter.directionalValues().size() : 0},
           {"directional_brick_pool", m_filter.directionalPool().bytes()},
+          {"static_part", staticPartBytes()},
           {"total", total}}},
         {"bytes_per_occupied_voxel",
          occupied > 0 ? static_cast<double>(total) / static_cast<double>(occupied) : 0.0},

@@ -56,13 +56,23 @@ class OctreeVolume {
     /// is kept for updateDynamic.
     void build(const GpuScene& scene, GpuTimer* timer = nullptr);
     /// The dynamic meshes moved: re-voxelizes only them, behind the kept static fragments, and
-    /// rebuilds the node pool, the leaves and the cells from the whole list (the static meshes
-    /// are not drawn again). Needs a build() of a scene with a dynamic part (svogi::Error).
+    /// inserts them into the kept static octree (OctreeBuildStage::insert); the leaves start
+    /// from the static leaves' kept sums and add only the dynamic fragments; the cells and
+    /// brick pointers are made again, and the caller re-injects and re-filters. Needs a build()
+    /// of a scene with a dynamic part (svogi::Error).
     void updateDynamic(const GpuScene& scene, GpuTimer* timer = nullptr);
     /// Whether the last build kept the static fragments for dynamic updates.
     bool hasDynamicPart() const { return m_hasDynamicPart; }
     /// Fragments of the static meshes (the kept ones) in the last build.
     std::uint32_t staticFragmentCount() const { return m_staticFragments; }
+    /// Tiles and leaf slots of the kept static octree.
+    std::uint32_t staticTileCount() const { return m_staticOctree.tileCount; }
+    std::uint32_t staticLeafCount() const { return m_staticLeaves; }
+    /// Bytes of the kept static octree: its node pool and its leaves' sums (the static
+    /// fragments are counted in the fragment list's bytes).
+    std::size_t staticPartBytes() const {
+        return m_staticOctree.pool.size() + m_staticLeafSums.size();
+    }
     /// Node values and bricks from per-leaf premultiplied values (OctreeInjectStage's
     /// radiance(), or anything of that layout).
     void filter(const GlBuffer& leafValues, GpuTimer* timer = nullptr);
@@ -85,12 +95,12 @@ class OctreeVolume {
     std::size_t bytes() const;
 
   private:
-    // The node pool, the leaves and the cells from the fragment list.
-    void buildStructure(GpuTimer* timer);
-
     VoxelGridMap m_grid;
     bool m_hasDynamicPart = false;
     std::uint32_t m_staticFragments = 0;
+    OctreeSnapshot m_staticOctree;  // the static meshes' octree
+    GlBuffer m_staticLeafSums;      // their leaves' sums
+    std::uint32_t m_staticLeaves = 0;
     OctreeVolumeOptions m_options;
     VoxelFragmentListStage m_fragments;
     OctreeBuildStage m_build;

@@ -559,6 +559,10 @@ void ShaderProgram::setUniform(std::string_view name, int value) {
 void ShaderProgram::setUniform(std::string_view name, unsigned value) {
     glProgramUniform1ui(id(), uniformLocation(name), value);
 }
+void ShaderProgram::setUniform(std::string_view name, std::span<const unsigned> values) {
+    glProgramUniform1uiv(id(), uniformLocation(name), static_cast<GLsizei>(values.size()),
+                         values.data());
+}
 void ShaderProgram::setUniform(std::string_view name, float value) {
     glProgramUniform1f(id(), uniformLocation(name), value);
 }

@@ -25,6 +25,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -151,6 +152,8 @@ class ShaderProgram {
     void setUniform(std::string_view name, const glm::uvec4& value);
     void setUniform(std::string_view name, const glm::mat3& value);
     void setUniform(std::string_view name, const glm::mat4& value);
+    /// A uint array uniform from element 0 (glProgramUniform1uiv).
+    void setUniform(std::string_view name, std::span<const unsigned> values);
 
     /// The local size of a compute program (GL_COMPUTE_WORK_GROUP_SIZE).
     glm::ivec3 workGroupSize() const;

@@ -2,8 +2,9 @@
 // into its own part of the volume gives what a full voxelization of the moved scene gives.
 // Dense: the textures bit for bit, over several slabs (some skipped) and both voxelizers.
 // Octree: the same fragment records (as a multiset), the same tree (canonical cells) and the
-// same leaf attributes per cell. A whole frame: the same image as a fresh pipeline over the
-// moved scene, through both volumes and both update modes, with the stage plan saying what ran.
+// same leaf attributes per cell, with the static leaves in the same slots after every move. A whole
+// frame: the same image as a fresh pipeline over the moved scene, through both volumes and both
+// update modes, with the stage plan saying what ran.
 #include "core/dynamic_objects.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
@@ -176,11 +177,23 @@ TEST_F(DynamicObjects, OctreeUpdateEqualsAFullBuildOfTheMovedScene) {
     EXPECT_GT(staticFragments, 0u);
     EXPECT_LT(staticFragments, octree.fragments().fragmentCount());
 
+    // The static leaves stay where they are: leaf slots 0 .. staticLeafCount() - 1 hold the
+    // same cells after every move (the static octree is restored, not rebuilt).
+    const auto staticLeafCells = [&] {
+        return octree.neighbours().nodeCells().downloadValues<std::uint32_t>(
+            octree.leaves().firstLeafNode(), octree.staticLeafCount());
+    };
+    const std::vector<std::uint32_t> staticCells = staticLeafCells();
+    ASSERT_GT(octree.staticLeafCount(), 0u);
+    EXPECT_LT(octree.staticLeafCount(), octree.leaves().leafCount());
+    EXPECT_GT(octree.staticPartBytes(), 0u);
+
     for (int move = 1; move <= 2; ++move) {
         translateMesh(scene.meshes[block], kMove);
         gpu.updatePositions(scene, block);
         octree.updateDynamic(gpu);
         EXPECT_EQ(octree.staticFragmentCount(), staticFragments);
+        EXPECT_EQ(staticLeafCells(), staticCells) << "move " << move;
 
         const GpuScene moved(scene);
         OctreeVolumeOptions keep;
