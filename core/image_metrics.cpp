@@ -51,6 +51,22 @@ double psnr(const Image& test, const Image& reference, double peak) {
     return 10.0 * std::log10(peak * peak / e);
 }
 
+double relativeMeanAbsoluteDifference(const Image& test, const Image& reference) {
+    SVOGI_CHECK(test.width() == reference.width() && test.height() == reference.height(),
+                "image sizes differ: {}x{} and {}x{}", test.width(), test.height(),
+                reference.width(), reference.height());
+    double difference = 0.0, sum = 0.0;
+    for (std::size_t i = 0; i < reference.pixels().size(); ++i) {
+        const glm::dvec3 t(test.pixels()[i]), r(reference.pixels()[i]);
+        const glm::dvec3 d = glm::abs(t - r);
+        difference += d.x + d.y + d.z;
+        sum += r.x + r.y + r.z;
+    }
+    if (sum > 0.0)
+        return difference / sum;
+    return difference > 0.0 ? 1.0 : 0.0;
+}
+
 glm::dvec3 meanRgb(const Image& image) {
     glm::dvec3 sum(0.0);
     for (const glm::vec4& p : image.pixels())

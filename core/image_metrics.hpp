@@ -15,6 +15,10 @@ double relativeMse(const Image& test, const Image& reference, double epsilon = 1
 /// Mean linear RGB over all pixels (in double); zero for an empty image. The first figure to
 /// compare against a reference: a too dark or too bright term shows here.
 glm::dvec3 meanRgb(const Image& image);
+/// Sum over pixels and channels of |t - r|, over the sum of r: how far two renders of the same
+/// frame are apart, relative to its brightness (0 for equal images, 1 when the reference is
+/// black and the test is not).
+double relativeMeanAbsoluteDifference(const Image& test, const Image& reference);
 /// Peak signal-to-noise ratio in dB, 10 log10(peak^2 / MSE); +infinity for equal images.
 double psnr(const Image& test, const Image& reference, double peak = 1.0);
 

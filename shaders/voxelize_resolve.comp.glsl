@@ -24,17 +24,23 @@ uniform float u_emissionUnit;
 
 uniform int u_resolution;
 // The slab the sums hold (shaders/include/voxel_output_dense.glsl): z in [u_slabZ0,
-// u_slabZ0 + u_slabDepth); the dispatch covers N x N x u_slabDepth voxels.
+// u_slabZ0 + u_slabDepth); the dispatch covers N x N x u_slabDepth voxels from u_resolveOrigin.
 uniform int u_slabZ0;
 uniform int u_slabDepth;
+// The dispatch starts at this slab-local voxel (a dynamic update resolves only the box its
+// meshes reach; 0 otherwise).
+uniform ivec3 u_resolveOrigin;
+// ... and ends before this one (the dispatch is rounded up to whole work groups).
+uniform ivec3 u_resolveEnd;
 
 // The mean of the sums, shared with the octree leaves (the scales are kVoxelAlbedoScale and
 // kVoxelNormalScale, checked by the host).
 #include "include/fixed_point.glsl"
 
 void main() {
-    const ivec3 local = ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(local, ivec3(u_resolution, u_resolution, u_slabDepth)))) {
+    const ivec3 local = ivec3(gl_GlobalInvocationID) + u_resolveOrigin;
+    if (any(greaterThanEqual(local, ivec3(u_resolution, u_resolution, u_slabDepth))) ||
+        any(greaterThanEqual(local, u_resolveEnd))) {
         return;
     }
     const ivec3 voxel = local + ivec3(0, 0, u_slabZ0);

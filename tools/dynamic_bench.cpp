@@ -4,6 +4,7 @@
 #include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/image_metrics.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
 #include "gpu/frame/render_pipeline.hpp"
@@ -67,16 +68,6 @@ bool isLightStage(const std::string& stage) {
     return std::find(std::begin(kStages), std::end(kStages), stage) != std::end(kStages);
 }
 
-double relativeDifference(const Image& a, const Image& b) {
-    double sum = 0.0, diff = 0.0;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-        const glm::vec4 d = glm::abs(a.pixels()[i] - b.pixels()[i]);
-        sum += a.pixels()[i].x + a.pixels()[i].y + a.pixels()[i].z;
-        diff += d.x + d.y + d.z;
-    }
-    return sum > 0.0 ? diff / sum : 0.0;
-}
-
 // One row's frames; returns the last image.
 Image measure(const DynamicScene& d, RenderOptions o, int frames, DynamicBenchRow& row) {
     o.gridBounds = sceneBoundsAlong(d.scene, d.path);
@@ -111,11 +102,11 @@ Image measure(const DynamicScene& d, RenderOptions o, int frames, DynamicBenchRo
                           pipeline.memoryBytes().value("voxelize_static_sums", std::size_t{0})) /
                       1048576.0;
     } else if (pipeline.octree().hasDynamicPart()) {
-        // The kept list: the static records of the fragment list.
-        const VoxelFragmentListStage& list = pipeline.octree().fragments();
-        row.keptMiB = static_cast<double>(std::size_t(pipeline.octree().staticFragmentCount()) *
-                                          list.wordsPerFragment() * 4) /
-                      1048576.0;
+        // The static fragment records, the static octree and its leaves' sums.
+        const OctreeVolume& octree = pipeline.octree();
+        const std::size_t records =
+            std::size_t(octree.staticFragmentCount()) * octree.fragments().wordsPerFragment() * 4;
+        row.keptMiB = static_cast<double>(records + octree.staticPartBytes()) / 1048576.0;
     }
     const StageDecision& voxels =
         pipeline.decision(o.volume == VolumeKind::Dense ? "voxelize" : "voxelize_fragments");
@@ -151,7 +142,7 @@ std::vector<DynamicBenchRow> runDynamicBench(
                     row.dynamicTriangles = dynamicTriangleCount(d.scene);
                     const Image image = measure(d, o, options.frames, row);
                     if (fullImage)
-                        row.differenceFromFull = relativeDifference(*fullImage, image);
+                        row.differenceFromFull = relativeMeanAbsoluteDifference(image, *fullImage);
                     else
                         fullImage = image;
                     progress(row);
@@ -170,7 +161,8 @@ std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
         "glFinish around each frame and stage; \"voxels\": voxelize and resolve (dense) or the "
         "fragment list, build, leaves and cells (octree); \"light\": shadow maps, injection and "
         "filter. \"kept\": the static part kept for the partial update (dense: the static sums; "
-        "octree: the static fragment records). \"vs full\": the last frame's mean absolute "
+        "octree: the static fragment records, the static octree's node pool and its leaves' sums). "
+        "\"vs full\": the last frame's mean absolute "
         "difference from the full update's, relative to its mean.\n\n"
         "| scene | moving (triangles) | res | volume | update | voxels ms | light ms | frame ms "
         "| MiB | kept MiB | vs full | voxel stage did |\n"
@@ -196,7 +188,8 @@ std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
 
 std::string dynamicJson(const std::vector<DynamicBenchRow>& rows,
                         const DynamicBenchOptions& options) {
-    nlohmann::json out = {{"frames", options.frames},
+    nlohmann::json out = {{"schema", "svogi-bench-dynamic/1"},
+                          {"frames", options.frames},
                           {"image_size", options.imageSize},
                           {"rows", nlohmann::json::array()}};
     for (const DynamicBenchRow& r : rows)

@@ -279,7 +279,7 @@ void VoxelizeStage::releaseAccumulator() {
 }
 
 void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer,
-                        VoxelizeUpdate update, VoxelSlices dynamicSlices) {
+                        VoxelizeUpdate update, const VoxelBox& dynamicBox) {
     const int n = volume.grid.resolution();
     const bool withEmission = scene.hasEmissiveMaterial();
     checkSettings(n, withEmission);
@@ -320,23 +320,34 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
     SVOGI_CHECK(update != VoxelizeUpdate::Dynamic || m_staticSums.size() == wholeBytes,
                 "voxelize: a dynamic update needs the static sums of a KeepStatic run at {}^3", n);
     const std::size_t slabBytes = bytes;
+    const std::size_t sliceBytes = wholeBytes / std::size_t(n);
     m_lastSlabs = 0;
+    m_lastResolved = 0;
+    const VoxelBox whole = VoxelBox::whole(n);
+    const VoxelBox box =
+        update == VoxelizeUpdate::Dynamic
+            ? VoxelBox{glm::max(dynamicBox.lo, whole.lo), glm::min(dynamicBox.hi, whole.hi)}
+            : whole;
 
     for (int z0 = 0; z0 < n; z0 += depth) {
-        if (update == VoxelizeUpdate::Dynamic &&
-            (z0 + depth <= dynamicSlices.begin || z0 >= dynamicSlices.end))
+        // The slab's part of the box: all of it, or the voxels the dynamic meshes reach.
+        const int zBegin = std::max(z0, box.lo.z), zEnd = std::min(z0 + depth, box.hi.z);
+        if (box.isEmpty() || zBegin >= zEnd)
             continue;  // no dynamic voxel in this slab, before or after the move
         ++m_lastSlabs;
-        const std::size_t slabOffset = std::size_t(z0) * (wholeBytes / std::size_t(n));
+        const std::size_t slabOffset = std::size_t(z0) * sliceBytes;
         {
             std::optional<GpuTimer::Scope> scope;
             if (timer != nullptr)
                 scope.emplace(*timer, "voxelize");
             if (update == VoxelizeUpdate::Dynamic) {
+                // Only the box's slices are resolved, so only they need the static sums.
+                const std::size_t slices = std::size_t(zEnd - zBegin);
+                const std::size_t into = std::size_t(zBegin - z0) * sliceBytes;
                 glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-                glCopyNamedBufferSubData(m_staticSums.id(), m_accumulator.id(),
-                                         static_cast<GLintptr>(slabOffset), 0,
-                                         static_cast<GLsizeiptr>(slabBytes));
+                glCopyNamedBufferSubData(
+                    m_staticSums.id(), m_accumulator.id(), static_cast<GLintptr>(slabOffset + into),
+                    static_cast<GLintptr>(into), static_cast<GLsizeiptr>(slices * sliceBytes));
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
             } else {
                 m_accumulator.clearToZero();
@@ -373,8 +384,13 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
             volume.normal.bindImage(1, 0, GL_WRITE_ONLY);
             if (withEmission)
                 volume.emission.bindImage(2, 0, GL_WRITE_ONLY);
-            resolve.dispatchInvocations(glm::uvec3(
-                static_cast<unsigned>(n), static_cast<unsigned>(n), static_cast<unsigned>(depth)));
+            const glm::ivec3 origin(box.lo.x, box.lo.y, zBegin - z0);
+            const glm::ivec3 extent(box.hi.x - box.lo.x, box.hi.y - box.lo.y, zEnd - zBegin);
+            resolve.setUniform("u_resolveOrigin", origin);
+            resolve.setUniform("u_resolveEnd", origin + extent);
+            resolve.dispatchInvocations(glm::uvec3(extent));
+            m_lastResolved +=
+                std::uint64_t(extent.x) * std::uint64_t(extent.y) * std::uint64_t(extent.z);
             glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                             GL_TEXTURE_UPDATE_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
                             GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);

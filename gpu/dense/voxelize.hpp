@@ -80,6 +80,7 @@
 // adds at most one fragment to a voxel, only scenes with more triangles than that are checked on
 // the GPU (a read-back after the resolve), and throw if some voxel overflowed.
 
+#include "core/voxel_box.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/dense/voxelize_compute.hpp"
@@ -173,12 +174,6 @@ enum class VoxelizeUpdate {
     Dynamic,     ///< the kept static sums plus the dynamic meshes, in the slabs they reach
 };
 
-/// The z-slices [begin, end) of a grid.
-struct VoxelSlices {
-    int begin = 0;
-    int end = 1 << 30;
-};
-
 struct VoxelizeOptions {
     /// Largest accumulation buffer the stage may allocate, in bytes.
     std::size_t memoryBudgetBytes = std::size_t{2} << 30;
@@ -228,14 +223,16 @@ class VoxelizeStage {
     /// With a timer, times "voxelize" (clear and draw) and "voxelize_resolve".
     ///
     /// Dynamic objects: a KeepStatic run also keeps the static meshes' sums of the whole grid
-    /// (staticSumsBytes(), checked against the memory budget); a Dynamic run after it copies
-    /// them back under each slab that meets the z-slices [dynamicSlices.begin, end) (where the
-    /// dynamic meshes were and are), adds the dynamic meshes and resolves only those slabs. The
-    /// integer sums make the volume bit-identical to a Full run over the moved scene.
+    /// (staticSumsBytes(), checked against the memory budget); a Dynamic run after it works only
+    /// on `dynamicBox`, the voxels the dynamic meshes left or entered: in each slab that meets
+    /// it, it copies the static sums of the box's z-slices back, adds the dynamic meshes and
+    /// resolves the box's voxels only. The integer sums make the volume bit-identical to a Full
+    /// run over the moved scene.
     void run(const GpuScene& scene, DenseVolume& volume, GpuTimer* timer = nullptr,
-             VoxelizeUpdate update = VoxelizeUpdate::Full, VoxelSlices dynamicSlices = {});
-    /// Slabs the last run voxelized and resolved.
+             VoxelizeUpdate update = VoxelizeUpdate::Full, const VoxelBox& dynamicBox = {});
+    /// Slabs the last run voxelized, and the voxels it resolved.
     int lastSlabs() const { return m_lastSlabs; }
+    std::uint64_t lastResolvedVoxels() const { return m_lastResolved; }
     /// Bytes of the kept static sums (0 until a KeepStatic run).
     std::size_t staticSumsBytes() const { return m_staticSums.size(); }
 
@@ -281,6 +278,7 @@ class VoxelizeStage {
     GlBuffer m_staticSums;  // KeepStatic: the static meshes' sums of the whole grid
     GlBuffer m_status;
     int m_lastSlabs = 0;
+    std::uint64_t m_lastResolved = 0;
     std::uint32_t m_wordsPerVoxel = 0;
     double m_emissionUnit = 0.0;
 };

@@ -450,11 +450,11 @@ void RenderPipeline::runDenseStages(const FrameNeeds& needs, Revoxelize revoxeli
             detail = "everything: a dynamic mesh moved (--dynamic-update full)";
     } else if (revoxelize == Revoxelize::Dynamic) {
         const VoxelBox box = voxelBoxOf(grid(), m_dynamicRegion, 1);
-        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer, VoxelizeUpdate::Dynamic,
-                              VoxelSlices{box.lo.z, box.hi.z});
-        const int depth = m_dense->voxelize.slabDepth(grid().resolution(), m_dense->emission);
-        detail = fmt::format("{}; {} of {} slabs of {} z-slices", dynamicDetail(),
-                             m_dense->voxelize.lastSlabs(), grid().resolution() / depth, depth);
+        m_dense->voxelize.run(m_gpuScene, *volume, &m_timer, VoxelizeUpdate::Dynamic, box);
+        const int n = grid().resolution();
+        const glm::ivec3 size = box.size();
+        detail = fmt::format("{}; resolved {}x{}x{} voxels of {}^3, the box they left and entered",
+                             dynamicDetail(), size.x, size.y, size.z, n);
     }
     decide(
         "voxelize", revoxelize != Revoxelize::None,

@@ -53,3 +53,18 @@ TEST(ImageMetrics, MeanRgbIsThePerChannelMeanOverPixels) {
     EXPECT_EQ(svogi::meanRgb(image), glm::dvec3(1.0, 1.0, 1.0));  // alpha is ignored
     EXPECT_EQ(svogi::meanRgb(svogi::Image()), glm::dvec3(0.0));
 }
+
+TEST(ImageMetrics, RelativeMeanAbsoluteDifferenceIsTheSummedDifferenceOverTheReference) {
+    // Reference 0.5 in 3 channels of 4 pixels (sum 6); the test is 0.2 off in two channels.
+    const Image reference(2, 2, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+    Image test = reference;
+    test.at(0, 1).y = 0.7f;
+    test.at(1, 1).z = 0.3f;
+    test.at(1, 0).w = 0.0f;  // alpha is not part of it
+    EXPECT_NEAR(svogi::relativeMeanAbsoluteDifference(test, reference), 0.4 / 6.0, 1e-7);
+    EXPECT_EQ(svogi::relativeMeanAbsoluteDifference(reference, reference), 0.0);
+    const Image black(2, 2, glm::vec4(0.0f));
+    EXPECT_EQ(svogi::relativeMeanAbsoluteDifference(black, black), 0.0);
+    EXPECT_EQ(svogi::relativeMeanAbsoluteDifference(test, black), 1.0);
+    EXPECT_THROW((void)svogi::relativeMeanAbsoluteDifference(test, Image(1, 2)), svogi::Error);
+}

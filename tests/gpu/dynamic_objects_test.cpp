@@ -9,6 +9,7 @@
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
 #include "core/error.hpp"
+#include "core/image_metrics.hpp"
 #include "gpu/dense/dense_volume.hpp"
 #include "gpu/dense/voxelize.hpp"
 #include "gpu/frame/gpu_scene.hpp"
@@ -112,8 +113,9 @@ TEST_F(DynamicObjects, DenseUpdateEqualsAFullVoxelizationOfTheMovedScene) {
             region.expand(scene.meshes[block].bounds());
             gpu.updatePositions(scene, block);
             const VoxelBox box = voxelBoxOf(grid, region, 1);
-            stage.run(gpu, volume, nullptr, VoxelizeUpdate::Dynamic,
-                      VoxelSlices{box.lo.z, box.hi.z});
+            stage.run(gpu, volume, nullptr, VoxelizeUpdate::Dynamic, box);
+            EXPECT_EQ(stage.lastResolvedVoxels(), box.voxelCount());
+            EXPECT_LT(box.voxelCount(), VoxelBox::whole(32).voxelCount() / 8);
             if (c.slabDepth > 0) {
                 EXPECT_LT(stage.lastSlabs(), 32 / c.slabDepth) << "some slabs are skipped";
             }
@@ -218,16 +220,6 @@ TEST_F(DynamicObjects, OctreeUpdateEqualsAFullBuildOfTheMovedScene) {
     EXPECT_THROW(still.updateDynamic(plain), Error);
 }
 
-double relativeDifference(const Image& a, const Image& b) {
-    double sum = 0.0, diff = 0.0;
-    for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-        const glm::vec4 d = glm::abs(a.pixels()[i] - b.pixels()[i]);
-        sum += a.pixels()[i].x + a.pixels()[i].y + a.pixels()[i].z;
-        diff += d.x + d.y + d.z;
-    }
-    return sum > 0.0 ? diff / sum : 1.0;
-}
-
 TEST_F(DynamicObjects, AFrameAfterAMoveEqualsAFreshFrameOfTheMovedScene) {
     for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
         for (const DynamicUpdate update : {DynamicUpdate::Partial, DynamicUpdate::Full}) {
@@ -261,13 +253,14 @@ TEST_F(DynamicObjects, AFrameAfterAMoveEqualsAFreshFrameOfTheMovedScene) {
 
             RenderPipeline fresh(pipeline.scene(), o);
             fresh.renderFrame();
-            const double moved = relativeDifference(after, fresh.readImage());
+            const double moved = relativeMeanAbsoluteDifference(after, fresh.readImage());
             std::printf(
                 "[dynamic] %s %s: after the move %.2e from a fresh frame, %.2e from the "
                 "frame before\n",
-                toString(volume), toString(update), moved, relativeDifference(after, before));
+                toString(volume), toString(update), moved,
+                relativeMeanAbsoluteDifference(after, before));
             EXPECT_LT(moved, 1e-5);
-            EXPECT_GT(relativeDifference(after, before), 1e-3) << "the block moved";
+            EXPECT_GT(relativeMeanAbsoluteDifference(after, before), 1e-3) << "the block moved";
 
             // A frame without a move voxelizes nothing.
             pipeline.renderFrame();

@@ -7,6 +7,7 @@
 // fragments; and a whole frame through it equal to the rasterizer's frame.
 #include "core/conservative_voxelizer.hpp"
 #include "core/cornell_box.hpp"
+#include "core/image_metrics.hpp"
 #include "core/scene_loader.hpp"
 #include "core/voxel_set_metrics.hpp"
 #include "gpu/dense/dense_volume.hpp"
@@ -239,16 +240,11 @@ TEST_F(ComputeVoxelize, AFrameThroughTheComputeVoxelizerMatchesTheRasterizers) {
         RenderPipeline compute(scene, o);
         compute.renderFrame();
         const Image a = raster.readImage(), b = compute.readImage();
-        double sum = 0.0, diff = 0.0;
-        for (std::size_t i = 0; i < a.pixels().size(); ++i) {
-            const glm::vec4 d = glm::abs(a.pixels()[i] - b.pixels()[i]);
-            sum += a.pixels()[i].x + a.pixels()[i].y + a.pixels()[i].z;
-            diff += d.x + d.y + d.z;
-        }
+        const double difference = relativeMeanAbsoluteDifference(b, a);
         std::printf("[compute] %s frame: mean relative difference %.2e\n", toString(volume),
-                    diff / sum);
-        EXPECT_GT(sum, 0.0);
-        EXPECT_LT(diff / sum, 1e-3) << toString(volume);
+                    difference);
+        EXPECT_GT(meanRgb(a).x, 0.0);
+        EXPECT_LT(difference, 1e-3) << toString(volume);
         EXPECT_EQ(compute.report()["options"]["voxelizer"], "compute");
     }
 }
