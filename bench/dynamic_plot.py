@@ -19,14 +19,14 @@ def main() -> int:
     assert data["schema"] == "svogi-bench-dynamic/1", data["schema"]
     rows = {(r["scene"], r["resolution"], r["volume"], r["update"]): r for r in data["rows"]}
     cases = list(dict.fromkeys((r["scene"], r["resolution"], r["volume"]) for r in data["rows"]))
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     for ax, (key, title) in zip(axes, (("voxel_ms", "voxel stages"), ("frame_ms", "whole frame"))):
         for i, case in enumerate(cases):
             for k, update in enumerate(("full", "partial")):
                 value = rows[case + (update,)][key]
                 ax.bar(i + (k - 0.5) * 0.38, value, 0.38, color=f"C{k}", edgecolor="black",
                        linewidth=0.4, label=update if i == 0 else None)
-        ax.set_xticks(range(len(cases)), [f"{s}\n{n}^3 {v}" for s, n, v in cases], fontsize=7)
+        ax.set_xticks(range(len(cases)), [f"{s}\n{n}^3\n{v}" for s, n, v in cases], fontsize=7)
         ax.set_ylabel("ms per moved frame")
         ax.set_title(f"{title}: full rebuild against partial update")
         ax.grid(axis="y", alpha=0.3)

@@ -117,6 +117,12 @@ void SceneArguments::addDynamicTo(CLI::App& command) {
         "primitives): it is re-voxelized alone when it moves (docs/dynamic_objects.md)");
 }
 
+void SceneArguments::addDynamicOffsetTo(CLI::App& command) {
+    command.add_option("--dynamic-offset", dynamicOffset,
+                       "Move the dynamic meshes by X,Y,Z metres (the last point of a render's "
+                       "--path, for its reference)");
+}
+
 Scene SceneArguments::load() const {
     Scene loaded;
     if (scene == "cornell") {
@@ -132,6 +138,14 @@ Scene SceneArguments::load() const {
         loaded = loadScene(scene);
     }
     markDynamicMeshes(loaded, dynamicMeshes);
+    if (!dynamicOffset.empty()) {
+        SVOGI_CHECK(hasDynamicMeshes(loaded),
+                    "--dynamic-offset {}: scene '{}' has no dynamic mesh (--dynamic NAME)",
+                    dynamicOffset, scene);
+        const glm::vec3 offset = parsePoint(dynamicOffset, "--dynamic-offset");
+        for (const std::size_t i : dynamicMeshIndices(loaded))
+            translateMesh(loaded.meshes[i], offset);
+    }
     if (m_lighting)
         applyLighting(loaded);
     if (!eye.empty())

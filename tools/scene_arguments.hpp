@@ -35,6 +35,7 @@ struct SceneArguments {
 
     // Dynamic objects (addDynamicTo): meshes marked dynamic by name.
     std::vector<std::string> dynamicMeshes;
+    std::string dynamicOffset;  ///< "X,Y,Z": the dynamic meshes moved by it (a path's point)
 
     // A camera from the command line (addViewTo): becomes camera 0.
     std::string eye;       ///< "X,Y,Z", empty for none
@@ -51,6 +52,9 @@ struct SceneArguments {
     CLI::Option* addViewTo(CLI::App& command);
     /// Registers --dynamic NAME (repeatable) and makes load() mark those meshes dynamic.
     void addDynamicTo(CLI::App& command);
+    /// Registers --dynamic-offset X,Y,Z (with addDynamicTo): load() moves the dynamic meshes by
+    /// it, so that a command writes the scene as a frame of a --path shows it (svogi export).
+    void addDynamicOffsetTo(CLI::App& command);
     /// Builds or loads the scene, then adds the lights and the camera asked for (when
     /// addLightingTo or addViewTo was called). Throws svogi::Error for bad input.
     Scene load() const;

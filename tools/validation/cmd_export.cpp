@@ -166,6 +166,8 @@ void addExportCommand(CLI::App& app) {
         "path-traced reference (--mitsuba)");
     c->scene.addTo(*command);
     c->scene.addLightingTo(*command);
+    c->scene.addDynamicTo(*command);
+    c->scene.addDynamicOffsetTo(*command);
     // Not ->required(): a missing --vdb is an svogi::Error (exit code 1) like all bad input.
     command->add_option("--vdb", c->vdb, "OpenVDB file to write (.vdb)");
     command->add_option("--mitsuba", c->mitsuba,
