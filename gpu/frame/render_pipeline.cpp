@@ -493,9 +493,13 @@ void RenderPipeline::runOctreeStages(const FrameNeeds& needs, Revoxelize revoxel
     const bool ran = revoxelize != Revoxelize::None;
     const bool dynamic = revoxelize == Revoxelize::Dynamic;
     decide("voxelize_fragments", ran, unchanged, dynamic ? dynamicDetail() : std::string());
-    for (const char* stage : {"octree_build", "octree_leaves", "octree_neighbours"})
-        decide(stage, ran, unchanged,
-               dynamic ? "from the kept static fragments and the dynamic ones" : std::string());
+    // What each structure stage did in a dynamic update (OctreeVolume::updateDynamic).
+    const std::pair<const char*, const char*> structureStages[] = {
+        {"octree_build", "the dynamic fragments inserted into the kept static octree"},
+        {"octree_leaves", "the dynamic fragments added to the static leaves' kept sums"},
+        {"octree_neighbours", "the cells and brick pointers of the whole tree"}};
+    for (const auto& [stage, part] : structureStages)
+        decide(stage, ran, unchanged, dynamic ? part : std::string());
     if (revoxelize == Revoxelize::Full)
         octree.build(m_gpuScene, &m_timer);
     else if (dynamic)
