@@ -205,27 +205,25 @@ std::vector<std::uint32_t> OctreeBuildStage::build(const GlBuffer& fragments,
     const std::array<std::uint32_t, SVOGI_TILE_NODES> rootTile{};
     m_nodePool.uploadValues(std::span<const std::uint32_t>(rootTile));
 
+    return runLevels(fragments, 0, fragmentCount, wordsPerFragment, levels, nullptr);
+}
+
+std::vector<std::uint32_t> OctreeBuildStage::runLevels(
+    const GlBuffer& fragments, std::uint32_t firstFragment, std::uint32_t fragmentCount,
+    std::uint32_t wordsPerFragment, std::uint32_t levels, const OctreeSnapshot* base) {
     if (fragmentCount > 0)
         fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
     m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     m_info.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
-
     m_flag.setUniform("uFragmentCount", fragmentCount);
-    m_flag.setUniform("uFirstFragment", 0u);
+    m_flag.setUniform("uFirstFragment", firstFragment);
     m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
-    m_flag.setUniform("uLog2Resolution", static_cast<unsigned>(log2N));
-    // The uploads above must land before the shaders read the buffers.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-    runLevels(levels, fragmentCount, nullptr);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    // The one read-back of the build: counts, ranges and the overflow word.
-    return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
-}
+    m_flag.setUniform("uLog2Resolution", levels - 1);
+    // The uploads and copies before must land before the shaders read the buffers.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
+                    GL_BUFFER_UPDATE_BARRIER_BIT);
 
-void OctreeBuildStage::runLevels(std::uint32_t levels, std::uint32_t fragmentCount,
-                                 const OctreeSnapshot* base) {
     const glm::uvec3 fragmentGroups = deviceDispatchGrid1d(fragmentCount, kLocalSize);
     const auto dispatchOffset = [](std::uint32_t level) {
         return static_cast<GLintptr>((SVOGI_INFO_DISPATCH + 3u * level) * sizeof(std::uint32_t));
@@ -265,6 +263,10 @@ void OctreeBuildStage::runLevels(std::uint32_t levels, std::uint32_t fragmentCou
         glDispatchComputeIndirect(dispatchOffset(level + 1));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    // The one read-back of the build: counts, ranges and the overflow word.
+    return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
 }
 
 OctreeSnapshot OctreeBuildStage::snapshot() const {
@@ -303,22 +305,7 @@ std::vector<std::uint32_t> OctreeBuildStage::insertPass(const OctreeSnapshot& ba
     initial[SVOGI_INFO_DISPATCH + 1] = 1;
     initial[SVOGI_INFO_DISPATCH + 2] = 1;
     m_info.uploadValues(std::span<const std::uint32_t>(initial));
-
-    if (fragmentCount > 0)
-        fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
-    m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-    m_info.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
-    m_flag.setUniform("uFragmentCount", fragmentCount);
-    m_flag.setUniform("uFirstFragment", firstFragment);
-    m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
-    m_flag.setUniform("uLog2Resolution", levels - 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
-                    GL_BUFFER_UPDATE_BARRIER_BIT);
-    runLevels(levels, fragmentCount, &base);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
-    return m_info.downloadValues<std::uint32_t>(0, SVOGI_INFO_WORDS);
+    return runLevels(fragments, firstFragment, fragmentCount, wordsPerFragment, levels, &base);
 }
 
 void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragments,

@@ -124,9 +124,13 @@ class OctreeBuildStage {
     std::vector<std::uint32_t> insertPass(const OctreeSnapshot& base, const GlBuffer& fragments,
                                           std::uint32_t firstFragment, std::uint32_t fragmentCount,
                                           std::uint32_t wordsPerFragment);
-    /// Sets the level-loop uniforms and runs levels 0 .. L-1: flag, allocate (over `base`'s
-    /// static range too when not null), args, init.
-    void runLevels(std::uint32_t levels, std::uint32_t fragmentCount, const OctreeSnapshot* base);
+    /// Binds the buffers, sets the uniforms and runs levels 0 .. L-1 over fragments
+    /// [firstFragment, + fragmentCount): flag, allocate (over `base`'s static range too when not
+    /// null), args, init; returns the info words read back.
+    std::vector<std::uint32_t> runLevels(const GlBuffer& fragments, std::uint32_t firstFragment,
+                                         std::uint32_t fragmentCount,
+                                         std::uint32_t wordsPerFragment, std::uint32_t levels,
+                                         const OctreeSnapshot* base);
 
     OctreeBuildOptions m_options;
     ShaderProgram m_flag;
