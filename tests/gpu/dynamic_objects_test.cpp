@@ -17,6 +17,7 @@
 #include "gpu/octree/octree_volume.hpp"
 #include "shaders/shared/octree_types.h"
 #include "tests/gpu/gl_test_environment.hpp"
+#include "tests/gpu/small_frame.hpp"
 
 #include <gtest/gtest.h>
 
@@ -226,12 +227,7 @@ TEST_F(DynamicObjects, AFrameAfterAMoveEqualsAFreshFrameOfTheMovedScene) {
             SCOPED_TRACE(fmt::format("{} {}", toString(volume), toString(update)));
             std::size_t block = 0;
             const Scene scene = sceneWithDynamicBlock(&block);
-            RenderOptions o;
-            o.volume = volume;
-            o.resolution = 16;
-            o.width = o.height = 32;
-            o.shadow.resolution = 128;
-            o.cone.diffuseCones = 3;
+            RenderOptions o = test::smallFrameOptions(volume);
             o.dynamicUpdate = update;
             RenderPipeline pipeline(scene, o);
             pipeline.renderFrame();

@@ -12,6 +12,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "tests/gpu/small_frame.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,13 +29,8 @@ Scene planScene() {
 }
 
 RenderOptions planOptions(VolumeKind volume, ConeTraceMode mode, bool skip) {
-    RenderOptions o;
-    o.volume = volume;
-    o.resolution = 16;
-    o.width = o.height = 32;
-    o.shadow.resolution = 128;
+    RenderOptions o = test::smallFrameOptions(volume);
     o.cone.mode = mode;
-    o.cone.diffuseCones = 3;
     o.skipUnneeded = skip;
     return o;
 }

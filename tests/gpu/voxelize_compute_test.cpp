@@ -16,6 +16,7 @@
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
+#include "tests/gpu/small_frame.hpp"
 #include "tests/gpu/voxel_set_download.hpp"
 #include "tests/test_meshes.hpp"
 #include "tests/test_scenes.hpp"
@@ -227,12 +228,7 @@ TEST_F(ComputeVoxelize, AFrameThroughTheComputeVoxelizerMatchesTheRasterizers) {
     // voxels and float round-off.
     const Scene scene = makeCornellBox();
     for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
-        RenderOptions o;
-        o.volume = volume;
-        o.resolution = 16;
-        o.width = o.height = 32;
-        o.shadow.resolution = 128;
-        o.cone.diffuseCones = 3;
+        RenderOptions o = test::smallFrameOptions(volume);
         o.voxelize = VoxelizeMode::Conservative;
         RenderPipeline raster(scene, o);
         raster.renderFrame();
