@@ -3,9 +3,11 @@
 # on this machine only by accident (installed by hand, or as a Recommends of another one) fails
 # here instead of on a new user's machine. The root is a minimal bookworm (mmdebstrap, variant
 # apt, this host's apt sources) with git and ca-certificates only; it gets a clone of the
-# committed HEAD (not the working tree) and a copy of ../shared, then runs the command as root
-# with an empty environment (but PIP_CERT, the system's CA bundle, which also holds the host's
-# local CAs: see below). Its output streams here, so ctest's summary is CI's last word.
+# committed HEAD (not the working tree) and a copy of ../shared (the Sponza scenes some tests
+# read), then runs the command as root with an empty environment but for CI=true (a test whose
+# data is missing then fails instead of skipping: tests/test_meshes.hpp), PIP_CERT (the system's
+# CA bundle, which also holds the host's local CAs: see below) and the host's proxy variables,
+# where set. Its output streams here, so ctest's summary is CI's last word.
 #
 # Usage (from the project's root): bash .ci/fresh_root.sh COMMAND [ARGS...]
 #   e.g. bash .ci/fresh_root.sh bash scripts/test.sh
@@ -31,10 +33,29 @@ fi
 sources=$(ls /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n1 || true)
 [ -n "$sources" ] || sources=/etc/apt/sources.list
 
+# Unmounts the host's /proc and /dev from the root (lazily where they are busy). A root that
+# still has one mounted is never deleted: rm would go on into the host's /dev. Run before the
+# root is made too, for what a killed run left behind.
+release_root() {
+    local m
+    for m in "$root/proc" "$root/dev"; do
+        if mountpoint -q "$m" 2>/dev/null; then umount "$m" 2>/dev/null || umount -l "$m" || true; fi
+    done
+    for m in "$root/proc" "$root/dev"; do
+        if mountpoint -q "$m" 2>/dev/null; then
+            echo "fresh root: $m is still mounted: leaving $work as it is" >&2
+            return 1
+        fi
+    done
+}
+
 cleanup() {
-    umount "$root/proc" 2>/dev/null || true
-    umount "$root/dev" 2>/dev/null || true
-    if [ "${SVOGI_FRESH_ROOT_KEEP:-0}" != 1 ]; then rm -rf "$work"; else rm -rf "$root"; fi
+    release_root || return 0
+    if [ "${SVOGI_FRESH_ROOT_KEEP:-0}" != 1 ]; then
+        rm -rf --one-file-system "$work"
+    else
+        rm -rf --one-file-system "$root"
+    fi
 }
 trap cleanup EXIT
 
@@ -46,11 +67,16 @@ if [ ! -f "$base/.bootstrapped" ]; then
     mmdebstrap --quiet --variant=apt --include=git,ca-certificates bookworm "$base" "$sources"
     touch "$base/.bootstrapped"
 fi
-rm -rf "$root"
+release_root || exit 1
+rm -rf --one-file-system "$root"
 cp -a "$base" "$root"
 mkdir -p "$root/src"
 git clone -q "$project" "$root/src/project"
-[ -d "$shared" ] && cp -r "$shared" "$root/src/shared"
+if [ -d "$shared" ]; then
+    cp -r "$shared" "$root/src/shared"
+else
+    echo "fresh root: no $shared: the tests of its scenes will fail (CI=true)" >&2
+fi
 cp /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true
 # The host's network, like its resolver: where it reaches the internet through a proxy that
 # signs TLS with its own CA (as on this project's machines), the root trusts the same local
@@ -64,10 +90,15 @@ mount --bind /proc "$root/proc"
 mount --bind /dev "$root/dev"
 echo "fresh root: ready in $(( $(date +%s) - t0 )) s; running: $*"
 
+environment=(HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 CI=true
+             PIP_CERT=/etc/ssl/certs/ca-certificates.crt)
+for v in http_proxy https_proxy no_proxy HTTP_PROXY HTTPS_PROXY NO_PROXY; do
+    [ -z "${!v:-}" ] || environment+=("$v=${!v}")
+done
+
 t1=$(date +%s)
 set +e
-chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
-    PIP_CERT=/etc/ssl/certs/ca-certificates.crt \
+chroot "$root" /usr/bin/env -i "${environment[@]}" \
     /bin/bash -c 'cd /src/project && "$@"' fresh-root "$@"
 rc=$?
 set -e
