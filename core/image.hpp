@@ -1,6 +1,6 @@
 #pragma once
 // A linear float RGBA image, and reading and writing it: EXR keeps linear float values
-// exactly; PNG is 8-bit sRGB-encoded (DESIGN.md: radiance is linear, PNG is sRGB).
+// exactly; PNG is 8-bit sRGB-encoded (docs/architecture.md, Conventions).
 
 #include <glm/glm.hpp>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The map between world space and the voxel grid (DESIGN.md, Conventions): the grid is a
+// The map between world space and the voxel grid (docs/architecture.md, Conventions): the grid is a
 // cube of N^3 voxels around the scene's bounds; voxel (i, j, k) covers the half-open box
 // [origin + h*(i,j,k), origin + h*(i+1,j+1,k+1)). The GPU voxelizer and every CPU
 // reference use this one map, so that their voxel sets can be compared cell by cell.

@@ -1,6 +1,6 @@
 # svogi_validation: exact CPU references for the voxelizer (CGAL) and an independent second
 # opinion (OpenVDB). Only this target links CGAL and OpenVDB, so that svogi_core stays light
-# (DESIGN.md); the top level adds this folder only when both were found.
+# (docs/architecture.md); the top level adds this folder only when both were found.
 file(GLOB SVOGI_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(svogi_validation ${SVOGI_VALIDATION_SOURCES})
 add_library(svogi::validation ALIAS svogi_validation)

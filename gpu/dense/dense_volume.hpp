@@ -2,7 +2,7 @@
 // The dense baseline's voxel volume: N^3 3D textures over the grid of a VoxelGridMap, texel
 // (i, j, k) = voxel (i, j, k). The static attributes (albedo with opacity, normal, emission)
 // come from the voxelizer and stay put while lights move; the radiance texture is rewritten by
-// light injection and then mip-filtered (DESIGN.md, pipeline steps 1, 4 and 5).
+// light injection and then mip-filtered (docs/architecture.md, pipeline steps 1, 4 and 5).
 //
 // | texture  | format  | levels | contents                                                  |
 // |----------|---------|--------|-----------------------------------------------------------|

@@ -1,5 +1,5 @@
 #pragma once
-// Stage "inject_light": direct light into the dense volume's radiance (DESIGN.md, pipeline step
+// Stage "inject_light": direct light into the dense volume's radiance (docs/architecture.md, step
 // 4). One compute pass over all N^3 voxels (local size 4^3, a 3-D dispatch, so that N^3 never
 // exceeds the 65,535 work groups of one dispatch dimension); for every voxel with opacity > 0:
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Stage "mip_filter": the mip levels of the dense radiance volume (DESIGN.md, pipeline step 5).
+// Stage "mip_filter": the dense radiance volume's mips (docs/architecture.md, step 5).
 // One compute pass per level l -> l + 1 (local size 4^3; a barrier between levels), down to
 // 1x1x1.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // Stage "gbuffer": rasterises the scene from the camera into the attributes deferred
-// shading needs (DESIGN.md pipeline step 6, first half).
+// shading needs (docs/architecture.md, pipeline step 6, first half).
 //
 // Options: width, height (pixels).
 // Inputs:  GpuScene (vertex array, materials, base-colour textures); CameraMatrices.

@@ -1,5 +1,5 @@
 #pragma once
-// One frame as a plain sequence of stages (DESIGN.md, pipeline), over one of two volumes:
+// One frame as a plain sequence of stages (docs/architecture.md), over one of two volumes:
 //   dense:  voxelize -> shadow_maps -> inject_light -> mip_filter -> gbuffer -> cone_trace
 //   octree: voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours ->
 //           shadow_maps -> octree_inject -> octree_filter -> gbuffer -> cone_trace

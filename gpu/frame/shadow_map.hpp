@@ -1,6 +1,6 @@
 #pragma once
 // Stage "shadow_maps": a depth map per light, for light injection (gpu/dense/inject_light.hpp) and
-// the cone tracer's direct shading (DESIGN.md, pipeline step 4).
+// the cone tracer's direct shading (docs/architecture.md, pipeline step 4).
 //
 // | light                          | map                                                      |
 // |--------------------------------|----------------------------------------------------------|

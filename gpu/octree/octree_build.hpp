@@ -1,6 +1,6 @@
 #pragma once
 // Stage "octree_build": the sparse voxel octree's node pool from a voxel fragment list
-// (DESIGN.md, pipeline step 2; docs/octree.md; layout in shaders/shared/octree_types.h).
+// (docs/architecture.md, step 2; docs/octree.md; layout in shaders/shared/octree_types.h).
 //
 // Level by level, l = 0 .. L-2 (L = log2 N + 1), all on the GPU with no read-back in between:
 //  1. flag (octree_flag.comp.glsl, one invocation per fragment): descend from the root to

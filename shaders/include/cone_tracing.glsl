@@ -1,4 +1,4 @@
-// Voxel cone tracing, written once over a sampling interface (DESIGN.md, shaders/): the
+// Voxel cone tracing, written once over a sampling interface (docs/architecture.md, step 6): the
 // dense volume (dense_volume_sampling.glsl) and the octree (step 3) each implement, before
 // including this file,
 //   vec4  volumeSample(vec3 worldPosition, float level, vec3 direction);
