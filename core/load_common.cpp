@@ -1,6 +1,7 @@
 #include "core/load_common.hpp"
 
 #include "core/error.hpp"
+#include "core/geometry_audit.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -55,6 +56,7 @@ Material makeDefaultMaterial(const std::string& name) {
 void finishScene(Scene& scene) {
     std::erase_if(scene.meshes, [](const Mesh& m) { return m.indices.empty(); });
     scene.validate();
+    checkGeometry(scene, auditGeometry(scene));
     for (Mesh& mesh : scene.meshes)
         if (mesh.normals.empty())
             computeVertexNormals(mesh);

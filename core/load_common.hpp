@@ -24,8 +24,9 @@ std::string readInputFile(const std::filesystem::path& path);
 Material makeDefaultMaterial(const std::string& name = "default");
 
 /// The end of every loader: drops meshes without triangles, runs Scene::validate() (so that
-/// the computations after it see only valid indices), then computes vertex normals for the
-/// meshes that have none.
+/// the computations after it see only valid indices), refuses a scene whose triangles are all
+/// degenerate and warns about degenerate and duplicate ones (checkGeometry,
+/// core/geometry_audit.hpp), then computes vertex normals for the meshes that have none.
 void finishScene(Scene& scene);
 
 }  // namespace svogi

@@ -9,6 +9,7 @@
 
 #include "core/bounds.hpp"
 
+#include <optional>
 #include <string>
 
 namespace svogi {
@@ -21,6 +22,23 @@ struct ResolvedLength {
     double metres = 0.0;
     std::string what;
 };
+
+/// The sizes float32 geometry can have anywhere in svogi, whatever the frame: a scene's
+/// coordinates must lie within kMaxCoordinateMetres of the origin, and its largest extent must
+/// be at least kMinExtentMetres. The pipeline multiplies lengths in float (squared distances,
+/// a directional light's 1e30 "far away" distance, shadow-map depths), so both ends fail long
+/// before float's own range. Measured on a 1 m quad-and-triangle scaled by k under the default
+/// sun (render --res 16 --size 16x16, image mean; 0.0679 at k = 1): the same mean from 1e-11 to
+/// 1e9, 0.0652 at 3e9, black (direct light 0) from 5e9, and at 1e20 and above no image ("camera
+/// looks at its own position"); 0.2567 at 1e-12. The limits keep a factor of 10 from each
+/// failure.
+inline constexpr double kMaxCoordinateMetres = 1e9;
+inline constexpr double kMinExtentMetres = 1e-10;
+
+/// Why float32 positions cannot hold a scene within `bounds` (coordinates too large or the
+/// whole scene too small, with its size and the limit), or nothing when they can. An empty
+/// bounds (no geometry) is another error's and gives nothing here.
+std::optional<std::string> whyOutsideFloatRange(const Bounds3f& bounds);
 
 /// Throws svogi::Error when float32 positions within `bounds` are more than 1/16 of `finest`
 /// apart; the message gives the distance, the spacing there, and how near the origin the scene

@@ -1,6 +1,7 @@
 #include "core/scene.hpp"
 
 #include "core/error.hpp"
+#include "core/position_precision.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -91,6 +92,10 @@ void Scene::validate() const {
             throw Error(loc, fmt::format("{}: material {} does not exist ({} materials)", what,
                                          m.material, materials.size()));
     }
+    // After the positions are known finite: a size float32 cannot work with fails here, before
+    // any GPU work, rather than as a black image or a camera error.
+    if (const auto why = whyOutsideFloatRange(bounds()))
+        throw Error(loc, *why);
     for (const Material& mat : materials)
         if (mat.baseColorTexture >= static_cast<int>(textures.size()))
             throw Error(loc, fmt::format("material '{}': texture {} does not exist", mat.name,

@@ -127,8 +127,9 @@ struct Scene {
     Bounds3f bounds() const;
 
     /// Throws svogi::Error naming `source` and the problem when the scene cannot be rendered:
-    /// no triangles, non-finite positions, out-of-range indices or material references,
-    /// texture references that do not exist. Loaders call it before returning.
+    /// no triangles, non-finite positions, coordinates too large or a scene too small for
+    /// float32 (whyOutsideFloatRange, core/position_precision.hpp), out-of-range indices or
+    /// material references, texture references that do not exist. Loaders call it before returning.
     void validate() const;
 };
 

@@ -1,5 +1,7 @@
 #include "core/scene_report.hpp"
 
+#include "core/geometry_audit.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,6 +27,9 @@ nlohmann::json describeScene(const Scene& scene) {
     out["name"] = scene.name;
     out["source"] = scene.source.string();
     out["triangles"] = scene.triangleCount();
+    const GeometryAudit audit = auditGeometry(scene);
+    out["degenerate_triangles"] = audit.degenerate;
+    out["duplicate_triangles"] = audit.duplicate;
     out["vertices"] = scene.vertexCount();
     out["meshes"] = scene.meshes.size();
     out["bounds"] = {
@@ -83,8 +88,13 @@ std::string formatSceneDescription(const nlohmann::json& d) {
     s += fmt::format("scene      {}\n", d["name"].get<std::string>());
     if (!d["source"].get<std::string>().empty())
         s += fmt::format("source     {}\n", d["source"].get<std::string>());
-    s += fmt::format("triangles  {}\nvertices   {}\nmeshes     {}\n", d["triangles"].get<size_t>(),
-                     d["vertices"].get<size_t>(), d["meshes"].get<size_t>());
+    s += fmt::format("triangles  {}\n", d["triangles"].get<size_t>());
+    s += fmt::format("degenerate {} (zero area: points and edges only)\n",
+                     d["degenerate_triangles"].get<size_t>());
+    s += fmt::format("duplicate  {} (the same three positions as another)\n",
+                     d["duplicate_triangles"].get<size_t>());
+    s += fmt::format("vertices   {}\nmeshes     {}\n", d["vertices"].get<size_t>(),
+                     d["meshes"].get<size_t>());
     s += fmt::format("bounds     {} .. {} m\n", vec(d["bounds"]["min"]), vec(d["bounds"]["max"]));
     s += fmt::format("materials  {}\n", d["materials"].size());
     for (const auto& m : d["materials"]) {

@@ -9,7 +9,8 @@
 
 namespace svogi {
 
-/// Counts (triangles, vertices, meshes, materials, textures, lights, cameras), bounds, and
+/// Counts (triangles, degenerate and duplicate triangles as core/geometry_audit.hpp defines
+/// them, vertices, meshes, materials, textures, lights, cameras), bounds, and
 /// one entry per material, light and camera.
 nlohmann::json describeScene(const Scene& scene);
 /// The same as a human-readable block of text.

@@ -723,6 +723,8 @@ nlohmann::json RenderPipeline::report() {
              {{"name", sceneStats["name"]},
               {"source", sceneStats["source"]},
               {"triangles", sceneStats["triangles"]},
+              {"degenerate_triangles", sceneStats["degenerate_triangles"]},
+              {"duplicate_triangles", sceneStats["duplicate_triangles"]},
               {"materials", sceneStats["materials"].size()},
               {"lights", sceneStats["lights"].size()}}},
             {"frames", m_frames},

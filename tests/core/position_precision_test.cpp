@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace svogi {
@@ -50,6 +51,30 @@ TEST(PositionPrecision, TheStatedLimitIsTheFarthestDistanceThatPasses) {
     // allowed = 1.775e-4 lies in [2^-13, 2^-12): spacing <= 2^-13 below 2^11 m.
     EXPECT_NO_THROW(checkPositionPrecision(cubeAt(2047.0, 0.5), texel));
     EXPECT_THROW(checkPositionPrecision(cubeAt(2049.0, 0.5), texel), Error);
+}
+
+TEST(FloatRange, RefusesCoordinatesTooLargeAndScenesTooSmall) {
+    // Within the limits, at both ends, and a scene far out but small (the precision check's).
+    EXPECT_EQ(whyOutsideFloatRange(cubeAt(0.0, 1.0)), std::nullopt);
+    EXPECT_EQ(whyOutsideFloatRange(cubeAt(0.0, 0.99e9)), std::nullopt);
+    EXPECT_EQ(whyOutsideFloatRange(cubeAt(0.0, 0.51e-10)), std::nullopt);
+    EXPECT_EQ(whyOutsideFloatRange(cubeAt(0.9e9, 1.0)), std::nullopt);
+    // No geometry, or one point: other errors name those.
+    EXPECT_EQ(whyOutsideFloatRange(Bounds3f{}), std::nullopt);
+    EXPECT_EQ(whyOutsideFloatRange(cubeAt(1.0, 0.0)), std::nullopt);
+
+    const auto huge = whyOutsideFloatRange(cubeAt(0.0, 1e30));
+    ASSERT_TRUE(huge.has_value());
+    EXPECT_NE(huge->find("1e+30 m from the origin"), std::string::npos) << *huge;
+    EXPECT_NE(huge->find("2e+30 x 2e+30 x 2e+30 m"), std::string::npos) << *huge;
+    EXPECT_NE(huge->find("1e+09 m"), std::string::npos) << *huge;
+    // Far out, whatever its size.
+    EXPECT_TRUE(whyOutsideFloatRange(cubeAt(2e9, 1.0)).has_value());
+
+    const auto tiny = whyOutsideFloatRange(cubeAt(0.0, 0.5e-12));
+    ASSERT_TRUE(tiny.has_value());
+    EXPECT_NE(tiny->find("only 1e-12 m across"), std::string::npos) << *tiny;
+    EXPECT_NE(tiny->find("1e-10 m"), std::string::npos) << *tiny;
 }
 
 }  // namespace

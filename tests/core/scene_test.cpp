@@ -53,6 +53,18 @@ TEST(Scene, ValidateRejectsNonFinitePositions) {
     EXPECT_NE(validationError(s).find("vertex 1"), std::string::npos);
 }
 
+TEST(Scene, ValidateRejectsGeometryTooLargeForFloat) {
+    Scene s = triangleScene();
+    s.source = "/some/huge.obj";
+    s.meshes[0].positions[1].x = 1e30f;
+    const std::string error = validationError(s);
+    EXPECT_NE(error.find("/some/huge.obj"), std::string::npos) << error;
+    EXPECT_NE(error.find("1e+30 m from the origin"), std::string::npos) << error;
+    // A non-finite position is still named as such, not as a size.
+    s.meshes[0].positions[2].y = std::numeric_limits<float>::infinity();
+    EXPECT_NE(validationError(s).find("non-finite"), std::string::npos);
+}
+
 TEST(Scene, ValidateRejectsBadIndicesAndReferences) {
     Scene s = triangleScene();
     s.meshes[0].indices[2] = 3;
@@ -102,6 +114,9 @@ TEST(SceneReport, CountsLightsAndCameras) {
     EXPECT_EQ(d["cameras"][0]["name"], "cam");
     const std::string text = svogi::formatSceneDescription(d);
     EXPECT_NE(text.find("triangles  1"), std::string::npos);
+    EXPECT_EQ(d["degenerate_triangles"], 0);
+    EXPECT_EQ(d["duplicate_triangles"], 0);
+    EXPECT_NE(text.find("degenerate 0"), std::string::npos) << text;
     EXPECT_NE(text.find("sun"), std::string::npos);
 }
 

@@ -1,0 +1,50 @@
+#pragma once
+// What a scene's triangles are worth, counted once after loading (finishScene) and reported by
+// `svogi scene` and every report (describeScene). Two kinds of triangle cost without adding
+// a surface:
+// - degenerate: zero area as float32 positions can express it. A repeated index, two
+//   coincident vertices, or a third vertex within one float32 step (at the triangle's largest
+//   coordinate) of the line through the other two: its height over its longest edge is at
+//   most floatSpacingAt(its largest |coordinate|). The test is relative to where the triangle
+//   lies, not to its size, so a thin sliver that floats can hold (1 m long, 0.1 mm high) and a
+//   tiny triangle near the origin both count as surfaces. The voxelizers keep the rule their
+//   contracts give them (the rasterizer marks their points, gpu/dense/voxelize.hpp; CGAL's
+//   reference their edges, validation/cgal_reference.hpp): a line or a point, no surface.
+// - duplicate: a non-degenerate triangle whose three positions, in any order (rotated or
+//   reversed: the same surface either way round, the same voxels), are those of an earlier
+//   triangle of the scene (any mesh). It is voxelized twice and changes nothing but the time.
+
+#include "core/scene.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+
+namespace svogi {
+
+struct GeometryAudit {
+    std::size_t triangles = 0;
+    /// Zero-area triangles (all kinds, below).
+    std::size_t degenerate = 0;
+    /// Of those, the ones with a repeated vertex index.
+    std::size_t repeatedIndex = 0;
+    /// Non-degenerate triangles that repeat an earlier one's three positions.
+    std::size_t duplicate = 0;
+
+    bool allDegenerate() const { return triangles > 0 && degenerate == triangles; }
+};
+
+/// Zero area as float32 positions can express it (the header's definition); positions must be
+/// finite.
+bool isDegenerateTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+/// Counts the degenerate and duplicate triangles of a scene that has passed Scene::validate().
+/// Memory: 16 bytes per triangle for the duplicate search.
+GeometryAudit auditGeometry(const Scene& scene);
+
+/// The end of loading: throws svogi::Error naming the scene's file when every triangle is
+/// degenerate (nothing would be drawn), and warns once on stderr, with the counts, when some
+/// are degenerate or duplicate.
+void checkGeometry(const Scene& scene, const GeometryAudit& audit);
+
+}  // namespace svogi
