@@ -8,6 +8,7 @@
 #include "core/load_gltf_accessor.hpp"
 #include "core/load_gltf_model.hpp"
 #include "core/load_texture.hpp"
+#include "core/printable_text.hpp"
 #include "core/scene_loader.hpp"
 
 #include <spdlog/spdlog.h>
@@ -126,7 +127,7 @@ void GltfConverter::convertMaterials() {
         if (pbr.baseColorTexture.index >= 0) {
             if (pbr.baseColorTexture.texCoord != 0)
                 spdlog::warn("{}: material '{}' samples TEXCOORD_{}; svogi reads TEXCOORD_0 only",
-                             m_path.string(), m.name, pbr.baseColorTexture.texCoord);
+                             m_path.string(), printableText(m.name), pbr.baseColorTexture.texCoord);
             m.baseColorTexture = textureFor(pbr.baseColorTexture.index);
         }
         m.emissiveFactor = toVec3(g.emissiveFactor, glm::vec3(0.0f));
@@ -141,7 +142,7 @@ void GltfConverter::convertMaterials() {
             m.alphaMode = AlphaMode::Blend;
         } else if (g.alphaMode != "OPAQUE") {
             spdlog::warn("{}: material '{}' has unknown alphaMode '{}'; using OPAQUE",
-                         m_path.string(), m.name, g.alphaMode);
+                         m_path.string(), printableText(m.name), printableText(g.alphaMode));
         }
         m.alphaCutoff = static_cast<float>(g.alphaCutoff);
         m.doubleSided = g.doubleSided;
@@ -175,8 +176,9 @@ int GltfConverter::textureFor(int gltfTexture) {
 Texture GltfConverter::decodeTexture(int gltfTexture, int imageIndex) const {
     const tinygltf::Image& image = m_model.images[static_cast<size_t>(imageIndex)];
     const bool isFile = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-    const std::string label = isFile ? fmt::format("image {} '{}'", imageIndex, image.uri)
-                                     : fmt::format("image {}", imageIndex);
+    const std::string label =
+        isFile ? fmt::format("image {} '{}'", imageIndex, printableText(image.uri))
+               : fmt::format("image {}", imageIndex);
     // tinygltf keeps an external image it could not read as a uri without data.
     if (image.image.empty())
         fail(fmt::format("texture {}: {} could not be loaded (file not found or empty)",
@@ -262,7 +264,8 @@ void GltfConverter::walkNodes() {
 void GltfConverter::addNode(const tinygltf::Node& node, const glm::mat4& world) {
     if (node.mesh >= 0) {
         if (static_cast<size_t>(node.mesh) >= m_model.meshes.size())
-            fail(fmt::format("node '{}': mesh {} does not exist", node.name, node.mesh));
+            fail(fmt::format("node '{}': mesh {} does not exist", printableText(node.name),
+                             node.mesh));
         const tinygltf::Mesh& mesh = m_model.meshes[static_cast<size_t>(node.mesh)];
         const std::string base = mesh.name.empty() ? fmt::format("mesh{}", node.mesh) : mesh.name;
         // A dynamic object (docs/dynamic_objects.md): the node's or the mesh's extras say so.
@@ -292,7 +295,7 @@ void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
                                  const glm::mat4& world, bool dynamic) {
     if (p.mode != TINYGLTF_MODE_TRIANGLES) {
         spdlog::warn("{}: primitive '{}' has mode {}, not triangles (4); it is skipped",
-                     m_path.string(), name, p.mode);
+                     m_path.string(), printableText(name), p.mode);
         ++m_skippedPrimitives;
         return;
     }
@@ -384,7 +387,7 @@ void GltfConverter::addLight(int index, const std::string& nodeName, const glm::
         light.type = LightType::Directional;
     } else {
         spdlog::warn("{}: light '{}' has unknown type '{}'; it is skipped", m_path.string(),
-                     light.name, g.type);
+                     printableText(light.name), printableText(g.type));
         return;
     }
     light.color = toVec3(g.color, glm::vec3(1.0f));
@@ -393,8 +396,8 @@ void GltfConverter::addLight(int index, const std::string& nodeName, const glm::
     if (const tinygltf::Value* r = findMember(g.extras, "radius"); r && r->IsNumber()) {
         light.radius = static_cast<float>(r->GetNumberAsDouble());
         if (!(light.radius >= 0.0f)) {
-            spdlog::warn("{}: light '{}' has radius {}; using 0", m_path.string(), light.name,
-                         light.radius);
+            spdlog::warn("{}: light '{}' has radius {}; using 0", m_path.string(),
+                         printableText(light.name), light.radius);
             light.radius = 0.0f;
         }
     }
@@ -415,7 +418,7 @@ void GltfConverter::addCamera(int index, const std::string& nodeName, const glm:
                                       : fmt::format("camera{}", index);
     if (g.type != "perspective") {
         spdlog::warn("{}: camera '{}' is {}, only perspective cameras are supported; skipped",
-                     m_path.string(), camera.name, g.type);
+                     m_path.string(), printableText(camera.name), printableText(g.type));
         return;
     }
     camera.yfov = static_cast<float>(g.perspective.yfov);

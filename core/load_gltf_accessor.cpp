@@ -1,6 +1,7 @@
 #include "core/load_gltf_accessor.hpp"
 
 #include "core/error.hpp"
+#include "core/printable_text.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -91,7 +92,9 @@ double decodeComponent(const unsigned char* p, int componentType, bool normalize
 }  // namespace
 
 void GltfAccessorReader::fail(const std::string& message) const {
-    throw Error(FileLoc{m_path}, message);
+    // Messages quote names from the file: no control bytes, and no name of megabytes.
+    constexpr size_t kMaxMessage = 1000;
+    throw Error(FileLoc{m_path}, printableText(message, kMaxMessage));
 }
 
 const tinygltf::Accessor& GltfAccessorReader::accessorAt(int index, const char* semantic) const {

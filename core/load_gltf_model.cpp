@@ -1,6 +1,8 @@
 #include "core/load_gltf_model.hpp"
 
 #include "core/error.hpp"
+#include "core/load_gltf_json_check.hpp"
+#include "core/printable_text.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -12,12 +14,10 @@ namespace svogi {
 
 std::string firstErrorLine(const std::string& text) {
     constexpr size_t kMaxLength = 240;
-    std::string line = text.substr(0, text.find('\n'));
+    std::string_view line = std::string_view(text).substr(0, text.find('\n'));
     while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
-        line.pop_back();
-    if (line.size() > kMaxLength)
-        line = line.substr(0, kMaxLength) + "...";
-    return line;
+        line.remove_suffix(1);
+    return printableText(line, kMaxLength);
 }
 
 namespace {
@@ -105,17 +105,20 @@ tinygltf::Model parseGltfModel(const std::filesystem::path& path, const std::str
     bool ok = false;
     if (binary) {
         checkGlbContainer(loc, bytes);
+        checkGltfJson(loc, std::string_view(bytes).substr(20, readU32(bytes, 12)));
         ok = gltf.LoadBinaryFromMemory(&model, &err, &warn,
                                        reinterpret_cast<const unsigned char*>(bytes.data()), size,
                                        baseDir);
     } else {
+        checkGltfJson(loc, bytes);
         ok = gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, baseDir);
     }
     size_t start = 0;
     while (start < warn.size()) {
         const size_t end = std::min(warn.find('\n', start), warn.size());
         if (end > start)
-            spdlog::warn("{}: {}", loc.path, warn.substr(start, end - start));
+            spdlog::warn("{}: {}", loc.path,
+                         printableText(std::string_view(warn).substr(start, end - start), 240));
         start = end + 1;
     }
     if (!ok)

@@ -2,6 +2,7 @@
 
 #include "core/load_common.hpp"
 #include "core/load_texture.hpp"
+#include "core/printable_text.hpp"
 #include "core/text_reader.hpp"
 
 #include <spdlog/spdlog.h>
@@ -48,9 +49,10 @@ void finishMaterial(const MtlState& state, Material& m) {
 // Kd/Ke: "r [g b]" (g and b default to r).
 glm::vec3 parseColour(const TextReader& reader, const std::vector<std::string_view>& tokens) {
     if (tokens.size() < 2)
-        reader.fail(fmt::format("'{}' needs a colour", tokens[0]));
+        reader.fail(fmt::format("'{}' needs a colour", printableText(tokens[0])));
     if (tokens[1] == "spectral" || tokens[1] == "xyz")
-        reader.fail(fmt::format("'{} {}' colours are not supported", tokens[0], tokens[1]));
+        reader.fail(fmt::format("'{} {}' colours are not supported", printableText(tokens[0]),
+                                printableText(tokens[1])));
     const float r = reader.parseFloat(tokens[1]);
     if (tokens.size() < 4)
         return glm::vec3(r);
@@ -61,7 +63,7 @@ float parseScalar(const TextReader& reader, const std::vector<std::string_view>&
     // "d -halo 0.5": the option changes how, not how much.
     const size_t i = tokens.size() > 2 && tokens[1] == "-halo" ? 2 : 1;
     if (tokens.size() <= i)
-        reader.fail(fmt::format("'{}' needs a value", tokens[0]));
+        reader.fail(fmt::format("'{}' needs a value", printableText(tokens[0])));
     return reader.parseFloat(tokens[i]);
 }
 
@@ -86,7 +88,7 @@ std::string_view mapFileName(const TextReader& reader, std::string_view rest,
         }
     }
     if (i >= tokens.size())
-        reader.fail(fmt::format("'{}' needs a file name", tokens[0]));
+        reader.fail(fmt::format("'{}' needs a file name", printableText(tokens[0])));
     return trimBlanks(rest.substr(static_cast<size_t>(tokens[i].data() - rest.data())));
 }
 
@@ -100,7 +102,8 @@ int loadMapTexture(const TextReader& reader, const std::filesystem::path& mtlPat
         return it->second;
     // A name the fuzz harness found can be anything: a directory, a device, too long a path.
     if (const auto why = whyNotAnInputFile(texturePath))
-        reader.fail(fmt::format("texture file '{}': {}", texturePath.string(), *why));
+        reader.fail(
+            fmt::format("texture file '{}': {}", printableText(texturePath.string(), 300), *why));
     Texture texture = loadTextureFile(texturePath);
     texture.name = file;
     const int index = static_cast<int>(out.scene.textures.size());

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/load_common.hpp"
 #include "core/load_mtl.hpp"
+#include "core/printable_text.hpp"
 #include "core/scene_loader.hpp"
 #include "core/text_reader.hpp"
 
@@ -153,7 +154,7 @@ Corner ObjLoader::parseCorner(std::string_view token) const {
     const size_t s1 = token.find('/');
     const std::string_view vPart = token.substr(0, s1);
     if (vPart.empty())
-        m_reader.fail(fmt::format("malformed face vertex '{}'", token));
+        m_reader.fail(fmt::format("malformed face vertex '{}'", printableText(token)));
     c.v = resolve(vPart, m_positions.size(), "vertex index");
     if (s1 == std::string_view::npos)
         return c;
@@ -166,7 +167,7 @@ Corner ObjLoader::parseCorner(std::string_view token) const {
         return c;
     const std::string_view nPart = token.substr(s2 + 1);
     if (nPart.find('/') != std::string_view::npos)
-        m_reader.fail(fmt::format("malformed face vertex '{}'", token));
+        m_reader.fail(fmt::format("malformed face vertex '{}'", printableText(token)));
     if (!nPart.empty())
         c.n = resolve(nPart, m_normals.size(), "normal index");
     return c;
@@ -236,7 +237,7 @@ void ObjLoader::useMaterial(std::string_view name) {
         m_material = it->second;
     } else {
         spdlog::warn("{}: material '{}' is not defined; using a white one",
-                     m_reader.loc().toString(), key);
+                     m_reader.loc().toString(), printableText(key));
         m_material = static_cast<uint32_t>(m_scene.materials.size());
         m_scene.materials.push_back(makeDefaultMaterial(key));
         m_materials.byName.emplace(key, m_material);
@@ -256,13 +257,14 @@ void ObjLoader::loadLibraries(std::string_view rest) {
         const std::optional<std::string> why = whyNotAnInputFile(mtl);
         if (why == "file not found") {
             spdlog::warn("{}: material library '{}' not found; using default materials",
-                         m_reader.loc().toString(), mtl.string());
+                         m_reader.loc().toString(), printableText(mtl.string(), 300));
             continue;
         }
         // Said here, with this file's line: "mtllib /" or a name too long (found by the fuzz
         // harness) would otherwise be an error about the library alone, or no svogi::Error.
         if (why)
-            m_reader.fail(fmt::format("material library '{}' {}", mtl.string(), *why));
+            m_reader.fail(
+                fmt::format("material library '{}' {}", printableText(mtl.string(), 300), *why));
         loadMtl(mtl, m_materials);
     }
 }

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/load_common.hpp"
+#include "core/printable_text.hpp"
 #include "core/scene_loader.hpp"
 #include "core/text_reader.hpp"
 
@@ -41,7 +42,8 @@ OffHeader parseHeader(TextReader& reader, std::vector<std::string_view>& tokens)
         reader.fail("empty file, expected an 'OFF' header");
     std::string_view keyword = tokens[0];
     if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF")
-        reader.fail(fmt::format("not an OFF file: the header is '{}', expected 'OFF'", keyword));
+        reader.fail(fmt::format("not an OFF file: the header is '{}', expected 'OFF'",
+                                printableText(keyword)));
     keyword.remove_suffix(3);
     if (keyword.starts_with("ST")) {
         h.uvs = true;
@@ -59,7 +61,7 @@ OffHeader parseHeader(TextReader& reader, std::vector<std::string_view>& tokens)
         reader.fail(
             fmt::format("unsupported OFF variant '{}' (4D and nD vertices are not "
                         "supported)",
-                        tokens[0]));
+                        printableText(tokens[0])));
     size_t first = 1;  // where the counts start
     if (tokens.size() > 1 && tokens[1] == "BINARY")
         reader.fail("binary OFF is not supported");

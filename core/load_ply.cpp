@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/load_common.hpp"
+#include "core/printable_text.hpp"
 #include "core/scene_loader.hpp"
 #include "core/text_reader.hpp"
 
@@ -102,7 +103,8 @@ PlyHeader parseHeader(TextReader& reader) {
             continue;
         if (key == "format") {
             if (tokens.size() != 3 || tokens[2] != "1.0")
-                reader.fail(fmt::format("unsupported format line '{}'", trimBlanks(line)));
+                reader.fail(
+                    fmt::format("unsupported format line '{}'", printableText(trimBlanks(line))));
             if (tokens[1] == "ascii") {
                 header.format = PlyFormat::Ascii;
             } else if (tokens[1] == "binary_little_endian") {
@@ -110,7 +112,7 @@ PlyHeader parseHeader(TextReader& reader) {
             } else if (tokens[1] == "binary_big_endian") {
                 header.format = PlyFormat::BinaryBigEndian;
             } else {
-                reader.fail(fmt::format("unknown format '{}'", tokens[1]));
+                reader.fail(fmt::format("unknown format '{}'", printableText(tokens[1])));
             }
             haveFormat = true;
         } else if (key == "element") {
@@ -128,7 +130,7 @@ PlyHeader parseHeader(TextReader& reader) {
             const auto typeOf = [&](std::string_view name) {
                 const std::optional<PlyType> t = parseType(name);
                 if (!t)
-                    reader.fail(fmt::format("unknown property type '{}'", name));
+                    reader.fail(fmt::format("unknown property type '{}'", printableText(name)));
                 return *t;
             };
             if (tokens.size() == 5 && tokens[1] == "list") {
@@ -142,11 +144,12 @@ PlyHeader parseHeader(TextReader& reader) {
                 p.type = typeOf(tokens[1]);
                 p.name = tokens[2];
             } else {
-                reader.fail(fmt::format("malformed property line '{}'", trimBlanks(line)));
+                reader.fail(
+                    fmt::format("malformed property line '{}'", printableText(trimBlanks(line))));
             }
             header.elements.back().properties.push_back(std::move(p));
         } else {
-            reader.fail(fmt::format("unknown header keyword '{}'", key));
+            reader.fail(fmt::format("unknown header keyword '{}'", printableText(key)));
         }
     }
     if (!haveFormat)
@@ -203,7 +206,8 @@ class PlyDataReader {
 
     [[noreturn]] void fail(const std::string& message) const {
         const std::string where =
-            m_element ? fmt::format("element '{}' {}: ", m_element->name, m_record) : "";
+            m_element ? fmt::format("element '{}' {}: ", printableText(m_element->name), m_record)
+                      : "";
         if (m_format == PlyFormat::Ascii)
             throw Error(m_text.loc(), where + message);
         throw Error(FileLoc{m_path}, where + message);
@@ -415,7 +419,7 @@ Scene PlyLoader::load() {
             throw Error(FileLoc{m_path.string()},
                         fmt::format("element '{}' claims {} records, more than the {} bytes of "
                                     "data left can hold (truncated or corrupt file)",
-                                    e.name, e.count, rest.size()));
+                                    printableText(e.name), e.count, rest.size()));
         minBytes += perRecord * e.count;
     }
     if (minBytes > rest.size() + 1)

@@ -2,8 +2,12 @@
 
 #include "core/error.hpp"
 #include "core/load_common.hpp"
+#include "core/printable_text.hpp"
+#include "core/stderr_capture.hpp"
+#include "core/text_reader.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstring>
@@ -57,9 +61,13 @@ Texture loadTextureFile(const std::filesystem::path& path) {
     // Straight alpha, as glTF and the renderer expect: OpenImageIO would premultiply PNGs.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    // libpng prints its own errors and warnings; OpenImageIO reports the errors again, so the
+    // printed text is dropped on failure and becomes one warning on success.
+    StderrCapture libraryOutput;
     auto input = OIIO::ImageInput::open(path.string(), &config);
     if (!input)
-        throw Error(loc, fmt::format("cannot read texture: {}", OIIO::geterror()));
+        throw Error(loc,
+                    fmt::format("cannot read texture: {}", printableText(OIIO::geterror(), 240)));
     const OIIO::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
         static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) > kMaxTexturePixels)
@@ -69,7 +77,11 @@ Texture loadTextureFile(const std::filesystem::path& path) {
     std::vector<uint8_t> pixels(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
                                 static_cast<size_t>(channels));
     if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data()))
-        throw Error(loc, fmt::format("cannot decode texture: {}", input->geterror()));
+        throw Error(
+            loc, fmt::format("cannot decode texture: {}", printableText(input->geterror(), 240)));
+    if (const std::string printed = libraryOutput.text(); !printed.empty())
+        spdlog::warn("{}: {}", loc.path,
+                     printableText(trimBlanks(printed.substr(0, printed.find('\n'))), 240));
     Texture texture;
     texture.name = path.filename().string();
     texture.source = path;

@@ -1,5 +1,7 @@
 #include "core/text_reader.hpp"
 
+#include "core/printable_text.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -49,7 +51,9 @@ bool TextReader::nextToken(std::string_view& token) {
 }
 
 void TextReader::fail(const std::string& message) const {
-    throw Error(loc(), message);
+    // The quoting sites shorten what they quote; this keeps a site that forgot from printing
+    // a binary file's control bytes.
+    throw Error(loc(), printableText(message, message.size()));
 }
 
 namespace {
@@ -73,7 +77,7 @@ double TextReader::parseDouble(std::string_view token) const {
         return std::strtod(std::string(t).c_str(), nullptr);
     }
     if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-        fail(fmt::format("malformed number '{}'", token));
+        fail(fmt::format("malformed number '{}'", printableText(token)));
     return value;
 }
 
@@ -86,9 +90,9 @@ int64_t TextReader::parseInt(std::string_view token) const {
     int64_t value = 0;
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
     if (ec == std::errc::result_out_of_range)
-        fail(fmt::format("integer '{}' is out of range", token));
+        fail(fmt::format("integer '{}' is out of range", printableText(token)));
     if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-        fail(fmt::format("malformed integer '{}'", token));
+        fail(fmt::format("malformed integer '{}'", printableText(token)));
     return value;
 }
 

@@ -3,8 +3,10 @@
 // and Crytek Sponza when the shared scenes are present.
 
 #include "core/error.hpp"
+#include "core/load_gltf_json_check.hpp"
 #include "core/scene_loader.hpp"
 #include "loader_test_support.hpp"
+#include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -59,6 +61,7 @@ constexpr int kUInt = 5125;
 struct GltfBuilder {
     json doc = {{"asset", {{"version", "2.0"}}}};
     std::string bin;
+    std::string rawExtras;
 
     int addView(std::string_view bytes, size_t stride = 0) {
         while (bin.size() % 4 != 0)
@@ -90,9 +93,22 @@ struct GltfBuilder {
         if (!uri.empty())
             doc["buffers"][0]["uri"] = uri;
     }
+    // The document's text, with the value "RAW" of doc["extras"] replaced by `rawExtras`
+    // (JSON text nlohmann could not build or dump without deep recursion).
+    std::string text(int indent) const {
+        std::string js = doc.dump(indent);
+        if (!rawExtras.empty()) {
+            const std::string placeholder =
+                indent < 0 ? "\"extras\":\"RAW\"" : "\"extras\": \"RAW\"";
+            const size_t at = js.find(placeholder);
+            EXPECT_NE(at, std::string::npos);
+            js.replace(at, placeholder.size(), "\"extras\":" + rawExtras);
+        }
+        return js;
+    }
     fs::path writeDataUri(const TempDir& dir, const std::string& name) {
         finishBuffer("data:application/octet-stream;base64," + base64(bin));
-        return dir.write(name, doc.dump(1));
+        return dir.write(name, text(1));
     }
     fs::path writeExternal(const TempDir& dir, const std::string& name, const std::string& binName,
                            bool writeBin = true) {
@@ -103,7 +119,7 @@ struct GltfBuilder {
     }
     std::string glb() {
         finishBuffer("");
-        std::string js = doc.dump();
+        std::string js = text(-1);
         while (js.size() % 4 != 0)
             js.push_back(' ');
         while (bin.size() % 4 != 0)
@@ -529,11 +545,81 @@ TEST(LoadGltf, MalformedJsonThrows) {
     expectError([&] { loadGltf(path); }, {path.string()});
 }
 
+// "[json.exception.parse_error.101] ..." is nlohmann's text, not the user's: the message says
+// where the JSON breaks in plain words.
+TEST(LoadGltf, MalformedJsonSaysWhereInPlainWords) {
+    TempDir dir;
+    const fs::path path = dir.write("broken.gltf", "{\"asset\": {\"version\": 2.0x}}");
+    try {
+        loadGltf(path);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(
+            what.rfind(path.string() + ": not valid JSON at byte 26 (line 1, column 26): ", 0), 0u)
+            << what;
+        EXPECT_EQ(what.find("json.exception"), std::string::npos) << what;
+        EXPECT_EQ(what.find("parse_error"), std::string::npos) << what;
+    }
+}
+
+// A binary file given a .gltf name: nlohmann quotes the bytes it stopped at; the message
+// must not carry them raw.
+TEST(LoadGltf, BinaryBytesAreNotEchoedRaw) {
+    TempDir dir;
+    const fs::path path = dir.write("binary.gltf", std::string_view("\x01\x02\x1b[2J\xff\xfe", 8));
+    try {
+        loadGltf(path);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("not valid JSON at byte"), std::string::npos) << what;
+        for (const char c : what)
+            EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 && c != 0x7f)
+                << "raw byte " << int(static_cast<unsigned char>(c)) << " in: " << what;
+    }
+}
+
+std::string nestedArrays(size_t depth) {
+    return std::string(depth, '[') + std::string(depth, ']');
+}
+
+// tinygltf converts JSON values recursively: 100,000 nested arrays (a 200 KB file) ran the
+// stack out (a segmentation fault). The depth is refused, with the depth and the limit, before
+// tinygltf sees the file, in .gltf and in a GLB's JSON chunk; up to the limit it loads.
+TEST(LoadGltf, DeepJsonNestingIsRefusedBeforeTinygltf) {
+    TempDir dir;
+    for (const bool binary : {false, true}) {
+        GltfBuilder b = triangleScene({0, 0, 0, 1, 0, 0, 0, 1, 0}, {});
+        b.doc["extras"] = "RAW";
+        b.rawExtras = nestedArrays(100000);
+        const fs::path path =
+            binary ? dir.write("deep.glb", b.glb()) : b.writeDataUri(dir, "deep.gltf");
+        expectError([&] { loadGltf(path); }, {path.string(), "nests arrays and objects 100001 deep",
+                                              "at most " + std::to_string(kMaxGltfJsonNesting)});
+    }
+}
+
+TEST(LoadGltf, JsonNestingUpToTheLimitLoads) {
+    TempDir dir;
+    for (const size_t extra : {0, 1}) {
+        GltfBuilder b = triangleScene({0, 0, 0, 1, 0, 0, 0, 1, 0}, {});
+        b.doc["extras"] = "RAW";
+        // The document is one level, its extras the rest.
+        b.rawExtras = nestedArrays(kMaxGltfJsonNesting - 1 + extra);
+        const fs::path path = b.writeDataUri(dir, "limit.gltf");
+        if (extra == 0)
+            EXPECT_EQ(loadGltf(path).triangleCount(), 1u);
+        else
+            expectError([&] { loadGltf(path); },
+                        {path.string(), std::to_string(kMaxGltfJsonNesting + 1) + " deep"});
+    }
+}
+
 const fs::path kSponza = fs::path(SVOGI_SOURCE_DIR) / ".." / "shared" / "scenes" / "sponza";
 
 TEST(LoadGltf, SponzaHasItsPublishedCounts) {
-    if (!fs::exists(kSponza / "sponza.gltf"))
-        GTEST_SKIP() << "no " << kSponza / "sponza.gltf";
+    SVOGI_SKIP_IF_MISSING_DATA(kSponza / "sponza.gltf");
     const Scene s = loadGltf(kSponza / "sponza.gltf");
     EXPECT_EQ(s.meshes.size(), 25u);  // one mesh with 25 primitives
     EXPECT_EQ(s.triangleCount(), 262267u);
@@ -550,8 +636,7 @@ TEST(LoadGltf, SponzaHasItsPublishedCounts) {
 }
 
 TEST(LoadGltf, TexturedSponzaHasItsTextures) {
-    if (!fs::exists(kSponza / "sponza_textured.gltf"))
-        GTEST_SKIP() << "no " << kSponza / "sponza_textured.gltf";
+    SVOGI_SKIP_IF_MISSING_DATA(kSponza / "sponza_textured.gltf");
     const Scene s = loadGltf(kSponza / "sponza_textured.gltf");
     EXPECT_EQ(s.triangleCount(), 262267u);
     EXPECT_EQ(s.materials.size(), 25u);

@@ -97,6 +97,18 @@ TEST(LoadOff, NotOffThrows) {
     expectError([&] { loadOff(path); }, {path.string() + ":1", "not an OFF file"});
 }
 
+// A binary file (here a PNG's signature) named .off: its first "token" is bytes, which the
+// message shows escaped, never raw on the user's terminal.
+TEST(LoadOff, BinaryHeaderIsQuotedEscaped) {
+    TempDir dir;
+    const fs::path path =
+        dir.write("image.off", std::string_view("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+    expectError([&] { loadOff(path); },
+                {path.string() + ":1", "not an OFF file", "the header is '\\x89PNG'"});
+    const fs::path controls = dir.write("controls.off", "\x1b[2J\x07OFF?\n");
+    expectError([&] { loadOff(controls); }, {"the header is '\\x1b[2J\\x07OFF?'"});
+}
+
 TEST(LoadOff, VertexWithTwoValuesThrows) {
     TempDir dir;
     const fs::path path = dir.write("short.off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n");
