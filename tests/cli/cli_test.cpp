@@ -1,6 +1,7 @@
 // The svogi program end to end: exit codes, the one-line error for each kind of bad input,
 // and the statistics it reports for known scenes.
 #include "cli_test_support.hpp"
+#include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -56,8 +57,7 @@ TEST(Cli, CornellSceneReportsItsLightAndCamera) {
 
 TEST(Cli, SponzaHasTheDocumentedCounts) {
     const fs::path sponza = fs::path(SVOGI_SOURCE_DIR) / "../shared/scenes/sponza/sponza.gltf";
-    if (!fs::exists(sponza))
-        GTEST_SKIP() << "no Sponza at " << sponza;
+    SVOGI_SKIP_IF_MISSING_DATA(sponza);
     const RunResult r = runSvogi({"scene", sponza.string(), "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const nlohmann::json d = nlohmann::json::parse(r.out);

@@ -24,11 +24,11 @@ fs::path bunny() {
 }
 
 // The command exists only when CGAL and OpenVDB were found (without it, `validate --help`
-// prints the program's help, which has no --images); the bunny only after set-up.
+// prints the program's help, which has no --images); the meshes only after set-up, which
+// SVOGI_SKIP_IF_MISSING_DATA checks.
 bool skipWithoutValidate() {
     const RunResult help = runSvogi({"validate", "--help"});
-    return help.exitCode != 0 || help.out.find("--images") == std::string::npos ||
-           !fs::exists(bunny());
+    return help.exitCode != 0 || help.out.find("--images") == std::string::npos;
 }
 
 // At 32^3 by default; the tests of a command-line path rather than of a rule use 16^3, which
@@ -50,8 +50,9 @@ nlohmann::json validate(const std::string& mode, const std::vector<std::string>&
 }  // namespace
 
 TEST(CliValidate, ConservativeModeEqualsCgalOutsideTheTieBand) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     const nlohmann::json r = validate("conservative");
     EXPECT_TRUE(r["verdict"]["passed"].get<bool>());
     EXPECT_EQ(r["ties"]["extra_outside_band"], 0);
@@ -76,8 +77,9 @@ TEST(CliValidate, ConservativeModeEqualsCgalOutsideTheTieBand) {
 }
 
 TEST(CliValidate, ThinModeLiesInsideBothReferences) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     const nlohmann::json r = validate("thin");
     for (const char* reference : {"six_separating", "cgal_conservative"}) {
         const nlohmann::json& c = r["references"][reference];
@@ -92,8 +94,9 @@ TEST(CliValidate, ThinModeLiesInsideBothReferences) {
 }
 
 TEST(CliValidate, ComputeVoxelizerEqualsTheDefinitionsOutsideTheirTieBands) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     // Thin: the compute voxelizer runs the 6-separating test itself, so it must equal the set
     // (not merely lie inside it, as the rasterizer must).
     const nlohmann::json thin = validate("thin", {"--voxelizer", "compute"}, 16);
@@ -114,8 +117,9 @@ TEST(CliValidate, ComputeVoxelizerEqualsTheDefinitionsOutsideTheirTieBands) {
 }
 
 TEST(CliValidate, SolidModeMatchesCgalUpToCentresOnTheSurface) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     const nlohmann::json r = validate("solid");
     const nlohmann::json& c = r["references"]["cgal_solid"];
     EXPECT_GT(c["reference_voxels"].get<int>(), 1000);
@@ -124,8 +128,9 @@ TEST(CliValidate, SolidModeMatchesCgalUpToCentresOnTheSurface) {
 }
 
 TEST(CliValidate, ImagesMarkTheDifferences) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     const fs::path dir = tempDir() / "validate_images";
     fs::remove_all(dir);
     const nlohmann::json r = validate("thin", {"--images", dir.string()}, 16);
@@ -138,8 +143,9 @@ TEST(CliValidate, ImagesMarkTheDifferences) {
 }
 
 TEST(CliValidate, BadSettingsAndOpenMeshesAreClearErrors) {
+    SVOGI_SKIP_IF_MISSING_DATA(bunny());
     if (skipWithoutValidate())
-        GTEST_SKIP() << "no validate command or no bunny";
+        GTEST_SKIP() << "no validate command";
     RunResult r = runSvogi({"validate", bunny().string(), "--mode", "fuzzy"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("--mode fuzzy"), std::string::npos) << r.err;
@@ -179,8 +185,9 @@ TEST(CliValidate, BadSettingsAndOpenMeshesAreClearErrors) {
 // (which does not depend on orientation) matches it.
 TEST(CliValidate, InconsistentlyOrientedClosedMeshIsReorientedForSolidMode) {
     const fs::path shuffled = svogi::test::testMeshPath("cube-shuffled");
-    if (skipWithoutValidate() || !fs::exists(shuffled))
-        GTEST_SKIP() << "no validate command or no cube-shuffled.off";
+    SVOGI_SKIP_IF_MISSING_DATA(shuffled);
+    if (skipWithoutValidate())
+        GTEST_SKIP() << "no validate command";
     const fs::path report = tempDir() / "cube_shuffled.json";
     const RunResult r = runSvogi({"validate", shuffled.string(), "--res", "32", "--mode", "solid",
                                   "--report", report.string(), "--quiet", "--strict"});
@@ -201,8 +208,9 @@ TEST(CliValidate, InconsistentlyOrientedClosedMeshIsReorientedForSolidMode) {
 // printed only with -v (runSvogi asserts its absence otherwise, in every CLI test).
 TEST(CliValidate, FailedCheckDetailOnlyWithVerbose) {
     const fs::path holes = svogi::test::testMeshPath("elephant-with-holes");
-    if (skipWithoutValidate() || !fs::exists(holes))
-        GTEST_SKIP() << "no validate command or no elephant-with-holes.off";
+    SVOGI_SKIP_IF_MISSING_DATA(holes);
+    if (skipWithoutValidate())
+        GTEST_SKIP() << "no validate command";
     RunResult r =
         runSvogi({"validate", holes.string(), "--res", "16", "--mode", "solid", "--quiet"});
     EXPECT_EQ(r.exitCode, 1);

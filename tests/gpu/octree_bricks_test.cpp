@@ -421,8 +421,7 @@ TEST(OctreeFilter, CornellBoxBricksEqualTheDenseMipChain) {
 
 TEST(OctreeFilter, BunnyBricksEqualTheDenseMipChain) {
     const std::filesystem::path bunny = test::testMeshPath("bunny00");
-    if (!std::filesystem::exists(bunny))
-        GTEST_SKIP() << "no " << bunny;
+    SVOGI_SKIP_IF_MISSING_DATA(bunny);
     expectSceneBricksMatchDense(loadScene(bunny), 32);
 }
 

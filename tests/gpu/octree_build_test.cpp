@@ -125,8 +125,7 @@ TEST(OctreeBuild, CornellBox64MatchesCpu) {
 }
 
 TEST(OctreeBuild, Bunny64MatchesCpu) {
-    if (!std::filesystem::exists(bunnyPath()))
-        GTEST_SKIP() << bunnyPath() << " is absent";
+    SVOGI_SKIP_IF_MISSING_DATA(bunnyPath());
     const Scene bunny = loadScene(bunnyPath());
     const FragmentList list =
         fragmentsOf(voxelizeOnCpu(bunny, VoxelGridMap::around(bunny.bounds(), 64)));

@@ -54,7 +54,6 @@ TEST(OctreePipeline, CornellBoxFromGpuFragmentsMatchesTheCpuOctree) {
 
 TEST(OctreePipeline, BunnyFromGpuFragmentsMatchesTheCpuOctree) {
     const std::filesystem::path bunny = test::testMeshPath("bunny00");
-    if (!std::filesystem::exists(bunny))
-        GTEST_SKIP() << "no " << bunny;
+    SVOGI_SKIP_IF_MISSING_DATA(bunny);
     expectGpuOctreeMatchesCpu(loadScene(bunny), 64);
 }

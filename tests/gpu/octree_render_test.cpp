@@ -164,8 +164,7 @@ TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
 // with the compact layout (0.20 isotropic, 0.28 anisotropic on llvmpipe, Mesa 22).
 TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
     const std::filesystem::path bunny = test::testMeshPath("bunny00");
-    if (!std::filesystem::exists(bunny))
-        GTEST_SKIP() << "no " << bunny;
+    SVOGI_SKIP_IF_MISSING_DATA(bunny);
     CornellBoxOptions box;
     box.blocks = false;
     box.inserts.push_back({.path = bunny});

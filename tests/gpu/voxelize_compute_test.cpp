@@ -101,8 +101,7 @@ class ComputeVoxelize : public ::testing::Test {
 TEST_F(ComputeVoxelize, MeshesGiveTheSixSeparatingAndTheConservativeSets) {
     for (const char* name : {"bunny00", "fandisk"}) {
         const std::filesystem::path path = test::testMeshPath(name);
-        if (!std::filesystem::exists(path))
-            GTEST_SKIP() << path << " is absent";
+        SVOGI_SKIP_IF_MISSING_DATA(path);
         const Scene scene = loadScene(path);
         expectBothModesFollowTheirDefinitions(scene, VoxelGridMap::around(scene.bounds(), 32),
                                               fmt::format("{} at 32", name));

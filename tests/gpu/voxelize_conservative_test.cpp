@@ -102,8 +102,7 @@ void expectExactlyC(const std::vector<std::uint64_t>& gpu, const ConservativeVox
 
 TEST_F(VoxelizeConservative, MeshesGiveTheExactConservativeSet) {
     for (const char* name : {"bunny00", "fandisk", "knot1", "armadillo"}) {
-        if (!std::filesystem::exists(meshPath(name)))
-            GTEST_SKIP() << meshPath(name) << " is absent";
+        SVOGI_SKIP_IF_MISSING_DATA(meshPath(name));
         const Scene scene = loadScene(meshPath(name));
         for (const int n : resolutionsFor(name)) {
             const auto start = std::chrono::steady_clock::now();
@@ -122,8 +121,7 @@ TEST_F(VoxelizeConservative, MeshesGiveTheExactConservativeSet) {
 
 TEST_F(VoxelizeConservative, ThinSetLiesInsideTheReferenceSets) {
     for (const char* name : {"bunny00", "fandisk", "knot1", "armadillo"}) {
-        if (!std::filesystem::exists(meshPath(name)))
-            GTEST_SKIP() << meshPath(name) << " is absent";
+        SVOGI_SKIP_IF_MISSING_DATA(meshPath(name));
         const Scene scene = loadScene(meshPath(name));
         for (const int n : resolutionsFor(name)) {
             const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
@@ -237,8 +235,7 @@ TEST_F(VoxelizeConservative, FragmentListGivesTheDenseVoxelSet) {
     VoxelFragmentListStage fragments(VoxelFragmentListOptions{.mode = VoxelizeMode::Conservative});
     EXPECT_EQ(fragments.options().toJson().at("mode"), "conservative");
     for (const char* name : {"bunny00", "fandisk"}) {
-        if (!std::filesystem::exists(meshPath(name)))
-            GTEST_SKIP() << meshPath(name) << " is absent";
+        SVOGI_SKIP_IF_MISSING_DATA(meshPath(name));
         const Scene scene = loadScene(meshPath(name));
         const int n = 64;
         const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);

@@ -79,8 +79,7 @@ class ConservativeTiesOnMesh : public ::testing::TestWithParam<std::tuple<const 
 TEST_P(ConservativeTiesOnMesh, CgalAndSatDifferOnlyInsideTheTieBand) {
     const auto [name, resolution] = GetParam();
     const std::filesystem::path path = test::testMeshPath(name);
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " is absent";
+    SVOGI_SKIP_IF_MISSING_DATA(path);
     const Scene scene = loadScene(path);
     const VoxelGridMap map = VoxelGridMap::around(scene.bounds(), resolution);
 

@@ -66,8 +66,7 @@ class ReferenceOnMesh : public ::testing::TestWithParam<std::tuple<const char*, 
 TEST_P(ReferenceOnMesh, CgalAndOpenVdbAgree) {
     const auto [name, resolution] = GetParam();
     const std::filesystem::path path = test::testMeshPath(name);
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " is absent";
+    SVOGI_SKIP_IF_MISSING_DATA(path);
     const Scene scene = loadScene(path);
     const VoxelGridMap map = VoxelGridMap::around(scene.bounds(), resolution);
 

@@ -213,8 +213,7 @@ TEST(SurfaceAttributeReference, IcosphereNormalsAreRadial) {
 // a voxel diagonal of the surface.
 TEST(SurfaceAttributeReference, ConservativeVoxelsOfTheBunnyTouchTheSurface) {
     const std::filesystem::path path = test::testMeshPath("bunny00");
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " is absent";
+    SVOGI_SKIP_IF_MISSING_DATA(path);
     const Scene scene = loadScene(path);
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), 128);
     std::vector<std::uint64_t> voxels;

@@ -48,8 +48,7 @@ class SurfaceModesAgainstCgal : public ::testing::TestWithParam<std::tuple<const
         const std::filesystem::path path = std::filesystem::path(SVOGI_SOURCE_DIR) / "data" /
                                            "meshes" /
                                            (std::string(std::get<0>(GetParam())) + ".off");
-        if (!std::filesystem::exists(path))
-            GTEST_SKIP() << path << " is absent";
+        SVOGI_SKIP_IF_MISSING_DATA(path);
         m_scene = loadScene(path);
         m_grid = VoxelGridMap::around(m_scene.bounds(), std::get<1>(GetParam()));
         m_c = sortedLinearIndices(m_grid, cgalConservativeVoxels(m_scene, m_grid));

@@ -83,8 +83,7 @@ class SolidVoxelizeCgal : public ::testing::TestWithParam<std::tuple<const char*
 TEST_P(SolidVoxelizeCgal, DiffersOnlyAtTheSurface) {
     const auto [name, n] = GetParam();
     const std::filesystem::path path = test::testMeshPath(name);
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " is absent";
+    SVOGI_SKIP_IF_MISSING_DATA(path);
     test::glContext();
     const Scene scene = loadScene(path);
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
