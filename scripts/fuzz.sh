@@ -2,6 +2,11 @@
 # Fuzzes every scene loader from one command (README "Fuzzed loaders"):
 #
 #   bash scripts/fuzz.sh [SECONDS_PER_LOADER] [FORMAT ...]    (default: 60 s; obj mtl off ply gltf glb png)
+#   bash scripts/fuzz.sh cli [INPUTS] [fuzz_cli.py run options]   (default: 300 inputs)
+#
+# The cli mode fuzzes the whole command instead (scripts/fuzz_cli.py): mutated seeds of every
+# format through `svogi render` (both volumes) and `svogi validate` of the release build, under
+# a 4 GiB address-space and a 30 s limit; it needs only Python 3 and build/release/tools/svogi.
 #
 # Installs Debian's clang 16 and its libFuzzer runtime if they are missing, builds the `fuzz`
 # preset (tests/fuzz: libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer) and runs each
@@ -14,6 +19,14 @@
 # findings goes to the terminal and to build/fuzz/summary.md; the exit status is 1 when any
 # harness found something.
 set -euo pipefail
+if [ "${1:-}" = cli ]; then
+    shift
+    count="${1:-300}"
+    if [ $# -gt 0 ]; then shift; fi
+    cd "$(dirname "${BASH_SOURCE[0]}")/.."
+    [ -x build/release/tools/svogi ] || cmake --build --preset release --target svogi
+    exec python3 scripts/fuzz_cli.py run --count "$count" "$@"
+fi
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 svogi_install_fuzz_tools() {
     local -a SVOGI_PACKAGES=(clang-16 libclang-rt-16-dev)  # this call only

@@ -31,6 +31,19 @@ target_compile_definitions(svogi_cli_tests PRIVATE SVOGI_EXE="$<TARGET_FILE:svog
 add_dependencies(svogi_cli_tests svogi)
 gtest_discover_tests(svogi_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 
+# The command-level fuzz (scripts/fuzz_cli.py, `scripts/fuzz.sh cli`): its own rules, and every
+# kept finding (tests/fuzz/regressions/cli) run again through svogi, no longer a finding.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME fuzz.cli_judge COMMAND ${Python3_EXECUTABLE}
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli_test.py)
+    add_test(NAME fuzz.cli_regressions
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/fuzz_cli.py
+                     --svogi $<TARGET_FILE:svogi> replay
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/cli)
+    set_tests_properties(fuzz.cli_judge fuzz.cli_regressions PROPERTIES LABELS cli TIMEOUT 300)
+endif()
+
 # Validation (only with CGAL and OpenVDB): tests/validation checks the CPU references against
 # each other (label validation); tests/validation_gpu checks the GPU voxelizer against them
 # (labels validation and gpu; one EGL context per binary, as svogi_gpu_tests).
