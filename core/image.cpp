@@ -1,7 +1,9 @@
 #include "core/image.hpp"
 
 #include "core/error.hpp"
+#include "core/output_files.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -98,14 +100,36 @@ Image readImage(const std::filesystem::path& path) {
     return image;
 }
 
-void writeImage(const std::filesystem::path& path, const Image& image) {
+namespace {
+
+// The file's bytes as OpenImageIO encodes them, in memory: the caller writes them to disk with
+// every write checked (OpenImageIO's PNG writer does not report a full disk).
+std::string encodeInMemory(const FileLoc& loc, const std::string& ext, const OIIO::ImageSpec& spec,
+                           OIIO::TypeDesc type, const void* pixels) {
+    const std::string name = "image" + ext;  // the format comes from the extension
+    auto output = OIIO::ImageOutput::create(name);
+    if (!output)
+        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
+    if (!output->supports("ioproxy"))
+        throw Error(loc, fmt::format("this OpenImageIO cannot encode {} in memory", ext));
+    OIIO::Filesystem::IOVecOutput memory;
+    if (!output->set_ioproxy(&memory) || !output->open(name, spec) ||
+        !output->write_image(type, pixels))
+        throw Error(loc, "cannot encode image: " + output->geterror());
+    if (!output->close())
+        throw Error(loc, "cannot finish image: " + output->geterror());
+    const std::vector<unsigned char>& bytes = memory.buffer();
+    return std::string(bytes.begin(), bytes.end());
+}
+
+}  // namespace
+
+std::string encodeImage(const std::filesystem::path& path, const Image& image) {
     const FileLoc loc{path.string()};
     SVOGI_CHECK(!image.isEmpty(), "cannot write an empty image to {}", path.string());
     const std::string ext = lowerExtension(path);
     if (ext != ".exr" && ext != ".png")
         throw Error(loc, fmt::format("unknown image extension '{}' (expected .exr or .png)", ext));
-    if (path.has_parent_path())
-        std::filesystem::create_directories(path.parent_path());
     const int w = image.width(), h = image.height();
     if (ext == ".png") {
         std::vector<uint8_t> encoded(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
@@ -117,42 +141,34 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
             encoded[i * 4 + 3] = static_cast<uint8_t>(
                 std::lround(std::clamp(p.w > 0.0f ? p.w : 0.0f, 0.0f, 1.0f) * 255.0f));
         }
-        writePng8(path, w, h, 4, encoded);
-        return;
+        return encodePng8(path, w, h, 4, encoded);
     }
-    auto output = OIIO::ImageOutput::create(path.string());
-    if (!output)
-        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
     spec.attribute("oiio:ColorSpace", "Linear");
     spec.attribute("compression", "zip");
-    if (!output->open(path.string(), spec) ||
-        !output->write_image(OIIO::TypeDesc::FLOAT, image.data()))
-        throw Error(loc, "cannot write image: " + output->geterror());
-    if (!output->close())
-        throw Error(loc, "cannot finish image: " + output->geterror());
+    return encodeInMemory(loc, ext, spec, OIIO::TypeDesc::FLOAT, image.data());
 }
 
-void writePng8(const std::filesystem::path& path, int width, int height, int channels,
-               const std::vector<uint8_t>& bytes) {
-    const FileLoc loc{path.string()};
+std::string encodePng8(const std::filesystem::path& path, int width, int height, int channels,
+                       const std::vector<uint8_t>& bytes) {
     SVOGI_CHECK(width > 0 && height > 0 && channels >= 1 && channels <= 4 &&
                     bytes.size() == static_cast<size_t>(width) * static_cast<size_t>(height) *
                                         static_cast<size_t>(channels),
                 "{}: {} bytes for a {}x{} image of {} channels", path.string(), bytes.size(), width,
                 height, channels);
-    if (path.has_parent_path())
-        std::filesystem::create_directories(path.parent_path());
-    auto output = OIIO::ImageOutput::create(path.string());
-    if (!output)
-        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
-    if (!output->open(path.string(), spec) ||
-        !output->write_image(OIIO::TypeDesc::UINT8, bytes.data()))
-        throw Error(loc, "cannot write image: " + output->geterror());
-    if (!output->close())
-        throw Error(loc, "cannot finish image: " + output->geterror());
+    return encodeInMemory(FileLoc{path.string()}, ".png", spec, OIIO::TypeDesc::UINT8,
+                          bytes.data());
+}
+
+void writeImage(const std::filesystem::path& path, const Image& image) {
+    writeFileAtomically(path, encodeImage(path, image));
+}
+
+void writePng8(const std::filesystem::path& path, int width, int height, int channels,
+               const std::vector<uint8_t>& bytes) {
+    writeFileAtomically(path, encodePng8(path, width, height, channels, bytes));
 }
 
 }  // namespace svogi

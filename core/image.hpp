@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace svogi {
@@ -49,12 +50,20 @@ float srgbToLinear(float encoded);
 /// OpenImageIO reads. Missing alpha becomes 1. Throws svogi::Error naming the file.
 Image readImage(const std::filesystem::path& path);
 /// Writes by extension: .exr as 32-bit float RGBA (bit-exact round trip), .png as 8-bit
-/// sRGB RGBA (alpha stored linearly). Creates the parent folder. Throws on failure.
+/// sRGB RGBA (alpha stored linearly). Makes missing folders; the file is written as
+/// core/output_files.hpp writes outputs (a temporary renamed when complete, every write
+/// checked), so a failure leaves no partial file. Throws svogi::Error naming the file.
 void writeImage(const std::filesystem::path& path, const Image& image);
+/// The bytes writeImage would write to `path` (the format from its extension), for a command
+/// that writes several outputs together (OutputFiles).
+std::string encodeImage(const std::filesystem::path& path, const Image& image);
 /// Writes width * height pixels of `channels` bytes (1 grey, 3 RGB, 4 RGBA; row 0 at the top)
-/// as a PNG exactly as given: colour already sRGB-encoded, alpha linear. Creates the parent
-/// folder. Throws on failure.
+/// as a PNG exactly as given: colour already sRGB-encoded, alpha linear. Written as writeImage
+/// writes. Throws on failure.
 void writePng8(const std::filesystem::path& path, int width, int height, int channels,
                const std::vector<uint8_t>& bytes);
+/// The PNG bytes writePng8 would write (`path` only names the image in errors).
+std::string encodePng8(const std::filesystem::path& path, int width, int height, int channels,
+                       const std::vector<uint8_t>& bytes);
 
 }  // namespace svogi

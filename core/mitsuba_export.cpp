@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/output_files.hpp"
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,7 +10,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -45,7 +45,7 @@ void appendBytes(std::vector<char>& out, const T& value) {
 
 // Binary little-endian PLY with what the mesh has: positions, normals, uvs (glTF's convention,
 // v = 0 at the image's top row, which is Mitsuba's own too: its OBJ loader flips v to get it).
-void writePly(const fs::path& path, const Mesh& mesh) {
+void writePly(OutputFiles& files, const fs::path& path, const Mesh& mesh) {
     const bool normals = !mesh.normals.empty();
     const bool uvs = !mesh.uvs.empty();
     std::ostringstream header;
@@ -72,12 +72,7 @@ void writePly(const fs::path& path, const Mesh& mesh) {
         for (int k = 0; k < 3; ++k)
             appendBytes(body, mesh.indices[t * 3 + static_cast<std::size_t>(k)]);
     }
-    std::ofstream f(path, std::ios::binary);
-    SVOGI_CHECK(f.good(), "cannot write {}", path.string());
-    const std::string h = header.str();
-    f.write(h.data(), static_cast<std::streamsize>(h.size()));
-    f.write(body.data(), static_cast<std::streamsize>(body.size()));
-    SVOGI_CHECK(f.good(), "cannot write {}", path.string());
+    files.write(path, header.str() + std::string(body.begin(), body.end()));
 }
 
 std::uint8_t encodeSrgb(float linear) {
@@ -87,7 +82,8 @@ std::uint8_t encodeSrgb(float linear) {
 // Writes the image files the materials need, each once.
 class TextureWriter {
   public:
-    TextureWriter(const Scene& scene, const fs::path& folder) : m_scene(scene), m_folder(folder) {}
+    TextureWriter(const Scene& scene, const fs::path& folder, OutputFiles& files)
+        : m_scene(scene), m_folder(folder), m_files(files) {}
 
     // The base colour texture x factor's colour, sRGB RGB; the texture's own bytes where the
     // factor is white, so that nothing is re-quantized.
@@ -109,7 +105,7 @@ class TextureWriter {
                 rgb[i * 3 + static_cast<std::size_t>(c)] =
                     white ? byte : encodeSrgb(srgbToLinear(byte / 255.0f) * f[c]);
             }
-        writePng8(m_folder / name, t.width, t.height, 3, rgb);
+        writeTexture(name, t.width, t.height, 3, rgb);
         m_written.insert(name);
         return name;
     }
@@ -124,7 +120,7 @@ class TextureWriter {
         std::vector<std::uint8_t> grey(n);
         for (std::size_t i = 0; i < n; ++i)
             grey[i] = t.rgba8[i * 4 + 3] / 255.0f * m.baseColorFactor.a >= m.alphaCutoff ? 255 : 0;
-        writePng8(m_folder / name, t.width, t.height, 1, grey);
+        writeTexture(name, t.width, t.height, 1, grey);
         m_written.insert(name);
         return name;
     }
@@ -133,7 +129,14 @@ class TextureWriter {
 
   private:
     const Scene& m_scene;
+    void writeTexture(const std::string& name, int width, int height, int channels,
+                      const std::vector<std::uint8_t>& bytes) {
+        const fs::path path = m_folder / name;
+        m_files.write(path, encodePng8(path, width, height, channels, bytes));
+    }
+
     fs::path m_folder;
+    OutputFiles& m_files;
     std::set<std::string> m_written;
 };
 
@@ -235,7 +238,7 @@ nlohmann::json vec3Json(const glm::vec3& v) {
 }  // namespace
 
 MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder,
-                                      const MitsubaExportOptions& options) {
+                                      const MitsubaExportOptions& options, OutputFiles& files) {
     SVOGI_CHECK(options.width > 0 && options.height > 0, "film size {}x{} is not positive",
                 options.width, options.height);
     const Camera camera = selectCamera(scene, options.camera);
@@ -248,13 +251,13 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
                 "stretch the image and the reference would not; give --size with the camera's "
                 "aspect ratio",
                 camera.name, camera.aspectRatio, options.width, options.height, filmAspect);
-    fs::create_directories(folder / "meshes");
+    files.createFolder(folder / "meshes");
 
     MitsubaExportResult result;
     result.sceneFile = folder / "scene.xml";
     result.metadataFile = folder / "svogi_export.json";
     result.integrator = "path";
-    TextureWriter textures(scene, folder);
+    TextureWriter textures(scene, folder, files);
 
     std::vector<std::string> bsdfs;
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
@@ -265,7 +268,7 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& mesh = scene.meshes[i];
         const std::string file = fmt::format("meshes/{:03}.ply", i);
-        writePly(folder / file, mesh);
+        writePly(files, folder / file, mesh);
         const Material& m = scene.materials[mesh.material];
         std::string emitter;
         if (m.isEmissive()) {
@@ -327,8 +330,7 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
             ? camera.zfar
             : 2.0f * (sceneSize + glm::length(camera.position - scene.bounds().center()));
 
-    std::ofstream xml(result.sceneFile);
-    SVOGI_CHECK(xml.good(), "cannot write {}", result.sceneFile.string());
+    std::ostringstream xml;
     xml << "<!-- svogi export --mitsuba: scene '" << scene.name
         << "'. Render with tools/reference.py (it registers the svogi_spot emitter). -->\n"
         << "<scene version=\"3.0.0\">\n"
@@ -358,8 +360,7 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
     for (const auto& e : emitters)
         xml << e << "\n";
     xml << "</scene>\n";
-    SVOGI_CHECK(xml.good(), "cannot write {}", result.sceneFile.string());
-    xml.close();
+    files.write(result.sceneFile, xml.str());
 
     result.meshes = static_cast<int>(scene.meshes.size());
     result.textures = textures.count();
@@ -382,10 +383,16 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
                            {"lights", lightList},
                            {"textures", result.textures},
                            {"notes", result.notes}};
-    std::ofstream metaFile(result.metadataFile);
-    SVOGI_CHECK(metaFile.good(), "cannot write {}", result.metadataFile.string());
-    metaFile << meta.dump(2) << "\n";
-    SVOGI_CHECK(metaFile.good(), "cannot write {}", result.metadataFile.string());
+    files.write(result.metadataFile, meta.dump(2) + "\n");
+    return result;
+}
+
+MitsubaExportResult writeMitsubaScene(const Scene& scene, const std::filesystem::path& folder,
+                                      const MitsubaExportOptions& options) {
+    OutputFiles files;
+    files.createFolder(folder);
+    MitsubaExportResult result = writeMitsubaScene(scene, folder, options, files);
+    files.commit();
     return result;
 }
 

@@ -51,9 +51,16 @@ struct MitsubaExportResult {
     std::vector<std::string> notes;
 };
 
-/// Writes the scene to `folder` (created if needed). Throws svogi::Error naming the problem
-/// for a scene the reference cannot reproduce (a camera whose aspect ratio is not the film's).
+class OutputFiles;
+
+/// Writes the scene to `folder` (created if needed). Throws svogi::Error
+/// naming the problem for a scene the reference cannot reproduce (a camera whose aspect ratio
+/// is not the film's).
 MitsubaExportResult writeMitsubaScene(const Scene& scene, const std::filesystem::path& folder,
                                       const MitsubaExportOptions& options);
+/// The same, with the files staged in `files` (core/output_files.hpp): they are in place only
+/// when the caller commits, together with its other outputs.
+MitsubaExportResult writeMitsubaScene(const Scene& scene, const std::filesystem::path& folder,
+                                      const MitsubaExportOptions& options, OutputFiles& files);
 
 }  // namespace svogi

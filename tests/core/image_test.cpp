@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using svogi::Image;
@@ -113,4 +117,40 @@ TEST(Image, BadFilesNameTheFile) {
     EXPECT_THROW(svogi::readImage(garbage), svogi::Error);
     EXPECT_THROW(svogi::writeImage(tempPath("x.bmpx"), Image(1, 1)), svogi::Error);
     EXPECT_THROW(Image(0, 4), svogi::Error);
+}
+
+// OpenImageIO's PNG writer does not report a full disk by itself: the bytes are encoded in
+// memory and written with every write checked (core/output_files.hpp).
+TEST(Image, AWriteToAFullDeviceThrowsWithItsCauseAndLeavesNothing) {
+    const fs::path dir = tempPath("full_device");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const char* name : {"full.png", "full.exr"}) {
+        fs::create_symlink("/dev/full", dir / name);
+        try {
+            svogi::writeImage(dir / name, Image(4, 4, glm::vec4(0.5f)));
+            ADD_FAILURE() << name << ": no error";
+        } catch (const svogi::Error& e) {
+            EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos)
+                << e.what();
+        }
+    }
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(dir))
+        left.push_back(entry.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"full.exr", "full.png"})) << "a temporary is left";
+}
+
+TEST(Image, EncodedBytesAreTheFileWriteImageWrites) {
+    const Image img = randomHdrImage(9, 5, 3);
+    for (const char* name : {"encoded.png", "encoded.exr"}) {
+        const fs::path path = tempPath(name);
+        svogi::writeImage(path, img);
+        std::ifstream f(path, std::ios::binary);
+        const std::string file((std::istreambuf_iterator<char>(f)),
+                               std::istreambuf_iterator<char>());
+        EXPECT_EQ(file, svogi::encodeImage(path, img)) << name;
+    }
 }
