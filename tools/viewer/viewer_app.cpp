@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/output_files.hpp"
 #include "core/view_script.hpp"
 #include "gpu/frame/present.hpp"
 #include "gpu/platform/context.hpp"
@@ -55,7 +56,8 @@ class Recorder {
         // No `quit`: a replay ends where the recording did and the viewer goes on (or quits
         // after --frames).
         flushFrames();
-        m_file.close();
+        m_file.close();  // written as it goes (a crash keeps it), so checked here at the end
+        SVOGI_CHECK(!m_file.fail(), "--record {}: cannot write the file", m_path);
         std::printf("wrote %s\n", m_path.c_str());
     }
 
@@ -146,9 +148,7 @@ void writeStats(const std::string& path, const std::vector<FrameRecord>& frames,
     for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree})
         if (session.hasPipeline(kind))
             j["stages"][toString(kind)] = session.pipeline(kind).timer().toJson();
-    std::ofstream f(path);
-    SVOGI_CHECK(f.good(), "--stats {}: cannot write the file", path);
-    f << j.dump(2) << "\n";
+    writeFileAtomically(path, j.dump(2) + "\n");
     std::printf("wrote %s: %zu moving frames, %.1f ms mean (%.1f fps) at %dx%d\n", path.c_str(),
                 moving.size(), mean(moving), moving.empty() ? 0.0 : 1000.0 / mean(moving), mw, mh);
 }
