@@ -10,6 +10,7 @@
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
 #include "core/mitsuba_export.hpp"
+#include "core/output_files.hpp"
 #include "core/sample_statistics.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
@@ -34,6 +35,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 namespace svogi::tools {
 
@@ -290,7 +292,7 @@ void writeSummary(const fs::path& dir) {
         return a["cell"]["index"].get<int>() < b["cell"]["index"].get<int>();
     });
 
-    std::ofstream csv(dir / "summary.csv");
+    std::ostringstream csv;
     csv << "index,scene,resolution,volume,filtering,setting,width,height,frame_ms,frame_p25,"
            "frame_p75,static_build_ms,relight_ms,trace_ms,voxel_structure_bytes,total_bytes,"
            "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit\n";
@@ -315,7 +317,7 @@ void writeSummary(const fs::path& dir) {
             r["commit"].get<std::string>());
     }
 
-    std::ofstream md(dir / "summary.md");
+    std::ostringstream md;
     const nlohmann::json& first = records.front();
     md << fmt::format(
         "# svogi bench\n\nDevice: {} ({}); commit {}; {} warm-up frame(s), {} repeats per cell; "
@@ -371,6 +373,10 @@ void writeSummary(const fs::path& dir) {
                                       den["voxel_structure_bytes"].get<std::size_t>(), 1)));
         }
     }
+    OutputFiles files;  // both or neither
+    files.write(dir / "summary.csv", csv.str());
+    files.write(dir / "summary.md", md.str());
+    files.commit();
     std::printf("wrote %s and %s (%zu cells)\n", (dir / "summary.md").string().c_str(),
                 (dir / "summary.csv").string().c_str(), records.size());
 }
@@ -393,7 +399,7 @@ void BenchCommand::runStability() {
     const fs::path dir(out);
     fs::create_directories(dir);
     const fs::path table = dir / "stability.md";
-    std::ofstream(table) << stabilityTable(rows);
+    writeFileAtomically(table, stabilityTable(rows));
     std::printf("wrote %s (%zu rows, %d failed)\n", table.string().c_str(), rows.size(), failed);
     SVOGI_CHECK(failed == 0, "bench --stability: {} of {} rows failed (see {})", failed,
                 rows.size(), table.string());
@@ -419,7 +425,7 @@ void BenchCommand::runStagePlan() {
     const fs::path dir(out);
     fs::create_directories(dir);
     const fs::path table = dir / "stage_plan.md";
-    std::ofstream(table) << stagePlanTable(rows, o);
+    writeFileAtomically(table, stagePlanTable(rows, o));
     std::printf("wrote %s (%zu rows)\n", table.string().c_str(), rows.size());
 }
 
@@ -446,8 +452,8 @@ void BenchCommand::runVoxelizers() {
     const fs::path dir(out);
     fs::create_directories(dir);
     const fs::path table = dir / "voxelizers.md";
-    std::ofstream(table) << voxelizerTable(rows, o);
-    std::ofstream(dir / "voxelizers.json") << voxelizerJson(rows, o);
+    writeFileAtomically(table, voxelizerTable(rows, o));
+    writeFileAtomically(dir / "voxelizers.json", voxelizerJson(rows, o));
     std::printf("wrote %s and voxelizers.json (%zu rows)\n", table.string().c_str(), rows.size());
 }
 
@@ -474,12 +480,19 @@ void BenchCommand::runDynamic() {
     const fs::path dir(out);
     fs::create_directories(dir);
     const fs::path table = dir / "dynamic.md";
-    std::ofstream(table) << dynamicTable(rows, o);
-    std::ofstream(dir / "dynamic.json") << dynamicJson(rows, o);
+    writeFileAtomically(table, dynamicTable(rows, o));
+    writeFileAtomically(dir / "dynamic.json", dynamicJson(rows, o));
     std::printf("wrote %s and dynamic.json (%zu rows)\n", table.string().c_str(), rows.size());
 }
 
 void BenchCommand::run() {
+    // The output folder is checked before any work (README, "Outputs"); each file in it is
+    // written whole as it is done, so that a long run that fails keeps the cells it finished.
+    OutputPlan outputs;
+    outputs.addOutputFolder("--out", out);
+    outputs.addInput(sponza);
+    outputs.addInput(stabilityOptions.meshDir);
+    outputs.check();
     if (stability) {
         runStability();
         return;
@@ -551,9 +564,7 @@ void BenchCommand::run() {
         const BenchCell& cell = chosen[i];
         const nlohmann::json record = runCell(cell, *this, device, commit);
         const fs::path path = cellPath(dir, cell.index);
-        std::ofstream f(path);
-        SVOGI_CHECK(f.good(), "bench: cannot write {}", path.string());
-        f << record.dump(2) << "\n";
+        writeFileAtomically(path, record.dump(2) + "\n");
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::printf(

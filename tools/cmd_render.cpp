@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
+#include "core/output_files.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -57,7 +58,21 @@ void RenderCommand::run() {
         path.empty() ? std::nullopt : std::optional(ObjectPath::parse(path, "--path"));
 
     const Scene loaded = scene.load();
+    // Every output is checked before any work, against the inputs and each other (README,
+    // "Outputs"); the loaded scene's own files (textures) are checked once they are known.
+    OutputPlan outputs;
+    outputs.addInput(scene.scene);
+    for (const std::string& insert : scene.inserts)
+        outputs.addInput(insert);
+    if (!out.empty())
+        outputs.addOutputFile("--out", out);
+    if (!report.empty())
+        outputs.addOutputFile("--report", report);
+    outputs.check();
+
     SVOGI_CHECK(!motion || hasDynamicMeshes(loaded),
+    outputs.addInputs(loaded);
+    outputs.check();
                 "--path moves the dynamic meshes, and scene '{}' has none: mark them with "
                 "--dynamic NAME or the glTF extras \"svogi_dynamic\"",
                 scene.scene);
@@ -118,16 +133,17 @@ void RenderCommand::run() {
         std::printf("  %-22s %s\n", name.c_str(), formatBytes(bytes.get<std::size_t>()).c_str());
     SVOGI_CHECK(image.isFinite(), "the rendered image has NaN or infinite pixels");
     std::printf("image mean (linear RGB): %.5f %.5f %.5f\n", mean.x, mean.y, mean.z);
-    if (!out.empty()) {
-        writeImage(out, image);
+    // Both outputs go to temporaries first: either both are in place or neither is.
+    OutputFiles files;
+    if (!out.empty())
+        files.write(out, encodeImage(out, image));
+    if (!report.empty())
+        files.write(report, r.dump(2) + "\n");
+    files.commit();
+    if (!out.empty())
         std::printf("wrote %s (%dx%d)\n", out.c_str(), image.width(), image.height());
-    }
-    if (!report.empty()) {
-        std::ofstream f(report);
-        SVOGI_CHECK(f.good(), "cannot write the report {}", report);
-        f << r.dump(2) << "\n";
+    if (!report.empty())
         std::printf("wrote %s\n", report.c_str());
-    }
 }
 
 }  // namespace

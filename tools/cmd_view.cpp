@@ -2,6 +2,7 @@
 // are svogi render's; --script replays an input script, --record writes one, and
 // --screenshot FILE --frames N renders N frames, writes the image and quits.
 #include "core/error.hpp"
+#include "core/output_files.hpp"
 #include "tools/commands.hpp"
 #include "tools/render_arguments.hpp"
 #include "tools/scene_arguments.hpp"
@@ -40,7 +41,19 @@ struct ViewCommandLine {
                     viewer.screenshot);
         SVOGI_CHECK(viewer.frames >= 0, "--frames {} is negative", viewer.frames);
         const Scene loaded = scene.load();
+        // The outputs are checked before the window opens (README, "Outputs").
+        OutputPlan outputs;
+        outputs.addInput(scene.scene);
+        outputs.addInput(viewer.script);
+        for (const auto& [option, path] :
+             {std::pair{"--record", &viewer.record}, std::pair{"--screenshot", &viewer.screenshot},
+              std::pair{"--stats", &viewer.stats}})
+            if (!path->empty())
+                outputs.addOutputFile(option, *path);
+        outputs.check();
         viewer::runViewer(loaded, viewer);
+        outputs.addInputs(loaded);
+        outputs.check();
     }
 };
 

@@ -7,12 +7,14 @@
 // radiance is divided by its opacity (the volume stores it premultiplied).
 #include "core/error.hpp"
 #include "core/mitsuba_export.hpp"
+#include "core/output_files.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 #include "validation/vdb_export.hpp"
 
+#include <fmt/printf.h>
 #include <CLI/CLI.hpp>
 
 #include <array>
@@ -37,8 +39,10 @@ struct ExportCommand {
     RenderOptions options;
 
     void run();
-    void writeVdb(const Scene& loaded);
-    void writeMitsuba(const Scene& loaded) const;
+    // Each stages its files in `files` and appends what it wrote to `summary`, printed once
+    // the files are in place.
+    void writeVdb(const Scene& loaded, OutputFiles& files, std::string& summary);
+    void writeMitsuba(const Scene& loaded, OutputFiles& files, std::string& summary) const;
 };
 
 // The dense textures as the CPU description the writer takes. RGBA8 is read as bytes and
@@ -76,36 +80,51 @@ void ExportCommand::run() {
     SVOGI_CHECK(!vdb.empty() || !mitsuba.empty(),
                 "export: give --vdb FILE (the voxel volume as OpenVDB) or --mitsuba DIR (the "
                 "scene for a path-traced reference), or both");
-    if (!vdb.empty()) {
+    if (!vdb.empty())
         SVOGI_CHECK(std::filesystem::path(vdb).extension() == ".vdb",
                     "--vdb {}: expected a .vdb file (OpenVDB)", vdb);
-        const std::filesystem::path folder = std::filesystem::path(vdb).parent_path();
-        SVOGI_CHECK(folder.empty() || std::filesystem::is_directory(folder),
-                    "--vdb {}: the folder {} does not exist", vdb, folder.string());
-    }
     parseImageSize(size);  // a bad --size fails before the scene is loaded
-    const Scene loaded = scene.load();
-    if (!mitsuba.empty())
-        writeMitsuba(loaded);
+    // The outputs are checked before any work (README, "Outputs"), and put in place together
+    // at the end: a failed run leaves neither, and what was there before as it was.
+    OutputPlan outputs;
+    outputs.addInput(scene.scene);
+    for (const std::string& insert : scene.inserts)
+        outputs.addInput(insert);
     if (!vdb.empty())
-        writeVdb(loaded);
+        outputs.addOutputFile("--vdb", vdb);
+    if (!mitsuba.empty())
+        outputs.addOutputFolder("--mitsuba", mitsuba);
+    outputs.check();
+    const Scene loaded = scene.load();
+    outputs.addInputs(loaded);
+    outputs.check();
+    OutputFiles files;
+    std::string summary;
+    if (!mitsuba.empty())
+        writeMitsuba(loaded, files, summary);
+    if (!vdb.empty())
+        writeVdb(loaded, files, summary);
+    files.commit();
+    std::fputs(summary.c_str(), stdout);
 }
 
-void ExportCommand::writeMitsuba(const Scene& loaded) const {
+void ExportCommand::writeMitsuba(const Scene& loaded, OutputFiles& files,
+                                 std::string& summary) const {
     MitsubaExportOptions o;
     std::tie(o.width, o.height) = parseImageSize(size);
     o.camera = camera;
-    const MitsubaExportResult r = writeMitsubaScene(loaded, mitsuba, o);
-    std::printf("wrote %s: %d meshes, %d textures, %d emitters, integrator %s, %dx%d\n",
-                r.sceneFile.string().c_str(), r.meshes, r.textures, r.emitters,
-                r.integrator.c_str(), o.width, o.height);
+    files.createFolder(mitsuba);
+    const MitsubaExportResult r = writeMitsubaScene(loaded, mitsuba, o, files);
+    summary += fmt::sprintf("wrote %s: %d meshes, %d textures, %d emitters, integrator %s, %dx%d\n",
+                            r.sceneFile.string().c_str(), r.meshes, r.textures, r.emitters,
+                            r.integrator.c_str(), o.width, o.height);
     for (const std::string& note : r.notes)
-        std::printf("  note: %s\n", note.c_str());
-    std::printf("render it: .venv/bin/python tools/reference.py render %s --spp 1024\n",
-                mitsuba.c_str());
+        summary += fmt::sprintf("  note: %s\n", note.c_str());
+    summary += fmt::sprintf("render it: .venv/bin/python tools/reference.py render %s --spp 1024\n",
+                            mitsuba.c_str());
 }
 
-void ExportCommand::writeVdb(const Scene& loaded) {
+void ExportCommand::writeVdb(const Scene& loaded, OutputFiles& files, std::string& summary) {
     options.volume = VolumeKind::Dense;
     options.width = options.height = 1;  // the image is not wanted, only the voxel stages
     options.cone.mode = ConeTraceMode::Gi;
@@ -129,31 +148,36 @@ void ExportCommand::writeVdb(const Scene& loaded) {
                             : "no lights in the scene: zero except for emission";
     if (hasEmission)
         metadata.radiance += ", plus the voxels' emission";
-    writeVdbFile(vdb, data, metadata);
-
-    // The counts come from the file as OpenVDB reads it back, not from what was meant to go in.
-    const VdbFileContents written = readVdbFile(vdb);
+    // The counts come from the file as OpenVDB reads it back, not from what was meant to go
+    // in; reading it back is also how a write that OpenVDB did not check (a full disk) fails.
+    VdbFileContents written;
+    std::uintmax_t bytes = 0;
+    files.writeWith(vdb, [&](const std::filesystem::path& temporary) {
+        writeVdbFile(temporary, data, metadata);
+        written = readVdbFile(temporary);
+        bytes = std::filesystem::file_size(temporary);
+    });
     const VoxelGridMap& g = data.grid;
-    std::printf("wrote %s (%.2f MiB)\n", vdb.c_str(),
-                static_cast<double>(std::filesystem::file_size(vdb)) / 1048576.0);
-    std::printf("grid: %d^3, voxel size %.6g m, origin (%.6g, %.6g, %.6g) m, voxelize %s\n",
-                g.resolution(), g.voxelSize(), g.origin().x, g.origin().y, g.origin().z,
-                metadata.voxelize.c_str());
-    std::printf("grids (active voxels):\n");
+    summary +=
+        fmt::sprintf("wrote %s (%.2f MiB)\n", vdb.c_str(), static_cast<double>(bytes) / 1048576.0);
+    summary += fmt::sprintf(
+        "grid: %d^3, voxel size %.6g m, origin (%.6g, %.6g, %.6g) m, voxelize %s\n", g.resolution(),
+        g.voxelSize(), g.origin().x, g.origin().y, g.origin().z, metadata.voxelize.c_str());
+    summary += fmt::sprintf("grids (active voxels):\n");
     for (const char* name : {"density", "albedo", "normal", "radiance", "emission"})
         if (const VdbGridContents* grid = written.find(name))
-            std::printf(
+            summary += fmt::sprintf(
                 "  %-9s %zu  %s %s\n", name, grid->voxels.size(), grid->valueType.c_str(),
                 grid->gridClass == "fog volume" ? "(fog volume)" : grid->vectorType.c_str());
     if (hasLights)
-        std::printf(
+        summary += fmt::sprintf(
             "radiance: direct light injected from the scene's %zu light%s%s; no indirect "
             "light\n",
             loaded.lights.size(), loaded.lights.size() == 1 ? "" : "s",
             hasEmission ? ", plus emission" : "");
     else
-        std::printf("radiance: the scene has no lights, so it is zero%s\n",
-                    hasEmission ? " except for emission" : "");
+        summary += fmt::sprintf("radiance: the scene has no lights, so it is zero%s\n",
+                                hasEmission ? " except for emission" : "");
 }
 
 }  // namespace
