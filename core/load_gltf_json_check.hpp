@@ -12,8 +12,9 @@
 namespace svogi {
 
 /// Deepest nesting of arrays and objects a glTF file may have. glTF itself needs about ten
-/// levels (extensions and extras a few more); tinygltf's recursion exhausts an 8 MiB stack
-/// somewhere past ten thousand, so this leaves a wide margin both ways.
+/// levels (extensions and extras a few more); Debian's tinygltf 2.7 loads 12,000 nested arrays
+/// on an 8 MiB stack and crashes at 15,000 (measured), so this leaves a wide margin both ways,
+/// even for a thread with a 1 MiB stack.
 inline constexpr size_t kMaxGltfJsonNesting = 1000;
 
 /// Throws Error(loc, ...) when `json` is not valid JSON ("not valid JSON at byte N (line L,

@@ -208,9 +208,10 @@ class PlyDataReader {
         const std::string where =
             m_element ? fmt::format("element '{}' {}: ", printableText(m_element->name), m_record)
                       : "";
+        const std::string text = printableText(where + message, where.size() + message.size());
         if (m_format == PlyFormat::Ascii)
-            throw Error(m_text.loc(), where + message);
-        throw Error(FileLoc{m_path}, where + message);
+            throw Error(m_text.loc(), text);
+        throw Error(FileLoc{m_path}, text);
     }
 
   private:
