@@ -2,6 +2,7 @@
 // 6-separating definition) for one mode and resolution; prints the comparison, writes it as
 // JSON and, with --images, slice pictures of the extra and missed voxels.
 #include "core/error.hpp"
+#include "core/output_files.hpp"
 #include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -41,25 +42,35 @@ void ValidateCommand::run() {
     options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     options.imagesDirectory = images;
     options.progress = !quiet;
-    options.validate();     // before loading: bad settings fail fast
-    if (!report.empty()) {  // fail before the work, not after it
-        const std::filesystem::path parent =
-            std::filesystem::absolute(std::filesystem::path(report)).parent_path();
-        SVOGI_CHECK(std::filesystem::is_directory(parent),
-                    "--report {}: the folder {} does not exist", report, parent.string());
-    }
+    options.validate();  // before loading: bad settings fail fast
+    // The outputs fail before the work, not after it (README, "Outputs").
+    OutputPlan outputs;
+    outputs.addInput(scene.scene);
+    for (const std::string& insert : scene.inserts)
+        outputs.addInput(insert);
+    if (!report.empty())
+        outputs.addOutputFile("--report", report);
+    if (!images.empty())
+        outputs.addOutputFolder("--images", images);
+    outputs.check();
 
     const Scene loaded = scene.load();
+    outputs.addInputs(loaded);
+    outputs.check();
+    // The slice images are written as they are made; a run that fails removes the folder
+    // again when it made it, and the report is put in place last.
+    OutputFiles files;
+    if (!images.empty())
+        files.createWorkFolder(images);
     auto context = createHeadlessContext();
     ValidationResult result = validateVoxelizer(loaded, options);
     result.report["device"] = toJson(queryDeviceInfo(*context));
     std::printf("%s", validationSummary(result).c_str());
-    if (!report.empty()) {
-        std::ofstream f(report);
-        f << result.report.dump(2) << "\n";
-        SVOGI_CHECK(f.good(), "--report {}: cannot write the file", report);
+    if (!report.empty())
+        files.write(report, result.report.dump(2) + "\n");
+    files.commit();
+    if (!report.empty())
         std::printf("wrote %s\n", report.c_str());
-    }
     if (strict && !result.passed)
         throw Error(fmt::format("--strict: the {} mode's rule does not hold", mode));
 }
