@@ -3,13 +3,12 @@
 #include "core/error.hpp"
 #include "core/position_precision.hpp"
 
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 namespace svogi {
@@ -126,16 +125,19 @@ void checkGeometry(const Scene& scene, const GeometryAudit& audit) {
                     fmt::format("all {} triangles are degenerate (zero area: a repeated index, "
                                 "coincident or collinear vertices): there is no surface to render",
                                 audit.triangles));
+    // One line each on stderr, as the program's other warnings (`svogi: warning: ...`): spdlog's
+    // default logger writes to stdout, where it would break `svogi scene --json`.
     if (audit.degenerate > 0)
-        spdlog::warn(
-            "{}: {} of {} triangles are degenerate (zero area: a repeated index, "
-            "coincident or collinear vertices): they mark only points and edges",
-            where, audit.degenerate, audit.triangles);
+        std::fprintf(stderr,
+                     "svogi: warning: %s: %zu of %zu triangles are degenerate (zero area: a "
+                     "repeated index, coincident or collinear vertices): they mark only points "
+                     "and edges\n",
+                     where.c_str(), audit.degenerate, audit.triangles);
     if (audit.duplicate > 0)
-        spdlog::warn(
-            "{}: {} of {} triangles repeat another triangle's three positions: they "
-            "add no surface and cost voxelization time",
-            where, audit.duplicate, audit.triangles);
+        std::fprintf(stderr,
+                     "svogi: warning: %s: %zu of %zu triangles repeat another triangle's three "
+                     "positions: they add no surface and cost voxelization time\n",
+                     where.c_str(), audit.duplicate, audit.triangles);
 }
 
 }  // namespace svogi
