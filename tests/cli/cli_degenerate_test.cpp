@@ -38,7 +38,8 @@ bool haveCommand(const std::string& command, const std::string& option) {
     return help.exitCode == 0 && help.out.find(option) != std::string::npos;
 }
 
-// Every command that loads a scene file, run on `scene`, small and quick.
+// Every command that loads a scene file, run on `scene`, small and quick (each must refuse it
+// while loading).
 std::vector<std::vector<std::string>> everyCommandOn(const fs::path& scene) {
     const std::string s = scene.string();
     std::vector<std::vector<std::string>> runs = {
@@ -49,6 +50,10 @@ std::vector<std::vector<std::string>> everyCommandOn(const fs::path& scene) {
         {"render", s, "--volume", "octree", "--res", "16", "--size", "16x16", "--out",
          (tempDir() / "degenerate_octree.png").string()},
     };
+    // The viewer and the bench load before they open a window or run a cell.
+    runs.push_back({"view", s, "--res", "16", "--size", "64x64"});
+    runs.push_back({"bench", "--scenes", s, "--res", "16", "--out",
+                    (tempDir() / "degenerate_bench").string()});
     if (haveCommand("validate", "--images"))
         runs.push_back({"validate", s, "--res", "16", "--quiet"});
     if (haveCommand("export", "--vdb"))
