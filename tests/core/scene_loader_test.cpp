@@ -47,6 +47,25 @@ TEST(LoadScene, DispatchesByExtensionInAnyCase) {
     EXPECT_EQ(gltf.name, "d");
 }
 
+// Every format ends in finishScene: a mesh of only zero-area triangles (collinear vertices in
+// OFF and PLY, a repeated index in OBJ) is refused by each, naming the file; one too large for
+// float32 too.
+TEST(LoadScene, EveryFormatRefusesOnlyDegenerateOrTooLargeGeometry) {
+    TempDir dir;
+    const fs::path obj = dir.write("line.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2\n");
+    expectError([&] { loadScene(obj); }, {obj.string(), "all 1 triangles are degenerate"});
+    const fs::path off = dir.write("line.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n");
+    expectError([&] { loadScene(off); }, {off.string(), "all 1 triangles are degenerate"});
+    const fs::path ply = dir.write(
+        "line.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n0 0 1\n0 0 3\n3 0 1 2\n");
+    expectError([&] { loadScene(ply); }, {ply.string(), "all 1 triangles are degenerate"});
+    const fs::path huge = dir.write("huge.obj", "v 0 0 0\nv 2e9 0 0\nv 0 1 0\nf 1 2 3\n");
+    expectError([&] { loadScene(huge); }, {huge.string(), "2e+09 m from the origin"});
+}
+
 TEST(LoadScene, UnknownExtensionThrows) {
     TempDir dir;
     const fs::path path = dir.write("mesh.xyz", kObj);
