@@ -1,8 +1,9 @@
 #include "core/view_camera.hpp"
 
+#include "core/camera_up.hpp"
 #include "core/error.hpp"
 
-#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,76 +12,127 @@ namespace svogi {
 
 namespace {
 
-constexpr glm::vec3 kUp{0.0f, 1.0f, 0.0f};
-constexpr float kMaxElevationDeg = 89.0f;
+constexpr glm::vec3 kWorldUp{0.0f, 1.0f, 0.0f};
+constexpr float kMaxPitchDeg = 89.0f;
 
-// The direction at `azimuthDeg` from +z towards +x and `elevationDeg` above the xz plane.
-glm::vec3 fromAngles(float azimuthDeg, float elevationDeg) {
-    const float a = glm::radians(azimuthDeg), e = glm::radians(elevationDeg);
-    return {std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)};
+float pitchOf(const glm::vec3& unitForward) {
+    return glm::degrees(std::asin(std::clamp(unitForward.y, -1.0f, 1.0f)));
 }
 
-void toAngles(glm::vec3 d, float& azimuthDeg, float& elevationDeg) {
-    d = glm::normalize(d);
-    azimuthDeg = glm::degrees(std::atan2(d.x, d.z));
-    elevationDeg = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+// The horizontal unit direction of `v`, or `fallback` when `v` is vertical.
+glm::vec3 horizontal(const glm::vec3& v, const glm::vec3& fallback) {
+    const glm::vec3 h(v.x, 0.0f, v.z);
+    const float length = glm::length(h);
+    return length > 1e-6f * glm::length(v) ? h / length : fallback;
 }
 
-// `d` turned by the angles, its elevation kept off the poles (where azimuth is undefined).
-glm::vec3 turned(glm::vec3 d, float azimuthDeg, float elevationDeg) {
-    float a = 0.0f, e = 0.0f;
-    toAngles(d, a, e);
-    return fromAngles(a + azimuthDeg,
-                      std::clamp(e + elevationDeg, -kMaxElevationDeg, kMaxElevationDeg));
+// Where the image's top faces when a view along `unitForward` is tilted to the pole: away from
+// the eye looking down, towards it looking up (the limit of +y projected on the image plane).
+// `fallback` for a view that is exactly vertical or exactly horizontal.
+glm::vec3 polarTop(const glm::vec3& unitForward, const glm::vec3& fallback) {
+    if (unitForward.y == 0.0f)
+        return fallback;
+    return horizontal(unitForward.y < 0.0f ? unitForward : -unitForward, fallback);
+}
+
+glm::mat3 rotation(float degrees, const glm::vec3& axis) {
+    return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(degrees), axis));
 }
 
 }  // namespace
 
-ViewCamera::ViewCamera(const Camera& start) : m_start(start), m_camera(start) {
-    m_start.up = m_camera.up = kUp;
+ViewCamera::ViewCamera(const Camera& start) {
+    setStart(start);
 }
 
 void ViewCamera::reset() {
     m_camera = m_start;
+    m_top = m_startTop;
 }
 
 void ViewCamera::setStart(const Camera& start) {
-    m_start = start;
-    m_start.up = kUp;
-    m_camera = m_start;
+    m_camera = start;
+    // The target gives only the direction: it is put at least as far from the eye as the eye is
+    // from the origin, where the eye's float rounding cannot turn the view (the Cornell box's
+    // target is 1 mm ahead of an eye 0.85 m out: turned as it is, each orbit moves the image by
+    // a thousandth of a pixel).
+    const glm::vec3 ahead = start.target - start.position;
+    const float length = glm::length(ahead);
+    if (length > 0.0f && std::isfinite(length))
+        m_camera.target =
+            start.position + ahead * (std::max(length, glm::length(start.position)) / length);
+    // A view exactly straight up or down takes its image's top from the scene camera's own up
+    // (a glTF camera has one), else -z as `svogi render --eye/--target` does.
+    m_top = horizontal(start.up, kPolarViewTop);
+    updateUp();
+    m_start = m_camera;
+    m_startTop = m_top;
 }
 
-float ViewCamera::distance() const {
-    return glm::length(m_camera.position - m_camera.target);
+glm::vec3 ViewCamera::forward() const {
+    return glm::normalize(m_camera.target - m_camera.position);
 }
 
-void ViewCamera::orbit(float azimuthDeg, float elevationDeg) {
-    const float r = distance();
-    m_camera.position =
-        m_camera.target + r * turned(m_camera.position - m_camera.target, azimuthDeg, elevationDeg);
+void ViewCamera::updateUp() {
+    const glm::vec3 f = forward();
+    m_top = polarTop(f, m_top);
+    m_camera.up = cameraUp(f, m_top);
+}
+
+void ViewCamera::turn(const glm::vec3& pivot, float yawDeg, float pitchDeg) {
+    const glm::vec3 f = forward();
+    const float before = pitchOf(f);
+    const float limit = std::max(kMaxPitchDeg, std::abs(before));
+    const float pitch = std::clamp(before + pitchDeg, -limit, limit) - before;
+    const glm::vec3 right = glm::normalize(glm::cross(f, m_camera.up));
+    // Pitch first, about the view's own horizontal right axis; then yaw about the world's +y.
+    const glm::mat3 r = rotation(yawDeg, kWorldUp) * rotation(pitch, right);
+    // The target's offset turns as a vector (a target 1 mm ahead keeps its precision).
+    const glm::vec3 offset = r * (m_camera.target - m_camera.position);
+    m_camera.position = pivot + r * (m_camera.position - pivot);
+    m_camera.target = m_camera.position + offset;
+    m_top = horizontal(r * m_top, m_top);
+    updateUp();
+}
+
+void ViewCamera::orbit(float azimuthDeg, float elevationDeg, const glm::vec3& pivot) {
+    // The eye rising about the pivot is the view pitching down about it.
+    turn(pivot, azimuthDeg, -elevationDeg);
 }
 
 void ViewCamera::look(float yawDeg, float pitchDeg) {
-    const float r = distance();
-    // Yaw to the left is a positive turn about +y, as the azimuth of the view direction.
-    m_camera.target =
-        m_camera.position + r * turned(m_camera.target - m_camera.position, yawDeg, pitchDeg);
+    turn(m_camera.position, yawDeg, pitchDeg);
 }
 
-void ViewCamera::move(float right, float up, float forward) {
-    const glm::vec3 f = glm::normalize(m_camera.target - m_camera.position);
-    const glm::vec3 r = glm::normalize(glm::cross(f, kUp));
+void ViewCamera::move(float right, float up, float forwardMetres) {
+    const glm::vec3 f = forward();
+    const glm::vec3 r = glm::normalize(glm::cross(f, m_camera.up));
     const glm::vec3 u = glm::cross(r, f);
-    const glm::vec3 delta = right * r + up * u + forward * f;
+    const glm::vec3 delta = right * r + up * u + forwardMetres * f;
     m_camera.position += delta;
     m_camera.target += delta;
 }
 
-void ViewCamera::dolly(float factor) {
+void ViewCamera::dolly(float factor, const glm::vec3& pivot) {
     SVOGI_CHECK(factor > 0.0f && std::isfinite(factor), "dolly factor {} is not positive", factor);
-    // Not closer than a millimetre: the target must stay in front of the eye.
-    const float r = std::max(distance() * factor, 1e-3f);
-    m_camera.position = m_camera.target + r * glm::normalize(m_camera.position - m_camera.target);
+    const glm::vec3 offset = m_camera.position - pivot;
+    const float r = glm::length(offset);
+    if (!(r > 0.0f))
+        return;  // the eye is at the pivot: no line to move along
+    // Not closer than the near plane (nor, once there, any closer).
+    const float nearest = std::min(r, std::max(m_camera.znear, 1e-4f));
+    const glm::vec3 moved = pivot + offset * (std::max(r * factor, nearest) / r);
+    m_camera.target += moved - m_camera.position;
+    m_camera.position = moved;
+}
+
+glm::vec3 ViewCamera::defaultPivot(const Bounds3f& sceneBounds) const {
+    const glm::vec3 f = forward();
+    const float diagonal = glm::length(sceneBounds.extent());
+    const float least = std::max(0.05f * diagonal, 10.0f * std::max(m_camera.znear, 1e-4f));
+    const float along =
+        sceneBounds.isEmpty() ? least : glm::dot(sceneBounds.center() - m_camera.position, f);
+    return m_camera.position + std::max(along, least) * f;
 }
 
 }  // namespace svogi

@@ -76,6 +76,23 @@ ViewCommand parseCommand(const TextReader& r, std::vector<std::string_view> t) {
     ViewCommand c;
     c.kind = spec->kind;
     c.source = fmt::format("{}:{}", r.path(), r.line());
+    const bool pivoted =
+        spec->kind == ViewCommandKind::Orbit || spec->kind == ViewCommandKind::Dolly;
+    if (pivoted && t.size() == static_cast<std::size_t>(spec->floats) + 5) {
+        // ... about X Y Z
+        const std::size_t about = static_cast<std::size_t>(spec->floats) + 1;
+        if (t[about] != "about")
+            r.fail(fmt::format("{}: expected 'about X Y Z' after the {}, not '{}'", t[0],
+                               spec->floats == 1 ? "factor" : "angles", t[about]));
+        c.hasPivot = true;
+        for (std::size_t i = 0; i < 3; ++i) {
+            c.pivot[i] = r.parseFloat(t[about + 1 + i]);
+            if (!std::isfinite(c.pivot[i]))
+                r.fail(
+                    fmt::format("{} about: '{}' is not a finite number", t[0], t[about + 1 + i]));
+        }
+        t.resize(about);
+    }
     const std::size_t args = t.size() - 1;
     auto expectArgs = [&](std::size_t n, const char* usage) {
         if (args != n)
@@ -197,15 +214,20 @@ std::vector<ViewCommand> loadViewScript(const std::string& path) {
 
 std::string formatViewCommand(const ViewCommand& c) {
     const CommandSpec& spec = specOf(c.kind);
+    const std::string about = c.hasPivot ? fmt::format(" about {} {} {}", number(c.pivot[0]),
+                                                       number(c.pivot[1]), number(c.pivot[2]))
+                                         : std::string();
     switch (c.kind) {
         case ViewCommandKind::Orbit:
+            return fmt::format("{} {} {}{}", spec.name, number(c.values[0]), number(c.values[1]),
+                               about);
         case ViewCommandKind::Look:
             return fmt::format("{} {} {}", spec.name, number(c.values[0]), number(c.values[1]));
         case ViewCommandKind::Move:
             return fmt::format("{} {} {} {}", spec.name, number(c.values[0]), number(c.values[1]),
                                number(c.values[2]));
         case ViewCommandKind::Dolly:
-            return fmt::format("{} {}", spec.name, number(c.values[0]));
+            return fmt::format("{} {}{}", spec.name, number(c.values[0]), about);
         case ViewCommandKind::Camera:
         case ViewCommandKind::Frames:
             return fmt::format("{} {}", spec.name, c.count);

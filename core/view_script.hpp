@@ -4,10 +4,11 @@
 // replayed exactly (docs/viewer.md lists the commands and the settings). One command per line,
 // '#' starts a comment:
 //
-//   orbit AZ EL            the eye turns about the target (degrees)
+//   orbit AZ EL [about X Y Z]  the camera turns about the pivot X Y Z (degrees); without one,
+//                          about the view ray's point nearest the scene's centre
 //   look YAW PITCH         the view turns about the eye (degrees)
 //   move RIGHT UP FORWARD  eye and target move (metres)
-//   dolly FACTOR           the eye moves to FACTOR times its distance to the target
+//   dolly FACTOR [about X Y Z]  the eye moves to FACTOR times its distance to the pivot
 //   camera INDEX           the scene's camera INDEX
 //   reset                  back to the start camera
 //   set KEY VALUE          a setting (light radius, volume, mode, ...)
@@ -48,10 +49,14 @@ enum class ViewCommandKind {
 struct ViewCommand {
     ViewCommandKind kind = ViewCommandKind::Frames;
     std::array<float, 3> values{};  ///< orbit, look: 2; move, drag: 3; dolly: 1
-    int count = 1;                  ///< frames: N; camera: the index
-    std::string key;                ///< set: the setting; drag: the mesh's name
-    std::string value;              ///< set: its value; screenshot, windowshot: the file
-    std::string source;             ///< "file:line", for the messages of errors it causes
+    /// orbit, dolly: the point turned about or moved towards (world metres), when given
+    /// (`about X Y Z`: the viewer records the surface under the cursor)
+    bool hasPivot = false;
+    std::array<float, 3> pivot{};
+    int count = 1;       ///< frames: N; camera: the index
+    std::string key;     ///< set: the setting; drag: the mesh's name
+    std::string value;   ///< set: its value; screenshot, windowshot: the file
+    std::string source;  ///< "file:line", for the messages of errors it causes
 
     /// True for the commands that change the camera (a moving frame follows).
     bool movesCamera() const;

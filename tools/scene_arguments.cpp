@@ -1,5 +1,6 @@
 #include "tools/scene_arguments.hpp"
 
+#include "core/camera_up.hpp"
 #include "core/cornell_box.hpp"
 #include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
@@ -160,10 +161,8 @@ void SceneArguments::applyView(Scene& s) const {
     camera.target = parsePoint(target, "--target");
     SVOGI_CHECK(glm::length(camera.target - camera.position) > 0.0f,
                 "--eye {} and --target {} are the same point: no view direction", eye, target);
-    const glm::vec3 forward = glm::normalize(camera.target - camera.position);
-    // Looking straight up or down, y cannot be the up vector.
-    if (std::abs(forward.y) > 0.999f)
-        camera.up = glm::vec3(0.0f, 0.0f, -1.0f);
+    // Looking straight up or down, y cannot be the up vector (the viewer's camera shares it).
+    camera.up = cameraUp(camera.target - camera.position);
     SVOGI_CHECK(std::isfinite(fovDeg) && fovDeg > 0.0f && fovDeg < 180.0f,
                 "--fov {}: expected an angle between 0 and 180 degrees", fovDeg);
     camera.yfov = fovDeg * 0.01745329252f;

@@ -82,6 +82,8 @@ struct ConeTraceOptions {
     float maxDistance = 1.0f;           ///< fraction of the volume's extent
     float aoDistance = 0.15f;           ///< fraction of the volume's extent
     float stepFactor = 0.5f;            ///< sample spacing in texel layers (cone_tracing.glsl)
+    /// The largest step factor validate() accepts (the viewer's slider ends here).
+    static constexpr float kMaxStepFactor = 1.0f;
     float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
     float minSpecularApertureDeg = 2.0f;
     int voxelLevel = 0;    ///< mip level shown by mode voxels

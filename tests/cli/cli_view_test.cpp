@@ -283,3 +283,47 @@ TEST(CliViewer, BadScriptNamesItsLine) {
     EXPECT_NE(r.err.find(script.string() + ":2"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("orbit takes two numbers"), std::string::npos) << r.err;
 }
+
+// From the Cornell box's own camera (its target 1 mm ahead of its eye) a script's orbit and
+// dolly, about the view ray's point nearest the box's centre, change the screenshot (before,
+// the dolly left it identical); and from a camera inside the box looking straight down at the
+// floor (`--eye/--target`) an orbit gives a finite image (writeRender refuses NaN pixels), changed
+// from the start.
+TEST(CliViewer, OrbitAndDollyFromTheCornellCameraMoveTheView) {
+    XvfbServer xvfb;
+    ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start (scripts/setup.sh installs xvfb)";
+    ScopedDisplay display(xvfb.display());
+    const fs::path dir = tempDir() / "view_orbit";
+    fs::create_directories(dir);
+    auto shot = [&](const std::string& name) {
+        return "screenshot " + (dir / name).string() + "\n";
+    };
+    std::ofstream(dir / "moves.txt") << shot("start.exr") << "orbit 25 10\n"
+                                     << shot("orbit.exr") << "reset\ndolly 0.6\n"
+                                     << shot("dolly.exr") << "quit\n";
+    const std::vector<std::string> common = {"view",    "cornell", "--volume",   "dense",
+                                             "--res",   "16",      "--size",     "64x64",
+                                             "--cones", "1",       "--no-panel", "--script"};
+    std::vector<std::string> args = common;
+    args.push_back((dir / "moves.txt").string());
+    const RunResult r = runSvogi(args);
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    const Image start = readImage(dir / "start.exr"), orbit = readImage(dir / "orbit.exr"),
+                dolly = readImage(dir / "dolly.exr");
+    const double mean = meanRgb(start).x;
+    ASSERT_GT(mean, 0.01);
+    EXPECT_GT(rmse(start, orbit), 0.05 * mean) << "the orbit did not move the view";
+    EXPECT_GT(rmse(start, dolly), 0.05 * mean) << "the dolly did not move the view";
+
+    std::ofstream(dir / "down.txt") << shot("down.exr") << "orbit 30 0\norbit 0 -20\n"
+                                    << shot("down_orbit.exr") << "quit\n";
+    args = common;
+    args.push_back((dir / "down.txt").string());
+    args.insert(args.end(), {"--eye", "0.278,0.5,0.28", "--target", "0.278,0,0.28"});
+    const RunResult d = runSvogi(args);
+    ASSERT_EQ(d.exitCode, 0) << d.out << d.err;
+    const Image down = readImage(dir / "down.exr"), downOrbit = readImage(dir / "down_orbit.exr");
+    EXPECT_TRUE(down.isFinite() && downOrbit.isFinite());
+    EXPECT_GT(meanRgb(down).x, 0.01) << "black from straight above";
+    EXPECT_GT(rmse(down, downOrbit), 0.05 * meanRgb(down).x);
+}

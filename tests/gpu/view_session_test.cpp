@@ -4,10 +4,12 @@
 #include "tools/viewer/view_session.hpp"
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
+#include "core/image_metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 using namespace svogi;
@@ -209,4 +211,47 @@ TEST(ViewSession, DraggingADynamicMeshReVoxelizesOnlyItInBothVolumes) {
     }
     EXPECT_THROW((void)parseViewScript("drag short_block 1 2\n", "test"), Error);
     EXPECT_THROW((void)parseViewScript("drag short_block 1 2 nan\n", "test"), Error);
+}
+
+// From the built-in Cornell box's camera (its target 1 mm ahead of its eye), a scripted orbit
+// and a dolly, about the default pivot (the view ray's point nearest the box's centre), change
+// the image: before the fix orbit turned the view in place about that target and the dolly
+// left the image identical. The surface under the image's centre (the pivot the viewer takes
+// for a drag or a wheel click there) lies on the view axis inside the box.
+TEST(ViewSession, OrbitAndDollyFromTheCornellCameraChangeTheImage) {
+    const Scene cornell = makeCornellBox();
+    ViewSession s(cornell, smallOptions(VolumeKind::Dense));
+    const Image start = s.readImage();
+    const std::optional<glm::vec3> seen = s.surfaceAt(0.5f, 0.5f);
+    ASSERT_TRUE(seen.has_value());
+    // On the view axis (within a pixel: 12 mm there), inside the box: the tall block's face.
+    EXPECT_NEAR(seen->x, cornell.cameras[0].position.x, 0.012f);
+    EXPECT_NEAR(seen->y, cornell.cameras[0].position.y, 0.012f);
+    EXPECT_GT(seen->z, 0.1f);
+    EXPECT_LT(seen->z, cornell.bounds().max.z + 1e-3f);
+    EXPECT_FALSE(s.surfaceAt(1.5f, 0.5f).has_value()) << "outside the image";
+
+    // Dolly in: the box fills more of the image; the back wall's centre stays at the centre.
+    const std::vector<ViewCommand> script = parseViewScript("dolly 0.7\n", "test");
+    s.apply(script[0]);
+    const Image dollied = s.readImage();
+    const double mean = meanRgb(start).x;
+    ASSERT_GT(mean, 0.01);
+    EXPECT_GT(rmse(start, dollied), 0.05 * mean) << "the dolly changed nothing";
+    const glm::vec4 centreBefore = start.at(32, 32), centreAfter = dollied.at(32, 32);
+    EXPECT_NEAR(centreAfter.x, centreBefore.x, 0.05 * centreBefore.x + 1e-3);
+    // Back to the start, then round the box by 20 degrees.
+    s.apply(parseViewScript("reset\n", "test")[0]);
+    s.apply(parseViewScript("orbit 20 0\n", "test")[0]);
+    const Image orbited = s.readImage();
+    EXPECT_GT(rmse(start, orbited), 0.05 * mean) << "the orbit changed nothing";
+    // The eye went round the box's centre, not round a point 1 mm ahead of itself.
+    const glm::vec3 eye = s.camera().camera().position;
+    const glm::vec3 centre = cornell.bounds().center();
+    EXPECT_GT(glm::length(eye - cornell.cameras[0].position), 0.3f);
+    EXPECT_NEAR(
+        glm::length(glm::vec2(eye.x, eye.z) - glm::vec2(centre.x, centre.z)),
+        glm::length(glm::vec2(cornell.cameras[0].position.x, cornell.cameras[0].position.z) -
+                    glm::vec2(centre.x, centre.z)),
+        1e-3f);
 }

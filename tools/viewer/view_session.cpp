@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "gpu/dense/voxelize.hpp"
+#include "gpu/platform/gl.hpp"
 
 #include <fmt/format.h>
 
@@ -77,7 +78,10 @@ glm::vec3 sunDirection(float azimuthDeg, float elevationDeg) {
 }  // namespace
 
 ViewSession::ViewSession(const Scene& scene, const ViewSessionOptions& options)
-    : m_scene(scene), m_options(options), m_camera(selectCamera(scene, options.render.camera)) {
+    : m_scene(scene),
+      m_options(options),
+      m_camera(selectCamera(scene, options.render.camera)),
+      m_bounds(scene.bounds()) {
     m_scene.validate();
     m_options.render.validate();
     SVOGI_CHECK(m_options.movingScale > 0.0f && m_options.movingScale <= 1.0f,
@@ -120,7 +124,7 @@ void ViewSession::apply(const ViewCommand& c) {
     try {
         switch (c.kind) {
             case ViewCommandKind::Orbit:
-                m_camera.orbit(c.values[0], c.values[1]);
+                m_camera.orbit(c.values[0], c.values[1], pivotOf(c));
                 break;
             case ViewCommandKind::Look:
                 m_camera.look(c.values[0], c.values[1]);
@@ -129,7 +133,7 @@ void ViewSession::apply(const ViewCommand& c) {
                 m_camera.move(c.values[0], c.values[1], c.values[2]);
                 break;
             case ViewCommandKind::Dolly:
-                m_camera.dolly(c.values[0]);
+                m_camera.dolly(c.values[0], pivotOf(c));
                 break;
             case ViewCommandKind::Camera:
                 SVOGI_CHECK(static_cast<std::size_t>(c.count) < m_scene.cameras.size() ||
@@ -157,6 +161,35 @@ void ViewSession::apply(const ViewCommand& c) {
     }
     markChanged(Change::Camera);
     m_why = "camera moved";
+}
+
+glm::vec3 ViewSession::pivotOf(const ViewCommand& c) const {
+    return c.hasPivot ? glm::vec3(c.pivot[0], c.pivot[1], c.pivot[2])
+                      : m_camera.defaultPivot(m_bounds);
+}
+
+std::optional<glm::vec3> ViewSession::surfaceAt(float x, float y) const {
+    const RenderPipeline* p = nullptr;
+    for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree})
+        if (p == nullptr && (m_options.split || m_options.render.volume == kind) && slot(kind))
+            p = slot(kind).get();
+    if (p == nullptr || m_last.width == 0 || !(x >= 0.0f && x < 1.0f && y >= 0.0f && y < 1.0f))
+        return std::nullopt;
+    // The G-buffer of the last frame (the reduced one while moving); its row 0 is the bottom.
+    const GBufferStage& g = p->gbuffer();
+    const int px = std::min(g.width() - 1, static_cast<int>(x * static_cast<float>(g.width())));
+    const int py =
+        std::min(g.height() - 1, static_cast<int>((1.0f - y) * static_cast<float>(g.height())));
+    glm::vec4 texel(0.0f);
+    glGetTextureSubImage(g.position().id(), 0, px, py, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof texel,
+                         &texel);
+    if (texel.w != 1.0f)
+        return std::nullopt;  // no surface there: the background
+    return glm::vec3(texel);
+}
+
+glm::vec3 ViewSession::pivotAt(float x, float y) const {
+    return surfaceAt(x, y).value_or(m_camera.defaultPivot(m_bounds));
 }
 
 std::vector<std::string> ViewSession::dynamicMeshNames() const {
@@ -187,6 +220,7 @@ void ViewSession::drag(const std::string& mesh, const glm::vec3& delta) {
             if (*p)
                 (*p)->translateDynamic(i, delta);
     }
+    m_bounds = m_scene.bounds();
     m_dirty = true;
     m_why = fmt::format("dragged {}", mesh);
 }

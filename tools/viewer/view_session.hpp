@@ -17,6 +17,7 @@
 #include "gpu/frame/render_pipeline.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,6 +59,13 @@ class ViewSession {
     /// pipelines re-voxelize only them). svogi::Error naming the dynamic meshes for a name
     /// that is none of them.
     void drag(const std::string& mesh, const glm::vec3& delta);
+    /// The surface point seen at (x, y) of the last frame, fractions of its width and height
+    /// from the top left (as a window's cursor): the G-buffer's position there; none over the
+    /// background, outside the image or before the first frame.
+    std::optional<glm::vec3> surfaceAt(float x, float y) const;
+    /// The pivot of an orbit or a dolly started at (x, y): the surface there, else the camera's
+    /// default pivot (the view ray's point nearest the scene's centre, core/view_camera.hpp).
+    glm::vec3 pivotAt(float x, float y) const;
     /// The names of the scene's dynamic meshes (each once), for the panel.
     std::vector<std::string> dynamicMeshNames() const;
 
@@ -94,11 +102,16 @@ class ViewSession {
     Change applySetting(const std::string& key, const std::string& value);
     void markChanged(Change change);
     std::unique_ptr<RenderPipeline>& slot(VolumeKind kind);
+    const std::unique_ptr<RenderPipeline>& slot(VolumeKind kind) const {
+        return kind == VolumeKind::Dense ? m_dense : m_octree;
+    }
+    glm::vec3 pivotOf(const ViewCommand& command) const;
     void ensurePipelines();
 
     Scene m_scene;
     ViewSessionOptions m_options;
     ViewCamera m_camera;
+    Bounds3f m_bounds;  // of the scene as edited, for the default pivot
     std::unique_ptr<RenderPipeline> m_dense;
     std::unique_ptr<RenderPipeline> m_octree;
     ViewFrame m_last;

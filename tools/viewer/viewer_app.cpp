@@ -170,11 +170,30 @@ std::unique_ptr<GpuContext> openWindow(const ViewerOptions& o) {
     }
 }
 
-// The commands of the mouse and the keys this frame (not those ImGui takes).
+// The pivot of the orbit under way: picked where the left drag started and kept to its end, so
+// that the point grabbed stays under the cursor's start.
+struct OrbitDrag {
+    bool active = false;
+    glm::vec3 pivot{0.0f};
+};
+
+// The cursor as fractions of the window from its top left.
+glm::vec2 cursorFraction(GLFWwindow* window, double x, double y) {
+    int w = 0, h = 0;
+    glfwGetWindowSize(window, &w, &h);
+    return {static_cast<float>(x) / static_cast<float>(std::max(w, 1)),
+            static_cast<float>(y) / static_cast<float>(std::max(h, 1))};
+}
+
+// The commands of the mouse and the keys this frame (not those ImGui takes). Orbit and dolly
+// carry their pivot, the surface under the cursor (ViewSession::pivotAt), so that a recording
+// replays them.
 void pollInput(GLFWwindow* window, float dt, float sceneSize, std::vector<ViewCommand>& out,
                double& lastX, double& lastY, float& scroll, bool& screenshot, bool& togglePanel,
-               int& cycleCamera, const std::string& dragMesh, const Camera& camera) {
+               int& cycleCamera, const std::string& dragMesh, const ViewSession& session,
+               OrbitDrag& orbitDrag) {
     const ImGuiIO& io = ImGui::GetIO();
+    const Camera& camera = session.camera().camera();
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window, &x, &y);
     const float dx = static_cast<float>(x - lastX), dy = static_cast<float>(y - lastY);
@@ -186,10 +205,18 @@ void pollInput(GLFWwindow* window, float dt, float sceneSize, std::vector<ViewCo
         cmd.values = {a, b, c};
         out.push_back(cmd);
     };
+    auto pushPivoted = [&](ViewCommandKind kind, float a, float b, const glm::vec3& pivot) {
+        push(kind, a, b);
+        out.back().hasPivot = true;
+        out.back().pivot = {pivot.x, pivot.y, pivot.z};
+    };
+    const glm::vec2 cursor = cursorFraction(window, x, y);
     const bool control = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                          glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    if (!left)
+        orbitDrag.active = false;
     if (!io.WantCaptureMouse) {
-        const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
         if (left && control && !dragMesh.empty() && (dx != 0 || dy != 0)) {
             // Ctrl + left drag: the dynamic mesh moves in the view plane, a thousandth of the
             // scene per pixel.
@@ -203,13 +230,19 @@ void pollInput(GLFWwindow* window, float dt, float sceneSize, std::vector<ViewCo
             cmd.values = {delta.x, delta.y, delta.z};
             out.push_back(cmd);
         } else if (left && (dx != 0 || dy != 0)) {
-            push(ViewCommandKind::Orbit, -0.3f * dx, 0.3f * dy);
+            if (!orbitDrag.active) {  // where the drag started
+                const glm::vec2 start = cursorFraction(window, x - dx, y - dy);
+                orbitDrag = {true, session.pivotAt(start.x, start.y)};
+            }
+            // Dragging right turns the scene's near side to the right, down lifts the eye.
+            pushPivoted(ViewCommandKind::Orbit, -0.3f * dx, 0.3f * dy, orbitDrag.pivot);
         }
         if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS &&
             (dx != 0 || dy != 0))
             push(ViewCommandKind::Look, -0.2f * dx, -0.2f * dy);
-        if (scroll != 0.0f)
-            push(ViewCommandKind::Dolly, std::pow(0.9f, scroll));
+        if (scroll != 0.0f)  // towards the surface under the cursor
+            pushPivoted(ViewCommandKind::Dolly, std::pow(0.9f, scroll), 0.0f,
+                        session.pivotAt(cursor.x, cursor.y));
     }
     scroll = 0.0f;
     if (io.WantCaptureKeyboard)
@@ -285,6 +318,7 @@ void runViewer(const Scene& scene, const ViewerOptions& options) {
     int cameraIndex = options.session.render.camera;
     std::vector<FrameRecord> records;
     std::deque<float> recent;
+    OrbitDrag orbitDrag;
     bool quit = false;
     auto frameStart = Clock::now();
 
@@ -339,8 +373,7 @@ void runViewer(const Scene& scene, const ViewerOptions& options) {
         int cycle = 0;
         if (!scripted)
             pollInput(window, std::min(dt, 0.1f), sceneSize, commands, lastX, lastY, g_scroll,
-                      screenshot, togglePanel, cycle, panel.dragMesh(session),
-                      session.camera().camera());
+                      screenshot, togglePanel, cycle, panel.dragMesh(session), session, orbitDrag);
         if (cycle > 0 && !scene.cameras.empty()) {
             cameraIndex = (cameraIndex + 1) % static_cast<int>(scene.cameras.size());
             ViewCommand c;
@@ -350,11 +383,7 @@ void runViewer(const Scene& scene, const ViewerOptions& options) {
         }
         if (togglePanel)
             showPanel = !showPanel;
-        PanelFrameStats stats;
-        stats.frameMs = recent;
-        if (!recent.empty())
-            stats.fps = 1000.0f * static_cast<float>(recent.size()) /
-                        std::accumulate(recent.begin(), recent.end(), 0.0f);
+        const PanelFrameStats stats = panelFrameStats(recent);
         if (showPanel) {
             bool pressed = false;
             const std::vector<ViewCommand> edits = panel.draw(session, stats, pressed);

@@ -50,6 +50,21 @@ std::string mib(std::size_t bytes) {
 
 }  // namespace
 
+PanelFrameStats panelFrameStats(const std::deque<float>& frameMs, std::size_t window) {
+    PanelFrameStats stats;
+    stats.frameMs = frameMs;
+    const std::size_t n = std::min(window, frameMs.size());
+    if (n == 0)
+        return stats;
+    double sum = 0.0;
+    for (std::size_t i = frameMs.size() - n; i < frameMs.size(); ++i)
+        sum += static_cast<double>(frameMs[i]);
+    stats.frames = static_cast<int>(n);
+    stats.meanMs = static_cast<float>(sum / static_cast<double>(n));
+    stats.fps = sum > 0.0 ? static_cast<float>(1000.0 * static_cast<double>(n) / sum) : 0.0f;
+    return stats;
+}
+
 std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFrameStats& stats,
                                            bool& screenshot) {
     std::vector<ViewCommand> out;
@@ -60,11 +75,17 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
     const ConeTraceOptions& cone = o.render.cone;
     const ViewFrame& frame = session.lastFrame();
 
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(520, 700), ImGuiCond_FirstUseEver);
+    // The first size from the window: a third of its width (at most 520, the panel's natural
+    // width, at least 200) and its height less the margins, so that most of the view shows.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    constexpr float kMargin = 8.0f;
+    ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::clamp(display.x / 3.0f, 200.0f, 520.0f),
+                                    std::max(display.y - 2.0f * kMargin, 100.0f)),
+                             ImGuiCond_FirstUseEver);
     ImGui::Begin("svogi");
-    ImGui::Text("%.1f fps, %.1f ms", static_cast<double>(stats.fps),
-                stats.frameMs.empty() ? 0.0 : static_cast<double>(stats.frameMs.back()));
+    ImGui::Text("%.1f fps, %.1f ms (mean of the last %d frames)", static_cast<double>(stats.fps),
+                static_cast<double>(stats.meanMs), stats.frames);
     ImGui::Text("trace %dx%d%s", frame.width, frame.height,
                 frame.reduced ? " (moving: reduced)" : "");
     ImGui::TextWrapped("last frame: %s", frame.why.c_str());
@@ -107,7 +128,9 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         if (ImGui::SliderFloat("aperture (deg)", &aperture, 10.0f, 90.0f, "%.1f"))
             set("aperture", num(aperture));
         float step = cone.stepFactor;
-        if (ImGui::SliderFloat("step factor", &step, 0.1f, 2.0f, "%.2f"))
+        // Up to the largest step the renderer accepts (ConeTraceOptions::validate).
+        if (ImGui::SliderFloat("step factor", &step, 0.1f, ConeTraceOptions::kMaxStepFactor,
+                               "%.2f"))
             set("step-factor", num(step));
         float offset = cone.coneOffsetVoxels;
         if (ImGui::SliderFloat("cone offset (voxels)", &offset, 0.0f, 4.0f, "%.2f"))

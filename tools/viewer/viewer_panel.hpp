@@ -16,9 +16,16 @@
 namespace svogi::viewer {
 
 struct PanelFrameStats {
-    std::deque<float> frameMs;  ///< the latest frame times, oldest first
-    float fps = 0.0f;           ///< over the latest frames
+    std::deque<float> frameMs;  ///< the latest frame times, oldest first (the graph)
+    /// The mean frame time and the rate it makes, both over the same latest `frames` frames.
+    float meanMs = 0.0f;
+    float fps = 0.0f;
+    int frames = 0;
 };
+
+/// The panel's figures from the latest frame times (oldest first): the mean over the last
+/// `window` of them (or all, when fewer) and 1000 / that mean.
+PanelFrameStats panelFrameStats(const std::deque<float>& frameMs, std::size_t window = 30);
 
 class ViewerPanel {
   public:
