@@ -39,9 +39,23 @@ void voxelRange(const std::array<glm::dvec3, 3>& p, double grow, int n, glm::ive
     }
 }
 
-// The indices of the set entries of a per-voxel mask, ascending.
-std::vector<std::uint64_t> setIndices(const std::vector<bool>& in) {
+// A per-voxel bit mask of the grid, checked against the budget first.
+std::vector<bool> voxelBits(const VoxelGridMap& grid, const CpuWorkLimits& limits,
+                            const char* what) {
+    limits.requireMemory(fmt::format("{}: the {}^3 voxel mask", what, grid.resolution()),
+                         denseGridBytes(grid.resolution(), 1.0 / 8.0), "one bit per voxel");
+    return std::vector<bool>(grid.voxelCount(), false);
+}
+
+// The indices of the set entries of a per-voxel mask, ascending; counted and checked against
+// the budget before the list is allocated.
+std::vector<std::uint64_t> setIndices(const std::vector<bool>& in, const CpuWorkLimits& limits,
+                                      const char* what) {
+    const auto count = static_cast<std::uint64_t>(std::count(in.begin(), in.end(), true));
+    limits.requireMemory(fmt::format("{}: the list of {} voxels", what, count),
+                         count * sizeof(std::uint64_t), "8 bytes per voxel of the set");
     std::vector<std::uint64_t> out;
+    out.reserve(count);
     for (std::uint64_t i = 0; i < in.size(); ++i)
         if (in[i])
             out.push_back(i);
@@ -127,12 +141,14 @@ bool inSixSeparatingSet(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 }
 
 std::vector<std::uint64_t> conservativeTieBand(const Scene& scene, const VoxelGridMap& grid,
-                                               double bracket) {
+                                               double bracket, const CpuWorkLimits& limits) {
+    constexpr const char* kWhat = "conservative tie band";
     SVOGI_CHECK(std::isfinite(bracket) && bracket >= 0.0,
                 "conservative tie band: bracket {} voxels is not a finite number >= 0", bracket);
     const int n = grid.resolution();
     const FloatGridTransform transform = floatGridTransform(grid);
-    std::vector<bool> in(grid.voxelCount(), false);
+    std::vector<bool> in = voxelBits(grid, limits, kWhat);
+    WorkTicker ticker(limits, kWhat);
     for (const Mesh& mesh : scene.meshes) {
         for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
             const std::array<glm::dvec3, 3> pf = gridTriangle(mesh, t, grid, transform, true);
@@ -150,6 +166,7 @@ std::vector<std::uint64_t> conservativeTieBand(const Scene& scene, const VoxelGr
                         const std::uint64_t i = grid.linearIndex(v);
                         if (in[i])
                             continue;
+                        ticker.tick();
                         const glm::dvec3 boxMin(v), boxMax = boxMin + 1.0;
                         const double sf =
                             triangleBoxSeparation(pf[0], pf[1], pf[2], boxMin, boxMax);
@@ -160,15 +177,20 @@ std::vector<std::uint64_t> conservativeTieBand(const Scene& scene, const VoxelGr
                     }
         }
     }
-    return setIndices(in);
+    return setIndices(in, limits, kWhat);
 }
 
 ConservativeVoxelization conservativeVoxelSet(const Scene& scene, const VoxelGridMap& grid,
-                                              const ConservativeVoxelizerOptions& options) {
+                                              const ConservativeVoxelizerOptions& options,
+                                              const CpuWorkLimits& limits) {
+    constexpr const char* kWhat = "conservative voxel set";
     const int n = grid.resolution();
     const FloatGridTransform transform = floatGridTransform(grid);
     // The smallest separation per voxel over all triangles (N^3 doubles: fine for the test
     // grids this reference is meant for).
+    limits.requireMemory(fmt::format("{}: the {}^3 separation grid", kWhat, n),
+                         denseGridBytes(n, sizeof(double)), "8 bytes per voxel");
+    WorkTicker ticker(limits, kWhat);
     std::vector<double> separation(grid.voxelCount(), std::numeric_limits<double>::infinity());
     ConservativeVoxelization out;
     for (const Mesh& mesh : scene.meshes) {
@@ -187,6 +209,7 @@ ConservativeVoxelization conservativeVoxelSet(const Scene& scene, const VoxelGri
                         const double s = triangleBoxSeparation(p[0], p[1], p[2], glm::dvec3(v),
                                                                glm::dvec3(v) + 1.0);
                         ++out.boxTests;
+                        ticker.tick();
                         double& best = separation[grid.linearIndex(v)];
                         best = std::min(best, s);
                     }
@@ -202,12 +225,14 @@ ConservativeVoxelization conservativeVoxelSet(const Scene& scene, const VoxelGri
 }
 
 std::vector<std::uint64_t> sixSeparatingTieBand(const Scene& scene, const VoxelGridMap& grid,
-                                                double bracket) {
+                                                double bracket, const CpuWorkLimits& limits) {
     SVOGI_CHECK(std::isfinite(bracket) && bracket >= 0.0,
                 "6-separating tie band: bracket {} voxels is not a finite number >= 0", bracket);
+    constexpr const char* kWhat = "6-separating tie band";
     const int n = grid.resolution();
     const FloatGridTransform transform = floatGridTransform(grid);
-    std::vector<bool> in(grid.voxelCount(), false);
+    std::vector<bool> in = voxelBits(grid, limits, kWhat);
+    WorkTicker ticker(limits, kWhat);
     for (const Mesh& mesh : scene.meshes) {
         for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
             const std::array<glm::dvec3, 3> p = gridTriangle(mesh, t, grid, transform, true);
@@ -218,22 +243,28 @@ std::vector<std::uint64_t> sixSeparatingTieBand(const Scene& scene, const VoxelG
                     for (int x = lo.x; x <= hi.x; ++x) {
                         const glm::ivec3 v(x, y, z);
                         const std::uint64_t i = grid.linearIndex(v);
-                        if (!in[i] && inSixSeparatingSet(p[0], p[1], p[2], v, bracket) &&
+                        if (in[i])
+                            continue;
+                        ticker.tick();
+                        if (inSixSeparatingSet(p[0], p[1], p[2], v, bracket) &&
                             !inSixSeparatingSet(p[0], p[1], p[2], v, -bracket))
                             in[i] = true;
                     }
         }
     }
-    return setIndices(in);
+    return setIndices(in, limits, kWhat);
 }
 
 std::vector<std::uint64_t> sixSeparatingVoxelSet(const Scene& scene, const VoxelGridMap& grid,
-                                                 bool floatGridCoordinates, double tolerance) {
+                                                 bool floatGridCoordinates, double tolerance,
+                                                 const CpuWorkLimits& limits) {
     SVOGI_CHECK(std::isfinite(tolerance) && tolerance >= 0.0,
                 "6-separating set: tolerance {} voxels is not a finite number >= 0", tolerance);
+    constexpr const char* kWhat = "6-separating set";
     const int n = grid.resolution();
     const FloatGridTransform transform = floatGridTransform(grid);
-    std::vector<bool> in(grid.voxelCount(), false);
+    std::vector<bool> in = voxelBits(grid, limits, kWhat);
+    WorkTicker ticker(limits, kWhat);
     for (const Mesh& mesh : scene.meshes) {
         for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
             const std::array<glm::dvec3, 3> p =
@@ -245,12 +276,15 @@ std::vector<std::uint64_t> sixSeparatingVoxelSet(const Scene& scene, const Voxel
                     for (int x = lo.x; x <= hi.x; ++x) {
                         const glm::ivec3 v(x, y, z);
                         const std::uint64_t i = grid.linearIndex(v);
-                        if (!in[i] && inSixSeparatingSet(p[0], p[1], p[2], v, tolerance))
+                        if (in[i])
+                            continue;
+                        ticker.tick();
+                        if (inSixSeparatingSet(p[0], p[1], p[2], v, tolerance))
                             in[i] = true;
                     }
         }
     }
-    return setIndices(in);
+    return setIndices(in, limits, kWhat);
 }
 
 }  // namespace svogi

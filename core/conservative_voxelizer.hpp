@@ -52,7 +52,12 @@
 // |separation| <= bracket, in float grid coordinates (as the GPU) or in double ones (as the CGAL
 // reference, which is exact in double world coordinates): an exact implementation on either
 // input may count them either way, so two conservative sets are fairly compared outside it.
+//
+// Each set below takes the CPU work limits (core/cpu_work_limits.hpp): its dense per-voxel mask
+// and its result list are checked against the memory budget before they are allocated, and
+// its loop over the triangles' voxel boxes stops at the time limit.
 
+#include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
 
@@ -111,28 +116,31 @@ struct ConservativeVoxelization {
 
 /// C over the grid (only voxels inside it), triangle by triangle over each triangle's voxel
 /// bounding box.
-ConservativeVoxelization conservativeVoxelSet(const Scene& scene, const VoxelGridMap& grid,
-                                              const ConservativeVoxelizerOptions& options = {});
+ConservativeVoxelization conservativeVoxelSet(
+    const Scene& scene, const VoxelGridMap& grid, const ConservativeVoxelizerOptions& options = {},
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// The tie band above over the grid (linear indices, ascending): every voxel for which some
 /// triangle has min(|s_float|, |s_double|) <= bracket, s_float and s_double its
 /// triangleBoxSeparation in float grid coordinates (floatGridCoordinates) and in double ones
 /// (VoxelGridMap::toGrid). Throws svogi::Error when `bracket` is negative or not finite.
-std::vector<std::uint64_t> conservativeTieBand(const Scene& scene, const VoxelGridMap& grid,
-                                               double bracket = kConservativeTieBracket);
+std::vector<std::uint64_t> conservativeTieBand(
+    const Scene& scene, const VoxelGridMap& grid, double bracket = kConservativeTieBracket,
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// The 6-separating set's tie band over the grid (linear indices, ascending): every voxel that
 /// some triangle puts in its set with inSixSeparatingSet's tolerance +bracket but not with
 /// -bracket (every test tightened by that distance), in float grid coordinates: the voxels a
 /// float implementation of the test (the compute voxelizer) may count either way. Throws
 /// svogi::Error when `bracket` is negative or not finite.
-std::vector<std::uint64_t> sixSeparatingTieBand(const Scene& scene, const VoxelGridMap& grid,
-                                                double bracket = kConservativeTieBracket);
+std::vector<std::uint64_t> sixSeparatingTieBand(
+    const Scene& scene, const VoxelGridMap& grid, double bracket = kConservativeTieBracket,
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// The 6-separating set over the grid (linear indices, ascending), with inSixSeparatingSet's
 /// tolerance (0: the exact rule). Throws svogi::Error for a negative or non-finite tolerance.
-std::vector<std::uint64_t> sixSeparatingVoxelSet(const Scene& scene, const VoxelGridMap& grid,
-                                                 bool floatGridCoordinates = true,
-                                                 double tolerance = 0.0);
+std::vector<std::uint64_t> sixSeparatingVoxelSet(
+    const Scene& scene, const VoxelGridMap& grid, bool floatGridCoordinates = true,
+    double tolerance = 0.0, const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

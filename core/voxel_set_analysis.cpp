@@ -376,12 +376,25 @@ void checkConnectivity(VoxelConnectivity connectivity, const char* what) {
         "{}: connectivity {} is neither 6 nor 26", what, static_cast<int>(connectivity));
 }
 
+// The flood's two row-padded bit masks and its queue of rows (row numbers and flags).
+void requireFloodMemory(int n, const CpuWorkLimits& limits, const char* what) {
+    const std::uint64_t rows = static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n);
+    const std::uint64_t words = static_cast<std::uint64_t>((n + 63) / 64);
+    limits.requireMemory(fmt::format("{}: the flood's masks of the {}^3 grid", what, n),
+                         rows * (2 * words * 8 + 5),
+                         "two bit masks with rows padded to 64 voxels and a queue of rows");
+}
+
 }  // namespace
 
 double directedHausdorffVoxels(std::span<const std::uint64_t> from,
-                               std::span<const std::uint64_t> to, int resolution) {
+                               std::span<const std::uint64_t> to, int resolution,
+                               const CpuWorkLimits& limits) {
     constexpr const char* kWhat = "directed Hausdorff distance";
     checkResolution(resolution, kWhat);
+    limits.requireMemory(fmt::format("{}: the {}^3 voxel mask", kWhat, resolution),
+                         denseGridBytes(resolution, 1.0 / 8.0 + 1.0 / 512.0),
+                         "one bit per voxel and a byte per 8^3 brick");
     checkVoxelSet(from, resolution, kWhat, "from");
     checkVoxelSet(to, resolution, kWhat, "to");
     if (from.empty())
@@ -390,9 +403,11 @@ double directedHausdorffVoxels(std::span<const std::uint64_t> from,
         return std::numeric_limits<double>::infinity();
     const NearestVoxelSearch search(to, resolution);
     std::int64_t maxSquared = 0;
+    WorkTicker ticker(limits, kWhat, 256);
     for (const std::uint64_t index : from) {
         if (search.contains(index))
             continue;
+        ticker.tick();
         maxSquared =
             std::max(maxSquared, search.nearestSquared(coordOf(index, resolution), maxSquared));
     }
@@ -400,18 +415,23 @@ double directedHausdorffVoxels(std::span<const std::uint64_t> from,
 }
 
 std::vector<std::uint64_t> floodFromOutside(std::span<const std::uint64_t> walls, int resolution,
-                                            VoxelConnectivity connectivity) {
+                                            VoxelConnectivity connectivity,
+                                            const CpuWorkLimits& limits) {
     constexpr const char* kWhat = "flood from outside";
     checkResolution(resolution, kWhat);
+    requireFloodMemory(resolution, limits, kWhat);
     checkConnectivity(connectivity, kWhat);
     checkVoxelSet(walls, resolution, kWhat, "walls");
     return RowFlood(walls, resolution, connectivity).reachedVoxels();
 }
 
 LeakTestResult leakTest(std::span<const std::uint64_t> walls, std::span<const std::uint64_t> inside,
-                        int resolution, VoxelConnectivity connectivity) {
+                        int resolution, VoxelConnectivity connectivity,
+                        const CpuWorkLimits& limits) {
     constexpr const char* kWhat = "leak test";
     checkResolution(resolution, kWhat);
+    requireFloodMemory(resolution, limits, kWhat);
+    limits.checkTime(kWhat);
     checkConnectivity(connectivity, kWhat);
     checkVoxelSet(walls, resolution, kWhat, "walls");
     checkVoxelSet(inside, resolution, kWhat, "inside");

@@ -6,7 +6,10 @@
 //
 // Sets are linear voxel indices (VoxelGridMap::linearIndex: i + N (j + N k)), sorted ascending
 // without duplicates, on a grid of N^3 voxels (1 <= N <= 1024). Distances are between voxel
-// centres, in voxels.
+// centres, in voxels. The memory each function states is checked against the CPU work limits
+// (core/cpu_work_limits.hpp) before it is allocated.
+
+#include "core/cpu_work_limits.hpp"
 
 #include <cstdint>
 #include <span>
@@ -24,7 +27,8 @@ namespace svogi {
 /// voxel far from `to` costs bricks, not voxels; once one voxel of `to` is found no farther
 /// than the largest distance so far, the search for that voxel stops.
 double directedHausdorffVoxels(std::span<const std::uint64_t> from,
-                               std::span<const std::uint64_t> to, int resolution);
+                               std::span<const std::uint64_t> to, int resolution,
+                               const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// Neighbourhood of a flood: face neighbours (6) or face, edge and corner neighbours (26).
 enum class VoxelConnectivity { Six = 6, TwentySix = 26 };
@@ -35,8 +39,9 @@ enum class VoxelConnectivity { Six = 6, TwentySix = 26 };
 /// time until a fixpoint; two N^3-bit masks of memory (32 MiB at N = 512, 256 MiB at 1024) and
 /// N^2 row numbers, plus the result. Throws svogi::Error for an index outside the grid or a
 /// set that is not sorted without duplicates.
-std::vector<std::uint64_t> floodFromOutside(std::span<const std::uint64_t> walls, int resolution,
-                                            VoxelConnectivity connectivity);
+std::vector<std::uint64_t> floodFromOutside(
+    std::span<const std::uint64_t> walls, int resolution, VoxelConnectivity connectivity,
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// A leak test: does a flood from outside reach the inside of a closed surface?
 struct LeakTestResult {
@@ -50,6 +55,7 @@ struct LeakTestResult {
 /// `inside` (e.g. the voxel centres inside a closed mesh, validation/cgal_reference.hpp) that
 /// are not walls and that the flood reaches.
 LeakTestResult leakTest(std::span<const std::uint64_t> walls, std::span<const std::uint64_t> inside,
-                        int resolution, VoxelConnectivity connectivity);
+                        int resolution, VoxelConnectivity connectivity,
+                        const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

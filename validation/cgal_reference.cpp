@@ -33,14 +33,38 @@ CGAL::Bbox_3 toBbox(const glm::dvec3& lo, const glm::dvec3& hi) {
     return CGAL::Bbox_3(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
 }
 
+// What CGAL's solid-set structures take, measured loosely (heap profile of the bunny, 1.5x
+// margin): the soup (Point_3 and a 3-index polygon), orient_polygon_soup's edge maps, the
+// Surface_mesh (3 halfedges, a face, a vertex and their properties) and
+// Side_of_triangle_mesh's AABB tree.
+constexpr uint64_t kSolidBytesPerTriangle = 600;
+constexpr uint64_t kSolidBytesPerVertex = 150;
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A dense N^3 byte mask, checked against the budget first.
+std::vector<uint8_t> voxelMask(const VoxelGridMap& map, const CpuWorkLimits& limits,
+                               const char* what) {
+    limits.requireMemory(fmt::format("{}: the {}^3 voxel mask", what, map.resolution()),
+                         denseGridBytes(map.resolution(), 1.0), "one byte per voxel of the grid");
+    return std::vector<uint8_t>(map.voxelCount(), 0);
+}
+
 // Marks voxels in a dense N^3 byte mask and returns them in linear-index order, which is the
-// sorted order of voxelIndexLess, without a sort.
-std::vector<glm::ivec3> maskToVoxels(const std::vector<uint8_t>& mask, const VoxelGridMap& map) {
+// sorted order of voxelIndexLess, without a sort. The list is counted and checked against the
+// budget before it is allocated.
+std::vector<glm::ivec3> maskToVoxels(const std::vector<uint8_t>& mask, const VoxelGridMap& map,
+                                     const CpuWorkLimits& limits, const char* what) {
+    const auto count = static_cast<uint64_t>(
+        std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; }));
+    // The list, then the linear indices the caller sorts it into.
+    limits.requireMemory(fmt::format("{}: the list of {} voxels", what, count),
+                         count * (sizeof(glm::ivec3) + sizeof(uint64_t)),
+                         "20 bytes per voxel of the set");
     std::vector<glm::ivec3> voxels;
+    voxels.reserve(count);
     for (uint64_t index = 0; index < mask.size(); ++index)
         if (mask[index])
             voxels.push_back(map.voxelFromLinearIndex(index));
@@ -76,10 +100,13 @@ bool triangleMeetsClosedBox(const glm::dvec3& a, const glm::dvec3& b, const glm:
 
 std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGridMap& map,
                                                double* seconds,
-                                               const std::function<void(double)>& progress) {
+                                               const std::function<void(double)>& progress,
+                                               const CpuWorkLimits& limits) {
+    constexpr const char* kWhat = "CGAL conservative set";
     const auto start = std::chrono::steady_clock::now();
     const int n = map.resolution();
-    std::vector<uint8_t> mask(map.voxelCount(), 0);
+    std::vector<uint8_t> mask = voxelMask(map, limits, kWhat);
+    WorkTicker ticker(limits, kWhat);
     const double triangles = static_cast<double>(std::max<size_t>(scene.triangleCount(), 1));
     size_t done = 0;
     for (const Mesh& mesh : scene.meshes) {
@@ -105,6 +132,7 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
                         const uint64_t index = map.linearIndex(v);
                         if (mask[index])
                             continue;
+                        ticker.tick();
                         const glm::dvec3 vlo = map.voxelMin(v), vhi = map.voxelMax(v);
                         if (!CGAL::do_overlap(triBox, toBbox(vlo, vhi)))
                             continue;
@@ -113,7 +141,7 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
                     }
         }
     }
-    std::vector<glm::ivec3> voxels = maskToVoxels(mask, map);
+    std::vector<glm::ivec3> voxels = maskToVoxels(mask, map, limits, kWhat);
     if (seconds)
         *seconds = secondsSince(start);
     return voxels;
@@ -122,21 +150,40 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds,
                                         const std::function<void(double)>& progress,
-                                        std::vector<std::string>* reorientedMeshes) {
+                                        std::vector<std::string>* reorientedMeshes,
+                                        const CpuWorkLimits& limits) {
+    constexpr const char* kWhat = "CGAL solid set";
     const auto start = std::chrono::steady_clock::now();
     namespace PMP = CGAL::Polygon_mesh_processing;
     const int n = map.resolution();
-    std::vector<uint8_t> mask(map.voxelCount(), 0);
+    std::vector<uint8_t> mask = voxelMask(map, limits, kWhat);
+    WorkTicker ticker(limits, kWhat, 256);
     size_t meshIndex = 0;
     for (const Mesh& mesh : scene.meshes) {
+        limits.requireMemory(
+            fmt::format("{}: CGAL's soup, orientation maps, surface mesh and AABB tree of mesh "
+                        "'{}' ({} triangles, {} vertices)",
+                        kWhat, mesh.name, mesh.triangleCount(), mesh.positions.size()),
+            mesh.triangleCount() * kSolidBytesPerTriangle +
+                mesh.positions.size() * kSolidBytesPerVertex,
+            fmt::format("about {} bytes per triangle and {} per vertex", kSolidBytesPerTriangle,
+                        kSolidBytesPerVertex));
         std::vector<Point> points;
         points.reserve(mesh.positions.size());
         for (const glm::vec3& p : mesh.positions)
             points.push_back(toPoint(glm::dvec3(p)));
-        std::vector<std::array<size_t, 3>> polygons(mesh.triangleCount());
-        for (size_t t = 0; t < polygons.size(); ++t)
-            for (size_t c = 0; c < 3; ++c)
-                polygons[t][c] = mesh.indices[3 * t + c];
+        // A triangle that repeats an index is left out (see the header).
+        std::vector<std::array<size_t, 3>> polygons;
+        polygons.reserve(mesh.triangleCount());
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            const uint32_t* idx = &mesh.indices[3 * t];
+            if (idx[0] != idx[1] && idx[1] != idx[2] && idx[2] != idx[0])
+                polygons.push_back({idx[0], idx[1], idx[2]});
+        }
+        SVOGI_CHECK(!polygons.empty(),
+                    "mesh '{}' of {}: open mesh: no solid reference (every triangle repeats a "
+                    "vertex index)",
+                    mesh.name, scene.source.string());
         // A soup whose faces are inconsistently oriented (CGAL's *-shuffled meshes) still has a
         // well-defined inside when it is closed and manifold: orient it, then orient the whole
         // to bound a volume. orient_polygon_soup returns false when it had to duplicate points
@@ -177,6 +224,7 @@ std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& 
                          static_cast<double>(scene.meshes.size()));
             for (int j = first.y; j <= last.y; ++j)
                 for (int i = first.x; i <= last.x; ++i) {
+                    ticker.tick();
                     const glm::ivec3 v(i, j, k);
                     if (side(toPoint(map.voxelCenter(v))) == CGAL::ON_BOUNDED_SIDE)
                         mask[map.linearIndex(v)] = 1;
@@ -184,7 +232,7 @@ std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& 
         }
         ++meshIndex;
     }
-    std::vector<glm::ivec3> voxels = maskToVoxels(mask, map);
+    std::vector<glm::ivec3> voxels = maskToVoxels(mask, map, limits, kWhat);
     if (seconds)
         *seconds = secondsSince(start);
     return voxels;

@@ -11,11 +11,20 @@
 //  - Solid set: every voxel of the grid whose centre is strictly inside a closed mesh
 //    (CGAL::Side_of_triangle_mesh, ON_BOUNDED_SIDE), unioned over the scene's meshes. The one
 //    change to the soup: a closed, manifold mesh with inconsistent face orientation is
-//    re-oriented (its triangles are unchanged as point sets, so the inside is the same).
+//    re-oriented (its triangles are unchanged as point sets, so the inside is the same), and
+//    a triangle that repeats an index (zero area, no inside of its own, and a polygon CGAL's
+//    orientation cannot walk around: orient_polygon_soup loops on it, growing its lists until
+//    memory runs out) is left out, as the GPU's parity fill, which rasterizes no fragment for
+//    a zero-area triangle, leaves it out.
+//
+// Both take the CPU work limits (core/cpu_work_limits.hpp): the dense N^3 mask, the voxel
+// list and CGAL's soup, mesh and tree are checked against the memory budget before they are
+// built, and the loops stop at the time limit.
 //
 // Voxel lists are ordered by VoxelGridMap::linearIndex (k, then j, then i) and hold no
 // duplicates, so two lists can be compared with std::includes and voxelIndexLess.
 
+#include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
 
@@ -38,9 +47,10 @@ bool triangleMeetsClosedBox(const glm::dvec3& a, const glm::dvec3& b, const glm:
 /// The exact conservative set C (see the file comment), sorted. `seconds`, when given,
 /// receives the wall time of the computation; `progress`, when given, is called now and then
 /// with the fraction of triangles done.
-std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGridMap& map,
-                                               double* seconds = nullptr,
-                                               const std::function<void(double)>& progress = {});
+std::vector<glm::ivec3> cgalConservativeVoxels(
+    const Scene& scene, const VoxelGridMap& map, double* seconds = nullptr,
+    const std::function<void(double)>& progress = {},
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 /// The solid set (see the file comment), sorted. A closed mesh whose faces are oriented
 /// inconsistently is oriented first (CGAL's orient_polygon_soup, then
@@ -51,6 +61,7 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds = nullptr,
                                         const std::function<void(double)>& progress = {},
-                                        std::vector<std::string>* reorientedMeshes = nullptr);
+                                        std::vector<std::string>* reorientedMeshes = nullptr,
+                                        const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

@@ -7,8 +7,10 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <fmt/format.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/util/NullInterrupter.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +26,47 @@ using TriangleIterator = std::vector<Triangle>::const_iterator;
 using Tree = CGAL::AABB_tree<
     CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>>>;
 
+constexpr const char* kWhat = "OpenVDB distance bracket";
+
+// Bytes per active voxel of meshToUnsignedDistanceField: the float distance and the int32
+// closest-triangle index grids, their leaf and node overhead, and the per-thread partial grids
+// it merges (loosely, with margin).
+constexpr double kFieldBytesPerVoxel = 48.0;
+// Bytes per triangle of the refinement's AABB tree (Triangle_3, primitive, node).
+constexpr std::uint64_t kTreeBytesPerTriangle = 200;
+
+// Stops meshToUnsignedDistanceField at the time limit (it polls wasInterrupted from its
+// worker threads; the answer is only read).
+class DeadlineInterrupter : public openvdb::util::NullInterrupter {
+  public:
+    explicit DeadlineInterrupter(const CpuWorkLimits& limits) : m_limits(limits) {}
+    bool wasInterrupted(int = -1) override { return m_limits.timeExceeded(); }
+
+  private:
+    const CpuWorkLimits& m_limits;
+};
+
+// An upper estimate of the field's active voxels: per triangle, its area and perimeter in
+// voxels swept by the band's width (a slab of the area, a tube of the perimeter, a ball at
+// each corner), summed, and at most the grid grown by the band.
+double estimatedBandVoxels(const Scene& scene, const VoxelGridMap& map) {
+    const double h = map.voxelSize();
+    const double w = 2.0 * static_cast<double>(kVdbBandVoxels) + 1.0;
+    double sum = 0.0;
+    for (const Mesh& mesh : scene.meshes)
+        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+            const glm::dvec3 a(mesh.positions[mesh.indices[3 * t + 0]]);
+            const glm::dvec3 b(mesh.positions[mesh.indices[3 * t + 1]]);
+            const glm::dvec3 c(mesh.positions[mesh.indices[3 * t + 2]]);
+            const double area = 0.5 * glm::length(glm::cross(b - a, c - a)) / (h * h);
+            const double perimeter =
+                (glm::length(b - a) + glm::length(c - b) + glm::length(a - c)) / h;
+            sum += area * w + perimeter * w * w + 3.0 * w * w * w;
+        }
+    const double side = map.resolution() + w + 1.0;
+    return std::min(sum, side * side * side);
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -33,7 +76,13 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 // cannot hold collinear triangles (the test needs a supporting plane), so those few are
 // checked one by one with triangleMeetsClosedBox.
 std::vector<glm::ivec3> refineBand(const Scene& scene, const VoxelGridMap& map,
-                                   const std::vector<glm::ivec3>& band) {
+                                   const std::vector<glm::ivec3>& band,
+                                   const CpuWorkLimits& limits) {
+    limits.requireMemory(
+        fmt::format("{}: the AABB tree of {} triangles", kWhat, scene.triangleCount()),
+        scene.triangleCount() * kTreeBytesPerTriangle,
+        fmt::format("about {} bytes per triangle", kTreeBytesPerTriangle));
+    WorkTicker ticker(limits, kWhat, 64);
     std::vector<Triangle> triangles;
     std::vector<std::array<glm::dvec3, 3>> degenerate;
     for (const Mesh& mesh : scene.meshes)
@@ -51,12 +100,15 @@ std::vector<glm::ivec3> refineBand(const Scene& scene, const VoxelGridMap& map,
     tree.build();
     std::vector<glm::ivec3> refined;
     for (const glm::ivec3& v : band) {
+        ticker.tick();
         const glm::dvec3 lo = map.voxelMin(v), hi = map.voxelMax(v);
         bool meets = !triangles.empty() &&
                      tree.do_intersect(CGAL::Bbox_3(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
-        for (size_t d = 0; !meets && d < degenerate.size(); ++d)
+        for (size_t d = 0; !meets && d < degenerate.size(); ++d) {
+            ticker.tick();
             meets = triangleMeetsClosedBox(degenerate[d][0], degenerate[d][1], degenerate[d][2], lo,
                                            hi);
+        }
         if (meets)
             refined.push_back(v);
     }
@@ -65,8 +117,17 @@ std::vector<glm::ivec3> refineBand(const Scene& scene, const VoxelGridMap& map,
 
 }  // namespace
 
-VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map) {
+VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map,
+                          const CpuWorkLimits& limits) {
     const auto start = std::chrono::steady_clock::now();
+    const double bandVoxels = estimatedBandVoxels(scene, map);
+    limits.requireMemory(
+        fmt::format("{}: the distance field's narrow band (about {:.3g} voxels)", kWhat,
+                    bandVoxels),
+        static_cast<std::uint64_t>(std::min(bandVoxels * kFieldBytesPerVoxel, 1.8e19)),
+        fmt::format("about {:g} bytes per active voxel", kFieldBytesPerVoxel));
+    limits.requireMemory(fmt::format("{}: the {}^3 voxel mask", kWhat, map.resolution()),
+                         denseGridBytes(map.resolution(), 1.0), "one byte per voxel of the grid");
     openvdb::initialize();  // idempotent; registers the grid types
     const double h = map.voxelSize();
 
@@ -90,9 +151,12 @@ VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map) {
                                    base + mesh.indices[3 * t + 2]);
     }
     const std::vector<openvdb::Vec4I> quads;
+    DeadlineInterrupter interrupter(limits);
     const openvdb::FloatGrid::Ptr field =
-        openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*xform, points, triangles,
-                                                                        quads, kVdbBandVoxels);
+        openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(
+            interrupter, *xform, points, triangles, quads, kVdbBandVoxels);
+    limits.checkTime(kWhat);  // an interrupted field is incomplete
+    WorkTicker ticker(limits, kWhat, 4096);
 
     // Sorted through a dense mask, as the CGAL lists are, so that the lists compare directly.
     const double innerRadius = 0.5 * h;
@@ -105,6 +169,7 @@ VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map) {
         if (d > outerRadius)
             continue;
         for (auto c = cells.begin(); c; ++c) {
+            ticker.tick();
             const glm::ivec3 v((*c).x(), (*c).y(), (*c).z());
             if (!map.contains(v))
                 continue;
@@ -112,6 +177,12 @@ VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map) {
         }
     }
     VdbBracket bracket;
+    const auto outerCount = static_cast<std::uint64_t>(
+        std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; }));
+    limits.requireMemory(fmt::format("{}: the lists of {} band voxels", kWhat, outerCount),
+                         outerCount * 3 * sizeof(glm::ivec3),
+                         "the inner, outer and refined lists, 12 bytes per voxel each");
+    bracket.outer.reserve(outerCount);
     for (uint64_t index = 0; index < mask.size(); ++index) {
         if (!mask[index])
             continue;
@@ -123,7 +194,7 @@ VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map) {
     bracket.fieldSeconds = secondsSince(start);
 
     const auto refineStart = std::chrono::steady_clock::now();
-    bracket.refined = refineBand(scene, map, bracket.outer);
+    bracket.refined = refineBand(scene, map, bracket.outer, limits);
     bracket.refineSeconds = secondsSince(refineStart);
     return bracket;
 }

@@ -13,6 +13,7 @@
 // The narrow band is kBandVoxels wide, more than sqrt(3)/2, so every voxel of the outer set is
 // an active voxel of the field. Distances are in world units.
 
+#include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
 
@@ -35,7 +36,11 @@ struct VdbBracket {
 /// Half-width of OpenVDB's narrow band, in voxels (must exceed sqrt(3)/2).
 inline constexpr float kVdbBandVoxels = 2.0f;
 
-/// The bracket of C from an OpenVDB unsigned distance field (see the file comment).
-VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map);
+/// The bracket of C from an OpenVDB unsigned distance field (see the file comment). The field's
+/// narrow band (estimated from the triangles' sizes, at most the grid and its band) and the
+/// dense mask are checked against `limits`' memory budget first; the field's construction is
+/// interrupted, and the band loops stopped, at its time limit.
+VdbBracket openvdbBracket(const Scene& scene, const VoxelGridMap& map,
+                          const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

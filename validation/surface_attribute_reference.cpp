@@ -9,6 +9,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace svogi {
@@ -54,9 +55,21 @@ glm::dvec3 barycentric(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec
 
 }  // namespace
 
-std::vector<SurfaceAttributes> closestSurfaceAttributes(
-    const Scene& scene, const VoxelGridMap& grid, std::span<const std::uint64_t> voxels,
-    const std::function<void(double)>& progress) {
+std::vector<SurfaceAttributes> closestSurfaceAttributes(const Scene& scene,
+                                                        const VoxelGridMap& grid,
+                                                        std::span<const std::uint64_t> voxels,
+                                                        const std::function<void(double)>& progress,
+                                                        const CpuWorkLimits& limits) {
+    constexpr const char* kWhat = "surface attribute reference";
+    // Triangle_3, its reference, the primitive and the tree's node and search structure, and
+    // the result per voxel.
+    constexpr std::uint64_t kBytesPerTriangle = 250;
+    limits.requireMemory(
+        fmt::format("{}: the AABB tree of {} triangles and the attributes of {} voxels", kWhat,
+                    scene.triangleCount(), voxels.size()),
+        scene.triangleCount() * kBytesPerTriangle + voxels.size() * sizeof(SurfaceAttributes),
+        fmt::format("about {} bytes per triangle and {} per voxel", kBytesPerTriangle,
+                    sizeof(SurfaceAttributes)));
     scene.validate();
     const std::uint64_t voxelCount = grid.voxelCount();
     for (const std::uint64_t index : voxels)
@@ -70,7 +83,19 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(
     refs.reserve(scene.triangleCount());
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         const Mesh& mesh = scene.meshes[m];
+        // Index triples in sorted order mark the triangles that repeat an earlier one.
+        std::vector<std::array<std::uint32_t, 4>> triples(mesh.triangleCount());
+        for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+            triples[t] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2],
+                          static_cast<std::uint32_t>(t)};
+        std::sort(triples.begin(), triples.end());
+        std::vector<bool> repeated(mesh.triangleCount(), false);
+        for (std::size_t i = 1; i < triples.size(); ++i)
+            if (std::equal(triples[i].begin(), triples[i].begin() + 3, triples[i - 1].begin()))
+                repeated[triples[i][3]] = true;
         for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+            if (repeated[t])
+                continue;
             const Point a = toPoint(glm::dvec3(mesh.positions[mesh.indices[3 * t + 0]]));
             const Point b = toPoint(glm::dvec3(mesh.positions[mesh.indices[3 * t + 1]]));
             const Point c = toPoint(glm::dvec3(mesh.positions[mesh.indices[3 * t + 2]]));
@@ -91,7 +116,9 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(
 
     std::vector<SurfaceAttributes> result(voxels.size());
     const std::size_t progressStep = std::max<std::size_t>(1, voxels.size() / 100);
+    WorkTicker ticker(limits, kWhat, 64);
     for (std::size_t q = 0; q < voxels.size(); ++q) {
+        ticker.tick();
         if (progress && q % progressStep == 0)
             progress(static_cast<double>(q) / static_cast<double>(voxels.size()));
         const glm::dvec3 centre = grid.voxelCenter(grid.voxelFromLinearIndex(voxels[q]));

@@ -13,6 +13,7 @@
 // closest point, so the comparison is statistical (mean, 95th percentile, max): it catches
 // wrong materials, swapped channels, flipped or garbage normals, not rounding.
 
+#include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
 
@@ -39,9 +40,14 @@ struct SurfaceAttributes {
 /// `progress`, when given, is called about every 1% of the voxels with the fraction done
 /// (0..1), and with 1 at the end. Alpha (mask, blend) is not looked at: the albedo is the
 /// colour where the surface is, whether or not the voxelizer keeps its fragments. Time: an
-/// AABB-tree query per voxel, about 4 us each on a 75k-triangle mesh.
+/// AABB-tree query per voxel, about 4 us each on a 75k-triangle mesh. A triangle that repeats
+/// an earlier one of its mesh index for index is left out of the tree (it has the same closest
+/// points and attributes; coincident copies would make each query visit all of them). The
+/// tree and the result are checked against `limits`' memory budget first; the queries stop at
+/// its time limit.
 std::vector<SurfaceAttributes> closestSurfaceAttributes(
     const Scene& scene, const VoxelGridMap& grid, std::span<const std::uint64_t> voxels,
-    const std::function<void(double)>& progress = {});
+    const std::function<void(double)>& progress = {},
+    const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

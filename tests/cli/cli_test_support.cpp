@@ -29,8 +29,10 @@ std::string readFile(const fs::path& p) {
     return s.str();
 }
 
-RunResult runSvogi(const std::vector<std::string>& args) {
-    std::string command = std::string("'") + SVOGI_EXE + "'";
+namespace {
+
+RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string>& args) {
+    std::string command = prefix + "'" + SVOGI_EXE + "'";
     for (const std::string& a : args)
         command += " '" + a + "'";
     const fs::path out = tempDir() / "stdout.txt", err = tempDir() / "stderr.txt";
@@ -50,6 +52,19 @@ RunResult runSvogi(const std::vector<std::string>& args) {
         EXPECT_EQ(r.err.find("raised at"), std::string::npos) << "stderr: " << r.err;
     }
     return r;
+}
+
+}  // namespace
+
+RunResult runSvogi(const std::vector<std::string>& args) {
+    return runWithPrefix("", args);
+}
+
+RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,
+                          int timeoutSeconds) {
+    return runWithPrefix("ulimit -v " + std::to_string(addressSpaceKiB) + "; exec timeout " +
+                             std::to_string(timeoutSeconds) + " ",
+                         args);
 }
 
 }  // namespace svogi::clitest

@@ -21,5 +21,9 @@ std::string readFile(const std::filesystem::path& p);
 /// Runs svogi with the arguments (each single-quoted for the shell), capturing both streams.
 /// Without -v, a run whose output shows a failed check's text fails the calling test.
 RunResult runSvogi(const std::vector<std::string>& args);
+/// As runSvogi, under the shell's `ulimit -v addressSpaceKiB` and `timeout timeoutSeconds`
+/// (exit code 124 when the time ran out): for inputs that must not take the machine.
+RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,
+                          int timeoutSeconds);
 
 }  // namespace svogi::clitest

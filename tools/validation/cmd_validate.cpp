@@ -28,6 +28,8 @@ struct ValidateCommand {
     std::string report;
     std::string images;
     double memoryBudgetMiB = 2048.0;
+    double cpuMemoryBudgetMiB =
+        static_cast<double>(CpuWorkLimits::defaultMemoryBudgetBytes()) / 1048576.0;
     bool strict = false;
     bool quiet = false;
     ValidationOptions options;
@@ -40,6 +42,9 @@ void ValidateCommand::run() {
     options.method = parseVoxelizeMethod(voxelizer, "--voxelizer");
     SVOGI_CHECK(memoryBudgetMiB > 0.0, "--memory-budget {} MiB is not positive", memoryBudgetMiB);
     options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
+    SVOGI_CHECK(cpuMemoryBudgetMiB >= 1.0 && cpuMemoryBudgetMiB <= 1048576.0,
+                "--cpu-memory-budget {} MiB is outside [1, 1048576]", cpuMemoryBudgetMiB);
+    options.cpuMemoryBudgetBytes = static_cast<std::uint64_t>(cpuMemoryBudgetMiB * 1048576.0);
     options.imagesDirectory = images;
     options.progress = !quiet;
     options.validate();  // before loading: bad settings fail fast
@@ -94,6 +99,15 @@ void addValidateCommand(CLI::App& app) {
     command->add_option("--images", c->images,
                         "Folder for slice images (PNG) with extra and missed voxels marked");
     command->add_option("--memory-budget", c->memoryBudgetMiB, "GPU memory for the voxelizer, MiB")
+        ->capture_default_str();
+    command
+        ->add_option("--cpu-memory-budget", c->cpuMemoryBudgetMiB,
+                     "CPU memory for each reference structure, MiB (default: a quarter of the "
+                     "machine's memory, at most 4096)")
+        ->capture_default_str();
+    command
+        ->add_option("--time-limit", c->options.timeLimitSeconds,
+                     "Stop with an error after this many seconds of validation (0: no limit)")
         ->capture_default_str();
     command->add_flag("--strict", c->strict, "Exit with status 1 when the mode's rule fails");
     command->add_flag("--quiet", c->quiet, "No progress lines");

@@ -1,8 +1,10 @@
 #include "tools/validation/voxelizer_validation.hpp"
 
 #include "core/conservative_voxelizer.hpp"
+#include "core/cpu_work_limits.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/triangle_census.hpp"
 #include "core/voxel_fragments.hpp"
 #include "core/voxel_set_analysis.hpp"
 #include "core/voxel_set_metrics.hpp"
@@ -78,7 +80,8 @@ nlohmann::json distribution(std::vector<double> values) {
 }
 
 // The GPU's set against one reference: overlap scores and both directed Hausdorff distances.
-nlohmann::json comparison(const Indices& gpu, const Indices& reference, int n, double seconds) {
+nlohmann::json comparison(const Indices& gpu, const Indices& reference, int n, double seconds,
+                          const CpuWorkLimits& limits) {
     const VoxelSetMetrics m = compareVoxelSets(gpu, reference);
     return {{"reference_voxels", m.referenceCount},
             {"reference_seconds", seconds},
@@ -90,9 +93,9 @@ nlohmann::json comparison(const Indices& gpu, const Indices& reference, int n, d
             {"iou", m.iou},
             {"dice", m.dice},
             {"hausdorff_gpu_to_reference_voxels",
-             finiteOrNull(directedHausdorffVoxels(gpu, reference, n))},
+             finiteOrNull(directedHausdorffVoxels(gpu, reference, n, limits))},
             {"hausdorff_reference_to_gpu_voxels",
-             finiteOrNull(directedHausdorffVoxels(reference, gpu, n))}};
+             finiteOrNull(directedHausdorffVoxels(reference, gpu, n, limits))}};
 }
 
 // What the GPU produced: the voxel set and, for the surface modes, each voxel's means.
@@ -103,7 +106,7 @@ struct GpuVoxels {
 };
 
 GpuVoxels runSurfaceVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid,
-                              const ValidationOptions& o) {
+                              const ValidationOptions& o, const CpuWorkLimits& limits) {
     VoxelFragmentListOptions listOptions;
     listOptions.memoryBudgetBytes = o.memoryBudgetBytes;
     listOptions.mode =
@@ -113,6 +116,15 @@ GpuVoxels runSurfaceVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid
     GpuTimer timer;
     const auto start = std::chrono::steady_clock::now();
     stage.run(gpuScene, grid, &timer);
+    limits.checkTime("the GPU voxelizer");
+    // The download, the unpacked fragments and the voxels they average into.
+    constexpr std::uint64_t kUnpackedBytesPerFragment = 64;
+    limits.requireMemory(
+        fmt::format("the CPU copy of the GPU's {} voxel fragments", stage.fragmentCount()),
+        std::uint64_t{stage.fragmentCount()} * (std::uint64_t{stage.wordsPerFragment()} * 4 +
+                                                kUnpackedBytesPerFragment + sizeof(CpuVoxel)),
+        fmt::format("{} bytes per fragment downloaded, unpacked and averaged",
+                    stage.wordsPerFragment() * 4 + kUnpackedBytesPerFragment + sizeof(CpuVoxel)));
     const std::vector<std::uint32_t> words = stage.fragments().downloadValues<std::uint32_t>(
         0, std::size_t{stage.fragmentCount()} * stage.wordsPerFragment());
     const double drawSeconds = secondsSince(start);
@@ -134,13 +146,17 @@ GpuVoxels runSurfaceVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid
 }
 
 GpuVoxels runSolidVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid,
-                            const ValidationOptions& o) {
+                            const ValidationOptions& o, const CpuWorkLimits& limits) {
     SolidVoxelizeOptions solidOptions;
     solidOptions.memoryBudgetBytes = o.memoryBudgetBytes;
     SolidVoxelizeStage stage(solidOptions);
     GpuTimer timer;
     const auto start = std::chrono::steady_clock::now();
     stage.run(gpuScene, grid, &timer);
+    limits.checkTime("the GPU solid voxelizer");
+    limits.requireMemory(
+        fmt::format("the CPU copy of the GPU's solid {}^3 grid", grid.resolution()),
+        denseGridBytes(grid.resolution(), 8.0), "at most 8 bytes per voxel of the grid");
     GpuVoxels out;
     out.set = stage.downloadVoxels();
     const double seconds = secondsSince(start);
@@ -154,10 +170,10 @@ GpuVoxels runSolidVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid,
 
 // Colour and normal of the voxels both sets share, against the closest surface point.
 nlohmann::json attributeErrors(const Scene& scene, const VoxelGridMap& grid, const GpuVoxels& gpu,
-                               const Indices& shared, bool progress) {
+                               const Indices& shared, bool progress, const CpuWorkLimits& limits) {
     ProgressReporter reporter("closest surface points", progress);
     const std::vector<SurfaceAttributes> reference =
-        closestSurfaceAttributes(scene, grid, shared, reporter.callback());
+        closestSurfaceAttributes(scene, grid, shared, reporter.callback(), limits);
     const double seconds = reporter.finish();
     std::vector<double> albedoError, normalError, distance;
     std::size_t cancelledNormals = 0;
@@ -187,9 +203,10 @@ nlohmann::json attributeErrors(const Scene& scene, const VoxelGridMap& grid, con
             {"surface_distance_voxels", distribution(distance)}};
 }
 
-nlohmann::json leakReport(const Indices& walls, const Indices& inside, int n) {
-    const LeakTestResult six = leakTest(walls, inside, n, VoxelConnectivity::Six);
-    const LeakTestResult all = leakTest(walls, inside, n, VoxelConnectivity::TwentySix);
+nlohmann::json leakReport(const Indices& walls, const Indices& inside, int n,
+                          const CpuWorkLimits& limits) {
+    const LeakTestResult six = leakTest(walls, inside, n, VoxelConnectivity::Six, limits);
+    const LeakTestResult all = leakTest(walls, inside, n, VoxelConnectivity::TwentySix, limits);
     return {{"available", true},
             {"inside_voxels", six.insideVoxels},
             {"six_connected", {{"reached", six.reached}, {"leaks", six.leaks()}}},
@@ -222,25 +239,47 @@ const char* toString(ValidationMode mode) {
 }
 
 void ValidationOptions::validate() const {
-    SVOGI_CHECK(resolution >= 2 && resolution <= 1024 &&
+    // 2 is a power of two too, but the grid keeps a voxel of padding on each side
+    // (VoxelGridMap::around), which leaves none inside.
+    SVOGI_CHECK(resolution >= 4 && resolution <= 1024 &&
                     std::has_single_bit(static_cast<unsigned>(resolution)),
-                "--res {}: the resolution must be a power of two from 2 to 1024", resolution);
+                "--res {}: the resolution must be a power of two from 4 to 1024", resolution);
     SVOGI_CHECK(memoryBudgetBytes > 0, "the memory budget is zero");
+    SVOGI_CHECK(cpuMemoryBudgetBytes > 0, "--cpu-memory-budget: the CPU memory budget is zero");
+    SVOGI_CHECK(std::isfinite(timeLimitSeconds) && timeLimitSeconds >= 0.0,
+                "--time-limit {}: not a number of seconds >= 0 (0: no limit)", timeLimitSeconds);
 }
 
 ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& o) {
     o.validate();
     scene.validate();
+    CpuWorkLimits limits(o.cpuMemoryBudgetBytes, o.timeLimitSeconds);
+    limits.setNames("--cpu-memory-budget", "--time-limit");
     const int n = o.resolution;
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
-    nlohmann::json report = {{"scene", scene.name},
-                             {"source", scene.source.string()},
-                             {"triangles", scene.triangleCount()},
-                             {"resolution", n},
-                             {"mode", toString(o.mode)},
-                             {"grid",
-                              {{"origin", {grid.origin().x, grid.origin().y, grid.origin().z}},
-                               {"voxel_size", grid.voxelSize()}}}};
+    nlohmann::json report = {
+        {"scene", scene.name},
+        {"source", scene.source.string()},
+        {"triangles", scene.triangleCount()},
+        {"resolution", n},
+        {"mode", toString(o.mode)},
+        {"grid",
+         {{"origin", {grid.origin().x, grid.origin().y, grid.origin().z}},
+          {"voxel_size", grid.voxelSize()}}},
+        {"limits",
+         {{"cpu_memory_budget_mib", static_cast<double>(o.cpuMemoryBudgetBytes) / 1048576.0},
+          {"time_limit_seconds", o.timeLimitSeconds}}}};
+
+    // The set references see each distinct triangle once (core/triangle_census.hpp): the same
+    // sets, without the work of a file that repeats its triangles.
+    constexpr std::uint64_t kCensusBytesPerTriangle = 64;  // key, order, flags, kept indices
+    limits.requireMemory(
+        fmt::format("the triangle census of {} triangles", scene.triangleCount()),
+        scene.triangleCount() * kCensusBytesPerTriangle + scene.vertexCount() * sizeof(glm::vec3),
+        fmt::format("{} bytes per triangle and a copy of the positions", kCensusBytesPerTriangle));
+    const UniqueTriangles unique = withoutRepeatedTriangles(scene);
+    const Scene& setScene = unique.scene;
+    report["triangle_census"] = unique.census.toJson();
 
     // The solid set serves solid mode as its reference and the surface modes' leak test. An
     // open mesh has none: an error for solid mode, a note for the others.
@@ -250,10 +289,13 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
         ProgressReporter reporter("CGAL solid set", o.progress);
         try {
             std::vector<std::string> reoriented;
-            solid = sortedLinearIndices(grid, cgalSolidVoxels(scene, grid, &solidSeconds,
-                                                              reporter.callback(), &reoriented));
+            solid = sortedLinearIndices(
+                grid, cgalSolidVoxels(scene, grid, &solidSeconds, reporter.callback(), &reoriented,
+                                      limits));
             // The GPU's parity fill does not depend on orientation; the reference needed it.
             report["reoriented_meshes"] = reoriented;
+        } catch (const CpuLimitError&) {
+            throw;  // over a limit: not a missing reference
         } catch (const Error& e) {
             SVOGI_CHECK(o.mode != ValidationMode::Solid, "--mode solid: {}", e.what());
             report["leak_test"] = {{"available", false}, {"reason", e.what()}};
@@ -261,9 +303,11 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
         reporter.finish();
     }
 
+    limits.checkTime("the CGAL solid set");
     const GpuScene gpuScene(scene);
-    const GpuVoxels gpu = o.mode == ValidationMode::Solid ? runSolidVoxelizer(gpuScene, grid, o)
-                                                          : runSurfaceVoxelizer(gpuScene, grid, o);
+    const GpuVoxels gpu = o.mode == ValidationMode::Solid
+                              ? runSolidVoxelizer(gpuScene, grid, o, limits)
+                              : runSurfaceVoxelizer(gpuScene, grid, o, limits);
     report["gpu"] = gpu.report;
 
     ValidationResult result;
@@ -272,7 +316,7 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
     if (o.mode == ValidationMode::Solid) {
         primary = *solid;
         primaryName = "cgal_solid";
-        report["references"][primaryName] = comparison(gpu.set, primary, n, solidSeconds);
+        report["references"][primaryName] = comparison(gpu.set, primary, n, solidSeconds, limits);
         // Each difference is judged by its centre's distance to the surface.
         Indices differing;
         std::set_symmetric_difference(gpu.set.begin(), gpu.set.end(), primary.begin(),
@@ -280,7 +324,8 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
         std::size_t farFromSurface = 0;
         double farthest = 0.0;
         if (!differing.empty()) {
-            for (const SurfaceAttributes& a : closestSurfaceAttributes(scene, grid, differing)) {
+            for (const SurfaceAttributes& a :
+                 closestSurfaceAttributes(scene, grid, differing, {}, limits)) {
                 farthest = std::max(farthest, a.distanceVoxels);
                 farFromSurface += a.distanceVoxels > kSolidTieVoxels ? 1 : 0;
             }
@@ -296,30 +341,33 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
             "solid: every voxel that differs from CGAL's solid set has its centre within {} voxel "
             "of the surface ({} of {} differing voxels do not)",
             kSolidTieVoxels, farFromSurface, differing.size());
+        result.decidedBy =
+            "the 'differing voxels' line; the 'vs cgal_solid' counts include those ties";
     } else {
         double cSeconds = 0.0;
         Indices c;
         {
             ProgressReporter reporter("CGAL conservative set", o.progress);
-            c = sortedLinearIndices(
-                grid, cgalConservativeVoxels(scene, grid, &cSeconds, reporter.callback()));
+            c = sortedLinearIndices(grid, cgalConservativeVoxels(setScene, grid, &cSeconds,
+                                                                 reporter.callback(), limits));
             reporter.finish();
         }
-        report["references"]["cgal_conservative"] = comparison(gpu.set, c, n, cSeconds);
+        report["references"]["cgal_conservative"] = comparison(gpu.set, c, n, cSeconds, limits);
         if (o.mode == ValidationMode::Thin) {
             const auto start = std::chrono::steady_clock::now();
-            const Indices six = sixSeparatingVoxelSet(scene, grid);
+            const Indices six = sixSeparatingVoxelSet(setScene, grid, true, 0.0, limits);
             report["references"]["six_separating"] =
-                comparison(gpu.set, six, n, secondsSince(start));
+                comparison(gpu.set, six, n, secondsSince(start), limits);
             if (o.method == VoxelizeMethod::Compute) {
                 // The compute voxelizer runs the 6-separating test itself: equal to the set
                 // outside the voxels its float arithmetic may decide either way.
-                const Indices band = sixSeparatingTieBand(scene, grid, kConservativeTieBracket);
+                const Indices band =
+                    sixSeparatingTieBand(setScene, grid, kConservativeTieBracket, limits);
                 const std::size_t extra = difference(difference(gpu.set, six), band).size();
                 const std::size_t missed = difference(difference(six, gpu.set), band).size();
                 const std::size_t extraC =
                     difference(difference(gpu.set, c),
-                               conservativeTieBand(scene, grid, kConservativeTieBracket))
+                               conservativeTieBand(setScene, grid, kConservativeTieBracket, limits))
                         .size();
                 report["ties"] = {{"bracket_voxels", kConservativeTieBracket},
                                   {"band_voxels", band.size()},
@@ -331,12 +379,14 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
                     "thin (compute): equal to the 6-separating set outside its {}-voxel tie band "
                     "({} extra, {} missed outside it), and inside C ({} extra)",
                     kConservativeTieBracket, extra, missed, extraC);
+                result.decidedBy = "the 'tie band' line and C's extra voxels outside its band";
             } else {
                 // Extras are allowed only within the rasterizer's snapping distance of either
                 // reference (kThinSnapTolerance): the relaxed 6-separating set, C's tie band.
                 const Indices sixRelaxed =
-                    sixSeparatingVoxelSet(scene, grid, true, kThinSnapTolerance);
-                const Indices cBand = conservativeTieBand(scene, grid, kThinSnapTolerance);
+                    sixSeparatingVoxelSet(setScene, grid, true, kThinSnapTolerance, limits);
+                const Indices cBand =
+                    conservativeTieBand(setScene, grid, kThinSnapTolerance, limits);
                 const std::size_t extraC = difference(difference(gpu.set, c), cBand).size();
                 const std::size_t extraSix = difference(gpu.set, sixRelaxed).size();
                 report["ties"] = {{"snap_tolerance_voxels", kThinSnapTolerance},
@@ -347,14 +397,18 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
                     "thin: no voxel outside the 6-separating set or C, beyond the rasterizer's "
                     "snapping distance of {:.4f} voxel ({} and {} extra)",
                     kThinSnapTolerance, extraSix, extraC);
+                result.decidedBy =
+                    "the 'beyond the snapping distance' line; thin mode may miss voxels, so "
+                    "recall and the missed counts of the 'vs' lines are reported, not judged";
             }
             primary = six;
             primaryName = "six_separating";
             if (solid)
-                report["leak_test_six_separating_reference"] = leakReport(six, *solid, n);
+                report["leak_test_six_separating_reference"] = leakReport(six, *solid, n, limits);
         } else {
             const auto start = std::chrono::steady_clock::now();
-            const Indices band = conservativeTieBand(scene, grid, kConservativeTieBracket);
+            const Indices band =
+                conservativeTieBand(setScene, grid, kConservativeTieBracket, limits);
             const double bandSeconds = secondsSince(start);
             const std::size_t extra = difference(difference(gpu.set, c), band).size();
             const std::size_t missed = difference(difference(c, gpu.set), band).size();
@@ -368,10 +422,15 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
                 "conservative: equal to CGAL's C outside the {}-voxel tie band ({} extra, {} "
                 "missed outside it)",
                 kConservativeTieBracket, extra, missed);
+            result.decidedBy =
+                "the 'tie band' line; the OpenVDB bracket is a float cross-check of C, reported "
+                "and not judged: voxels that only touch the surface (a face on a voxel plane, a "
+                "corner) lie exactly on its bounds h/2 and sqrt(3)/2 h, where a float distance "
+                "falls either side";
             primary = c;
             primaryName = "cgal_conservative";
             ProgressReporter reporter("OpenVDB distance bracket", o.progress);
-            const VdbBracket vdb = openvdbBracket(scene, grid);
+            const VdbBracket vdb = openvdbBracket(setScene, grid, limits);
             reporter.finish();
             const Indices inner = sortedLinearIndices(grid, vdb.inner),
                           outer = sortedLinearIndices(grid, vdb.outer);
@@ -383,9 +442,9 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
                 {"refine_seconds", vdb.refineSeconds}};
         }
         if (solid)
-            report["leak_test"] = leakReport(gpu.set, *solid, n);
+            report["leak_test"] = leakReport(gpu.set, *solid, n, limits);
         report["attributes"] =
-            attributeErrors(scene, grid, gpu, intersection(gpu.set, primary), o.progress);
+            attributeErrors(scene, grid, gpu, intersection(gpu.set, primary), o.progress, limits);
     }
     report["primary_reference"] = primaryName;
 
@@ -399,7 +458,9 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
         report["images"] = {
             {"against", primaryName}, {"overview", images.overview.string()}, {"slices", slices}};
     }
-    report["verdict"] = {{"passed", result.passed}, {"rule", result.verdict}};
+    report["verdict"] = {
+        {"passed", result.passed}, {"rule", result.verdict}, {"decided_by", result.decidedBy}};
+    report["limits"]["seconds"] = limits.elapsedSeconds();
     result.report = std::move(report);
     return result;
 }
@@ -422,6 +483,17 @@ std::string validationSummary(const ValidationResult& result) {
         out += fmt::format(" ({} fragments, {} pass{})", gpu["fragments"].get<std::size_t>(),
                            gpu["passes"].get<int>(), gpu["passes"].get<int>() == 1 ? "" : "es");
     out += "\n";
+    if (r.contains("triangle_census")) {
+        const nlohmann::json& t = r["triangle_census"];
+        const auto count = [&](const char* key) { return t[key].get<std::uint64_t>(); };
+        if (count("degenerate") > 0 || count("duplicates") > 0)
+            out += fmt::format(
+                "  triangles: {} degenerate ({} with a repeated index, {} coincident, {} "
+                "collinear: they mark their points and edges), {} repeating an earlier one (left "
+                "out of the set references, which they do not change)\n",
+                count("degenerate"), count("repeated_index"), count("coincident"),
+                count("collinear"), count("duplicates"));
+    }
     if (r.contains("reoriented_meshes"))
         for (const auto& name : r["reoriented_meshes"])
             out += fmt::format(
@@ -502,6 +574,8 @@ std::string validationSummary(const ValidationResult& result) {
         out += fmt::format("  images: {} ({} slices)\n", r["images"]["overview"].get<std::string>(),
                            r["images"]["slices"].size());
     out += fmt::format("verdict: {} ({})\n", result.passed ? "PASS" : "FAIL", result.verdict);
+    if (!result.decidedBy.empty())
+        out += fmt::format("  decided by {}\n", result.decidedBy);
     return out;
 }
 

@@ -22,7 +22,16 @@
 // directed Hausdorff distances (voxels); for thin and conservative, a leak test (6- and
 // 26-connected floods from outside against the voxel centres inside a closed mesh) and the
 // colour and normal error on the voxels both sets share against the closest surface point.
+//
+// Bounds (README, "Voxelizer validation"): every CPU structure sized by the input is checked
+// against cpuMemoryBudgetBytes before it is allocated, and the work stops at timeLimitSeconds,
+// each with a one-line svogi::Error naming the structure or the stage. The scene's degenerate
+// and repeated triangles are counted in the report (core/triangle_census.hpp); the set
+// references (C, the 6-separating set, the tie bands, OpenVDB's bracket) run on the soup
+// without repeated triangles, which gives the same sets; the solid set and the attributes see
+// every triangle.
 
+#include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/dense/voxelize.hpp"
@@ -49,6 +58,10 @@ struct ValidationOptions {
     VoxelizeMethod method = VoxelizeMethod::Raster;
     /// GPU memory the voxelizer may use, bytes.
     std::size_t memoryBudgetBytes = std::size_t{2} << 30;
+    /// CPU memory each reference structure may use, bytes (core/cpu_work_limits.hpp).
+    std::uint64_t cpuMemoryBudgetBytes = CpuWorkLimits::defaultMemoryBudgetBytes();
+    /// Wall time the validation may take from its start, seconds; <= 0: no limit.
+    double timeLimitSeconds = 600.0;
     /// Folder for slice images (empty: none).
     std::filesystem::path imagesDirectory;
     /// Progress lines on stderr for long references.
@@ -63,6 +76,8 @@ struct ValidationResult {
     nlohmann::json report;
     bool passed = false;
     std::string verdict;  ///< one line: what was required and whether it held
+    /// Which summary line the verdict rests on, and why the cross-check lines do not decide it.
+    std::string decidedBy;
 };
 
 /// Runs the GPU voxelizer (a headless context must be current) and the references on `scene`.
