@@ -633,6 +633,7 @@ void addBenchCommand(CLI::App& app) {
     command
         ->add_option("--stability-max-res", c->stabilityOptions.maxResolution,
                      "Largest grid of the stability suite's grid rows (4, 8, ... up to it)")
+        ->check(CLI::Range(4, 1024))
         ->capture_default_str();
     command->add_flag("--stage-plan", c->stagePlan,
                       "Measure the time and memory each skip of the stage plan saves (full plan "

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/output_files.hpp"
 #include "tools/commands.hpp"
+#include "tools/number_arguments.hpp"
 #include "tools/render_arguments.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/viewer/viewer_app.hpp"
@@ -74,6 +75,7 @@ void addViewCommand(CLI::App& app) {
         ->add_option("--moving-scale", c->viewer.session.movingScale,
                      "Trace resolution while the camera moves, a fraction of each side (never "
                      "below 320x180)")
+        ->check(finiteFloat())
         ->capture_default_str();
     command->add_option("--script", c->viewer.script, "Replay an input script (docs/viewer.md)");
     command->add_option("--record", c->viewer.record, "Write the session as an input script");

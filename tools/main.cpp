@@ -1,5 +1,12 @@
-// svogi: the command-line program. Every error ends here, as one line and a non-zero exit.
+// svogi: the command-line program. Every error ends here, as one line on stderr and an exit
+// code that says its kind (README, "Errors and exit codes"):
+//   0  success (and --help)
+//   1  a failed run or bad input: a file that does not load, a setting svogi refuses, a write
+//      that fails, memory that runs out
+//   2  usage: the command line does not parse (an unknown option or subcommand, a missing
+//      argument, a value that is not a number where one is expected, options that conflict)
 #include "core/error.hpp"
+#include "core/library_errors.hpp"
 #include "tools/commands.hpp"
 
 #include <spdlog/spdlog.h>
@@ -7,12 +14,50 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+// The subcommands given ("render", "bench matrix"), for the messages; empty before one parsed.
+std::string commandPath(const CLI::App& app) {
+    std::string path;
+    for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
+        sub = sub->get_subcommands().front();
+        path += (path.empty() ? "" : " ") + sub->get_name();
+    }
+    return path;
+}
+
+// Library text may hold line breaks; the error stays one line.
+std::string oneLine(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+        text.pop_back();
+    for (char& c : text)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    return text;
+}
+
+void printError(const std::string& message) {
+    std::fprintf(stderr, "svogi: error: %s\n", oneLine(message).c_str());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
     app.require_subcommand(1);
+    // Before the subcommands: they inherit it, so that -v is taken after a subcommand too.
+    app.fallthrough();
     bool verbose = false;
-    app.add_flag("-v,--verbose", verbose, "Log debug messages (GL debug output included)");
+    app.add_flag("-v,--verbose", verbose,
+                 "Log debug messages (GL debug output included); before or after the subcommand");
     app.parse_complete_callback(
         [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
     svogi::tools::addInfoCommand(app);
@@ -26,17 +71,48 @@ int main(int argc, char** argv) {
 #endif
     try {
         app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);  // --help: the help on stdout, exit 0
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        const std::string command = commandPath(app);
+        std::string problem = e.what();
+        if (command.empty()) {
+            // CLI11 says only that a subcommand is required, also for a misspelt one.
+            std::string names;
+            for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+                names += (names.empty() ? "" : ", ") + sub->get_name();
+            const std::vector<std::string> rest = app.remaining();
+            if (rest.empty())
+                problem = fmt::format("a subcommand is required ({})", names);
+            else if (rest.front().starts_with("-"))
+                problem = fmt::format("unknown option '{}' before the subcommand ({})",
+                                      rest.front(), names);
+            else
+                problem = fmt::format("unknown subcommand '{}' (expected {})", rest.front(), names);
+        }
+        printError(fmt::format("{} (svogi {}{}--help lists the options)", problem, command,
+                               command.empty() ? "" : " "));
+        return kExitUsage;
     } catch (const svogi::Error& e) {
-        std::fprintf(stderr, "svogi: error: %s\n", e.what());
+        printError(e.what());
         // Where in svogi it was raised (and the failed check) is for developers: -v only.
         if (verbose)
             std::fprintf(stderr, "svogi: raised at %s\n", e.developerDetail().c_str());
-        return 1;
+        return kExitFailure;
+    } catch (const std::filesystem::filesystem_error& e) {
+        printError(svogi::plainFilesystemError(e));
+        return kExitFailure;
+    } catch (const std::bad_alloc&) {
+        const std::string command = commandPath(app);
+        printError(
+            fmt::format("out of memory while running svogi{}{}: the input or the settings "
+                        "(--res, --size, --shadow-res) ask for more memory than this "
+                        "machine has",
+                        command.empty() ? "" : " ", command));
+        return kExitFailure;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "svogi: error: %s\n", e.what());
-        return 1;
+        printError(e.what());
+        return kExitFailure;
     }
     return 0;
 }

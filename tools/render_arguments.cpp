@@ -1,6 +1,7 @@
 #include "tools/render_arguments.hpp"
 
 #include "core/error.hpp"
+#include "tools/number_arguments.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,11 +29,13 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
         ->capture_default_str();
     command
         .add_option("--aperture", options.cone.diffuseApertureDeg, "Diffuse cone aperture, degrees")
+        ->check(finiteFloat())
         ->capture_default_str();
     command
         .add_option("--cone-offset", options.cone.coneOffsetVoxels,
                     "Diffuse, specular and AO cone start offset along the normal, voxels of "
                     "the surface's layer")
+        ->check(finiteFloat())
         ->capture_default_str();
     command
         .add_option("--shadows", shadows,
@@ -42,14 +45,17 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
     command
         .add_option("--shadow-cone-offset", options.cone.shadowConeOffsetVoxels,
                     "Shadow cone start offset along the normal, voxels of the surface's layer")
+        ->check(finiteFloat())
         ->capture_default_str();
     command
         .add_option("--step-factor", options.cone.stepFactor,
                     "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
+        ->check(finiteFloat())
         ->capture_default_str();
     command
         .add_option("--cone-max-distance", options.cone.maxDistance,
                     "How far cones go, as a fraction of the volume's side")
+        ->check(finiteFloat())
         ->capture_default_str();
     command
         .add_option("--bounces", options.bounces,
@@ -74,8 +80,11 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
         camera->excludes(eye);
     command.add_option("--shadow-res", options.shadow.resolution, "Shadow map texels per side")
         ->capture_default_str();
-    command.add_option("--memory-budget", memoryBudgetMiB,
-                       "GPU memory for voxel structures, MiB (0: 4096)");
+    command
+        .add_option("--memory-budget", memoryBudgetMiB,
+                    "GPU memory for voxel structures, MiB (0: 4096); the shadow maps must fit "
+                    "it too")
+        ->check(finiteFloat());
 }
 
 RenderOptions RenderArguments::resolve() const {
@@ -87,6 +96,11 @@ RenderOptions RenderArguments::resolve() const {
     o.dynamicUpdate = parseDynamicUpdate(dynamicUpdate);
     o.cone.directShadows = parseDirectShadows(shadows);
     SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
+    // A size_t of bytes holds 2^44 MiB; no device has a millionth of that.
+    constexpr double kLargestBudgetMiB = 1ull << 40;
+    SVOGI_CHECK(memoryBudgetMiB <= kLargestBudgetMiB,
+                "--memory-budget {} MiB is over {:.0f} MiB, more than any device has",
+                memoryBudgetMiB, kLargestBudgetMiB);
     o.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     return o;
 }

@@ -6,13 +6,14 @@
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
+#include "tools/number_arguments.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <regex>
 #include <vector>
 
@@ -29,10 +30,13 @@ std::vector<float> parseNumbers(const std::string& text, const char* option, con
         const size_t comma = text.find(',', start);
         const std::string item = text.substr(start, comma - start);
         char* end = nullptr;
-        errno = 0;
         const float v = std::strtof(item.c_str(), &end);
-        SVOGI_CHECK(!item.empty() && end == item.c_str() + item.size() && errno == 0,
+        SVOGI_CHECK(!item.empty() && end == item.c_str() + item.size(),
                     "{} '{}': '{}' is not a number (expected {})", option, text, item, form);
+        // strtof also reads 1e39 (as infinity), "inf" and "nan"; a value too small for a
+        // float is read as 0 or subnormal, which is what it means.
+        const std::string problem = finiteFloatProblem(item);
+        SVOGI_CHECK(problem.empty(), "{} '{}': {} (expected {})", option, text, problem, form);
         values.push_back(v);
         if (comma == std::string::npos)
             break;
@@ -51,6 +55,20 @@ glm::vec3 parsePoint(const std::string& text, const char* option) {
     return p;
 }
 
+// A scene path names a file: a folder or a missing path is said as such, before the loader
+// (which judges a file by its extension) sees it.
+void checkIsFile(const std::string& path) {
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (status.type() == std::filesystem::file_type::not_found)
+        throw Error(FileLoc{path}, "file not found: no file or folder of this name exists");
+    if (error)
+        throw Error(FileLoc{path}, fmt::format("cannot be read: {}", error.message()));
+    if (status.type() == std::filesystem::file_type::directory)
+        throw Error(FileLoc{path},
+                    "is a directory, not a scene file (.gltf .glb .obj .ply .off) or 'cornell'");
+}
+
 constexpr const char* kSunForm = "AZIMUTH,ELEVATION[,IRRADIANCE]: degrees, degrees, W/m^2";
 constexpr const char* kPointForm = "X,Y,Z,INTENSITY[,RADIUS]: metres, W/sr, metres";
 
@@ -65,6 +83,7 @@ void SceneArguments::addTo(CLI::App& command) {
     command
         .add_option("--insert-height", insertHeight,
                     "Height in metres of an inserted mesh (the box is 0.55 m high)")
+        ->check(finiteFloat())
         ->capture_default_str();
     command.add_flag("--blocks,!--no-blocks", blocks, "Keep the Cornell box's two blocks");
 }
@@ -85,8 +104,12 @@ void SceneArguments::addLightingTo(CLI::App& command) {
         fmt::format("Do not light a scene that has no light and no emissive "
                     "material with the default sun (--sun {},{},{})",
                     DefaultSun::kAzimuthDeg, DefaultSun::kElevationDeg, DefaultSun::kIrradiance));
-    command.add_option("--light-radius", lightRadius,
-                       "Override every point and spot light's radius, metres");
+    m_lightRadiusOption =
+        command
+            .add_option("--light-radius", lightRadius,
+                        "Override every point and spot light's radius, metres (>= 0; 0 makes "
+                        "them points, > 0 spheres with soft shadows)")
+            ->check(finiteFloat());
 }
 
 CLI::Option* SceneArguments::addViewTo(CLI::App& command) {
@@ -95,7 +118,13 @@ CLI::Option* SceneArguments::addViewTo(CLI::App& command) {
     command.add_option("--target", target, "Point the --eye camera looks at, X,Y,Z in metres")
         ->needs(eyeOption);
     eyeOption->needs(command.get_option("--target"));
-    command.add_option("--fov", fovDeg, "Vertical field of view of the --eye camera, degrees")
+    // Only the --eye camera takes it: the scene's cameras keep the field of view they were
+    // made with (a --fov alone would be silently ignored, so it is refused).
+    command
+        .add_option("--fov", fovDeg,
+                    "Vertical field of view of the --eye camera, degrees (needs --eye)")
+        ->check(finiteFloat())
+        ->needs(eyeOption)
         ->capture_default_str();
     return eyeOption;
 }
@@ -130,12 +159,15 @@ Scene SceneArguments::load() const {
         CornellBoxOptions options;
         // Inserted meshes stand where the blocks would; keep the blocks only when asked.
         options.blocks = inserts.empty() ? blocks : false;
-        for (const std::string& path : inserts)
+        for (const std::string& path : inserts) {
+            checkIsFile(path);
             options.inserts.push_back({.path = path, .height = insertHeight});
+        }
         loaded = makeCornellBox(options);
     } else {
         SVOGI_CHECK(inserts.empty(),
                     "--insert works with the built-in 'cornell' scene only, not {}", scene);
+        checkIsFile(scene);
         loaded = loadScene(scene);
     }
     markDynamicMeshes(loaded, dynamicMeshes);
@@ -184,10 +216,22 @@ void SceneArguments::applyLighting(Scene& s) const {
     }
     const bool hadSource = hasLightSource(s);
     s.lights.insert(s.lights.end(), added.begin(), added.end());
-    if (lightRadius >= 0.0f)
+    if (m_lightRadiusOption != nullptr && m_lightRadiusOption->count() > 0) {
+        SVOGI_CHECK(lightRadius >= 0.0f,
+                    "--light-radius {}: a light's radius must be >= 0 metres (0: a point, > 0: a "
+                    "sphere)",
+                    lightRadius);
+        bool overridden = false;
         for (Light& l : s.lights)
-            if (l.type != LightType::Directional)
+            if (l.type != LightType::Directional) {
                 l.radius = lightRadius;
+                overridden = true;
+            }
+        SVOGI_CHECK(overridden,
+                    "--light-radius {}: scene '{}' has no point or spot light to give it to (add "
+                    "one with --light)",
+                    lightRadius, scene);
+    }
     if (hadSource || !added.empty())
         return;
     if (defaultLight) {

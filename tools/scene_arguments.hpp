@@ -31,7 +31,7 @@ struct SceneArguments {
     std::vector<std::string> suns;    ///< "AZIMUTH,ELEVATION[,IRRADIANCE]" each
     std::vector<std::string> points;  ///< "X,Y,Z,INTENSITY[,RADIUS]" each
     bool defaultLight = true;         ///< a scene with no light source gets the default sun
-    float lightRadius = -1.0f;        ///< >= 0: every point and spot light's radius (m)
+    float lightRadius = 0.0f;         ///< with --light-radius: every point and spot light's (m)
 
     // Dynamic objects (addDynamicTo): meshes marked dynamic by name.
     std::vector<std::string> dynamicMeshes;
@@ -61,6 +61,7 @@ struct SceneArguments {
 
   private:
     bool m_lighting = false;
+    CLI::Option* m_lightRadiusOption = nullptr;  ///< --light-radius, when registered
     void applyLighting(Scene& scene) const;
     void applyView(Scene& scene) const;
 };

@@ -132,7 +132,7 @@ TEST(CliLighting, BadLightArgumentsAreClearErrors) {
     EXPECT_NE(r.err.find("intensity -2 is negative"), std::string::npos) << r.err;
     r = render("phong", out, {"--light", "0,1,nan,2"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("must be finite"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("nan is not a finite number"), std::string::npos) << r.err;
 }
 
 TEST(CliView, EyeAndTargetPlaceTheCamera) {
