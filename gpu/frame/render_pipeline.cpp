@@ -32,6 +32,13 @@ std::size_t budgetOf(const RenderOptions& o) {
     return o.memoryBudgetBytes > 0 ? o.memoryBudgetBytes : kDefaultMemoryBudget;
 }
 
+// The shadow maps take the same budget as the voxel structures (each checks it alone).
+ShadowMapOptions shadowMapOptions(const RenderOptions& o) {
+    ShadowMapOptions s = o.shadow;
+    s.memoryBudgetBytes = budgetOf(o);
+    return s;
+}
+
 VoxelizeOptions voxelizeOptions(const RenderOptions& o) {
     VoxelizeOptions v;
     v.memoryBudgetBytes = budgetOf(o);
@@ -161,6 +168,17 @@ void RenderOptions::validate() const {
                 "keeps one empty voxel on each side)",
                 resolution);
     SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
+    // The image's GPU targets: the G-buffer (RGBA32F position, three RGBA16F, DEPTH32F) and
+    // the trace (RGBA32F), gpu/frame/gbuffer.cpp and cone_trace.cpp; past the budget the
+    // driver's failure would reach the user as an incomplete framebuffer.
+    constexpr std::size_t kImageBytesPerPixel = 16 + 3 * 8 + 4 + 16;
+    const std::size_t imageBytes = static_cast<std::size_t>(width) *
+                                   static_cast<std::size_t>(height) * kImageBytesPerPixel;
+    SVOGI_CHECK(imageBytes <= budgetOf(*this),
+                "--size {}x{}: the G-buffer and the traced image need {:.1f} MiB of GPU memory, "
+                "over the memory budget of {:.1f} MiB (--memory-budget): use a smaller --size",
+                width, height, static_cast<double>(imageBytes) / 1048576.0,
+                static_cast<double>(budgetOf(*this)) / 1048576.0);
     SVOGI_CHECK(shadow.resolution >= 1, "shadow map resolution {} is not positive",
                 shadow.resolution);
     cone.validate();
@@ -215,7 +233,7 @@ RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
       m_viewCamera(selectCamera(scene, options.camera)),
       m_camera(makeCameraMatrices(m_viewCamera, options.width, options.height)),
       m_gpuScene(scene),
-      m_shadowMaps(options.shadow),
+      m_shadowMaps(shadowMapOptions(options)),
       m_gbuffer(options.width, options.height),
       m_coneTrace(options.width, options.height) {
     if (options.volume == VolumeKind::Dense)

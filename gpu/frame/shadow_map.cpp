@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace svogi {
 
@@ -135,11 +136,26 @@ nlohmann::json ShadowMapOptions::toJson() const {
 }
 
 ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(options) {
+    // A map is a texture (2D array layer or cube face) drawn through a framebuffer: its side is
+    // bounded by the smallest of these limits.
+    const std::pair<GLenum, const char*> limits[] = {
+        {GL_MAX_TEXTURE_SIZE, "GL_MAX_TEXTURE_SIZE"},
+        {GL_MAX_CUBE_MAP_TEXTURE_SIZE, "GL_MAX_CUBE_MAP_TEXTURE_SIZE"},
+        {GL_MAX_FRAMEBUFFER_WIDTH, "GL_MAX_FRAMEBUFFER_WIDTH"},
+        {GL_MAX_FRAMEBUFFER_HEIGHT, "GL_MAX_FRAMEBUFFER_HEIGHT"}};
     GLint maxSize = 0;
-    glGetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &maxSize);
+    const char* maxName = "";
+    for (const auto& [limit, name] : limits) {
+        GLint value = 0;
+        glGetIntegerv(limit, &value);
+        if (maxName[0] == '\0' || value < maxSize) {
+            maxSize = value;
+            maxName = name;
+        }
+    }
     SVOGI_CHECK(options.resolution >= 1 && options.resolution <= maxSize,
-                "shadow map resolution {} is outside 1..{} (GL_MAX_CUBE_MAP_TEXTURE_SIZE)",
-                options.resolution, maxSize);
+                "--shadow-res {}: a shadow map has 1 to {} texels per side on this device ({})",
+                options.resolution, maxSize, maxName);
     m_program =
         ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
@@ -199,10 +215,37 @@ void ShadowMapStage::allocate(int planarLayers, int cubeMaps) {
                                            GL_TEXTURE_CUBE_MAP, r, 1));
 }
 
+void ShadowMapStage::checkBudget(int planarLayers, int cubeMaps) const {
+    if (m_options.memoryBudgetBytes == 0)
+        return;
+    const auto layers = static_cast<std::size_t>(planarLayers + 6 * cubeMaps);
+    const auto r = static_cast<std::size_t>(m_options.resolution);
+    const std::size_t bytes = layers * r * r * sizeof(float);
+    if (bytes <= m_options.memoryBudgetBytes)
+        return;
+    const auto fits = static_cast<int>(
+        std::sqrt(static_cast<double>(m_options.memoryBudgetBytes / (layers * sizeof(float)))));
+    throw Error(fmt::format(
+        "--shadow-res {}: the shadow maps ({} planar layers and {} cube maps of 6 faces) need "
+        "{:.1f} MiB, "
+        "over the memory budget of {:.1f} MiB (--memory-budget): use --shadow-res {} or less",
+        m_options.resolution, planarLayers, cubeMaps, static_cast<double>(bytes) / 1048576.0,
+        static_cast<double>(m_options.memoryBudgetBytes) / 1048576.0, fits));
+}
+
 void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
                                  const glm::vec3& lightPosition, float depthPerMetre, bool radial,
                                  const GpuScene& gpuScene) {
     m_framebuffer.attachDepth(texture, 0, layer);
+    // Within the limits and the budget, an incomplete framebuffer means the driver could not
+    // allocate the map's storage: say so in the option's words, not GL's.
+    if (glCheckNamedFramebufferStatus(m_framebuffer.id(), GL_FRAMEBUFFER) !=
+        GL_FRAMEBUFFER_COMPLETE) {
+        throw Error(fmt::format(
+            "--shadow-res {}: the device could not allocate the shadow maps ({:.1f} MiB; out of "
+            "GPU memory?): use a lower --shadow-res",
+            m_options.resolution, static_cast<double>(bytes()) / 1048576.0));
+    }
     m_framebuffer.checkComplete();
     m_framebuffer.bind();
     m_framebuffer.clearDepth(1.0f);
@@ -254,6 +297,7 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
     for (std::size_t i = 0; sameLayout && i < lights.size(); ++i)
         sameLayout = m_lights[i].cubeShadow == gpuLights[i].cubeShadow &&
                      m_lights[i].planarShadowLayer == gpuLights[i].planarShadowLayer;
+    checkBudget(std::max(planar, 1), cubes);
     m_lights = std::move(gpuLights);
     m_names = std::move(names);
     m_planarCount = planar;

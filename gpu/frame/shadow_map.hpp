@@ -21,7 +21,9 @@
 // meshes). Alpha-masked materials (AlphaMode::Mask) cast no shadow where their base-colour alpha
 // is below the cutoff; blended ones cast a full shadow.
 //
-// Options (ShadowMapOptions): resolution (texels per side of every map and face, default 1024).
+// Options (ShadowMapOptions): resolution (texels per side of every map and face, default 1024),
+// memory_budget_bytes (the maps together; checked before allocating, as is the device's largest
+// texture and framebuffer side).
 //
 // Inputs:  the scene's lights and bounds (core Scene); the scene geometry (GpuScene::draw()).
 // Outputs: planarMaps(): GL_TEXTURE_2D_ARRAY GL_DEPTH_COMPONENT32F, resolution^2, one layer per
@@ -59,6 +61,9 @@ std::vector<GpuLight> toGpuLights(const Scene& scene);
 
 struct ShadowMapOptions {
     int resolution = 1024;  ///< Texels per side of each map (and of each cube face).
+    /// GPU bytes the maps may take together (the pipeline's --memory-budget); 0: no limit.
+    /// A run whose lights need more throws svogi::Error before allocating.
+    std::size_t memoryBudgetBytes = 0;
 
     nlohmann::json toJson() const;
 };
@@ -129,6 +134,8 @@ class ShadowMapStage {
 
   private:
     void allocate(int planarLayers, int cubeMaps);
+    /// Throws svogi::Error naming --shadow-res when these maps are over the memory budget.
+    void checkBudget(int planarLayers, int cubeMaps) const;
     void renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
                      const glm::vec3& lightPosition, float depthPerMetre, bool radial,
                      const GpuScene& gpuScene);

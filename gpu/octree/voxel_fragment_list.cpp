@@ -72,6 +72,19 @@ void VoxelFragmentListStage::release() {
     m_fragments = GlBuffer();
 }
 
+std::string VoxelFragmentListStage::fewerFragments() const {
+    // A fragment is one triangle covering one voxel: the count grows with the triangles that
+    // cover each voxel (overlapping and repeated ones count again) and with N^2 per area.
+    // Both voxelizers (raster, compute) write the same list; the dense volume sums fragments
+    // into its voxels as they come and keeps no list.
+    return fmt::format(
+        "to need fewer: remove overlapping or repeated triangles, use a coarser grid (--res){}, "
+        "or use the dense volume (--volume dense), which keeps no fragment list",
+        m_options.mode == VoxelizeMode::Conservative
+            ? ", thin coverage (--voxelize thin, fewer voxels per triangle)"
+            : "");
+}
+
 void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words,
                                       std::uint32_t keep) {
     const std::uint64_t bytes = capacity * recordBytes(words);
@@ -79,14 +92,14 @@ void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t word
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
     SVOGI_CHECK(bytes <= static_cast<std::uint64_t>(maxBlock),
                 "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over this device's {:.1f} MiB "
-                "shader storage block limit (GL_MAX_SHADER_STORAGE_BLOCK_SIZE): use a coarser grid",
+                "shader storage block limit (GL_MAX_SHADER_STORAGE_BLOCK_SIZE); {}",
                 kStage, capacity, bytes, mebibytes(bytes),
-                mebibytes(static_cast<std::uint64_t>(maxBlock)));
+                mebibytes(static_cast<std::uint64_t>(maxBlock)), fewerFragments());
     SVOGI_CHECK(bytes <= m_options.memoryBudgetBytes,
                 "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over the memory budget of {} "
-                "bytes ({:.1f} MiB, memory_budget_bytes)",
+                "bytes ({:.1f} MiB, --memory-budget); raise --memory-budget, or {}",
                 kStage, capacity, bytes, mebibytes(bytes), m_options.memoryBudgetBytes,
-                mebibytes(m_options.memoryBudgetBytes));
+                mebibytes(m_options.memoryBudgetBytes), fewerFragments());
     SVOGI_CHECK(capacity * words <= 0xFFFFFFFFull,
                 "{}: {} voxel fragments of {} words exceed 32-bit word indices", kStage, capacity,
                 words);

@@ -49,6 +49,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace svogi {
 
@@ -112,6 +113,8 @@ class VoxelFragmentListStage {
     std::size_t bytes() const { return m_fragments.size() + m_counter.size(); }
 
   private:
+    /// What a user can change for a scene whose fragments do not fit (for the errors).
+    std::string fewerFragments() const;
     // A list of `capacity` records; the first `keep` records of the old one are copied over.
     void allocate(std::uint64_t capacity, std::uint32_t words, std::uint32_t keep = 0);
     // Sets the counter to `first`, draws `part`, and returns the count (the one read-back).

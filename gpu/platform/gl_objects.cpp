@@ -575,8 +575,14 @@ void GlFramebuffer::updateDrawBuffers() {
 void GlFramebuffer::checkComplete() const {
     const GLenum status = glCheckNamedFramebufferStatus(id(), GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        throw Error(fmt::format("framebuffer '{}' is incomplete: {}", m_label,
-                                framebufferStatusName(status)));
+        // An attachment whose storage the driver could not allocate is the usual cause of
+        // INCOMPLETE_ATTACHMENT for a correct program: say it in plain words too.
+        throw Error(fmt::format("framebuffer '{}' is incomplete ({}){}", m_label,
+                                framebufferStatusName(status),
+                                status == GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+                                    ? ": an attachment has no storage, most likely because the "
+                                      "device is out of memory for its size"
+                                    : ""));
     }
 }
 
