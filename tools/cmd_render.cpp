@@ -5,6 +5,7 @@
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
 #include "core/output_files.hpp"
+#include "gpu/frame/black_frame_check.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -104,6 +105,11 @@ void RenderCommand::run() {
     }
     const Image image = pipeline.readImage();
     nlohmann::json r = pipeline.report();
+    // A black frame says why it may be black (core/black_frame.hpp), on stderr.
+    const BlackFrameCheck black = checkBlackFrame(pipeline, image);
+    r["black_frame"] = black.toJson();
+    if (!black.warning.empty())
+        std::fprintf(stderr, "svogi: warning: %s\n", black.warning.c_str());
     r["frame_times"] = frameLog;
     const glm::dvec3 mean = meanRgb(image);
     r["image"] = {{"width", image.width()},
