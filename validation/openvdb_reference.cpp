@@ -3,6 +3,7 @@
 #include "validation/cgal_reference.hpp"
 #include "validation/vdb_export.hpp"
 
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 namespace svogi {
 
@@ -25,6 +27,10 @@ using Triangle = Kernel::Triangle_3;
 using TriangleIterator = std::vector<Triangle>::const_iterator;
 using Tree = CGAL::AABB_tree<
     CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>>>;
+using Segment = Kernel::Segment_3;
+using SegmentIterator = std::vector<Segment>::const_iterator;
+using SegmentTree = CGAL::AABB_tree<
+    CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, SegmentIterator>>>;
 
 constexpr const char* kWhat = "OpenVDB distance bracket";
 
@@ -73,43 +79,61 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 // The exact filter of the outer band: an AABB tree of the scene's triangles answers "does
 // this closed voxel box meet any triangle" with CGAL's exact Triangle_3-Bbox_3 test. The tree
-// cannot hold collinear triangles (the test needs a supporting plane), so those few are
-// checked one by one with triangleMeetsClosedBox.
+// cannot hold collinear triangles (the test needs a supporting plane); such a triangle is the
+// union of its edges (triangleMeetsClosedBox), so its edges of non-zero length go into a second
+// tree of segments, and a triangle that is one point marks the voxels whose closed box holds
+// it. Each voxel then costs tree queries, however many degenerate triangles there are.
 std::vector<glm::ivec3> refineBand(const Scene& scene, const VoxelGridMap& map,
                                    const std::vector<glm::ivec3>& band,
                                    const CpuWorkLimits& limits) {
     limits.requireMemory(
-        fmt::format("{}: the AABB tree of {} triangles", kWhat, scene.triangleCount()),
+        fmt::format("{}: the AABB trees of {} triangles", kWhat, scene.triangleCount()),
         scene.triangleCount() * kTreeBytesPerTriangle,
         fmt::format("about {} bytes per triangle", kTreeBytesPerTriangle));
     WorkTicker ticker(limits, kWhat, 64);
     std::vector<Triangle> triangles;
-    std::vector<std::array<glm::dvec3, 3>> degenerate;
+    std::vector<Segment> segments;
+    std::vector<std::uint64_t> pointVoxels;  // voxels holding a one-point triangle, sorted
     for (const Mesh& mesh : scene.meshes)
         for (size_t t = 0; t < mesh.triangleCount(); ++t) {
             const glm::dvec3 a(mesh.positions[mesh.indices[3 * t + 0]]);
             const glm::dvec3 b(mesh.positions[mesh.indices[3 * t + 1]]);
             const glm::dvec3 c(mesh.positions[mesh.indices[3 * t + 2]]);
             const Kernel::Point_3 pa(a.x, a.y, a.z), pb(b.x, b.y, b.z), pc(c.x, c.y, c.z);
-            if (CGAL::collinear(pa, pb, pc))
-                degenerate.push_back({a, b, c});
-            else
+            if (!CGAL::collinear(pa, pb, pc)) {
                 triangles.emplace_back(pa, pb, pc);
+            } else if (pa == pb && pb == pc) {
+                const glm::ivec3 cell(glm::floor(map.toGrid(a)));
+                for (int dz = -1; dz <= 1; ++dz)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const glm::ivec3 v = cell + glm::ivec3(dx, dy, dz);
+                            if (!map.contains(v))
+                                continue;
+                            const glm::dvec3 lo = map.voxelMin(v), hi = map.voxelMax(v);
+                            if (glm::all(glm::lessThanEqual(lo, a)) &&
+                                glm::all(glm::lessThanEqual(a, hi)))
+                                pointVoxels.push_back(map.linearIndex(v));
+                        }
+            } else {
+                for (const auto& [p, q] : {std::pair{pa, pb}, {pb, pc}, {pc, pa}})
+                    if (p != q)
+                        segments.emplace_back(p, q);
+            }
         }
+    std::sort(pointVoxels.begin(), pointVoxels.end());
     Tree tree(triangles.begin(), triangles.end());
     tree.build();
+    SegmentTree segmentTree(segments.begin(), segments.end());
+    segmentTree.build();
     std::vector<glm::ivec3> refined;
     for (const glm::ivec3& v : band) {
         ticker.tick();
         const glm::dvec3 lo = map.voxelMin(v), hi = map.voxelMax(v);
-        bool meets = !triangles.empty() &&
-                     tree.do_intersect(CGAL::Bbox_3(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
-        for (size_t d = 0; !meets && d < degenerate.size(); ++d) {
-            ticker.tick();
-            meets = triangleMeetsClosedBox(degenerate[d][0], degenerate[d][1], degenerate[d][2], lo,
-                                           hi);
-        }
-        if (meets)
+        const CGAL::Bbox_3 box(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+        if ((!triangles.empty() && tree.do_intersect(box)) ||
+            (!segments.empty() && segmentTree.do_intersect(box)) ||
+            std::binary_search(pointVoxels.begin(), pointVoxels.end(), map.linearIndex(v)))
             refined.push_back(v);
     }
     return refined;

@@ -53,6 +53,37 @@ TEST(DegenerateReference, RepeatedIndexFaceLeavesTheSolidSetOfTheClosedMesh) {
               cgalConservativeVoxels(plain, grid, nullptr, {}, limits));
 }
 
+// OpenVDB's refined band tests degenerate triangles through a segment tree and a point list;
+// it must still be C, with many distinct degenerate triangles of each kind.
+TEST(DegenerateReference, RefinedBandIsCWithManyDegenerateTriangles) {
+    Scene scene;
+    scene.name = "degenerate soup";
+    scene.materials.resize(1);
+    Mesh mesh;
+    mesh.name = "soup";
+    mesh.positions = {{0.013f, 0.021f, 0.034f}, {0.97f, 0.11f, 0.29f}, {0.23f, 0.91f, 0.77f}};
+    mesh.indices = {0, 1, 2};
+    for (std::uint32_t i = 0; i < 200; ++i) {
+        const float t = 0.1f + 0.004f * static_cast<float>(i);
+        const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+        // A segment (two coincident corners), a collinear triple, and a point.
+        mesh.positions.push_back({t, 0.8f - t, 0.31f + 0.5f * t});
+        mesh.positions.push_back({0.9f - t, t, 0.62f});
+        mesh.positions.push_back({t, 0.3f, 0.2f});
+        mesh.positions.push_back({t + 0.1f, 0.3f, 0.2f});
+        mesh.positions.push_back({t + 0.05f, 0.3f, 0.2f});
+        mesh.positions.push_back({0.5f, t, 0.9f - 0.5f * t});
+        mesh.indices.insert(mesh.indices.end(), {base, base, base + 1, base + 2, base + 3, base + 4,
+                                                 base + 5, base + 5, base + 5});
+    }
+    scene.meshes.push_back(std::move(mesh));
+    const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), 32);
+    const std::vector<glm::ivec3> c = cgalConservativeVoxels(scene, grid);
+    const VdbBracket bracket = openvdbBracket(scene, grid);
+    EXPECT_GT(c.size(), 1000u);
+    EXPECT_EQ(bracket.refined, c);
+}
+
 TEST(DegenerateReference, OverBudgetStructuresAreNamedBeforeTheyAreBuilt) {
     const Scene scene = tetrahedron();
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), 128);  // 2 MiB byte masks
