@@ -5,10 +5,12 @@
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
 #include "core/image_metrics.hpp"
+#include "tools/viewer/viewer_panel.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <deque>
 #include <optional>
 #include <set>
 
@@ -254,4 +256,29 @@ TEST(ViewSession, OrbitAndDollyFromTheCornellCameraChangeTheImage) {
         glm::length(glm::vec2(cornell.cameras[0].position.x, cornell.cameras[0].position.z) -
                     glm::vec2(centre.x, centre.z)),
         1e-3f);
+}
+
+// The panel's rate and time describe the same frames: a run of 9 ms frames after slow ones
+// reads 9 ms and 111 fps, not a mean rate over all of them beside the last frame's time.
+TEST(ViewerPanel, FrameRateAndTimeAreOverTheSameFrames) {
+    std::deque<float> ms(200, 2500.0f);
+    for (int i = 0; i < 30; ++i)
+        ms.push_back(9.0f);
+    PanelFrameStats s = panelFrameStats(ms, 30);
+    EXPECT_EQ(s.frames, 30);
+    EXPECT_FLOAT_EQ(s.meanMs, 9.0f);
+    EXPECT_NEAR(s.fps, 1000.0f / 9.0f, 1e-3f);
+    ms.push_back(1000.0f);  // one slow frame in the window: both move together
+    s = panelFrameStats(ms, 30);
+    EXPECT_NEAR(s.meanMs, (29.0f * 9.0f + 1000.0f) / 30.0f, 1e-3f);
+    EXPECT_NEAR(s.fps * s.meanMs, 1000.0f, 1e-2f);
+    EXPECT_EQ(panelFrameStats({}, 30).frames, 0);
+    EXPECT_EQ(panelFrameStats(std::deque<float>{4.0f, 6.0f}, 30).meanMs, 5.0f);
+}
+
+// The panel's first size follows the window: at 640x400 it leaves two thirds of the view.
+TEST(ViewerPanel, FirstSizeFollowsTheWindow) {
+    EXPECT_EQ(panelFirstSize({640.0f, 400.0f}), glm::vec2(640.0f / 3.0f, 384.0f));
+    EXPECT_EQ(panelFirstSize({1920.0f, 1080.0f}), glm::vec2(520.0f, 1064.0f));
+    EXPECT_EQ(panelFirstSize({300.0f, 60.0f}), glm::vec2(200.0f, 100.0f));
 }

@@ -50,6 +50,11 @@ std::string mib(std::size_t bytes) {
 
 }  // namespace
 
+glm::vec2 panelFirstSize(const glm::vec2& window) {
+    return {std::clamp(window.x / 3.0f, 200.0f, 520.0f),
+            std::max(window.y - 2.0f * kPanelMargin, 100.0f)};
+}
+
 PanelFrameStats panelFrameStats(const std::deque<float>& frameMs, std::size_t window) {
     PanelFrameStats stats;
     stats.frameMs = frameMs;
@@ -75,16 +80,13 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
     const ConeTraceOptions& cone = o.render.cone;
     const ViewFrame& frame = session.lastFrame();
 
-    // The first size from the window: a third of its width (at most 520, the panel's natural
-    // width, at least 200) and its height less the margins, so that most of the view shows.
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    constexpr float kMargin = 8.0f;
-    ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(std::clamp(display.x / 3.0f, 200.0f, 520.0f),
-                                    std::max(display.y - 2.0f * kMargin, 100.0f)),
-                             ImGuiCond_FirstUseEver);
+    const glm::vec2 size = panelFirstSize({display.x, display.y});
+    ImGui::SetNextWindowPos(ImVec2(kPanelMargin, kPanelMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(size.x, size.y), ImGuiCond_FirstUseEver);
     ImGui::Begin("svogi");
-    ImGui::Text("%.1f fps, %.1f ms (mean of the last %d frames)", static_cast<double>(stats.fps),
+    // Both over the same frames: the rate is 1000 / the mean time.
+    ImGui::Text("%.1f fps, %.1f ms (last %d frames)", static_cast<double>(stats.fps),
                 static_cast<double>(stats.meanMs), stats.frames);
     ImGui::Text("trace %dx%d%s", frame.width, frame.height,
                 frame.reduced ? " (moving: reduced)" : "");

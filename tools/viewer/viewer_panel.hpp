@@ -23,6 +23,13 @@ struct PanelFrameStats {
     int frames = 0;
 };
 
+/// The margin between the panel and the window's edges, pixels.
+inline constexpr float kPanelMargin = 8.0f;
+/// The panel's size when it first opens in a window of `window` pixels: a third of its width
+/// (200 to 520, the panel's natural width) and its height less the margins, so that most of the
+/// view shows (it opened at 520x700 whatever the window).
+glm::vec2 panelFirstSize(const glm::vec2& window);
+
 /// The panel's figures from the latest frame times (oldest first): the mean over the last
 /// `window` of them (or all, when fewer) and 1000 / that mean.
 PanelFrameStats panelFrameStats(const std::deque<float>& frameMs, std::size_t window = 30);
