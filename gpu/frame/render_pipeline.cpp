@@ -179,7 +179,8 @@ void RenderOptions::validate() const {
                 "over the memory budget of {:.1f} MiB (--memory-budget): use a smaller --size",
                 width, height, static_cast<double>(imageBytes) / 1048576.0,
                 static_cast<double>(budgetOf(*this)) / 1048576.0);
-    SVOGI_CHECK(shadow.resolution >= 1, "shadow map resolution {} is not positive",
+    SVOGI_CHECK(shadow.resolution >= 1,
+                "--shadow-res {}: the shadow map resolution must be at least 1 texel per side",
                 shadow.resolution);
     cone.validate();
     SVOGI_CHECK(bounces >= 1 && bounces <= VoxelBounceStage::kMaxBounces,

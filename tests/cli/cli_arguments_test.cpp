@@ -76,6 +76,7 @@ TEST(CliArguments, EveryArgumentErrorIsOneLineWithItsExitCode) {
         {{"scene", tempDir().string()}, kRefused, "is a directory, not a scene file"},
         {{"scene", missing.string()}, kRefused, "not found"},
         {tiny({"render", "cornell", "--shadow-res", "100000"}), kRefused, "--shadow-res 100000"},
+        {tiny({"render", "cornell", "--shadow-res", "0"}), kRefused, "--shadow-res 0"},
         {tiny({"render", "cornell", "--shadow-res", "16384"}), kRefused, "--memory-budget"},
         {{"render", "cornell", "--res", "16", "--size", "16384x16384"},
          kRefused,
