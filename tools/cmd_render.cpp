@@ -58,7 +58,6 @@ void RenderCommand::run() {
     const std::optional<ObjectPath> motion =
         path.empty() ? std::nullopt : std::optional(ObjectPath::parse(path, "--path"));
 
-    const Scene loaded = scene.load();
     // Every output is checked before any work, against the inputs and each other (README,
     // "Outputs"); the loaded scene's own files (textures) are checked once they are known.
     OutputPlan outputs;
@@ -71,9 +70,10 @@ void RenderCommand::run() {
         outputs.addOutputFile("--report", report);
     outputs.check();
 
-    SVOGI_CHECK(!motion || hasDynamicMeshes(loaded),
+    const Scene loaded = scene.load();
     outputs.addInputs(loaded);
     outputs.check();
+    SVOGI_CHECK(!motion || hasDynamicMeshes(loaded),
                 "--path moves the dynamic meshes, and scene '{}' has none: mark them with "
                 "--dynamic NAME or the glTF extras \"svogi_dynamic\"",
                 scene.scene);
