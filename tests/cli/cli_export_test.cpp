@@ -160,7 +160,10 @@ TEST(CliExportBadInput, ResolutionNotAPowerOfTwo) {
 
 TEST(CliExportBadInput, UnwritableFolder) {
     SKIP_WITHOUT_EXPORT();
-    const fs::path vdb = tempDir() / "no_such_folder" / "grid.vdb";
+    // Missing folders are made (README, "Outputs"); a file where one is needed is refused.
+    const fs::path blocker = tempDir() / "export_not_a_folder";
+    std::ofstream(blocker) << "a file";
+    const fs::path vdb = blocker / "grid.vdb";
     expectOneLineError(runSvogi({"export", "cornell", "--res", "16", "--vdb", vdb.string()}),
                        {vdb.string(), "does not exist"});
 }

@@ -159,9 +159,12 @@ TEST(CliValidate, BadSettingsAndOpenMeshesAreClearErrors) {
     r = runSvogi({"validate", (tempDir() / "absent.off").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("absent.off"), std::string::npos) << r.err;
-    r = runSvogi({"validate", bunny().string(), "--report", "/nonexistent/dir/r.json"});
+    // Missing folders are made (README, "Outputs"); a file where one is needed is refused.
+    const fs::path blocker = tempDir() / "validate_not_a_folder";
+    std::ofstream(blocker) << "a file";
+    r = runSvogi({"validate", bunny().string(), "--report", (blocker / "r.json").string()});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("/nonexistent/dir"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("validate_not_a_folder is not a folder"), std::string::npos) << r.err;
 
     // An open mesh (one quad) has no inside: solid mode refuses, the others say so.
     const fs::path quad = tempDir() / "open_quad.obj";
