@@ -165,7 +165,7 @@ TEST(CliExportBadInput, UnwritableFolder) {
     std::ofstream(blocker) << "a file";
     const fs::path vdb = blocker / "grid.vdb";
     expectOneLineError(runSvogi({"export", "cornell", "--res", "16", "--vdb", vdb.string()}),
-                       {vdb.string(), "does not exist"});
+                       {vdb.string(), "not a folder"});
 }
 
 TEST(CliExport, SceneWithoutLightsSaysTheRadianceIsZero) {
