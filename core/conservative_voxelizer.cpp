@@ -2,6 +2,7 @@
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/voxel_box.hpp"
 
 #include <algorithm>
 #include <array>
@@ -159,22 +160,18 @@ std::vector<std::uint64_t> conservativeTieBand(const Scene& scene, const VoxelGr
             voxelRange(pf, bracket, n, loF, hiF);
             voxelRange(pd, bracket, n, loD, hiD);
             const glm::ivec3 lo = glm::min(loF, loD), hi = glm::max(hiF, hiD);
-            for (int z = lo.z; z <= hi.z; ++z)
-                for (int y = lo.y; y <= hi.y; ++y)
-                    for (int x = lo.x; x <= hi.x; ++x) {
-                        const glm::ivec3 v(x, y, z);
-                        const std::uint64_t i = grid.linearIndex(v);
-                        if (in[i])
-                            continue;
-                        ticker.tick();
-                        const glm::dvec3 boxMin(v), boxMax = boxMin + 1.0;
-                        const double sf =
-                            triangleBoxSeparation(pf[0], pf[1], pf[2], boxMin, boxMax);
-                        const double sd =
-                            triangleBoxSeparation(pd[0], pd[1], pd[2], boxMin, boxMax);
-                        if (std::min(std::abs(sf), std::abs(sd)) <= bracket)
-                            in[i] = true;
-                    }
+            // pf and pd differ by float rounding, far inside the slab's one-voxel margin.
+            forEachVoxelNearTrianglePlane(pf, lo, hi, bracket, [&](const glm::ivec3& v) {
+                const std::uint64_t i = grid.linearIndex(v);
+                if (in[i])
+                    return;
+                ticker.tick();
+                const glm::dvec3 boxMin(v), boxMax = boxMin + 1.0;
+                const double sf = triangleBoxSeparation(pf[0], pf[1], pf[2], boxMin, boxMax);
+                const double sd = triangleBoxSeparation(pd[0], pd[1], pd[2], boxMin, boxMax);
+                if (std::min(std::abs(sf), std::abs(sd)) <= bracket)
+                    in[i] = true;
+            });
         }
     }
     return setIndices(in, limits, kWhat);
@@ -238,18 +235,15 @@ std::vector<std::uint64_t> sixSeparatingTieBand(const Scene& scene, const VoxelG
             const std::array<glm::dvec3, 3> p = gridTriangle(mesh, t, grid, transform, true);
             glm::ivec3 lo, hi;
             voxelRange(p, bracket, n, lo, hi);
-            for (int z = lo.z; z <= hi.z; ++z)
-                for (int y = lo.y; y <= hi.y; ++y)
-                    for (int x = lo.x; x <= hi.x; ++x) {
-                        const glm::ivec3 v(x, y, z);
-                        const std::uint64_t i = grid.linearIndex(v);
-                        if (in[i])
-                            continue;
-                        ticker.tick();
-                        if (inSixSeparatingSet(p[0], p[1], p[2], v, bracket) &&
-                            !inSixSeparatingSet(p[0], p[1], p[2], v, -bracket))
-                            in[i] = true;
-                    }
+            forEachVoxelNearTrianglePlane(p, lo, hi, bracket, [&](const glm::ivec3& v) {
+                const std::uint64_t i = grid.linearIndex(v);
+                if (in[i])
+                    return;
+                ticker.tick();
+                if (inSixSeparatingSet(p[0], p[1], p[2], v, bracket) &&
+                    !inSixSeparatingSet(p[0], p[1], p[2], v, -bracket))
+                    in[i] = true;
+            });
         }
     }
     return setIndices(in, limits, kWhat);
@@ -271,17 +265,14 @@ std::vector<std::uint64_t> sixSeparatingVoxelSet(const Scene& scene, const Voxel
                 gridTriangle(mesh, t, grid, transform, floatGridCoordinates);
             glm::ivec3 lo, hi;
             voxelRange(p, tolerance, n, lo, hi);
-            for (int z = lo.z; z <= hi.z; ++z)
-                for (int y = lo.y; y <= hi.y; ++y)
-                    for (int x = lo.x; x <= hi.x; ++x) {
-                        const glm::ivec3 v(x, y, z);
-                        const std::uint64_t i = grid.linearIndex(v);
-                        if (in[i])
-                            continue;
-                        ticker.tick();
-                        if (inSixSeparatingSet(p[0], p[1], p[2], v, tolerance))
-                            in[i] = true;
-                    }
+            forEachVoxelNearTrianglePlane(p, lo, hi, tolerance, [&](const glm::ivec3& v) {
+                const std::uint64_t i = grid.linearIndex(v);
+                if (in[i])
+                    return;
+                ticker.tick();
+                if (inSixSeparatingSet(p[0], p[1], p[2], v, tolerance))
+                    in[i] = true;
+            });
         }
     }
     return setIndices(in, limits, kWhat);

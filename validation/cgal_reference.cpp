@@ -1,6 +1,7 @@
 #include "validation/cgal_reference.hpp"
 
 #include "core/error.hpp"
+#include "core/voxel_box.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -111,7 +112,7 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
     size_t done = 0;
     for (const Mesh& mesh : scene.meshes) {
         for (size_t t = 0; t < mesh.triangleCount(); ++t, ++done) {
-            if (progress && done % 4096 == 0)
+            if (progress)  // ProgressReporter prints at most every 2 s; a triangle can be slow
                 progress(static_cast<double>(done) / triangles);
             const glm::dvec3 a(mesh.positions[mesh.indices[3 * t + 0]]);
             const glm::dvec3 b(mesh.positions[mesh.indices[3 * t + 1]]);
@@ -125,20 +126,19 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
                                                 glm::ivec3(0), glm::ivec3(n - 1));
             const glm::ivec3 last = glm::clamp(glm::ivec3(glm::floor(map.toGrid(hi))) + 1,
                                                glm::ivec3(0), glm::ivec3(n - 1));
-            for (int k = first.z; k <= last.z; ++k)
-                for (int j = first.y; j <= last.y; ++j)
-                    for (int i = first.x; i <= last.x; ++i) {
-                        const glm::ivec3 v(i, j, k);
-                        const uint64_t index = map.linearIndex(v);
-                        if (mask[index])
-                            continue;
-                        ticker.tick();
-                        const glm::dvec3 vlo = map.voxelMin(v), vhi = map.voxelMax(v);
-                        if (!CGAL::do_overlap(triBox, toBbox(vlo, vhi)))
-                            continue;
-                        if (triangleMeetsClosedBox(a, b, c, vlo, vhi))
-                            mask[index] = 1;
-                    }
+            // Only the voxels near the triangle's plane (in grid units; the slab's one-voxel
+            // margin covers toGrid's rounding) can meet it.
+            const std::array<glm::dvec3, 3> grid = {map.toGrid(a), map.toGrid(b), map.toGrid(c)};
+            forEachVoxelNearTrianglePlane(grid, first, last, 0.0, [&](const glm::ivec3& v) {
+                const uint64_t index = map.linearIndex(v);
+                if (mask[index])
+                    return;
+                ticker.tick();
+                const glm::dvec3 vlo = map.voxelMin(v), vhi = map.voxelMax(v);
+                if (CGAL::do_overlap(triBox, toBbox(vlo, vhi)) &&
+                    triangleMeetsClosedBox(a, b, c, vlo, vhi))
+                    mask[index] = 1;
+            });
         }
     }
     std::vector<glm::ivec3> voxels = maskToVoxels(mask, map, limits, kWhat);
