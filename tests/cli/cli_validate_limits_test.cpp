@@ -225,8 +225,9 @@ TEST(CliValidateLimits, MemoryBudgetRefusalIsOneLineNamingTheStructure) {
     EXPECT_NE(bad.err.find("--cpu-memory-budget 0"), std::string::npos) << bad.err;
 }
 
-// 300 distinct triangles that each span a 64^3 grid: minutes of exact tests without a limit;
-// the limit stops the stage it is in within a fraction of a second of the deadline.
+// 300 distinct triangles that each span a 64^3 grid: about 6 s of exact tests here (49 s before
+// the references visited only the voxels near each triangle's plane); a 1 s limit stops the
+// stage it is in, with one line.
 TEST(CliValidateLimits, TimeLimitStopsTheStageWithOneLine) {
     if (!hasValidate())
         GTEST_SKIP() << "no validate command";
@@ -240,10 +241,10 @@ TEST(CliValidateLimits, TimeLimitStopsTheStageWithOneLine) {
     }
     const fs::path mesh = writeMesh("big_triangles.obj", text);
     const Timed t =
-        validateLimited(mesh, "thin", 64, tempDir() / "time.json", {"--time-limit", "2"});
+        validateLimited(mesh, "thin", 64, tempDir() / "time.json", {"--time-limit", "1"});
     EXPECT_EQ(t.run.exitCode, 1) << t.run.out << t.run.err;
     EXPECT_TRUE(isOneErrorLine(t.run.err)) << t.run.err;
-    EXPECT_NE(t.run.err.find("time limit of 2 s (--time-limit) reached in "), std::string::npos)
+    EXPECT_NE(t.run.err.find("time limit of 1 s (--time-limit) reached in "), std::string::npos)
         << t.run.err;
     EXPECT_LT(t.seconds, 20.0);
 }
