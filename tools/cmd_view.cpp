@@ -41,7 +41,6 @@ struct ViewCommandLine {
                     "--screenshot {} needs --frames N (the frames to render before it)",
                     viewer.screenshot);
         SVOGI_CHECK(viewer.frames >= 0, "--frames {} is negative", viewer.frames);
-        const Scene loaded = scene.load();
         // The outputs are checked before the window opens (README, "Outputs").
         OutputPlan outputs;
         outputs.addInput(scene.scene);
@@ -52,9 +51,10 @@ struct ViewCommandLine {
             if (!path->empty())
                 outputs.addOutputFile(option, *path);
         outputs.check();
-        viewer::runViewer(loaded, viewer);
+        const Scene loaded = scene.load();
         outputs.addInputs(loaded);
         outputs.check();
+        viewer::runViewer(loaded, viewer);
     }
 };
 
