@@ -34,8 +34,8 @@ CGAL::Bbox_3 toBbox(const glm::dvec3& lo, const glm::dvec3& hi) {
     return CGAL::Bbox_3(lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
 }
 
-// What CGAL's solid-set structures take, measured loosely (heap profile of the bunny, 1.5x
-// margin): the soup (Point_3 and a 3-index polygon), orient_polygon_soup's edge maps, the
+// What CGAL's solid-set structures take, estimated from their layouts with a margin (not
+// profiled): the soup (Point_3 and a 3-index polygon), orient_polygon_soup's edge maps, the
 // Surface_mesh (3 halfedges, a face, a vertex and their properties) and
 // Side_of_triangle_mesh's AABB tree.
 constexpr uint64_t kSolidBytesPerTriangle = 600;
