@@ -8,8 +8,8 @@
 its MTL and PNG texture) and sends each mutated input through `svogi render` with both volumes
 and `svogi validate`, at small sizes, each under a 4 GiB address-space limit and a 30 s wall-clock
 limit. A finding is a signal, an out-of-memory end, a hang, an exit status other than 0, 1 or 2,
-or an end whose stderr is not one plain `svogi: error: ...` line (one-line `svogi: warning: ...`
-lines are allowed). Each new kind of finding is kept in build/fuzz/findings/cli/<name>/ (the input
+or an end whose stderr is not one plain `svogi: error: ...` line (svogi's one-line warnings and
+progress, `svogi: warning: ...` or spdlog's `[time] [svogi] [warning] ...`, are allowed). Each new kind of finding is kept in build/fuzz/findings/cli/<name>/ (the input
 files and command.json); a fixed one is copied to tests/fuzz/regressions/cli/, where `replay`
 (the ctest fuzz.cli_regressions) runs it again and fails when it is still a finding. A kept
 regression whose cause is not fixed yet carries "open": "<who, what>" in its command.json: it is
@@ -36,6 +36,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SEEDS = ROOT / "tests" / "fuzz" / "seeds"
 ADDRESS_SPACE_LIMIT = 4 << 30
 TIME_LIMIT_S = 30
+OPEN_TIME_LIMIT_S = 10
 
 # The commands every input goes through; {scene} is the input, {out} a file in its folder.
 COMMANDS = {
@@ -49,6 +50,8 @@ COMMANDS = {
 # Library text that must not reach the user (issue 24, item 4).
 LIBRARY_TEXT = re.compile(r"\[json\.exception|std::|filesystem error|basic_string|vector::|"
                           r"GL_[A-Z_]{4,}|tinygltf|nlohmann|what\(\)")
+# svogi's own one-line warnings and progress (plain, or in spdlog's pattern naming svogi).
+LOG_LINE = re.compile(rb"svogi: (warning|info|note): |\[[^\]]*\] \[svogi\] \[(warning|info|debug)\] ")
 OUT_OF_MEMORY = re.compile(r"bad_alloc|out of memory|Cannot allocate memory|"
                            r"AddressSanitizer: (allocator|requested allocation|out of memory)")
 
@@ -204,14 +207,14 @@ def limit_child():
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
 
 
-def run_command(svogi, folder, args):
+def run_command(svogi, folder, args, time_limit=TIME_LIMIT_S):
     """(rc or None on time-out, stderr text, seconds)."""
     start = time.monotonic()
     proc = subprocess.Popen([svogi] + args, cwd=folder, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, preexec_fn=limit_child,
                             start_new_session=True)
     try:
-        _, err = proc.communicate(timeout=TIME_LIMIT_S)
+        _, err = proc.communicate(timeout=time_limit)
         rc = proc.returncode
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
@@ -228,11 +231,11 @@ def printable(line):
     return not any(ord(c) < 0x20 or ord(c) == 0x7F for c in text)
 
 
-def judge(rc, err):
+def judge(rc, err, time_limit=TIME_LIMIT_S):
     """None when the end is acceptable, else (kind, detail)."""
     text = err.decode("utf-8", "replace")
     if rc is None:
-        return "hang", f"no end in {TIME_LIMIT_S} s"
+        return "hang", f"no end in {time_limit:g} s"
     if rc < 0:
         return "signal", signal.Signals(-rc).name
     if OUT_OF_MEMORY.search(text):
@@ -240,7 +243,7 @@ def judge(rc, err):
     if rc not in (0, 1, 2):
         return "exit-code", f"exit {rc}"
     lines = [line for line in err.split(b"\n") if line.strip()]
-    others = [line for line in lines if not line.startswith(b"svogi: warning: ")]
+    others = [line for line in lines if not LOG_LINE.match(line)]
     if rc == 0:
         if others:
             return "stray-stderr", others[0].decode("utf-8", "replace")[:200]
@@ -334,7 +337,7 @@ def cmd_run(options):
         jobs.append((i, fmt, files, applied))
     seen = {}
     per_format = {}
-    per_command = {c: [0, 0, 0.0] for c in commands}  # runs, findings, seconds
+    per_command = {c: [0, 0, 0.0, 0] for c in commands}  # runs, findings, seconds, exit 0
     kinds = {}
     start = time.monotonic()
     done = 0
@@ -355,6 +358,7 @@ def cmd_run(options):
                     return 2
                 per_command[result["command"]][0] += 1
                 per_command[result["command"]][2] += result["seconds"]
+                per_command[result["command"]][3] += result["rc"] == 0
                 if result["finding"] is None:
                     continue
                 findings += 1
@@ -387,10 +391,11 @@ def cmd_run(options):
     for fmt, (n, f) in sorted(per_format.items()):
         print(f"| {fmt} | {n} | {f} |")
     print()
-    print("| command | runs | findings | mean seconds |")
-    print("|---|---|---|---|")
-    for c, (n, f, s) in per_command.items():
-        print(f"| {c} | {n} | {f} | {s / max(n, 1):.2f} |")
+    # How many inputs got past the loaders (exit 0) tells how deep the mutations reach.
+    print("| command | runs | exit 0 | findings | mean seconds |")
+    print("|---|---|---|---|---|")
+    for c, (n, f, s, ok) in per_command.items():
+        print(f"| {c} | {n} | {ok} | {f} | {s / max(n, 1):.2f} |")
     print()
     print(f"{done} inputs, {sum(v[0] for v in per_command.values())} command runs in "
           f"{elapsed:.0f} s ({done / max(elapsed, 1e-9):.2f} inputs/s); {findings} findings "
@@ -410,9 +415,11 @@ def cmd_replay(options):
                 if f.name != "command.json":
                     shutil.copy(f, tmp)
             args = [a.format(scene=record["scene"], out="out") for a in record["args"]]
-            rc, err, seconds = run_command(options.svogi, tmp, args)
-        finding = judge(rc, err)
-        is_open = record.get("open")
+            is_open = record.get("open")
+            # A known open hang needs no 30 s to show it is still there.
+            limit = OPEN_TIME_LIMIT_S if is_open else TIME_LIMIT_S
+            rc, err, seconds = run_command(options.svogi, tmp, args, limit)
+        finding = judge(rc, err, limit)
         if finding is None:
             state = "fixed" + (" (still marked open: remove the mark)" if is_open else "")
         elif is_open:

@@ -27,6 +27,7 @@ class Judge(unittest.TestCase):
         self.assertIsNone(self.kind(0, b"svogi: warning: a.obj: 3 degenerate faces\n"))
         self.assertIsNone(self.kind(1, b"svogi: error: a.obj:3: malformed number 'x'\n"))
         self.assertIsNone(self.kind(2, b"svogi: warning: w\nsvogi: error: --res: not a number\n"))
+        self.assertIsNone(self.kind(0, b"[2026-12-23 15:43:51.260] [svogi] [info] a: voxelize\n"))
 
     def test_findings(self):
         self.assertEqual(self.kind(None, b""), "hang")
@@ -37,6 +38,7 @@ class Judge(unittest.TestCase):
         self.assertEqual(self.kind(1, b"svogi: error: a\nsvogi: error: b\n"), "not-one-line")
         self.assertEqual(self.kind(1, b""), "not-one-line")
         self.assertEqual(self.kind(0, b"terminate called\n"), "stray-stderr")
+        self.assertEqual(self.kind(0, b"[2026-12-23] [error] x\n"), "stray-stderr")
         self.assertEqual(self.kind(1, b"svogi: error: a.off:1: header '\x89PNG\x1a'\n"),
                          "unprintable")
         self.assertEqual(
