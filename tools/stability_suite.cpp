@@ -291,7 +291,10 @@ std::vector<Case> cases(const StabilityOptions& o) {
     cone("step factor 1", [](RenderOptions& r) { r.cone.stepFactor = 1.0f; });
     cone("step factor 100", [](RenderOptions& r) {
         r.cone.stepFactor = 100.0f;
-    }).refused({"step factor", "(0, 1]"});
+    }).refused({"step factor", "[0.01, 1]"});
+    cone("step factor 1e-30", [](RenderOptions& r) {
+        r.cone.stepFactor = 1e-30f;  // "> 0" once let through a march that never ends
+    }).refused({"step factor", "[0.01, 1]"});
     cone("cone offset 0", [](RenderOptions& r) {
         r.cone.coneOffsetVoxels = 0.0f;
         r.cone.shadowConeOffsetVoxels = 0.0f;

@@ -78,8 +78,9 @@ void ConeTraceOptions::validate() const {
                 shadowNormalOffsetTexels, shadowConstantBiasTexels, shadowSlopeBiasTexels);
     SVOGI_CHECK(maxDistance > 0.0f, "cone max distance {} must be positive", maxDistance);
     SVOGI_CHECK(aoDistance > 0.0f, "AO distance {} must be positive", aoDistance);
-    SVOGI_CHECK(stepFactor > 0.0f && stepFactor <= kMaxStepFactor,
-                "cone step factor {} must be in (0, {}]", stepFactor, kMaxStepFactor);
+    SVOGI_CHECK(stepFactor >= kMinStepFactor && stepFactor <= kMaxStepFactor,
+                "cone step factor {} must be in [{}, {}]", stepFactor, kMinStepFactor,
+                kMaxStepFactor);
     SVOGI_CHECK(minShadowApertureDeg > 0.0f && minShadowApertureDeg < 180.0f,
                 "minimum shadow aperture {} deg must be in (0, 180)", minShadowApertureDeg);
     SVOGI_CHECK(minSpecularApertureDeg > 0.0f && minSpecularApertureDeg < 180.0f,

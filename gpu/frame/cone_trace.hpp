@@ -79,10 +79,14 @@ struct ConeTraceOptions {
     float shadowNormalOffsetTexels = 1.0f;
     float shadowConstantBiasTexels = 1.0f;
     float shadowSlopeBiasTexels = 1.0f;
-    float maxDistance = 1.0f;           ///< fraction of the volume's extent
-    float aoDistance = 0.15f;           ///< fraction of the volume's extent
-    float stepFactor = 0.5f;            ///< sample spacing in texel layers (cone_tracing.glsl)
-    /// The largest step factor validate() accepts (the viewer's slider ends here).
+    float maxDistance = 1.0f;  ///< fraction of the volume's extent
+    float aoDistance = 0.15f;  ///< fraction of the volume's extent
+    float stepFactor = 0.5f;   ///< sample spacing in texel layers (cone_tracing.glsl)
+    /// The step factors validate() accepts (the viewer's slider spans them). The lower bound
+    /// keeps a cone's march finite: 1e-30 passed "> 0" and would never end (100 samples per
+    /// texel layer, the stability suite's smallest case, is far past where the image stops
+    /// changing).
+    static constexpr float kMinStepFactor = 0.01f;
     static constexpr float kMaxStepFactor = 1.0f;
     float minShadowApertureDeg = 1.0f;  ///< a point light still gets a thin cone
     float minSpecularApertureDeg = 2.0f;

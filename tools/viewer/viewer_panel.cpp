@@ -131,8 +131,8 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
             set("aperture", num(aperture));
         float step = cone.stepFactor;
         // Up to the largest step the renderer accepts (ConeTraceOptions::validate).
-        if (ImGui::SliderFloat("step factor", &step, 0.1f, ConeTraceOptions::kMaxStepFactor,
-                               "%.2f"))
+        if (ImGui::SliderFloat("step factor", &step, ConeTraceOptions::kMinStepFactor,
+                               ConeTraceOptions::kMaxStepFactor, "%.2f"))
             set("step-factor", num(step));
         float offset = cone.coneOffsetVoxels;
         if (ImGui::SliderFloat("cone offset (voxels)", &offset, 0.0f, 4.0f, "%.2f"))
