@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <unordered_set>
 #include <vector>
 
 namespace svogi {
@@ -89,6 +90,41 @@ bool isDegenerateTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec
     const double height = twiceArea / longest;
     const glm::dvec3 farthest = glm::max(glm::abs(da), glm::max(glm::abs(db), glm::abs(dc)));
     return height <= floatSpacingAt(std::max({farthest.x, farthest.y, farthest.z}));
+}
+
+std::vector<std::uint32_t> indicesWithoutRepeats(const Mesh& mesh, std::size_t& repeats) {
+    // Each triangle rotated so that its smallest index comes first: one key per cyclic order,
+    // so the reversed triangle (the other winding) keeps its own key.
+    struct Key {
+        std::uint32_t a, b, c;
+        bool operator==(const Key&) const = default;
+    };
+    struct KeyHash {
+        std::size_t operator()(const Key& k) const {
+            std::uint64_t h = 0xcbf29ce484222325ull;
+            for (const std::uint32_t v : {k.a, k.b, k.c}) {
+                h ^= v;
+                h *= 0x100000001b3ull;
+            }
+            return static_cast<std::size_t>(h);
+        }
+    };
+    std::unordered_set<Key, KeyHash> seen;
+    seen.reserve(mesh.triangleCount());
+    std::vector<std::uint32_t> kept;
+    kept.reserve(mesh.indices.size());
+    repeats = 0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t* i = &mesh.indices[3 * t];
+        const int first = i[0] <= i[1] && i[0] <= i[2] ? 0 : i[1] <= i[2] ? 1 : 2;
+        const Key key{i[first], i[(first + 1) % 3], i[(first + 2) % 3]};
+        if (!seen.insert(key).second) {
+            ++repeats;
+            continue;
+        }
+        kept.insert(kept.end(), i, i + 3);
+    }
+    return kept;
 }
 
 GeometryAudit auditGeometry(const Scene& scene) {

@@ -19,6 +19,8 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace svogi {
 
@@ -37,6 +39,16 @@ struct GeometryAudit {
 /// Zero area as float32 positions can express it (the header's definition); positions must be
 /// finite.
 bool isDegenerateTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+/// The mesh's indices less its exact repeats: a triangle whose three vertex indices, in the
+/// same cyclic order, are those of an earlier triangle of the same mesh (the same corners, the
+/// same winding, the same material: drawn twice, it adds nothing to any pixel or voxel but a
+/// second, equal vote to the voxels' averages, and the time). A file that writes one face
+/// 5,001 times took `svogi render` 15 s at 16^3 on llvmpipe, nearly all of it rasterizing
+/// the same triangle into the shadow maps. `repeats` receives how many were left out. The
+/// other duplicates of GeometryAudit (other order, other mesh) are drawn: there the winding or
+/// the material may differ.
+std::vector<std::uint32_t> indicesWithoutRepeats(const Mesh& mesh, std::size_t& repeats);
 
 /// Counts the degenerate and duplicate triangles of a scene that has passed Scene::validate().
 /// Memory: 16 bytes per triangle for the duplicate search.

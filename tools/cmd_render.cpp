@@ -138,6 +138,11 @@ void RenderCommand::run() {
     for (const auto& [name, bytes] : r["memory_bytes"].items())
         std::printf("  %-22s %s\n", name.c_str(), formatBytes(bytes.get<std::size_t>()).c_str());
     SVOGI_CHECK(image.isFinite(), "the rendered image has NaN or infinite pixels");
+    if (const std::size_t repeats = r["scene"]["repeated_triangles_not_drawn"]; repeats > 0)
+        std::printf(
+            "left out %zu exact repeats of triangles (the same corners in the same "
+            "order in one mesh): each is drawn once\n",
+            repeats);
     std::printf("image mean (linear RGB): %.5f %.5f %.5f\n", mean.x, mean.y, mean.z);
     // Both outputs go to temporaries first: either both are in place or neither is.
     OutputFiles files;

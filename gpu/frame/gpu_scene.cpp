@@ -1,6 +1,7 @@
 #include "gpu/frame/gpu_scene.hpp"
 
 #include "core/error.hpp"
+#include "core/geometry_audit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,7 +96,11 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         if (mesh.dynamic && m_dynamicFirstIndex == kNoDynamicPart)
             m_dynamicFirstIndex = static_cast<std::uint32_t>(indices.size());
         m_meshFirstIndex[meshIndex] = static_cast<std::uint32_t>(indices.size());
-        m_meshIndexCount[meshIndex] = static_cast<std::uint32_t>(mesh.indices.size());
+        // Exact repeats (the same corners in the same order) are drawn once (geometry_audit.hpp).
+        std::size_t repeats = 0;
+        const std::vector<std::uint32_t> drawn = indicesWithoutRepeats(mesh, repeats);
+        m_repeatedTriangles += repeats;
+        m_meshIndexCount[meshIndex] = static_cast<std::uint32_t>(drawn.size());
         const auto base = static_cast<std::uint32_t>(positions.size());
         m_meshFirstVertex[meshIndex] = base;
         m_meshVertexCount[meshIndex] = static_cast<std::uint32_t>(mesh.positions.size());
@@ -113,7 +118,7 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         else
             uvs.insert(uvs.end(), m->uvs.begin(), m->uvs.end());
         materialIds.insert(materialIds.end(), m->positions.size(), m->material);
-        for (std::uint32_t i : m->indices)
+        for (std::uint32_t i : drawn)
             indices.push_back(base + i);
     }
     SVOGI_CHECK(positions.size() < (1ull << 32), "scene has too many vertices ({})",

@@ -67,7 +67,11 @@ class GpuScene {
     /// (shaders/shared/scene_types.h), for compute shaders that read triangles.
     void bindTrianglesForCompute() const;
 
+    /// The triangles uploaded: the scene's less its exact repeats (repeatedTriangles()).
     std::uint32_t triangleCount() const { return m_indexCount / 3; }
+    /// Triangles left out because they repeat an earlier triangle of their mesh exactly
+    /// (indicesWithoutRepeats, core/geometry_audit.hpp).
+    std::size_t repeatedTriangles() const { return m_repeatedTriangles; }
     /// GPU bytes of the vertex, index and material buffers and of the texture array.
     std::size_t bytes() const;
     bool hasEmissiveMaterial() const { return m_maxEmission > 0.0f; }
@@ -98,6 +102,7 @@ class GpuScene {
     std::vector<std::uint32_t> m_meshFirstVertex;
     std::vector<std::uint32_t> m_meshVertexCount;
     std::uint32_t m_dynamicFirstIndex = kNoDynamicPart;
+    std::size_t m_repeatedTriangles = 0;
     float m_maxEmission = 0.0f;
     bool m_hasGlossy = false;
 };

@@ -172,8 +172,8 @@ void RenderOptions::validate() const {
     // the trace (RGBA32F), gpu/frame/gbuffer.cpp and cone_trace.cpp; past the budget the
     // driver's failure would reach the user as an incomplete framebuffer.
     constexpr std::size_t kImageBytesPerPixel = 16 + 3 * 8 + 4 + 16;
-    const std::size_t imageBytes = static_cast<std::size_t>(width) *
-                                   static_cast<std::size_t>(height) * kImageBytesPerPixel;
+    const std::size_t imageBytes =
+        static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * kImageBytesPerPixel;
     SVOGI_CHECK(imageBytes <= budgetOf(*this),
                 "--size {}x{}: the G-buffer and the traced image need {:.1f} MiB of GPU memory, "
                 "over the memory budget of {:.1f} MiB (--memory-budget): use a smaller --size",
@@ -744,6 +744,7 @@ nlohmann::json RenderPipeline::report() {
               {"triangles", sceneStats["triangles"]},
               {"degenerate_triangles", sceneStats["degenerate_triangles"]},
               {"duplicate_triangles", sceneStats["duplicate_triangles"]},
+              {"repeated_triangles_not_drawn", m_gpuScene.repeatedTriangles()},
               {"materials", sceneStats["materials"].size()},
               {"lights", sceneStats["lights"].size()}}},
             {"frames", m_frames},

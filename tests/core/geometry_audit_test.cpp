@@ -117,3 +117,34 @@ TEST(GeometryAudit, AllDegenerateSceneIsRefusedNamingTheFile) {
 
 }  // namespace
 }  // namespace svogi
+
+namespace svogi {
+namespace {
+
+// Exact repeats are left out of what is drawn: the same indices in the same cyclic order
+// (rotated), not the other winding, and every first occurrence is kept in its place.
+TEST(GeometryAudit, IndicesWithoutRepeatsDropsOnlyExactRepeats) {
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    m.indices = {0, 1, 2,   // kept
+                 1, 2, 0,   // the same triangle rotated: a repeat
+                 0, 1, 2,   // a repeat
+                 2, 1, 0,   // the other winding: kept
+                 0, 1, 3,   // another triangle: kept
+                 3, 0, 1};  // it rotated: a repeat
+    std::size_t repeats = 99;
+    const std::vector<std::uint32_t> kept = indicesWithoutRepeats(m, repeats);
+    EXPECT_EQ(repeats, 3u);
+    EXPECT_EQ(kept, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 0, 0, 1, 3}));
+
+    // One face written 5,001 times (the command-level fuzz's slow finding) is drawn once.
+    Mesh many;
+    many.positions = m.positions;
+    for (int k = 0; k < 5001; ++k)
+        many.indices.insert(many.indices.end(), {0, 1, 2});
+    EXPECT_EQ(indicesWithoutRepeats(many, repeats).size(), 3u);
+    EXPECT_EQ(repeats, 5000u);
+}
+
+}  // namespace
+}  // namespace svogi
