@@ -13,6 +13,8 @@
 // - duplicate: a non-degenerate triangle whose three positions, in any order (rotated or
 //   reversed: the same surface either way round, the same voxels), are those of an earlier
 //   triangle of the scene (any mesh). It is voxelized twice and changes nothing but the time.
+// `svogi validate` counts its own, exact classes for its references (core/triangle_census.hpp
+// says why the three notions of a repeat differ).
 
 #include "core/scene.hpp"
 

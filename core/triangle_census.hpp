@@ -8,6 +8,13 @@
 // order (a rotated or mirrored copy is kept, since the float tests that follow are computed per
 // vertex order). The solid set is NOT such a union (two copies of a face cancel in a parity
 // fill, and make the mesh non-manifold), so it keeps the original soup.
+// Three counts of repeats, one per consumer: this one (what a set reference can drop without
+// changing its set), GeometryAudit's duplicates (core/geometry_audit.hpp: the same positions in
+// any order in any mesh, what `svogi scene` and the reports tell the user) and the GPU scene's
+// exact repeats (indicesWithoutRepeats there: the same indices in the same cyclic order in one
+// mesh, what it can leave undrawn without changing a pixel). Likewise the census's degenerate
+// classes are exact (zero area in double, as the CGAL references see it) where the audit's
+// allow one float32 step (what the GPU's float positions can hold).
 
 #include "core/scene.hpp"
 
