@@ -207,11 +207,36 @@ def limit_child():
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
 
 
+def no_core_child():
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
+_asan_builds = {}
+
+
+def built_with_asan(svogi):
+    """True for a svogi linked with AddressSanitizer (the debug preset, as ctest runs it)."""
+    if svogi not in _asan_builds:
+        with open(svogi, "rb") as f:
+            _asan_builds[svogi] = b"libasan.so" in f.read()
+    return _asan_builds[svogi]
+
+
 def run_command(svogi, folder, args, time_limit=TIME_LIMIT_S):
     """(rc or None on time-out, stderr text, seconds)."""
     start = time.monotonic()
+    env, limit = None, limit_child
+    if built_with_asan(svogi):
+        # ASan reserves terabytes of shadow address space at start, which RLIMIT_AS refuses
+        # (it aborts before main): its own limits bound the resident set and each allocation.
+        mib = ADDRESS_SPACE_LIMIT >> 20
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = ":".join(
+            filter(None, [env.get("ASAN_OPTIONS"), f"hard_rss_limit_mb={mib}",
+                          f"malloc_limit_mb={mib}"]))
+        limit = no_core_child
     proc = subprocess.Popen([svogi] + args, cwd=folder, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, preexec_fn=limit_child,
+                            stderr=subprocess.PIPE, preexec_fn=limit, env=env,
                             start_new_session=True)
     try:
         _, err = proc.communicate(timeout=time_limit)

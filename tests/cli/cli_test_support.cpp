@@ -62,9 +62,18 @@ RunResult runSvogi(const std::vector<std::string>& args) {
 
 RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,
                           int timeoutSeconds) {
-    return runWithPrefix("ulimit -v " + std::to_string(addressSpaceKiB) + "; exec timeout " +
-                             std::to_string(timeoutSeconds) + " ",
+    const std::string timeout = "exec timeout " + std::to_string(timeoutSeconds) + " ";
+#if defined(__SANITIZE_ADDRESS__)
+    // svogi is built like this test (the debug preset: AddressSanitizer), and ASan reserves
+    // terabytes of shadow address space at start, which `ulimit -v` refuses (it aborts before
+    // main). Its own limits bound the memory instead: the resident set and every allocation.
+    const std::string mib = std::to_string(addressSpaceKiB / 1024);
+    return runWithPrefix("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=" + mib +
+                             ":malloc_limit_mb=" + mib + " " + timeout,
                          args);
+#else
+    return runWithPrefix("ulimit -v " + std::to_string(addressSpaceKiB) + "; " + timeout, args);
+#endif
 }
 
 }  // namespace svogi::clitest
