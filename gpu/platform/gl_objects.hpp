@@ -177,7 +177,8 @@ class GlBuffer {
         const std::size_t n = count == static_cast<std::size_t>(-1) ? available : count;
         std::vector<T> values(n);
         const std::vector<std::byte> bytes = download(offset, n * sizeof(T));
-        std::memcpy(values.data(), bytes.data(), bytes.size());
+        if (!bytes.empty())  // memcpy from an empty vector's null data() is undefined
+            std::memcpy(values.data(), bytes.data(), bytes.size());
         return values;
     }
 
