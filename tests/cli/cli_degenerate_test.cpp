@@ -18,20 +18,6 @@ using namespace svogi::clitest;
 
 namespace {
 
-fs::path writeFile(const std::string& name, const std::string& contents) {
-    const fs::path p = tempDir() / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p;
-}
-
-void expectOneLineError(const RunResult& r, const std::vector<std::string>& words) {
-    EXPECT_EQ(r.exitCode, 1) << r.err;
-    ASSERT_FALSE(r.err.empty());
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
-    for (const std::string& w : words)
-        EXPECT_NE(r.err.find(w), std::string::npos) << "expected '" << w << "' in " << r.err;
-}
-
 // A command exists only when its libraries were found: its help then names its own option.
 bool haveCommand(const std::string& command, const std::string& option) {
     const RunResult help = runSvogi({command, "--help"});

@@ -36,15 +36,6 @@ bool haveExport() {
             GTEST_SKIP() << "svogi was built without OpenVDB: no export command"; \
     } while (false)
 
-// Bad input: exit code 1 and exactly one line on stderr containing each of the words.
-void expectOneLineError(const RunResult& r, const std::vector<std::string>& words) {
-    EXPECT_EQ(r.exitCode, 1) << r.err;
-    ASSERT_FALSE(r.err.empty());
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
-    for (const std::string& w : words)
-        EXPECT_NE(r.err.find(w), std::string::npos) << "expected '" << w << "' in " << r.err;
-}
-
 // The printed active-voxel count of a grid ("  name   count  ..."), or -1.
 long long printedCount(const std::string& out, const std::string& grid) {
     const std::regex line("\\n  " + grid + " +([0-9]+) ");

@@ -17,12 +17,6 @@ using namespace svogi::clitest;
 
 namespace {
 
-fs::path writeFile(const std::string& name, const std::string& contents) {
-    const fs::path p = tempDir() / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p;
-}
-
 // Bad input: exit code 1 (not a signal, not a crash), and exactly one line on stderr that
 // names the file and contains the problem.
 void expectOneLineError(const RunResult& r, const fs::path& file, const std::string& problem) {

@@ -25,5 +25,9 @@ RunResult runSvogi(const std::vector<std::string>& args);
 /// (exit code 124 when the time ran out): for inputs that must not take the machine.
 RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,
                           int timeoutSeconds);
+/// Writes `contents` to tempDir() / name and returns its path.
+std::filesystem::path writeFile(const std::string& name, const std::string& contents);
+/// Bad input: exit code 1 and exactly one line on stderr containing each of the words.
+void expectOneLineError(const RunResult& r, const std::vector<std::string>& words);
 
 }  // namespace svogi::clitest
