@@ -61,9 +61,7 @@ void RenderCommand::run() {
     // Every output is checked before any work, against the inputs and each other (README,
     // "Outputs"); the loaded scene's own files (textures) are checked once they are known.
     OutputPlan outputs;
-    outputs.addInput(scene.scene);
-    for (const std::string& insert : scene.inserts)
-        outputs.addInput(insert);
+    scene.addInputsTo(outputs);
     if (!out.empty())
         outputs.addOutputFile("--out", out);
     if (!report.empty())

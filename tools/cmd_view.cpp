@@ -43,7 +43,7 @@ struct ViewCommandLine {
         SVOGI_CHECK(viewer.frames >= 0, "--frames {} is negative", viewer.frames);
         // The outputs are checked before the window opens (README, "Outputs").
         OutputPlan outputs;
-        outputs.addInput(scene.scene);
+        scene.addInputsTo(outputs);
         outputs.addInput(viewer.script);
         for (const auto& [option, path] :
              {std::pair{"--record", &viewer.record}, std::pair{"--screenshot", &viewer.screenshot},

@@ -4,6 +4,7 @@
 #include "core/cornell_box.hpp"
 #include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
+#include "core/output_files.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
 #include "tools/number_arguments.hpp"
@@ -247,6 +248,12 @@ void SceneArguments::applyLighting(Scene& s) const {
             "given: every lit view of it is black (add --sun or --light)",
             scene);
     }
+}
+
+void SceneArguments::addInputsTo(OutputPlan& plan) const {
+    plan.addInput(scene);
+    for (const std::string& insert : inserts)
+        plan.addInput(insert);
 }
 
 }  // namespace svogi::tools

@@ -15,6 +15,10 @@ class App;
 class Option;
 }  // namespace CLI
 
+namespace svogi {
+class OutputPlan;
+}
+
 namespace svogi::tools {
 
 /// "WIDTHxHEIGHT" (the --size of render and bench), each side 1 to 16384; throws svogi::Error
@@ -58,6 +62,9 @@ struct SceneArguments {
     /// Builds or loads the scene, then adds the lights and the camera asked for (when
     /// addLightingTo or addViewTo was called). Throws svogi::Error for bad input.
     Scene load() const;
+    /// Adds the files named on the command line (the scene, every --insert) to a command's
+    /// output plan as inputs, for the check before any work (README, "Outputs").
+    void addInputsTo(OutputPlan& plan) const;
 
   private:
     bool m_lighting = false;

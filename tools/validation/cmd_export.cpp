@@ -87,9 +87,7 @@ void ExportCommand::run() {
     // The outputs are checked before any work (README, "Outputs"), and put in place together
     // at the end: a failed run leaves neither, and what was there before as it was.
     OutputPlan outputs;
-    outputs.addInput(scene.scene);
-    for (const std::string& insert : scene.inserts)
-        outputs.addInput(insert);
+    scene.addInputsTo(outputs);
     if (!vdb.empty())
         outputs.addOutputFile("--vdb", vdb);
     if (!mitsuba.empty())

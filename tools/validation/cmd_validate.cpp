@@ -50,9 +50,7 @@ void ValidateCommand::run() {
     options.validate();  // before loading: bad settings fail fast
     // The outputs fail before the work, not after it (README, "Outputs").
     OutputPlan outputs;
-    outputs.addInput(scene.scene);
-    for (const std::string& insert : scene.inserts)
-        outputs.addInput(insert);
+    scene.addInputsTo(outputs);
     if (!report.empty())
         outputs.addOutputFile("--report", report);
     if (!images.empty())
