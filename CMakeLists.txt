@@ -42,6 +42,8 @@ find_package(PkgConfig REQUIRED)
 # depends on nor recommends) and refuses to load without them; it also pulls in Imath's CMake
 # package, which warns about the absent Python binding. The .pc file names just the library.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# stb_image_write encodes output PNGs (libstb-dev, already needed by tinygltf).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(glfw3 REQUIRED)

@@ -6,4 +6,16 @@ add_library(svogi::core ALIAS svogi_core)
 target_include_directories(svogi_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(svogi_core
     PUBLIC glm::glm fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
-    PRIVATE svogi_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO)
+    PRIVATE svogi_warnings TinyGLTF::TinyGLTF PkgConfig::STB ${CMAKE_DL_LIBS})
+
+# OpenImageIO as a module that svogi_core opens on first use (core/image_codecs.hpp): linked
+# directly, its ~240 libraries cost every command 0.27 s at start-up. Built beside
+# libsvogi_core, where the loader looks first; the build path is the fallback.
+add_library(svogi_image_codecs MODULE image_codecs/oiio_image_codecs.cpp)
+target_include_directories(svogi_image_codecs PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(svogi_image_codecs PRIVATE svogi_warnings PkgConfig::OIIO)
+set_target_properties(svogi_image_codecs PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+    ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(svogi_core svogi_image_codecs)
+target_compile_definitions(svogi_core
+    PRIVATE SVOGI_IMAGE_CODECS_BUILT_PATH="$<TARGET_FILE:svogi_image_codecs>")

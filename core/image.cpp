@@ -1,10 +1,10 @@
 #include "core/image.hpp"
 
 #include "core/error.hpp"
+#include "core/image_codecs.hpp"
 #include "core/output_files.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cctype>
@@ -55,37 +55,32 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return ext;
 }
 
-// Whether the file's colour channels are sRGB-encoded (8-bit formats) or linear (EXR, HDR).
-bool isSrgbEncoded(const OIIO::ImageSpec& spec) {
-    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
-    if (!space.empty())
-        return space == "sRGB" || space == "srgb_rec709_scene";
-    return spec.format == OIIO::TypeDesc::UINT8 || spec.format == OIIO::TypeDesc::UINT16;
-}
-
 }  // namespace
 
 Image readImage(const std::filesystem::path& path) {
     const FileLoc loc{path.string()};
     if (!std::filesystem::exists(path))
         throw Error(loc, "image file not found");
-    auto input = OIIO::ImageInput::open(path.string());
-    if (!input)
-        throw Error(loc, "cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw Error(loc, fmt::format("image has no pixels ({}x{}x{})", spec.width, spec.height,
-                                     spec.nchannels));
-    const int channels = spec.nchannels;
-    std::vector<float> raw(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
-                           static_cast<size_t>(channels));
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data()))
-        throw Error(loc, "cannot decode image: " + input->geterror());
-    const bool srgb = isSrgbEncoded(spec);
-    Image image(spec.width, spec.height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    for (int y = 0; y < spec.height; ++y)
-        for (int x = 0; x < spec.width; ++x) {
-            const float* src = &raw[(static_cast<size_t>(y) * static_cast<size_t>(spec.width) +
+    image_codecs::Decoded<float> decoded;
+    std::string why;
+    switch (imageCodecs().readFloat(path.string(), UINT64_MAX, decoded, why)) {
+        case image_codecs::Status::Ok:
+            break;
+        case image_codecs::Status::BadSize:
+            throw Error(loc, fmt::format("image has no pixels ({}x{}x{})", decoded.width,
+                                         decoded.height, decoded.channels));
+        case image_codecs::Status::OpenFailed:
+            throw Error(loc, "cannot read image: " + why);
+        default:
+            throw Error(loc, "cannot decode image: " + why);
+    }
+    const int width = decoded.width, height = decoded.height, channels = decoded.channels;
+    const std::vector<float>& raw = decoded.pixels;
+    const bool srgb = decoded.srgb;
+    Image image(width, height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const float* src = &raw[(static_cast<size_t>(y) * static_cast<size_t>(width) +
                                      static_cast<size_t>(x)) *
                                     static_cast<size_t>(channels)];
             glm::vec4& dst = image.at(x, y);
@@ -102,24 +97,10 @@ Image readImage(const std::filesystem::path& path) {
 
 namespace {
 
-// The file's bytes as OpenImageIO encodes them, in memory: the caller writes them to disk with
-// every write checked (OpenImageIO's PNG writer does not report a full disk).
-std::string encodeInMemory(const FileLoc& loc, const std::string& ext, const OIIO::ImageSpec& spec,
-                           OIIO::TypeDesc type, const void* pixels) {
-    const std::string name = "image" + ext;  // the format comes from the extension
-    auto output = OIIO::ImageOutput::create(name);
-    if (!output)
-        throw Error(loc, "cannot create image writer: " + OIIO::geterror());
-    if (!output->supports("ioproxy"))
-        throw Error(loc, fmt::format("this OpenImageIO cannot encode {} in memory", ext));
-    OIIO::Filesystem::IOVecOutput memory;
-    if (!output->set_ioproxy(&memory) || !output->open(name, spec) ||
-        !output->write_image(type, pixels))
-        throw Error(loc, "cannot encode image: " + output->geterror());
-    if (!output->close())
-        throw Error(loc, "cannot finish image: " + output->geterror());
-    const std::vector<unsigned char>& bytes = memory.buffer();
-    return std::string(bytes.begin(), bytes.end());
+// stb's PNG writer hands its bytes to this callback, in one or more pieces.
+void appendBytes(void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
 }
 
 }  // namespace
@@ -143,10 +124,10 @@ std::string encodeImage(const std::filesystem::path& path, const Image& image) {
         }
         return encodePng8(path, w, h, 4, encoded);
     }
-    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
-    spec.attribute("oiio:ColorSpace", "Linear");
-    spec.attribute("compression", "zip");
-    return encodeInMemory(loc, ext, spec, OIIO::TypeDesc::FLOAT, image.data());
+    std::string bytes, why;
+    if (imageCodecs().encodeExr(w, h, image.data(), bytes, why) != image_codecs::Status::Ok)
+        throw Error(loc, why);
+    return bytes;
 }
 
 std::string encodePng8(const std::filesystem::path& path, int width, int height, int channels,
@@ -156,10 +137,12 @@ std::string encodePng8(const std::filesystem::path& path, int width, int height,
                                         static_cast<size_t>(channels),
                 "{}: {} bytes for a {}x{} image of {} channels", path.string(), bytes.size(), width,
                 height, channels);
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    return encodeInMemory(FileLoc{path.string()}, ".png", spec, OIIO::TypeDesc::UINT8,
-                          bytes.data());
+    // Encoded in memory, and written by the caller with every write checked.
+    std::string encoded;
+    if (stbi_write_png_to_func(&appendBytes, &encoded, width, height, channels, bytes.data(),
+                               width * channels) == 0)
+        throw Error(FileLoc{path.string()}, "cannot encode PNG");
+    return encoded;
 }
 
 void writeImage(const std::filesystem::path& path, const Image& image) {

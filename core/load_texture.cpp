@@ -1,12 +1,12 @@
 #include "core/load_texture.hpp"
 
 #include "core/error.hpp"
+#include "core/image_codecs.hpp"
 #include "core/load_common.hpp"
 #include "core/printable_text.hpp"
 #include "core/stderr_capture.hpp"
 #include "core/text_reader.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -58,36 +58,33 @@ Texture loadTextureFile(const std::filesystem::path& path) {
     const FileLoc loc{path.string()};
     if (const auto why = whyNotAnInputFile(path))
         throw Error(loc, "texture " + *why);
-    // Straight alpha, as glTF and the renderer expect: OpenImageIO would premultiply PNGs.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
+    const image_codecs::Api& codecs = imageCodecs();  // loaded before stderr is captured
     // libpng prints its own errors and warnings; OpenImageIO reports the errors again, so the
     // printed text is dropped on failure and becomes one warning on success.
     StderrCapture libraryOutput;
-    auto input = OIIO::ImageInput::open(path.string(), &config);
-    if (!input)
-        throw Error(loc,
-                    fmt::format("cannot read texture: {}", printableText(OIIO::geterror(), 240)));
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
-        static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) > kMaxTexturePixels)
-        throw Error(loc, fmt::format("texture has an unsupported size {}x{} with {} channels",
-                                     spec.width, spec.height, spec.nchannels));
-    const int channels = std::min(spec.nchannels, 4);
-    std::vector<uint8_t> pixels(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
-                                static_cast<size_t>(channels));
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data()))
-        throw Error(
-            loc, fmt::format("cannot decode texture: {}", printableText(input->geterror(), 240)));
+    image_codecs::Decoded<uint8_t> decoded;
+    std::string why;
+    switch (codecs.read8(path.string(), kMaxTexturePixels, decoded, why)) {
+        case image_codecs::Status::Ok:
+            break;
+        case image_codecs::Status::BadSize:
+            throw Error(loc, fmt::format("texture has an unsupported size {}x{} with {} channels",
+                                         decoded.width, decoded.height, decoded.channels));
+        case image_codecs::Status::OpenFailed:
+            throw Error(loc, fmt::format("cannot read texture: {}", printableText(why, 240)));
+        default:
+            throw Error(loc, fmt::format("cannot decode texture: {}", printableText(why, 240)));
+    }
     if (const std::string printed = libraryOutput.text(); !printed.empty())
         spdlog::warn("{}: {}", loc.path,
                      printableText(trimBlanks(printed.substr(0, printed.find('\n'))), 240));
     Texture texture;
     texture.name = path.filename().string();
     texture.source = path;
-    texture.width = spec.width;
-    texture.height = spec.height;
-    texture.rgba8 = convertToRgba8(pixels.data(), spec.width, spec.height, channels, 8);
+    texture.width = decoded.width;
+    texture.height = decoded.height;
+    texture.rgba8 =
+        convertToRgba8(decoded.pixels.data(), decoded.width, decoded.height, decoded.channels, 8);
     return texture;
 }
 

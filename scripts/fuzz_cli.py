@@ -330,14 +330,19 @@ def keep_finding(keep_dir, name, fmt, files, result):
 # ---------------------------------------------------------------------------------------------
 
 def snapshot(svogi):
-    """A copy of svogi and of the build's own libraries it loads, in a folder of its own: a
-    long run must not see a rebuild (by anyone working in the tree) half-way."""
+    """A copy of svogi, of the build's own libraries it loads (with the image-codec module
+    that libsvogi_core opens beside itself) and of the shaders, in a folder of its own: a long
+    run must not see a rebuild or a shader edit (by anyone working in the tree) half-way."""
     folder = Path(tempfile.mkdtemp(prefix="svogi-fuzz-cli-bin-"))
     shutil.copy2(svogi, folder / "svogi")
     ldd = subprocess.run(["ldd", svogi], capture_output=True, text=True, check=True).stdout
     for library in re.findall(r"=> (\S+)", ldd):
         if Path(library).resolve().is_relative_to(ROOT):
             shutil.copy2(library, folder / Path(library).name)
+            for module in Path(library).resolve().parent.glob("libsvogi_image_codecs.so"):
+                shutil.copy2(module, folder / module.name)
+    shutil.copytree(os.environ.get("SVOGI_SHADER_DIR") or ROOT / "shaders", folder / "shaders")
+    os.environ["SVOGI_SHADER_DIR"] = str(folder / "shaders")
     os.environ["LD_LIBRARY_PATH"] = str(folder) + (
         ":" + os.environ["LD_LIBRARY_PATH"] if os.environ.get("LD_LIBRARY_PATH") else "")
     return folder

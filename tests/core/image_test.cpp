@@ -119,7 +119,7 @@ TEST(Image, BadFilesNameTheFile) {
     EXPECT_THROW(Image(0, 4), svogi::Error);
 }
 
-// OpenImageIO's PNG writer does not report a full disk by itself: the bytes are encoded in
+// A PNG or EXR writer may not report a full disk by itself: the bytes are encoded in
 // memory and written with every write checked (core/output_files.hpp).
 TEST(Image, AWriteToAFullDeviceThrowsWithItsCauseAndLeavesNothing) {
     const fs::path dir = tempPath("full_device");
