@@ -91,12 +91,12 @@ void insertMesh(Scene& scene, const CornellInsert& insert) {
     // it takes the box's white instead, as the classic scene's blocks do.
     std::vector<uint32_t> remap;
     for (Material mat : loaded.materials) {
-        if (mat.name == "default" && mat.baseColorTexture < 0 && !mat.isEmissive()) {
+        if (mat.name == "default" && mat.baseColorTexture.texture < 0 && !mat.isEmissive()) {
             remap.push_back(kWhite);
             continue;
         }
-        if (mat.baseColorTexture >= 0)
-            mat.baseColorTexture += textureBase;
+        if (mat.baseColorTexture.texture >= 0)
+            mat.baseColorTexture.texture += textureBase;
         remap.push_back(static_cast<uint32_t>(scene.materials.size()));
         scene.materials.push_back(mat);
     }

@@ -173,8 +173,8 @@ CpuVoxelizerStats forEachCpuFragment(const Scene& scene, const VoxelGridMap& gri
             mesh = &withNormals;
         }
         const bool textured =
-            material.baseColorTexture >= 0 &&
-            static_cast<std::size_t>(material.baseColorTexture) < scene.textures.size();
+            material.baseColorTexture.texture >= 0 &&
+            static_cast<std::size_t>(material.baseColorTexture.texture) < scene.textures.size();
         const glm::dvec3 emission = glm::max(glm::dvec3(material.voxelEmission()), glm::dvec3(0.0));
 
         for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
@@ -282,9 +282,9 @@ CpuVoxelizerStats forEachCpuFragment(const Scene& scene, const VoxelGridMap& gri
                                 ? glm::dvec2(0.0)
                                 : lerp(glm::dvec2(mesh->uvs[idx[0]]), glm::dvec2(mesh->uvs[idx[1]]),
                                        glm::dvec2(mesh->uvs[idx[2]]));
-                        albedo *= sampleBaseColorTexture(
-                            scene.textures[static_cast<std::size_t>(material.baseColorTexture)],
-                            uv);
+                        albedo *= sampleBaseColorTexture(scene.textures[static_cast<std::size_t>(
+                                                             material.baseColorTexture.texture)],
+                                                         uv);
                     }
                     if (material.alphaMode == AlphaMode::Mask) {
                         if (albedo.a < static_cast<double>(material.alphaCutoff)) {

@@ -128,7 +128,7 @@ void GltfConverter::convertMaterials() {
             if (pbr.baseColorTexture.texCoord != 0)
                 spdlog::warn("{}: material '{}' samples TEXCOORD_{}; svogi reads TEXCOORD_0 only",
                              m_path.string(), printableText(m.name), pbr.baseColorTexture.texCoord);
-            m.baseColorTexture = textureFor(pbr.baseColorTexture.index);
+            m.baseColorTexture.texture = textureFor(pbr.baseColorTexture.index);
         }
         m.emissiveFactor = toVec3(g.emissiveFactor, glm::vec3(0.0f));
         const auto ext = g.extensions.find("KHR_materials_emissive_strength");

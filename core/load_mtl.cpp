@@ -161,7 +161,7 @@ void loadMtl(const std::filesystem::path& path, ObjMaterials& out) {
         } else if (key == "Pm") {
             m.metallic = std::clamp(parseScalar(reader, tokens), 0.0f, 1.0f);
         } else if (key == "map_Kd") {
-            m.baseColorTexture =
+            m.baseColorTexture.texture =
                 loadMapTexture(reader, path, mapFileName(reader, rest, tokens), out);
         } else if (key == "map_d") {
             state.hasAlphaMap = true;

@@ -89,11 +89,12 @@ class TextureWriter {
     // factor is white, so that nothing is re-quantized.
     std::string baseColor(int material) {
         const Material& m = m_scene.materials[static_cast<std::size_t>(material)];
-        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture)];
+        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture.texture)];
         const glm::vec3 f(m.baseColorFactor);
         const bool white = f == glm::vec3(1.0f);
-        const std::string name = white ? fmt::format("textures/texture_{}.png", m.baseColorTexture)
-                                       : fmt::format("textures/material_{}_base.png", material);
+        const std::string name =
+            white ? fmt::format("textures/texture_{}.png", m.baseColorTexture.texture)
+                  : fmt::format("textures/material_{}_base.png", material);
         if (m_written.contains(name))
             return name;
         const std::size_t n =
@@ -113,7 +114,7 @@ class TextureWriter {
     // glTF's alpha mask as binary opacity: texture alpha x factor alpha >= cutoff.
     std::string alphaMask(int material) {
         const Material& m = m_scene.materials[static_cast<std::size_t>(material)];
-        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture)];
+        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture.texture)];
         const std::string name = fmt::format("textures/material_{}_mask.png", material);
         const std::size_t n =
             static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height);
@@ -157,7 +158,7 @@ std::string bsdfElement(const char* type, const std::string& body, const std::st
 std::string bsdfXml(const Scene& scene, int index, TextureWriter& textures,
                     MitsubaExportResult& result) {
     const Material& m = scene.materials[static_cast<std::size_t>(index)];
-    const bool textured = m.baseColorTexture >= 0;
+    const bool textured = m.baseColorTexture.texture >= 0;
     const bool glossy = m.isGlossy();
     const char* colourName = glossy ? "base_color" : "reflectance";
     const std::string colour = textured

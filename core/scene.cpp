@@ -85,9 +85,15 @@ void Scene::validate() const {
         if (!m.normals.empty() && m.normals.size() != m.positions.size())
             throw Error(loc, fmt::format("{}: {} normals for {} vertices", what, m.normals.size(),
                                          m.positions.size()));
-        if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
-            throw Error(loc, fmt::format("{}: {} uvs for {} vertices", what, m.uvs.size(),
-                                         m.positions.size()));
+        const auto checkCount = [&](size_t count, const char* attribute) {
+            if (count != 0 && count != m.positions.size())
+                throw Error(loc, fmt::format("{}: {} {} for {} vertices", what, count, attribute,
+                                             m.positions.size()));
+        };
+        checkCount(m.uvs.size(), "uvs");
+        checkCount(m.uvs1.size(), "second-set uvs");
+        checkCount(m.colors.size(), "vertex colours");
+        checkCount(m.tangents.size(), "tangents");
         if (m.material >= materials.size())
             throw Error(loc, fmt::format("{}: material {} does not exist ({} materials)", what,
                                          m.material, materials.size()));
@@ -97,9 +103,31 @@ void Scene::validate() const {
     if (const auto why = whyOutsideFloatRange(bounds()))
         throw Error(loc, *why);
     for (const Material& mat : materials)
-        if (mat.baseColorTexture >= static_cast<int>(textures.size()))
-            throw Error(loc, fmt::format("material '{}': texture {} does not exist", mat.name,
-                                         mat.baseColorTexture));
+        for (const auto& [ref, use] :
+             {std::pair{&mat.baseColorTexture, "base colour"},
+              std::pair{&mat.emissiveTexture, "emissive"},
+              std::pair{&mat.metallicRoughnessTexture, "metallic-roughness"},
+              std::pair{&mat.normalTexture, "normal"}}) {
+            if (ref->texture >= static_cast<int>(textures.size()))
+                throw Error(loc, fmt::format("material '{}': {} texture {} does not exist",
+                                             mat.name, use, ref->texture));
+            if (ref->texCoord != 0 && ref->texCoord != 1)
+                throw Error(loc, fmt::format("material '{}': {} texture reads texCoord {} (0 "
+                                             "and 1 are supported)",
+                                             mat.name, use, ref->texCoord));
+        }
+}
+
+bool TextureRef::hasTransform() const {
+    return offset != glm::vec2(0.0f) || rotation != 0.0f || scale != glm::vec2(1.0f);
+}
+
+glm::vec2 TextureRef::transformUv(glm::vec2 uv) const {
+    // KHR_texture_transform: translation * rotation * scale, the rotation as the extension's
+    // reference GLSL writes it, mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1) (column-major).
+    const glm::vec2 scaled = uv * scale;
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    return glm::vec2(c * scaled.x - s * scaled.y, s * scaled.x + c * scaled.y) + offset;
 }
 
 Camera selectCamera(const Scene& scene, int index) {

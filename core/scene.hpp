@@ -17,8 +17,9 @@ namespace svogi {
 enum class AlphaMode : uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
 const char* toString(AlphaMode mode);
 
-/// An 8-bit RGBA image used as a material texture; colour channels are sRGB-encoded, as
-/// glTF's baseColorTexture is.
+/// An 8-bit RGBA image used as a material texture. How its channels are decoded depends on the
+/// use (glTF): base colour and emissive are sRGB-encoded colour; normal and metallic-roughness
+/// textures are linear data. One image may serve several uses.
 struct Texture {
     std::string name;
     std::filesystem::path source;  ///< file it came from (empty when embedded)
@@ -27,15 +28,52 @@ struct Texture {
     std::vector<uint8_t> rgba8;  ///< width * height * 4 bytes, row 0 at the top
 };
 
+/// glTF sampler wrap modes (the GL values' order is not kept: these index the shaders' switch).
+enum class TextureWrap : uint32_t { Repeat = 0, ClampToEdge = 1, MirroredRepeat = 2 };
+/// Magnification and minification, as far as svogi samples: bilinear or nearest texel (a glTF
+/// minFilter's mipmap part picks the G-buffer's mip filtering; the voxelizers read level 0).
+enum class TextureFilter : uint32_t { Linear = 0, Nearest = 1 };
+
+/// A material's use of a texture: glTF's textureInfo (texture, texCoord), its sampler and its
+/// KHR_texture_transform, applied as uv' = T(offset) R(rotation) S(scale) uv.
+struct TextureRef {
+    int texture = -1;  ///< index into Scene::textures, -1 for none
+    int texCoord = 0;  ///< 0: Mesh::uvs, 1: Mesh::uvs1
+    TextureWrap wrapS = TextureWrap::Repeat;
+    TextureWrap wrapT = TextureWrap::Repeat;
+    TextureFilter magFilter = TextureFilter::Linear;
+    TextureFilter minFilter = TextureFilter::Linear;
+    bool mipmaps = true;  ///< whether minification uses mip levels (G-buffer only)
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  ///< radians, counter-clockwise in uv space as the extension defines
+    glm::vec2 scale{1.0f};
+
+    bool present() const { return texture >= 0; }
+    /// Whether KHR_texture_transform changes uv (offset 0, rotation 0, scale 1 do not).
+    bool hasTransform() const;
+    /// The uv at which the texture is read for the vertex uv `uv` (the transform only; wrapping
+    /// is the sampler's, core/texture_sampling.hpp).
+    glm::vec2 transformUv(glm::vec2 uv) const;
+    bool operator==(const TextureRef&) const = default;
+};
+
 /// glTF 2.0 metallic-roughness material, editable after load (the viewer changes it live).
+/// Defaults are those of a material that names nothing; glTF's own default material (a
+/// primitive without one) is metallic 1 and roughness 1, which the glTF loader sets.
 struct Material {
     std::string name;
-    glm::vec4 baseColorFactor{1.0f};  ///< linear RGBA
-    int baseColorTexture = -1;        ///< index into Scene::textures, -1 for none
+    glm::vec4 baseColorFactor{1.0f};  ///< linear RGBA; times COLOR_0 and the texture
+    TextureRef baseColorTexture{};    ///< sRGB colour
     glm::vec3 emissiveFactor{0.0f};   ///< linear RGB
     float emissiveStrength = 1.0f;    ///< KHR_materials_emissive_strength
+    TextureRef emissiveTexture{};     ///< sRGB colour, times emissiveFactor * emissiveStrength
     float roughness = 1.0f;
     float metallic = 0.0f;
+    /// Linear: roughness times G, metallic times B (glTF's channel assignment).
+    TextureRef metallicRoughnessTexture{};
+    /// Tangent-space normal map, linear RGB = (n + 1) / 2, x and y scaled by normalScale.
+    TextureRef normalTexture{};
+    float normalScale = 1.0f;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;  ///< used when alphaMode == Mask
     bool doubleSided = false;
@@ -44,7 +82,8 @@ struct Material {
     /// injection), so its voxels carry no emission; otherwise the light would count twice.
     bool isLightSurface = false;
 
-    /// Emitted radiance, linear RGB (W sr^-1 m^-2 per unit of colour).
+    /// Emitted radiance, linear RGB (W sr^-1 m^-2 per unit of colour), before the emissive
+    /// texture (which scales it per texel).
     glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
     bool isEmissive() const { return glm::any(glm::greaterThan(emission(), glm::vec3(0.0f))); }
     /// The emission its voxels carry: emission(), or 0 for a light's surface.
@@ -96,13 +135,19 @@ struct Camera {
     float zfar = 0.0f;  ///< 0 = infinite
 };
 
-/// One triangle mesh with one material. positions, normals and uvs are per vertex; normals
-/// and uvs are either empty or the size of positions.
+/// One triangle mesh with one material. Every vertex attribute is either empty or the size of
+/// positions.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
-    std::vector<glm::vec2> uvs;
+    std::vector<glm::vec2> uvs;   ///< TEXCOORD_0
+    std::vector<glm::vec2> uvs1;  ///< TEXCOORD_1 (a material's texCoord 1)
+    /// COLOR_0, linear RGBA (alpha 1 for a VEC3 attribute): multiplies the base colour.
+    std::vector<glm::vec4> colors;
+    /// xyz the unit tangent, w the bitangent's sign (+1 or -1): b = w cross(n, t), as glTF's
+    /// TANGENT; from the file, or generated for a normal-mapped mesh (core/mesh_tangents.hpp).
+    std::vector<glm::vec4> tangents;
     std::vector<uint32_t> indices;  ///< three per triangle
     uint32_t material = 0;          ///< index into Scene::materials
     /// A dynamic object (core/dynamic_objects.hpp): re-voxelized each frame it moves, while

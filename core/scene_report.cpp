@@ -40,7 +40,7 @@ nlohmann::json describeScene(const Scene& scene) {
             {{"name", m.name},
              {"base_color",
               {m.baseColorFactor.x, m.baseColorFactor.y, m.baseColorFactor.z, m.baseColorFactor.w}},
-             {"base_color_texture", m.baseColorTexture},
+             {"base_color_texture", m.baseColorTexture.texture},
              {"emission", toJson(m.emission())},
              {"roughness", m.roughness},
              {"metallic", m.metallic},

@@ -146,13 +146,13 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(const Scene& scene,
 
         const Material& material = scene.materials[mesh.material];
         glm::dvec3 albedo(material.baseColorFactor);
-        if (material.baseColorTexture >= 0) {
+        if (material.baseColorTexture.texture >= 0) {
             const glm::dvec2 uv =
                 mesh.uvs.empty() ? glm::dvec2(0.0)
                                  : lerp(glm::dvec2(mesh.uvs[idx[0]]), glm::dvec2(mesh.uvs[idx[1]]),
                                         glm::dvec2(mesh.uvs[idx[2]]));
             albedo *= glm::dvec3(sampleBaseColorTexture(
-                scene.textures[static_cast<std::size_t>(material.baseColorTexture)], uv));
+                scene.textures[static_cast<std::size_t>(material.baseColorTexture.texture)], uv));
         }
 
         SurfaceAttributes& out = result[q];

@@ -64,7 +64,7 @@ std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
                         .roughness = m.roughness,
                         .metallic = m.metallic,
                         .alphaCutoff = m.alphaCutoff,
-                        .baseColorLayer = m.baseColorTexture,
+                        .baseColorLayer = m.baseColorTexture.texture,
                         .alphaMode = static_cast<std::uint32_t>(m.alphaMode),
                         .doubleSided = m.doubleSided ? 1u : 0u,
                         .pad0 = 0,

@@ -284,7 +284,7 @@ void expectTestScene(const Scene& s) {
     EXPECT_EQ(m.alphaMode, AlphaMode::Mask);
     EXPECT_FLOAT_EQ(m.alphaCutoff, 0.3f);
     EXPECT_TRUE(m.doubleSided);
-    ASSERT_EQ(m.baseColorTexture, 0);
+    ASSERT_EQ(m.baseColorTexture.texture, 0);
     ASSERT_EQ(s.textures.size(), 1u);
     const Texture& t = s.textures[0];
     EXPECT_EQ(t.width, 2);

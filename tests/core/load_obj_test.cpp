@@ -91,7 +91,7 @@ TEST(LoadObj, QuadAndTriangleHaveExactContents) {
     EXPECT_EQ(red.baseColorFactor, glm::vec4(1, 0, 0, 0.5f));
     EXPECT_EQ(red.alphaMode, AlphaMode::Blend);
     EXPECT_FLOAT_EQ(red.roughness, std::sqrt(2.0f / 100.0f));  // from Ns 98
-    EXPECT_EQ(red.baseColorTexture, -1);
+    EXPECT_EQ(red.baseColorTexture.texture, -1);
 
     const Material& green = s.materials[1];
     EXPECT_EQ(green.name, "green");
@@ -101,7 +101,7 @@ TEST(LoadObj, QuadAndTriangleHaveExactContents) {
     EXPECT_EQ(green.emissiveFactor, glm::vec3(1, 0.5f, 0));
     EXPECT_FLOAT_EQ(green.emissiveStrength, 4.0f);
     EXPECT_EQ(green.emission(), glm::vec3(4, 2, 0));
-    ASSERT_EQ(green.baseColorTexture, 0);
+    ASSERT_EQ(green.baseColorTexture.texture, 0);
     ASSERT_EQ(s.textures.size(), 1u);
     EXPECT_EQ(s.textures[0].width, 2);
     EXPECT_EQ(s.textures[0].height, 2);

@@ -77,7 +77,7 @@ TEST(Scene, ValidateRejectsBadIndicesAndReferences) {
     EXPECT_NE(validationError(s).find("no triangles"), std::string::npos);
     s = triangleScene();
     s.source = "/some/file.obj";
-    s.materials[0].baseColorTexture = 0;
+    s.materials[0].baseColorTexture.texture = 0;
     EXPECT_NE(validationError(s).find("/some/file.obj"), std::string::npos);
 }
 

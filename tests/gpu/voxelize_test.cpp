@@ -367,7 +367,7 @@ TEST_F(Voxelize, ShuffledSmoothTexturedSoupGivesBitIdenticalVolumes) {
         texture.rgba8.push_back(static_cast<std::uint8_t>(random() % 256));
     scene.textures.push_back(texture);
     Material m = colour({0.9f, 0.8f, 0.7f, 0.6f});
-    m.baseColorTexture = 0;
+    m.baseColorTexture.texture = 0;
     m.alphaMode = AlphaMode::Blend;
     scene.materials.push_back(m);
     Mesh soup;
@@ -526,7 +526,7 @@ TEST_F(Voxelize, TexturedQuadMatchesTheCpuWithinFilteringError) {
                 static_cast<std::uint8_t>(c == 3 ? 255 : (i * 37 + c * 91) % 256));
     scene.textures.push_back(texture);
     Material m = colour({1.0f, 0.8f, 0.6f, 1.0f});
-    m.baseColorTexture = 0;
+    m.baseColorTexture.texture = 0;
     scene.materials.push_back(m);
     const std::vector<glm::vec3> c = toWorld(
         grid, {{3.3, 5.6, 13.37}, {27.7, 5.6, 13.37}, {27.7, 21.2, 13.37}, {3.3, 21.2, 13.37}});

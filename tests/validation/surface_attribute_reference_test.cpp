@@ -114,7 +114,7 @@ TEST(SurfaceAttributeReference, FaceNormalAndTextureWithoutVertexAttributes) {
         texture.rgba8[4 * t + 1] = 64;
     }
     scene.textures.push_back(texture);
-    scene.materials[0].baseColorTexture = 0;
+    scene.materials[0].baseColorTexture.texture = 0;
     const glm::vec3 expectedAlbedo =
         glm::vec3(0.2f, 0.5f, 0.7f) *
         glm::vec3(srgbToLinear(128.0f / 255.0f), srgbToLinear(64.0f / 255.0f), 1.0f);
