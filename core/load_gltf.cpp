@@ -1,16 +1,24 @@
 // glTF 2.0 through tinygltf: the default scene's node hierarchy with its transforms, triangle
-// primitives (one Mesh each, in world space), metallic-roughness materials with base colour
-// textures, KHR_materials_emissive_strength, KHR_lights_punctual (radius from the light's
-// extras) and perspective cameras.
+// primitives (one Mesh each, in world space; strips and fans as triangles) with their vertex
+// attributes and morph targets at their default weights, materials (core/gltf_materials.hpp),
+// KHR_lights_punctual (radius from the light's extras) and perspective cameras. What is
+// supported, ignored or refused: docs/gltf_support.md.
 
 #include "core/error.hpp"
+#include "core/gltf_attribute_types.hpp"
+#include "core/gltf_extensions.hpp"
+#include "core/gltf_materials.hpp"
+#include "core/gltf_morph_targets.hpp"
+#include "core/gltf_textures.hpp"
+#include "core/gltf_topology.hpp"
 #include "core/load_common.hpp"
 #include "core/load_gltf_accessor.hpp"
 #include "core/load_gltf_model.hpp"
-#include "core/load_texture.hpp"
+#include "core/mesh_tangents.hpp"
 #include "core/printable_text.hpp"
 #include "core/scene_loader.hpp"
 
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <tiny_gltf.h>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -20,7 +28,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
+#include <set>
 
 namespace svogi {
 
@@ -73,147 +81,84 @@ bool isMarkedDynamic(const tinygltf::Value& extras) {
 class GltfConverter {
   public:
     GltfConverter(const std::filesystem::path& path, const tinygltf::Model& model)
-        : m_path(path), m_model(model), m_accessors(path.string(), model) {}
+        : m_path(path),
+          m_model(model),
+          m_accessors(path.string(), model),
+          m_textures(path, model, m_accessors, m_scene.textures),
+          m_quantized(usesMeshQuantization(model)) {}
     Scene convert();
 
   private:
     [[noreturn]] void fail(const std::string& message) const { m_accessors.fail(message); }
-    void convertMaterials();
-    int textureFor(int gltfTexture);
-    Texture decodeTexture(int gltfTexture, int imageIndex) const;
     void walkNodes();
     void addNode(const tinygltf::Node& node, const glm::mat4& world);
     void addPrimitive(const tinygltf::Primitive& p, std::string name, const glm::mat4& world,
-                      bool dynamic);
+                      bool dynamic, const std::vector<float>& morphWeights);
+    // A vertex attribute of `components` floats per vertex, `vertices` of them, with the
+    // component types its semantic allows (and KHR_mesh_quantization's when the file uses it).
+    std::vector<float> readAttribute(int accessor, const char* semantic, int components,
+                                     size_t vertices, const std::string& primitive) const;
     void addLight(int index, const std::string& nodeName, const glm::mat4& world);
     void addCamera(int index, const std::string& nodeName, const glm::mat4& world);
     uint32_t defaultMaterial();
+    void generateMissingTangents();
 
     std::filesystem::path m_path;
     const tinygltf::Model& m_model;
     GltfAccessorReader m_accessors;
     Scene m_scene;
-    std::unordered_map<int, int> m_textures;  // glTF texture -> Scene::textures (-1: none)
+    GltfTextureDecoder m_textures;
+    bool m_quantized = false;  // KHR_mesh_quantization
     int m_defaultMaterial = -1;
+    std::set<int> m_skippedModes;
     size_t m_skippedPrimitives = 0;
 };
 
 Scene GltfConverter::convert() {
     m_scene.name = m_path.stem().string();
     m_scene.source = m_path;
-    convertMaterials();
+    refuseUnsupportedRequiredExtensions(m_path.string(), m_model);
+    warnAboutIgnoredGltfFeatures(m_path.string(), m_model);
+    m_scene.materials = convertGltfMaterials(m_path.string(), m_model, m_textures);
     walkNodes();
-    if (m_scene.triangleCount() == 0 && m_skippedPrimitives > 0)
-        fail(
-            fmt::format("scene has no triangles: its {} primitives are all points or lines or "
-                        "strips, which are skipped",
-                        m_skippedPrimitives));
+    if (m_scene.triangleCount() == 0 && m_skippedPrimitives > 0) {
+        std::vector<std::string> modes;
+        for (const int mode : m_skippedModes)
+            modes.push_back(gltfModeName(mode));
+        fail(fmt::format("scene has no triangles: its {} primitive{} {} {}, which svogi skips",
+                         m_skippedPrimitives, m_skippedPrimitives == 1 ? "" : "s",
+                         m_skippedPrimitives == 1 ? "is" : "are all", fmt::join(modes, " or ")));
+    }
     if (m_scene.materials.empty())
-        m_scene.materials.push_back(makeDefaultMaterial());
+        m_scene.materials.push_back(gltfDefaultMaterial());
     finishScene(m_scene);
+    generateMissingTangents();
     return std::move(m_scene);
 }
 
-void GltfConverter::convertMaterials() {
-    for (size_t i = 0; i < m_model.materials.size(); ++i) {
-        const tinygltf::Material& g = m_model.materials[i];
-        const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
-        Material m;
-        m.name = g.name.empty() ? fmt::format("material{}", i) : g.name;
-        if (pbr.baseColorFactor.size() == 4)
-            m.baseColorFactor = glm::vec4(glm::make_vec4(pbr.baseColorFactor.data()));
-        m.metallic = static_cast<float>(pbr.metallicFactor);
-        m.roughness = static_cast<float>(pbr.roughnessFactor);
-        if (pbr.baseColorTexture.index >= 0) {
-            if (pbr.baseColorTexture.texCoord != 0)
-                spdlog::warn("{}: material '{}' samples TEXCOORD_{}; svogi reads TEXCOORD_0 only",
-                             m_path.string(), printableText(m.name), pbr.baseColorTexture.texCoord);
-            m.baseColorTexture.texture = textureFor(pbr.baseColorTexture.index);
-        }
-        m.emissiveFactor = toVec3(g.emissiveFactor, glm::vec3(0.0f));
-        const auto ext = g.extensions.find("KHR_materials_emissive_strength");
-        if (ext != g.extensions.end())
-            if (const tinygltf::Value* s = findMember(ext->second, "emissiveStrength");
-                s && s->IsNumber())
-                m.emissiveStrength = static_cast<float>(s->GetNumberAsDouble());
-        if (g.alphaMode == "MASK") {
-            m.alphaMode = AlphaMode::Mask;
-        } else if (g.alphaMode == "BLEND") {
-            m.alphaMode = AlphaMode::Blend;
-        } else if (g.alphaMode != "OPAQUE") {
-            spdlog::warn("{}: material '{}' has unknown alphaMode '{}'; using OPAQUE",
-                         m_path.string(), printableText(m.name), printableText(g.alphaMode));
-        }
-        m.alphaCutoff = static_cast<float>(g.alphaCutoff);
-        m.doubleSided = g.doubleSided;
-        m_scene.materials.push_back(std::move(m));
+// After finishScene, which computes the normals a file leaves out.
+void GltfConverter::generateMissingTangents() {
+    size_t generated = 0;
+    for (Mesh& mesh : m_scene.meshes) {
+        const Material& material = m_scene.materials[mesh.material];
+        if (!material.normalTexture.present() || !mesh.tangents.empty())
+            continue;
+        const std::vector<glm::vec2>& uvs =
+            material.normalTexture.texCoord == 1 ? mesh.uvs1 : mesh.uvs;
+        if (uvs.empty())
+            spdlog::warn(
+                "{}: mesh '{}' has a normal texture but no TEXCOORD_{}; its tangents "
+                "are arbitrary",
+                m_path.string(), printableText(mesh.name), material.normalTexture.texCoord);
+        mesh.tangents = generateTangents(
+            mesh, uvs.empty() ? std::vector<glm::vec2>(mesh.positions.size()) : uvs);
+        ++generated;
     }
-}
-
-int GltfConverter::textureFor(int gltfTexture) {
-    const auto cached = m_textures.find(gltfTexture);
-    if (cached != m_textures.end())
-        return cached->second;
-    if (gltfTexture < 0 || static_cast<size_t>(gltfTexture) >= m_model.textures.size())
-        fail(fmt::format("texture {} does not exist ({} textures)", gltfTexture,
-                         m_model.textures.size()));
-    const int source = m_model.textures[static_cast<size_t>(gltfTexture)].source;
-    int index = -1;
-    if (source < 0) {
-        // Only KTX2 or WebP sources (extensions): nothing tinygltf can decode.
-        spdlog::warn("{}: texture {} has no PNG or JPEG source; it is ignored", m_path.string(),
-                     gltfTexture);
-    } else {
-        if (static_cast<size_t>(source) >= m_model.images.size())
-            fail(fmt::format("texture {}: image {} does not exist", gltfTexture, source));
-        index = static_cast<int>(m_scene.textures.size());
-        m_scene.textures.push_back(decodeTexture(gltfTexture, source));
-    }
-    m_textures.emplace(gltfTexture, index);
-    return index;
-}
-
-Texture GltfConverter::decodeTexture(int gltfTexture, int imageIndex) const {
-    const tinygltf::Image& image = m_model.images[static_cast<size_t>(imageIndex)];
-    const bool isFile = !image.uri.empty() && image.uri.rfind("data:", 0) != 0;
-    const std::string label =
-        isFile ? fmt::format("image {} '{}'", imageIndex, printableText(image.uri))
-               : fmt::format("image {}", imageIndex);
-    // tinygltf keeps an external image it could not read as a uri without data.
-    if (image.image.empty())
-        fail(fmt::format("texture {}: {} could not be loaded (file not found or empty)",
-                         gltfTexture, label));
-    tinygltf::Image decoded;
-    const unsigned char* pixels = image.image.data();
-    if (image.as_is) {
-        std::string err, warn;
-        if (image.image.size() > static_cast<size_t>(std::numeric_limits<int>::max()) ||
-            !tinygltf::LoadImageData(&decoded, imageIndex, &err, &warn, 0, 0, image.image.data(),
-                                     static_cast<int>(image.image.size()), nullptr))
-            fail(fmt::format("texture {}: cannot decode {}: {}", gltfTexture, label,
-                             err.empty() ? std::string("unknown format") : firstErrorLine(err)));
-        pixels = decoded.image.data();
-    } else {
-        decoded.width = image.width;
-        decoded.height = image.height;
-        decoded.component = image.component;
-        decoded.bits = image.bits;
-    }
-    Texture t;
-    t.name = !image.name.empty() ? image.name
-             : isFile            ? image.uri
-                                 : fmt::format("image{}", imageIndex);
-    if (isFile)
-        t.source = m_path.parent_path() / image.uri;
-    t.width = decoded.width;
-    t.height = decoded.height;
-    t.rgba8 =
-        convertToRgba8(pixels, decoded.width, decoded.height, decoded.component, decoded.bits);
-    if (t.rgba8.empty())
-        fail(fmt::format("texture {}: {} has an unsupported layout ({}x{}, {} channels of {} bits)",
-                         gltfTexture, label, decoded.width, decoded.height, decoded.component,
-                         decoded.bits));
-    return t;
+    if (generated > 0)
+        spdlog::info(
+            "{}: generated tangents for {} normal-mapped mesh{} without TANGENT "
+            "(per-vertex, in the manner of MikkTSpace)",
+            m_path.string(), generated, generated == 1 ? "" : "es");
 }
 
 void GltfConverter::walkNodes() {
@@ -270,10 +215,11 @@ void GltfConverter::addNode(const tinygltf::Node& node, const glm::mat4& world) 
         const std::string base = mesh.name.empty() ? fmt::format("mesh{}", node.mesh) : mesh.name;
         // A dynamic object (docs/dynamic_objects.md): the node's or the mesh's extras say so.
         const bool dynamic = isMarkedDynamic(node.extras) || isMarkedDynamic(mesh.extras);
+        const std::vector<float> weights = defaultMorphWeights(node, mesh);
         for (size_t p = 0; p < mesh.primitives.size(); ++p)
             addPrimitive(mesh.primitives[p],
                          mesh.primitives.size() == 1 ? base : fmt::format("{}#{}", base, p), world,
-                         dynamic);
+                         dynamic, weights);
     }
     if (node.camera >= 0)
         addCamera(node.camera, node.name, world);
@@ -286,20 +232,36 @@ void GltfConverter::addNode(const tinygltf::Node& node, const glm::mat4& world) 
 uint32_t GltfConverter::defaultMaterial() {
     if (m_defaultMaterial < 0) {
         m_defaultMaterial = static_cast<int>(m_scene.materials.size());
-        m_scene.materials.push_back(makeDefaultMaterial());
+        m_scene.materials.push_back(gltfDefaultMaterial());
     }
     return static_cast<uint32_t>(m_defaultMaterial);
 }
 
+std::vector<float> GltfConverter::readAttribute(int accessor, const char* semantic, int components,
+                                                size_t vertices,
+                                                const std::string& primitive) const {
+    const uint32_t quantizedTypes = quantizationComponentTypes(semantic, GltfAttributeUse::Vertex);
+    std::vector<float> values =
+        m_accessors.readFloats(accessor, components,
+                               coreComponentTypes(semantic, GltfAttributeUse::Vertex) |
+                                   (m_quantized ? quantizedTypes : 0u),
+                               semantic, m_quantized ? 0u : quantizedTypes);
+    if (vertices != 0 && values.size() / static_cast<size_t>(components) != vertices)
+        fail(fmt::format("primitive '{}': {} {} values for {} positions", primitive,
+                         values.size() / static_cast<size_t>(components), semantic, vertices));
+    return values;
+}
+
 void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
-                                 const glm::mat4& world, bool dynamic) {
-    if (p.mode != TINYGLTF_MODE_TRIANGLES) {
-        spdlog::warn("{}: primitive '{}' has mode {}, not triangles (4); it is skipped",
-                     m_path.string(), printableText(name), p.mode);
+                                 const glm::mat4& world, bool dynamic,
+                                 const std::vector<float>& morphWeights) {
+    if (!isTriangleMode(p.mode)) {
+        spdlog::warn("{}: primitive '{}' has mode {} ({}), not triangles; it is skipped",
+                     m_path.string(), printableText(name), p.mode, gltfModeName(p.mode));
+        m_skippedModes.insert(p.mode);
         ++m_skippedPrimitives;
         return;
     }
-    using Components = GltfAccessorReader::Components;
     const auto attribute = [&](const char* semantic) {
         const auto it = p.attributes.find(semantic);
         return it == p.attributes.end() ? -1 : it->second;
@@ -310,9 +272,14 @@ void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
     Mesh mesh;
     mesh.name = std::move(name);
     mesh.dynamic = dynamic;
-    const std::vector<float> pos =
-        m_accessors.readFloats(position, 3, Components::FloatOnly, "POSITION");
+    std::vector<float> pos = readAttribute(position, "POSITION", 3, 0, mesh.name);
     const size_t n = pos.size() / 3;
+    const auto morph = [&](const char* semantic, size_t stride, std::vector<float>& values) {
+        addMorphDisplacements(m_accessors, p, morphWeights, semantic, m_quantized, stride, values,
+                              mesh.name);
+    };
+    morph("POSITION", 3, pos);
+    warnAboutUnmorphedAttributes(m_path.string(), p, morphWeights, mesh.name);
     mesh.positions.resize(n);
     for (size_t v = 0; v < n; ++v)
         mesh.positions[v] =
@@ -321,38 +288,61 @@ void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
     const glm::mat3 linear(world);
     const float det = glm::determinant(linear);
     const bool invertible = std::abs(det) > 1e-20f && std::isfinite(det);
+    // Without normals the file's tangents are ignored (glTF 2.0, 3.7.2.1): svogi computes
+    // normals, and tangents for them when a normal texture needs them.
     if (const int normal = attribute("NORMAL"); normal >= 0 && invertible) {
-        const std::vector<float> nrm =
-            m_accessors.readFloats(normal, 3, Components::FloatOnly, "NORMAL");
-        if (nrm.size() != pos.size())
-            fail(fmt::format("primitive '{}': {} normals for {} positions", mesh.name,
-                             nrm.size() / 3, n));
+        std::vector<float> nrm = readAttribute(normal, "NORMAL", 3, n, mesh.name);
+        morph("NORMAL", 3, nrm);
         const glm::mat3 normalMatrix = glm::inverseTranspose(linear);
         mesh.normals.resize(n);
         for (size_t v = 0; v < n; ++v)
             mesh.normals[v] =
                 safeNormalize(normalMatrix * glm::vec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2]),
                               glm::vec3(0.0f, 1.0f, 0.0f));
+        if (const int tangent = attribute("TANGENT"); tangent >= 0) {
+            std::vector<float> tan = readAttribute(tangent, "TANGENT", 4, n, mesh.name);
+            morph("TANGENT", 4, tan);
+            // A direction: the linear part itself; a mirror flips the bitangent's side.
+            const float mirror = det < 0.0f ? -1.0f : 1.0f;
+            mesh.tangents.resize(n);
+            for (size_t v = 0; v < n; ++v) {
+                const glm::vec3 t =
+                    safeNormalize(linear * glm::vec3(tan[4 * v], tan[4 * v + 1], tan[4 * v + 2]),
+                                  anyPerpendicular(mesh.normals[v]));
+                mesh.tangents[v] = glm::vec4(t, (tan[4 * v + 3] < 0.0f ? -1.0f : 1.0f) * mirror);
+            }
+        }
     }
-    if (const int uv = attribute("TEXCOORD_0"); uv >= 0) {
-        const std::vector<float> t =
-            m_accessors.readFloats(uv, 2, Components::FloatOrNormalizedUnsigned, "TEXCOORD_0");
-        if (t.size() / 2 != n)
-            fail(fmt::format("primitive '{}': {} texture coordinates for {} positions", mesh.name,
-                             t.size() / 2, n));
-        mesh.uvs.resize(n);
+    for (const auto& [semantic, uvs] :
+         {std::pair{"TEXCOORD_0", &mesh.uvs}, std::pair{"TEXCOORD_1", &mesh.uvs1}})
+        if (const int uv = attribute(semantic); uv >= 0) {
+            const std::vector<float> t = readAttribute(uv, semantic, 2, n, mesh.name);
+            uvs->resize(n);
+            for (size_t v = 0; v < n; ++v)
+                (*uvs)[v] = {t[2 * v], t[2 * v + 1]};
+        }
+    if (const int color = attribute("COLOR_0"); color >= 0) {
+        const size_t c = m_accessors.components(color, "COLOR_0");
+        if (c != 3 && c != 4)
+            fail(fmt::format("accessor {} (COLOR_0): type must be VEC3 or VEC4", color));
+        const std::vector<float> rgba =
+            readAttribute(color, "COLOR_0", static_cast<int>(c), n, mesh.name);
+        mesh.colors.resize(n);
         for (size_t v = 0; v < n; ++v)
-            mesh.uvs[v] = {t[2 * v], t[2 * v + 1]};
+            mesh.colors[v] = glm::vec4(rgba[c * v], rgba[c * v + 1], rgba[c * v + 2],
+                                       c == 4 ? rgba[c * v + 3] : 1.0f);
     }
+    std::vector<uint32_t> vertices;
     if (p.indices >= 0) {
-        mesh.indices = m_accessors.readIndices(p.indices);
+        vertices = m_accessors.readIndices(p.indices);
     } else {
         if (n > std::numeric_limits<uint32_t>::max())
             fail(fmt::format("primitive '{}' has too many vertices", mesh.name));
-        mesh.indices.resize(n);
+        vertices.resize(n);
         for (size_t v = 0; v < n; ++v)
-            mesh.indices[v] = static_cast<uint32_t>(v);
+            vertices[v] = static_cast<uint32_t>(v);
     }
+    mesh.indices = triangleListIndices(p.mode, vertices);
     // A mirroring transform turns counter-clockwise triangles clockwise (glTF 2.0, 3.7.4).
     if (det < 0.0f && mesh.indices.size() % 3 == 0)
         for (size_t t = 0; t < mesh.indices.size(); t += 3)

@@ -89,6 +89,61 @@ double decodeComponent(const unsigned char* p, int componentType, bool normalize
     }
 }
 
+// The ComponentType flag of a component type and normalisation (0 for a type no attribute
+// may use: int, double, an unknown number, or a normalised float).
+uint32_t componentTypeFlag(int componentType, bool normalized) {
+    using R = GltfAccessorReader;
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return normalized ? 0u : R::kFloat;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalized ? R::kUByteNormalized : R::kUByte;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return normalized ? R::kUShortNormalized : R::kUShort;
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            return normalized ? R::kByteNormalized : R::kByte;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+            return normalized ? R::kShortNormalized : R::kShort;
+        default:
+            return 0u;
+    }
+}
+
+std::string componentTypeName(int componentType, bool normalized) {
+    const char* name = nullptr;
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            name = "byte";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            name = "unsigned byte";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+            name = "short";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            name = "unsigned short";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_INT:
+            name = "int";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            name = "unsigned int";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            name = "float";
+            break;
+        case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+            name = "double";
+            break;
+        default:
+            break;
+    }
+    const std::string text = name != nullptr ? fmt::format("{} ({})", componentType, name)
+                                             : std::to_string(componentType);
+    return normalized ? text + " normalized" : text;
+}
+
 }  // namespace
 
 void GltfAccessorReader::fail(const std::string& message) const {
@@ -193,19 +248,29 @@ std::vector<T> GltfAccessorReader::readElements(const std::string& what,
     return out;
 }
 
-std::vector<float> GltfAccessorReader::readFloats(int accessor, int components, Components allowed,
-                                                  const char* semantic) const {
+size_t GltfAccessorReader::components(int accessor, const char* semantic) const {
+    return componentCount(accessorAt(accessor, semantic).type);
+}
+
+std::vector<float> GltfAccessorReader::readFloats(int accessor, int components, uint32_t allowed,
+                                                  const char* semantic,
+                                                  uint32_t allowedByQuantization) const {
     const tinygltf::Accessor& a = accessorAt(accessor, semantic);
     const std::string what = fmt::format("accessor {} ({})", accessor, semantic);
     if (componentCount(a.type) != static_cast<size_t>(components))
-        fail(fmt::format("{}: type must be VEC{}", what, components));
-    const bool isFloat = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool isNormalizedUnsigned =
-        a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                         a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-    if (!isFloat && !(allowed == Components::FloatOrNormalizedUnsigned && isNormalizedUnsigned))
-        fail(fmt::format("{}: component type {}{} is not allowed here", what, a.componentType,
-                         a.normalized ? " (normalized)" : ""));
+        fail(fmt::format(
+            "{}: type must be {}", what,
+            components == 1 ? std::string("SCALAR") : fmt::format("VEC{}", components)));
+    const uint32_t type = componentTypeFlag(a.componentType, a.normalized);
+    if ((type & allowed) == 0) {
+        const std::string name = componentTypeName(a.componentType, a.normalized);
+        if ((type & allowedByQuantization) != 0)
+            fail(
+                fmt::format("{}: component type {} needs the extension KHR_mesh_quantization, "
+                            "which the file does not list in extensionsUsed",
+                            what, name));
+        fail(fmt::format("{}: component type {} is not allowed here", what, name));
+    }
     return readElements<float>(what, a, static_cast<size_t>(components));
 }
 

@@ -16,13 +16,30 @@ class GltfAccessorReader {
     GltfAccessorReader(std::string path, const tinygltf::Model& model)
         : m_path(std::move(path)), m_model(model) {}
 
-    /// Which component types an attribute may use besides float (glTF 2.0, 3.7.2.1).
-    enum class Components { FloatOnly, FloatOrNormalizedUnsigned };
+    /// Component types an attribute may use, as bit flags (glTF 2.0, 3.7.2.1, and the
+    /// KHR_mesh_quantization table; core/gltf_attribute_types.hpp says which for which use).
+    enum ComponentType : uint32_t {
+        kFloat = 1u << 0,
+        kUByteNormalized = 1u << 1,
+        kUShortNormalized = 1u << 2,
+        kByteNormalized = 1u << 3,
+        kShortNormalized = 1u << 4,
+        kUByte = 1u << 5,
+        kUShort = 1u << 6,
+        kByte = 1u << 7,
+        kShort = 1u << 8,
+    };
 
-    /// The accessor's elements as `components` floats each (count * components values).
-    /// `semantic` names the use in error messages ("POSITION", "TEXCOORD_0").
-    std::vector<float> readFloats(int accessor, int components, Components allowed,
-                                  const char* semantic) const;
+    /// The accessor's elements as `components` floats each (count * components values),
+    /// normalised integers mapped as glTF 2.0, 3.11 says. `allowed` is a mask of
+    /// ComponentType; `semantic` names the use in error messages ("POSITION", "TEXCOORD_0").
+    /// `allowedByQuantization`, when the file does not use KHR_mesh_quantization, is what
+    /// the extension would add: a type only it allows is refused naming the extension.
+    std::vector<float> readFloats(int accessor, int components, uint32_t allowed,
+                                  const char* semantic, uint32_t allowedByQuantization = 0) const;
+    /// The number of components of the accessor's type (VEC3: 3), after checking that it
+    /// exists.
+    size_t components(int accessor, const char* semantic) const;
     /// A SCALAR accessor of unsigned byte, short or int, as 32-bit indices.
     std::vector<uint32_t> readIndices(int accessor) const;
     /// Elements in the accessor (after checking that it exists).

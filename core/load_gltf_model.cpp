@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace svogi {
 
@@ -61,9 +62,9 @@ void checkGlbContainer(const FileLoc& loc, const std::string& bytes) {
     }
 }
 
-// tinygltf image callback. Images are kept encoded (only base colour textures are decoded,
-// later), and an image in a bufferView is checked to lie inside its buffer, which tinygltf
-// 2.7 does not check before handing over the pointer.
+// tinygltf image callback. Images are kept encoded (only those a material's texture uses
+// are decoded, later), and an image in a bufferView is checked to lie inside its buffer, which
+// tinygltf 2.7 does not check before handing over the pointer.
 bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int,
                       int, const unsigned char* bytes, int size, void* user) {
     const auto* model = static_cast<const tinygltf::Model*>(user);
@@ -113,13 +114,25 @@ tinygltf::Model parseGltfModel(const std::filesystem::path& path, const std::str
         checkGltfJson(loc, bytes);
         ok = gltf.LoadASCIIFromString(&model, &err, &warn, bytes.data(), size, baseDir);
     }
+    // A data: URI image of a type tinygltf does not know (image/ktx2, image/webp) is taken for
+    // a file name: "File not found : data:image/ktx2;base64,..." and then "Failed to load
+    // external 'uri' for image[N] ...". Those two lines are left out; the texture decoder says
+    // in its own words what the image is, if a texture uses it (core/gltf_textures.cpp).
     size_t start = 0;
+    bool skipFailedLoad = false;
     while (start < warn.size()) {
         const size_t end = std::min(warn.find('\n', start), warn.size());
-        if (end > start)
-            spdlog::warn("{}: {}", loc.path,
-                         printableText(std::string_view(warn).substr(start, end - start), 240));
+        const std::string_view line = std::string_view(warn).substr(start, end - start);
         start = end + 1;
+        if (line.starts_with("File not found : data:")) {
+            skipFailedLoad = true;
+            continue;
+        }
+        if (std::exchange(skipFailedLoad, false) &&
+            line.starts_with("Failed to load external 'uri' for image["))
+            continue;
+        if (!line.empty())
+            spdlog::warn("{}: {}", loc.path, printableText(line, 240));
     }
     if (!ok)
         throw Error(loc, err.empty() ? std::string("cannot parse glTF") : firstErrorLine(err));
