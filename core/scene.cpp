@@ -102,6 +102,26 @@ void Scene::validate() const {
     // any GPU work, rather than as a black image or a camera error.
     if (const auto why = whyOutsideFloatRange(bounds()))
         throw Error(loc, *why);
+    // A non-finite attribute is bad input like a non-finite position: an infinite texture
+    // coordinate crashed the CPU reference's texel lookup, and on the GPU it is an undefined
+    // read, a silently wrong image. After the range check, since normals a loader computed
+    // from coordinates too large would be the symptom, not the cause.
+    for (size_t mi = 0; mi < meshes.size(); ++mi) {
+        const Mesh& m = meshes[mi];
+        const auto checkFinite = [&](const auto& values, const char* attribute) {
+            for (size_t v = 0; v < values.size(); ++v)
+                for (int c = 0; c < values[v].length(); ++c)
+                    if (!std::isfinite(values[v][c]))
+                        throw Error(loc, fmt::format("mesh {} '{}': vertex {} has a non-finite {} "
+                                                     "({})",
+                                                     mi, m.name, v, attribute, values[v][c]));
+        };
+        checkFinite(m.normals, "normal");
+        checkFinite(m.uvs, "texture coordinate");
+        checkFinite(m.uvs1, "second-set texture coordinate");
+        checkFinite(m.colors, "vertex colour");
+        checkFinite(m.tangents, "tangent");
+    }
     for (const Material& mat : materials)
         for (const auto& [ref, use] :
              {std::pair{&mat.baseColorTexture, "base colour"},
