@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/mitsuba_textures.hpp"
 #include "core/output_files.hpp"
 
 #include <fmt/format.h>
@@ -43,11 +44,23 @@ void appendBytes(std::vector<char>& out, const T& value) {
     out.insert(out.end(), p, p + sizeof(T));
 }
 
+// The vertex attributes one mesh's PLY carries: which uv set (Mitsuba meshes have one) and
+// the vertex colours with the base colour factor baked in.
+struct PlyAttributes {
+    const std::vector<glm::vec2>* uvs = nullptr;
+    bool colors = false;
+    glm::vec3 colorFactor{1.0f};
+};
+
 // Binary little-endian PLY with what the mesh has: positions, normals, uvs (glTF's convention,
-// v = 0 at the image's top row, which is Mitsuba's own too: its OBJ loader flips v to get it).
-void writePly(OutputFiles& files, const fs::path& path, const Mesh& mesh) {
+// v = 0 at the image's top row, which is Mitsuba's own too: its OBJ loader flips v to get it),
+// and COLOR_0 x factor as float r, g, b, which Mitsuba's PLY loader keeps as the mesh
+// attribute "vertex_color" (linear, as written).
+void writePly(OutputFiles& files, const fs::path& path, const Mesh& mesh,
+              const PlyAttributes& attributes) {
     const bool normals = !mesh.normals.empty();
-    const bool uvs = !mesh.uvs.empty();
+    const bool uvs = attributes.uvs != nullptr && !attributes.uvs->empty();
+    const bool colors = attributes.colors && !mesh.colors.empty();
     std::ostringstream header;
     header << "ply\nformat binary_little_endian 1.0\ncomment svogi export --mitsuba: " << mesh.name
            << "\nelement vertex " << mesh.positions.size()
@@ -56,16 +69,20 @@ void writePly(OutputFiles& files, const fs::path& path, const Mesh& mesh) {
         header << "property float nx\nproperty float ny\nproperty float nz\n";
     if (uvs)
         header << "property float u\nproperty float v\n";
+    if (colors)
+        header << "property float r\nproperty float g\nproperty float b\n";
     header << "element face " << mesh.triangleCount()
            << "\nproperty list uchar uint vertex_indices\nend_header\n";
     std::vector<char> body;
-    body.reserve(mesh.positions.size() * 32 + mesh.indices.size() * 5);
+    body.reserve(mesh.positions.size() * 44 + mesh.indices.size() * 5);
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
         appendBytes(body, mesh.positions[i]);
         if (normals)
             appendBytes(body, mesh.normals[i]);
         if (uvs)
-            appendBytes(body, mesh.uvs[i]);
+            appendBytes(body, (*attributes.uvs)[i]);
+        if (colors)
+            appendBytes(body, glm::vec3(mesh.colors[i]) * attributes.colorFactor);
     }
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         appendBytes(body, std::uint8_t{3});
@@ -75,78 +92,162 @@ void writePly(OutputFiles& files, const fs::path& path, const Mesh& mesh) {
     files.write(path, header.str() + std::string(body.begin(), body.end()));
 }
 
-std::uint8_t encodeSrgb(float linear) {
-    return static_cast<std::uint8_t>(std::lround(linearToSrgb(linear) * 255.0f));
-}
-
-// Writes the image files the materials need, each once.
-class TextureWriter {
+// The notes, each once, in the order they were first made.
+class Notes {
   public:
-    TextureWriter(const Scene& scene, const fs::path& folder, OutputFiles& files)
-        : m_scene(scene), m_folder(folder), m_files(files) {}
-
-    // The base colour texture x factor's colour, sRGB RGB; the texture's own bytes where the
-    // factor is white, so that nothing is re-quantized.
-    std::string baseColor(int material) {
-        const Material& m = m_scene.materials[static_cast<std::size_t>(material)];
-        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture.texture)];
-        const glm::vec3 f(m.baseColorFactor);
-        const bool white = f == glm::vec3(1.0f);
-        const std::string name =
-            white ? fmt::format("textures/texture_{}.png", m.baseColorTexture.texture)
-                  : fmt::format("textures/material_{}_base.png", material);
-        if (m_written.contains(name))
-            return name;
-        const std::size_t n =
-            static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height);
-        std::vector<std::uint8_t> rgb(n * 3);
-        for (std::size_t i = 0; i < n; ++i)
-            for (int c = 0; c < 3; ++c) {
-                const std::uint8_t byte = t.rgba8[i * 4 + static_cast<std::size_t>(c)];
-                rgb[i * 3 + static_cast<std::size_t>(c)] =
-                    white ? byte : encodeSrgb(srgbToLinear(byte / 255.0f) * f[c]);
-            }
-        writeTexture(name, t.width, t.height, 3, rgb);
-        m_written.insert(name);
-        return name;
+    explicit Notes(std::vector<std::string>& out) : m_out(out) {}
+    void add(const std::string& note) {
+        if (m_seen.insert(note).second)
+            m_out.push_back(note);
     }
-
-    // glTF's alpha mask as binary opacity: texture alpha x factor alpha >= cutoff.
-    std::string alphaMask(int material) {
-        const Material& m = m_scene.materials[static_cast<std::size_t>(material)];
-        const Texture& t = m_scene.textures[static_cast<std::size_t>(m.baseColorTexture.texture)];
-        const std::string name = fmt::format("textures/material_{}_mask.png", material);
-        const std::size_t n =
-            static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height);
-        std::vector<std::uint8_t> grey(n);
-        for (std::size_t i = 0; i < n; ++i)
-            grey[i] = t.rgba8[i * 4 + 3] / 255.0f * m.baseColorFactor.a >= m.alphaCutoff ? 255 : 0;
-        writeTexture(name, t.width, t.height, 1, grey);
-        m_written.insert(name);
-        return name;
+    void add(const std::vector<std::string>& notes) {
+        for (const auto& n : notes)
+            add(n);
     }
-
-    int count() const { return static_cast<int>(m_written.size()); }
 
   private:
-    const Scene& m_scene;
-    void writeTexture(const std::string& name, int width, int height, int channels,
-                      const std::vector<std::uint8_t>& bytes) {
-        const fs::path path = m_folder / name;
-        m_files.write(path, encodePng8(path, width, height, channels, bytes));
-    }
-
-    fs::path m_folder;
-    OutputFiles& m_files;
-    std::set<std::string> m_written;
+    std::vector<std::string>& m_out;
+    std::set<std::string> m_seen;
 };
 
-std::string bitmapTexture(const char* parameter, const std::string& file, bool raw) {
-    return fmt::format(
-        R"(<texture type="bitmap" name="{}"><string name="filename" value="{}"/>{}</texture>)",
-        parameter, file,
-        raw ? R"(<boolean name="raw" value="true"/><string name="filter_type" value="nearest"/>)"
-            : "");
+// The textures a material reads, with their names for the notes.
+std::vector<std::pair<const TextureRef*, const char*>> texturesOf(const Material& m) {
+    std::vector<std::pair<const TextureRef*, const char*>> uses;
+    for (const auto& [ref, name] : {std::pair{&m.baseColorTexture, "base colour"},
+                                    {&m.emissiveTexture, "emissive"},
+                                    {&m.metallicRoughnessTexture, "metallic-roughness"},
+                                    {&m.normalTexture, "normal"}})
+        if (ref->present())
+            uses.emplace_back(ref, name);
+    return uses;
+}
+
+// The uv set a mesh's PLY carries: 1 when every texture of its material reads TEXCOORD_1 (and
+// the mesh has it), else 0; a material that mixes the two sets gets a note.
+const std::vector<glm::vec2>* uvSetFor(const Mesh& mesh, const Material& m, Notes& notes) {
+    const auto uses = texturesOf(m);
+    std::string onSet1, onSet0;
+    for (const auto& [ref, name] : uses) {
+        std::string& list = ref->texCoord == 1 ? onSet1 : onSet0;
+        list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    if (onSet1.empty() || mesh.uvs1.empty())
+        return &mesh.uvs;
+    if (onSet0.empty())
+        return &mesh.uvs1;
+    notes.add(fmt::format(
+        "material '{}' reads TEXCOORD_1 ({} texture) and TEXCOORD_0 ({}); a Mitsuba mesh has one "
+        "uv set: the reference reads every texture with TEXCOORD_0",
+        m.name, onSet1, onSet0));
+    return &mesh.uvs;
+}
+
+// The area-weighted mean of a mesh's COLOR_0 (RGB).
+glm::vec3 meanVertexColor(const Mesh& mesh) {
+    glm::dvec3 sum(0.0);
+    double area = 0.0;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t a = mesh.indices[t * 3], b = mesh.indices[t * 3 + 1],
+                            c = mesh.indices[t * 3 + 2];
+        const double w =
+            0.5 * glm::length(glm::dvec3(glm::cross(mesh.positions[b] - mesh.positions[a],
+                                                    mesh.positions[c] - mesh.positions[a])));
+        sum += w *
+               glm::dvec3(glm::vec3(mesh.colors[a]) + glm::vec3(mesh.colors[b]) +
+                          glm::vec3(mesh.colors[c])) /
+               3.0;
+        area += w;
+    }
+    return area > 0.0 ? glm::vec3(sum / area) : glm::vec3(1.0f);
+}
+
+// Notes for what a material's textures ask that the reference cannot do.
+void noteMaterialLimits(const Material& m, Notes& notes) {
+    for (const auto& [ref, name] : texturesOf(m))
+        notes.add(
+            mitsubaSamplerLimits(*ref, fmt::format("material '{}' {} texture", m.name, name)));
+    if (m.normalTexture.present())
+        notes.add(fmt::format(
+            "material '{}' has a normal map: the reference's tangent frame is Mitsuba's (tangent "
+            "dp/du of each triangle, bitangent n x dp/du), not the mesh's interpolated tangents",
+            m.name));
+}
+
+// Where svogi's bitangent (b = w n x t, glTF's) and Mitsuba's normalmap bitangent (n x dp/du)
+// point opposite ways: at the tangents with w < 0, or where a mesh has none, on the triangles
+// whose uv layout is mirrored (dp/dv along n x dp/du: glTF's v runs down the image, so an
+// unmirrored layout has n x dp/du = -dp/dv, the image's up).
+void noteMirroredTangents(const Mesh& mesh, const std::vector<glm::vec2>& uvs, Notes& notes) {
+    std::size_t mirrored = 0, total = 0;
+    const char* what = "vertices with tangent w = -1";
+    if (!mesh.tangents.empty()) {
+        total = mesh.tangents.size();
+        for (const glm::vec4& t : mesh.tangents)
+            mirrored += t.w < 0.0f ? 1 : 0;
+    } else if (!uvs.empty()) {
+        what = "triangles with a mirrored uv layout";
+        total = mesh.triangleCount();
+        for (std::size_t t = 0; t < total; ++t) {
+            const std::uint32_t a = mesh.indices[t * 3], b = mesh.indices[t * 3 + 1],
+                                c = mesh.indices[t * 3 + 2];
+            const glm::vec3 area = glm::cross(mesh.positions[b] - mesh.positions[a],
+                                              mesh.positions[c] - mesh.positions[a]);
+            const glm::vec3 n =
+                mesh.normals.empty() ? area : mesh.normals[a] + mesh.normals[b] + mesh.normals[c];
+            const glm::vec2 d1 = uvs[b] - uvs[a], d2 = uvs[c] - uvs[a];
+            const float det = d1.x * d2.y - d2.x * d1.y;
+            mirrored += det * glm::dot(n, area) > 0.0f ? 1 : 0;
+        }
+    }
+    if (mirrored > 0)
+        notes.add(fmt::format(
+            "mesh '{}': {} of {} {}: there Mitsuba's normal-map bitangent (n x dp/du) is the "
+            "opposite of svogi's, the normal map's green channel tilts the other way",
+            mesh.name, mirrored, total, what));
+}
+
+// Notes for the part of a mesh's COLOR_0 that the reference cannot carry.
+void noteVertexColorLimits(const Mesh& mesh, const Material& m, Notes& notes) {
+    if (m.baseColorTexture.present()) {
+        const glm::vec3 mean = meanVertexColor(mesh);
+        notes.add(fmt::format(
+            "mesh '{}' has COLOR_0 and a base colour texture: Mitsuba 3 cannot multiply a "
+            "texture by a vertex attribute, the reference's texture is baked with the mesh's "
+            "mean COLOR_0 ({:.3g}, {:.3g}, {:.3g}) instead",
+            mesh.name, mean.x, mean.y, mean.z));
+    }
+    if (m.alphaMode == AlphaMode::Mask) {
+        bool alpha = false;
+        for (const glm::vec4& c : mesh.colors)
+            alpha = alpha || c.a != 1.0f;
+        if (alpha)
+            notes.add(
+                fmt::format("mesh '{}' has COLOR_0 alpha below 1 on an alpha-masked material: the "
+                            "reference's mask leaves out COLOR_0's alpha",
+                            mesh.name));
+    }
+}
+
+// How one mesh's BSDF differs from its material's: vertex colours (a mesh_attribute texture
+// when the material has no base colour texture; else the texture baked with the mesh's mean
+// colour, `tint`, under the key `key`).
+struct BsdfVariant {
+    bool vertexColors = false;
+    glm::vec3 tint{1.0f};
+    std::string key;
+
+    std::string id(int material) const {
+        if (!vertexColors)
+            return fmt::format("material_{}", material);
+        return key.empty() ? fmt::format("material_{}_vertex_color", material)
+                           : fmt::format("material_{}_{}", material, key);
+    }
+};
+
+// The element `xml` with the attribute id="id" on its outermost tag.
+std::string withId(const std::string& xml, const std::string& id) {
+    const std::size_t end = xml.find('>');
+    return xml.substr(0, end) + fmt::format(R"( id="{}")", id) + xml.substr(end);
 }
 
 // <bsdf type="..." [id="..."]>body</bsdf>
@@ -155,36 +256,59 @@ std::string bsdfElement(const char* type, const std::string& body, const std::st
                        id.empty() ? "" : fmt::format(R"( id="{}")", id), body);
 }
 
-std::string bsdfXml(const Scene& scene, int index, TextureWriter& textures,
-                    MitsubaExportResult& result) {
+std::string bsdfXml(const Scene& scene, int index, const BsdfVariant& variant,
+                    MitsubaTextureWriter& textures, Notes& notes, MitsubaExportResult& result) {
     const Material& m = scene.materials[static_cast<std::size_t>(index)];
-    const bool textured = m.baseColorTexture.texture >= 0;
-    const bool glossy = m.isGlossy();
+    const bool textured = m.baseColorTexture.present();
+    const bool mrTextured = m.metallicRoughnessTexture.present();
+    const bool glossy = m.isGlossy() || mrTextured;
     const char* colourName = glossy ? "base_color" : "reflectance";
-    const std::string colour = textured
-                                   ? bitmapTexture(colourName, textures.baseColor(index), false)
-                                   : fmt::format(R"(<rgb name="{}" value="{}"/>)", colourName,
-                                                 rgbValue(glm::vec3(m.baseColorFactor)));
-    const std::string surface =
-        glossy ? bsdfElement("principled",
-                             colour + fmt::format(R"(<float name="metallic" value="{:.9g}"/>)"
-                                                  R"(<float name="roughness" value="{:.9g}"/>)"
-                                                  R"(<float name="specular" value="0.5"/>)",
-                                                  m.metallic, m.roughness))
-               : bsdfElement("diffuse", colour);
-    const std::string id = fmt::format("material_{}", index);
+    std::string colour;
+    if (textured)
+        colour = mitsubaBitmapXml(colourName, textures.baseColor(index, variant.tint, variant.key),
+                                  m.baseColorTexture, false);
+    else if (variant.vertexColors)
+        colour = fmt::format(
+            R"(<texture type="mesh_attribute" name="{}"><string name="name" value="vertex_color"/></texture>)",
+            colourName);
+    else
+        colour = fmt::format(R"(<rgb name="{}" value="{}"/>)", colourName,
+                             rgbValue(glm::vec3(m.baseColorFactor)));
+    std::string surface;
+    if (glossy) {
+        const std::string roughness =
+            mrTextured ? mitsubaBitmapXml("roughness", textures.roughnessOrMetallic(index, false),
+                                          m.metallicRoughnessTexture, true)
+                       : fmt::format(R"(<float name="roughness" value="{:.9g}"/>)", m.roughness);
+        const std::string metallic =
+            mrTextured ? mitsubaBitmapXml("metallic", textures.roughnessOrMetallic(index, true),
+                                          m.metallicRoughnessTexture, true)
+                       : fmt::format(R"(<float name="metallic" value="{:.9g}"/>)", m.metallic);
+        surface = bsdfElement("principled", colour + metallic + roughness +
+                                                R"(<float name="specular" value="0.5"/>)");
+    } else {
+        surface = bsdfElement("diffuse", colour);
+    }
+    surface = bsdfElement("twosided", surface);
+    if (m.normalTexture.present())
+        // Outside twosided: the back side's shading normal is the perturbed one flipped.
+        surface = bsdfElement("normalmap", mitsubaBitmapXml("normalmap", textures.normalMap(index),
+                                                            m.normalTexture, true) +
+                                               surface);
+    const std::string id = variant.id(index);
     if (m.alphaMode != AlphaMode::Mask) {
         if (m.alphaMode == AlphaMode::Blend)
-            result.notes.push_back(fmt::format(
+            notes.add(fmt::format(
                 "material '{}' is alpha-blended: rendered opaque, as svogi renders it", m.name));
-        return "    " + bsdfElement("twosided", surface, id);
+        return "    " + withId(surface, id);
     }
-    const std::string opacity = textured
-                                    ? bitmapTexture("opacity", textures.alphaMask(index), true)
-                                    : fmt::format(R"(<float name="opacity" value="{}"/>)",
-                                                  m.baseColorFactor.a >= m.alphaCutoff ? 1 : 0);
+    const std::string opacity =
+        textured
+            ? mitsubaBitmapXml("opacity", textures.alphaMask(index), m.baseColorTexture, true, true)
+            : fmt::format(R"(<float name="opacity" value="{}"/>)",
+                          m.baseColorFactor.a >= m.alphaCutoff ? 1 : 0);
     result.integrator = "volpath";  // path (3.9.1) blocks shadow rays at mask surfaces
-    return "    " + bsdfElement("mask", opacity + bsdfElement("twosided", surface), id);
+    return "    " + bsdfElement("mask", opacity + surface, id);
 }
 
 glm::vec3 radiantOf(const Light& l) {
@@ -258,33 +382,61 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
     result.sceneFile = folder / "scene.xml";
     result.metadataFile = folder / "svogi_export.json";
     result.integrator = "path";
-    TextureWriter textures(scene, folder, files);
+    MitsubaTextureWriter textures(scene, folder, files);
+    Notes notes(result.notes);
 
     std::vector<std::string> bsdfs;
-    for (std::size_t i = 0; i < scene.materials.size(); ++i)
-        bsdfs.push_back(bsdfXml(scene, static_cast<int>(i), textures, result));
-
+    std::set<std::string> bsdfIds;
+    std::set<std::uint32_t> notedMaterials;
     std::vector<std::string> shapes;
     nlohmann::json meshList = nlohmann::json::array();
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& mesh = scene.meshes[i];
-        const std::string file = fmt::format("meshes/{:03}.ply", i);
-        writePly(files, folder / file, mesh);
         const Material& m = scene.materials[mesh.material];
+        const int material = static_cast<int>(mesh.material);
+        if (notedMaterials.insert(mesh.material).second)
+            noteMaterialLimits(m, notes);
+        const std::string file = fmt::format("meshes/{:03}.ply", i);
+        BsdfVariant variant;
+        PlyAttributes ply;
+        ply.uvs = uvSetFor(mesh, m, notes);
+        if (!mesh.colors.empty()) {
+            variant.vertexColors = true;
+            noteVertexColorLimits(mesh, m, notes);
+            if (m.baseColorTexture.present()) {
+                variant.tint = meanVertexColor(mesh);
+                variant.key = fmt::format("mesh_{}", i);
+            } else {
+                ply.colors = true;
+                ply.colorFactor = glm::vec3(m.baseColorFactor);
+            }
+        }
+        if (m.normalTexture.present())
+            noteMirroredTangents(mesh, *ply.uvs, notes);
+        writePly(files, folder / file, mesh, ply);
+        const std::string bsdfId = variant.id(material);
+        if (bsdfIds.insert(bsdfId).second)
+            bsdfs.push_back(bsdfXml(scene, material, variant, textures, notes, result));
         std::string emitter;
         if (m.isEmissive()) {
-            emitter =
-                fmt::format(R"(<emitter type="area"><rgb name="radiance" value="{}"/></emitter>)",
-                            rgbValue(m.emission()));
+            const std::string radiance =
+                m.emissiveTexture.present()
+                    ? mitsubaBitmapXml("radiance", textures.emission(material), m.emissiveTexture,
+                                       true)
+                    : fmt::format(R"(<rgb name="radiance" value="{}"/>)", rgbValue(m.emission()));
+            emitter = fmt::format(R"(<emitter type="area">{}</emitter>)", radiance);
             ++result.emitters;
         }
         shapes.push_back(fmt::format(
-            R"(    <shape type="ply"><string name="filename" value="{}"/><ref id="material_{}"/>{}</shape>)",
-            file, mesh.material, emitter));
+            R"(    <shape type="ply"><string name="filename" value="{}"/><ref id="{}"/>{}</shape>)",
+            file, bsdfId, emitter));
         meshList.push_back({{"file", file},
                             {"name", mesh.name},
                             {"triangles", mesh.triangleCount()},
                             {"material", m.name},
+                            {"bsdf", bsdfId},
+                            {"uv_set", ply.uvs == &mesh.uvs1 ? 1 : 0},
+                            {"vertex_colors", ply.colors},
                             {"emissive", m.isEmissive()}});
     }
     bool emissiveVoxels = false;

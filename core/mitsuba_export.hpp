@@ -3,16 +3,30 @@
 // (tools/reference.py renders it). Everything comes from svogi's own scene model, so every
 // scene svogi loads gets the same reference:
 //   scene.xml           the scene (format 3.0.0), with $spp and $max_depth defaults
-//   meshes/NNN.ply      one binary PLY per mesh: positions, normals, uvs (as svogi has them)
-//   textures/*.png      base colours (the factor baked in) and binary alpha masks
+//   meshes/NNN.ply      one binary PLY per mesh: positions, normals, one uv set (TEXCOORD_1
+//                       when every texture of its material reads it), COLOR_0 x base colour
+//                       factor as float r g b (Mitsuba's "vertex_color" attribute)
+//   textures/*.png|exr  the material textures baked with their factors (core/mitsuba_textures.hpp)
 //   svogi_export.json   what was written, the camera, and every way the reference differs
 //                       from what svogi models (the notes)
 // The mapping, and why each choice matches svogi's shading (shaders/cone_trace.comp.glsl):
 //   - every BSDF is twosided: svogi shades the side a surface shows the camera;
-//   - a material with roughness 1 and metallic 0 is `diffuse`, any other is `principled`
-//     (GGX, specular 0.5: F0 = 0.04 as svogi's), both with the base colour (texture x factor);
+//   - a material with roughness 1 and metallic 0 and no metallic-roughness texture is
+//     `diffuse`, any other is `principled` (GGX, specular 0.5: F0 = 0.04 as svogi's; roughness
+//     and metallic the factors or the baked G and B textures), both with the base colour
+//     (texture x factor, or a `mesh_attribute` vertex_color texture where the mesh has COLOR_0
+//     and the material no texture; with both, the texture x factor x the mesh's mean COLOR_0,
+//     since Mitsuba 3 has no texture product: a note says so);
+//   - a normal texture: `normalmap` (raw, normalScale baked) around the twosided BSDF; its
+//     tangent frame is Mitsuba's own (dp/du, bitangent n x dp/du): a note says so, and where
+//     svogi's bitangent is the opposite (tangent w -1, mirrored uvs);
 //   - alpha mode mask: `mask` with the binary opacity alpha >= cutoff (nearest filtering);
-//   - emissive surfaces: an `area` emitter of radiance emission() on the front (normal) side;
+//   - emissive surfaces: an `area` emitter of radiance emission() on the front (normal) side,
+//     or the emissive texture x emission() as a linear bitmap (the texture's mean x area x
+//     factor is the emitted power, as in svogi);
+//   - every bitmap carries its sampler (wrap, filter) and KHR_texture_transform (to_uv); what
+//     one bitmap cannot do (wrapS != wrapT, minFilter != magFilter) and a material that mixes
+//     TEXCOORD_0 and TEXCOORD_1 (a mesh has one uv set) are notes;
 //   - point light: `point` of intensity colour x intensity (W/sr); with a radius, a sphere of
 //     that radius with the same power (radiance I / (pi r^2)), for the soft shadows svogi
 //     approximates with a cone;
