@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/voxel_box.hpp"
+#include "validation/position_weld.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -17,6 +18,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <span>
+#include <string>
 
 namespace svogi {
 
@@ -70,6 +73,82 @@ std::vector<glm::ivec3> maskToVoxels(const std::vector<uint8_t>& mask, const Vox
         if (mask[index])
             voxels.push_back(map.voxelFromLinearIndex(index));
     return voxels;
+}
+
+// The solid set's soup of one mesh, each index mapped through `vertexOf` (the weld; null:
+// as indexed). A triangle that repeats a vertex once mapped is left out (see the header).
+std::vector<std::array<size_t, 3>> soupPolygons(const Mesh& mesh,
+                                                const std::vector<uint32_t>* vertexOf) {
+    std::vector<std::array<size_t, 3>> polygons;
+    polygons.reserve(mesh.triangleCount());
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        std::array<size_t, 3> idx{};
+        for (int c = 0; c < 3; ++c) {
+            const uint32_t index = mesh.indices[3 * t + static_cast<size_t>(c)];
+            idx[static_cast<size_t>(c)] = vertexOf ? (*vertexOf)[index] : index;
+        }
+        if (idx[0] != idx[1] && idx[1] != idx[2] && idx[2] != idx[0])
+            polygons.push_back(idx);
+    }
+    return polygons;
+}
+
+// A soup made into a closed, consistently oriented surface mesh, or why it cannot be.
+struct ClosedSurface {
+    SurfaceMesh surface;
+    bool reoriented = false;
+    bool noTriangles = false;  ///< every triangle repeated a vertex
+    std::string refusal;       ///< empty when `surface` is closed and manifold
+};
+
+ClosedSurface closedSurfaceOf(std::span<const glm::vec3> positions,
+                              std::vector<std::array<size_t, 3>> polygons,
+                              const std::string& where) {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    ClosedSurface out;
+    if (polygons.empty()) {
+        out.noTriangles = true;
+        out.refusal = fmt::format(
+            "{}: open mesh: no solid reference (every triangle repeats a vertex position)", where);
+        return out;
+    }
+    std::vector<Point> points;
+    points.reserve(positions.size());
+    for (const glm::vec3& p : positions)
+        points.push_back(toPoint(glm::dvec3(p)));
+    // A soup whose faces are inconsistently oriented (CGAL's *-shuffled meshes) still has a
+    // well-defined inside when it is closed and manifold: orient it, then orient the whole
+    // to bound a volume. orient_polygon_soup returns false when it had to duplicate points
+    // to make the soup manifold; that soup has no inside, and is refused as before. No
+    // other repair: the triangles stay the ones the GPU is given.
+    const std::string nonManifold = fmt::format(
+        "{}: open mesh: no solid reference (the triangles are not a manifold polygon mesh, even "
+        "once oriented)",
+        where);
+    bool manifold = true;
+    if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+        manifold = PMP::orient_polygon_soup(points, polygons);
+        if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+            out.refusal = nonManifold;
+            return out;
+        }
+        out.reoriented = true;
+    }
+    // Border edges are the first reason to give, before a non-manifold vertex or edge: a mesh
+    // with holes is open whether or not its holes also touch at a corner (as they do in
+    // elephant-with-holes.off once welded).
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, out.surface);
+    if (!CGAL::is_closed(out.surface)) {
+        out.refusal = fmt::format("{}: open mesh: no solid reference (it has border edges)", where);
+        return out;
+    }
+    if (!manifold) {
+        out.refusal = nonManifold;
+        return out;
+    }
+    if (out.reoriented)
+        PMP::orient_to_bound_a_volume(out.surface);
+    return out;
 }
 
 }  // namespace
@@ -150,16 +229,15 @@ std::vector<glm::ivec3> cgalConservativeVoxels(const Scene& scene, const VoxelGr
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds,
                                         const std::function<void(double)>& progress,
-                                        std::vector<std::string>* reorientedMeshes,
-                                        const CpuWorkLimits& limits) {
+                                        SolidSetNotes* notes, const CpuWorkLimits& limits) {
     constexpr const char* kWhat = "CGAL solid set";
     const auto start = std::chrono::steady_clock::now();
-    namespace PMP = CGAL::Polygon_mesh_processing;
     const int n = map.resolution();
     std::vector<uint8_t> mask = voxelMask(map, limits, kWhat);
     WorkTicker ticker(limits, kWhat, 256);
     size_t meshIndex = 0;
     for (const Mesh& mesh : scene.meshes) {
+        // The mesh's vertex count bounds both soups' (welded and as indexed).
         limits.requireMemory(
             fmt::format("{}: CGAL's soup, orientation maps, surface mesh and AABB tree of mesh "
                         "'{}' ({} triangles, {} vertices)",
@@ -168,46 +246,33 @@ std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& 
                 mesh.positions.size() * kSolidBytesPerVertex,
             fmt::format("about {} bytes per triangle and {} per vertex", kSolidBytesPerTriangle,
                         kSolidBytesPerVertex));
-        std::vector<Point> points;
-        points.reserve(mesh.positions.size());
-        for (const glm::vec3& p : mesh.positions)
-            points.push_back(toPoint(glm::dvec3(p)));
-        // A triangle that repeats an index is left out (see the header).
-        std::vector<std::array<size_t, 3>> polygons;
-        polygons.reserve(mesh.triangleCount());
-        for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-            const uint32_t* idx = &mesh.indices[3 * t];
-            if (idx[0] != idx[1] && idx[1] != idx[2] && idx[2] != idx[0])
-                polygons.push_back({idx[0], idx[1], idx[2]});
+        const std::string where = fmt::format("mesh '{}' of {}", mesh.name, scene.source.string());
+        ClosedSurface closed;
+        bool weldedAny = false;
+        {
+            const WeldedPositions welded = weldEqualPositions(
+                mesh.positions, limits, fmt::format("{}: mesh '{}'", kWhat, mesh.name));
+            weldedAny = welded.positions.size() < mesh.positions.size();
+            closed = closedSurfaceOf(welded.positions, soupPolygons(mesh, &welded.indexOf), where);
+            if (closed.refusal.empty() && weldedAny && notes)
+                notes->weldedMeshes.push_back(
+                    {mesh.name, mesh.positions.size(), welded.positions.size()});
         }
-        SVOGI_CHECK(!polygons.empty(),
-                    "mesh '{}' of {}: open mesh: no solid reference (every triangle repeats a "
-                    "vertex index)",
-                    mesh.name, scene.source.string());
-        // A soup whose faces are inconsistently oriented (CGAL's *-shuffled meshes) still has a
-        // well-defined inside when it is closed and manifold: orient it, then orient the whole
-        // to bound a volume. orient_polygon_soup returns false when it had to duplicate points
-        // to make the soup manifold; that soup has no inside, and is refused as before. No
-        // other repair: the triangles stay the ones the GPU is given.
-        bool reoriented = false;
-        if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
-            const bool manifold = PMP::orient_polygon_soup(points, polygons);
-            SVOGI_CHECK(manifold && PMP::is_polygon_soup_a_polygon_mesh(polygons),
-                        "mesh '{}' of {}: open mesh: no solid reference (the triangles are not a "
-                        "manifold polygon mesh, even once oriented)",
-                        mesh.name, scene.source.string());
-            reoriented = true;
+        if (!closed.refusal.empty() && weldedAny && !closed.noTriangles) {
+            // Closed shells that touch at a corner or an edge are closed and manifold as
+            // indexed, and non-manifold welded: the soup as indexed keeps the solid set it had
+            // before the weld. Otherwise the welded soup's reason is the one to give.
+            std::string weldedRefusal = std::move(closed.refusal);
+            closed = ClosedSurface{};  // one surface at a time
+            closed = closedSurfaceOf(mesh.positions, soupPolygons(mesh, nullptr), where);
+            if (!closed.refusal.empty())
+                closed.refusal = std::move(weldedRefusal);
         }
-        SurfaceMesh surface;
-        PMP::polygon_soup_to_polygon_mesh(points, polygons, surface);
-        SVOGI_CHECK(CGAL::is_closed(surface),
-                    "mesh '{}' of {}: open mesh: no solid reference (it has border edges)",
-                    mesh.name, scene.source.string());
-        if (reoriented) {
-            PMP::orient_to_bound_a_volume(surface);
-            if (reorientedMeshes)
-                reorientedMeshes->push_back(mesh.name);
-        }
+        if (!closed.refusal.empty())
+            throw Error(closed.refusal);
+        if (closed.reoriented && notes)
+            notes->reorientedMeshes.push_back(mesh.name);
+        const SurfaceMesh& surface = closed.surface;
         const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(surface);
         // Only voxels whose centre lies in the mesh's bounding box can be inside it.
         const Bounds3f bounds = mesh.bounds();

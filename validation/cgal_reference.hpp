@@ -9,17 +9,22 @@
 //    double coordinates). Candidates come from each triangle's bounding box. Degenerate
 //    (collinear) triangles are tested as their edges, so no point of the soup is lost.
 //  - Solid set: every voxel of the grid whose centre is strictly inside a closed mesh
-//    (CGAL::Side_of_triangle_mesh, ON_BOUNDED_SIDE), unioned over the scene's meshes. The one
-//    change to the soup: a closed, manifold mesh with inconsistent face orientation is
-//    re-oriented (its triangles are unchanged as point sets, so the inside is the same), and
-//    a triangle that repeats an index (zero area, no inside of its own, and a polygon CGAL's
-//    orientation cannot walk around: orient_polygon_soup loops on it, growing its lists until
-//    memory runs out) is left out, as the GPU's parity fill, which rasterizes no fragment for
-//    a zero-area triangle, leaves it out.
+//    (CGAL::Side_of_triangle_mesh, ON_BOUNDED_SIDE), unioned over the scene's meshes. The
+//    changes to the soup, none of which moves a triangle's points: vertices at bit-equal
+//    positions are welded first (position_weld.hpp: exporters split a cube's 8 corners into
+//    24 vertices, which read by index has no shared edge), so closedness is decided on the
+//    positions; a closed, manifold mesh with inconsistent face orientation is re-oriented
+//    (the inside is the same); and a triangle that repeats an index once welded (zero area,
+//    no inside of its own, and a polygon CGAL's orientation cannot walk around:
+//    orient_polygon_soup loops on it, growing its lists until memory runs out) is left out, as
+//    the GPU's parity fill, which rasterizes no fragment for a zero-area triangle, leaves it
+//    out. When the welded soup is not a closed manifold mesh but the soup as indexed is (two
+//    closed shells that touch at a corner: welded, that corner is non-manifold), the soup as
+//    indexed is used, as it was before the weld.
 //
 // Both take the CPU work limits (core/cpu_work_limits.hpp): the dense N^3 mask, the voxel
-// list and CGAL's soup, mesh and tree are checked against the memory budget before they are
-// built, and the loops stop at the time limit.
+// list, the position weld and CGAL's soup, mesh and tree are checked against the memory budget
+// before they are built, and the loops stop at the time limit.
 //
 // Voxel lists are ordered by VoxelGridMap::linearIndex (k, then j, then i) and hold no
 // duplicates, so two lists can be compared with std::includes and voxelIndexLess.
@@ -30,6 +35,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,16 +58,29 @@ std::vector<glm::ivec3> cgalConservativeVoxels(
     const std::function<void(double)>& progress = {},
     const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
-/// The solid set (see the file comment), sorted. A closed mesh whose faces are oriented
-/// inconsistently is oriented first (CGAL's orient_polygon_soup, then
-/// orient_to_bound_a_volume) and its name appended to `reorientedMeshes` when given. Throws
-/// svogi::Error naming the mesh when one of the scene's meshes is not closed, or not manifold
+/// What the solid set did to the scene's soups, for the report.
+struct SolidSetNotes {
+    /// A mesh whose welded soup was used and had fewer positions than vertices.
+    struct Weld {
+        std::string mesh;
+        std::size_t vertices = 0;   ///< the mesh's vertices
+        std::size_t positions = 0;  ///< its distinct positions, the vertices of the soup
+    };
+    std::vector<std::string> reorientedMeshes;
+    std::vector<Weld> weldedMeshes;
+};
+
+/// The solid set (see the file comment), sorted. Each mesh's vertices are welded by position
+/// first (listed in `notes->weldedMeshes` when given and something was welded); a closed mesh
+/// whose faces are oriented inconsistently is oriented (CGAL's orient_polygon_soup, then
+/// orient_to_bound_a_volume) and listed in `notes->reorientedMeshes`. Throws svogi::Error
+/// naming the mesh when one of the scene's meshes is not closed once welded, or not manifold
 /// once oriented ("open mesh: no solid reference"). `seconds`, when given, receives the wall
 /// time; `progress` as above (fraction of slices).
 std::vector<glm::ivec3> cgalSolidVoxels(const Scene& scene, const VoxelGridMap& map,
                                         double* seconds = nullptr,
                                         const std::function<void(double)>& progress = {},
-                                        std::vector<std::string>* reorientedMeshes = nullptr,
+                                        SolidSetNotes* notes = nullptr,
                                         const CpuWorkLimits& limits = CpuWorkLimits::defaults());
 
 }  // namespace svogi

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -224,4 +225,90 @@ TEST(CliValidate, FailedCheckDetailOnlyWithVerbose) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("check failed: o.mode != ValidationMode::Solid"), std::string::npos)
         << r.err;
+}
+
+namespace {
+
+// A unit cube as glTF exporters write it (Khronos' Box.gltf has this layout): 4 vertices per
+// face with that face's normal, 24 in all, 6 * `faces` indices. The buffer is a .bin beside it.
+fs::path splitCubeGltf(const std::string& name, int faces) {
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    const float normals[6][3] = {{0, 0, -1}, {0, 0, 1},  {0, -1, 0},
+                                 {0, 1, 0},  {-1, 0, 0}, {1, 0, 0}};
+    std::vector<float> positions, normalValues;
+    std::vector<std::uint16_t> indices;
+    for (int f = 0; f < faces; ++f) {
+        const auto base = static_cast<std::uint16_t>(positions.size() / 3);
+        for (int c : quads[f]) {
+            positions.insert(positions.end(), {float(c & 1), float((c >> 1) & 1), float(c >> 2)});
+            normalValues.insert(normalValues.end(), normals[f], normals[f] + 3);
+        }
+        for (int i : {0, 1, 2, 0, 2, 3})
+            indices.push_back(static_cast<std::uint16_t>(base + i));
+    }
+    std::string bin(reinterpret_cast<const char*>(positions.data()), positions.size() * 4);
+    bin.append(reinterpret_cast<const char*>(normalValues.data()), normalValues.size() * 4);
+    bin.append(reinterpret_cast<const char*>(indices.data()), indices.size() * 2);
+    writeFile(name + ".bin", bin);
+    const std::size_t vertices = positions.size() / 3, p = positions.size() * 4;
+    const nlohmann::json gltf = {
+        {"asset", {{"version", "2.0"}}},
+        {"buffers", {{{"uri", name + ".bin"}, {"byteLength", bin.size()}}}},
+        {"bufferViews",
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", p}},
+          {{"buffer", 0}, {"byteOffset", p}, {"byteLength", p}},
+          {{"buffer", 0}, {"byteOffset", 2 * p}, {"byteLength", indices.size() * 2}}}},
+        {"accessors",
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", vertices},
+           {"type", "VEC3"},
+           {"min", {0, 0, 0}},
+           {"max", {1, 1, 1}}},
+          {{"bufferView", 1}, {"componentType", 5126}, {"count", vertices}, {"type", "VEC3"}},
+          {{"bufferView", 2},
+           {"componentType", 5123},
+           {"count", indices.size()},
+           {"type", "SCALAR"}}}},
+        {"meshes",
+         {{{"name", "Cube"},
+           {"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"indices", 2}}}}}}},
+        {"nodes", {{{"mesh", 0}}}},
+        {"scenes", {{{"nodes", {0}}}}},
+        {"scene", 0}};
+    return writeFile(name + ".gltf", gltf.dump());
+}
+
+}  // namespace
+
+// Exporters split vertices where normals or UVs differ: the closed cube of 24 vertices is closed
+// once its positions are welded, so solid mode has its reference and the surface modes their
+// leak test; the summary says how many vertices were welded. Without a face it stays open.
+TEST(CliValidate, SplitVertexCubeIsClosedOnceWelded) {
+    if (skipWithoutValidate())
+        GTEST_SKIP() << "no validate command";
+    const fs::path cube = splitCubeGltf("cube24", 6);
+    RunResult r =
+        runSvogi({"validate", cube.string(), "--mode", "solid", "--res", "16", "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("welded 24 -> 8 positions"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("verdict: PASS"), std::string::npos) << r.out;
+    const fs::path report = tempDir() / "cube24.json";
+    r = runSvogi(
+        {"validate", cube.string(), "--res", "16", "--report", report.string(), "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out.find("not available"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("leak test ("), std::string::npos) << r.out;
+    std::ifstream f(report);
+    const nlohmann::json j = nlohmann::json::parse(f);
+    ASSERT_TRUE(j["leak_test"]["available"].get<bool>());
+    EXPECT_EQ(j["leak_test"]["six_connected"]["leaks"], false);
+    ASSERT_EQ(j["welded_meshes"].size(), 1u);
+    EXPECT_EQ(j["welded_meshes"][0]["vertices"], 24);
+    EXPECT_EQ(j["welded_meshes"][0]["positions"], 8);
+
+    const fs::path open = splitCubeGltf("cube24_open", 5);
+    r = runSvogi({"validate", open.string(), "--mode", "solid", "--res", "16", "--quiet"});
+    expectOneLineError(r, {"open mesh: no solid reference (it has border edges)"});
 }

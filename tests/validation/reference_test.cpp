@@ -212,18 +212,16 @@ TEST(CgalReference, InconsistentlyOrientedClosedMeshIsReoriented) {
     std::vector<uint32_t>& indices = shuffled.meshes[0].indices;
     for (size_t t = 0; t < indices.size() / 3; t += 2)  // flip every other triangle
         std::swap(indices[3 * t + 1], indices[3 * t + 2]);
-    std::vector<std::string> reoriented;
-    EXPECT_TRUE(cgalSolidVoxels(shuffled, map, nullptr, {}, &reoriented) ==
-                cgalSolidVoxels(cube, map));
-    EXPECT_EQ(reoriented, std::vector<std::string>{"cube"});
+    SolidSetNotes notes;
+    EXPECT_TRUE(cgalSolidVoxels(shuffled, map, nullptr, {}, &notes) == cgalSolidVoxels(cube, map));
+    EXPECT_EQ(notes.reorientedMeshes, std::vector<std::string>{"cube"});
     // All faces inward is consistent: nothing to re-orient, and the same inside.
     Scene inverted = cube;
     for (size_t t = 0; t < inverted.meshes[0].indices.size() / 3; ++t)
         std::swap(inverted.meshes[0].indices[3 * t + 1], inverted.meshes[0].indices[3 * t + 2]);
-    reoriented.clear();
-    EXPECT_TRUE(cgalSolidVoxels(inverted, map, nullptr, {}, &reoriented) ==
-                cgalSolidVoxels(cube, map));
-    EXPECT_TRUE(reoriented.empty());
+    notes = {};
+    EXPECT_TRUE(cgalSolidVoxels(inverted, map, nullptr, {}, &notes) == cgalSolidVoxels(cube, map));
+    EXPECT_TRUE(notes.reorientedMeshes.empty());
 }
 
 // Two cubes that share one edge (four faces on it): closed, but not manifold however it is

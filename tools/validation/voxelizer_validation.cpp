@@ -288,12 +288,16 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
     {
         ProgressReporter reporter("CGAL solid set", o.progress);
         try {
-            std::vector<std::string> reoriented;
-            solid = sortedLinearIndices(
-                grid, cgalSolidVoxels(scene, grid, &solidSeconds, reporter.callback(), &reoriented,
-                                      limits));
-            // The GPU's parity fill does not depend on orientation; the reference needed it.
-            report["reoriented_meshes"] = reoriented;
+            SolidSetNotes notes;
+            solid = sortedLinearIndices(grid, cgalSolidVoxels(scene, grid, &solidSeconds,
+                                                              reporter.callback(), &notes, limits));
+            // The GPU's parity fill depends on neither orientation nor shared vertices; the
+            // reference needed both.
+            report["reoriented_meshes"] = notes.reorientedMeshes;
+            report["welded_meshes"] = nlohmann::json::array();
+            for (const SolidSetNotes::Weld& w : notes.weldedMeshes)
+                report["welded_meshes"].push_back(
+                    {{"mesh", w.mesh}, {"vertices", w.vertices}, {"positions", w.positions}});
         } catch (const CpuLimitError&) {
             throw;  // over a limit: not a missing reference
         } catch (const Error& e) {
@@ -494,6 +498,13 @@ std::string validationSummary(const ValidationResult& result) {
                 count("degenerate"), count("repeated_index"), count("coincident"),
                 count("collinear"), count("duplicates"));
     }
+    if (r.contains("welded_meshes"))
+        for (const auto& w : r["welded_meshes"])
+            out += fmt::format(
+                "  mesh '{}': welded {} -> {} positions for CGAL's solid set (vertices at "
+                "bit-equal positions are one corner there)\n",
+                w["mesh"].get<std::string>(), w["vertices"].get<std::size_t>(),
+                w["positions"].get<std::size_t>());
     if (r.contains("reoriented_meshes"))
         for (const auto& name : r["reoriented_meshes"])
             out += fmt::format(
