@@ -149,6 +149,20 @@ TEST(SolidSetWeld, SplitCubeWithoutAFaceStaysOpen) {
     EXPECT_EQ(solidError(sceneOf({sharedCube(glm::vec3(0.0f), 5)}), map), message);
 }
 
+// Holes whose rims touch at a corner once welded (as in elephant-with-holes.off): open and,
+// welded, also non-manifold there. Border edges are the reason given.
+TEST(SolidSetWeld, HolesTouchingAtACornerAreReportedAsBorderEdges) {
+    Mesh mesh;
+    mesh.name = "cube";
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {-1, 0, 0}, {0, 0, 1}};
+    mesh.indices = {0, 1, 2, 3, 4, 5};
+    const Scene scene = sceneOf({mesh});
+    const std::string message = solidError(scene, VoxelGridMap::around(scene.bounds(), 8));
+    EXPECT_NE(message.find("open mesh: no solid reference (it has border edges)"),
+              std::string::npos)
+        << message;
+}
+
 // Corners written twice at one position, and a face through two such copies: zero area once
 // welded, so left out as a repeated index is (the closed cube's set is unchanged).
 TEST(SolidSetWeld, FacesDegenerateOnceWeldedAreLeftOut) {
