@@ -171,8 +171,17 @@ Camera makeDefaultCamera(const Bounds3f& bounds) {
     const float size = 0.5f * glm::length(bounds.extent());
     const float radius = size > 0.0f ? size : 1e-3f;
     c.yfov = 0.6981317f;  // 40 degrees
-    // The bounding sphere fits the vertical field of view at this distance.
-    const float distance = radius / std::sin(0.5f * c.yfov);
+    // The bounding sphere's outline, a circle about the image centre, spans kFramedFraction of
+    // the half-frame: a margin on every side, since the bounds' corners lie on the sphere (it
+    // was tangent to the frame, and a tall object's top and bottom touched it). The camera
+    // does not know the image's aspect ratio (0: the image's, core/scene.hpp), so the circle
+    // is fitted to the smaller field of view of a square image, the vertical one: an image
+    // wider than tall keeps the margin in both directions, one taller than wide (aspect below
+    // kFramedFraction) may crop the sides. The outline's half-angle is alpha, with
+    // tan(alpha) = kFramedFraction tan(yfov / 2), at the distance radius / sin(alpha).
+    constexpr float kFramedFraction = 0.85f;
+    const float alpha = std::atan(kFramedFraction * std::tan(0.5f * c.yfov));
+    const float distance = radius / std::sin(alpha);
     const glm::vec3 dir = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
     c.position = centre + dir * distance;
     c.target = centre;

@@ -3,7 +3,9 @@
 #include "core/scene_report.hpp"
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -133,6 +135,45 @@ TEST(Scene, DefaultCameraSeesTheWholeBounds) {
                                (i & 4) ? b.max.z : b.min.z);
         const float cosAngle = glm::dot(glm::normalize(corner - c.position), forward);
         EXPECT_GT(cosAngle, std::cos(0.5f * c.yfov) - 1e-5f);
+    }
+}
+
+// A tall box and a wide one, through the default camera's view-projection (as
+// gpu/frame/camera_matrices.cpp builds it, here from glm directly) for a square image and a
+// wider one: every corner is in front of the camera and inside [-0.9, 0.9] in NDC x and y (the
+// frame keeps a margin: a tall object touched it), and in the square image the box is not tiny
+// (it spans more than half of the frame in height or width).
+TEST(SceneDefaultCamera, FramesTallAndWideBoxesWithAMargin) {
+    for (const glm::vec3 size : {glm::vec3(1.0f, 10.0f, 1.0f), glm::vec3(10.0f, 1.0f, 1.0f)}) {
+        svogi::Bounds3f b;
+        b.expand(glm::vec3(2.0f, -1.0f, 3.0f));  // off the origin: framing is about the centre
+        b.expand(glm::vec3(2.0f, -1.0f, 3.0f) + size);
+        const svogi::Camera c = svogi::makeDefaultCamera(b);
+        for (const float aspect : {1.0f, 16.0f / 9.0f}) {
+            const glm::mat4 viewProjection = glm::perspective(c.yfov, aspect, c.znear, 1000.0f) *
+                                             glm::lookAt(c.position, c.target, c.up);
+            glm::vec2 low(std::numeric_limits<float>::max()), high(-low);
+            for (int i = 0; i < 8; ++i) {
+                const glm::vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y,
+                                       (i & 4) ? b.max.z : b.min.z);
+                const glm::vec4 clip = viewProjection * glm::vec4(corner, 1.0f);
+                ASSERT_GT(clip.w, c.znear);
+                const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+                EXPECT_LE(std::abs(ndc.x), 0.9f) << "box " << size.x << "x" << size.y << ", aspect "
+                                                 << aspect << ", corner " << i;
+                EXPECT_LE(std::abs(ndc.y), 0.9f) << "box " << size.x << "x" << size.y << ", aspect "
+                                                 << aspect << ", corner " << i;
+                low = glm::min(low, ndc);
+                high = glm::max(high, ndc);
+            }
+            // The frame spans 2 in NDC: more than half of it in the box's long direction, for
+            // the square image the framing is fitted to (a wider one shows the wide box at
+            // 0.47 of its width: the camera does not know the aspect ratio).
+            if (aspect == 1.0f) {
+                EXPECT_GT(std::max(high.x - low.x, high.y - low.y), 1.0f)
+                    << "box " << size.x << "x" << size.y;
+            }
+        }
     }
 }
 
