@@ -273,6 +273,14 @@ void GltfConverter::addPrimitive(const tinygltf::Primitive& p, std::string name,
     mesh.name = std::move(name);
     mesh.dynamic = dynamic;
     std::vector<float> pos = readAttribute(position, "POSITION", 3, 0, mesh.name);
+    // An optional Draco extension should come with uncompressed accessors; without them the
+    // positions would read as zeros and the mesh as degenerate, with no word about why.
+    if (p.extensions.count("KHR_draco_mesh_compression") != 0 &&
+        m_model.accessors[static_cast<size_t>(position)].bufferView < 0)
+        fail(
+            fmt::format("primitive '{}' is compressed with KHR_draco_mesh_compression and has "
+                        "no uncompressed POSITION data; svogi does not decode Draco",
+                        mesh.name));
     const size_t n = pos.size() / 3;
     const auto morph = [&](const char* semantic, size_t stride, std::vector<float>& values) {
         addMorphDisplacements(m_accessors, p, morphWeights, semantic, m_quantized, stride, values,

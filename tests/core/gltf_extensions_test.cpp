@@ -43,6 +43,19 @@ TEST(GltfExtensions, DracoAndBasisuAreRefusedNamingBoth) {
     }
 }
 
+TEST(GltfExtensions, OptionalDracoWithoutUncompressedDataIsRefusedSayingSo) {
+    GltfBuilder b = withExtensions({"KHR_draco_mesh_compression"}, {});
+    json& prim = b.doc["meshes"][0]["primitives"][0];
+    prim["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", 0},
+                                                        {"attributes", {{"POSITION", 0}}}};
+    b.doc["accessors"][0].erase("bufferView");  // the data is only in the compressed view
+    const TempDir dir;
+    const fs::path path = b.writeDataUri(dir, "draco-optional.gltf");
+    CapturedLog log;
+    expectError([&] { loadGltf(path); },
+                {path.string(), "KHR_draco_mesh_compression", "no uncompressed POSITION data"});
+}
+
 TEST(GltfExtensions, SupportedRequiredExtensionsLoad) {
     GltfBuilder b = withExtensions({"KHR_texture_transform", "KHR_mesh_quantization"},
                                    {"KHR_texture_transform", "KHR_mesh_quantization"});
