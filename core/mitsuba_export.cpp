@@ -1,7 +1,6 @@
 #include "core/mitsuba_export.hpp"
 
 #include "core/error.hpp"
-#include "core/image.hpp"
 #include "core/mitsuba_textures.hpp"
 #include "core/output_files.hpp"
 

@@ -22,11 +22,11 @@
 //     svogi's bitangent is the opposite (tangent w -1, mirrored uvs);
 //   - alpha mode mask: `mask` with the binary opacity alpha >= cutoff (nearest filtering);
 //   - emissive surfaces: an `area` emitter of radiance emission() on the front (normal) side,
-//     or the emissive texture x emission() as a linear bitmap (the texture's mean x area x
-//     factor is the emitted power, as in svogi);
+//     or the emissive texture x emission() as a linear bitmap (its mean radiance the
+//     texture's mean x emission(), not emission(): as in svogi);
 //   - every bitmap carries its sampler (wrap, filter) and KHR_texture_transform (to_uv); what
-//     one bitmap cannot do (wrapS != wrapT, minFilter != magFilter) and a material that mixes
-//     TEXCOORD_0 and TEXCOORD_1 (a mesh has one uv set) are notes;
+//     one bitmap cannot do (wrapS != wrapT, nearest minFilter, bilinear magFilter) and a material
+//     that mixes TEXCOORD_0 and TEXCOORD_1 (a mesh has one uv set) are notes;
 //   - point light: `point` of intensity colour x intensity (W/sr); with a radius, a sphere of
 //     that radius with the same power (radiance I / (pi r^2)), for the soft shadows svogi
 //     approximates with a cone;

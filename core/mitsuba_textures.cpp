@@ -100,11 +100,13 @@ std::vector<std::string> mitsubaSamplerLimits(const TextureRef& ref, const std::
             "{}: wrapS {} and wrapT {} differ; Mitsuba's bitmap has one wrap mode, the reference "
             "wraps both axes as wrapS",
             use, wrapName(ref.wrapS), wrapName(ref.wrapT)));
-    if (ref.minFilter != ref.magFilter)
+    // The reference's pixel samples average a minified texture, as svogi's linear mip
+    // filtering does; only nearest minification (with bilinear magnification) differs.
+    if (ref.minFilter == TextureFilter::Nearest && ref.magFilter != TextureFilter::Nearest)
         limits.push_back(fmt::format(
-            "{}: minFilter {} differs from magFilter {}; Mitsuba's bitmap has one filter, the "
-            "reference uses the magFilter's",
-            use, mitsubaFilterType(ref.minFilter), mitsubaFilterType(ref.magFilter)));
+            "{}: minFilter nearest differs from magFilter bilinear; Mitsuba's bitmap has one "
+            "filter (the magFilter's) and no mip maps: the reference minifies by averaging",
+            use));
     return limits;
 }
 

@@ -45,7 +45,7 @@ std::string mitsubaBitmapXml(const std::string& parameter, const std::string& fi
                              const TextureRef& ref, bool raw, bool nearest = false);
 
 /// The ways a texture use cannot be reproduced by Mitsuba's bitmap (wrap modes that differ per
-/// axis, a minification filter other than the magnification's), worded for the export notes;
+/// axis, nearest minification with bilinear magnification), worded for the export notes;
 /// `use` names it ("material 'brick' base colour texture").
 std::vector<std::string> mitsubaSamplerLimits(const TextureRef& ref, const std::string& use);
 

@@ -10,6 +10,11 @@ core/scene.cpp), written out here independently of svogi:
   sampler: each pixel is the texel that the CPU rule predicts for its uv.
 - A quad with COLOR_0 (linear, varying along x) and a base colour factor under a sun: the
   diffuse radiance is COLOR_0 x factor x E / pi.
+- A normal-mapped quad (one normal tilted towards +y, normalScale 0.6) under a sun from -y:
+  the diffuse radiance is albedo x E / pi x dot(n, l) with glTF's n = normalize((2c - 1)
+  (scale, scale, 1)) in the frame (t, b, n) = (+x, image up +y, +z) of an unmirrored uv layout.
+- A metallic-roughness texture of one texel (G, B) renders as the principled BSDF with the
+  constant roughness G / 255 x factor and metallic B / 255 x factor (same samples, same image).
 """
 
 from __future__ import annotations
@@ -161,6 +166,62 @@ class MitsubaTextures(unittest.TestCase):
         plain_rows, plain_cols = np.meshgrid(np.arange(SIZE) * 4 // SIZE, np.arange(SIZE) * 4 // SIZE,
                                              indexing="ij")
         self.assertGreater(np.mean((plain_rows != texel_rows) | (plain_cols != texel_cols)), 0.5)
+
+    def test_normal_map_tilts_the_shading_normal_as_gltf_does(self):
+        folder = self.dir / "normal"
+        folder.mkdir()
+        tilt, light_tilt, scale, albedo, irradiance = math.radians(40), math.radians(-30), 0.6, 0.7, 2.0
+        texel = np.round((np.array([0.0, math.sin(tilt), math.cos(tilt)]) + 1) / 2 * 255).astype(np.uint8)
+        normal_png = folder / "normal.png"
+        PilImage.fromarray(np.tile(texel, (2, 2, 1)), "RGB").save(normal_png)
+        material = {"name": "bumpy", "pbrMetallicRoughness": {"baseColorFactor": [albedo, albedo, albedo, 1],
+                                                              "metallicFactor": 0, "roughnessFactor": 1},
+                    "normalTexture": {"index": 1, "scale": scale}}
+        scene = quad_gltf(folder, material, light_intensity=irradiance)
+        gltf = json.loads(scene.read_text())
+        gltf["images"].append({"uri": "normal.png"})
+        gltf["textures"].append({"source": 1, "sampler": 0})
+        # The sun travels along -(0, sin b, cos b): its node's -z rotated by -b about x.
+        gltf["nodes"][1]["rotation"] = [math.sin(-light_tilt / 2), 0, 0, math.cos(-light_tilt / 2)]
+        scene.write_text(json.dumps(gltf))
+        image, xml = self.export_and_render("normal", scene, spp=16, max_depth=2)
+        self.assertIn('type="normalmap"', xml)
+        n = (2 * texel.astype(np.float64) / 255.0 - 1) * np.array([scale, scale, 1])
+        n /= np.linalg.norm(n)
+        to_light = np.array([0, math.sin(light_tilt), math.cos(light_tilt)])
+        expected = albedo * irradiance / math.pi * float(n @ to_light)
+        flipped_green = albedo * irradiance / math.pi * float(n * np.array([1, -1, 1]) @ to_light)
+        unscaled = (2 * texel.astype(np.float64) / 255.0 - 1) @ to_light * albedo * irradiance / math.pi
+        # The test tells the bitangent's sign and whether normalScale was applied.
+        self.assertGreater(flipped_green - expected, 0.05)
+        self.assertGreater(expected - unscaled, 0.05)
+        np.testing.assert_allclose(image[4:-4, 4:-4], expected, rtol=0.01)
+
+    def test_metallic_roughness_texture_is_its_channels_times_the_factors(self):
+        green, blue, roughness, metallic = 140, 200, 0.8, 0.9
+        images = []
+        for textured in (True, False):
+            folder = self.dir / f"metallic_roughness_{textured}"
+            folder.mkdir()
+            pbr = {"baseColorFactor": [0.8, 0.6, 0.3, 1]}
+            if textured:
+                PilImage.fromarray(np.tile(np.array([0, green, blue], np.uint8), (2, 2, 1)), "RGB").save(
+                    folder / "mr.png")
+                pbr.update(metallicFactor=metallic, roughnessFactor=roughness,
+                           metallicRoughnessTexture={"index": 1})
+            else:
+                pbr.update(metallicFactor=blue / 255 * metallic, roughnessFactor=green / 255 * roughness)
+            scene = quad_gltf(folder, {"name": "metal", "pbrMetallicRoughness": pbr}, light_intensity=3.0)
+            gltf = json.loads(scene.read_text())
+            gltf["images"].append({"uri": "mr.png"})
+            gltf["textures"].append({"source": 1, "sampler": 0})
+            gltf["nodes"][1]["rotation"] = [math.sin(0.15), 0, 0, math.cos(0.15)]
+            scene.write_text(json.dumps(gltf))
+            image, xml = self.export_and_render(f"metallic_roughness_{textured}", scene, spp=16, max_depth=2)
+            self.assertEqual('name="roughness"><string name="filename"' in xml, textured)
+            images.append(image)
+        self.assertGreater(images[1].mean(), 0.01)
+        np.testing.assert_allclose(images[0], images[1], rtol=1e-3, atol=1e-5)
 
     def test_vertex_colors_times_the_factor(self):
         folder = self.dir / "colors"
