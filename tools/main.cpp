@@ -9,6 +9,7 @@
 #include "core/library_errors.hpp"
 #include "tools/commands.hpp"
 
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -51,6 +52,11 @@ void printError(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Results (tables, JSON, `wrote FILE`, reports) go to stdout and every diagnostic to stderr
+    // (README, "Output streams"): spdlog's own default logger writes to stdout, where a loader's
+    // warning would break `svogi scene --json` or a piped table. Named, so that its lines read
+    // `[time] [svogi] [warning] ...`.
+    spdlog::set_default_logger(spdlog::stderr_color_mt("svogi"));
     CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
     app.require_subcommand(1);
     // Before the subcommands: they inherit it, so that -v is taken after a subcommand too.

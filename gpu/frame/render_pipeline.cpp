@@ -323,10 +323,11 @@ const StageDecision& RenderPipeline::decision(const std::string& stage) const {
 void RenderPipeline::decide(const std::string& stage, bool run, const std::string& reason,
                             const std::string& detail) {
     m_plan.push_back({stage, run, run ? std::string() : reason, run ? detail : std::string()});
-    // Progress for the long first frame (voxelizing a large scene takes a while on llvmpipe);
-    // later frames stay quiet.
+    // Progress for the long first frame (voxelizing a large scene takes a while on llvmpipe),
+    // at debug level (-v): a line per stage of every render is noise otherwise. Later frames
+    // stay quiet.
     if (run && m_frames == 0)
-        spdlog::info("{}: {}", m_scene.name, stage);
+        spdlog::debug("{}: {}", m_scene.name, stage);
 }
 
 RenderPipeline::RelightPlan RenderPipeline::planRelight(const FrameNeeds& needs,

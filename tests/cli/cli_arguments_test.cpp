@@ -116,17 +116,24 @@ TEST(CliArguments, VerboseWorksAfterTheSubcommandAsBefore) {
                     l = runSvogi(longAfter);
     for (const RunResult* r : {&plain, &b, &a, &l})
         ASSERT_EQ(r->exitCode, 0) << r->err;
-    const auto debugLines = [](const RunResult& r) {
+    // Log lines go to stderr (README, "Output streams"); stdout holds only the results.
+    const auto count = [](const std::string& text, const std::string& what) {
         std::size_t n = 0;
-        for (std::size_t at = r.out.find("[debug]"); at != std::string::npos;
-             at = r.out.find("[debug]", at + 1))
+        for (std::size_t at = text.find(what); at != std::string::npos;
+             at = text.find(what, at + 1))
             ++n;
         return n;
     };
-    EXPECT_EQ(debugLines(plain), 0u);
-    EXPECT_GT(debugLines(b), 0u);
-    EXPECT_GT(debugLines(a), 0u);
-    EXPECT_GT(debugLines(l), 0u);
+    EXPECT_EQ(count(plain.err, "[debug]"), 0u) << plain.err;
+    EXPECT_GT(count(b.err, "[debug]"), 0u);
+    EXPECT_GT(count(a.err, "[debug]"), 0u);
+    EXPECT_GT(count(l.err, "[debug]"), 0u);
+    // The first frame's stage progress is debug level: with -v only (it was an info line on
+    // stdout per stage of every render).
+    EXPECT_EQ(count(plain.err, "cornell: voxelize"), 0u) << plain.err;
+    EXPECT_EQ(count(b.err, "[svogi] [debug] cornell: voxelize"), 1u) << b.err;
+    for (const RunResult* r : {&plain, &b, &a, &l})
+        EXPECT_EQ(count(r->out, "] [svogi] ["), 0u) << r->out;
 
     // Every subcommand takes it there: a run that fails on its own settings says so (exit 1),
     // not that -v is unknown (exit 2), and prints where the error was raised.

@@ -205,3 +205,32 @@ TEST(CliRender, AMeshWithoutCameraGetsTheDefaultCamera) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     ASSERT_TRUE(fs::exists(image));
 }
+
+// Results on stdout, diagnostics on stderr (README, "Output streams"): a loader's warning (here
+// an orthographic camera, which is skipped) lands on stderr in spdlog's pattern naming svogi,
+// and `scene --json` still prints JSON alone (the warning used to go to stdout before it).
+TEST(CliStreams, SceneJsonStaysJsonWhenTheLoaderWarns) {
+    // One triangle, its three positions in a data URI; a camera of a type svogi skips.
+    const std::string gltf = R"({"asset":{"version":"2.0"},
+        "buffers":[{"byteLength":36,
+            "uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",
+                      "min":[0,0,0],"max":[1,1,0]}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+        "cameras":[{"name":"flat","type":"orthographic",
+                    "orthographic":{"xmag":1,"ymag":1,"znear":0.1,"zfar":10}}],
+        "nodes":[{"mesh":0},{"camera":0,"translation":[0,0,3]}],
+        "scenes":[{"nodes":[0,1]}],"scene":0})";
+    const fs::path file = writeFile("orthographic_camera.gltf", gltf);
+    const RunResult r = runSvogi({"scene", file.string(), "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    nlohmann::json d;
+    ASSERT_NO_THROW(d = nlohmann::json::parse(r.out)) << "stdout is not JSON: " << r.out;
+    EXPECT_EQ(d["triangles"], 1);
+    EXPECT_EQ(d["cameras"].size(), 0u);
+    EXPECT_NE(r.err.find("] [svogi] [warning] "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("only perspective cameras"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("warning"), std::string::npos) << r.out;
+}
