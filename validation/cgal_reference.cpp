@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -39,9 +40,9 @@ CGAL::Bbox_3 toBbox(const glm::dvec3& lo, const glm::dvec3& hi) {
 
 // What CGAL's solid-set structures take, estimated from their layouts with a margin (not
 // profiled): the soup (Point_3 and a 3-index polygon), orient_polygon_soup's edge maps, the
-// Surface_mesh (3 halfedges, a face, a vertex and their properties) and
-// Side_of_triangle_mesh's AABB tree.
-constexpr uint64_t kSolidBytesPerTriangle = 600;
+// Surface_mesh (3 halfedges, a face, a vertex and their properties), the self-intersection
+// test's face boxes (a re-oriented soup) and Side_of_triangle_mesh's AABB tree.
+constexpr uint64_t kSolidBytesPerTriangle = 700;
 constexpr uint64_t kSolidBytesPerVertex = 150;
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -146,8 +147,21 @@ ClosedSurface closedSurfaceOf(std::span<const glm::vec3> positions,
         out.refusal = nonManifold;
         return out;
     }
-    if (out.reoriented)
+    if (out.reoriented) {
+        // orient_to_bound_a_volume requires a surface free of self-intersections, a
+        // precondition CGAL does not check in a release build: two coincident faces (a triangle
+        // written twice, which orient_polygon_soup turns into a closed zero-volume pillow) made
+        // it crash (the CLI fuzz, seed 11). A self-intersecting surface has no inside to orient
+        // towards, so it gets no solid reference.
+        if (PMP::does_self_intersect(out.surface)) {
+            out.refusal = fmt::format(
+                "{}: no solid reference (once oriented, its triangles intersect each other, so "
+                "which side is inside is not defined)",
+                where);
+            return out;
+        }
         PMP::orient_to_bound_a_volume(out.surface);
+    }
     return out;
 }
 
