@@ -56,11 +56,12 @@ const char* wrapName(TextureWrap wrap) {
 }  // namespace
 
 glm::mat3 textureTransformMatrix(const TextureRef& ref) {
-    // transformUv: (c sx u - s sy v + ox, s sx u + c sy v + oy).
-    const float c = std::cos(ref.rotation), s = std::sin(ref.rotation);
-    return glm::mat3(glm::vec3(c * ref.scale.x, s * ref.scale.x, 0.0f),
-                     glm::vec3(-s * ref.scale.y, c * ref.scale.y, 0.0f),
-                     glm::vec3(ref.offset, 1.0f));
+    // Read off TextureRef::transformUv (affine: its images of the origin and the two unit
+    // vectors), so that the exported map cannot differ from the renderer's rule.
+    const glm::vec2 origin = ref.transformUv({0.0f, 0.0f});
+    return glm::mat3(glm::vec3(ref.transformUv({1.0f, 0.0f}) - origin, 0.0f),
+                     glm::vec3(ref.transformUv({0.0f, 1.0f}) - origin, 0.0f),
+                     glm::vec3(origin, 1.0f));
 }
 
 const char* mitsubaWrapMode(TextureWrap wrap) {
