@@ -165,11 +165,21 @@ void noteMaterialLimits(const Material& m, Notes& notes) {
     for (const auto& [ref, name] : texturesOf(m))
         notes.add(
             mitsubaSamplerLimits(*ref, fmt::format("material '{}' {} texture", m.name, name)));
-    if (m.normalTexture.present())
-        notes.add(fmt::format(
-            "material '{}' has a normal map: the reference's tangent frame is Mitsuba's (tangent "
-            "dp/du of each triangle, bitangent n x dp/du), not the mesh's interpolated tangents",
-            m.name));
+}
+
+// One note for every normal-mapped material (a scene like Sponza has dozens).
+void noteNormalMapFrame(const std::vector<std::string>& materials, Notes& notes) {
+    if (materials.empty())
+        return;
+    std::string names;
+    for (std::size_t i = 0; i < materials.size() && i < 4; ++i)
+        names += fmt::format("{}'{}'", i == 0 ? "" : ", ", materials[i]);
+    if (materials.size() > 4)
+        names += fmt::format(" and {} more", materials.size() - 4);
+    notes.add(fmt::format(
+        "{} normal-mapped material{} ({}): the reference's tangent frame is Mitsuba's (tangent "
+        "dp/du of each triangle, bitangent n x dp/du), not the mesh's interpolated tangents",
+        materials.size(), materials.size() == 1 ? "" : "s", names));
 }
 
 // Where svogi's bitangent (b = w n x t, glTF's) and Mitsuba's normalmap bitangent (n x dp/du)
@@ -387,14 +397,18 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
     std::vector<std::string> bsdfs;
     std::set<std::string> bsdfIds;
     std::set<std::uint32_t> notedMaterials;
+    std::vector<std::string> normalMapped;
     std::vector<std::string> shapes;
     nlohmann::json meshList = nlohmann::json::array();
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& mesh = scene.meshes[i];
         const Material& m = scene.materials[mesh.material];
         const int material = static_cast<int>(mesh.material);
-        if (notedMaterials.insert(mesh.material).second)
+        if (notedMaterials.insert(mesh.material).second) {
             noteMaterialLimits(m, notes);
+            if (m.normalTexture.present())
+                normalMapped.push_back(m.name);
+        }
         const std::string file = fmt::format("meshes/{:03}.ply", i);
         BsdfVariant variant;
         PlyAttributes ply;
@@ -438,6 +452,7 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
                             {"vertex_colors", ply.colors},
                             {"emissive", m.isEmissive()}});
     }
+    noteNormalMapFrame(normalMapped, notes);
     bool emissiveVoxels = false;
     for (const Material& m : scene.materials)
         emissiveVoxels = emissiveVoxels || (m.isEmissive() && !m.isLightSurface);
