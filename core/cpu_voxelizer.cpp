@@ -1,5 +1,8 @@
 #include "core/cpu_voxelizer.hpp"
 
+#include "core/material_point.hpp"
+#include "core/texture_sampling.hpp"
+
 #include "core/error.hpp"
 #include "core/image.hpp"
 
@@ -92,31 +95,7 @@ float maxMaterialEmission(const Scene& scene) {
 }
 
 glm::dvec4 sampleBaseColorTexture(const Texture& texture, const glm::dvec2& uv) {
-    const int w = texture.width, h = texture.height;
-    if (w <= 0 || h <= 0 ||
-        texture.rgba8.size() < static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4)
-        return glm::dvec4(1.0);
-    const double x = uv.x * w - 0.5, y = uv.y * h - 0.5;
-    const double x0f = std::floor(x), y0f = std::floor(y);
-    const double fx = x - x0f, fy = y - y0f;
-    auto wrap = [](double c, int size) {
-        const double m = std::fmod(c, static_cast<double>(size));
-        return static_cast<int>(m < 0.0 ? m + size : m);
-    };
-    auto texel = [&](int tx, int ty) {
-        const std::size_t at = (static_cast<std::size_t>(ty) * static_cast<std::size_t>(w) +
-                                static_cast<std::size_t>(tx)) *
-                               4;
-        const auto channel = [&](int c) {
-            return static_cast<float>(texture.rgba8[at + static_cast<std::size_t>(c)]) / 255.0f;
-        };
-        return glm::dvec4(srgbToLinear(channel(0)), srgbToLinear(channel(1)),
-                          srgbToLinear(channel(2)), channel(3));
-    };
-    const int xa = wrap(x0f, w), xb = wrap(x0f + 1.0, w);
-    const int ya = wrap(y0f, h), yb = wrap(y0f + 1.0, h);
-    return (1.0 - fy) * ((1.0 - fx) * texel(xa, ya) + fx * texel(xb, ya)) +
-           fy * ((1.0 - fx) * texel(xa, yb) + fx * texel(xb, yb));
+    return sampleTextureRef(texture, TextureRef{}, uv, TexelEncoding::Srgb);
 }
 
 FloatGridTransform floatGridTransform(const VoxelGridMap& grid) {
@@ -172,10 +151,6 @@ CpuVoxelizerStats forEachCpuFragment(const Scene& scene, const VoxelGridMap& gri
             computeVertexNormals(withNormals);
             mesh = &withNormals;
         }
-        const bool textured =
-            material.baseColorTexture.texture >= 0 &&
-            static_cast<std::size_t>(material.baseColorTexture.texture) < scene.textures.size();
-        const glm::dvec3 emission = glm::max(glm::dvec3(material.voxelEmission()), glm::dvec3(0.0));
 
         for (std::size_t t = 0; t < mesh->triangleCount(); ++t) {
             ++stats.triangles;
@@ -266,26 +241,11 @@ CpuVoxelizerStats forEachCpuFragment(const Scene& scene, const VoxelGridMap& gri
                     const double w0 = edgeFunction(p1, p2, c) / area2;
                     const double w1 = edgeFunction(p2, p0, c) / area2;
                     const double w2 = 1.0 - w0 - w1;
-                    const auto lerp = [&](const auto& a0, const auto& a1, const auto& a2) {
-                        return w0 * a0 + w1 * a1 + w2 * a2;
-                    };
-                    glm::dvec3 normal =
-                        lerp(glm::dvec3(mesh->normals[idx[0]]), glm::dvec3(mesh->normals[idx[1]]),
-                             glm::dvec3(mesh->normals[idx[2]]));
-                    const double length = glm::length(normal);
-                    normal = length > 1e-19 ? normal / length : glm::normalize(faceNormal);
-
-                    glm::dvec4 albedo = glm::dvec4(material.baseColorFactor);
-                    if (textured) {
-                        const glm::dvec2 uv =
-                            mesh->uvs.empty()
-                                ? glm::dvec2(0.0)
-                                : lerp(glm::dvec2(mesh->uvs[idx[0]]), glm::dvec2(mesh->uvs[idx[1]]),
-                                       glm::dvec2(mesh->uvs[idx[2]]));
-                        albedo *= sampleBaseColorTexture(scene.textures[static_cast<std::size_t>(
-                                                             material.baseColorTexture.texture)],
-                                                         uv);
-                    }
+                    const MaterialPoint point = materialPoint(scene, material, *mesh, idx,
+                                                              glm::dvec3(w0, w1, w2), faceNormal);
+                    const glm::dvec3& normal = point.normal;
+                    glm::dvec4 albedo = point.baseColor;
+                    const glm::dvec3& emission = point.emission;
                     if (material.alphaMode == AlphaMode::Mask) {
                         if (albedo.a < static_cast<double>(material.alphaCutoff)) {
                             ++stats.maskedOut;

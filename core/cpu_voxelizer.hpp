@@ -23,11 +23,15 @@
 //  5. Depth at the pixel centre from the triangle's (unsnapped) plane; the voxel's depth index
 //     is its floor. A fragment whose depth index is outside [0, N) is dropped.
 //  6. Attributes at the pixel centre: barycentric interpolation (unsnapped projected triangle)
-//     of the vertex normals, renormalised (the face normal, oriented by the winding, when the
-//     interpolated normal is zero) and of the uvs. Albedo = baseColorFactor * the base-colour
-//     texture (bilinear, GL_REPEAT, texels sRGB-decoded before filtering, level 0). Alpha
+//     of the vertex attributes, then core/material_point.hpp's rule (one function, shared with
+//     the surface attribute reference): albedo = baseColorFactor * COLOR_0 * the base-colour
+//     texture, emission = the material's voxelEmission() * the emissive texture, the normal
+//     renormalised (the face normal, oriented by the winding, when the interpolated normal is
+//     zero) and normal-mapped where the mesh has tangents. Textures are read at level 0 with
+//     their reference's wrap modes, magnification filter, texCoord and KHR_texture_transform
+//     (core/texture_sampling.hpp; colour texels sRGB-decoded before filtering). Alpha
 //     modes: MASK drops the fragment when alpha < cutoff and sets opacity 1; BLEND keeps
-//     opacity = alpha; OPAQUE sets opacity 1. Emission = the material's emission().
+//     opacity = alpha; OPAQUE sets opacity 1.
 //
 // Each triangle covers a voxel at most once (one fragment per pixel, and a voxel is one pixel
 // of the projection), so a voxel's fragment count is at most the number of triangles.
@@ -88,7 +92,8 @@ glm::dvec3 floatGridCoordinates(const FloatGridTransform& transform, const glm::
 /// The largest emission component over all materials (as GpuScene::maxEmission()).
 float maxMaterialEmission(const Scene& scene);
 
-/// The sampling rule of step 6 for the base-colour texture: linear RGBA at uv.
+/// A texture read as a default base-colour reference (repeat, bilinear, sRGB) reads it at uv:
+/// linear RGBA (core/texture_sampling.hpp's sampleTextureRef).
 glm::dvec4 sampleBaseColorTexture(const Texture& texture, const glm::dvec2& uv);
 
 struct CpuVoxelizerOptions {

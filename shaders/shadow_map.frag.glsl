@@ -8,7 +8,7 @@
 layout(std430, binding = SVOGI_MATERIAL_BINDING) readonly buffer Materials {
     GpuMaterial materials[];
 };
-layout(binding = SVOGI_BASE_COLOR_UNIT) uniform sampler2DArray uBaseColors;
+#include "texture_ref.glsl"
 
 uniform vec3 uLightPosition;
 uniform float uDepthPerMetre;
@@ -16,15 +16,25 @@ uniform int uRadial;  // 1: store distance * uDepthPerMetre; 0: the rasterized d
 
 in vec3 vWorld;
 in vec2 vUv;
+in vec2 vUv1;
+in float vColorAlpha;  // COLOR_0's alpha
 flat in uint vMaterial;
 
 void main() {
+    // Derivatives first (they need uniform control flow), of the inputs only (a helper
+    // invocation may read storage buffers as zero; material.glsl's SurfaceUv).
+    const vec2 dx0 = dFdx(vUv), dy0 = dFdy(vUv), dx1 = dFdx(vUv1), dy1 = dFdy(vUv1);
     const GpuMaterial material = materials[vMaterial];
+    const GpuTextureRef baseTexture = material.baseColorTexture;
+    const vec2 st = textureRefUv(baseTexture, vUv, vUv1);
+    const bool second = baseTexture.texCoord == 1u;
+    const mat2 linear = mat2(baseTexture.uvRow0.x, baseTexture.uvRow1.x, baseTexture.uvRow0.y,
+                             baseTexture.uvRow1.y);
+    const vec2 dx = linear * (second ? dx1 : dx0), dy = linear * (second ? dy1 : dy0);
     // Alpha-masked leaves and grilles let light through where the voxelizer sees no surface.
     if (material.alphaMode == SVOGI_ALPHA_MASK) {
-        float alpha = material.baseColor.a;
-        if (material.baseColorLayer >= 0)
-            alpha *= texture(uBaseColors, vec3(vUv, float(material.baseColorLayer))).a;
+        float alpha = material.baseColor.a * vColorAlpha;
+        if (baseTexture.layer >= 0) alpha *= textureRefGrad(u_colorTextures, baseTexture, st, dx, dy).a;
         if (alpha < material.alphaCutoff) discard;
     }
     gl_FragDepth =

@@ -19,6 +19,9 @@
 in VoxelizeFragment {
     vec3 normal;
     vec2 uv;
+    vec2 uv1;
+    vec4 color;
+    vec4 tangent;
 }
 f_in;
 flat in vec3 g_planeAnchor;
@@ -95,8 +98,9 @@ void main() {
 
     vec4 albedo;
     vec3 normal, emission;
-    if (!voxelSurfaceAttributes(g_material, f_in.uv, f_in.normal, g_faceNormal, albedo, normal,
-                                emission)) {
+    const VoxelSurfacePoint point =
+        VoxelSurfacePoint(f_in.normal, f_in.uv, f_in.uv1, f_in.color, f_in.tangent);
+    if (!voxelSurfaceAttributes(g_material, point, g_faceNormal, albedo, normal, emission)) {
         return;
     }
 

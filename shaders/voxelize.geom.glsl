@@ -36,6 +36,9 @@ in VoxelizeVertex {
     vec3 gridPosition;
     vec3 normal;
     vec2 uv;
+    vec2 uv1;
+    vec4 color;
+    vec4 tangent;
     flat uint material;
 }
 v_in[];
@@ -43,6 +46,9 @@ v_in[];
 out VoxelizeFragment {
     vec3 normal;
     vec2 uv;
+    vec2 uv1;
+    vec4 color;
+    vec4 tangent;
 }
 g_out;
 // The triangle's plane in swizzled grid space: depth(x, y) = anchor.z
@@ -88,7 +94,7 @@ float cross2(vec2 u, vec2 v) {
 // index of the k-th), the attributes extended affinely from the projected triangle to the
 // emitted corners (their average for a zero-area or sliver triangle).
 void emitConservative(vec3 a, vec3 b, vec3 c, int order[3], vec3 n[3], vec2 uv[3],
-                      vec3 faceNormal, int axis) {
+                      vec2 uv1[3], vec4 color[3], vec4 tangent[3], vec3 faceNormal, int axis) {
     const vec3 s[3] = vec3[3](swizzleToAxis(a, axis), swizzleToAxis(b, axis),
                               swizzleToAxis(c, axis));
     const vec3 ns = swizzleToAxis(faceNormal, axis);
@@ -146,6 +152,10 @@ void emitConservative(vec3 a, vec3 b, vec3 c, int order[3], vec3 n[3], vec2 uv[3
         gl_Position = vec4(corner[k] * scale - 1.0, 0.0, 1.0);
         g_out.normal = w.x * n[order[0]] + w.y * n[order[1]] + w.z * n[order[2]];
         g_out.uv = w.x * uv[order[0]] + w.y * uv[order[1]] + w.z * uv[order[2]];
+        g_out.uv1 = w.x * uv1[order[0]] + w.y * uv1[order[1]] + w.z * uv1[order[2]];
+        g_out.color = w.x * color[order[0]] + w.y * color[order[1]] + w.z * color[order[2]];
+        g_out.tangent =
+            w.x * tangent[order[0]] + w.y * tangent[order[1]] + w.z * tangent[order[2]];
         g_planeAnchor = s[0];
         g_planeSlope = useQuad ? vec2(0.0) : -ns.xy / ns.z;
         g_faceNormal = unitNormal;
@@ -167,6 +177,9 @@ void main() {
     vec3 p[3] = vec3[3](v_in[0].gridPosition, v_in[1].gridPosition, v_in[2].gridPosition);
     vec3 n[3] = vec3[3](v_in[0].normal, v_in[1].normal, v_in[2].normal);
     vec2 uv[3] = vec2[3](v_in[0].uv, v_in[1].uv, v_in[2].uv);
+    vec2 uv1[3] = vec2[3](v_in[0].uv1, v_in[1].uv1, v_in[2].uv1);
+    vec4 color[3] = vec4[3](v_in[0].color, v_in[1].color, v_in[2].color);
+    vec4 tangent[3] = vec4[3](v_in[0].tangent, v_in[1].tangent, v_in[2].tangent);
     const vec3 windingNormal = cross(p[1] - p[0], p[2] - p[0]);
 
     int order[3];
@@ -188,7 +201,7 @@ void main() {
 
     const float scale = 2.0 / float(u_resolution);
 #if SVOGI_VOXELIZE_CONSERVATIVE
-    emitConservative(a, b, c, order, n, uv, faceNormal, axis);
+    emitConservative(a, b, c, order, n, uv, uv1, color, tangent, faceNormal, axis);
     return;
 #endif
     for (int k = 0; k < 3; ++k) {
@@ -197,6 +210,9 @@ void main() {
         gl_Position = vec4(s.xy * scale - 1.0, 0.0, 1.0);
         g_out.normal = n[i];
         g_out.uv = uv[i];
+        g_out.uv1 = uv1[i];
+        g_out.color = color[i];
+        g_out.tangent = tangent[i];
         g_planeAnchor = sa;
         g_planeSlope = -ns.xy / ns.z;
         g_faceNormal = normalize(faceNormal);

@@ -11,6 +11,9 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_material;
+layout(location = 4) in vec2 a_uv1;
+layout(location = 5) in vec4 a_color;
+layout(location = 6) in vec4 a_tangent;
 
 uniform vec3 u_gridOrigin;
 uniform float u_inverseVoxelSize;
@@ -19,6 +22,9 @@ out VoxelizeVertex {
     vec3 gridPosition;
     vec3 normal;
     vec2 uv;
+    vec2 uv1;
+    vec4 color;
+    vec4 tangent;
     flat uint material;
 }
 v_out;
@@ -29,6 +35,9 @@ void main() {
     v_out.gridPosition = gridPosition;
     v_out.normal = a_normal;
     v_out.uv = a_uv;
+    v_out.uv1 = a_uv1;
+    v_out.color = a_color;
+    v_out.tangent = a_tangent;
     v_out.material = a_material;
     gl_Position = vec4(v_out.gridPosition, 1.0);
 }

@@ -51,6 +51,9 @@ layout(std430, binding = SVOGI_SCENE_MATERIAL_ID_BINDING) readonly buffer SceneM
 layout(std430, binding = SVOGI_SCENE_INDEX_BINDING) readonly buffer SceneIndices {
     uint indices[];
 };
+layout(std430, binding = SVOGI_SCENE_VERTEX_EXTRAS_BINDING) readonly buffer SceneVertexExtras {
+    GpuVertexExtras extras[];
+};
 // The large triangles of pass 0, for pass 1: the indirect dispatch's group counts first.
 layout(std430, binding = SVOGI_LARGE_TRIANGLE_BINDING) buffer LargeTriangles {
     uint largeGroups[3];
@@ -89,6 +92,7 @@ struct Triangle {
     vec3 s[3];       // swizzled grid coordinates, canonical order (depth = z)
     vec3 normal[3];  // vertex normals, same order
     vec2 uv[3];
+    GpuVertexExtras extra[3];
     vec3 faceNormal;  // unit, oriented by the input winding (0 for zero area)
     uint material;
     int axis;         // dominant axis 0, 1, 2 (ties: x before y before z)
@@ -140,6 +144,7 @@ bool loadTriangle(uint index, out Triangle t) {
         t.s[k] = swizzleToAxis(p[order[k]], t.axis);
         t.normal[k] = loadVec3(vertex[order[k]], false);
         t.uv[k] = uvs[vertex[order[k]]];
+        t.extra[k] = extras[vertex[order[k]]];
     }
     t.material = materialIds[vertex[0]];
 
@@ -227,7 +232,15 @@ void voxelizeColumn(Triangle t, ivec2 column) {
             }
             const vec3 n = w.x * t.normal[0] + w.y * t.normal[1] + w.z * t.normal[2];
             const vec2 uv = w.x * t.uv[0] + w.y * t.uv[1] + w.z * t.uv[2];
-            if (!voxelSurfaceAttributes(t.material, uv, n, t.faceNormal, albedo, normal,
+            const vec2 uv1 = w.x * vec2(t.extra[0].uv1x, t.extra[0].uv1y) +
+                             w.y * vec2(t.extra[1].uv1x, t.extra[1].uv1y) +
+                             w.z * vec2(t.extra[2].uv1x, t.extra[2].uv1y);
+            const vec4 color =
+                w.x * t.extra[0].color + w.y * t.extra[1].color + w.z * t.extra[2].color;
+            const vec4 tangent =
+                w.x * t.extra[0].tangent + w.y * t.extra[1].tangent + w.z * t.extra[2].tangent;
+            const VoxelSurfacePoint point = VoxelSurfacePoint(n, uv, uv1, color, tangent);
+            if (!voxelSurfaceAttributes(t.material, point, t.faceNormal, albedo, normal,
                                         emission)) {
                 return;  // the alpha mask drops the whole column
             }

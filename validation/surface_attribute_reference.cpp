@@ -2,6 +2,7 @@
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/material_point.hpp"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -111,6 +112,15 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(const Scene& scene,
                 "triangles, all degenerate)",
                 scene.source.empty() ? scene.name : scene.source.string(), scene.triangleCount());
 
+    // Meshes without vertex normals get zero ones, so that the face normal stands in (not the
+    // area-weighted vertex normals).
+    std::vector<Mesh> withZeroNormals(scene.meshes.size());
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+        if (scene.meshes[m].normals.empty()) {
+            withZeroNormals[m] = scene.meshes[m];
+            withZeroNormals[m].normals.assign(scene.meshes[m].positions.size(), glm::vec3(0.0f));
+        }
+
     Tree tree(triangles.cbegin(), triangles.cend());
     tree.accelerate_distance_queries();
 
@@ -131,29 +141,16 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(const Scene& scene,
             c(mesh.positions[idx[2]]);
         const glm::dvec3 p = toGlm(closest);
         const glm::dvec3 weights = barycentric(p, a, b, c);
-        const auto lerp = [&](const auto& a0, const auto& a1, const auto& a2) {
-            return weights.x * a0 + weights.y * a1 + weights.z * a2;
-        };
 
-        // As the CPU voxelizer (and the GPU) do: interpolated vertex normal, the face normal
-        // by winding where the interpolation vanishes or there are no vertex normals.
-        glm::dvec3 normal(0.0);
-        if (!mesh.normals.empty())
-            normal = lerp(glm::dvec3(mesh.normals[idx[0]]), glm::dvec3(mesh.normals[idx[1]]),
-                          glm::dvec3(mesh.normals[idx[2]]));
-        const double length = glm::length(normal);
-        normal = length > 1e-19 ? normal / length : glm::normalize(glm::cross(b - a, c - a));
-
-        const Material& material = scene.materials[mesh.material];
-        glm::dvec3 albedo(material.baseColorFactor);
-        if (material.baseColorTexture.texture >= 0) {
-            const glm::dvec2 uv =
-                mesh.uvs.empty() ? glm::dvec2(0.0)
-                                 : lerp(glm::dvec2(mesh.uvs[idx[0]]), glm::dvec2(mesh.uvs[idx[1]]),
-                                        glm::dvec2(mesh.uvs[idx[2]]));
-            albedo *= glm::dvec3(sampleBaseColorTexture(
-                scene.textures[static_cast<std::size_t>(material.baseColorTexture.texture)], uv));
-        }
+        // As the CPU voxelizer (and the GPU) do (core/material_point.hpp): interpolated
+        // vertex normal, the face normal by winding where the interpolation vanishes or there
+        // are no vertex normals, the normal map; albedo with COLOR_0 and the texture's sampler.
+        const Mesh* attributes = mesh.normals.empty() ? &withZeroNormals[ref.mesh] : &mesh;
+        const MaterialPoint point =
+            materialPoint(scene, scene.materials[mesh.material], *attributes,
+                          {idx[0], idx[1], idx[2]}, weights, glm::cross(b - a, c - a));
+        const glm::dvec3 albedo(point.baseColor);
+        const glm::dvec3 normal = point.normal;
 
         SurfaceAttributes& out = result[q];
         out.albedo = glm::vec3(albedo);

@@ -1,6 +1,7 @@
 #include "gpu/frame/frame_needs.hpp"
 
 #include "core/cone_reach.hpp"
+#include "core/material_point.hpp"
 #include "core/scene_lighting.hpp"
 
 #include <fmt/format.h>
@@ -18,7 +19,7 @@ double radians(double degrees) {
 
 bool anyGlossy(const Scene& scene) {
     return std::any_of(scene.materials.begin(), scene.materials.end(),
-                       [](const Material& m) { return m.isGlossy(); });
+                       [&](const Material& m) { return mayBeGlossy(scene, m); });
 }
 
 // The coarsest level any cone of the frame reads: the diffuse cones, the specular cone (its

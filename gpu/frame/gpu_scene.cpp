@@ -2,9 +2,13 @@
 
 #include "core/error.hpp"
 #include "core/geometry_audit.hpp"
+#include "core/material_point.hpp"
+
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace svogi {
 
@@ -55,6 +59,20 @@ GlBuffer makeBuffer(const std::string& label, const std::vector<T>& values) {
 
 }  // namespace
 
+GpuTextureRef toGpuTextureRef(const TextureRef& ref) {
+    // transformUv as a 2x3 matrix: T(offset) R(rotation) S(scale).
+    const float c = std::cos(ref.rotation), s = std::sin(ref.rotation);
+    return GpuTextureRef{.uvRow0 = glm::vec4(c * ref.scale.x, -s * ref.scale.y, ref.offset.x, 0.0f),
+                         .uvRow1 = glm::vec4(s * ref.scale.x, c * ref.scale.y, ref.offset.y, 0.0f),
+                         .layer = ref.texture,
+                         .texCoord = ref.texCoord == 1 ? 1u : 0u,
+                         .wrap = static_cast<std::uint32_t>(ref.wrapS) |
+                                 (static_cast<std::uint32_t>(ref.wrapT) << 8),
+                         .filters = static_cast<std::uint32_t>(ref.magFilter) |
+                                    (static_cast<std::uint32_t>(ref.minFilter) << 8) |
+                                    ((ref.mipmaps ? 1u : 0u) << 16)};
+}
+
 std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
     std::vector<GpuMaterial> out;
     for (const Material& m : scene.materials)
@@ -64,11 +82,15 @@ std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
                         .roughness = m.roughness,
                         .metallic = m.metallic,
                         .alphaCutoff = m.alphaCutoff,
-                        .baseColorLayer = m.baseColorTexture.texture,
+                        .normalScale = m.normalScale,
                         .alphaMode = static_cast<std::uint32_t>(m.alphaMode),
                         .doubleSided = m.doubleSided ? 1u : 0u,
                         .pad0 = 0,
-                        .pad1 = 0});
+                        .pad1 = 0,
+                        .baseColorTexture = toGpuTextureRef(m.baseColorTexture),
+                        .emissiveTexture = toGpuTextureRef(m.emissiveTexture),
+                        .metallicRoughnessTexture = toGpuTextureRef(m.metallicRoughnessTexture),
+                        .normalTexture = toGpuTextureRef(m.normalTexture)});
     return out;
 }
 
@@ -76,7 +98,9 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     scene.validate();
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uvs;
+    std::vector<GpuVertexExtras> extras;
     std::vector<std::uint32_t> materialIds, indices;
+    std::size_t meshesWithoutTangents = 0;
     positions.reserve(scene.vertexCount());
     // Static meshes first, dynamic ones after (core/dynamic_objects.hpp), so that each part is
     // one range of the index buffer (drawn with one call, dispatched over one range); the
@@ -118,6 +142,19 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         else
             uvs.insert(uvs.end(), m->uvs.begin(), m->uvs.end());
         materialIds.insert(materialIds.end(), m->positions.size(), m->material);
+        for (std::size_t v = 0; v < m->positions.size(); ++v) {
+            const glm::vec2 uv1 = m->uvs1.empty() ? glm::vec2(0.0f) : m->uvs1[v];
+            extras.push_back(
+                GpuVertexExtras{.color = m->colors.empty() ? glm::vec4(1.0f) : m->colors[v],
+                                .tangent = m->tangents.empty() ? glm::vec4(0.0f) : m->tangents[v],
+                                .uv1x = uv1.x,
+                                .uv1y = uv1.y,
+                                .pad0 = 0.0f,
+                                .pad1 = 0.0f});
+        }
+        if (m->tangents.empty() && m->material < scene.materials.size() &&
+            scene.materials[m->material].normalTexture.present())
+            ++meshesWithoutTangents;
         for (std::uint32_t i : drawn)
             indices.push_back(base + i);
     }
@@ -128,6 +165,12 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     m_normals = makeBuffer("scene.normals", normals);
     m_uvs = makeBuffer("scene.uvs", uvs);
     m_materialIds = makeBuffer("scene.material_ids", materialIds);
+    m_vertexExtras = makeBuffer("scene.vertex_extras", extras);
+    if (meshesWithoutTangents > 0)
+        spdlog::warn(
+            "scene '{}': {} normal-mapped mesh(es) have no tangents; their normal maps "
+            "are not applied",
+            scene.name, meshesWithoutTangents);
     m_indices = makeBuffer("scene.indices", indices);
     m_indexCount = static_cast<std::uint32_t>(indices.size());
     if (m_dynamicFirstIndex == kNoDynamicPart)
@@ -152,6 +195,20 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, 0);
     glVertexArrayAttribBinding(vao, 3, 3);
     glEnableVertexArrayAttrib(vao, 3);
+    // uv1, COLOR_0 and the tangent: one interleaved buffer (binding 4).
+    glVertexArrayVertexBuffer(vao, 4, m_vertexExtras.id(), 0, sizeof(GpuVertexExtras));
+    const struct {
+        GLuint attribute;
+        GLint components;
+        GLuint offset;
+    } extraAttributes[] = {{4, 2, offsetof(GpuVertexExtras, uv1x)},
+                           {5, 4, offsetof(GpuVertexExtras, color)},
+                           {6, 4, offsetof(GpuVertexExtras, tangent)}};
+    for (const auto& a : extraAttributes) {
+        glVertexArrayAttribFormat(vao, a.attribute, a.components, GL_FLOAT, GL_FALSE, a.offset);
+        glVertexArrayAttribBinding(vao, a.attribute, 4);
+        glEnableVertexArrayAttrib(vao, a.attribute);
+    }
     glVertexArrayElementBuffer(vao, m_indices.id());
 
     // One array layer per texture, all at the largest size present (capped).
@@ -181,6 +238,7 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         }
     }
     m_baseColors.generateMipmaps();
+    m_linearTextures = GlTextureView(m_baseColors, GL_RGBA8, "scene.linear_textures");
     updateMaterials(scene);
 }
 
@@ -196,13 +254,14 @@ void GpuScene::updateMaterials(const Scene& scene) {
     for (const Material& m : scene.materials) {
         const glm::vec3 e = m.voxelEmission();
         m_maxEmission = std::max({m_maxEmission, e.x, e.y, e.z});
-        m_hasGlossy = m_hasGlossy || m.roughness < 1.0f || m.metallic > 0.0f;
+        m_hasGlossy = m_hasGlossy || mayBeGlossy(scene, m);
     }
 }
 
 void GpuScene::bindMaterials() const {
     m_materials.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_MATERIAL_BINDING);
     m_baseColors.bindUnit(SVOGI_BASE_COLOR_UNIT);
+    m_linearTextures.bindUnit(SVOGI_LINEAR_TEXTURE_UNIT);
 }
 
 void GpuScene::bindTrianglesForCompute() const {
@@ -211,6 +270,7 @@ void GpuScene::bindTrianglesForCompute() const {
     m_uvs.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_UV_BINDING);
     m_materialIds.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_MATERIAL_ID_BINDING);
     m_indices.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_INDEX_BINDING);
+    m_vertexExtras.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SCENE_VERTEX_EXTRAS_BINDING);
 }
 
 std::uint32_t GpuScene::meshTriangleCount(std::size_t mesh) const {
@@ -264,7 +324,7 @@ void GpuScene::updatePositions(const Scene& scene, std::size_t mesh) {
 
 std::size_t GpuScene::bytes() const {
     return m_positions.size() + m_normals.size() + m_uvs.size() + m_materialIds.size() +
-           m_indices.size() + m_materials.size() + m_baseColors.bytes();
+           m_vertexExtras.size() + m_indices.size() + m_materials.size() + m_baseColors.bytes();
 }
 
 }  // namespace svogi

@@ -2,18 +2,22 @@
 // The scene on the GPU, shared by every stage that draws it (voxelize, shadow maps,
 // G-buffer): one vertex array over all meshes with the material index per vertex, so that
 // the whole scene is one draw; materials in a shader storage buffer (GpuMaterial, shared
-// with GLSL in shaders/shared/scene_types.h); base-colour textures as layers of one
-// sRGB 2D texture array, resampled to a common size.
+// with GLSL in shaders/shared/scene_types.h); all textures as layers of one sRGB 2D texture
+// array, resampled to a common size, with a GL_RGBA8 view of it for the textures that hold
+// data (normal, metallic-roughness), which must not be sRGB-decoded.
 //
 // Vertex attributes: 0 position (vec3, world space), 1 normal (vec3), 2 uv (vec2),
-// 3 material (uint). Bindings: materials at SSBO SVOGI_MATERIAL_BINDING, textures at
-// texture unit SVOGI_BASE_COLOR_UNIT.
+// 3 material (uint), 4 uv1 (vec2), 5 COLOR_0 (vec4), 6 tangent (vec4) (4-6 one interleaved
+// buffer of GpuVertexExtras). Bindings: materials at SSBO SVOGI_MATERIAL_BINDING, textures at
+// units SVOGI_BASE_COLOR_UNIT (sRGB) and SVOGI_LINEAR_TEXTURE_UNIT (the linear view).
 
 #include "core/scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/texture_view.hpp"
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -25,7 +29,10 @@ namespace svogi {
 /// dynamic ones (re-voxelized when they move; core/dynamic_objects.hpp).
 enum class ScenePart { All, Static, Dynamic };
 
-static_assert(sizeof(GpuMaterial) == 64, "GpuMaterial must match its std430 layout");
+static_assert(sizeof(GpuTextureRef) == 48, "GpuTextureRef must match its std430 layout");
+static_assert(sizeof(GpuMaterial) == 256, "GpuMaterial must match its std430 layout");
+static_assert(offsetof(GpuMaterial, baseColorTexture) == 64, "GpuMaterial's std430 offsets");
+static_assert(sizeof(GpuVertexExtras) == 48, "GpuVertexExtras must match its std430 layout");
 
 struct GpuSceneOptions {
     /// Largest side of a layer of the texture array; larger textures are downsampled.
@@ -77,8 +84,9 @@ class GpuScene {
     bool hasEmissiveMaterial() const { return m_maxEmission > 0.0f; }
     /// The largest emitted radiance component of any material (for fixed-point scales).
     float maxEmission() const { return m_maxEmission; }
-    /// True when some material is glossy enough for a specular cone (roughness < 1 or
-    /// metallic > 0).
+    /// True when some material is glossy enough for a specular cone: roughness < 1 or
+    /// metallic > 0, after its metallic-roughness texture (mayBeGlossy,
+    /// core/material_point.hpp; the frame plan, frame_needs.cpp, uses the same rule).
     bool hasGlossyMaterial() const { return m_hasGlossy; }
 
   private:
@@ -86,9 +94,11 @@ class GpuScene {
     GlBuffer m_normals;
     GlBuffer m_uvs;
     GlBuffer m_materialIds;
+    GlBuffer m_vertexExtras;
     GlBuffer m_indices;
     GlBuffer m_materials;
     GlTexture m_baseColors;
+    GlTextureView m_linearTextures;
     GlVertexArray m_vertexArray;
     std::uint32_t m_indexCount = 0;
     void drawIndices(std::uint32_t first, std::uint32_t count) const;
@@ -107,6 +117,8 @@ class GpuScene {
     bool m_hasGlossy = false;
 };
 
+/// A texture reference as the GPU reads it (layer = Scene::textures index, -1 for none).
+GpuTextureRef toGpuTextureRef(const TextureRef& ref);
 /// The materials as the GPU sees them; texture layers as assigned by GpuScene.
 std::vector<GpuMaterial> toGpuMaterials(const Scene& scene);
 
