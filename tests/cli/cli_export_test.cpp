@@ -171,10 +171,12 @@ TEST(CliExport, SceneWithoutLightsSaysTheRadianceIsZero) {
     EXPECT_EQ(printedCount(r.out, "emission"), -1) << r.out;
     EXPECT_NE(r.out.find("radiance: the scene has no lights, so it is zero"), std::string::npos)
         << r.out;
-    // Without --no-default-light the default sun lights it, and the warning says so.
+    // Without --no-default-light the default sun lights it, and the warning says so, on stderr
+    // with the other diagnostics (README, "Output streams").
     r = runSvogi({"export", obj.string(), "--res", "16", "--vdb", vdb.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("lit by the default sun"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("lit by the default sun"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("lit by the default sun"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("radiance: direct light injected from the scene's 1 light"),
               std::string::npos)
         << r.out;
