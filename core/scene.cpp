@@ -143,11 +143,14 @@ bool TextureRef::hasTransform() const {
 }
 
 glm::vec2 TextureRef::transformUv(glm::vec2 uv) const {
-    // KHR_texture_transform: translation * rotation * scale, the rotation as the extension's
-    // reference GLSL writes it, mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1) (column-major).
+    // KHR_texture_transform: translation * rotation * scale. The rotation is the one glTF
+    // viewers apply and the TextureTransformTest sample model checks (its green marker):
+    // u' = c u + s v, v' = -s u + c v, counter-clockwise in the image, whose v axis points
+    // down. The extension's README writes the transpose in its GLSL, which turns the other
+    // way (its red marker); KhronosGroup/glTF issue 1563 records the discrepancy.
     const glm::vec2 scaled = uv * scale;
     const float c = std::cos(rotation), s = std::sin(rotation);
-    return glm::vec2(c * scaled.x - s * scaled.y, s * scaled.x + c * scaled.y) + offset;
+    return glm::vec2(c * scaled.x + s * scaled.y, -s * scaled.x + c * scaled.y) + offset;
 }
 
 Camera selectCamera(const Scene& scene, int index) {

@@ -60,10 +60,13 @@ GlBuffer makeBuffer(const std::string& label, const std::vector<T>& values) {
 }  // namespace
 
 GpuTextureRef toGpuTextureRef(const TextureRef& ref) {
-    // transformUv as a 2x3 matrix: T(offset) R(rotation) S(scale).
-    const float c = std::cos(ref.rotation), s = std::sin(ref.rotation);
-    return GpuTextureRef{.uvRow0 = glm::vec4(c * ref.scale.x, -s * ref.scale.y, ref.offset.x, 0.0f),
-                         .uvRow1 = glm::vec4(s * ref.scale.x, c * ref.scale.y, ref.offset.y, 0.0f),
+    // TextureRef::transformUv as a 2x3 matrix, read off its images of the origin and the unit
+    // vectors (it is affine), so that the shaders cannot turn the other way from the CPU rule.
+    const glm::vec2 origin = ref.transformUv({0.0f, 0.0f});
+    const glm::vec2 du = ref.transformUv({1.0f, 0.0f}) - origin;
+    const glm::vec2 dv = ref.transformUv({0.0f, 1.0f}) - origin;
+    return GpuTextureRef{.uvRow0 = glm::vec4(du.x, dv.x, origin.x, 0.0f),
+                         .uvRow1 = glm::vec4(du.y, dv.y, origin.y, 0.0f),
                          .layer = ref.texture,
                          .texCoord = ref.texCoord == 1 ? 1u : 0u,
                          .wrap = static_cast<std::uint32_t>(ref.wrapS) |

@@ -106,17 +106,18 @@ TEST(SceneVertexAttributes, TextureReferencesMustExistAndReadSetZeroOrOne) {
     EXPECT_EQ(validationError(s), "");
 }
 
-TEST(SceneVertexAttributes, TextureTransformFollowsTheExtensionsMatrix) {
+TEST(SceneVertexAttributes, TextureTransformTurnsAsGltfViewersDo) {
     svogi::TextureRef ref;
     EXPECT_FALSE(ref.hasTransform());
     EXPECT_EQ(ref.transformUv({0.25f, 0.75f}), glm::vec2(0.25f, 0.75f));
-    // KHR_texture_transform's GLSL: T * R * S with R = mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1)
-    // (column-major), so a quarter turn maps (1, 0) to (0, 1) and (0, 1) to (-1, 0).
+    // The rotation glTF viewers apply (u' = c u + s v, v' = -s u + c v; see scene.cpp): a
+    // quarter turn maps (1, 0) to (0, -1) and (0, 1) to (1, 0), counter-clockwise in an image
+    // whose v axis points down.
     ref.rotation = static_cast<float>(M_PI / 2);
     const glm::vec2 x = ref.transformUv({1.0f, 0.0f}), y = ref.transformUv({0.0f, 1.0f});
     EXPECT_NEAR(x.x, 0.0f, 1e-6f);
-    EXPECT_NEAR(x.y, 1.0f, 1e-6f);
-    EXPECT_NEAR(y.x, -1.0f, 1e-6f);
+    EXPECT_NEAR(x.y, -1.0f, 1e-6f);
+    EXPECT_NEAR(y.x, 1.0f, 1e-6f);
     EXPECT_NEAR(y.y, 0.0f, 1e-6f);
     // Scale first, then rotation, then offset.
     ref.rotation = 0.0f;

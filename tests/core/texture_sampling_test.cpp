@@ -90,12 +90,14 @@ TEST(TextureSampling, AppliesTheTextureTransformBeforeWrapping) {
     // uv 0.3 -> st 0.6: texel 2 (repeat: uv 0.8 -> 1.6 -> texel 6 mod 4 = 2).
     EXPECT_NEAR(sampleTextureRef(t, ref, {0.3, 0.5}, TexelEncoding::Linear).r, 2.0 / 3.0, 1e-7);
     EXPECT_NEAR(sampleTextureRef(t, ref, {0.8, 0.5}, TexelEncoding::Linear).r, 2.0 / 3.0, 1e-7);
-    // A quarter turn maps uv (0, 0.875) to st (-0.875, 0), which repeats to texel 0.
+    // A quarter turn (counter-clockwise in the image, as glTF viewers turn: scene.cpp) maps
+    // uv (0, 0.875) to st (0.875, 0): texel 3.
     ref.scale = glm::vec2(1.0f);
     ref.rotation = static_cast<float>(M_PI / 2.0);
     const glm::vec2 st = ref.transformUv({0.0f, 0.875f});
-    EXPECT_NEAR(st.x, -0.875f, 1e-6f);
-    EXPECT_NEAR(sampleTextureRef(t, ref, {0.0, 0.875}, TexelEncoding::Linear).r, 0.0, 1e-7);
+    EXPECT_NEAR(st.x, 0.875f, 1e-6f);
+    EXPECT_NEAR(st.y, 0.0f, 1e-6f);
+    EXPECT_NEAR(sampleTextureRef(t, ref, {0.0, 0.875}, TexelEncoding::Linear).r, 1.0, 1e-7);
 }
 
 TEST(TextureSampling, AnEmptyTextureReadsWhite) {

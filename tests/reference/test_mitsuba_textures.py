@@ -141,7 +141,7 @@ class MitsubaTextures(unittest.TestCase):
         def cell(u, v):
             su, sv = u * scale[0], v * scale[1]
             c, s = math.cos(rotation), math.sin(rotation)
-            st = (c * su - s * sv + offset[0], s * su + c * sv + offset[1])
+            st = (c * su + s * sv + offset[0], -s * su + c * sv + offset[1])
             return np.floor(st[1] * 4).astype(int), np.floor(st[0] * 4).astype(int)
 
         def mirror(i, n=4):
