@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include <cstring>
+
 namespace svogi {
 
 namespace {
@@ -59,24 +61,39 @@ GlBuffer makeBuffer(const std::string& label, const std::vector<T>& values) {
 
 }  // namespace
 
-GpuTextureRef toGpuTextureRef(const TextureRef& ref) {
+glm::ivec2 storedTextureSize(const Texture& texture, int maxTextureSize) {
+    return glm::clamp(glm::ivec2(texture.width, texture.height), glm::ivec2(1),
+                      glm::ivec2(std::max(1, maxTextureSize)));
+}
+
+GpuTextureRef toGpuTextureRef(const TextureRef& ref, glm::ivec2 storedSize) {
     // TextureRef::transformUv as a 2x3 matrix, read off its images of the origin and the unit
     // vectors (it is affine), so that the shaders cannot turn the other way from the CPU rule.
     const glm::vec2 origin = ref.transformUv({0.0f, 0.0f});
     const glm::vec2 du = ref.transformUv({1.0f, 0.0f}) - origin;
     const glm::vec2 dv = ref.transformUv({0.0f, 1.0f}) - origin;
-    return GpuTextureRef{.uvRow0 = glm::vec4(du.x, dv.x, origin.x, 0.0f),
-                         .uvRow1 = glm::vec4(du.y, dv.y, origin.y, 0.0f),
-                         .layer = ref.texture,
-                         .texCoord = ref.texCoord == 1 ? 1u : 0u,
-                         .wrap = static_cast<std::uint32_t>(ref.wrapS) |
-                                 (static_cast<std::uint32_t>(ref.wrapT) << 8),
-                         .filters = static_cast<std::uint32_t>(ref.magFilter) |
-                                    (static_cast<std::uint32_t>(ref.minFilter) << 8) |
-                                    ((ref.mipmaps ? 1u : 0u) << 16)};
+    // w: the texture's stored width and height (texture_ref.glsl wraps texel indices in it).
+    return GpuTextureRef{
+        .uvRow0 = glm::vec4(du.x, dv.x, origin.x, static_cast<float>(storedSize.x)),
+        .uvRow1 = glm::vec4(du.y, dv.y, origin.y, static_cast<float>(storedSize.y)),
+        .layer = ref.texture,
+        .texCoord = ref.texCoord == 1 ? 1u : 0u,
+        .wrap =
+            static_cast<std::uint32_t>(ref.wrapS) | (static_cast<std::uint32_t>(ref.wrapT) << 8),
+        .filters = static_cast<std::uint32_t>(ref.magFilter) |
+                   (static_cast<std::uint32_t>(ref.minFilter) << 8) |
+                   ((ref.mipmaps ? 1u : 0u) << 16)};
 }
 
-std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
+std::vector<GpuMaterial> toGpuMaterials(const Scene& scene, int maxTextureSize) {
+    const auto ref = [&](const TextureRef& r) {
+        const bool present =
+            r.texture >= 0 && static_cast<std::size_t>(r.texture) < scene.textures.size();
+        return toGpuTextureRef(
+            r, present ? storedTextureSize(scene.textures[static_cast<std::size_t>(r.texture)],
+                                           maxTextureSize)
+                       : glm::ivec2(1));
+    };
     std::vector<GpuMaterial> out;
     for (const Material& m : scene.materials)
         out.push_back(
@@ -90,10 +107,10 @@ std::vector<GpuMaterial> toGpuMaterials(const Scene& scene) {
                         .doubleSided = m.doubleSided ? 1u : 0u,
                         .pad0 = 0,
                         .pad1 = 0,
-                        .baseColorTexture = toGpuTextureRef(m.baseColorTexture),
-                        .emissiveTexture = toGpuTextureRef(m.emissiveTexture),
-                        .metallicRoughnessTexture = toGpuTextureRef(m.metallicRoughnessTexture),
-                        .normalTexture = toGpuTextureRef(m.normalTexture)});
+                        .baseColorTexture = ref(m.baseColorTexture),
+                        .emissiveTexture = ref(m.emissiveTexture),
+                        .metallicRoughnessTexture = ref(m.metallicRoughnessTexture),
+                        .normalTexture = ref(m.normalTexture)});
     return out;
 }
 
@@ -214,11 +231,16 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     }
     glVertexArrayElementBuffer(vao, m_indices.id());
 
-    // One array layer per texture, all at the largest size present (capped).
+    // One array layer per texture, each at its own stored size, repeated over a layer as large
+    // as the largest (storedTextureSize). Resampling every texture to one size (as before)
+    // blurred and minified the smaller ones: an emissive panel's 64^2 texture beside a 128^2
+    // normal map lost 4% of its light in the G-buffer (bench/README.md "Issue 25").
+    m_maxTextureSize = options.maxTextureSize;
     int w = 1, h = 1;
     for (const Texture& t : scene.textures) {
-        w = std::max(w, std::min(t.width, options.maxTextureSize));
-        h = std::max(h, std::min(t.height, options.maxTextureSize));
+        const glm::ivec2 stored = storedTextureSize(t, options.maxTextureSize);
+        w = std::max(w, stored.x);
+        h = std::max(h, stored.y);
     }
     const int layers = std::max<int>(1, static_cast<int>(scene.textures.size()));
     m_baseColors = GlTexture(GlTextureDesc{.label = "scene.base_color_textures",
@@ -233,11 +255,24 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
         const std::uint8_t white[4] = {255, 255, 255, 255};
         m_baseColors.clear(0, GL_RGBA, GL_UNSIGNED_BYTE, white);
     } else {
+        std::vector<std::uint8_t> layer(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) *
+                                        4);
         for (std::size_t i = 0; i < scene.textures.size(); ++i) {
-            const std::vector<std::uint8_t> texels = resample(scene.textures[i], w, h);
-            m_baseColors.uploadRegion(std::as_bytes(std::span(texels)), GL_RGBA, GL_UNSIGNED_BYTE,
-                                      0, glm::ivec3(0, 0, static_cast<int>(i)),
-                                      glm::ivec3(w, h, 1));
+            const glm::ivec2 stored = storedTextureSize(scene.textures[i], options.maxTextureSize);
+            const std::vector<std::uint8_t> texels =
+                resample(scene.textures[i], stored.x, stored.y);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x)
+                    std::memcpy(&layer[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                        static_cast<std::size_t>(x)) *
+                                       4],
+                                &texels[(static_cast<std::size_t>(y % stored.y) *
+                                             static_cast<std::size_t>(stored.x) +
+                                         static_cast<std::size_t>(x % stored.x)) *
+                                        4],
+                                4);
+            m_baseColors.uploadRegion(std::as_bytes(std::span(layer)), GL_RGBA, GL_UNSIGNED_BYTE, 0,
+                                      glm::ivec3(0, 0, static_cast<int>(i)), glm::ivec3(w, h, 1));
         }
     }
     m_baseColors.generateMipmaps();
@@ -246,7 +281,7 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
 }
 
 void GpuScene::updateMaterials(const Scene& scene) {
-    const std::vector<GpuMaterial> materials = toGpuMaterials(scene);
+    const std::vector<GpuMaterial> materials = toGpuMaterials(scene, m_maxTextureSize);
     if (!m_materials || m_materials.size() != materials.size() * sizeof(GpuMaterial))
         m_materials =
             GlBuffer::fromValues("scene.materials", std::span<const GpuMaterial>(materials));

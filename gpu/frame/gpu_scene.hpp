@@ -35,9 +35,16 @@ static_assert(offsetof(GpuMaterial, baseColorTexture) == 64, "GpuMaterial's std4
 static_assert(sizeof(GpuVertexExtras) == 48, "GpuVertexExtras must match its std430 layout");
 
 struct GpuSceneOptions {
-    /// Largest side of a layer of the texture array; larger textures are downsampled.
+    /// Largest side of a texture as stored; larger textures are downsampled to it.
     int maxTextureSize = 1024;
 };
+
+/// The size a texture is stored at: its own, each side capped at `maxTextureSize`. Each layer
+/// of the texture array holds one texture at this size, repeated over the layer from its
+/// top-left corner (the layer is as large as the largest texture), so that level 0 holds the
+/// file's texels exactly, as the CPU rule reads them (core/texture_sampling.hpp), and the mip
+/// levels of a power-of-two texture are its own.
+glm::ivec2 storedTextureSize(const Texture& texture, int maxTextureSize);
 
 class GpuScene {
   public:
@@ -99,6 +106,7 @@ class GpuScene {
     GlBuffer m_materials;
     GlTexture m_baseColors;
     GlTextureView m_linearTextures;
+    int m_maxTextureSize = 1024;
     GlVertexArray m_vertexArray;
     std::uint32_t m_indexCount = 0;
     void drawIndices(std::uint32_t first, std::uint32_t count) const;
@@ -117,9 +125,10 @@ class GpuScene {
     bool m_hasGlossy = false;
 };
 
-/// A texture reference as the GPU reads it (layer = Scene::textures index, -1 for none).
-GpuTextureRef toGpuTextureRef(const TextureRef& ref);
+/// A texture reference as the GPU reads it (layer = Scene::textures index, -1 for none);
+/// `storedSize` is the texture's storedTextureSize (ignored without a texture).
+GpuTextureRef toGpuTextureRef(const TextureRef& ref, glm::ivec2 storedSize);
 /// The materials as the GPU sees them; texture layers as assigned by GpuScene.
-std::vector<GpuMaterial> toGpuMaterials(const Scene& scene);
+std::vector<GpuMaterial> toGpuMaterials(const Scene& scene, int maxTextureSize = 1024);
 
 }  // namespace svogi

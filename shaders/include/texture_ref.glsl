@@ -44,9 +44,16 @@ vec2 textureRefUv(GpuTextureRef r, vec2 uv0, vec2 uv1) {
     return vec2(dot(r.uvRow0.xy, uv) + r.uvRow0.z, dot(r.uvRow1.xy, uv) + r.uvRow1.z);
 }
 
+// The texture's own size at `level`: a layer holds it from its top-left corner, repeated
+// (gpu/frame/gpu_scene.hpp storedTextureSize), so texel indices wrap in this size, not the
+// layer's; level L of a power-of-two texture is its own mip level.
+ivec2 textureRefSize(GpuTextureRef r, int level) {
+    return max(ivec2(int(r.uvRow0.w), int(r.uvRow1.w)) >> level, ivec2(1));
+}
+
 // One level, nearest or bilinear (between the four texels around st * size - 1/2).
 vec4 textureRefSampleLevel(sampler2DArray s, GpuTextureRef r, vec2 st, int level, uint filterMode) {
-    const ivec2 size = textureSize(s, level).xy;
+    const ivec2 size = textureRefSize(r, level);
     if (filterMode == SVOGI_FILTER_NEAREST) {
         return textureRefTexel(s, r, textureRefFloor(st * vec2(size)), level, size);
     }
@@ -71,7 +78,7 @@ vec4 textureRefLevel0(sampler2DArray s, GpuTextureRef r, vec2 st) {
 // Minified without mipmaps: level 0 with the minification filter. Minified with mipmaps: the
 // minification filter on the two nearest levels, blended linearly (*_MIPMAP_LINEAR).
 vec4 textureRefGrad(sampler2DArray s, GpuTextureRef r, vec2 st, vec2 dx, vec2 dy) {
-    const vec2 size = vec2(textureSize(s, 0).xy);
+    const vec2 size = vec2(textureRefSize(r, 0));
     const float lambda = log2(max(length(dx * size), length(dy * size)));
     const uint minFilter = (r.filters >> 8) & 0xFFu;
     if (!(lambda > 0.0)) {
@@ -80,7 +87,10 @@ vec4 textureRefGrad(sampler2DArray s, GpuTextureRef r, vec2 st, vec2 dx, vec2 dy
     if (((r.filters >> 16) & 1u) == 0u) {
         return textureRefSampleLevel(s, r, st, 0, minFilter);
     }
-    const int last = textureQueryLevels(s) - 1;
+    // The texture's own levels (down to 1x1), within the array's.
+    const ivec2 size0 = textureRefSize(r, 0);
+    const int own = int(floor(log2(float(max(size0.x, size0.y)))));
+    const int last = min(textureQueryLevels(s) - 1, own);
     const float level = min(lambda, float(last));
     const int l0 = int(floor(level));
     const int l1 = min(l0 + 1, last);

@@ -65,7 +65,8 @@ struct GpuVertexExtras {
 // A material's use of a texture (svogi::TextureRef), 48 bytes in std430.
 struct GpuTextureRef {
     // KHR_texture_transform as a 2x3 matrix: st = (dot(uvRow0.xy, uv) + uvRow0.z,
-    // dot(uvRow1.xy, uv) + uvRow1.z); w unused (0).
+    // dot(uvRow1.xy, uv) + uvRow1.z); uvRow0.w, uvRow1.w: the texture's stored width and
+    // height (its layer repeats it from the top-left corner; GpuScene).
     SVOGI_VEC4 uvRow0;
     SVOGI_VEC4 uvRow1;
     SVOGI_INT layer;      // layer of the texture arrays, -1 for none

@@ -190,6 +190,23 @@ TEST_F(MaterialTextures, GBufferWrapModesFollowTheCpuRule) {
         }
 }
 
+// Textures of different sizes in one scene: each is read at its own size (its layer repeats
+// it from the corner), not resampled to the largest. Resampled, a 6x5 texture beside a 16x16
+// one was blurred (an emissive panel lost 4% of its light, bench/README.md "Issue 25").
+TEST_F(MaterialTextures, GBufferReadsEachTextureAtItsOwnSizeBesideALargerOne) {
+    const QuadUv uv{.origin = {-0.4f, -0.3f}, .perX = {1.7f, 0.0f}, .perY = {0.0f, 1.3f}};
+    for (const TextureFilter filter : {TextureFilter::Nearest, TextureFilter::Linear}) {
+        Material m;
+        m.baseColorTexture.texture = 1;  // the small one; texture 0 is larger
+        m.baseColorTexture.magFilter = m.baseColorTexture.minFilter = filter;
+        m.baseColorTexture.wrapT = TextureWrap::MirroredRepeat;
+        const Scene scene = quadScene(m, {irregularTexture(16, 16), irregularTexture(6, 5)}, uv);
+        const GBufferImage g = renderGBuffer(scene);
+        EXPECT_LE(worstBaseColourError(scene, g, uv, {}), kColourTolerance)
+            << "filter " << static_cast<int>(filter);
+    }
+}
+
 TEST_F(MaterialTextures, GBufferTextureTransformAndSecondUvSetFollowTheCpuRule) {
     const QuadUv uv{};
     // TEXCOORD_1 differs from TEXCOORD_0 (mirrored and shifted), so reading the wrong set shows.
