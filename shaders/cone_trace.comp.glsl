@@ -21,6 +21,9 @@ layout(binding = 12) uniform sampler2D uGNormal;
 layout(binding = 13) uniform sampler2D uGBaseColor;
 layout(binding = 14) uniform sampler2D uGEmission;
 layout(rgba32f, binding = 0) writeonly uniform image2D uOutput;
+// With uInterleavedCones: the diffuse gather (rgb the mean incident radiance, before the
+// albedo; a the occlusion), which IndirectFilterStage averages and adds to uOutput.
+layout(rgba32f, binding = 1) writeonly uniform image2D uGather;
 
 // Modes (ConeTraceMode).
 const int kModeGi = 0, kModeDirect = 1, kModeIndirect = 2, kModeSpecular = 3, kModeAo = 4,
@@ -48,9 +51,18 @@ uniform int uDiffuseConesEnabled;  // indirect diffuse and AO cones
 uniform int uSpecularConeEnabled;  // the specular cone
 uniform int uEmissionEnabled;
 uniform int uVoxelLevel;
+uniform int uInterleavedCones;     // 1: cone sets turned per pixel, the gather to uGather
 uniform vec3 uBackground;
 
 const float kPi = 3.14159265358979;
+
+// The turn of a pixel's diffuse cone set about its normal, in azimuth spacings: the 16 pixels
+// of a 4x4 tile take the 16 phases (k + 1/2) / 16 in a 4x4 Bayer order, so that every 2x2 block
+// holds phases a quarter apart (IndirectFilterStage averages them; docs/cone_model.md).
+float interleavedPhase(ivec2 pixel) {
+    const int order[16] = int[16](0, 8, 2, 10, 12, 4, 14, 6, 3, 11, 1, 9, 15, 7, 13, 5);
+    return (float(order[(pixel.y & 3) * 4 + (pixel.x & 3)]) + 0.5) / 16.0;
+}
 
 vec3 fresnelSchlick(vec3 f0, float cosTheta) {
     return f0 + (1.0 - f0) * pow(1.0 - clamp(cosTheta, 0.0, 1.0), 5.0);
@@ -159,7 +171,8 @@ void main() {
     float occlusion = 0.0;
     if (uDiffuseConesEnabled != 0) {
         vec4 gathered = gatherDiffuse(p, n, offset, uDiffuseConeCount, uDiffuseAperture,
-                                      uDiffuseTilt, uMaxDistance, uAoDistance);
+                                      uDiffuseTilt, uMaxDistance, uAoDistance,
+                                      uInterleavedCones != 0 ? interleavedPhase(pixel) : 0.0);
         indirect = gathered.rgb;
         occlusion = gathered.a;
     }
@@ -173,6 +186,13 @@ void main() {
         float aperture = max(uMinSpecularAperture, 0.5 * kPi * roughness * roughness);
         ConeResult s = traceCone(p, n, offset, r, aperture, uMaxDistance, uAoDistance);
         specular = fresnelSchlick(f0, dot(n, v)) * s.radiance;
+    }
+
+    if (uInterleavedCones != 0) {
+        // The filter adds the diffuse term (and in mode ao writes the occlusion).
+        imageStore(uGather, pixel, vec4(indirect, occlusion));
+        indirectDiffuse = vec3(0.0);
+        ao = 0.0;
     }
 
     vec3 color;

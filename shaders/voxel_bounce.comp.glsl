@@ -28,7 +28,7 @@ vec4 bounce(vec3 centre, vec3 normal, vec4 albedo) {
     const float layer = surfaceLayerVoxels(n);
     const vec3 surface = centre + 0.5 * layer * uVolumeVoxelSize * n;
     const vec4 gathered = gatherDiffuse(surface, n, uConeOffset * layer, uConeCount, uAperture,
-                                        uTilt, uMaxDistance, uAoDistance);
+                                        uTilt, uMaxDistance, uAoDistance, 0.0);
     return vec4(albedo.rgb * gathered.rgb * albedo.a, 0.0);
 }
 

@@ -53,7 +53,7 @@ const std::set<std::string> kStaticStages = {"voxelize",           "voxelize_res
                                              "octree_leaves",      "octree_neighbours"};
 const std::set<std::string> kRelightStages = {
     "inject_light", "mip_filter", "mip_filter_directional", "octree_inject", "octree_filter"};
-const std::set<std::string> kTraceStages = {"gbuffer", "cone_trace"};
+const std::set<std::string> kTraceStages = {"gbuffer", "cone_trace", "indirect_filter"};
 
 struct BenchCommand {
     BenchMatrixOptions matrix;

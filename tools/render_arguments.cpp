@@ -74,6 +74,10 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
     command.add_flag_callback(
         "--no-empty-space-skipping", [this] { options.cone.emptySpaceSkipping = false; },
         "Sample every cone step, also in empty octree regions (the same image, slower)");
+    command.add_flag_callback(
+        "--no-interleaved-cones", [this] { options.cone.interleavedCones = false; },
+        "Trace the same diffuse cone set at every pixel, unfiltered (the default turns it per "
+        "pixel over 4x4 tiles and filters the gather on each surface: docs/cone_model.md)");
     CLI::Option* camera =
         command.add_option("--camera", options.camera, "Camera index")->capture_default_str();
     if (eye != nullptr)

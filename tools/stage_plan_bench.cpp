@@ -85,8 +85,9 @@ Measured measure(const Scene& scene, const RenderOptions& options, const Scenari
     timer.collect(true);
     Measured m{total / repeats, 0.0, 0.0, totalMiB(pipeline)};
     for (const StageTiming& st : timer.results())
-        (st.stage == "gbuffer" || st.stage == "cone_trace" ? m.traceMs : m.voxelMs) +=
-            st.cpuMsTotal / repeats;
+        (st.stage == "gbuffer" || st.stage == "cone_trace" || st.stage == "indirect_filter"
+             ? m.traceMs
+             : m.voxelMs) += st.cpuMsTotal / repeats;
     return m;
 }
 

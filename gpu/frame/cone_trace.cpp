@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "gpu/dense/inject_light.hpp"
+#include "gpu/frame/indirect_filter.hpp"
 #include "gpu/frame/volume_sampling.hpp"
 
 #include "shaders/shared/light_types.h"
@@ -106,6 +107,7 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"min_specular_aperture_deg", minSpecularApertureDeg},
             {"voxel_level", voxelLevel},
             {"specular", specular},
+            {"interleaved_cones", interleavedCones},
             {"empty_space_skipping", emptySpaceSkipping},
             {"emission", emission},
             {"terms",
@@ -117,8 +119,8 @@ nlohmann::json ConeTraceOptions::toJson() const {
 
 namespace {
 
-GlTexture makeOutput(int width, int height) {
-    return GlTexture(GlTextureDesc{.label = "cone_trace.output",
+GlTexture makeImage(const char* label, int width, int height) {
+    return GlTexture(GlTextureDesc{.label = label,
                                    .target = GL_TEXTURE_2D,
                                    .format = GL_RGBA32F,
                                    .width = width,
@@ -129,7 +131,9 @@ GlTexture makeOutput(int width, int height) {
 
 }  // namespace
 
-ConeTraceStage::ConeTraceStage(int width, int height) : m_output(makeOutput(width, height)) {}
+ConeTraceStage::ConeTraceStage(int width, int height)
+    : m_output(makeImage("cone_trace.output", width, height)),
+      m_gather(makeImage("cone_trace.gather", width, height)) {}
 
 // Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
 // a good part of a small frame's set-up.
@@ -143,8 +147,10 @@ ShaderProgram& ConeTraceStage::program(bool dense) {
 }
 
 void ConeTraceStage::resize(int width, int height) {
-    if (width != m_output.desc().width || height != m_output.desc().height)
-        m_output = makeOutput(width, height);
+    if (width != m_output.desc().width || height != m_output.desc().height) {
+        m_output = makeImage("cone_trace.output", width, height);
+        m_gather = makeImage("cone_trace.gather", width, height);
+    }
 }
 
 ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
@@ -199,6 +205,7 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uDiffuseConesEnabled", options.terms.diffuse ? 1 : 0);
     p.setUniform("uSpecularConeEnabled", options.terms.specularCone ? 1 : 0);
     p.setUniform("uVoxelLevel", options.voxelLevel);
+    p.setUniform("uInterleavedCones", IndirectFilterStage::needed(options) ? 1 : 0);
     p.setUniform("uBackground", options.background);
     if (lightCount > 0)
         lights.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LIGHT_BINDING);
@@ -218,6 +225,7 @@ void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffe
         m_sampleCounts.bindBase(GL_SHADER_STORAGE_BUFFER, kSampleCountBinding);
     }
     m_output.bindImage(0, 0, GL_WRITE_ONLY);
+    m_gather.bindImage(1, 0, GL_WRITE_ONLY);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     p.dispatchInvocations(glm::uvec3(static_cast<unsigned>(gbuffer.width()),
                                      static_cast<unsigned>(gbuffer.height()), 1u));

@@ -101,6 +101,12 @@ struct ConeTraceOptions {
         bool diffuse = true;       ///< the indirect diffuse and AO cones
         bool specularCone = true;  ///< the specular cone
     } terms;
+    /// Interleaved cones (docs/cone_model.md): each pixel of a 4x4 tile turns its diffuse cone
+    /// set about the normal by its own sixteenth of the azimuth spacing, and
+    /// IndirectFilterStage averages the gather over the tile on the pixel's own surface, so a
+    /// flat region gets 16 times the cone directions instead of the blocks that one shared set
+    /// leaves. Off: every pixel traces the same set and the tracer adds its gather itself.
+    bool interleavedCones = true;
     /// Skip the samples of empty octree regions (bit-identical; cone_tracing.glsl).
     bool emptySpaceSkipping = true;
     /// Count the samples taken and skipped (ConeTraceStage::sampleCounts(); costs atomics).
@@ -140,6 +146,9 @@ class ConeTraceStage {
 
     /// The shaded image (RGBA32F).
     const GlTexture& output() const { return m_output; }
+    /// The diffuse gather of an interleaved run (RGBA32F: mean incident radiance, occlusion),
+    /// which IndirectFilterStage adds to output().
+    const GlTexture& gather() const { return m_gather; }
     /// Reallocates the output image for a new size (the programs are kept).
     void resize(int width, int height);
 
@@ -165,6 +174,7 @@ class ConeTraceStage {
     static constexpr unsigned kSampleCountBinding = 2;
 
     GlTexture m_output;
+    GlTexture m_gather;
     GlBuffer m_sampleCounts;
     bool m_counted = false;
     ShaderProgram& program(bool dense);

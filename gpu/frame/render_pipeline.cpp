@@ -169,9 +169,9 @@ void RenderOptions::validate() const {
                 resolution);
     SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
     // The image's GPU targets: the G-buffer (RGBA32F position, three RGBA16F, DEPTH32F) and
-    // the trace (RGBA32F), gpu/frame/gbuffer.cpp and cone_trace.cpp; past the budget the
-    // driver's failure would reach the user as an incomplete framebuffer.
-    constexpr std::size_t kImageBytesPerPixel = 16 + 3 * 8 + 4 + 16;
+    // the trace and its diffuse gather (RGBA32F each), gpu/frame/gbuffer.cpp and cone_trace.cpp;
+    // past the budget the driver's failure would reach the user as an incomplete framebuffer.
+    constexpr std::size_t kImageBytesPerPixel = 16 + 3 * 8 + 4 + 2 * 16;
     const std::size_t imageBytes =
         static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * kImageBytesPerPixel;
     SVOGI_CHECK(imageBytes <= budgetOf(*this),
@@ -657,6 +657,14 @@ void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
     else
         m_coneTrace.run(cone, m_gbuffer, m_octree->volume, m_lights, lightCount, shadowMaps,
                         m_camera, &m_timer);
+    const bool filtered = IndirectFilterStage::needed(cone);
+    decide("indirect_filter", filtered,
+           !cone.terms.diffuse      ? "no diffuse cones are traced"
+           : !cone.interleavedCones ? "interleaved cones are off (--no-interleaved-cones)"
+                                    : "only modes gi, indirect and ao gather diffuse light");
+    if (filtered)
+        m_indirectFilter.run(cone, m_gbuffer, m_coneTrace, static_cast<float>(grid().voxelSize()),
+                             &m_timer);
 }
 
 void RenderPipeline::renderFrame() {

@@ -24,6 +24,7 @@
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/frame/gbuffer.hpp"
 #include "gpu/frame/gpu_scene.hpp"
+#include "gpu/frame/indirect_filter.hpp"
 #include "gpu/frame/shadow_map.hpp"
 #include "gpu/frame/voxel_bounce.hpp"
 #include "gpu/octree/octree_inject.hpp"
@@ -240,6 +241,7 @@ class RenderPipeline {
     ShadowMapStage m_shadowMaps;
     GBufferStage m_gbuffer;
     ConeTraceStage m_coneTrace;
+    IndirectFilterStage m_indirectFilter;
     VoxelBounceStage m_bounce;
     GlBuffer m_lights;
     GpuTimer m_timer;

@@ -6,7 +6,7 @@
 // weighted mean occlusion (a). Shared by the camera's pixels (cone_trace.comp.glsl) and the
 // voxels' own bounce (voxel_bounce.comp.glsl).
 vec4 gatherDiffuse(vec3 p, vec3 n, float offset, int count, float aperture, float tilt,
-                   float maxDistance, float aoDistance) {
+                   float maxDistance, float aoDistance, float phase) {
     vec3 t, b;
     basis(n, t, b);
     vec3 radiance = vec3(0.0);
@@ -16,7 +16,7 @@ vec4 gatherDiffuse(vec3 p, vec3 n, float offset, int count, float aperture, floa
         vec3 dir = n;
         float w = 1.0;
         if (i > 0) {
-            float phi = 2.0 * 3.14159265358979 * float(i - 1) / float(count - 1);
+            float phi = 2.0 * 3.14159265358979 * (float(i - 1) + phase) / float(count - 1);
             dir = normalize(cos(tilt) * n + sin(tilt) * (cos(phi) * t + sin(phi) * b));
             w = cos(tilt);
         }

@@ -264,7 +264,7 @@ TEST(StagePlan, ACornellBoxReportListsEveryStageAndWhatItLeftOut) {
     for (const char* stage :
          {"voxelize_fragments", "octree_build", "octree_leaves", "octree_neighbours", "shadow_maps",
           "octree_inject", "octree_filter", "direct_light", "shadow_map_lookups", "shadow_cones",
-          "diffuse_cones", "specular_cone", "emission", "gbuffer", "cone_trace"})
+          "diffuse_cones", "specular_cone", "emission", "gbuffer", "cone_trace", "indirect_filter"})
         EXPECT_NE(std::find(stages.begin(), stages.end(), stage), stages.end()) << stage;
     // The box's materials are diffuse and its light surface emits only in the image.
     EXPECT_FALSE(p.decision("specular_cone").ran);

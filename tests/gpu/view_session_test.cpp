@@ -51,8 +51,9 @@ ViewCommand command(ViewCommandKind kind, float a = 0.0f, float b = 0.0f) {
 
 // What a frame without voxel work runs: the G-buffer and the trace, with the trace's terms
 // of mode gi (the Cornell box is not glossy: no specular cone; its light surface emits).
-const std::set<std::string> kTraceOnly = {"gbuffer",      "cone_trace",         "emission",
-                                          "direct_light", "shadow_map_lookups", "diffuse_cones"};
+const std::set<std::string> kTraceOnly = {"gbuffer",        "cone_trace",         "emission",
+                                          "direct_light",   "shadow_map_lookups", "diffuse_cones",
+                                          "indirect_filter"};
 
 TEST(ViewSession, EachEditRerunsOnlyTheStagesItChanges) {
     for (const VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
