@@ -13,6 +13,12 @@ same comparison of its half-sample-count render against it. Writes BENCH_DIR/err
 error.csv, error.md (one table per scene), error_vs_time_NAME.png (FLIP of the full image
 against the median frame time, one marker per volume kind and filtering, the Pareto front
 joined) and comparison_NAME.png (the reference's terms beside each volume kind's).
+
+Smoothness (issue 26): the scene's albedo, normal and position AOVs (rendered or cached beside
+the references) give its flat one-material regions (image_error.flat_regions, radius
+3 x the largest Gaussian); on them each cell's indirect term gets hf at 1, 2 and 3 px
+(image_error.smoothness), beside the reference's own hf and its noise-free estimate t from the
+reference and its half-sample-count render, and hf / t at 1 px.
 """
 
 from __future__ import annotations
@@ -31,6 +37,9 @@ from svogi_reference import image_error, mitsuba_render  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TERMS = ("gi", "direct", "indirect")
+SIGMAS = (1, 2, 3)  # the smoothness metric's Gaussians, in pixels
+SMOOTHNESS_COLUMNS = ([f"indirect_hf{s}" for s in SIGMAS] + [f"reference_hf{s}" for s in SIGMAS]
+                      + [f"reference_hf_free{s}" for s in SIGMAS] + ["hf_ratio1", "flat_share"])
 
 
 def load_cells(bench: Path) -> list[dict]:
@@ -55,6 +64,26 @@ def reference_terms(folder: Path, spp: int, caches: list[Path]) -> tuple[dict, d
     full = {"direct": d2.image, "indirect": d3.image - d2.image, "gi": d3.image}
     half = {"direct": d2.half, "indirect": d3.half - d2.half, "gi": d3.half}
     return full, half, {"direct": d2.info, "gi": d3.info}
+
+
+def reference_smoothness(folder: Path, ref: dict, half: dict, caches: list[Path]) -> dict:
+    """The scene's flat regions (from its AOVs) and the reference indirect term's hf on them:
+    of the full render, of the half-sample-count one, and the noise-free estimate."""
+    aov = mitsuba_render.render_aov(folder, caches, log=mitsuba_render.progress)
+    mask = image_error.flat_regions(aov.albedo, aov.normal, image_error.smoothness_radius(SIGMAS),
+                                    aov.position)
+    if mask.shape != ref["indirect"].shape[:2]:
+        raise SystemExit(f"{folder}: AOVs {mask.shape} and reference {ref['indirect'].shape[:2]} differ in size")
+    # The reference's indirect term (max_depth 3 minus 2) is not clamped: its noise has both signs.
+    full = image_error.smoothness(image_error.luminance(ref["indirect"]), mask, SIGMAS)
+    halved = image_error.smoothness(image_error.luminance(half["indirect"]), mask, SIGMAS)
+    return {"mask": mask, "flat_share": float(mask.mean()), "radius": image_error.smoothness_radius(SIGMAS),
+            "full": full, "half": halved, "free": image_error.noise_free_smoothness(full, halved),
+            "aov": aov.info}
+
+
+def fmt(value: float, digits: int = 4) -> str:
+    return "n/a" if value != value else f"{value:.{digits}f}"  # NaN: no flat region
 
 
 def cell_label(cell: dict) -> str:
@@ -148,7 +177,7 @@ def main(argv=None) -> int:
 
     cells = load_cells(args.bench)
     scenes = sorted({Path(c["cell"]["scene"]).stem for c in cells})
-    rows, noise, info = [], {}, {}
+    rows, noise, info, smooth = [], {}, {}, {}
     for scene in scenes:
         folder = args.bench / "mitsuba" / scene
         n = spp.get(scene, 1024)
@@ -157,6 +186,12 @@ def main(argv=None) -> int:
         comparison(scene, [c for c in cells if Path(c["cell"]["scene"]).stem == scene], args.bench, ref,
                    out / f"comparison_{scene}.png")
         noise[scene] = {t: image_error.errors(half[t], ref[t]) for t in TERMS}
+        smooth[scene] = reference_smoothness(folder, ref, half, caches)
+        sm = smooth[scene]
+        mitsuba_render.progress(
+            f"  flat regions: {100.0 * sm['flat_share']:.1f}% of the pixels; reference indirect hf "
+            + ", ".join(f"{s} px {fmt(sm['full'][s])} (half {fmt(sm['half'][s])}, noise-free "
+                        f"{fmt(sm['free'][s])})" for s in SIGMAS))
         for cell in [c for c in cells if Path(c["cell"]["scene"]).stem == scene]:
             c = cell["cell"]
             row = {"scene": scene, "index": c["index"], "volume": c["volume"],
@@ -175,13 +210,27 @@ def main(argv=None) -> int:
                     row["unlit_ratio_min"] = unlit["min"]
                     row["unlit_ratio_max"] = unlit["max"]
                     row["unlit_within_25"] = unlit["within_25"]
+                    lum = image_error.luminance(np.maximum(np.nan_to_num(image), 0.0))
+                    hf = image_error.smoothness(lum, sm["mask"], SIGMAS)
+            for s in SIGMAS:
+                row[f"indirect_hf{s}"] = hf[s]
+                row[f"reference_hf{s}"] = sm["full"][s]
+                row[f"reference_hf_free{s}"] = sm["free"][s]
+            free1 = sm["free"][1]
+            row["hf_ratio1"] = hf[1] / free1 if free1 > 0 else float("nan")
+            row["flat_share"] = sm["flat_share"]
             rows.append(row)
             mitsuba_render.progress(
                 f"  cell {c['index']} {cell_label(cell)}: FLIP gi {row['gi_flip_ldr']:.3f}, "
-                f"mean ratio direct {row['direct_mean_ratio']:.2f} indirect {row['indirect_mean_ratio']:.2f}")
+                f"mean ratio direct {row['direct_mean_ratio']:.2f} indirect {row['indirect_mean_ratio']:.2f}, "
+                f"hf {fmt(row['indirect_hf1'])} / {fmt(row['indirect_hf2'])} / {fmt(row['indirect_hf3'])} "
+                f"(hf / t at 1 px {fmt(row['hf_ratio1'], 2)})")
 
     with open(out / "error.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()) + ["pareto"])
+        # The smoothness columns come last, after pareto, so that older readers' columns keep
+        # their places.
+        fieldnames = [k for k in rows[0] if k not in SMOOTHNESS_COLUMNS] + ["pareto"] + SMOOTHNESS_COLUMNS
+        writer = csv.DictWriter(f, fieldnames=fieldnames)
         writer.writeheader()
         for scene in scenes:
             sel = [r for r in rows if r["scene"] == scene]
@@ -198,7 +247,14 @@ def main(argv=None) -> int:
           "reference's (below 1: too dark). Unlit regions: the indirect term's mean ratio in each "
           "32x32-pixel region that sees no direct light (75% of its pixels below 2% of the "
           "reference direct's 99th percentile), min to max, and the share within 25%. "
-          "* marks the Pareto front (frame time, FLIP gi).", ""]
+          "* marks the Pareto front (frame time, FLIP gi). "
+          "Smoothness (issue 26): hf_s = mean |L - G_s(L)| / mean L of the indirect term's "
+          "luminance L, G_s a Gaussian of s px, on the flat one-material regions of the "
+          "reference (pixels whose window of radius 3 x 3 px has one albedo, normal and plane in "
+          "the reference's AOVs); hf 1 / 2 / 3 px is svogi's; ref hf 1 px is the reference's "
+          "(mostly its noise), t its noise-free estimate sqrt(2 hf_full^2 - hf_half^2) from the "
+          "reference and its half-sample-count render; hf / t at 1 px: the target is at most 1.3.",
+          ""]
     for scene in scenes:
         i2, i3 = info[scene]["direct"], info[scene]["gi"]
         nz = noise[scene]
@@ -207,10 +263,16 @@ def main(argv=None) -> int:
                f"max_depth 2 in {i2['seconds']:.0f} s). Its own noise (the {i3['half_spp']}-spp half "
                f"against it), LDR-FLIP: gi {nz['gi']['flip_ldr']:.3f}, direct "
                f"{nz['direct']['flip_ldr']:.3f}, indirect {nz['indirect']['flip_ldr']:.3f}.", "",
+               f"Flat regions: {100.0 * smooth[scene]['flat_share']:.1f}% of the pixels (radius "
+               f"{smooth[scene]['radius']} px). The reference indirect term's hf at 1 / 2 / 3 px: "
+               + " / ".join(fmt(smooth[scene]["full"][s]) for s in SIGMAS) + f" ({i3['spp']} spp), "
+               + " / ".join(fmt(smooth[scene]["half"][s]) for s in SIGMAS) + f" ({i3['half_spp']} spp); "
+               "noise-free estimate t: " + " / ".join(fmt(smooth[scene]["free"][s]) for s in SIGMAS) + ".",
+               "",
                "| cell | volume | filtering | res | setting | frame ms | FLIP gi | FLIP direct | "
                "FLIP indirect | HDR-FLIP gi | relMSE gi | SSIM gi | mean ratio gi | direct | indirect | "
-               "unlit regions: ratio | within 25% |",
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+               "unlit regions: ratio | within 25% | hf 1 / 2 / 3 px | ref hf 1 px | t 1 px | hf / t 1 px |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in [r for r in rows if r["scene"] == scene]:
             md.append(
                 f"| {r['index']}{' *' if r['pareto'] else ''} | {r['volume']} | {r['filtering']} | "
@@ -219,14 +281,18 @@ def main(argv=None) -> int:
                 f"{r['gi_rel_mse']:.3f} | {r['gi_ssim']:.3f} | {r['gi_mean_ratio']:.2f} | "
                 f"{r['direct_mean_ratio']:.2f} | {r['indirect_mean_ratio']:.2f} | "
                 f"{r['unlit_ratio_min']:.2f} to {r['unlit_ratio_max']:.2f} ({r['unlit_regions']}) | "
-                f"{100.0 * r['unlit_within_25']:.0f}% |")
+                f"{100.0 * r['unlit_within_25']:.0f}% | {fmt(r['indirect_hf1'])} / {fmt(r['indirect_hf2'])} / "
+                f"{fmt(r['indirect_hf3'])} | {fmt(r['reference_hf1'])} | {fmt(r['reference_hf_free1'])} | "
+                f"{fmt(r['hf_ratio1'], 2)} |")
         md.append("")
         plot(scene, [r for r in rows if r["scene"] == scene], nz["gi"]["flip_ldr"],
              out / f"error_vs_time_{scene}.png")
         md += [f"![error against time, {scene}](error_vs_time_{scene}.png)", "",
                f"![reference and svogi, {scene}](comparison_{scene}.png)", ""]
     (out / "error.md").write_text("\n".join(md) + "\n")
-    (out / "noise.json").write_text(json.dumps({"noise": noise, "references": info}, indent=2) + "\n")
+    smoothness = {scene: {k: v for k, v in sm.items() if k != "mask"} for scene, sm in smooth.items()}
+    (out / "noise.json").write_text(json.dumps({"noise": noise, "references": info, "smoothness": smoothness},
+                                               indent=2) + "\n")
     print(f"wrote {out / 'error.md'}, {out / 'error.csv'} and {len(scenes)} plot(s)")
     return 0
 

@@ -11,6 +11,13 @@ The metrics, all computed from arrays (FLIP's own EXR reader misreads PIZ-compre
 
 unlit_regions() compares the indirect term region by region where no direct light falls (the
 target of step 7: a global scale factor cannot meet it).
+
+smoothness() is issue 26's measure of blocks and blotches where a viewer looks: on flat
+one-material regions (flat_regions(), from the reference's albedo, normal and position AOVs),
+hf_s = mean |L - G_s(L)| / mean L of a luminance L, G_s a Gaussian of s pixels. On such a region
+the albedo is constant, so hf measures the irradiance's own high frequencies. A path-traced
+reference's hf is mostly its noise; noise_free_smoothness() estimates the noise-free value from
+the reference at N and at N/2 samples per pixel.
 """
 
 from __future__ import annotations
@@ -85,6 +92,92 @@ def unlit_regions(test_indirect: np.ndarray, reference_indirect: np.ndarray,
     return {"count": len(ratios), "min": min(ratios) if ratios else float("nan"),
             "max": max(ratios) if ratios else float("nan"),
             "within_25": len(within) / len(ratios) if ratios else float("nan"), "ratios": ratios}
+
+
+def flat_regions(albedo: np.ndarray, normal: np.ndarray, radius: int,
+                 position: np.ndarray | None = None, albedo_tolerance: float = 0.01,
+                 normal_tolerance: float = 0.01, plane_tolerance: float = 0.01) -> np.ndarray:
+    """HxW bool: the pixels whose (2 radius + 1)^2 window lies on one flat surface of one
+    material, inside the image. In the window every pixel's albedo is within albedo_tolerance
+    x (the centre's largest channel + 0.01) of the centre's in each channel, and its normal
+    within normal_tolerance (Euclidean) of the centre's, which is a unit vector (a pixel of
+    nothing has normal 0; one that averages two faces is shorter than 1). With `position`, the
+    window also stays on the centre's plane: for each pixel q, |n . (p_q - p)| <= plane_tolerance
+    x |p_q - p|, which parts two parallel surfaces of one material seen one behind the other."""
+    if radius < 0:
+        raise ValueError(f"radius {radius} < 0")
+    a = np.asarray(albedo, dtype=np.float64)[..., :3]
+    n = np.asarray(normal, dtype=np.float64)[..., :3]
+    p = None if position is None else np.asarray(position, dtype=np.float64)[..., :3]
+    h, w = a.shape[:2]
+    length = np.linalg.norm(n, axis=-1)
+    flat = np.abs(length - 1.0) <= 1e-3
+    flat &= np.isfinite(a).all(axis=-1)
+    a_tol = albedo_tolerance * (a.max(axis=-1) + 0.01)
+    if 2 * radius + 1 > min(h, w):
+        return np.zeros((h, w), dtype=bool)
+    flat[:radius, :] = flat[h - radius:, :] = False
+    flat[:, :radius] = flat[:, w - radius:] = False
+    inner = (slice(radius, h - radius), slice(radius, w - radius))
+    for dy in range(-radius, radius + 1):
+        for dx in range(-radius, radius + 1):
+            if dy == 0 and dx == 0:
+                continue
+            moved = (slice(radius + dy, h - radius + dy), slice(radius + dx, w - radius + dx))
+            ok = np.all(np.abs(a[moved] - a[inner]) <= a_tol[inner][..., None], axis=-1)
+            ok &= np.linalg.norm(n[moved] - n[inner], axis=-1) <= normal_tolerance
+            if p is not None:
+                d = p[moved] - p[inner]
+                off_plane = np.abs(np.einsum("...i,...i", n[inner], d))
+                ok &= off_plane <= plane_tolerance * np.linalg.norm(d, axis=-1)
+            flat[inner] &= ok
+    return flat
+
+
+GAUSSIAN_TRUNCATE = 3.0  # G_s reaches 3 s pixels: flat_regions(radius >= 3 max(s)) keeps it on the surface
+
+
+def smoothness_radius(sigmas=(1, 2, 3)) -> int:
+    """The flat_regions() radius at which every G_s of `sigmas` stays inside the region."""
+    return int(np.ceil(GAUSSIAN_TRUNCATE * max(sigmas)))
+
+
+def smoothness(luminance_image: np.ndarray, mask: np.ndarray, sigmas=(1, 2, 3)) -> dict:
+    """hf_s = mean over the mask of |L - G_s(L)| / mean over the mask of L, per s in `sigmas`
+    (a Gaussian of standard deviation s pixels, truncated at 3 s). The blur runs over the whole
+    image: pass a mask whose pixels lie at least 3 max(s) from anything else (flat_regions with
+    smoothness_radius(sigmas)) so that it only mixes pixels of their own surface. NaN where the
+    mask is empty or L's mean on it is not positive."""
+    from scipy.ndimage import gaussian_filter
+
+    lum = np.asarray(luminance_image, dtype=np.float64)
+    m = np.asarray(mask, dtype=bool)
+    if lum.shape != m.shape:
+        raise ValueError(f"luminance {lum.shape} and mask {m.shape} differ")
+    mean = float(lum[m].mean()) if m.any() else 0.0
+    result = {}
+    for s in sigmas:
+        if mean <= 0.0:
+            result[s] = float("nan")
+            continue
+        blurred = gaussian_filter(lum, sigma=float(s), mode="nearest", truncate=GAUSSIAN_TRUNCATE)
+        result[s] = float(np.abs(lum - blurred)[m].mean()) / mean
+    return result
+
+
+def noise_free_smoothness(hf_full, hf_half):
+    """The noise-free hf estimated from a reference at N spp (hf_full) and one at N/2 spp with
+    other seeds (hf_half): the noise's variance doubles at half the samples, so if hf^2 is the
+    truth's plus the noise's, t^2 = 2 hf_full^2 - hf_half^2 (clamped at 0). Exact for residuals
+    whose distribution is Gaussian (mean |x| is then proportional to the RMS, and variances add).
+    A truth of sharp steps has a sparse residual, and t overestimates it: on 8 px blocks of 2%
+    contrast under white noise whose hf is 1.5 to 4 times the truth's, t is 1.15 to 1.26 times
+    the truth at 1 px, 1.02 to 1.07 at 2 px, 1.00 to 1.01 at 3 px. Floats, arrays, or dicts
+    keyed alike (smoothness()'s) in, the same out."""
+    if isinstance(hf_full, dict):
+        return {s: noise_free_smoothness(hf_full[s], hf_half[s]) for s in hf_full}
+    t = np.sqrt(np.maximum(0.0, 2.0 * np.square(hf_full) - np.square(hf_half)))
+    return float(t) if np.ndim(t) == 0 else t
 
 
 def pareto_front(points: list[tuple[float, float]]) -> list[int]:

@@ -8,6 +8,11 @@ sample count, whose error against the full one is the reference's own noise.
 
 References are cached by a hash of the exported scene's files (scene.xml, meshes/, textures/;
 not svogi_export.json, which names the source path) and the render settings.
+
+render_aov() renders the same scene with Mitsuba's `aov` integrator (albedo, shading normal and
+position of the first hit), with the scene's own sensor, film and pixel filter so that its
+pixels line up with the reference's: image_error.flat_regions() finds flat one-material regions
+in it. Cached beside the references under a key of its own.
 """
 
 from __future__ import annotations
@@ -219,6 +224,66 @@ def render_reference(folder: Path, settings: RenderSettings, caches: list[Path],
     log(f"reference {key}: {settings.spp} spp in {info['seconds']:.0f} s ({mi.variant()}), "
         f"stored in {cache}")
     return Reference(image, half.astype(np.float32), info)
+
+
+@dataclass(frozen=True)
+class AovSettings:
+    spp: int = 16  # the AOVs have no noise inside a surface: samples only average at its edges
+    seed: int = 0
+    aovs: str = "albedo:albedo,normal:sh_normal,position:position"
+
+
+AOV_NAMES = ("albedo", "normal", "position")
+
+
+@dataclass
+class Aov:
+    albedo: np.ndarray      # HxWx3, the first hit's diffuse reflectance (0 where nothing is hit)
+    normal: np.ndarray      # HxWx3, its shading normal in world space (the pixel's mean)
+    position: np.ndarray    # HxWx3, its world-space position (the pixel's mean)
+    info: dict
+
+
+def render_aov(folder: Path, caches: list[Path], settings: AovSettings = AovSettings(),
+               log=print) -> Aov:
+    """The albedo, shading normal and position AOVs of the exported scene in `folder`: from the
+    first cache that has them, else rendered and stored in caches[0]."""
+    folder = Path(folder)
+    if not (folder / "scene.xml").is_file():
+        raise SystemExit(f"{folder}: no scene.xml (write one with svogi export SCENE --mitsuba {folder})")
+    if settings.spp < 1:
+        raise SystemExit(f"bad AOV settings {settings}: need spp >= 1")
+    key = cache_key(folder, settings)
+    for cache in caches:
+        meta = Path(cache) / f"{key}.json"
+        if meta.is_file():
+            info = json.loads(meta.read_text())
+            if info.get("kind") != "aov":
+                continue
+            log(f"AOVs {key}: cached in {cache}")
+            return Aov(*(read_exr(Path(cache) / f"{key}_{name}.exr") for name in AOV_NAMES), info)
+
+    mi = mitsuba()
+    start = time.time()
+    scene = mi.load_file(str(folder / "scene.xml"), spp=settings.spp)
+    integrator = mi.load_dict({"type": "aov", "aovs": settings.aovs})
+    mi.render(scene, integrator=integrator, spp=settings.spp, seed=settings.seed)
+    # The developed film names its channels ("albedo.R", "normal.X", ...); split by name rather
+    # than trust the tensor's channel order.
+    channels = {name: np.array(bitmap, dtype=np.float32)[..., :3]
+                for name, bitmap in scene.sensors()[0].film().bitmap().split()}
+    missing = [name for name in AOV_NAMES if name not in channels]
+    if missing:
+        raise RuntimeError(f"{folder}: the aov integrator gave no {missing} (channels: {sorted(channels)})")
+    info = {"format": CACHE_FORMAT, "kind": "aov", "key": key,
+            "scene": folder.name, "variant": mi.variant(), "seconds": time.time() - start,
+            **asdict(settings)}
+    cache = Path(caches[0])
+    for name in AOV_NAMES:
+        write_exr(cache / f"{key}_{name}.exr", channels[name])
+    (cache / f"{key}.json").write_text(json.dumps(info, indent=2) + "\n")
+    log(f"AOVs {key}: {settings.spp} spp in {info['seconds']:.1f} s, stored in {cache}")
+    return Aov(*(channels[name] for name in AOV_NAMES), info)
 
 
 def progress(message: str) -> None:
