@@ -8,6 +8,11 @@
 #     moved scene, both volumes, against a Mitsuba reference of the moved scene (max_depth 3,
 #     512 spp); bench/dynamic_metrics.py prints the table of bench/README.md "Step 10: dynamic
 #     objects".
+#  3. Motion (issue 26): the short block moved by 2 voxels in 16 steps of 1/8 voxel at 64^3,
+#     128x128, mode indirect, both volumes, with the interleaved diffuse cones and without
+#     (svogi bench --dynamic --motion-only --save-images, into OUT/motion and
+#     OUT/motion_shared_cones); bench/dynamic_metrics.py --motion recomputes the figures from
+#     the saved frames and prints the motion table of bench/README.md.
 # Needs the release build and .venv (scripts/test.sh or scripts/bench.sh set them up).
 # Usage: bash bench/dynamic.sh [OUT] [BENCH_ARGS...]
 set -euo pipefail
@@ -16,9 +21,9 @@ out="${1:-out/dynamic}"
 shift || true
 mkdir -p "$out"
 svogi=./build/release/tools/svogi
-# SKIP_TIMINGS=1 runs only part 2.
+# SKIP_TIMINGS=1 leaves out part 1, SKIP_MOTION=1 part 3.
 if [ "${SKIP_TIMINGS:-0}" != 1 ]; then
-    "$svogi" bench --dynamic --repeats 4 --out "$out" "$@"
+    "$svogi" bench --dynamic --no-motion --repeats 4 --out "$out" "$@"
     .venv/bin/python bench/dynamic_plot.py "$out"
 fi
 move="0.1,0,0.05"
@@ -40,3 +45,9 @@ for volume in dense octree; do
         --report "$out/${volume}_fresh.json" > /dev/null
 done
 .venv/bin/python bench/dynamic_metrics.py "$out"
+if [ "${SKIP_MOTION:-0}" != 1 ]; then
+    "$svogi" bench --dynamic --motion-only --save-images --out "$out/motion"
+    "$svogi" bench --dynamic --motion-only --save-images --no-interleaved-cones \
+        --out "$out/motion_shared_cones"
+    .venv/bin/python bench/dynamic_metrics.py --motion "$out/motion" "$out/motion_shared_cones"
+fi

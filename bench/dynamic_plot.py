@@ -17,6 +17,9 @@ def main() -> int:
     folder = pathlib.Path(sys.argv[1])
     data = json.loads((folder / "dynamic.json").read_text())
     assert data["schema"] == "svogi-bench-dynamic/1", data["schema"]
+    if not data["rows"]:  # --motion-only: no cost rows to plot
+        print(f"{folder / 'dynamic.json'} has no cost rows: no plot")
+        return 0
     rows = {(r["scene"], r["resolution"], r["volume"], r["update"]): r for r in data["rows"]}
     cases = list(dict.fromkeys((r["scene"], r["resolution"], r["volume"]) for r in data["rows"]))
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))

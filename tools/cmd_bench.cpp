@@ -73,12 +73,16 @@ struct BenchCommand {
     bool stagePlan = false;
     bool voxelizers = false;
     bool dynamic = false;
+    bool motionOnly = false;       // --dynamic: only the motion rows
+    bool noMotion = false;         // --dynamic: only the cost rows
+    bool interleavedCones = true;  // --dynamic: ConeTraceOptions::interleavedCones
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* scenesOption = nullptr;
     CLI::Option* sizeOption = nullptr;
     CLI::Option* repeatsOption = nullptr;
     CLI::Option* variationResOption = nullptr;
+    CLI::Option* volumesOption = nullptr;  // --dynamic: both volumes unless given
 
     void run();
     void runStability();
@@ -458,17 +462,34 @@ void BenchCommand::runVoxelizers() {
 }
 
 // svogi bench --dynamic: the per-frame cost of a moving dynamic object, partial against full
-// update, both volumes, a line per row as it is done, then OUT/dynamic.md and .json.
+// update, both volumes, and the motion rows (how gradually the light changes as the Cornell
+// box's short block moves in 1/8-voxel steps), a line per row as it is done, then
+// OUT/dynamic.md and .json.
 void BenchCommand::runDynamic() {
-    auto context = createHeadlessContext();
+    SVOGI_CHECK(!(motionOnly && noMotion),
+                "bench --dynamic: --motion-only and --no-motion leave nothing to measure");
     DynamicBenchOptions o;
     if (resOption->count() > 0)
-        o.resolutions = matrix.resolutions;
+        o.resolutions = o.motionResolutions = matrix.resolutions;
     if (scenesOption->count() > 0)
         o.scenes = matrix.scenes;
+    if (volumesOption->count() > 0)
+        o.volumes = matrix.volumes;
     if (repeatsOption->count() > 0)
         o.frames = repeats;
+    if (sizeOption->count() > 0) {
+        const auto [width, height] = parseImageSize(size);
+        SVOGI_CHECK(width == height, "bench --dynamic: --size {} is not square", size);
+        o.imageSize = width;
+    }
     o.sponzaPath = sponza;
+    o.cost = !motionOnly;
+    o.motion = !noMotion;
+    o.interleavedCones = interleavedCones;
+    const fs::path dir(out);
+    if (saveImages)
+        o.motionFramesDir = (dir / "motion_frames").string();
+    auto context = createHeadlessContext();
     const std::vector<DynamicBenchRow> rows = runDynamicBench(o, [](const DynamicBenchRow& r) {
         std::printf(
             "%-8s %4d^3 %-6s %-7s voxels %8.1f ms, light %8.1f ms, frame %8.1f ms, "
@@ -477,12 +498,25 @@ void BenchCommand::runDynamic() {
             r.frameMs, r.mib, r.keptMiB, r.differenceFromFull);
         std::fflush(stdout);
     });
-    const fs::path dir(out);
+    const std::vector<DynamicMotionRow> motionRows =
+        runDynamicMotion(o, [](const DynamicMotionRow& r) {
+            const MotionMetrics& m = r.metrics;
+            std::printf(
+                "motion %-8s %4d^3 %-6s %s: path ratio %s, p99 step %.2f%%, max step "
+                "%.1f%% of the image mean (%zu of %zu static pixels change)%s%s\n",
+                r.scene.c_str(), r.resolution, r.volume.c_str(),
+                r.interleavedCones ? "interleaved cones" : "shared cones",
+                m.pathRatio ? fmt::format("{:.3f}", *m.pathRatio).c_str() : "-", 100.0 * m.p99Step,
+                100.0 * m.maxStep, m.changingPixels, m.staticPixels, m.note.empty() ? "" : "; ",
+                m.note.c_str());
+            std::fflush(stdout);
+        });
     fs::create_directories(dir);
     const fs::path table = dir / "dynamic.md";
-    writeFileAtomically(table, dynamicTable(rows, o));
-    writeFileAtomically(dir / "dynamic.json", dynamicJson(rows, o));
-    std::printf("wrote %s and dynamic.json (%zu rows)\n", table.string().c_str(), rows.size());
+    writeFileAtomically(table, dynamicTable(rows, motionRows, o));
+    writeFileAtomically(dir / "dynamic.json", dynamicJson(rows, motionRows, o));
+    std::printf("wrote %s and dynamic.json (%zu rows, %zu motion rows)\n", table.string().c_str(),
+                rows.size(), motionRows.size());
 }
 
 void BenchCommand::run() {
@@ -595,9 +629,9 @@ void addBenchCommand(CLI::App& app) {
     c->resOption = command->add_option("--res", c->matrix.resolutions, "Voxel resolutions")
                        ->delimiter(',')
                        ->capture_default_str();
-    command->add_option("--volumes", c->matrix.volumes, "dense, octree")
-        ->delimiter(',')
-        ->capture_default_str();
+    c->volumesOption = command->add_option("--volumes", c->matrix.volumes, "dense, octree")
+                           ->delimiter(',')
+                           ->capture_default_str();
     command->add_option("--filtering", c->matrix.filterings, "anisotropic, isotropic")
         ->delimiter(',')
         ->capture_default_str();
@@ -647,7 +681,14 @@ void addBenchCommand(CLI::App& app) {
     command->add_flag("--dynamic", c->dynamic,
                       "Measure a moving dynamic object's per-frame cost, partial against full "
                       "update, both volumes (--scenes cornell,sponza, --res 64 and 128, --repeats: "
-                      "moved frames, 4); writes OUT/dynamic.md and .json");
+                      "moved frames, 4), and how gradually the light changes as the Cornell box's "
+                      "short block moves in 1/8-voxel steps (--res 64, --size 128x128, "
+                      "--save-images: its frames); writes OUT/dynamic.md and .json");
+    command->add_flag("--motion-only", c->motionOnly,
+                      "With --dynamic: only the motion rows (docs/dynamic_objects.md)");
+    command->add_flag("--no-motion", c->noMotion, "With --dynamic: leave out the motion rows");
+    command->add_flag("!--no-interleaved-cones", c->interleavedCones,
+                      "With --dynamic: every pixel traces the same diffuse cone set");
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

@@ -5,8 +5,10 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
+#include "core/motion_metrics.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
+#include "core/voxel_grid_map.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/gl.hpp"
 
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -114,47 +117,125 @@ Image measure(const DynamicScene& d, RenderOptions o, int frames, DynamicBenchRo
     return pipeline.readImage();
 }
 
-}  // namespace
-
-std::vector<DynamicBenchRow> runDynamicBench(
-    const DynamicBenchOptions& options,
-    const std::function<void(const DynamicBenchRow&)>& progress) {
-    SVOGI_CHECK(options.frames >= 1, "bench --dynamic: {} frames", options.frames);
-    std::vector<DynamicBenchRow> rows;
-    for (const std::string& name : options.scenes) {
-        const DynamicScene d = loadDynamicScene(name, options);
-        for (const int resolution : options.resolutions)
-            for (const VolumeKind volume : {VolumeKind::Octree, VolumeKind::Dense}) {
-                std::optional<Image> fullImage;
-                for (const DynamicUpdate update : {DynamicUpdate::Full, DynamicUpdate::Partial}) {
-                    RenderOptions o;
-                    o.volume = volume;
-                    o.resolution = resolution;
-                    o.width = o.height = options.imageSize;
-                    o.dynamicUpdate = update;
-                    DynamicBenchRow row;
-                    row.scene = name;
-                    row.volume = toString(volume);
-                    row.update = toString(update);
-                    row.dynamicMeshes = d.meshes;
-                    row.resolution = resolution;
-                    row.triangles = d.scene.triangleCount();
-                    row.dynamicTriangles = dynamicTriangleCount(d.scene);
-                    const Image image = measure(d, o, options.frames, row);
-                    if (fullImage)
-                        row.differenceFromFull = relativeMeanAbsoluteDifference(image, *fullImage);
-                    else
-                        fullImage = image;
-                    progress(row);
-                    rows.push_back(row);
-                }
-            }
-    }
-    return rows;
+// The G-buffer's positions of the last frame, top row first (as readImage gives the image).
+std::vector<glm::vec4> seenPositions(const RenderPipeline& pipeline) {
+    const GBufferStage& gbuffer = pipeline.gbuffer();
+    const std::vector<float> texels = gbuffer.position().downloadValues<float>(GL_RGBA, GL_FLOAT);
+    const std::size_t width = static_cast<std::size_t>(gbuffer.width());
+    const std::size_t height = static_cast<std::size_t>(gbuffer.height());
+    SVOGI_CHECK(texels.size() == width * height * 4, "bench --dynamic: G-buffer of {} values",
+                texels.size());
+    std::vector<glm::vec4> positions(width * height);
+    for (std::size_t y = 0; y < height; ++y)  // GL's row 0 is the bottom
+        std::memcpy(&positions[(height - 1 - y) * width].x, &texels[y * width * 4],
+                    width * sizeof(glm::vec4));
+    return positions;
 }
 
-std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
-                         const DynamicBenchOptions& options) {
+// The dynamic meshes' triangles where the pipeline drew them this frame.
+std::vector<glm::vec3> dynamicTriangles(RenderPipeline& pipeline) {
+    std::vector<glm::vec3> corners;
+    const Scene& scene = pipeline.scene();
+    for (const std::size_t index : dynamicMeshIndices(scene)) {
+        const Mesh& mesh = scene.meshes[index];
+        for (const std::uint32_t vertex : mesh.indices)
+            corners.push_back(mesh.positions[vertex]);
+    }
+    return corners;
+}
+
+std::string motionName(const DynamicMotionRow& row) {
+    return fmt::format("motion_{}_{}_{}{}", row.scene, row.volume, row.resolution,
+                       row.interleavedCones ? "" : "_shared_cones");
+}
+
+// One motion row: the block at offsets k * step along x (k = 0 .. steps), one frame each, the
+// first building everything; mode indirect.
+DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes, VolumeKind volume,
+                                  int resolution, const DynamicBenchOptions& options) {
+    DynamicMotionRow row;
+    row.scene = "cornell";
+    row.volume = toString(volume);
+    row.dynamicMeshes = meshes;
+    row.resolution = resolution;
+    row.steps = options.motionSteps;
+    row.interleavedCones = options.interleavedCones;
+    // The step is a fraction of the voxel of the grid the frames use; the path must not widen
+    // that grid (the pipeline places it around the scene and the path's sweep), or the voxel
+    // the step was measured in would not be the one rendered.
+    const double voxel = VoxelGridMap::around(scene.bounds(), resolution).voxelSize();
+    row.voxelSize = voxel;
+    row.stepLength = options.motionStepVoxels * voxel;
+    const ObjectPath path(
+        {glm::vec3(0.0f), glm::vec3(static_cast<float>(row.stepLength * row.steps), 0.0f, 0.0f)});
+    RenderOptions o;
+    o.volume = volume;
+    o.resolution = resolution;
+    o.width = o.height = options.imageSize;
+    o.cone.mode = ConeTraceMode::Indirect;
+    o.cone.interleavedCones = options.interleavedCones;
+    o.gridBounds = sceneBoundsAlong(scene, path);
+    Bounds3f gridBox = scene.bounds();
+    gridBox.expand(o.gridBounds);
+    const double rendered = VoxelGridMap::around(gridBox, resolution).voxelSize();
+    SVOGI_CHECK(std::abs(rendered - voxel) <= 1e-9 * voxel,
+                "bench --dynamic: the motion path widens the {}^3 grid (voxel {} -> {})",
+                resolution, voxel, rendered);
+
+    RenderPipeline pipeline(scene, o);
+    std::vector<Image> frames;
+    std::vector<MotionFrameGeometry> geometry;
+    double movedMs = 0.0;
+    for (int k = 0; k <= row.steps; ++k) {
+        pipeline.setDynamicOffset(path.atFrame(k, row.steps + 1));
+        glFinish();
+        const auto t0 = std::chrono::steady_clock::now();
+        pipeline.renderFrame();
+        glFinish();
+        if (k > 0)
+            movedMs +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
+        frames.push_back(pipeline.readImage());
+        geometry.push_back({seenPositions(pipeline), dynamicTriangles(pipeline)});
+    }
+    row.frameMs = movedMs / row.steps;
+    // A static point beside the block stays in; 1/1000 of a voxel is far above the positions'
+    // float round-off and far below anything the voxels resolve.
+    const std::vector<std::uint8_t> mask = staticGeometryMask(geometry, 1e-3 * voxel);
+    row.metrics = measureMotion(frames, mask);
+
+    if (!options.motionFramesDir.empty()) {
+        const std::filesystem::path dir(options.motionFramesDir);
+        const std::string name = motionName(row);
+        for (std::size_t k = 0; k < frames.size(); ++k) {
+            row.frameFiles.push_back(fmt::format("{}_{:02d}.exr", name, k));
+            writeImage(dir / row.frameFiles.back(), frames[k]);
+        }
+        row.maskFile = name + "_mask.png";
+        std::vector<std::uint8_t> grey(mask.size());
+        std::transform(mask.begin(), mask.end(), grey.begin(),
+                       [](std::uint8_t v) { return static_cast<std::uint8_t>(v != 0 ? 255 : 0); });
+        writePng8(dir / row.maskFile, options.imageSize, options.imageSize, 1, grey);
+    }
+    return row;
+}
+
+std::vector<VolumeKind> volumeKinds(const DynamicBenchOptions& options) {
+    std::vector<VolumeKind> kinds;
+    for (const std::string& name : options.volumes)
+        kinds.push_back(parseVolumeKind(name));
+    SVOGI_CHECK(!kinds.empty(), "bench --dynamic: no volume");
+    return kinds;
+}
+
+// A motion figure for the tables: "-" where it is absent.
+std::string ratioText(const std::optional<double>& ratio) {
+    return ratio ? fmt::format("{:.3f}", *ratio) : std::string("-");
+}
+
+std::string costTable(const std::vector<DynamicBenchRow>& rows,
+                      const DynamicBenchOptions& options) {
     std::string t = fmt::format(
         "Each row: the dynamic meshes move along their path, {} moved frames after one that "
         "builds everything, {}x{} pixels, gi. Times: mean per moved frame, wall clock with "
@@ -186,12 +267,142 @@ std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
     return t;
 }
 
+}  // namespace
+
+std::vector<DynamicMotionRow> runDynamicMotion(
+    const DynamicBenchOptions& options,
+    const std::function<void(const DynamicMotionRow&)>& progress) {
+    std::vector<DynamicMotionRow> rows;
+    if (!options.motion)
+        return rows;
+    SVOGI_CHECK(options.motionSteps >= 1, "bench --dynamic: {} motion steps", options.motionSteps);
+    if (!options.motionFramesDir.empty())
+        std::filesystem::create_directories(options.motionFramesDir);
+    const DynamicScene d = loadDynamicScene("cornell", options);
+    for (const int resolution : options.motionResolutions)
+        for (const VolumeKind volume : volumeKinds(options)) {
+            DynamicMotionRow row = measureMotionRow(d.scene, d.meshes, volume, resolution, options);
+            progress(row);
+            rows.push_back(std::move(row));
+        }
+    return rows;
+}
+
+std::vector<DynamicBenchRow> runDynamicBench(
+    const DynamicBenchOptions& options,
+    const std::function<void(const DynamicBenchRow&)>& progress) {
+    SVOGI_CHECK(options.frames >= 1, "bench --dynamic: {} frames", options.frames);
+    std::vector<DynamicBenchRow> rows;
+    if (!options.cost)
+        return rows;
+    for (const std::string& name : options.scenes) {
+        const DynamicScene d = loadDynamicScene(name, options);
+        for (const int resolution : options.resolutions)
+            for (const VolumeKind volume : volumeKinds(options)) {
+                std::optional<Image> fullImage;
+                for (const DynamicUpdate update : {DynamicUpdate::Full, DynamicUpdate::Partial}) {
+                    RenderOptions o;
+                    o.volume = volume;
+                    o.resolution = resolution;
+                    o.width = o.height = options.imageSize;
+                    o.dynamicUpdate = update;
+                    o.cone.interleavedCones = options.interleavedCones;
+                    DynamicBenchRow row;
+                    row.scene = name;
+                    row.volume = toString(volume);
+                    row.update = toString(update);
+                    row.dynamicMeshes = d.meshes;
+                    row.resolution = resolution;
+                    row.triangles = d.scene.triangleCount();
+                    row.dynamicTriangles = dynamicTriangleCount(d.scene);
+                    const Image image = measure(d, o, options.frames, row);
+                    if (fullImage)
+                        row.differenceFromFull = relativeMeanAbsoluteDifference(image, *fullImage);
+                    else
+                        fullImage = image;
+                    progress(row);
+                    rows.push_back(row);
+                }
+            }
+    }
+    return rows;
+}
+
+std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
+                         const std::vector<DynamicMotionRow>& motionRows,
+                         const DynamicBenchOptions& options) {
+    std::string t;
+    if (!rows.empty())
+        t = costTable(rows, options);
+    if (motionRows.empty())
+        return t;
+    if (!t.empty())
+        t += "\n";
+    t += fmt::format(
+        "Motion (docs/dynamic_objects.md, \"Measuring motion\"): the Cornell box's {} moves "
+        "along x in {} steps of {} voxel, one frame each, {}x{} pixels, mode indirect. Over the "
+        "static pixels whose indirect luminance changes (\"changing\": the sum of its steps "
+        "above {} of the image mean; the block's own pixels in any frame are left out): \"path "
+        "ratio\" is the sum of the per-step changes over the change from the first to the last "
+        "frame (1 for a monotonic change), \"p99 step\" and \"max step\" the 99th "
+        "percentile and the largest change of one pixel in one step, in % of the image mean. "
+        "Targets (issue 26): path ratio <= 1.2, p99 step <= 1%.\n\n"
+        "| scene | res | volume | interleaved cones | step | static px | changing px | path "
+        "ratio | p99 step % | max step % | frame ms | note |\n"
+        "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n",
+        motionRows.front().dynamicMeshes, options.motionSteps, options.motionStepVoxels,
+        options.imageSize, options.imageSize, MotionMetricsOptions{}.changeThreshold);
+    for (const DynamicMotionRow& r : motionRows) {
+        const MotionMetrics& m = r.metrics;
+        t += fmt::format(
+            "| {} | {}^3 | {} | {} | {:.4g} | {} | {} | {} | {:.2f} | {:.1f} | {:.0f} "
+            "| {} |\n",
+            r.scene, r.resolution, r.volume, r.interleavedCones ? "yes" : "no", r.stepLength,
+            m.staticPixels, m.changingPixels, ratioText(m.pathRatio), 100.0 * m.p99Step,
+            100.0 * m.maxStep, r.frameMs, m.note);
+    }
+    return t;
+}
+
 std::string dynamicJson(const std::vector<DynamicBenchRow>& rows,
+                        const std::vector<DynamicMotionRow>& motionRows,
                         const DynamicBenchOptions& options) {
-    nlohmann::json out = {{"schema", "svogi-bench-dynamic/1"},
-                          {"frames", options.frames},
-                          {"image_size", options.imageSize},
-                          {"rows", nlohmann::json::array()}};
+    nlohmann::json out = {
+        {"schema", "svogi-bench-dynamic/1"}, {"frames", options.frames},
+        {"image_size", options.imageSize},   {"interleaved_cones", options.interleavedCones},
+        {"rows", nlohmann::json::array()},   {"motion", nlohmann::json::array()}};
+    const auto optional = [](const std::optional<double>& v) {
+        return v ? nlohmann::json(*v) : nlohmann::json();
+    };
+    for (const DynamicMotionRow& r : motionRows) {
+        const MotionMetrics& m = r.metrics;
+        out["motion"].push_back({{"scene", r.scene},
+                                 {"dynamic_meshes", r.dynamicMeshes},
+                                 {"resolution", r.resolution},
+                                 {"volume", r.volume},
+                                 {"mode", "indirect"},
+                                 {"interleaved_cones", r.interleavedCones},
+                                 {"steps", r.steps},
+                                 {"voxel_size", r.voxelSize},
+                                 {"step_length", r.stepLength},
+                                 {"step_voxels", r.stepLength / r.voxelSize},
+                                 {"direction", {1, 0, 0}},
+                                 {"change_threshold", MotionMetricsOptions{}.changeThreshold},
+                                 {"frames", m.frames},
+                                 {"pixels", m.pixels},
+                                 {"static_pixels", m.staticPixels},
+                                 {"changing_pixels", m.changingPixels},
+                                 {"image_mean", m.imageMean},
+                                 {"path_sum", m.pathSum},
+                                 {"end_to_end_sum", m.endToEndSum},
+                                 {"path_ratio", optional(m.pathRatio)},
+                                 {"p99_step", m.p99Step},
+                                 {"max_step", m.maxStep},
+                                 {"note", m.note},
+                                 {"frame_ms", r.frameMs},
+                                 {"frame_files", r.frameFiles},
+                                 {"mask_file", r.maskFile}});
+    }
     for (const DynamicBenchRow& r : rows)
         out["rows"].push_back({{"scene", r.scene},
                                {"dynamic_meshes", r.dynamicMeshes},
