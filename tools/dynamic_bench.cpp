@@ -276,6 +276,8 @@ std::vector<DynamicMotionRow> runDynamicMotion(
     if (!options.motion)
         return rows;
     SVOGI_CHECK(options.motionSteps >= 1, "bench --dynamic: {} motion steps", options.motionSteps);
+    SVOGI_CHECK(options.motionStepVoxels > 0.0 && std::isfinite(options.motionStepVoxels),
+                "bench --dynamic: motion steps of {} voxel", options.motionStepVoxels);
     if (!options.motionFramesDir.empty())
         std::filesystem::create_directories(options.motionFramesDir);
     const DynamicScene d = loadDynamicScene("cornell", options);
