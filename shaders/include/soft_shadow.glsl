@@ -7,8 +7,15 @@
 // around the lookup point q, each of its points moved along its ray from the light onto the
 // plane. So a tap's own depth is the receiver's there (no self-shadowing of a tilted receiver
 // by its own slope), and the disc is stretched on the receiver as a penumbra is.
-//   1. Blocker search: kBlockerTaps taps within 2 R of q; the casters found nearer the light
-//      than the receiver give the mean blocker distance d_b (none: fully lit).
+//   1. Blocker search: kBlockerTaps taps within 2 R of q (the centre first, then radii growing
+//      linearly). A caster nearer the light than the tap (by the tap's distance from q, for
+//      curved receivers: kCurvatureSlack) is a blocker (none: fully lit). The mean blocker
+//      distance d_b is taken over the blockers inside the cone from q to the light's sphere
+//      (insideLightCone), the only ones that can hide any of the light, when there are any,
+//      else over all. The cone leaves out the receiver's own surface: counted, the bumps of a
+//      curved receiver pulled d_b towards the receiver and made the penumbra a few texels wide,
+//      which left dark patches with the shapes of the facets on the lit back of the bunny
+//      (issue 26).
 //   2. Penumbra: a blocker edge at d_b shadows a receiver at d_r over a width w = R (d_r - d_b)
 //      / d_b on either side of its hard shadow (the light's disc seen through the edge), so the
 //      percentage-closer filter averages kFilterTaps comparisons over a disc of radius
@@ -24,10 +31,17 @@ uniform float uShadowSlopeBiasTexels;
 uniform float uShadowMaxSlope;
 
 const int kBlockerTaps = 16;
-// A curved receiver leaves its tangent plane: a surface of curvature radius about the tap's
-// distance r from q lies up to r / 2 from the plane, so a caster counts only when it lies that
-// much nearer the light than the tap (a concave receiver otherwise shadows itself).
-const float kCurvatureSlack = 0.5;
+// A curved receiver leaves its tangent plane, on which the taps lie: a caster counts only when it
+// lies nearer the light than the tap by kCurvatureSlack times the tap's distance r from q. A
+// surface of curvature radius about r lies up to r / 2 from the plane; the crests of a wavy
+// floor (slopes of 46 degrees) rise up to 0.67 r above a trough's plane, and with a slack of 0.5
+// they darkened the troughs across the filter's disc, which is as wide as the penumbra
+// (tests/gpu/curved_receiver_shadow_test.cpp: mean error 0.074 with 0.5, 0.031 with 1). A caster
+// less than 45 degrees above the plane seen from q hides a light above it only when the light
+// is that low. The cone test of the blocker search (insideLightCone) would be exact here too, but
+// the map sees only a caster's side towards the light and not how thick it is: with it the floor
+// beside the bunny lost most of its umbra.
+const float kCurvatureSlack = 1.0;
 const int kFilterTaps = 32;
 
 // Point i of count on the unit disc, evenly spread (Vogel's golden-angle spiral).
@@ -43,6 +57,26 @@ vec2 vogelDisc(int i, int count) {
 // it, as the Cornell box's) cannot hide the light's emission from anything.
 bool castsShadow(float stored, float receiver, float bias, float radius) {
     return stored < receiver - bias && stored > radius;
+}
+
+// Whether a caster `stored` metres from the light's centre, on the map's ray through a tap
+// `offset` metres across the light's direction from q (qDistance metres from the centre), lies
+// inside the cone from q to the light's sphere of radius R, the only place where it can hide
+// any of the light from q. The cone is R (d_q - d) / d_q wide at distance d from the centre, and
+// the caster lies offset d / d_q off its axis, so it must lie nearer than R d_q / (R + offset).
+// The receiver's own surface a few centimetres from q lies far outside that cone.
+bool insideLightCone(float stored, float qDistance, float offset, float radius, float bias) {
+    return stored < radius * qDistance / (radius + offset) - bias;
+}
+
+// Point i of count on the unit disc for the blocker search: the first at the centre (the hard
+// shadow's own test), the others at radii growing linearly, so that the small offsets, the only
+// ones where a caster near the receiver lies inside the light's cone, are sampled densely
+// (with the filter's even spread the blocker search missed the ear above the bunny's back).
+vec2 blockerSearchDisc(int i, int count) {
+    const float r = float(i) / float(count - 1);
+    const float theta = float(i) * 2.39996323;
+    return r * vec2(cos(theta), sin(theta));
 }
 
 // The point q + offset (offset across the light's direction) moved along its ray from the
@@ -72,20 +106,26 @@ float shadowMapVisibility(GpuLight light, vec3 p, vec3 n, vec3 toLight, float li
     if (radius <= 0.0) return shadowMapCompare(light, q, bias);
     vec3 t, b;
     basis(toLight, t, b);
-    float blockerSum = 0.0;
-    int blockers = 0;
+    const float qDistance = distance(q, light.positionRadius.xyz);
+    float blockerSum = 0.0, coneBlockerSum = 0.0;
+    int blockers = 0, coneBlockers = 0;
     for (int i = 0; i < kBlockerTaps; ++i) {
-        const vec2 o = 2.0 * radius * vogelDisc(i, kBlockerTaps);
+        const vec2 o = 2.0 * radius * blockerSearchDisc(i, kBlockerTaps);
         const vec3 x = tapOnReceiverPlane(light, q, n, toLight, o.x * t + o.y * b);
         float stored, receiver;
         if (shadowMapDepths(light, x, stored, receiver) &&
             castsShadow(stored, receiver, bias + kCurvatureSlack * distance(x, q), radius)) {
             blockerSum += stored;
             ++blockers;
+            if (insideLightCone(stored, qDistance, length(o), radius, bias)) {
+                coneBlockerSum += stored;
+                ++coneBlockers;
+            }
         }
     }
     if (blockers == 0) return 1.0;
-    const float blocker = blockerSum / float(blockers);
+    const float blocker =
+        coneBlockers > 0 ? coneBlockerSum / float(coneBlockers) : blockerSum / float(blockers);
     const float receiver = distance(q, light.positionRadius.xyz);
     const float penumbra = max(radius * max(receiver - blocker, 0.0) / blocker, texel);
     float lit = 0.0;
