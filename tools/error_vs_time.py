@@ -18,7 +18,7 @@ Smoothness (issue 26): the scene's albedo, normal and position AOVs (rendered or
 the references) give its flat one-material regions (image_error.flat_regions, radius
 3 x the largest Gaussian); on them each cell's indirect term gets hf at 1, 2 and 3 px
 (image_error.smoothness), beside the reference's own hf and its noise-free estimate t from the
-reference and its half-sample-count render, and hf / t at 1 px.
+reference and both halves of its passes, and hf / t at 1 px.
 """
 
 from __future__ import annotations
@@ -66,20 +66,38 @@ def reference_terms(folder: Path, spp: int, caches: list[Path]) -> tuple[dict, d
     return full, half, {"direct": d2.info, "gi": d3.info}
 
 
-def reference_smoothness(folder: Path, ref: dict, half: dict, caches: list[Path]) -> dict:
+def reference_smoothness(folder: Path, ref: dict, half: dict, info: dict, caches: list[Path]) -> dict:
     """The scene's flat regions (from its AOVs) and the reference indirect term's hf on them:
-    of the full render, of the half-sample-count one, and the noise-free estimate."""
+    of the full render, of each half of its passes, and the noise-free estimate t.
+
+    The half render is the mean of the first passes; the other passes, (N full - N_h half) /
+    (N - N_h), are a second render at about N/2 spp with other seeds. t from either half alone
+    is a small difference of two large squares (at 4096 spp the Cornell box's hf at 1 px is
+    about 6 times t, and the two halves' t differ by a third), so t^2 is the mean of the two
+    halves' t^2 (with N_h = N/2: 2 hf_full^2 - (hf_first^2 + hf_second^2) / 2)."""
     aov = mitsuba_render.render_aov(folder, caches, log=mitsuba_render.progress)
     mask = image_error.flat_regions(aov.albedo, aov.normal, image_error.smoothness_radius(SIGMAS),
                                     aov.position)
     if mask.shape != ref["indirect"].shape[:2]:
-        raise SystemExit(f"{folder}: AOVs {mask.shape} and reference {ref['indirect'].shape[:2]} differ in size")
+        raise SystemExit(f"{folder}: AOVs {mask.shape} and reference {ref['indirect'].shape[:2]} "
+                         "differ in size")
     # The reference's indirect term (max_depth 3 minus 2) is not clamped: its noise has both signs.
     full = image_error.smoothness(image_error.luminance(ref["indirect"]), mask, SIGMAS)
     halved = image_error.smoothness(image_error.luminance(half["indirect"]), mask, SIGMAS)
+    n, n_half = info["spp"], info["half_spp"]
+    second_image = (n * ref["indirect"].astype(np.float64) - n_half * half["indirect"]) / (n - n_half)
+    second = image_error.smoothness(image_error.luminance(second_image), mask, SIGMAS)
+    r_first, r_second = n / n_half, n / (n - n_half)  # 2 and 2 unless the passes split unevenly
+
+    def t_squared(hf_other: dict, r: float, s: int) -> float:  # unclamped, to be averaged
+        return (r * full[s] ** 2 - hf_other[s] ** 2) / (r - 1.0)
+
+    free = {s: float(np.sqrt(max(0.0, 0.5 * (t_squared(halved, r_first, s) + t_squared(second, r_second, s)))))
+            if full[s] == full[s] else float("nan") for s in SIGMAS}
     return {"mask": mask, "flat_share": float(mask.mean()), "radius": image_error.smoothness_radius(SIGMAS),
-            "full": full, "half": halved, "free": image_error.noise_free_smoothness(full, halved),
-            "aov": aov.info}
+            "full": full, "half": halved, "second_half": second, "free": free,
+            "free_first": image_error.noise_free_smoothness(full, halved, r_first),
+            "free_second": image_error.noise_free_smoothness(full, second, r_second), "aov": aov.info}
 
 
 def fmt(value: float, digits: int = 4) -> str:
@@ -186,12 +204,14 @@ def main(argv=None) -> int:
         comparison(scene, [c for c in cells if Path(c["cell"]["scene"]).stem == scene], args.bench, ref,
                    out / f"comparison_{scene}.png")
         noise[scene] = {t: image_error.errors(half[t], ref[t]) for t in TERMS}
-        smooth[scene] = reference_smoothness(folder, ref, half, caches)
+        smooth[scene] = reference_smoothness(folder, ref, half, info[scene]["gi"], caches)
         sm = smooth[scene]
         mitsuba_render.progress(
             f"  flat regions: {100.0 * sm['flat_share']:.1f}% of the pixels; reference indirect hf "
-            + ", ".join(f"{s} px {fmt(sm['full'][s])} (half {fmt(sm['half'][s])}, noise-free "
-                        f"{fmt(sm['free'][s])})" for s in SIGMAS))
+            + ", ".join(f"{s} px {fmt(sm['full'][s])} (halves {fmt(sm['half'][s])} and "
+                        f"{fmt(sm['second_half'][s])}, noise-free {fmt(sm['free'][s])}: "
+                        f"{fmt(sm['free_first'][s])} and {fmt(sm['free_second'][s])} from each half)"
+                        for s in SIGMAS))
         for cell in [c for c in cells if Path(c["cell"]["scene"]).stem == scene]:
             c = cell["cell"]
             row = {"scene": scene, "index": c["index"], "volume": c["volume"],
@@ -250,24 +270,32 @@ def main(argv=None) -> int:
           "* marks the Pareto front (frame time, FLIP gi). "
           "Smoothness (issue 26): hf_s = mean |L - G_s(L)| / mean L of the indirect term's "
           "luminance L, G_s a Gaussian of s px, on the flat one-material regions of the "
-          "reference (pixels whose window of radius 3 x 3 px has one albedo, normal and plane in "
-          "the reference's AOVs); hf 1 / 2 / 3 px is svogi's; ref hf 1 px is the reference's "
-          "(mostly its noise), t its noise-free estimate sqrt(2 hf_full^2 - hf_half^2) from the "
-          "reference and its half-sample-count render; hf / t at 1 px: the target is at most 1.3.",
+          "reference (pixels whose window of radius 9 px, 3 times the widest Gaussian, has one "
+          "albedo, normal and plane in the reference's AOVs); hf 1 / 2 / 3 px is svogi's; ref hf "
+          "1 px is the reference's (mostly its noise), t its noise-free estimate "
+          "sqrt(2 hf_full^2 - hf_half^2) from the "
+          "reference and its half-sample-count renders (hf_half^2 the mean over the two halves of "
+          "its passes); hf / t at 1 px: the target is at most 1.3.",
           ""]
     for scene in scenes:
         i2, i3 = info[scene]["direct"], info[scene]["gi"]
         nz = noise[scene]
+        sm = smooth[scene]
+
+        def per_sigma(key: str) -> str:
+            return " / ".join(fmt(sm[key][s]) for s in SIGMAS)
+
         md += [f"## {scene}", "",
                f"Reference: {i3['spp']} spp ({i3['variant']}; max_depth 3 in {i3['seconds']:.0f} s, "
                f"max_depth 2 in {i2['seconds']:.0f} s). Its own noise (the {i3['half_spp']}-spp half "
                f"against it), LDR-FLIP: gi {nz['gi']['flip_ldr']:.3f}, direct "
                f"{nz['direct']['flip_ldr']:.3f}, indirect {nz['indirect']['flip_ldr']:.3f}.", "",
-               f"Flat regions: {100.0 * smooth[scene]['flat_share']:.1f}% of the pixels (radius "
-               f"{smooth[scene]['radius']} px). The reference indirect term's hf at 1 / 2 / 3 px: "
-               + " / ".join(fmt(smooth[scene]["full"][s]) for s in SIGMAS) + f" ({i3['spp']} spp), "
-               + " / ".join(fmt(smooth[scene]["half"][s]) for s in SIGMAS) + f" ({i3['half_spp']} spp); "
-               "noise-free estimate t: " + " / ".join(fmt(smooth[scene]["free"][s]) for s in SIGMAS) + ".",
+               f"Flat regions: {100.0 * sm['flat_share']:.1f}% of the pixels (radius {sm['radius']} px). "
+               f"The reference indirect term's hf at 1 / 2 / 3 px: {per_sigma('full')} ({i3['spp']} "
+               f"spp), {per_sigma('half')} (the first {i3['half_spp']} spp), {per_sigma('second_half')} "
+               f"(the other passes); noise-free estimate t from both halves: {per_sigma('free')} (from "
+               f"each half alone: {per_sigma('free_first')} and {per_sigma('free_second')}; their "
+               "difference shows how well t is known).",
                "",
                "| cell | volume | filtering | res | setting | frame ms | FLIP gi | FLIP direct | "
                "FLIP indirect | HDR-FLIP gi | relMSE gi | SSIM gi | mean ratio gi | direct | indirect | "

@@ -92,6 +92,10 @@ class Smoothness(unittest.TestCase):
         self.assertAlmostEqual(image_error.noise_free_smoothness(math.sqrt(0.5), 1.0), 0.0)
         self.assertEqual(image_error.noise_free_smoothness(0.01, 0.1), 0.0)  # clamped, not NaN
         self.assertAlmostEqual(image_error.noise_free_smoothness(0.05, math.sqrt(0.005 - 0.0009)), 0.03)
+        # hf^2 = t^2 + c / spp: at N = 3000 and N / 3 = 1000 spp, t = 0.01, c = 0.9.
+        full, third = math.sqrt(1e-4 + 0.9 / 3000), math.sqrt(1e-4 + 0.9 / 1000)
+        self.assertAlmostEqual(image_error.noise_free_smoothness(full, third, spp_ratio=3.0), 0.01)
+        self.assertNotAlmostEqual(image_error.noise_free_smoothness(full, third), 0.01, places=3)
 
     def test_an_empty_mask_gives_nan(self):
         hf = image_error.smoothness(np.ones((20, 20)), np.zeros((20, 20), dtype=bool), SIGMAS)

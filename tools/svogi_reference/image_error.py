@@ -165,18 +165,22 @@ def smoothness(luminance_image: np.ndarray, mask: np.ndarray, sigmas=(1, 2, 3)) 
     return result
 
 
-def noise_free_smoothness(hf_full, hf_half):
+def noise_free_smoothness(hf_full, hf_half, spp_ratio: float = 2.0):
     """The noise-free hf estimated from a reference at N spp (hf_full) and one at N/2 spp with
     other seeds (hf_half): the noise's variance doubles at half the samples, so if hf^2 is the
-    truth's plus the noise's, t^2 = 2 hf_full^2 - hf_half^2 (clamped at 0). Exact for residuals
+    truth's plus the noise's, t^2 = 2 hf_full^2 - hf_half^2 (clamped at 0). With the other at
+    N / spp_ratio spp, t^2 = (r hf_full^2 - hf_half^2) / (r - 1), r = spp_ratio. Exact for residuals
     whose distribution is Gaussian (mean |x| is then proportional to the RMS, and variances add).
     A truth of sharp steps has a sparse residual, and t overestimates it: on 8 px blocks of 2%
-    contrast under white noise whose hf is 1.5 to 4 times the truth's, t is 1.15 to 1.26 times
+    contrast under white noise that makes hf_full 1.5 to 4 times the truth, t is 1.15 to 1.26 times
     the truth at 1 px, 1.02 to 1.07 at 2 px, 1.00 to 1.01 at 3 px. Floats, arrays, or dicts
     keyed alike (smoothness()'s) in, the same out."""
+    if spp_ratio <= 1.0:
+        raise ValueError(f"spp_ratio {spp_ratio}: the second render needs fewer samples")
     if isinstance(hf_full, dict):
-        return {s: noise_free_smoothness(hf_full[s], hf_half[s]) for s in hf_full}
-    t = np.sqrt(np.maximum(0.0, 2.0 * np.square(hf_full) - np.square(hf_half)))
+        return {s: noise_free_smoothness(hf_full[s], hf_half[s], spp_ratio) for s in hf_full}
+    r = float(spp_ratio)
+    t = np.sqrt(np.maximum(0.0, (r * np.square(hf_full) - np.square(hf_half)) / (r - 1.0)))
     return float(t) if np.ndim(t) == 0 else t
 
 
