@@ -78,6 +78,16 @@ TEST(ViewSession, EachEditRerunsOnlyTheStagesItChanges) {
         s.set("cones", "2");
         ASSERT_TRUE(s.renderFrame().rendered);
         EXPECT_EQ(ran(s, volume), kTraceOnly);
+        // One shared cone set: the trace without the gather's filter.
+        s.set("interleaved-cones", "off");
+        ASSERT_TRUE(s.renderFrame().rendered);
+        std::set<std::string> shared = kTraceOnly;
+        shared.erase("indirect_filter");
+        EXPECT_EQ(ran(s, volume), shared);
+        EXPECT_FALSE(s.pipeline(volume).options().cone.interleavedCones);
+        s.set("interleaved-cones", "on");
+        ASSERT_TRUE(s.renderFrame().rendered);
+        EXPECT_EQ(ran(s, volume), kTraceOnly);
 
         // A light: shadow maps, injection and filtering, no voxelization.
         s.set("light.0.radius", "0.2");

@@ -280,6 +280,10 @@ ViewSession::Change ViewSession::applySetting(const std::string& key, const std:
         cone.diffuseCones = toInt(key, value);
         return Change::Trace;
     }
+    if (key == "interleaved-cones") {
+        cone.interleavedCones = toSwitch(key, value);
+        return Change::Trace;
+    }
     if (key == "aperture") {
         cone.diffuseApertureDeg = toFloat(key, value);
         return Change::Trace;

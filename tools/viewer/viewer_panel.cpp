@@ -126,6 +126,9 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         int cones = cone.diffuseCones;
         if (ImGui::SliderInt("diffuse cones", &cones, 1, 16))
             set("cones", std::to_string(cones));
+        bool interleaved = cone.interleavedCones;
+        if (ImGui::Checkbox("interleaved cones (4x4, filtered)", &interleaved))
+            set("interleaved-cones", interleaved ? "on" : "off");
         float aperture = cone.diffuseApertureDeg;
         if (ImGui::SliderFloat("aperture (deg)", &aperture, 10.0f, 90.0f, "%.1f"))
             set("aperture", num(aperture));
