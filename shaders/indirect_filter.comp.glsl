@@ -8,6 +8,15 @@ layout(binding = 12) uniform sampler2D uGNormal;
 layout(binding = 13) uniform sampler2D uGBaseColor;
 layout(binding = 15) uniform sampler2D uGather;  // rgb: mean incident radiance, a: occlusion
 layout(rgba32f, binding = 0) uniform image2D uOutput;
+// Temporal accumulation (ConeTraceOptions::temporalHistory): the last frame's accumulated
+// gather and G-buffer positions, and this frame's accumulated gather for the next.
+layout(binding = 16) uniform sampler2D uHistory;
+layout(binding = 17) uniform sampler2D uPreviousPosition;
+layout(rgba32f, binding = 1) writeonly uniform image2D uHistoryOut;
+uniform int uTemporal;          // 1: accumulate (and write uHistoryOut)
+uniform int uHistoryValid;      // 1: uHistory and uPreviousPosition hold the last frame's
+uniform float uTemporalHistory; // h: the share of the last frame's light kept
+uniform mat4 uPreviousViewProjection;
 
 // Modes (ConeTraceMode): the filter runs for gi, indirect and ao.
 const int kModeGi = 0, kModeIndirect = 2, kModeAo = 4;
@@ -55,7 +64,25 @@ void main() {
         }
     }
     // The pixel itself always counts (weight 1), so weightSum > 0.
-    const vec4 gathered = sum / weightSum;
+    vec4 gathered = sum / weightSum;
+    if (uTemporal != 0) {
+        // The last frame's light at this point: its pixel there, if it saw the same point
+        // (within one voxel: the gathered light changes over a voxel). g + h (previous - g) is g
+        // exactly where nothing changed.
+        if (uHistoryValid != 0) {
+            const vec4 clip = uPreviousViewProjection * vec4(p, 1.0);
+            if (clip.w > 0.0) {
+                const vec2 uv = 0.5 * clip.xy / clip.w + 0.5;
+                const ivec2 previous = ivec2(floor(uv * vec2(size)));
+                if (all(greaterThanEqual(previous, ivec2(0))) && all(lessThan(previous, size))) {
+                    const vec4 seen = texelFetch(uPreviousPosition, previous, 0);
+                    if (seen.w != 0.0 && distance(seen.xyz, p) <= uPlaneTolerance)
+                        gathered += uTemporalHistory * (texelFetch(uHistory, previous, 0) - gathered);
+                }
+            }
+        }
+        imageStore(uHistoryOut, pixel, gathered);
+    }
     const vec4 base = texelFetch(uGBaseColor, pixel, 0);
     const vec3 diffuseColor = base.rgb * (1.0 - base.a);  // as cone_trace.comp.glsl
     vec4 color = imageLoad(uOutput, pixel);

@@ -18,6 +18,7 @@
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
 #include "tools/dynamic_bench.hpp"
+#include "tools/number_arguments.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/stability_suite.hpp"
 #include "tools/stage_plan_bench.hpp"
@@ -76,6 +77,7 @@ struct BenchCommand {
     bool motionOnly = false;       // --dynamic: only the motion rows
     bool noMotion = false;         // --dynamic: only the cost rows
     bool interleavedCones = true;  // --dynamic: ConeTraceOptions::interleavedCones
+    float temporalHistory = 0.0f;  // --dynamic: ConeTraceOptions::temporalHistory
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* scenesOption = nullptr;
@@ -486,6 +488,9 @@ void BenchCommand::runDynamic() {
     o.cost = !motionOnly;
     o.motion = !noMotion;
     o.interleavedCones = interleavedCones;
+    SVOGI_CHECK(temporalHistory >= 0.0f && temporalHistory < 1.0f,
+                "bench --dynamic: --temporal-history {} must be in [0, 1)", temporalHistory);
+    o.temporalHistory = temporalHistory;
     const fs::path dir(out);
     if (saveImages)
         o.motionFramesDir = (dir / "motion_frames").string();
@@ -689,6 +694,12 @@ void addBenchCommand(CLI::App& app) {
     command->add_flag("--no-motion", c->noMotion, "With --dynamic: leave out the motion rows");
     command->add_flag("!--no-interleaved-cones", c->interleavedCones,
                       "With --dynamic: every pixel traces the same diffuse cone set");
+    command
+        ->add_option("--temporal-history", c->temporalHistory,
+                     "With --dynamic: the motion rows' temporal accumulation of the diffuse "
+                     "gather, the share of the last frame's light kept (0: off; svogi render "
+                     "--temporal-history)")
+        ->check(finiteFloat());
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

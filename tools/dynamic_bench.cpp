@@ -145,8 +145,11 @@ std::vector<glm::vec3> dynamicTriangles(RenderPipeline& pipeline) {
 }
 
 std::string motionName(const DynamicMotionRow& row) {
-    return fmt::format("motion_{}_{}_{}{}", row.scene, row.volume, row.resolution,
-                       row.interleavedCones ? "" : "_shared_cones");
+    return fmt::format("motion_{}_{}_{}{}{}", row.scene, row.volume, row.resolution,
+                       row.interleavedCones ? "" : "_shared_cones",
+                       row.temporalHistory > 0.0f
+                           ? fmt::format("_history{:.3g}", row.temporalHistory)
+                           : std::string());
 }
 
 // One motion row: the block at offsets k * step along x (k = 0 .. steps), one frame each, the
@@ -160,6 +163,7 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     row.resolution = resolution;
     row.steps = options.motionSteps;
     row.interleavedCones = options.interleavedCones;
+    row.temporalHistory = options.temporalHistory;
     // The step is a fraction of the voxel of the grid the frames use; the path must not widen
     // that grid (the pipeline places it around the scene and the path's sweep), or the voxel
     // the step was measured in would not be the one rendered.
@@ -174,6 +178,7 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     o.width = o.height = options.imageSize;
     o.cone.mode = ConeTraceMode::Indirect;
     o.cone.interleavedCones = options.interleavedCones;
+    o.cone.temporalHistory = options.temporalHistory;
     o.gridBounds = sceneBoundsAlong(scene, path);
     Bounds3f gridBox = scene.bounds();
     gridBox.expand(o.gridBounds);
@@ -349,19 +354,19 @@ std::string dynamicTable(const std::vector<DynamicBenchRow>& rows,
         "frame (1 for a monotonic change), \"p99 step\" and \"max step\" the 99th "
         "percentile and the largest change of one pixel in one step, in % of the image mean. "
         "Targets (issue 26): path ratio <= 1.2, p99 step <= 1%.\n\n"
-        "| scene | res | volume | interleaved cones | step | static px | changing px | path "
-        "ratio | p99 step % | max step % | frame ms | note |\n"
-        "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n",
+        "| scene | res | volume | interleaved cones | temporal history | step | static px | "
+        "changing px | path ratio | p99 step % | max step % | frame ms | note |\n"
+        "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
         motionRows.front().dynamicMeshes, options.motionSteps, options.motionStepVoxels,
         options.imageSize, options.imageSize, MotionMetricsOptions{}.changeThreshold);
     for (const DynamicMotionRow& r : motionRows) {
         const MotionMetrics& m = r.metrics;
         t += fmt::format(
-            "| {} | {}^3 | {} | {} | {:.4g} | {} | {} | {} | {:.2f} | {:.1f} | {:.0f} "
+            "| {} | {}^3 | {} | {} | {:.3g} | {:.4g} | {} | {} | {} | {:.2f} | {:.1f} | {:.0f} "
             "| {} |\n",
-            r.scene, r.resolution, r.volume, r.interleavedCones ? "yes" : "no", r.stepLength,
-            m.staticPixels, m.changingPixels, ratioText(m.pathRatio), 100.0 * m.p99Step,
-            100.0 * m.maxStep, r.frameMs, m.note);
+            r.scene, r.resolution, r.volume, r.interleavedCones ? "yes" : "no",
+            static_cast<double>(r.temporalHistory), r.stepLength, m.staticPixels, m.changingPixels,
+            ratioText(m.pathRatio), 100.0 * m.p99Step, 100.0 * m.maxStep, r.frameMs, m.note);
     }
     return t;
 }
@@ -384,6 +389,7 @@ std::string dynamicJson(const std::vector<DynamicBenchRow>& rows,
                                  {"volume", r.volume},
                                  {"mode", "indirect"},
                                  {"interleaved_cones", r.interleavedCones},
+                                 {"temporal_history", r.temporalHistory},
                                  {"steps", r.steps},
                                  {"voxel_size", r.voxelSize},
                                  {"step_length", r.stepLength},

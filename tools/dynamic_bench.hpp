@@ -33,6 +33,8 @@ struct DynamicBenchOptions {
     double motionStepVoxels = 0.125;  ///< each step's length, in voxels of the grid
     /// ConeTraceOptions::interleavedCones of every row (--no-interleaved-cones).
     bool interleavedCones = true;
+    /// ConeTraceOptions::temporalHistory of the motion rows (--temporal-history; 0: off).
+    float temporalHistory = 0.0f;
     /// Not empty: the motion rows' frames (EXR) and static-pixel masks (PNG) are written here.
     std::string motionFramesDir;
 };
@@ -63,6 +65,8 @@ struct DynamicMotionRow {
     double voxelSize = 0.0;   ///< the grid's, world units
     double stepLength = 0.0;  ///< world units
     bool interleavedCones = true;
+    /// ConeTraceOptions::temporalHistory of the row's frames (0: off).
+    float temporalHistory = 0.0f;
     MotionMetrics metrics;
     double frameMs = 0.0;  ///< mean wall clock per moved frame (glFinish around each)
     /// With DynamicBenchOptions::motionFramesDir: the frames and the mask, relative to it.

@@ -74,6 +74,14 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
     command.add_flag_callback(
         "--no-empty-space-skipping", [this] { options.cone.emptySpaceSkipping = false; },
         "Sample every cone step, also in empty octree regions (the same image, slower)");
+    command
+        .add_option("--temporal-history", options.cone.temporalHistory,
+                    "Temporal accumulation of the diffuse gather over frames: the share of the "
+                    "last frame's light kept at each surface point, in [0, 1) (0: off; 0.875 "
+                    "smooths the light of a moving object with a lag of about 8 frames; "
+                    "docs/cone_model.md)")
+        ->check(finiteFloat())
+        ->capture_default_str();
     command.add_flag_callback(
         "--no-interleaved-cones", [this] { options.cone.interleavedCones = false; },
         "Trace the same diffuse cone set at every pixel, unfiltered (the default turns it per "

@@ -87,6 +87,10 @@ void ConeTraceOptions::validate() const {
     SVOGI_CHECK(minSpecularApertureDeg > 0.0f && minSpecularApertureDeg < 180.0f,
                 "minimum specular aperture {} deg must be in (0, 180)", minSpecularApertureDeg);
     SVOGI_CHECK(voxelLevel >= 0, "voxel level {} is negative", voxelLevel);
+    SVOGI_CHECK(temporalHistory >= 0.0f && temporalHistory < 1.0f,
+                "temporal history {} must be in [0, 1) (the share of the last frame's light kept; "
+                "0: off)",
+                temporalHistory);
 }
 
 nlohmann::json ConeTraceOptions::toJson() const {
@@ -108,6 +112,7 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"voxel_level", voxelLevel},
             {"specular", specular},
             {"interleaved_cones", interleavedCones},
+            {"temporal_history", temporalHistory},
             {"empty_space_skipping", emptySpaceSkipping},
             {"emission", emission},
             {"terms",

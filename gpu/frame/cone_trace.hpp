@@ -107,6 +107,13 @@ struct ConeTraceOptions {
     /// flat region gets 16 times the cone directions instead of the blocks that one shared set
     /// leaves. Off: every pixel traces the same set and the tracer adds its gather itself.
     bool interleavedCones = true;
+    /// Temporal accumulation of the filtered gather (IndirectFilterStage, docs/cone_model.md
+    /// section 7): each frame's gather is g + h (previous - g), with `previous` the last
+    /// frame's accumulated gather at the same surface point (reprojected; a point not seen
+    /// there starts afresh), so light that switches with the voxels as an object moves changes
+    /// gradually, with a lag of about 1 / (1 - h) frames. 0 (the default): off, every frame
+    /// stands alone.
+    float temporalHistory = 0.0f;
     /// Skip the samples of empty octree regions (bit-identical; cone_tracing.glsl).
     bool emptySpaceSkipping = true;
     /// Count the samples taken and skipped (ConeTraceStage::sampleCounts(); costs atomics).

@@ -11,8 +11,37 @@ bool IndirectFilterStage::needed(const ConeTraceOptions& options) {
     return options.interleavedCones && options.terms.diffuse && gathers;
 }
 
+namespace {
+
+GlTexture makeHistoryImage(const char* label, int width, int height) {
+    return GlTexture(GlTextureDesc{.label = label,
+                                   .target = GL_TEXTURE_2D,
+                                   .format = GL_RGBA32F,
+                                   .width = width,
+                                   .height = height,
+                                   .minFilter = GL_NEAREST,
+                                   .magFilter = GL_NEAREST});
+}
+
+}  // namespace
+
+std::size_t IndirectFilterStage::bytes() const {
+    return m_history[0].bytes() + m_history[1].bytes() + m_previousPosition.bytes();
+}
+
+void IndirectFilterStage::ensureHistory(int width, int height) {
+    if (m_previousPosition && m_previousPosition.desc().width == width &&
+        m_previousPosition.desc().height == height)
+        return;
+    m_history[0] = makeHistoryImage("indirect_filter.history0", width, height);
+    m_history[1] = makeHistoryImage("indirect_filter.history1", width, height);
+    m_previousPosition = makeHistoryImage("indirect_filter.previous_position", width, height);
+    m_historyValid = false;
+}
+
 void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
-                              ConeTraceStage& coneTrace, float voxelSize, GpuTimer* timer) {
+                              ConeTraceStage& coneTrace, const CameraMatrices& camera,
+                              float voxelSize, GpuTimer* timer) {
     SVOGI_CHECK(needed(options),
                 "the indirect filter needs an interleaved diffuse gather (mode {})",
                 toString(options.mode));
@@ -26,11 +55,33 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
     gbuffer.baseColor().bindUnit(13);
     coneTrace.gather().bindUnit(15);
     coneTrace.output().bindImage(0, 0, GL_READ_WRITE);
+    const bool temporal = options.temporalHistory > 0.0f;
+    if (!temporal) {
+        m_historyValid = false;
+    } else {
+        ensureHistory(gbuffer.width(), gbuffer.height());
+        m_history[m_current].bindUnit(16);
+        m_previousPosition.bindUnit(17);
+        m_history[1 - m_current].bindImage(1, 0, GL_WRITE_ONLY);
+    }
+    m_program.setUniform("uTemporal", temporal ? 1 : 0);
+    m_program.setUniform("uHistoryValid", temporal && m_historyValid ? 1 : 0);
+    m_program.setUniform("uTemporalHistory", options.temporalHistory);
+    m_program.setUniform("uPreviousViewProjection", m_previousViewProjection);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     m_program.dispatchInvocations(glm::uvec3(static_cast<unsigned>(gbuffer.width()),
                                              static_cast<unsigned>(gbuffer.height()), 1u));
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_TEXTURE_UPDATE_BARRIER_BIT);
+    if (temporal) {
+        // This frame's positions and view for the next frame's reprojection.
+        glCopyImageSubData(gbuffer.position().id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                           m_previousPosition.id(), GL_TEXTURE_2D, 0, 0, 0, 0, gbuffer.width(),
+                           gbuffer.height(), 1);
+        m_previousViewProjection = camera.viewProjection;
+        m_current = 1 - m_current;
+        m_historyValid = true;
+    }
 }
 
 }  // namespace svogi

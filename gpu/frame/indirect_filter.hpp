@@ -13,13 +13,27 @@
 // pixel's own diffuse colour times the average to the image in place (mode gi), writes it alone
 // (mode indirect) or writes 1 - the occlusion (mode ao).
 //
-// Inputs:  ConeTraceStage's image and gather; the G-buffer (position, normal, base colour).
-// Outputs: ConeTraceStage's image, completed.
+//
+// With ConeTraceOptions::temporalHistory h > 0 the average is then accumulated over frames: a
+// pixel's point is projected into the last frame's view, and where the last frame saw the same
+// point (within one voxel) the gather becomes g + h (previous - g); elsewhere (a point that came
+// into view, the first frame, a new image size) it starts from g. The history is kept per stage
+// (two images, the last frame's positions and view-projection).
+//
+// Inputs:  ConeTraceStage's image and gather; the G-buffer (position, normal, base colour); the
+//          camera; the last frame's accumulated gather and positions.
+// Outputs: ConeTraceStage's image, completed; the accumulated gather for the next frame.
 
+#include "gpu/frame/camera_matrices.hpp"
 #include "gpu/frame/cone_trace.hpp"
 #include "gpu/frame/gbuffer.hpp"
+#include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
 
 namespace svogi {
 
@@ -29,13 +43,27 @@ class IndirectFilterStage {
     /// mode gi, indirect or ao) into its image. `voxelSize` is the finest voxel edge, world
     /// units: the tolerance of the same-surface test.
     void run(const ConeTraceOptions& options, const GBufferStage& gbuffer,
-             ConeTraceStage& coneTrace, float voxelSize, GpuTimer* timer = nullptr);
+             ConeTraceStage& coneTrace, const CameraMatrices& camera, float voxelSize,
+             GpuTimer* timer = nullptr);
 
     /// Whether a frame with these options has a gather to filter.
     static bool needed(const ConeTraceOptions& options);
 
+    /// Forgets the accumulated history: the next frame starts afresh.
+    void resetHistory() { m_historyValid = false; }
+
+    /// GPU bytes held by the history (0 while temporal accumulation was never on).
+    std::size_t bytes() const;
+
   private:
+    void ensureHistory(int width, int height);
+
     ShaderProgram m_program;  // compiled on first use
+    GlTexture m_history[2];   // accumulated gather: [m_current] is the last frame's
+    GlTexture m_previousPosition;
+    glm::mat4 m_previousViewProjection{1.0f};
+    int m_current = 0;
+    bool m_historyValid = false;
 };
 
 }  // namespace svogi

@@ -663,8 +663,10 @@ void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
            : !cone.interleavedCones ? "interleaved cones are off (--no-interleaved-cones)"
                                     : "only modes gi, indirect and ao gather diffuse light");
     if (filtered)
-        m_indirectFilter.run(cone, m_gbuffer, m_coneTrace, static_cast<float>(grid().voxelSize()),
-                             &m_timer);
+        m_indirectFilter.run(cone, m_gbuffer, m_coneTrace, m_camera,
+                             static_cast<float>(grid().voxelSize()), &m_timer);
+    else
+        m_indirectFilter.resetHistory();  // a frame without the gather breaks the sequence
 }
 
 void RenderPipeline::renderFrame() {
@@ -704,6 +706,8 @@ nlohmann::json RenderPipeline::memoryBytes() const {
     memory["shadow_maps"] = m_shadowMaps.bytes();
     memory["voxel_bounce"] = m_bounce.bytes();
     memory["gbuffer"] = m_gbuffer.bytes();
+    if (m_indirectFilter.bytes() > 0)
+        memory["indirect_filter_history"] = m_indirectFilter.bytes();
     return memory;
 }
 

@@ -88,6 +88,12 @@ TEST(ViewSession, EachEditRerunsOnlyTheStagesItChanges) {
         s.set("interleaved-cones", "on");
         ASSERT_TRUE(s.renderFrame().rendered);
         EXPECT_EQ(ran(s, volume), kTraceOnly);
+        // Temporal accumulation: the trace only.
+        s.set("temporal-history", "0.5");
+        ASSERT_TRUE(s.renderFrame().rendered);
+        EXPECT_EQ(ran(s, volume), kTraceOnly);
+        EXPECT_FLOAT_EQ(s.pipeline(volume).options().cone.temporalHistory, 0.5f);
+        EXPECT_THROW(s.set("temporal-history", "1"), Error);
 
         // A light: shadow maps, injection and filtering, no voxelization.
         s.set("light.0.radius", "0.2");

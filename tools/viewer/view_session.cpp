@@ -280,6 +280,13 @@ ViewSession::Change ViewSession::applySetting(const std::string& key, const std:
         cone.diffuseCones = toInt(key, value);
         return Change::Trace;
     }
+    if (key == "temporal-history") {
+        const float h = toFloat(key, value);
+        SVOGI_CHECK(h >= 0.0f && h < 1.0f, "set temporal-history {}: expected a share in [0, 1)",
+                    value);
+        cone.temporalHistory = h;
+        return Change::Trace;
+    }
     if (key == "interleaved-cones") {
         cone.interleavedCones = toSwitch(key, value);
         return Change::Trace;

@@ -129,6 +129,9 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         bool interleaved = cone.interleavedCones;
         if (ImGui::Checkbox("interleaved cones (4x4, filtered)", &interleaved))
             set("interleaved-cones", interleaved ? "on" : "off");
+        float history = cone.temporalHistory;
+        if (ImGui::SliderFloat("temporal history", &history, 0.0f, 0.95f, "%.3f"))
+            set("temporal-history", num(history));
         float aperture = cone.diffuseApertureDeg;
         if (ImGui::SliderFloat("aperture (deg)", &aperture, 10.0f, 90.0f, "%.1f"))
             set("aperture", num(aperture));
