@@ -122,23 +122,9 @@ nlohmann::json ConeTraceOptions::toJson() const {
             {"background", {background.x, background.y, background.z}}};
 }
 
-namespace {
-
-GlTexture makeImage(const char* label, int width, int height) {
-    return GlTexture(GlTextureDesc{.label = label,
-                                   .target = GL_TEXTURE_2D,
-                                   .format = GL_RGBA32F,
-                                   .width = width,
-                                   .height = height,
-                                   .minFilter = GL_NEAREST,
-                                   .magFilter = GL_NEAREST});
-}
-
-}  // namespace
-
 ConeTraceStage::ConeTraceStage(int width, int height)
-    : m_output(makeImage("cone_trace.output", width, height)),
-      m_gather(makeImage("cone_trace.gather", width, height)) {}
+    : m_output(makePixelImage("cone_trace.output", GL_RGBA32F, width, height)),
+      m_gather(makePixelImage("cone_trace.gather", GL_RGBA32F, width, height)) {}
 
 // Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
 // a good part of a small frame's set-up.
@@ -153,8 +139,8 @@ ShaderProgram& ConeTraceStage::program(bool dense) {
 
 void ConeTraceStage::resize(int width, int height) {
     if (width != m_output.desc().width || height != m_output.desc().height) {
-        m_output = makeImage("cone_trace.output", width, height);
-        m_gather = makeImage("cone_trace.gather", width, height);
+        m_output = makePixelImage("cone_trace.output", GL_RGBA32F, width, height);
+        m_gather = makePixelImage("cone_trace.gather", GL_RGBA32F, width, height);
     }
 }
 

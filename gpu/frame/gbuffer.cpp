@@ -4,20 +4,6 @@
 
 namespace svogi {
 
-namespace {
-
-GlTexture makeTarget(const std::string& label, GLenum format, int w, int h) {
-    return GlTexture(GlTextureDesc{.label = label,
-                                   .target = GL_TEXTURE_2D,
-                                   .format = format,
-                                   .width = w,
-                                   .height = h,
-                                   .minFilter = GL_NEAREST,
-                                   .magFilter = GL_NEAREST});
-}
-
-}  // namespace
-
 GBufferStage::GBufferStage(int width, int height)
     : m_width(0),
       m_height(0),
@@ -34,11 +20,11 @@ void GBufferStage::allocate(int width, int height) {
     SVOGI_CHECK(width > 0 && height > 0, "G-buffer size {}x{} is not positive", width, height);
     m_width = width;
     m_height = height;
-    m_position = makeTarget("gbuffer.position", GL_RGBA32F, width, height);
-    m_normal = makeTarget("gbuffer.normal", GL_RGBA16F, width, height);
-    m_baseColor = makeTarget("gbuffer.base_color", GL_RGBA16F, width, height);
-    m_emission = makeTarget("gbuffer.emission", GL_RGBA16F, width, height);
-    m_depth = makeTarget("gbuffer.depth", GL_DEPTH_COMPONENT32F, width, height);
+    m_position = makePixelImage("gbuffer.position", GL_RGBA32F, width, height);
+    m_normal = makePixelImage("gbuffer.normal", GL_RGBA16F, width, height);
+    m_baseColor = makePixelImage("gbuffer.base_color", GL_RGBA16F, width, height);
+    m_emission = makePixelImage("gbuffer.emission", GL_RGBA16F, width, height);
+    m_depth = makePixelImage("gbuffer.depth", GL_DEPTH_COMPONENT32F, width, height);
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"gbuffer.framebuffer"});
     m_framebuffer.attachColor(0, m_position);
     m_framebuffer.attachColor(1, m_normal);

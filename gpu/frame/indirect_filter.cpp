@@ -11,20 +11,6 @@ bool IndirectFilterStage::needed(const ConeTraceOptions& options) {
     return options.interleavedCones && options.terms.diffuse && gathers;
 }
 
-namespace {
-
-GlTexture makeHistoryImage(const char* label, int width, int height) {
-    return GlTexture(GlTextureDesc{.label = label,
-                                   .target = GL_TEXTURE_2D,
-                                   .format = GL_RGBA32F,
-                                   .width = width,
-                                   .height = height,
-                                   .minFilter = GL_NEAREST,
-                                   .magFilter = GL_NEAREST});
-}
-
-}  // namespace
-
 std::size_t IndirectFilterStage::bytes() const {
     return m_history[0].bytes() + m_history[1].bytes() + m_previousPosition.bytes();
 }
@@ -33,9 +19,10 @@ void IndirectFilterStage::ensureHistory(int width, int height) {
     if (m_previousPosition && m_previousPosition.desc().width == width &&
         m_previousPosition.desc().height == height)
         return;
-    m_history[0] = makeHistoryImage("indirect_filter.history0", width, height);
-    m_history[1] = makeHistoryImage("indirect_filter.history1", width, height);
-    m_previousPosition = makeHistoryImage("indirect_filter.previous_position", width, height);
+    m_history[0] = makePixelImage("indirect_filter.history0", GL_RGBA32F, width, height);
+    m_history[1] = makePixelImage("indirect_filter.history1", GL_RGBA32F, width, height);
+    m_previousPosition =
+        makePixelImage("indirect_filter.previous_position", GL_RGBA32F, width, height);
     m_historyValid = false;
 }
 

@@ -697,4 +697,14 @@ void GlVertexArray::bind() const {
     glBindVertexArray(id());
 }
 
+GlTexture makePixelImage(const std::string& label, GLenum format, int width, int height) {
+    return GlTexture(GlTextureDesc{.label = label,
+                                   .target = GL_TEXTURE_2D,
+                                   .format = format,
+                                   .width = width,
+                                   .height = height,
+                                   .minFilter = GL_NEAREST,
+                                   .magFilter = GL_NEAREST});
+}
+
 }  // namespace svogi

@@ -408,4 +408,8 @@ class GlVertexArray {
     detail::UniqueName<detail::DeleteVertexArray> m_name;
 };
 
+/// A 2D image of `format`, width x height, one level, nearest filtering: the per-pixel targets
+/// of a frame (the G-buffer, the cone tracer's image and gather, the filter's history).
+GlTexture makePixelImage(const std::string& label, GLenum format, int width, int height);
+
 }  // namespace svogi
