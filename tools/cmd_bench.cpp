@@ -77,7 +77,7 @@ struct BenchCommand {
     bool motionOnly = false;       // --dynamic: only the motion rows
     bool noMotion = false;         // --dynamic: only the cost rows
     bool interleavedCones = true;  // --dynamic: ConeTraceOptions::interleavedCones
-    float temporalHistory = 0.0f;  // --dynamic: ConeTraceOptions::temporalHistory
+    float temporalHistory = kSequenceTemporalHistory;  // --dynamic: the motion rows' second h
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* scenesOption = nullptr;
@@ -507,10 +507,11 @@ void BenchCommand::runDynamic() {
         runDynamicMotion(o, [](const DynamicMotionRow& r) {
             const MotionMetrics& m = r.metrics;
             std::printf(
-                "motion %-8s %4d^3 %-6s %s: path ratio %s, p99 step %.2f%%, max step "
-                "%.1f%% of the image mean (%zu of %zu static pixels change)%s%s\n",
+                "motion %-8s %4d^3 %-6s %s, history %.3g: path ratio %s, p99 step %.2f%%, "
+                "max step %.1f%% of the image mean (%zu of %zu static pixels change)%s%s\n",
                 r.scene.c_str(), r.resolution, r.volume.c_str(),
                 r.interleavedCones ? "interleaved cones" : "shared cones",
+                static_cast<double>(r.temporalHistory),
                 m.pathRatio ? fmt::format("{:.3f}", *m.pathRatio).c_str() : "-", 100.0 * m.p99Step,
                 100.0 * m.maxStep, m.changingPixels, m.staticPixels, m.note.empty() ? "" : "; ",
                 m.note.c_str());
@@ -696,10 +697,11 @@ void addBenchCommand(CLI::App& app) {
                       "With --dynamic: every pixel traces the same diffuse cone set");
     command
         ->add_option("--temporal-history", c->temporalHistory,
-                     "With --dynamic: the motion rows' temporal accumulation of the diffuse "
-                     "gather, the share of the last frame's light kept (0: off; svogi render "
+                     "With --dynamic: the motion rows run without temporal accumulation and with "
+                     "this share of the last frame's light kept (0: only without; svogi render "
                      "--temporal-history)")
-        ->check(finiteFloat());
+        ->check(finiteFloat())
+        ->capture_default_str();
     command->add_flag("--gpu", c->gpu,
                       "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
                       "repeats, unless --res, --variation-res, --size or --repeats are given");

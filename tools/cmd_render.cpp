@@ -164,6 +164,9 @@ void addRenderCommand(CLI::App& app) {
     c->scene.addTo(*command);
     c->scene.addLightingTo(*command);
     CLI::Option* eye = c->scene.addViewTo(*command);
+    // A sequence (--path, --frames) accumulates its gather over frames by default; the viewer
+    // keeps the library's 0, so that a changed setting shows at once.
+    c->render.options.cone.temporalHistory = kSequenceTemporalHistory;
     c->render.addTo(*command, eye);
     command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command->add_option("--out", c->out, "Image to write (.exr linear, .png sRGB)");

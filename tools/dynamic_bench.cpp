@@ -155,7 +155,8 @@ std::string motionName(const DynamicMotionRow& row) {
 // One motion row: the block at offsets k * step along x (k = 0 .. steps), one frame each, the
 // first building everything; mode indirect.
 DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes, VolumeKind volume,
-                                  int resolution, const DynamicBenchOptions& options) {
+                                  int resolution, float temporalHistory,
+                                  const DynamicBenchOptions& options) {
     DynamicMotionRow row;
     row.scene = "cornell";
     row.volume = toString(volume);
@@ -163,7 +164,7 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     row.resolution = resolution;
     row.steps = options.motionSteps;
     row.interleavedCones = options.interleavedCones;
-    row.temporalHistory = options.temporalHistory;
+    row.temporalHistory = temporalHistory;
     // The step is a fraction of the voxel of the grid the frames use; the path must not widen
     // that grid (the pipeline places it around the scene and the path's sweep), or the voxel
     // the step was measured in would not be the one rendered.
@@ -178,7 +179,7 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     o.width = o.height = options.imageSize;
     o.cone.mode = ConeTraceMode::Indirect;
     o.cone.interleavedCones = options.interleavedCones;
-    o.cone.temporalHistory = options.temporalHistory;
+    o.cone.temporalHistory = temporalHistory;
     o.gridBounds = sceneBoundsAlong(scene, path);
     Bounds3f gridBox = scene.bounds();
     gridBox.expand(o.gridBounds);
@@ -286,12 +287,18 @@ std::vector<DynamicMotionRow> runDynamicMotion(
     if (!options.motionFramesDir.empty())
         std::filesystem::create_directories(options.motionFramesDir);
     const DynamicScene d = loadDynamicScene("cornell", options);
+    // Without history (what the voxels do) and with it (what a sequence shows by default).
+    std::vector<float> histories = {0.0f};
+    if (options.temporalHistory > 0.0f)
+        histories.push_back(options.temporalHistory);
     for (const int resolution : options.motionResolutions)
-        for (const VolumeKind volume : volumeKinds(options)) {
-            DynamicMotionRow row = measureMotionRow(d.scene, d.meshes, volume, resolution, options);
-            progress(row);
-            rows.push_back(std::move(row));
-        }
+        for (const VolumeKind volume : volumeKinds(options))
+            for (const float history : histories) {
+                DynamicMotionRow row =
+                    measureMotionRow(d.scene, d.meshes, volume, resolution, history, options);
+                progress(row);
+                rows.push_back(std::move(row));
+            }
     return rows;
 }
 

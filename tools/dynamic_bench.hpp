@@ -11,6 +11,7 @@
 // and give core/motion_metrics.hpp's path ratio and per-step change over the static pixels.
 
 #include "core/motion_metrics.hpp"
+#include "gpu/frame/cone_trace.hpp"
 
 #include <functional>
 #include <string>
@@ -33,8 +34,9 @@ struct DynamicBenchOptions {
     double motionStepVoxels = 0.125;  ///< each step's length, in voxels of the grid
     /// ConeTraceOptions::interleavedCones of every row (--no-interleaved-cones).
     bool interleavedCones = true;
-    /// ConeTraceOptions::temporalHistory of the motion rows (--temporal-history; 0: off).
-    float temporalHistory = 0.0f;
+    /// The motion rows run at temporal history 0 (the voxels' own popping) and, when this is
+    /// above 0, again at this ConeTraceOptions::temporalHistory (--temporal-history).
+    float temporalHistory = kSequenceTemporalHistory;
     /// Not empty: the motion rows' frames (EXR) and static-pixel masks (PNG) are written here.
     std::string motionFramesDir;
 };

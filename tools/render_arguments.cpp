@@ -77,9 +77,9 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
     command
         .add_option("--temporal-history", options.cone.temporalHistory,
                     "Temporal accumulation of the diffuse gather over frames: the share of the "
-                    "last frame's light kept at each surface point, in [0, 1) (0: off; 0.875 "
-                    "smooths the light of a moving object with a lag of about 8 frames; "
-                    "docs/cone_model.md)")
+                    "last frame's light kept at each surface point, in [0, 1), from the second "
+                    "frame of a sequence on (0: off; 0.92, svogi render's default, meets the "
+                    "motion targets with a lag of 12.5 frames; docs/cone_model.md section 7)")
         ->check(finiteFloat())
         ->capture_default_str();
     command.add_flag_callback(

@@ -62,6 +62,13 @@ const char* toString(DirectShadows shadows);
 /// "maps", "cones" or "none"; throws svogi::Error for another name.
 DirectShadows parseDirectShadows(const std::string& name);
 
+/// The temporal history of a sequence of frames in the command-line tools (render, bench
+/// --dynamic): the smallest h that meets issue 26's motion targets on the bench's motion rows
+/// (the Cornell box's short block in 1/8-voxel steps, octree 64^3: path ratio 1.06 <= 1.2,
+/// 99th-percentile step 0.99% <= 1%; docs/cone_model.md section 7), at a lag of
+/// 1 / (1 - h) = 12.5 frames. A single frame has no history, so it is unchanged.
+inline constexpr float kSequenceTemporalHistory = 0.92f;
+
 struct ConeTraceOptions {
     ConeTraceMode mode = ConeTraceMode::Gi;
     int diffuseCones = 6;              ///< count, >= 1
@@ -111,8 +118,9 @@ struct ConeTraceOptions {
     /// section 7): each frame's gather is g + h (previous - g), with `previous` the last
     /// frame's accumulated gather at the same surface point (reprojected; a point not seen
     /// there starts afresh), so light that switches with the voxels as an object moves changes
-    /// gradually, with a lag of about 1 / (1 - h) frames. 0 (the default): off, every frame
-    /// stands alone.
+    /// gradually, with a lag of about 1 / (1 - h) frames. 0 (the default of the library): off,
+    /// every frame stands alone; `svogi render` and `svogi bench --dynamic` default to
+    /// kSequenceTemporalHistory.
     float temporalHistory = 0.0f;
     /// Skip the samples of empty octree regions (bit-identical; cone_tracing.glsl).
     bool emptySpaceSkipping = true;

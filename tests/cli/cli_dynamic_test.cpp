@@ -54,6 +54,8 @@ TEST(CliDynamic, FramesAlongAPathReVoxelizeOnlyTheDynamicMesh) {
                 << j["frame_times"][f];
         EXPECT_EQ(j["options"]["dynamic_update"], "partial");
         EXPECT_TRUE(j["options"].contains("grid_bounds"));  // the path's sweep
+        // A sequence accumulates the gather over frames by default (docs/cone_model.md 7).
+        EXPECT_GT(j["options"]["cone_trace"]["temporal_history"].get<double>(), 0.0);
     }
 }
 
@@ -167,37 +169,44 @@ TEST(CliDynamic, BenchMotionRowsAreFiniteAndAgreeWithTheirSavedFrames) {
     EXPECT_NE(table.find("path ratio"), std::string::npos) << table;
     const nlohmann::json j = readJson(out / "dynamic.json");
     EXPECT_TRUE(j["rows"].empty());  // --motion-only
-    ASSERT_EQ(j["motion"].size(), 1u);
-    const nlohmann::json& row = j["motion"][0];
-    EXPECT_EQ(row["volume"], "octree");
-    EXPECT_EQ(row["mode"], "indirect");
-    EXPECT_EQ(row["steps"], 16);
-    EXPECT_EQ(row["frames"], 17);
-    EXPECT_NEAR(row["step_voxels"].get<double>(), 0.125, 1e-9);
-    EXPECT_EQ(row["pixels"], 32u * 32u);
-    for (const char* key : {"path_ratio", "p99_step", "max_step", "image_mean", "voxel_size",
-                            "step_length", "path_sum", "end_to_end_sum"}) {
-        ASSERT_TRUE(row[key].is_number()) << key << ": " << row;
-        EXPECT_TRUE(std::isfinite(row[key].get<double>())) << key;
-    }
-    const double pathRatio = row["path_ratio"].get<double>();
-    // The triangle inequality: a path is at least as long as its ends are apart.
-    EXPECT_GE(pathRatio, 1.0 - 1e-9);
-    EXPECT_GE(row["max_step"].get<double>(), row["p99_step"].get<double>());
-    EXPECT_GT(row["p99_step"].get<double>(), 0.0);
-    // The block's pixels are left out, and the block moves, so some static light changes.
-    const std::size_t statics = row["static_pixels"].get<std::size_t>();
-    EXPECT_LT(statics, 32u * 32u);
-    EXPECT_GT(statics, 32u * 32u / 2);
-    EXPECT_GT(row["changing_pixels"].get<std::size_t>(), 0u);
-    EXPECT_LE(row["changing_pixels"].get<std::size_t>(), statics);
+    // Without temporal history (the voxels' own popping), then with the default's.
+    ASSERT_EQ(j["motion"].size(), 2u);
+    EXPECT_EQ(j["motion"][0]["temporal_history"].get<double>(), 0.0);
+    EXPECT_GT(j["motion"][1]["temporal_history"].get<double>(), 0.0);
+    EXPECT_LT(j["motion"][1]["path_ratio"].get<double>(),
+              j["motion"][0]["path_ratio"].get<double>());
+    for (const nlohmann::json& row : j["motion"]) {
+        SCOPED_TRACE(row["temporal_history"].get<double>());
+        EXPECT_EQ(row["volume"], "octree");
+        EXPECT_EQ(row["mode"], "indirect");
+        EXPECT_EQ(row["steps"], 16);
+        EXPECT_EQ(row["frames"], 17);
+        EXPECT_NEAR(row["step_voxels"].get<double>(), 0.125, 1e-9);
+        EXPECT_EQ(row["pixels"], 32u * 32u);
+        for (const char* key : {"path_ratio", "p99_step", "max_step", "image_mean", "voxel_size",
+                                "step_length", "path_sum", "end_to_end_sum"}) {
+            ASSERT_TRUE(row[key].is_number()) << key << ": " << row;
+            EXPECT_TRUE(std::isfinite(row[key].get<double>())) << key;
+        }
+        const double pathRatio = row["path_ratio"].get<double>();
+        // The triangle inequality: a path is at least as long as its ends are apart.
+        EXPECT_GE(pathRatio, 1.0 - 1e-9);
+        EXPECT_GE(row["max_step"].get<double>(), row["p99_step"].get<double>());
+        EXPECT_GT(row["p99_step"].get<double>(), 0.0);
+        // The block's pixels are left out, and the block moves, so some static light changes.
+        const std::size_t statics = row["static_pixels"].get<std::size_t>();
+        EXPECT_LT(statics, 32u * 32u);
+        EXPECT_GT(statics, 32u * 32u / 2);
+        EXPECT_GT(row["changing_pixels"].get<std::size_t>(), 0u);
+        EXPECT_LE(row["changing_pixels"].get<std::size_t>(), statics);
 
-    const fs::path frames = out / "motion_frames";
-    ASSERT_EQ(row["frame_files"].size(), 17u);
-    const Recomputed again = recomputeMotion(frames, row);
-    EXPECT_EQ(again.changing, row["changing_pixels"].get<std::size_t>());
-    EXPECT_NEAR(again.pathRatio, pathRatio, 1e-9 * pathRatio);
-    EXPECT_NEAR(again.maxStep, row["max_step"].get<double>(), 1e-9);
+        const fs::path frames = out / "motion_frames";
+        ASSERT_EQ(row["frame_files"].size(), 17u);
+        const Recomputed again = recomputeMotion(frames, row);
+        EXPECT_EQ(again.changing, row["changing_pixels"].get<std::size_t>());
+        EXPECT_NEAR(again.pathRatio, pathRatio, 1e-9 * pathRatio);
+        EXPECT_NEAR(again.maxStep, row["max_step"].get<double>(), 1e-9);
+    }
 }
 
 }  // namespace
