@@ -23,6 +23,21 @@
 // sum w_i a_i let a diagonal ray through two thirds of the wall at every sample (a closed room
 // lit only by its own emission lost 20 to 25% of its light through its walls). The colour is
 // the linear blend's (each view's radiance in proportion to its weight and opacity).
+//
+// Sides of edge-on views (directionalBlendSided, docs/cone_model.md section 8). The facing rule
+// (facing_radiance.glsl) shows a surface in full to the axis views along it, because such a
+// view stands for rays from either side. A cone that also crosses the surface's own axis,
+// though, comes from one side, and the view across that axis tells which: a one-voxel wall lit
+// on one side shows its light to the view that sees its front and none to the opposite one.
+// So each edge-on view's radiance (not its opacity) is scaled, for every other axis i the cone
+// crosses, by f_i = L(chosen view i) / max(L(view i), L(opposite view i)), blended in by
+// c = min(1, 4 |w_i| / (|w_i| + |w_j|)): in full once the cone crosses axis i at a third of its
+// travel along the view's axis j, not at all for a cone exactly along j, and continuous
+// between. Only at the first kSidedLevels directional levels (texels of 2 and 4 voxels, one
+// surface or one corner): in a coarser texel the two views mix many surfaces, and the rule,
+// applied at every level, took the Cornell box's indirect light from 0.90 to 0.83 of the
+// reference. Measured at 128^3: Sponza's indirect mean 1.24 -> 1.06 of the reference, the
+// Cornell scenes within 0.5%, and the one-voxel wall's leak 11.1% -> 8.6% (64^3).
 #ifndef SVOGI_CONE_SAMPLE_RULES_GLSL
 #define SVOGI_CONE_SAMPLE_RULES_GLSL
 
@@ -46,6 +61,35 @@ vec4 directionalBlend(vec4 x, vec4 y, vec4 z, vec3 direction) {
     if (w.z > 0.0) transmittance *= pow(clamp(1.0 - z.a, 0.0, 1.0), w.z);
     const float a = 1.0 - transmittance;
     return vec4(linear.rgb * (a / linear.a), a);
+}
+
+// Directional levels 1 .. kSidedLevels read the opposite views too (directionalBlendSided).
+const int kSidedLevels = 2;
+
+// How much of the view that crosses axis i faces the cone: its luminance over the brighter of
+// it and the opposite view (1 where neither holds light).
+float sideFraction(vec4 chosen, vec4 opposite) {
+    const vec3 luma = vec3(0.2126, 0.7152, 0.0722);
+    const float a = dot(chosen.rgb, luma);
+    const float m = max(a, dot(opposite.rgb, luma));
+    return m > 0.0 ? a / m : 1.0;
+}
+
+// The weight with which the crossing of axis i decides the side seen in the view along j.
+float sideCrossing(float across, float along) {
+    return min(1.0, 4.0 * across / max(across + along, 1e-6));
+}
+
+// directionalBlend with the edge-on views darkened by the side they are seen from: x, y, z the
+// views that face the cone (as directionalBlend), ox, oy, oz the opposite ones.
+vec4 directionalBlendSided(vec4 x, vec4 y, vec4 z, vec4 ox, vec4 oy, vec4 oz, vec3 direction) {
+    const vec3 d = abs(direction);
+    const vec3 f = vec3(sideFraction(x, ox), sideFraction(y, oy), sideFraction(z, oz));
+    const float sx = mix(1.0, f.y, sideCrossing(d.y, d.x)) * mix(1.0, f.z, sideCrossing(d.z, d.x));
+    const float sy = mix(1.0, f.x, sideCrossing(d.x, d.y)) * mix(1.0, f.z, sideCrossing(d.z, d.y));
+    const float sz = mix(1.0, f.x, sideCrossing(d.x, d.z)) * mix(1.0, f.y, sideCrossing(d.y, d.z));
+    return directionalBlend(vec4(x.rgb * sx, x.a), vec4(y.rgb * sy, y.a), vec4(z.rgb * sz, z.a),
+                            direction);
 }
 
 #endif

@@ -29,12 +29,17 @@ uniform float uVolumeVoxelSize;  // h
 uniform float uVolumeMaxLevel;   // log2(N)
 
 // The directional value at texture lod `lod` for a cone travelling along unit `direction`:
-// the faces facing the cone blended by directionalBlend (cone_tracing.glsl).
+// the faces facing the cone blended by directionalBlend, and at the first kSidedLevels volume
+// levels with the opposite faces' side of the edge-on views (cone_sample_rules.glsl).
 vec4 volumeSampleDirectional(vec3 g, float lod, vec3 direction) {
     vec4 x = direction.x > 0.0 ? textureLod(uVolumePosX, g, lod) : textureLod(uVolumeNegX, g, lod);
     vec4 y = direction.y > 0.0 ? textureLod(uVolumePosY, g, lod) : textureLod(uVolumeNegY, g, lod);
     vec4 z = direction.z > 0.0 ? textureLod(uVolumePosZ, g, lod) : textureLod(uVolumeNegZ, g, lod);
-    return directionalBlend(x, y, z, direction);
+    if (lod >= float(kSidedLevels)) return directionalBlend(x, y, z, direction);
+    vec4 ox = direction.x > 0.0 ? textureLod(uVolumeNegX, g, lod) : textureLod(uVolumePosX, g, lod);
+    vec4 oy = direction.y > 0.0 ? textureLod(uVolumeNegY, g, lod) : textureLod(uVolumePosY, g, lod);
+    vec4 oz = direction.z > 0.0 ? textureLod(uVolumeNegZ, g, lod) : textureLod(uVolumePosZ, g, lod);
+    return directionalBlendSided(x, y, z, ox, oy, oz, direction);
 }
 // One whole level `lod` as a cone along `direction` reads it (cone_sample_rules.glsl): at the
 // centre of the texel layer along the cone's dominant axis, isotropic at level 0 or without

@@ -74,28 +74,39 @@ vec3 octreeBrickOriginIn(uint index, uint b) {
     return 3.0 * vec3(uvec3(index % b, (index / b) % b, index / (b * b)));
 }
 
+// Directional face `face` (0..5: +x, -x, +y, -y, +z, -z) of brick `tile` at texel offset
+// `offset` inside the brick.
+vec4 octreeDirectionalFace(uint face, uint tile, vec3 offset) {
+    const uint index = face * uOctreeDirectionalStride + tile;
+    const vec3 t = octreeBrickOriginIn(index, uDirectionalBricks) + offset;
+    return textureLod(uDirectionalBrickPool, t / (3.0 * float(uDirectionalBricks)), 0.0);
+}
+
 // What a cone along `direction` sees of brick `tile` (isotropic, or the three faces of its
-// directional bricks blended by directionalBlend, cone_sample_rules.glsl) at texel offset
-// `offset` inside the brick, with the lookup's border weight.
-vec4 octreeSampleBrick(uint tile, vec3 offset, float weight, bool directional, vec3 direction) {
+// directional bricks blended by directionalBlend, cone_sample_rules.glsl, and with `sided` the
+// opposite faces' side of the edge-on views, directionalBlendSided) at texel offset `offset`
+// inside the brick, with the lookup's border weight.
+vec4 octreeSampleBrick(uint tile, vec3 offset, float weight, bool directional, bool sided,
+                       vec3 direction) {
     if (!directional) {
         const vec3 t = octreeBrickOriginIn(tile, uBrickPoolBricks) + offset;
         return weight * textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
     }
-    const float size = 3.0 * float(uDirectionalBricks);
-    const uint n = uOctreeDirectionalStride;
     const uint dx = direction.x > 0.0 ? 0u : 1u;
     const uint dy = direction.y > 0.0 ? 2u : 3u;
     const uint dz = direction.z > 0.0 ? 4u : 5u;
-    const vec4 x = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dx * n + tile, uDirectionalBricks) + offset) / size, 0.0);
-    const vec4 y = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dy * n + tile, uDirectionalBricks) + offset) / size, 0.0);
-    const vec4 z = textureLod(uDirectionalBrickPool,
-                              (octreeBrickOriginIn(dz * n + tile, uDirectionalBricks) + offset) / size, 0.0);
+    const vec4 x = octreeDirectionalFace(dx, tile, offset);
+    const vec4 y = octreeDirectionalFace(dy, tile, offset);
+    const vec4 z = octreeDirectionalFace(dz, tile, offset);
     // The border weight applies to each face before the (non-linear) blend, as the dense
     // texture's border does.
-    return directionalBlend(weight * x, weight * y, weight * z, direction);
+    if (!sided) return directionalBlend(weight * x, weight * y, weight * z, direction);
+    // The opposite faces: face d ^ 1 (+x <-> -x, and so on).
+    const vec4 ox = octreeDirectionalFace(dx ^ 1u, tile, offset);
+    const vec4 oy = octreeDirectionalFace(dy ^ 1u, tile, offset);
+    const vec4 oz = octreeDirectionalFace(dz ^ 1u, tile, offset);
+    return directionalBlendSided(weight * x, weight * y, weight * z, weight * ox, weight * oy,
+                                 weight * oz, direction);
 }
 
 // The brick holding mip level `mip` (whole) at grid position g (finest voxels): the shifted
@@ -180,7 +191,8 @@ void octreeResolveBrick(inout OctreeBrickLookup brick) {
 vec4 octreeSampleLookup(OctreeBrickLookup brick, int mip, vec3 direction) {
     if (brick.weight == 0.0) return vec4(0.0);
     const bool directional = uOctreeAnisotropic != 0 && mip > 0;
-    return octreeSampleBrick(brick.tile, brick.offset, brick.weight, directional, direction);
+    return octreeSampleBrick(brick.tile, brick.offset, brick.weight, directional,
+                             mip <= kSidedLevels, direction);
 }
 
 // Premultiplied radiance and opacity at a (fractional) mip level, as seen by a cone along unit
