@@ -5,6 +5,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "small_frame.hpp"
 #include "surface_pixels.hpp"
 #include "test_geometry.hpp"
 
@@ -156,13 +157,7 @@ TEST(ConeModel, AClosedBoxLitFromOneSideGetsNoIndirectLight) {
                              .position = {1.6f, 1.2f, -1.4f},
                              .target = {0.0f, 0.0f, 0.0f},
                              .yfov = glm::radians(50.0f)});
-        RenderOptions o;
-        o.volume = volume;
-        o.resolution = 64;
-        o.width = o.height = 96;
-        o.shadow.resolution = 256;
-        o.cone.mode = ConeTraceMode::Indirect;
-        RenderPipeline p(s, o);
+        RenderPipeline p(s, test::frameOptions(volume, 64, 96, ConeTraceMode::Indirect));
         p.renderFrame();
         const auto pixels = surfacePixels(p);
         ASSERT_GT(pixels.size(), 1500u);
@@ -210,13 +205,7 @@ TEST(ConeModel, AOneVoxelWallBetweenTwoRoomsKeepsMostOfTheLightOut) {
                          .yfov = glm::radians(80.0f)});
     for (VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
         SCOPED_TRACE(volume == VolumeKind::Dense ? "dense" : "octree");
-        RenderOptions o;
-        o.volume = volume;
-        o.resolution = 32;
-        o.width = o.height = 64;
-        o.shadow.resolution = 256;
-        o.cone.mode = ConeTraceMode::Indirect;
-        RenderPipeline p(s, o);
+        RenderPipeline p(s, test::frameOptions(volume, 32, 64, ConeTraceMode::Indirect));
         double mean[2] = {0.0, 0.0};
         for (int camera = 0; camera < 2; ++camera) {
             p.setCamera(s.cameras[static_cast<std::size_t>(camera)]);
@@ -241,12 +230,7 @@ TEST(ConeModel, AOneVoxelWallBetweenTwoRoomsKeepsMostOfTheLightOut) {
 TEST(ConeModel, IndirectLightDoesNotDependOnTheStepFactor) {
     std::vector<double> means;
     for (float stepFactor : {0.25f, 0.5f, 1.0f}) {
-        RenderOptions o;
-        o.volume = VolumeKind::Octree;
-        o.resolution = 64;
-        o.width = o.height = 64;
-        o.shadow.resolution = 256;
-        o.cone.mode = ConeTraceMode::Indirect;
+        RenderOptions o = test::frameOptions(VolumeKind::Octree, 64, 64, ConeTraceMode::Indirect);
         o.cone.stepFactor = stepFactor;
         RenderPipeline p(makeCornellBox(), o);
         p.renderFrame();

@@ -6,6 +6,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "small_frame.hpp"
 #include "surface_pixels.hpp"
 
 #include <gtest/gtest.h>
@@ -50,13 +51,7 @@ double quadIrradiance(const Bounds3f& quad, const glm::dvec3& p) {
 }
 
 RenderOptions options(ConeTraceMode mode, VolumeKind volume) {
-    RenderOptions o;
-    o.volume = volume;
-    o.resolution = 64;
-    o.width = o.height = 96;
-    o.shadow.resolution = 256;
-    o.cone.mode = mode;
-    return o;
+    return test::frameOptions(volume, 64, 96, mode);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "small_frame.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -44,12 +45,7 @@ struct Frame {
 };
 
 Frame render(VolumeKind volume, bool interleaved, ConeTraceMode mode = ConeTraceMode::Indirect) {
-    RenderOptions o;
-    o.volume = volume;
-    o.resolution = 64;
-    o.width = o.height = 128;
-    o.shadow.resolution = 256;
-    o.cone.mode = mode;
+    RenderOptions o = test::frameOptions(volume, 64, 128, mode);
     o.cone.interleavedCones = interleaved;
     RenderPipeline p(makeCornellBox(), o);
     p.renderFrame();

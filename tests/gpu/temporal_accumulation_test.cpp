@@ -9,6 +9,7 @@
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "small_frame.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -23,12 +24,7 @@ using namespace svogi;
 namespace {
 
 RenderOptions options(VolumeKind volume, float history) {
-    RenderOptions o;
-    o.volume = volume;
-    o.resolution = 32;
-    o.width = o.height = 64;
-    o.shadow.resolution = 256;
-    o.cone.mode = ConeTraceMode::Indirect;
+    RenderOptions o = test::frameOptions(volume, 32, 64, ConeTraceMode::Indirect);
     o.cone.temporalHistory = history;
     return o;
 }
