@@ -1,5 +1,5 @@
 #pragma once
-// The files a command writes, and the rules it keeps for them (README, "Outputs"):
+// The files a command writes, and the rules it keeps for them (docs/usage.md, "Outputs"):
 // - OutputPlan checks every output path before any work: each one distinct from the others and
 //   from every input (compared resolved: "./a.obj", "a.obj" and a link to it are one file), and
 //   no file stands where a folder is needed. Missing folders are made, for every output alike.

@@ -2,7 +2,7 @@
 // Whether float32 positions can hold a scene where it lies. svogi keeps positions as float in
 // world space (Mesh::positions, the G-buffer, the voxelizer, the shadow maps), so a scene far
 // from the origin has lost its detail at load: at 1e6 m floats are 6 cm apart. Measured on a
-// 2 m room under the default sun (64^3, 64x64; the stability table in the README): it renders
+// 2 m room under the default sun (64^3, 64x64; the stability table in docs/testing.md): it renders
 // as at the origin to the fourth decimal of its mean at 1e3 m, with the grazing faces' shadows
 // wrong at 1e4 m (1/3 of a shadow-map texel), 0.04 instead of 0.125 mean at 1e5 m, and black at
 // 1e6 m.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes every scene loader from one command (README "Fuzzed loaders"):
+# Fuzzes every scene loader from one command (docs/fuzzing.md):
 #
 #   bash scripts/fuzz.sh [SECONDS_PER_LOADER] [FORMAT ...]    (default: 60 s; obj mtl off ply gltf glb png)
 #   bash scripts/fuzz.sh cli [INPUTS] [fuzz_cli.py run options]   (default: 300 inputs)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The whole svogi command under mutation (README "Fuzzed loaders", `scripts/fuzz.sh cli`).
+"""The whole svogi command under mutation (docs/fuzzing.md, `scripts/fuzz.sh cli`).
 
     fuzz_cli.py run [--count N] [--workers 2] [--random-seed S] [--max-seconds T] [--svogi PATH]
     fuzz_cli.py replay DIR [--svogi PATH]

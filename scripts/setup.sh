@@ -4,7 +4,7 @@
 # Sourced by demo.sh and test.sh; run as root (or with sudo available).
 set -euo pipefail
 
-# The README's "What the set-up installs" table says why each package is here. Installed with
+# docs/setup.md's "What the set-up installs" table says why each package is here. Installed with
 # --no-install-recommends: whatever the build reads must come from a package named here or
 # from one of their Depends, which .ci/run checks in a fresh Debian root.
 SVOGI_PACKAGES=(

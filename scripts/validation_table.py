@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs `svogi validate` over meshes, resolutions and modes and prints the README's tables.
+"""Runs `svogi validate` over meshes, resolutions and modes and prints docs/validation.md's tables.
 
 Usage: scripts/validation_table.py [--svogi build/release/tools/svogi] [--res 32 64 128 256]
                                    [--meshes bunny00 armadillo fandisk knot1] [--out out/validation]

@@ -42,6 +42,10 @@ if(Python3_Interpreter_FOUND)
                      --svogi $<TARGET_FILE:svogi> replay
                      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/cli)
     set_tests_properties(fuzz.cli_judge fuzz.cli_regressions PROPERTIES LABELS cli TIMEOUT 300)
+    # Every relative link and #anchor of the README, CHANGES.md, docs/ and bench/ resolves.
+    add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE}
+                                     ${PROJECT_SOURCE_DIR}/scripts/check_links.py ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs.links PROPERTIES LABELS docs TIMEOUT 60)
 endif()
 
 # Validation (only with CGAL and OpenVDB): tests/validation checks the CPU references against

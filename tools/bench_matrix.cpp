@@ -134,7 +134,7 @@ Scene loadBenchScene(const std::string& name, const std::string& sourceDir,
     }
     Scene scene = loadScene(name == "sponza" ? sponzaPath : name);
     if (name == "sponza") {
-        // Sponza brings neither light nor camera: the README's view of the atrium.
+        // Sponza brings neither light nor camera: the view of the atrium in docs/usage.md.
         Camera camera;
         camera.name = "bench";
         camera.position = {-11.0f, 1.8f, -0.4f};

@@ -526,7 +526,7 @@ void BenchCommand::runDynamic() {
 }
 
 void BenchCommand::run() {
-    // The output folder is checked before any work (README, "Outputs"); each file in it is
+    // The output folder is checked before any work (docs/usage.md, "Outputs"); each file in it is
     // written whole as it is done, so that a long run that fails keeps the cells it finished.
     OutputPlan outputs;
     outputs.addOutputFolder("--out", out);

@@ -58,7 +58,7 @@ void RenderCommand::run() {
     const std::optional<ObjectPath> motion =
         path.empty() ? std::nullopt : std::optional(ObjectPath::parse(path, "--path"));
 
-    // Every output is checked before any work, against the inputs and each other (README,
+    // Every output is checked before any work, against the inputs and each other (docs/usage.md,
     // "Outputs"); the loaded scene's own files (textures) are checked once they are known.
     OutputPlan outputs;
     scene.addInputsTo(outputs);

@@ -41,7 +41,7 @@ struct ViewCommandLine {
                     "--screenshot {} needs --frames N (the frames to render before it)",
                     viewer.screenshot);
         SVOGI_CHECK(viewer.frames >= 0, "--frames {} is negative", viewer.frames);
-        // The outputs are checked before the window opens (README, "Outputs").
+        // The outputs are checked before the window opens (docs/usage.md, "Outputs").
         OutputPlan outputs;
         scene.addInputsTo(outputs);
         outputs.addInput(viewer.script);

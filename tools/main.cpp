@@ -1,5 +1,5 @@
 // svogi: the command-line program. Every error ends here, as one line on stderr and an exit
-// code that says its kind (README, "Errors and exit codes"):
+// code that says its kind (docs/usage.md, "Errors and exit codes"):
 //   0  success (and --help)
 //   1  a failed run or bad input: a file that does not load, a setting svogi refuses, a write
 //      that fails, memory that runs out
@@ -53,9 +53,9 @@ void printError(const std::string& message) {
 
 int main(int argc, char** argv) {
     // Results (tables, JSON, `wrote FILE`, reports) go to stdout and every diagnostic to stderr
-    // (README, "Output streams"): spdlog's own default logger writes to stdout, where a loader's
-    // warning would break `svogi scene --json` or a piped table. Named, so that its lines read
-    // `[time] [svogi] [warning] ...`.
+    // (docs/usage.md, "Output streams"): spdlog's own default logger writes to stdout, where a
+    // loader's warning would break `svogi scene --json` or a piped table. Named, so that its lines
+    // read `[time] [svogi] [warning] ...`.
     spdlog::set_default_logger(spdlog::stderr_color_mt("svogi"));
     CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
     app.require_subcommand(1);

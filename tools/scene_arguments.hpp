@@ -63,7 +63,7 @@ struct SceneArguments {
     /// addLightingTo or addViewTo was called). Throws svogi::Error for bad input.
     Scene load() const;
     /// Adds the files named on the command line (the scene, every --insert) to a command's
-    /// output plan as inputs, for the check before any work (README, "Outputs").
+    /// output plan as inputs, for the check before any work (docs/usage.md, "Outputs").
     void addInputsTo(OutputPlan& plan) const;
 
   private:

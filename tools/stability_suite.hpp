@@ -1,8 +1,8 @@
 #pragma once
-// The stability suite of `svogi bench --stability` (README "Edge cases"): scenes and settings at
-// the edges of what the frame can do, each rendered through both volumes and checked for what
-// it must give. A case either renders (every pixel finite, and within a stated bound of the
-// case it must equal where one exists) or is refused with an svogi::Error that says why
+// The stability suite of `svogi bench --stability` (docs/testing.md, "Edge cases"): scenes and
+// settings at the edges of what the frame can do, each rendered through both volumes and checked
+// for what it must give. A case either renders (every pixel finite, and within a stated bound of
+// the case it must equal where one exists) or is refused with an svogi::Error that says why
 // (checked by the words the message must hold). Anything else is a failed row: a wrong
 // refusal, non-finite pixels, an image that drifted, or a case that rendered where it cannot.
 

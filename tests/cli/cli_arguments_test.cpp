@@ -1,5 +1,5 @@
-// The command line's own rules (README, "Errors and exit codes"): every argument error is one
-// line on stderr, `svogi: error: ...`, with exit code 2 for a command line that does not parse
+// The command line's own rules (docs/usage.md, "Errors and exit codes"): every argument error is
+// one line on stderr, `svogi: error: ...`, with exit code 2 for a command line that does not parse
 // and 1 for a value svogi refuses; -v works after the subcommand as before it; --help exits 0;
 // and a frame that comes out black says why on stderr.
 #include "cli_test_support.hpp"
@@ -116,7 +116,7 @@ TEST(CliArguments, VerboseWorksAfterTheSubcommandAsBefore) {
                     l = runSvogi(longAfter);
     for (const RunResult* r : {&plain, &b, &a, &l})
         ASSERT_EQ(r->exitCode, 0) << r->err;
-    // Log lines go to stderr (README, "Output streams"); stdout holds only the results.
+    // Log lines go to stderr (docs/usage.md, "Output streams"); stdout holds only the results.
     const auto count = [](const std::string& text, const std::string& what) {
         std::size_t n = 0;
         for (std::size_t at = text.find(what); at != std::string::npos;

@@ -151,7 +151,7 @@ TEST(CliExportBadInput, ResolutionNotAPowerOfTwo) {
 
 TEST(CliExportBadInput, UnwritableFolder) {
     SKIP_WITHOUT_EXPORT();
-    // Missing folders are made (README, "Outputs"); a file where one is needed is refused.
+    // Missing folders are made (docs/usage.md, "Outputs"); a file where one is needed is refused.
     const fs::path blocker = tempDir() / "export_not_a_folder";
     std::ofstream(blocker) << "a file";
     const fs::path vdb = blocker / "grid.vdb";
@@ -172,7 +172,7 @@ TEST(CliExport, SceneWithoutLightsSaysTheRadianceIsZero) {
     EXPECT_NE(r.out.find("radiance: the scene has no lights, so it is zero"), std::string::npos)
         << r.out;
     // Without --no-default-light the default sun lights it, and the warning says so, on stderr
-    // with the other diagnostics (README, "Output streams").
+    // with the other diagnostics (docs/usage.md, "Output streams").
     r = runSvogi({"export", obj.string(), "--res", "16", "--vdb", vdb.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("lit by the default sun"), std::string::npos) << r.err;

@@ -1,6 +1,6 @@
-// The rules every command keeps for its outputs (README, "Outputs"; core/output_files.hpp): an
-// output that is an input or another output is refused before any work, a write that fails
-// (a full disk: a link to /dev/full) exits 1 naming the file and the cause, with no file and no
+// The rules every command keeps for its outputs (docs/usage.md, "Outputs"; core/output_files.hpp):
+// an output that is an input or another output is refused before any work, a write that fails (a
+// full disk: a link to /dev/full) exits 1 naming the file and the cause, with no file and no
 // temporary left, nothing existing is destroyed by a failed run, and missing folders are made
 // for every output alike.
 #include "cli_test_support.hpp"

@@ -206,8 +206,8 @@ TEST(CliRender, AMeshWithoutCameraGetsTheDefaultCamera) {
     ASSERT_TRUE(fs::exists(image));
 }
 
-// Results on stdout, diagnostics on stderr (README, "Output streams"): a loader's warning (here
-// an orthographic camera, which is skipped) lands on stderr in spdlog's pattern naming svogi,
+// Results on stdout, diagnostics on stderr (docs/usage.md, "Output streams"): a loader's warning
+// (here an orthographic camera, which is skipped) lands on stderr in spdlog's pattern naming svogi,
 // and `scene --json` still prints JSON alone (the warning used to go to stdout before it).
 TEST(CliStreams, SceneJsonStaysJsonWhenTheLoaderWarns) {
     // One triangle, its three positions in a data URI; a camera of a type svogi skips.

@@ -1,6 +1,6 @@
 // `svogi validate` end to end on the libcgal-demo bunny: each mode's rule holds and the report
-// carries the numbers the README quotes; bad settings and an open mesh in solid mode are clear
-// errors. The properties themselves are tested at their sources (tests/validation*,
+// carries the numbers docs/validation.md quotes; bad settings and an open mesh in solid mode are
+// clear errors. The properties themselves are tested at their sources (tests/validation*,
 // tests/core); this checks that the command computes and reports them.
 #include "cli_test_support.hpp"
 #include "tests/test_meshes.hpp"
@@ -160,7 +160,7 @@ TEST(CliValidate, BadSettingsAndOpenMeshesAreClearErrors) {
     r = runSvogi({"validate", (tempDir() / "absent.off").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("absent.off"), std::string::npos) << r.err;
-    // Missing folders are made (README, "Outputs"); a file where one is needed is refused.
+    // Missing folders are made (docs/usage.md, "Outputs"); a file where one is needed is refused.
     const fs::path blocker = tempDir() / "validate_not_a_folder";
     std::ofstream(blocker) << "a file";
     r = runSvogi({"validate", bunny().string(), "--report", (blocker / "r.json").string()});

@@ -1,4 +1,4 @@
-# Fuzz harnesses of the scene loaders (scripts/fuzz.sh; README "Fuzzed loaders"): one libFuzzer
+# Fuzz harnesses of the scene loaders (scripts/fuzz.sh; docs/fuzzing.md): one libFuzzer
 # binary per format over fuzz_loader.cpp and the contract in loader_contract.cpp (which
 # tests/core/fuzz_regression_test.cpp checks too). Built only with the `fuzz` preset: clang,
 # with -fsanitize=fuzzer-no-link,address,undefined for svogi_core as well, so that the loaders'

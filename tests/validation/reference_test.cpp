@@ -1,6 +1,6 @@
 // The CGAL and OpenVDB references (validation/) against each other, against a vertex-based
 // sanity check that depends on neither, and against a hand-made cube whose voxel sets are
-// known analytically. Prints the table of set sizes and times for the README.
+// known analytically. Prints the table of set sizes and times for docs/validation.md.
 
 #include "validation/cgal_reference.hpp"
 #include "validation/openvdb_reference.hpp"

@@ -115,7 +115,7 @@ TEST_P(SurfaceModesAgainstCgal, ThinLiesInsideCAndTheSixSeparatingSet) {
     std::printf("[cgal] %s, thin: recall against C %.4f, against the 6-separating set %.4f\n",
                 m_what.c_str(), vsC.recall, vs6.recall);
     // No extra voxel, except within the rasterizer's snapping distance of the rule (at 32 and
-    // 64 there are none; at 128 and 256 a few, see the README).
+    // 64 there are none; at 128 and 256 a few, see docs/validation.md).
     EXPECT_TRUE(minus(vsC.extra, conservativeTieBand(m_scene, m_grid, kThinSnapTolerance)).empty())
         << m_what;
     EXPECT_TRUE(

@@ -84,7 +84,7 @@ void ExportCommand::run() {
         SVOGI_CHECK(std::filesystem::path(vdb).extension() == ".vdb",
                     "--vdb {}: expected a .vdb file (OpenVDB)", vdb);
     parseImageSize(size);  // a bad --size fails before the scene is loaded
-    // The outputs are checked before any work (README, "Outputs"), and put in place together
+    // The outputs are checked before any work (docs/usage.md, "Outputs"), and put in place together
     // at the end: a failed run leaves neither, and what was there before as it was.
     OutputPlan outputs;
     scene.addInputsTo(outputs);

@@ -48,7 +48,7 @@ void ValidateCommand::run() {
     options.imagesDirectory = images;
     options.progress = !quiet;
     options.validate();  // before loading: bad settings fail fast
-    // The outputs fail before the work, not after it (README, "Outputs").
+    // The outputs fail before the work, not after it (docs/usage.md, "Outputs").
     OutputPlan outputs;
     scene.addInputsTo(outputs);
     if (!report.empty())

@@ -23,7 +23,7 @@
 // 26-connected floods from outside against the voxel centres inside a closed mesh) and the
 // colour and normal error on the voxels both sets share against the closest surface point.
 //
-// Bounds (README, "Voxelizer validation"): every CPU structure sized by the input is checked
+// Bounds (docs/validation.md): every CPU structure sized by the input is checked
 // against cpuMemoryBudgetBytes before it is allocated, and the work stops at timeLimitSeconds,
 // each with a one-line svogi::Error naming the structure or the stage. The scene's degenerate
 // and repeated triangles are counted in the report (core/triangle_census.hpp); the set
