@@ -1,5 +1,5 @@
 #pragma once
-// CPU references for the conservative voxelizer (gpu/dense/voxelize.hpp,
+// CPU references for the conservative voxelizer (gpu/voxelize/voxelize.hpp,
 // VoxelizeMode::Conservative) and for judging the thin one: exact voxel sets, independent of the
 // GPU code.
 //

@@ -1,6 +1,6 @@
 #pragma once
-// CPU reference of the dense voxelizer (gpu/dense/voxelize.hpp, shaders/voxelize.*.glsl): the same
-// rule, in double precision, with the same fixed-point averaging, so that the GPU's voxel set
+// CPU reference of the dense voxelizer (gpu/voxelize/voxelize.hpp, shaders/voxelize.*.glsl): the
+// same rule, in double precision, with the same fixed-point averaging, so that the GPU's voxel set
 // can be compared with it voxel by voxel and its averages within the quantisation error.
 //
 // The rule, per triangle (both implementations):

@@ -8,7 +8,7 @@
 //   most floatSpacingAt(its largest |coordinate|). The test is relative to where the triangle
 //   lies, not to its size, so a thin sliver that floats can hold (1 m long, 0.1 mm high) and a
 //   tiny triangle near the origin both count as surfaces. The voxelizers keep the rule their
-//   contracts give them (the rasterizer marks their points, gpu/dense/voxelize.hpp; CGAL's
+//   contracts give them (the rasterizer marks their points, gpu/voxelize/voxelize.hpp; CGAL's
 //   reference their edges, validation/cgal_reference.hpp): a line or a point, no surface.
 // - duplicate: a non-degenerate triangle whose three positions, in any order (rotated or
 //   reversed: the same surface either way round, the same voxels), are those of an earlier

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_filter, bricks (gpu/octree/octree_bricks.hpp): one invocation per node of level
+// Stage octree_filter, bricks (gpu/octree/octree_filter.hpp): one invocation per node of level
 // uLevel (-1: the virtual parent of the root, one invocation) with a brick (its pointer
 // nodeBrick[node], gpu/octree/octree_neighbours.hpp; empty nodes just below geometry have one
 // too) writes it. Texel o in {0, 1, 2}^3 holds the value of the child-level cell

@@ -2,7 +2,7 @@
 // Stage octree_leaves, sum pass (gpu/octree/octree_leaves.hpp): one invocation per fragment descends
 // from the root to its leaf and adds the fragment's quantised attributes to that leaf's
 // fixed-point sums with integer atomics, so the sums do not depend on fragment order. The sums
-// have the dense accumulator's layout (gpu/dense/voxelize.hpp, kWord*), indexed by the leaf's node
+// have the dense accumulator's layout (gpu/voxelize/voxelize.hpp, kWord*), indexed by the leaf's node
 // index minus the first leaf node. Defines from the host: SVOGI_LEAF_SUM_BINDING,
 // SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION.
 

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_filter, node values (gpu/octree/octree_bricks.hpp): one invocation per node of level
+// Stage octree_filter, node values (gpu/octree/octree_filter.hpp): one invocation per node of level
 // uLevel (< L - 1), bottom-up, one dispatch per level for the isotropic value and (compiled with
 // SVOGI_FILTER_DIRECTIONAL 1) the 6 directional ones together. Values are stored per child tile: a node with child tile t keeps
 // its value at index t (nodeValue[t], directionalValue[d * uTiles + t]); a node without

@@ -1,5 +1,5 @@
 #version 450
-// Shadow map pass (gpu/frame/shadow_map.hpp): the scene in one draw, seen from a light.
+// Shadow map pass (gpu/scene/shadow_map.hpp): the scene in one draw, seen from a light.
 
 layout(location = 0) in vec3 aPosition;  // world space
 layout(location = 2) in vec2 aUv;

@@ -1,7 +1,7 @@
 #version 450 core
 // Stage solid_voxelize, fragment shader: one surface crossing of the column at this pixel.
 // Flips the bit of every voxel (i, j, k) of the column whose centre lies on or above the
-// surface, k + 0.5 >= depth (the tie rule of gpu/dense/solid_voxelize.hpp), with atomicXor on the bit
+// surface, k + 0.5 >= depth (the tie rule of gpu/voxelize/solid_voxelize.hpp), with atomicXor on the bit
 // buffer: column (i, j) owns u_wordsPerColumn words from (i + N * j) * u_wordsPerColumn, voxel
 // k is bit k % 32 of word k / 32; for N < 32 only the low N bits of the one word are used. No
 // colour is written: the framebuffer has no attachments.

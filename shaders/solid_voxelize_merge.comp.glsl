@@ -2,7 +2,7 @@
 // Stage solid_voxelize, merge pass: ORs one mesh's inside bits (the scratch bit buffer, at
 // SVOGI_SOLID_TARGET_BINDING, where the fill draw wrote them) into the result, so that
 // overlapping meshes give the union of their solids, not the XOR of their crossings. One
-// invocation per uint32 word of the layout in gpu/dense/solid_voxelize.hpp.
+// invocation per uint32 word of the layout in gpu/voxelize/solid_voxelize.hpp.
 
 layout(local_size_x = 64) in;
 

@@ -1,5 +1,5 @@
 #version 450 core
-// Stage "voxel_bounce" (gpu/frame/voxel_bounce.hpp): one more bounce of light in the voxels.
+// Stage "voxel_bounce" (gpu/dense/dense_bounce.hpp, gpu/octree/octree_bounce.hpp): one more bounce of light in the voxels.
 // Each occupied voxel (dense) or leaf (octree) gathers the filtered radiance around it with the
 // camera's diffuse cones, from its surface along its mean normal (diffuse_gather.glsl), and
 // stores its direct radiance plus what a diffuse surface of its albedo sends back:

@@ -1,5 +1,5 @@
 #version 450 core
-// Stage voxelize, compute method (VoxelizeMethod::Compute, gpu/dense/voxelize_compute.hpp): the
+// Stage voxelize, compute method (VoxelizeMethod::Compute, gpu/voxelize/voxelize_compute.hpp): the
 // triangle-parallel surface voxelizer of Schwarz and Seidel 2010, without the rasterizer, for
 // devices whose raster hardware is weak or absent from compute queues, and for triangles much
 // larger or smaller than a voxel (a triangle's cost is its own column count, not a fragment

@@ -45,7 +45,10 @@ if(Python3_Interpreter_FOUND)
     # Every relative link and #anchor of the README, CHANGES.md, docs/ and bench/ resolves.
     add_test(NAME docs.links COMMAND ${Python3_EXECUTABLE}
                                      ${PROJECT_SOURCE_DIR}/scripts/check_links.py ${PROJECT_SOURCE_DIR})
-    set_tests_properties(docs.links PROPERTIES LABELS docs TIMEOUT 60)
+    # The folders' layering (docs/architecture.md): each gpu/ folder includes only those below.
+    add_test(NAME docs.layers COMMAND ${Python3_EXECUTABLE}
+                                      ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs.links docs.layers PROPERTIES LABELS docs TIMEOUT 60)
 endif()
 
 # Validation (only with CGAL and OpenVDB): tests/validation checks the CPU references against

@@ -12,6 +12,7 @@
 #include "core/mitsuba_export.hpp"
 #include "core/output_files.hpp"
 #include "core/sample_statistics.hpp"
+#include "core/stage_names.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -45,16 +46,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kCellSchema = "svogi-bench-cell/1";
-
-// Which stages make up each figure (the stage lists of gpu/frame/render_pipeline.hpp). The relight
-// is what a moved light costs the volume, injection and filtering; the shadow maps it also
-// needs are the same for both volumes and stay a stage of their own.
-const std::set<std::string> kStaticStages = {"voxelize",           "voxelize_resolve",
-                                             "voxelize_fragments", "octree_build",
-                                             "octree_leaves",      "octree_neighbours"};
-const std::set<std::string> kRelightStages = {
-    "inject_light", "mip_filter", "mip_filter_directional", "octree_inject", "octree_filter"};
-const std::set<std::string> kTraceStages = {"gbuffer", "cone_trace", "indirect_filter"};
 
 struct BenchCommand {
     BenchMatrixOptions matrix;
@@ -200,9 +191,13 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
             wall[st.stage].push_back(st.cpuMsTotal);
             gpuMs[st.stage].push_back(st.gpuMsTotal);
             gpuSamples[st.stage] += st.samples;
-            s += kStaticStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
-            l += kRelightStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
-            t += kTraceStages.contains(st.stage) ? st.cpuMsTotal : 0.0;
+            // The groups of core/stage_names.hpp. The relight is what a moved light costs the
+            // volume, injection and filtering; the shadow maps it also needs are the same for
+            // both volumes and stay a stage of their own.
+            const StageGroup group = stageGroup(st.stage);
+            s += group == StageGroup::Voxels ? st.cpuMsTotal : 0.0;
+            l += group == StageGroup::Light ? st.cpuMsTotal : 0.0;
+            t += group == StageGroup::Trace ? st.cpuMsTotal : 0.0;
         }
         staticBuild.push_back(s);
         relight.push_back(l);

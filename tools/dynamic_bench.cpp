@@ -8,8 +8,10 @@
 #include "core/motion_metrics.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_loader.hpp"
+#include "core/stage_names.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/gl.hpp"
 
 #include <fmt/format.h>
@@ -59,16 +61,15 @@ DynamicScene loadDynamicScene(const std::string& name, const DynamicBenchOptions
         fmt::format("bench --dynamic: unknown scene '{}' (expected cornell or sponza)", name));
 }
 
+// The voxel stages, and the light stages a moved object also costs (core/stage_names.hpp).
 bool isVoxelStage(const std::string& stage) {
-    static const char* kStages[] = {"voxelize",     "voxelize_resolve", "voxelize_fragments",
-                                    "octree_build", "octree_leaves",    "octree_neighbours"};
-    return std::find(std::begin(kStages), std::end(kStages), stage) != std::end(kStages);
+    return stageGroup(stage) == StageGroup::Voxels;
 }
 
 bool isLightStage(const std::string& stage) {
-    static const char* kStages[] = {"shadow_maps",   "inject_light",  "mip_filter",
-                                    "octree_inject", "octree_filter", "voxel_bounce"};
-    return std::find(std::begin(kStages), std::end(kStages), stage) != std::end(kStages);
+    const StageGroup group = stageGroup(stage);
+    return group == StageGroup::ShadowMaps || group == StageGroup::Light ||
+           group == StageGroup::Bounce;
 }
 
 // One row's frames; returns the last image.

@@ -1,11 +1,11 @@
 #include "tools/voxelizer_bench.hpp"
 
 #include "core/error.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gl.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tools/bench_matrix.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #pragma once
 // svogi bench --voxelizers (bench/README.md "Step 10: the compute voxelizer"): the rasterizer
-// and the compute voxelizer (gpu/dense/voxelize_compute.hpp) side by side, per scene,
+// and the compute voxelizer (gpu/voxelize/voxelize_compute.hpp) side by side, per scene,
 // resolution and mode, in the same run. Each row times the dense voxelize stage (sums and
 // resolve) and the octree's voxel-fragment list, mean of `repeats` runs after a warm-up (wall
 // clock, glFinish around each run: llvmpipe's timer queries read 0), and gives the voxels and

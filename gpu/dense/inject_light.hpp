@@ -44,11 +44,12 @@
 //          (W m^-2 sr^-1) and opacity. Levels > 0 are left for MipFilterStage.
 
 #include "core/voxel_box.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/frame/shadow_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/shadow_map.hpp"
+#include "gpu/volume/voxel_lighting.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,25 +57,9 @@
 
 namespace svogi {
 
-struct InjectLightOptions {
-    /// The shadow lookup point's offset along the voxel normal, in voxels.
-    float normalOffsetVoxels = 1.0f;
-    /// Constant part of the depth bias, in shadow texels at the lookup point.
-    float constantBiasTexels = 1.0f;
-    /// Slope-scaled part of the depth bias: shadow texels per unit of tan(angle between the
-    /// normal and the light), tan capped at InjectLightStage::kMaxSlope.
-    float slopeBiasTexels = 1.0f;
-    /// false: every light is unshadowed (visibility 1), shadow maps are not read.
-    bool shadows = true;
-
-    nlohmann::json toJson() const;
-};
-
 class InjectLightStage {
   public:
-    /// Cap on tan(theta) in the slope bias (theta ~ 84 deg): at grazing angles the bias would
-    /// grow without bound while the light there is nearly zero anyway.
-    static constexpr float kMaxSlope = 10.0f;
+    static constexpr float kMaxSlope = kMaxShadowSlope;
 
     explicit InjectLightStage(const InjectLightOptions& options = {});
 
@@ -97,14 +82,5 @@ class InjectLightStage {
     ShaderProgram m_programs[2];  // without, with emission
     GlBuffer m_lightBuffer;
 };
-
-/// What the dense and the octree injection share (the shading itself is one include,
-/// shaders/include/voxel_lighting.glsl): checks that every light's shadow indices exist in
-/// `shadows`, uploads the lights into `lightBuffer` (grown as needed) and binds it at
-/// SVOGI_LIGHT_BINDING, binds the shadow maps, and sets the lighting uniforms of `program`
-/// for the grid. `stage` names the caller in errors. Returns whether shadows are used.
-bool prepareVoxelLighting(ShaderProgram& program, const InjectLightOptions& options,
-                          const VoxelGridMap& grid, std::span<const GpuLight> lights,
-                          const ShadowMapStage* shadows, GlBuffer& lightBuffer, const char* stage);
 
 }  // namespace svogi

@@ -1,4 +1,5 @@
 #include "gpu/dense/mip_filter.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/error.hpp"
 
@@ -62,7 +63,7 @@ void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer, const MipFilterSc
 
     std::optional<GpuTimer::Scope> scope;
     if (timer != nullptr)
-        scope.emplace(*timer, "mip_filter");
+        scope.emplace(*timer, stage::kMipFilter);
     // Level 0 may just have been written by light injection's image stores.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     for (int level = 0; level < last; ++level) {
@@ -92,7 +93,7 @@ void MipFilterStage::runDirectional(const GlTexture& radiance,
     const int volumeLast = lastLevel(radiance.levels(), part);
     VoxelBox source = part.region.isEmpty() ? VoxelBox::whole(size.x) : part.region;
 
-    GpuTimer::Scope scope(timer, "mip_filter_directional");
+    GpuTimer::Scope scope(timer, stage::kMipFilterDirectional);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     for (int level = 0; level < volumeLast; ++level) {
         VoxelBox written;

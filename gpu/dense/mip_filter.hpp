@@ -39,10 +39,10 @@
 //          levels 1 .. last, 6 textures, RGBA16F (image, write).
 
 #include "core/voxel_box.hpp"
-#include "gpu/dense/dense_volume.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -13,8 +13,8 @@
 // A full plan (RenderOptions::skipUnneeded false) needs everything, as a check of the rules.
 
 #include "core/scene.hpp"
-#include "gpu/dense/inject_light.hpp"
-#include "gpu/frame/cone_trace.hpp"
+#include "gpu/volume/cone_options.hpp"
+#include "gpu/volume/voxel_lighting.hpp"
 
 namespace svogi {
 

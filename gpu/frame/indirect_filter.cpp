@@ -1,4 +1,5 @@
 #include "gpu/frame/indirect_filter.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/error.hpp"
 
@@ -34,7 +35,7 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
                 toString(options.mode));
     if (!m_program)
         m_program = ShaderProgram::fromFiles("indirect_filter", {"indirect_filter.comp.glsl"});
-    GpuTimer::Scope scope(timer, "indirect_filter");
+    GpuTimer::Scope scope(timer, stage::kIndirectFilter);
     m_program.setUniform("uMode", static_cast<int>(options.mode));
     m_program.setUniform("uPlaneTolerance", voxelSize);
     gbuffer.position().bindUnit(11);

@@ -24,12 +24,12 @@
 //          camera; the last frame's accumulated gather and positions.
 // Outputs: ConeTraceStage's image, completed; the accumulated gather for the next frame.
 
-#include "gpu/frame/camera_matrices.hpp"
 #include "gpu/frame/cone_trace.hpp"
-#include "gpu/frame/gbuffer.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/camera_matrices.hpp"
+#include "gpu/scene/gbuffer.hpp"
 
 #include <glm/glm.hpp>
 

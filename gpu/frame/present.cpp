@@ -1,4 +1,5 @@
 #include "gpu/frame/present.hpp"
+#include "core/stage_names.hpp"
 
 #include <glm/glm.hpp>
 
@@ -12,7 +13,7 @@ PresentStage::PresentStage()
 
 void PresentStage::run(const GlTexture& left, const GlTexture* right, int width, int height,
                        GpuTimer* timer) {
-    GpuTimer::Scope scope(timer, "present");
+    GpuTimer::Scope scope(timer, stage::kPresent);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);

@@ -1,4 +1,5 @@
 #include "gpu/octree/octree_build.hpp"
+#include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
 
@@ -28,10 +29,9 @@ std::size_t maxStorageBlockBytes() {
     return size > 0 ? static_cast<std::size_t>(size) : std::numeric_limits<std::size_t>::max();
 }
 
-/// Tiles needed at most: one per occupied interior node, and level k has at most
-/// min(8^k, fragmentCount) of them.
-// Each fragment subdivides at most 8 nodes of a level: its own and 7 of the brick-support
-// margin (octree_flag.comp.glsl).
+/// Tiles needed at most: the root's, and one per subdivided node of each level but the last.
+/// Level k has 8^k nodes, and each fragment subdivides at most 8 of them, its own and 7 of the
+/// brick-support margin (octree_flag.comp.glsl), so at most min(8^k, 8 fragmentCount).
 std::uint64_t tileUpperBound(std::uint64_t fragmentCount, int levelCount) {
     std::uint64_t tiles = 1, cells = 1;
     for (int level = 0; level + 1 < levelCount; ++level) {
@@ -97,7 +97,7 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
                 "octree_build: '{}' holds {} bytes, less than {} fragments of {} words",
                 fragments.label(), fragments.size(), fragmentCount, wordsPerFragment);
 
-    GpuTimer::Scope scope(timer, "octree_build");
+    GpuTimer::Scope scope(timer, stage::kOctreeBuild);
     const int log2N = std::countr_zero(static_cast<unsigned>(resolution));
     const int levels = log2N + 1;
     const std::size_t budgetTiles =
@@ -320,7 +320,7 @@ void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragme
                                                   wordsPerFragment * 4),
         "octree_build: '{}' holds fewer than {} fragments", fragments.label(),
         std::uint64_t(firstFragment) + fragmentCount);
-    GpuTimer::Scope scope(timer, "octree_build");
+    GpuTimer::Scope scope(timer, stage::kOctreeBuild);
     const int levels = base.levelCount;
     const std::size_t budgetTiles =
         std::min(m_options.memoryBudgetBytes, maxStorageBlockBytes()) / kTileBytes;

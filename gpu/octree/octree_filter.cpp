@@ -1,4 +1,5 @@
-#include "gpu/octree/octree_bricks.hpp"
+#include "gpu/octree/octree_filter.hpp"
+#include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
 
@@ -104,7 +105,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     SVOGI_CHECK(total <= m_options.memoryBudgetBytes,
                 "octree_filter: {} tiles need {} bytes, more than the budget of {} bytes", tiles,
                 total, m_options.memoryBudgetBytes);
-    GpuTimer::Scope scope(timer, "octree_filter");
+    GpuTimer::Scope scope(timer, stage::kOctreeFilter);
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
     if (b != m_bricksPerAxis) {

@@ -1,4 +1,5 @@
 #include "gpu/octree/octree_inject.hpp"
+#include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
 
@@ -68,7 +69,7 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
                 "octree_inject: the neighbour stage covers {} nodes, the octree has {}",
                 neighbours.nodeCount(), first[leafLevel + 1]);
     ShaderProgram& p = program(leaves.hasEmission());
-    GpuTimer::Scope scope(timer, "octree_inject");
+    GpuTimer::Scope scope(timer, stage::kOctreeInject);
 
     m_leafCount = leaves.leafCount();
     // GL buffers need a size > 0; the buffer only grows, so re-injection reuses it.

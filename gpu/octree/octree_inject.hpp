@@ -28,14 +28,14 @@
 
 #include "core/voxel_box.hpp"
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/inject_light.hpp"
-#include "gpu/frame/shadow_map.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/shadow_map.hpp"
+#include "gpu/volume/voxel_lighting.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,8 @@
 #include "gpu/octree/octree_leaves.hpp"
+#include "core/stage_names.hpp"
 
-#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/dispatch.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
@@ -75,7 +76,7 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     const bool withEmission = wordsPerFragment != SVOGI_FRAGMENT_WORDS;
     SVOGI_CHECK(!withEmission || emissionUnit > 0.0,
                 "octree_leaves: emission without an emission unit");
-    GpuTimer::Scope scope(timer, "octree_leaves");
+    GpuTimer::Scope scope(timer, stage::kOctreeLeaves);
 
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
     const auto leafLevel = static_cast<std::size_t>(octree.levelCount() - 1);

@@ -3,8 +3,8 @@
 // (docs/octree.md, "Leaves, node cells, bricks and filtering"). Two passes:
 //  1. sum (octree_leaves_sum.comp.glsl, one invocation per fragment): descend from the root to
 //     the fragment's leaf and add its quantised attributes to that leaf's fixed-point sums with
-//     integer atomics (the dense accumulator's layout and quantisation, gpu/dense/voxelize.hpp), so
-//     the sums do not depend on fragment order;
+//     integer atomics (the dense accumulator's layout and quantisation, gpu/voxelize/voxelize.hpp),
+//     so the sums do not depend on fragment order;
 //  2. resolve (octree_leaves_resolve.comp.glsl, one invocation per leaf node): the sums divided
 //     by the count with the dense resolve's arithmetic (shaders/include/fixed_point.glsl).
 // A leaf's attributes therefore equal the dense voxelizer's texel of the same cell: albedo bit

@@ -1,4 +1,5 @@
 #include "gpu/octree/octree_neighbours.hpp"
+#include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
 
@@ -41,7 +42,7 @@ nlohmann::json OctreeNeighboursStage::toJson() const {
 
 void OctreeNeighboursStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_neighbours: the octree was not built");
-    GpuTimer::Scope scope(timer, "octree_neighbours");
+    GpuTimer::Scope scope(timer, stage::kOctreeNeighbours);
     m_nodeCount = octree.tileCount() * SVOGI_TILE_NODES;
     const std::size_t cellBytes = std::size_t(m_nodeCount) * 4;
     if (!m_cells || m_cells.size() < cellBytes)

@@ -1,7 +1,7 @@
 #include "gpu/octree/octree_volume.hpp"
 
 #include "core/error.hpp"
-#include "gpu/dense/dense_volume.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 
 #include "shaders/shared/octree_types.h"
 

@@ -12,13 +12,13 @@
 // the brick pool (3D texture) to filter inside a node.
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/frame/gpu_scene.hpp"
-#include "gpu/octree/octree_bricks.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_filter.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -28,9 +28,9 @@ struct OctreeVolumeOptions {
     /// Most bytes each of the octree's structures may take (fragment list, node pool, leaves,
     /// bricks), passed to each stage's own budget.
     std::size_t memoryBudgetBytes = std::size_t(1) << 30;
-    /// Coverage of the voxel-fragment draw (gpu/dense/voxelize.hpp).
+    /// Coverage of the voxel-fragment draw (gpu/voxelize/voxelize.hpp).
     VoxelizeMode voxelize = VoxelizeMode::Thin;
-    /// The rasterizer or the compute voxelizer (gpu/dense/voxelize.hpp).
+    /// The rasterizer or the compute voxelizer (gpu/voxelize/voxelize.hpp).
     VoxelizeMethod voxelizer = VoxelizeMethod::Raster;
     /// 6 directional values and bricks per interior node (OctreeFilterOptions::anisotropic).
     bool anisotropic = true;
@@ -65,8 +65,7 @@ class OctreeVolume {
     bool hasDynamicPart() const { return m_hasDynamicPart; }
     /// Fragments of the static meshes (the kept ones) in the last build.
     std::uint32_t staticFragmentCount() const { return m_staticFragments; }
-    /// Tiles and leaf slots of the kept static octree.
-    std::uint32_t staticTileCount() const { return m_staticOctree.tileCount; }
+    /// Leaf slots of the kept static octree.
     std::uint32_t staticLeafCount() const { return m_staticLeaves; }
     /// Bytes of the kept static octree: its node pool and its leaves' sums (the static
     /// fragments are counted in the fragment list's bytes).

@@ -1,6 +1,6 @@
 #pragma once
 // Stage "voxelize_fragments" (octree path, step 3): the voxelize stage's draw
-// (gpu/dense/voxelize.hpp: same shaders, same rule, same quantisation) with the fragment-list
+// (gpu/voxelize/voxelize.hpp: same shaders, same rule, same quantisation) with the fragment-list
 // output (shaders/include/voxel_output_fragments.glsl): every fragment takes an index from an
 // atomic counter and writes one record (shaders/shared/octree_types.h; unpacked on the CPU by
 // core/voxel_fragments.hpp) when the index is below the list's capacity. After the draw the
@@ -15,11 +15,12 @@
 // | initial_capacity    | 0       | fragments | first run's list size; 0: estimate 6 N^2 + T     |
 // |                     |         |           | (a closed surface around the grid, T triangles)  |
 // | memory_budget_bytes | 2 GiB   | bytes     | largest fragment list this stage may allocate    |
-// | mode                | "thin"  |           | "thin" or "conservative" (gpu/dense/voxelize.hpp) |
-// | method              | raster  |           | "raster" or "compute" (gpu/dense/voxelize.hpp)   |
-// | large_triangle_columns | 256  | columns   | compute: a triangle's columns above which a work |
-// |                     |         |           | group shares it (gpu/dense/voxelize_compute.hpp) |
-// Later runs start from the current list (at least the last count), so a steady scene draws once.
+// | mode                | "thin"  |           | "thin" or "conservative"
+// (gpu/voxelize/voxelize.hpp) | | method              | raster  |           | "raster" or "compute"
+// (gpu/voxelize/voxelize.hpp)   | | large_triangle_columns | 256  | columns   | compute: a
+// triangle's columns above which a work | |                     |         |           | group
+// shares it (gpu/voxelize/voxelize_compute.hpp) | Later runs start from the current list (at least
+// the last count), so a steady scene draws once.
 //
 // Inputs:
 //  - GpuScene: as the voxelize stage (vertex array, materials SSBO at SVOGI_MATERIAL_BINDING,
@@ -39,11 +40,11 @@
 // count, the bytes and the limit.
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <nlohmann/json.hpp>
 

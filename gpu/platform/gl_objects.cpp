@@ -323,13 +323,6 @@ void GlBuffer::bindBase(GLenum target, GLuint index) const {
     glBindBufferBase(target, index, id());
 }
 
-void GlBuffer::bindRange(GLenum target, GLuint index, std::size_t offset, std::size_t bytes) const {
-    SVOGI_CHECK(offset + bytes <= size(), "buffer '{}': range {}+{} overruns its {} bytes", m_label,
-                offset, bytes, size());
-    glBindBufferRange(target, index, id(), static_cast<GLintptr>(offset),
-                      static_cast<GLsizeiptr>(bytes));
-}
-
 // ---------------------------------------------------------------------------------------------
 
 GlTexture::GlTexture(const GlTextureDesc& desc) : m_desc(desc) {
@@ -639,11 +632,6 @@ void GlQuery::begin() {
 
 void GlQuery::end() {
     glEndQuery(m_target);
-}
-
-void GlQuery::recordTimestamp() {
-    SVOGI_CHECK(m_target == GL_TIMESTAMP, "query '{}' is not a GL_TIMESTAMP query", m_label);
-    glQueryCounter(id(), GL_TIMESTAMP);
 }
 
 bool GlQuery::resultAvailable() const {

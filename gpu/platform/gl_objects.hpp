@@ -189,8 +189,6 @@ class GlBuffer {
 
     /// glBindBufferBase, e.g. (GL_SHADER_STORAGE_BUFFER, binding).
     void bindBase(GLenum target, GLuint index) const;
-    /// glBindBufferRange.
-    void bindRange(GLenum target, GLuint index, std::size_t offset, std::size_t size) const;
 
   private:
     detail::UniqueName<detail::DeleteBuffer> m_name;
@@ -344,8 +342,6 @@ class GlQuery {
     void begin();
     /// glEndQuery.
     void end();
-    /// glQueryCounter(GL_TIMESTAMP).
-    void recordTimestamp();
     /// True when result() would not wait (GL_QUERY_RESULT_AVAILABLE).
     bool resultAvailable() const;
     /// The result (nanoseconds for timer queries); waits for the GPU.

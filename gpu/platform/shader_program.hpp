@@ -128,8 +128,6 @@ class ShaderProgram {
     GLuint id() const { return m_name.get(); }
     explicit operator bool() const { return id() != 0; }
     const std::string& label() const { return m_label; }
-    /// The main file (or source name) of each stage.
-    const std::vector<std::string>& stageNames() const { return m_stageNames; }
 
     /// glUseProgram.
     void use() const;

@@ -1,4 +1,4 @@
-#include "gpu/frame/camera_matrices.hpp"
+#include "gpu/scene/camera_matrices.hpp"
 
 #include "core/error.hpp"
 

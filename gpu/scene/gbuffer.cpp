@@ -1,4 +1,5 @@
-#include "gpu/frame/gbuffer.hpp"
+#include "gpu/scene/gbuffer.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/error.hpp"
 
@@ -35,7 +36,7 @@ void GBufferStage::allocate(int width, int height) {
 }
 
 void GBufferStage::run(const GpuScene& scene, const CameraMatrices& camera, GpuTimer* timer) {
-    GpuTimer::Scope scope(timer, "gbuffer");
+    GpuTimer::Scope scope(timer, stage::kGBuffer);
     m_framebuffer.bind();
     for (int i = 0; i < 4; ++i)
         m_framebuffer.clearColor(i, glm::vec4(0.0f));

@@ -12,11 +12,11 @@
 //          | emission | RGBA16F | rgb emitted radiance; a = material index + 1     |
 //          | depth    | DEPTH32F|                                                  |
 
-#include "gpu/frame/camera_matrices.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/camera_matrices.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 namespace svogi {
 

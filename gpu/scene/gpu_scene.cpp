@@ -1,4 +1,4 @@
-#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 #include "core/error.hpp"
 #include "core/geometry_audit.hpp"
@@ -288,11 +288,9 @@ void GpuScene::updateMaterials(const Scene& scene) {
     else
         m_materials.uploadValues(std::span<const GpuMaterial>(materials));
     m_maxEmission = 0.0f;
-    m_hasGlossy = false;
     for (const Material& m : scene.materials) {
         const glm::vec3 e = m.voxelEmission();
         m_maxEmission = std::max({m_maxEmission, e.x, e.y, e.z});
-        m_hasGlossy = m_hasGlossy || mayBeGlossy(scene, m);
     }
 }
 

@@ -91,10 +91,6 @@ class GpuScene {
     bool hasEmissiveMaterial() const { return m_maxEmission > 0.0f; }
     /// The largest emitted radiance component of any material (for fixed-point scales).
     float maxEmission() const { return m_maxEmission; }
-    /// True when some material is glossy enough for a specular cone: roughness < 1 or
-    /// metallic > 0, after its metallic-roughness texture (mayBeGlossy,
-    /// core/material_point.hpp; the frame plan, frame_needs.cpp, uses the same rule).
-    bool hasGlossyMaterial() const { return m_hasGlossy; }
 
   private:
     GlBuffer m_positions;
@@ -122,7 +118,6 @@ class GpuScene {
     std::uint32_t m_dynamicFirstIndex = kNoDynamicPart;
     std::size_t m_repeatedTriangles = 0;
     float m_maxEmission = 0.0f;
-    bool m_hasGlossy = false;
 };
 
 /// A texture reference as the GPU reads it (layer = Scene::textures index, -1 for none);

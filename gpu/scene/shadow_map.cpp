@@ -1,4 +1,5 @@
-#include "gpu/frame/shadow_map.hpp"
+#include "gpu/scene/shadow_map.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/error.hpp"
 
@@ -266,7 +267,7 @@ void ShadowMapStage::run(std::span<const Light> lights, const Bounds3f& bounds,
                          std::span<const Light> previous) {
     std::optional<GpuTimer::Scope> scope;
     if (timer != nullptr)
-        scope.emplace(*timer, "shadow_maps");
+        scope.emplace(*timer, stage::kShadowMaps);
 
     // Assign maps on a copy first, so that a refusal leaves the last run's state intact.
     std::vector<GpuLight> gpuLights = toGpuLights(lights);

@@ -34,10 +34,10 @@
 
 #include "core/bounds.hpp"
 #include "core/scene.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>

@@ -1,10 +1,18 @@
-#include "gpu/frame/volume_sampling.hpp"
+#include "gpu/volume/volume_sampling.hpp"
 
-#include "shaders/shared/octree_types.h"
+#include "core/error.hpp"
 
-#include <algorithm>
+#include <glm/gtc/constants.hpp>
 
 namespace svogi {
+
+namespace {
+
+float radians(float degrees) {
+    return degrees * glm::pi<float>() / 180.0f;
+}
+
+}  // namespace
 
 void setConeMarchUniforms(ShaderProgram& p, const VoxelGridMap& grid, int levels, float stepFactor,
                           bool emptySpaceSkipping, bool countSamples) {
@@ -17,31 +25,23 @@ void setConeMarchUniforms(ShaderProgram& p, const VoxelGridMap& grid, int levels
     p.setUniform("uCountSamples", countSamples ? 1 : 0);
 }
 
-void bindForSampling(ShaderProgram& p, const DenseVolume& volume) {
-    volume.radiance.bindUnit(10);
-    p.setUniform("uVolumeAnisotropic", volume.anisotropic() ? 1 : 0);
-    if (volume.anisotropic())
-        for (std::size_t d = 0; d < volume.directional.size(); ++d)
-            volume.directional[d].bindUnit(15 + static_cast<GLuint>(d));
+void setGatherConeUniforms(ShaderProgram& p, const ConeTraceOptions& cone, const VoxelGridMap& grid,
+                           int levels) {
+    const auto h = static_cast<float>(grid.voxelSize());
+    const auto extent = static_cast<float>(grid.extent());
+    setConeMarchUniforms(p, grid, levels, cone.stepFactor, cone.emptySpaceSkipping, false);
+    p.setUniform("uConeCount", cone.diffuseCones);
+    p.setUniform("uAperture", radians(cone.diffuseApertureDeg));
+    p.setUniform("uTilt", radians(cone.diffuseTiltDeg));
+    p.setUniform("uConeOffset", cone.coneOffsetVoxels * h);
+    p.setUniform("uMaxDistance", cone.maxDistance * extent);
+    p.setUniform("uAoDistance", cone.aoDistance * extent);
 }
 
-bool bindForSampling(ShaderProgram& p, const OctreeVolume& volume) {
-    const OctreeFilterStage& bricks = volume.bricks();
-    const bool built = volume.levelCount() > 0 && bricks.bricksPerAxis() > 0;
-    p.setUniform("uOctreeLevelCount", volume.levelCount());
-    p.setUniform("uBrickPoolBricks", bricks.bricksPerAxis());
-    const bool anisotropic = built && bricks.directionalBricksPerAxis() > 0;
-    p.setUniform("uOctreeAnisotropic", anisotropic ? 1 : 0);
-    p.setUniform("uOctreeDirectionalStride", bricks.directionalStride());
-    p.setUniform("uDirectionalBricks", std::max(bricks.directionalBricksPerAxis(), 1u));
-    if (!built)
-        return false;
-    volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-    volume.neighbours().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-    bricks.brickPool().bindUnit(10);
-    if (anisotropic)
-        bricks.directionalPool().bindUnit(15);
-    return true;
+void checkVoxelBounces(int bounces) {
+    SVOGI_CHECK(bounces >= 1 && bounces <= kMaxVoxelBounces,
+                "--bounces {}: the voxels take 1 to {} bounces of light", bounces,
+                kMaxVoxelBounces);
 }
 
 }  // namespace svogi

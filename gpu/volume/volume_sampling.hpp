@@ -1,28 +1,28 @@
 #pragma once
-// Binds a volume for the cone-tracing sampling interface (shaders/include/cone_tracing.glsl over
-// dense_volume_sampling.glsl or octree_volume_sampling.glsl): what every program that traces
-// cones through the voxels sets, the camera's cone trace (ConeTraceStage) and the voxels' own
-// bounce (VoxelBounceStage).
+// What every program that traces cones through a volume sets, whatever the volume: the march's
+// uniforms of shaders/include/cone_tracing.glsl and the diffuse cones of a voxel's own gather
+// (shaders/include/diffuse_gather.glsl, more bounces). Each volume binds its own structures
+// (FrameVolume::bindForSampling: gpu/dense/dense_sampling.hpp, gpu/octree/octree_sampling.hpp).
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/volume/cone_options.hpp"
 
 namespace svogi {
+
+/// The most bounces of light the voxels take (--bounces; each costs a gather and a filter).
+inline constexpr int kMaxVoxelBounces = 8;
+/// Throws svogi::Error unless 1 <= bounces <= kMaxVoxelBounces.
+void checkVoxelBounces(int bounces);
 
 /// The march's uniforms (cone_tracing.glsl): the grid of `levels` mip levels, the sample
 /// spacing, empty-space skipping and sample counting.
 void setConeMarchUniforms(ShaderProgram& program, const VoxelGridMap& grid, int levels,
                           float stepFactor, bool emptySpaceSkipping, bool countSamples);
 
-/// The dense volume's radiance mips on unit 10 and, when it has them, its directional levels
-/// on units 15-20 (+x, -x, +y, -y, +z, -z).
-void bindForSampling(ShaderProgram& program, const DenseVolume& volume);
-
-/// The octree's node pool and node bricks (SSBOs), its brick pool on unit 10 and, when it has
-/// them, its directional bricks on unit 15. Returns false, binding no structure, when the
-/// octree is not built and filtered yet.
-bool bindForSampling(ShaderProgram& program, const OctreeVolume& volume);
+/// The march's uniforms and the diffuse cones of `cone` for a voxel's gather of the light around
+/// it (shaders/voxel_bounce.comp.glsl), over `grid` with `levels` levels.
+void setGatherConeUniforms(ShaderProgram& program, const ConeTraceOptions& cone,
+                           const VoxelGridMap& grid, int levels);
 
 }  // namespace svogi

@@ -1,4 +1,4 @@
-#include "gpu/dense/dense_volume.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 
 #include "core/error.hpp"
 

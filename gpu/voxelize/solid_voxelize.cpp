@@ -1,10 +1,11 @@
-#include "gpu/dense/solid_voxelize.hpp"
+#include "gpu/voxelize/solid_voxelize.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <fmt/format.h>
 
@@ -85,7 +86,7 @@ void SolidVoxelizeStage::run(const GpuScene& scene, const VoxelGridMap& grid, Gp
 
     std::optional<GpuTimer::Scope> scope;
     if (timer != nullptr)
-        scope.emplace(*timer, "solid_voxelize");
+        scope.emplace(*timer, stage::kSolidVoxelize);
     if (m_framebufferSize != n) {
         glNamedFramebufferParameteri(m_framebuffer.id(), GL_FRAMEBUFFER_DEFAULT_WIDTH, n);
         glNamedFramebufferParameteri(m_framebuffer.id(), GL_FRAMEBUFFER_DEFAULT_HEIGHT, n);

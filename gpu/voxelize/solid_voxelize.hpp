@@ -36,11 +36,11 @@
 // (the `svogi validate --mode solid` tie rule allows 0.01). At the closest point both faces give
 // the shared edge's depth and cancel. The inside test and the closest point are in double.
 //
-// Determinism: as in gpu/dense/voxelize.hpp, grid coordinates are computed in float with `precise`,
-// the geometry shader puts each triangle's vertices in a canonical (lexicographic) order, and
-// the depth is a flat plane equation evaluated at the pixel centre (or the closest point, from the
-// flat vertices), without interpolation, so the result depends on the triangles as sets of
-// points, not on their order or winding.
+// Determinism: as in gpu/voxelize/voxelize.hpp, grid coordinates are computed in float with
+// `precise`, the geometry shader puts each triangle's vertices in a canonical (lexicographic)
+// order, and the depth is a flat plane equation evaluated at the pixel centre (or the closest
+// point, from the flat vertices), without interpolation, so the result depends on the triangles as
+// sets of points, not on their order or winding.
 //
 // Several meshes: XOR over all of them would give the symmetric difference of overlapping
 // solids, while the reference unions the per-mesh inside sets. So each mesh is filled into a
@@ -74,10 +74,10 @@
 // the limit, thrown before anything is allocated.
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,5 @@
-#include "gpu/dense/voxelize.hpp"
+#include "gpu/voxelize/voxelize.hpp"
+#include "core/stage_names.hpp"
 
 #include "core/conservative_voxelizer.hpp"
 #include "core/cpu_voxelizer.hpp"
@@ -339,7 +340,7 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
         {
             std::optional<GpuTimer::Scope> scope;
             if (timer != nullptr)
-                scope.emplace(*timer, "voxelize");
+                scope.emplace(*timer, stage::kVoxelize);
             if (update == VoxelizeUpdate::Dynamic) {
                 // Only the box's slices are resolved, so only they need the static sums.
                 const std::size_t slices = std::size_t(zEnd - zBegin);
@@ -372,7 +373,7 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
         {
             std::optional<GpuTimer::Scope> scope;
             if (timer != nullptr)
-                scope.emplace(*timer, "voxelize_resolve");
+                scope.emplace(*timer, stage::kVoxelizeResolve);
             resolve.setUniform("u_resolution", n);
             resolve.setUniform("u_slabZ0", z0);
             resolve.setUniform("u_slabDepth", depth);

@@ -38,7 +38,7 @@
 //    and still below it at N = 256; beyond that the bracket should grow with N.
 //
 // Methods (VoxelizeMethod, both outputs): raster, the rasterizer as described above; compute,
-// the triangle-parallel compute voxelizer of gpu/dense/voxelize_compute.hpp, which gives the
+// the triangle-parallel compute voxelizer of gpu/voxelize/voxelize_compute.hpp, which gives the
 // 6-separating set in thin mode and the same set C in conservative mode, through the same
 // output includes.
 //
@@ -49,7 +49,7 @@
 // | mode                | "thin"  |       | "thin" or "conservative" (VoxelizeMode)            |
 // | method              | raster  |       | "raster" or "compute" (VoxelizeMethod, see below)  |
 // | large_triangle_columns | 256  | columns | compute: columns above which a work group      |
-// |                     |         |       | shares a triangle (gpu/dense/voxelize_compute.hpp) |
+// |                     |         |       | shares a triangle (gpu/voxelize/voxelize_compute.hpp) |
 //
 // Inputs:
 //  - GpuScene: vertex array (0 position, 1 normal, 2 uv, 3 material), materials SSBO at
@@ -82,12 +82,12 @@
 
 #include "core/voxel_box.hpp"
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize_compute.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize_compute.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -105,7 +105,7 @@ enum class VoxelizeMode {
     Conservative,  ///< every voxel whose closed box the triangle touches
 };
 
-/// How the voxels are found (see the header comment and gpu/dense/voxelize_compute.hpp).
+/// How the voxels are found (see the header comment and gpu/voxelize/voxelize_compute.hpp).
 enum class VoxelizeMethod {
     Raster,   ///< the rasterizer, on each triangle's dominant axis
     Compute,  ///< triangle-parallel compute with the Schwarz-Seidel tests

@@ -1,10 +1,10 @@
-#include "gpu/dense/voxelize_compute.hpp"
+#include "gpu/voxelize/voxelize_compute.hpp"
 
 #include "core/conservative_voxelizer.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/dispatch.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <fmt/format.h>
 

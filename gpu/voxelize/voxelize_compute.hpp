@@ -3,7 +3,7 @@
 // in one compute program (shaders/voxelize_compute.comp.glsl) with the triangle/box tests of
 // Schwarz and Seidel 2010, for devices whose raster hardware is weak (data-centre GPUs expose
 // little of it) and for triangles much larger or smaller than a voxel. Both voxel outputs use
-// it through VoxelizeDraw (gpu/dense/voxelize.hpp): the dense sums and the octree's fragment
+// it through VoxelizeDraw (gpu/voxelize/voxelize.hpp): the dense sums and the octree's fragment
 // list, with the same output includes as the rasterizer.
 //
 // Sets (core/conservative_voxelizer.hpp defines both and computes them on the CPU):
@@ -31,9 +31,9 @@
 // whose GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS is smaller (GL guarantees 8).
 
 #include "core/voxel_grid_map.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 // The dense volume's implementation of the cone-tracing sampling interface
 // (cone_tracing.glsl): a mip-mapped RGBA16F 3D texture of premultiplied radiance and opacity
-// over the grid of a VoxelGridMap (gpu/dense/dense_volume.hpp), and, when the volume is anisotropic,
+// over the grid of a VoxelGridMap (gpu/voxelize/dense_volume.hpp), and, when the volume is anisotropic,
 // 6 directional textures for the levels above the finest (Crassin et al. 2011, section 5.2;
 // gpu/dense/mip_filter.hpp gives their rule). Trilinear filtering inside a level, linear between
 // levels, each level read at the centre of the sample's texel layer across the cone's dominant

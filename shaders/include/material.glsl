@@ -1,4 +1,4 @@
-// Materials as GpuScene binds them (gpu/frame/gpu_scene.hpp), for the G-buffer: the rule of
+// Materials as GpuScene binds them (gpu/scene/gpu_scene.hpp), for the G-buffer: the rule of
 // core/material_point.hpp with the textures read by textureRefGrad (texture_ref.glsl).
 #include "../shared/scene_types.h"
 

@@ -46,7 +46,7 @@ uint octreeDescend(uvec3 p, uint level, uint log2N) {
 }
 
 // ---- Added for the leaves, node cells and bricks (gpu/octree/octree_leaves.hpp,
-// gpu/octree/octree_bricks.hpp) ----
+// gpu/octree/octree_filter.hpp) ----
 
 // No node (a missing child, a neighbour cell outside the grid or in empty space).
 const uint kOctreeNoNode = 0xFFFFFFFFu;
@@ -63,7 +63,7 @@ uint octreePackCell(uvec3 cell) {
            (cell.z << (2u * SVOGI_FRAGMENT_COORD_BITS));
 }
 
-// The brick window's neighbours (gpu/octree/octree_bricks.hpp): the child tile of the
+// The brick window's neighbours (gpu/octree/octree_filter.hpp): the child tile of the
 // same-level neighbour of `cell` (level `level`) on the upper side of every axis in the set e
 // (bit a: +1 along axis a, e in 1..7), found by descending from the root; 0 when that cell is
 // outside the grid, has no node or has no children.

@@ -1,7 +1,7 @@
 // The sparse voxel octree's implementation of the cone-tracing sampling interface
 // (cone_tracing.glsl; docs/octree.md, "Cone tracing"): the node pool (SSBO, descended from the
 // root) and the brick pool (RGBA16F 3D texture, 3x3x3 bricks at texel 3 (t % B, (t / B) % B,
-// t / B^2), linear filtering; gpu/octree/octree_bricks.hpp) over the grid of a VoxelGridMap.
+// t / B^2), linear filtering; gpu/octree/octree_filter.hpp) over the grid of a VoxelGridMap.
 // Mip level m of the interface has the cells of octree level L - 1 - m (m = 0: the leaves), and
 // lives in the bricks of their parents, octree level L - 2 - m (the root's virtual parent,
 // brick 0, for m = L - 1): its texel centres are the centres of the node's child cells and of

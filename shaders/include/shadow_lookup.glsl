@@ -1,6 +1,6 @@
 // Shadow-map lookups, shared by light injection (voxel_lighting.glsl) and the camera view's
 // direct light (soft_shadow.glsl, cone_trace.comp.glsl). Declares the shadow samplers at
-// SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT (gpu/frame/shadow_map.hpp binds them);
+// SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT (gpu/scene/shadow_map.hpp binds them);
 // with SVOGI_SHADOW_DEPTH_SAMPLERS defined also the same maps as plain depth samplers at
 // SVOGI_PLANAR_DEPTH_UNIT and SVOGI_CUBE_DEPTH_UNIT (ShadowMapStage::bindDepthForSampling), for
 // the blocker search of soft shadows.

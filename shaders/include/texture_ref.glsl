@@ -45,7 +45,7 @@ vec2 textureRefUv(GpuTextureRef r, vec2 uv0, vec2 uv1) {
 }
 
 // The texture's own size at `level`: a layer holds it from its top-left corner, repeated
-// (gpu/frame/gpu_scene.hpp storedTextureSize), so texel indices wrap in this size, not the
+// (gpu/scene/gpu_scene.hpp storedTextureSize), so texel indices wrap in this size, not the
 // layer's; level L of a power-of-two texture is its own mip level.
 ivec2 textureRefSize(GpuTextureRef r, int level) {
     return max(ivec2(int(r.uvRow0.w), int(r.uvRow1.w)) >> level, ivec2(1));

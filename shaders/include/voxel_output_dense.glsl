@@ -1,6 +1,6 @@
 // Voxel output of the dense voxelizer: emitVoxelFragment() adds a fragment's attributes to its
 // voxel's fixed-point sums with integer atomics (order-independent: integer addition is
-// associative). The layout and the quantisation are gpu/dense/voxelize.hpp's and
+// associative). The layout and the quantisation are gpu/voxelize/voxelize.hpp's and
 // core/cpu_voxelizer.hpp's (kVoxel* constants); the including shader declares
 // `uniform int u_resolution` (N) and gets these defines from the host:
 //   SVOGI_VOXEL_ACCUMULATOR_BINDING  SSBO binding of the sums

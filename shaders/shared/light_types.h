@@ -1,5 +1,5 @@
 // Lights as the GPU sees them, shared by C++ and GLSL (std430 layout, no bool). C++ includes it
-// through gpu/frame/shadow_map.hpp; GLSL through shaders/include/light_eval.glsl, or
+// through gpu/scene/shadow_map.hpp; GLSL through shaders/include/light_eval.glsl, or
 // `#include "shared/light_types.h"` from a stage file in shaders/. The user declares the buffer:
 //   layout(std430, binding = SVOGI_LIGHT_BINDING) readonly buffer Lights { GpuLight lights[]; };
 //
@@ -43,7 +43,7 @@
 
 // One light, 160 bytes in std430.
 //
-// Shadow depth conventions (gpu/frame/shadow_map.hpp): cube maps and spot maps store the linear
+// Shadow depth conventions (gpu/scene/shadow_map.hpp): cube maps and spot maps store the linear
 // distance from the light divided by the map's far distance; directional maps store the
 // orthographic depth in [0, 1] (linear too). Both compare as `reference <= stored`: lit.
 struct GpuLight {

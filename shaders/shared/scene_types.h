@@ -1,5 +1,5 @@
 // Structs shared by C++ and GLSL (std430 layout, no bool). C++ includes it through
-// gpu/frame/gpu_scene.hpp; GLSL through `#include "../shared/scene_types.h"` from shaders/include/
+// gpu/scene/gpu_scene.hpp; GLSL through `#include "../shared/scene_types.h"` from shaders/include/
 // or `#include "shared/scene_types.h"` from a stage file in shaders/.
 #ifndef SVOGI_SCENE_TYPES_H
 #define SVOGI_SCENE_TYPES_H

@@ -139,7 +139,7 @@ TEST(Scene, DefaultCameraSeesTheWholeBounds) {
 }
 
 // A tall box and a wide one, through the default camera's view-projection (as
-// gpu/frame/camera_matrices.cpp builds it, here from glm directly) for a square image and a
+// gpu/scene/camera_matrices.cpp builds it, here from glm directly) for a square image and a
 // wider one: every corner is in front of the camera and inside [-0.9, 0.9] in NDC x and y (the
 // frame keeps a margin: a tall object touched it), and in the square image the box is not tiny
 // (it spans more than half of the frame in height or width).

@@ -5,6 +5,7 @@
 #include "core/packed_attributes.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_volume.hpp"
 #include "test_geometry.hpp"
 
 #include <gtest/gtest.h>

@@ -10,10 +10,10 @@
 // cos, pi, a wrong distance) is far larger.
 #include "gpu/dense/inject_light.hpp"
 #include "core/error.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/frame/gpu_scene.hpp"
-#include "gpu/frame/shadow_map.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/scene/shadow_map.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

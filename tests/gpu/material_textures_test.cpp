@@ -6,12 +6,12 @@
 #include "core/material_point.hpp"
 #include "core/packed_attributes.hpp"
 #include "core/texture_sampling.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/camera_matrices.hpp"
-#include "gpu/frame/gbuffer.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/scene/camera_matrices.hpp"
+#include "gpu/scene/gbuffer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 #include "tests/gpu/surface_pixels.hpp"
 
@@ -299,10 +299,13 @@ TEST_F(MaterialTextures, GBufferRoughnessAndMetallicAreTheFactorsTimesTheTexels)
     Material rough;
     rough.roughness = 1.0f;
     rough.metallicRoughnessTexture.texture = 0;
-    EXPECT_TRUE(GpuScene(quadScene(rough, {irregularTexture(4, 4)})).hasGlossyMaterial());
+    // (the stage plan's rule, frame_needs.cpp: the specular cone runs for such a material).
+    const Scene glossy = quadScene(rough, {irregularTexture(4, 4)});
+    EXPECT_TRUE(mayBeGlossy(glossy, glossy.materials[0]));
     const Texture allRough =
         makeTexture(4, 4, [](int, int) { return glm::u8vec4(0, 255, 0, 255); });
-    EXPECT_FALSE(GpuScene(quadScene(rough, {allRough})).hasGlossyMaterial());
+    const Scene matte = quadScene(rough, {allRough});
+    EXPECT_FALSE(mayBeGlossy(matte, matte.materials[0]));
 }
 
 TEST_F(MaterialTextures, GBufferNormalIsTheTangentFrameTimesTheNormalTexel) {

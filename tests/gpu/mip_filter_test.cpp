@@ -3,8 +3,8 @@
 #include "gpu/dense/mip_filter.hpp"
 #include "core/error.hpp"
 #include "core/volume_filter.hpp"
-#include "gpu/dense/dense_volume.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Stages octree_neighbours and octree_filter: the node cells of GPU-built octrees against the
 // walk from the root, and the node values and the brick pools' every texel against the CPU dense
 // mip chains (isotropic and directional).
-#include "gpu/octree/octree_bricks.hpp"
+#include "gpu/octree/octree_filter.hpp"
 #include "core/cornell_box.hpp"
 #include "core/cpu_octree.hpp"
 #include "core/cpu_octree_bricks.hpp"
@@ -11,13 +11,13 @@
 #include "core/voxel_fragments.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_leaves.hpp"
 #include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "octree_values_download.hpp"
 #include "tests/test_meshes.hpp"
 

@@ -10,11 +10,11 @@
 #include "core/volume_filter.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>

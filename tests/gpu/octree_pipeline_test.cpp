@@ -7,9 +7,9 @@
 #include "core/voxel_fragments.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

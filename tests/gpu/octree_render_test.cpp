@@ -7,11 +7,11 @@
 #include "core/image_metrics.hpp"
 #include "core/scene_lighting.hpp"
 #include "gl_test_environment.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -84,8 +84,9 @@ TEST(RenderPipeline, DiffusePlaneUnderAPointLightMatchesLambert) {
     RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
-// A blocker halfway up between the light and the floor: umbra on the floor within about |x|,
-// |z| < 0.25, through either shadow source. Returns the worst umbra and lit-ring ratios.
+// A blocker halfway up between the light and the floor: through either shadow source, the
+// floor under it (|x|, |z| < 0.2) gets below umbraBound of its unshadowed light, and the ring
+// outside the penumbra (0.45 to 0.8) its unshadowed light within 3%.
 void expectBlockerShadow(bool oneQuad, DirectShadows shadows, float umbraBound) {
     Scene s = floorScene(0.0f);
     s.materials.push_back({.name = "black", .baseColorFactor = {0.0f, 0.0f, 0.0f, 1.0f}});

@@ -1,10 +1,10 @@
 // Shadow maps: every texel of a cube face, spot map and directional map holds the depth of the
 // nearest surface along the texel centre's ray, as a CPU ray cast finds it, in the conventions
-// of gpu/frame/shadow_map.hpp (cube faces addressed as GL's samplerCube does; linear depth).
-#include "gpu/frame/shadow_map.hpp"
+// of gpu/scene/shadow_map.hpp (cube faces addressed as GL's samplerCube does; linear depth).
+#include "gpu/scene/shadow_map.hpp"
 #include "core/error.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <gtest/gtest.h>

@@ -1,14 +1,14 @@
-// The solid voxelizer (gpu/dense/solid_voxelize.hpp) against analytic inside sets: an axis-aligned
-// box (exact, N from 8 to 64), the tie rule for centres on a face, a convex icosphere (exact but
-// for centres within 1e-4 voxel of a face plane), the union of two overlapping meshes (not their
-// XOR), a fold over a silhouette edge that snapping moves across a centre, invariance under
-// shuffled triangles and reversed windings, and settings over the limits.
-#include "gpu/dense/solid_voxelize.hpp"
+// The solid voxelizer (gpu/voxelize/solid_voxelize.hpp) against analytic inside sets: an
+// axis-aligned box (exact, N from 8 to 64), the tie rule for centres on a face, a convex icosphere
+// (exact but for centres within 1e-4 voxel of a face plane), the union of two overlapping meshes
+// (not their XOR), a fold over a silhouette edge that snapping moves across a centre, invariance
+// under shuffled triangles and reversed windings, and settings over the limits.
+#include "gpu/voxelize/solid_voxelize.hpp"
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <fmt/format.h>

@@ -12,6 +12,7 @@
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_volume.hpp"
 #include "tests/gpu/small_frame.hpp"
 
 #include <gtest/gtest.h>

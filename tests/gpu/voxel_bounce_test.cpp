@@ -1,7 +1,7 @@
-// More bounces of light in the voxels (gpu/frame/voxel_bounce.hpp): each bounce adds less than
-// the one before in a closed room of albedo 0.95 (the loop's gain stays below 1, and below the
-// albedo: a bounce cannot return more than the surfaces reflect), the two volumes agree, and a
-// bounce is the stage plan's to run or skip.
+// More bounces of light in the voxels (gpu/dense/dense_bounce.hpp, gpu/octree/octree_bounce.hpp):
+// each bounce adds less than the one before in a closed room of albedo 0.95 (the loop's gain stays
+// below 1, and below the albedo: a bounce cannot return more than the surfaces reflect), the two
+// volumes agree, and a bounce is the stage plan's to run or skip.
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
 #include "gl_test_environment.hpp"

@@ -9,10 +9,10 @@
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
 #include "core/voxel_fragments.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <fmt/format.h>

@@ -5,8 +5,8 @@
 
 #include "core/voxel_fragments.hpp"
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/dense_volume.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The compute voxelizer (gpu/dense/voxelize_compute.hpp, VoxelizeMethod::Compute) against the
+// The compute voxelizer (gpu/voxelize/voxelize_compute.hpp, VoxelizeMethod::Compute) against the
 // CPU definitions of core/conservative_voxelizer.hpp: thin mode equal to the 6-separating set
 // and conservative mode equal to the exact set C, each outside its 1e-4-voxel tie band, on
 // meshes and on awkward triangles (much larger than the grid, much smaller than a voxel, on a
@@ -10,11 +10,11 @@
 #include "core/image_metrics.hpp"
 #include "core/scene_loader.hpp"
 #include "core/voxel_set_metrics.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/dense/voxelize.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 #include "tests/gpu/small_frame.hpp"
 #include "tests/gpu/voxel_set_download.hpp"

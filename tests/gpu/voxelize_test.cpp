@@ -1,16 +1,16 @@
 // The dense voxelizer against the CPU reference (core/cpu_voxelizer.hpp): exact voxel sets for
 // an axis-aligned quad and a tilted triangle, exact fixed-point sums and means, bit-identical
 // volumes for a shuffled scene, HDR emission without overflow, alpha masks, and bad settings.
-#include "gpu/dense/voxelize.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tests/test_scenes.hpp"
 
 #include "core/cornell_box.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
 #include "core/packed_attributes.hpp"
-#include "gpu/dense/dense_volume.hpp"
-#include "gpu/frame/gpu_scene.hpp"
 #include "gpu/platform/gpu_timer.hpp"
+#include "gpu/scene/gpu_scene.hpp"
+#include "gpu/voxelize/dense_volume.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include <fmt/format.h>
@@ -320,7 +320,7 @@ TEST_F(Voxelize, ShuffledCornellBoxGivesBitIdenticalVolumes) {
     EXPECT_TRUE(a.gpu.sums == b.gpu.sums) << firstDifference(a.gpu.sums, b.gpu.sums);
 }
 
-// Slabs (gpu/dense/voxelize.hpp): the accumulation buffer holding D z-slices at a time gives the
+// Slabs (gpu/voxelize/voxelize.hpp): the accumulation buffer holding D z-slices at a time gives the
 // same volume, bit for bit, as the whole grid in one buffer (D = N, the only layout before
 // slabs), in both coverage modes, with emission, at 64^3 and 128^3.
 TEST_F(Voxelize, SlabsGiveBitIdenticalVolumes) {

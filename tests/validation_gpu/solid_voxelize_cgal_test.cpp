@@ -1,4 +1,4 @@
-// The GPU solid voxelizer (gpu/dense/solid_voxelize.hpp) against the CGAL solid reference
+// The GPU solid voxelizer (gpu/voxelize/solid_voxelize.hpp) against the CGAL solid reference
 // (validation/cgal_reference.hpp, cgalSolidVoxels: centres strictly inside) on the test meshes
 // at N = 32 and 64. The two may differ only where a voxel centre is within kTolerance voxel of
 // the surface: the rasterizer snaps vertices to its sub-pixel grid (up to 1/512 pixel on
@@ -6,11 +6,11 @@
 // GPU's tie rule but not for CGAL's. The distance of each differing centre to the nearest
 // triangle is found by brute force (there are few). A mesh that is not closed has no solid
 // reference: CGAL throws, and the mesh is reported and skipped.
-#include "gpu/dense/solid_voxelize.hpp"
+#include "gpu/voxelize/solid_voxelize.hpp"
 
 #include "core/error.hpp"
 #include "core/scene_loader.hpp"
-#include "gpu/frame/gpu_scene.hpp"
+#include "gpu/scene/gpu_scene.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 #include "tests/test_meshes.hpp"
 #include "validation/cgal_reference.hpp"

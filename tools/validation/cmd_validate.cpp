@@ -3,9 +3,9 @@
 // JSON and, with --images, slice pictures of the extra and missed voxels.
 #include "core/error.hpp"
 #include "core/output_files.hpp"
-#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 #include "tools/validation/voxelizer_validation.hpp"

@@ -14,7 +14,7 @@
 //    extra and no missed voxel outside the tie band (voxels a triangle touches or misses by at most
 //    1e-4 voxel, core/conservative_voxelizer.hpp). OpenVDB's distance bracket of C is checked
 //    alongside.
-//  - solid: gpu/dense/solid_voxelize.hpp (voxel centres inside, by parity) against CGAL's solid
+//  - solid: gpu/voxelize/solid_voxelize.hpp (voxel centres inside, by parity) against CGAL's solid
 //  set;
 //    a difference counts as a tie only when the voxel's centre lies within 0.01 voxel of the
 //    surface (rasterizer snapping). An open mesh has no solid reference: an error.
@@ -34,7 +34,7 @@
 #include "core/cpu_work_limits.hpp"
 #include "core/scene.hpp"
 #include "core/voxel_grid_map.hpp"
-#include "gpu/dense/voxelize.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -3,8 +3,8 @@
 #include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
-#include "gpu/dense/voxelize.hpp"
 #include "gpu/platform/gl.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 #include "tools/viewer/viewer_panel.hpp"
 
-#include "gpu/dense/voxelize.hpp"
+#include "gpu/voxelize/voxelize.hpp"
 
 #include <fmt/format.h>
 #include <imgui.h>

@@ -1,0 +1,45 @@
+#pragma once
+// What a frame's voxel and light stages do, and why (docs/stage_plan.md): planned from what the
+// image reads (FrameNeeds, gpu/frame/frame_needs.hpp), what the volume's radiance holds since
+// the last frame (RadianceState) and what changed. No GL: the volume is asked only for its grid
+// and for the words of its filter's scope, so the rules are tested with any FrameVolume.
+
+#include "core/scene.hpp"
+#include "gpu/frame/frame_needs.hpp"
+#include "gpu/frame/render_options.hpp"
+#include "gpu/volume/frame_volume.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace svogi {
+
+/// What the volume's radiance holds: the lights and the settings it was injected with, whether
+/// it is opacity only, and the coarsest mip level filtered everywhere (-1: none).
+struct RadianceState {
+    bool lightsDirty = true;  ///< a light or the geometry changed since the injection
+    std::vector<Light> injectedLights;
+    nlohmann::json injectedSettings;
+    bool injectedOpacityOnly = false;
+    int filteredLevel = -1;
+};
+
+/// Why a frame reads no voxel, for the stage plan ("mode phong reads no voxel", ...).
+std::string noVoxelsReason(const ConeTraceOptions& cone);
+
+/// What the voxel stages do this frame: nothing, a full voxelization, or the dynamic part.
+Revoxelize planRevoxelize(const FrameNeeds& needs, bool geometryDirty, bool dynamicMoved,
+                          DynamicUpdate update);
+
+/// The light stages' plan for this frame (core/light_reach.hpp for a moved light's box).
+RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const RadianceState& radiance,
+                        const Scene& scene, const RenderOptions& options,
+                        const FrameVolume& volume);
+
+/// What the radiance holds after a frame's light stages ran `relight`.
+void noteRelight(RadianceState& radiance, const RelightPlan& relight, const Scene& scene,
+                 const RenderOptions& options, const FrameVolume& volume);
+
+}  // namespace svogi

@@ -1,0 +1,36 @@
+#pragma once
+// The octree's part of stage "voxel_bounce" (more bounces of light in the voxels; the rule is in
+// gpu/dense/dense_bounce.hpp): the injection's leaf radiance is the direct light; each bounce
+// lets every leaf gather the filtered light around it and writes leafValues(), which the
+// octree's filter takes.
+
+#include "gpu/octree/octree_volume.hpp"
+#include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/gpu_timer.hpp"
+#include "gpu/platform/shader_program.hpp"
+#include "gpu/volume/cone_options.hpp"
+
+namespace svogi {
+
+class OctreeBounceStage {
+  public:
+    /// SSBO bindings of the pass: the injection's leaf radiance and the result.
+    static constexpr unsigned kDirectBinding = 13;
+    static constexpr unsigned kBouncedBinding = 14;
+
+    /// Adds bounces - 1 bounces to the octree: `direct` is the injection's leaf radiance, just
+    /// filtered; filters again after each.
+    void run(OctreeVolume& volume, const GlBuffer& direct, const ConeTraceOptions& cone,
+             int bounces, GpuTimer* timer = nullptr);
+
+    /// GPU bytes held: the leaf values.
+    std::size_t bytes() const { return m_leafValues.size(); }
+
+  private:
+    ShaderProgram& program();
+
+    ShaderProgram m_program;
+    GlBuffer m_leafValues;  // vec4 per leaf slot
+};
+
+}  // namespace svogi
