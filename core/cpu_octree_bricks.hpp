@@ -1,6 +1,6 @@
 #pragma once
 // CPU references of the octree's per-node rules after the build (docs/octree.md, "Leaves,
-// node cells, bricks and filtering"): each node's cell (gpu/octree/octree_neighbours.hpp), the
+// node cells, bricks and filtering"): each node's cell (gpu/octree/octree_cells.hpp), the
 // bottom-up node values and the 3x3x3 brick samples (gpu/octree/octree_filter.hpp). They work on
 // any node pool in the layout of shaders/shared/octree_types.h (a CpuOctree's or one downloaded
 // from the GPU), so a test can run the rule on the GPU's own pool, and compare canonically (by

@@ -55,6 +55,27 @@ void markDynamicMeshes(Scene& scene, std::span<const std::string> names) {
                 mesh.dynamic = true;
 }
 
+void DynamicMotion::translate(Scene& scene, std::size_t mesh, const glm::vec3& delta) {
+    SVOGI_CHECK(mesh < scene.meshes.size(), "mesh {} does not exist (the scene has {})", mesh,
+                scene.meshes.size());
+    Mesh& m = scene.meshes[mesh];
+    SVOGI_CHECK(m.dynamic, "mesh '{}' is static: only dynamic meshes move", m.name);
+    SVOGI_CHECK(std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z),
+                "mesh '{}': the move is not finite", m.name);
+    // The voxels the mesh leaves and those it enters change.
+    m_region.expand(m.bounds());
+    translateMesh(m, delta);
+    m_region.expand(m.bounds());
+    m_offsets[mesh] += delta;
+    m_moved = true;
+}
+
+glm::vec3 DynamicMotion::offset(std::size_t mesh) const {
+    SVOGI_CHECK(mesh < m_offsets.size(), "mesh {} does not exist (the scene has {})", mesh,
+                m_offsets.size());
+    return m_offsets[mesh];
+}
+
 std::vector<std::size_t> dynamicMeshIndices(const Scene& scene) {
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)

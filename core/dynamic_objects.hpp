@@ -31,6 +31,33 @@ Bounds3f dynamicBounds(const Scene& scene);
 /// Moves every position of `mesh` by `delta` (normals stay: a translation turns none).
 void translateMesh(Mesh& mesh, const glm::vec3& delta);
 
+/// The dynamic meshes' moves since the last voxelization (what the next frame re-voxelizes:
+/// docs/dynamic_objects.md) and each mesh's offset from where it was loaded.
+class DynamicMotion {
+  public:
+    explicit DynamicMotion(std::size_t meshCount) : m_offsets(meshCount, glm::vec3(0.0f)) {}
+    /// Moves dynamic mesh `mesh` of `scene` by `delta` metres and records the box it left and
+    /// entered; svogi::Error for a mesh that does not exist or is static, or a move that is not
+    /// finite.
+    void translate(Scene& scene, std::size_t mesh, const glm::vec3& delta);
+    /// The offset of mesh `mesh` from where it was loaded.
+    glm::vec3 offset(std::size_t mesh) const;
+    /// A dynamic mesh moved since the last clear().
+    bool moved() const { return m_moved; }
+    /// The box the moved meshes left and entered since the last clear().
+    const Bounds3f& region() const { return m_region; }
+    /// The voxels hold the meshes where they are now.
+    void clear() {
+        m_moved = false;
+        m_region = Bounds3f();
+    }
+
+  private:
+    std::vector<glm::vec3> m_offsets;
+    Bounds3f m_region;
+    bool m_moved = false;
+};
+
 /// A path of translations at evenly spaced times, linear in between: point 0 at t = 0, the last
 /// at t = 1. Offsets are from where the objects were loaded.
 class ObjectPath {

@@ -26,7 +26,7 @@ inline constexpr const char* kVoxelizeResolve = "voxelize_resolve";
 inline constexpr const char* kVoxelizeFragments = "voxelize_fragments";
 inline constexpr const char* kOctreeBuild = "octree_build";
 inline constexpr const char* kOctreeLeaves = "octree_leaves";
-inline constexpr const char* kOctreeNeighbours = "octree_neighbours";
+inline constexpr const char* kOctreeCells = "octree_cells";
 inline constexpr const char* kShadowMaps = "shadow_maps";
 inline constexpr const char* kInjectLight = "inject_light";
 inline constexpr const char* kOctreeInject = "octree_inject";
@@ -59,7 +59,7 @@ inline constexpr std::array kStageNames = {
     StageName{stage::kVoxelizeFragments, StageGroup::Voxels},
     StageName{stage::kOctreeBuild, StageGroup::Voxels},
     StageName{stage::kOctreeLeaves, StageGroup::Voxels},
-    StageName{stage::kOctreeNeighbours, StageGroup::Voxels},
+    StageName{stage::kOctreeCells, StageGroup::Voxels},
     StageName{stage::kShadowMaps, StageGroup::ShadowMaps},
     StageName{stage::kInjectLight, StageGroup::Light},
     StageName{stage::kOctreeInject, StageGroup::Light},

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_neighbours, brick pointers (gpu/octree/octree_neighbours.hpp): one invocation per
+// Stage octree_cells, brick pointers (gpu/octree/octree_cells.hpp): one invocation per
 // node of level uLevel (<= L - 2). A node gets a brick when any cell of its brick's 3x3x3 window
 // at the child level (its own 8 children and the first children of its 7 upper neighbours: +x,
 // +y, +z and the diagonals) is non-empty: an interior cell with children, or an occupied leaf.

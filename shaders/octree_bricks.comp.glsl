@@ -1,7 +1,7 @@
 #version 450
 // Stage octree_filter, bricks (gpu/octree/octree_filter.hpp): one invocation per node of level
 // uLevel (-1: the virtual parent of the root, one invocation) with a brick (its pointer
-// nodeBrick[node], gpu/octree/octree_neighbours.hpp; empty nodes just below geometry have one
+// nodeBrick[node], gpu/octree/octree_cells.hpp; empty nodes just below geometry have one
 // too) writes it. Texel o in {0, 1, 2}^3 holds the value of the child-level cell
 // 2 cell + o: samples 0 and 1 the node's own children, sample 2 on an axis the first child of
 // the neighbour on that side (+x, +y, +z and the diagonals: Crassin and Green's brick border,

@@ -13,6 +13,7 @@
 #include "core/output_files.hpp"
 #include "core/sample_statistics.hpp"
 #include "core/stage_names.hpp"
+#include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -104,7 +105,8 @@ std::size_t occupiedVoxels(const RenderPipeline& p, const nlohmann::json& report
     if (report["volume"].contains("occupied_leaves"))
         return report["volume"]["occupied_leaves"].get<std::size_t>();
     const std::vector<std::uint8_t> albedo =
-        p.volume().albedo.downloadValues<std::uint8_t>(GL_RGBA, GL_UNSIGNED_BYTE);
+        denseVolumeOf(p.frameVolume())
+            .albedo.downloadValues<std::uint8_t>(GL_RGBA, GL_UNSIGNED_BYTE);
     std::size_t occupied = 0;
     for (std::size_t i = 3; i < albedo.size(); i += 4)
         occupied += albedo[i] != 0 ? 1 : 0;

@@ -11,6 +11,7 @@
 #include "core/stage_names.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_frame_volume.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "gpu/platform/gl.hpp"
 
@@ -105,9 +106,9 @@ Image measure(const DynamicScene& d, RenderOptions o, int frames, DynamicBenchRo
         row.keptMiB = static_cast<double>(
                           pipeline.memoryBytes().value("voxelize_static_sums", std::size_t{0})) /
                       1048576.0;
-    } else if (pipeline.octree().hasDynamicPart()) {
+    } else if (octreeOf(pipeline.frameVolume()).hasDynamicPart()) {
         // The static fragment records, the static octree and its leaves' sums.
-        const OctreeVolume& octree = pipeline.octree();
+        const OctreeVolume& octree = octreeOf(pipeline.frameVolume());
         const std::size_t records =
             std::size_t(octree.staticFragmentCount()) * octree.fragments().wordsPerFragment() * 4;
         row.keptMiB = static_cast<double>(records + octree.staticPartBytes()) / 1048576.0;

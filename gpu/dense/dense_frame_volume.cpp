@@ -58,6 +58,13 @@ const DenseVolume& DenseFrameVolume::volume() const {
     return *m_volume;
 }
 
+const DenseVolume& denseVolumeOf(const FrameVolume& volume) {
+    const auto* dense = dynamic_cast<const DenseFrameVolume*>(&volume);
+    SVOGI_CHECK(dense != nullptr, "the frames render with the {} volume, not the dense volume",
+                volume.name());
+    return dense->volume();
+}
+
 void DenseFrameVolume::updateVoxels(const GpuScene& scene, const VoxelUpdate& update,
                                     StagePlan& plan, GpuTimer* timer) {
     std::string detail;
@@ -82,13 +89,8 @@ void DenseFrameVolume::relight(const RelightPlan& relight, const RelightLights& 
                                GpuTimer* timer) {
     plan.decide(stage::kInjectLight, relight.inject, relight.injectReason, relight.injectDetail);
     plan.decide(stage::kMipFilter, relight.filter, relight.filterReason, relight.filterDetail);
-    if (relight.inject) {
-        DenseVolume& volume = allocated();
-        if (lights.shadowMaps != nullptr)
-            m_inject.run(volume, *lights.shadowMaps, timer, relight.region);
-        else
-            m_inject.run(volume, lights.unshadowed, nullptr, timer, relight.region);
-    }
+    if (relight.inject)
+        m_inject.run(allocated(), lights.lights, lights.shadowMaps, timer, relight.region);
     if (relight.filter)
         m_mipFilter.run(allocated(), timer, MipFilterScope{relight.lastLevel, relight.region});
     plan.decide(stage::kVoxelBounce, relight.bounce, relight.bounceReason,

@@ -72,4 +72,8 @@ class DenseFrameVolume final : public FrameVolume {
     DenseBounceStage m_bounce;
 };
 
+/// The dense volume's textures of a frame's volume (for tests and tools); throws svogi::Error
+/// when the frame renders with another volume, or no frame has read voxels yet.
+const DenseVolume& denseVolumeOf(const FrameVolume& volume);
+
 }  // namespace svogi

@@ -1,6 +1,8 @@
 #include "gpu/frame/frame_plan.hpp"
 
 #include "core/light_reach.hpp"
+#include "core/scene_lighting.hpp"
+#include "core/stage_names.hpp"
 
 #include <fmt/format.h>
 
@@ -117,6 +119,67 @@ void noteRelight(RadianceState& radiance, const RelightPlan& relight, const Scen
                 ? std::min(radiance.filteredLevel, level)
                 : level;
     }
+}
+
+std::string shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
+                                 const ConeTraceOptions& cone) {
+    if (scene.lights.empty())
+        return "the scene has no lights";
+    if (needs.shadowMaps)
+        return "no light moved";
+    return fmt::format("no light's shadows are read: the direct light {}, and the voxels {}",
+                       !needs.directLight ? "is not shown"
+                       : cone.mode == ConeTraceMode::Phong
+                           ? "is local Phong, unshadowed"
+                           : fmt::format("has shadows {}", toString(cone.directShadows)),
+                       !needs.voxels     ? "are not read"
+                       : !needs.radiance ? "need only opacity"
+                                         : "are lit without shadows");
+}
+
+ConeTraceOptions traceOptions(const FrameNeeds& needs, const ConeTraceOptions& cone) {
+    ConeTraceOptions trace = cone;
+    trace.specular = needs.glossy;
+    trace.emission = needs.emission;
+    trace.terms = {needs.directLight, needs.diffuseCones, needs.specularCone};
+    return trace;
+}
+
+void planTraceStages(const FrameNeeds& needs, const ConeTraceOptions& requested,
+                     const ConeTraceOptions& trace, const Scene& scene, bool filtered,
+                     StagePlan& plan) {
+    const std::string omitted = modeOmits(trace.mode);
+    const bool directShown = needs.directLight;
+    const bool shadowed = directShown && trace.mode != ConeTraceMode::Phong;
+    plan.decide(stage::kDirectLight, directShown, omitted);
+    const std::string source =
+        trace.directShadows == DirectShadows::None
+            ? std::string("shadows are off (--shadows none)")
+            : fmt::format("the shadows come from {} (--shadows {})",
+                          trace.directShadows == DirectShadows::Cones ? "cones" : "the shadow maps",
+                          toString(trace.directShadows));
+    const std::string unshadowed = !directShown                         ? omitted
+                                   : trace.mode == ConeTraceMode::Phong ? "mode phong is unshadowed"
+                                                                        : source;
+    plan.decide(stage::kShadowMapLookups,
+                shadowed && trace.directShadows == DirectShadows::ShadowMaps,
+                shadowed && scene.lights.empty() ? "the scene has no lights" : unshadowed);
+    plan.decide(stage::kShadowCones, needs.shadowCones, unshadowed);
+    plan.decide(stage::kDiffuseCones, needs.diffuseCones, omitted);
+    plan.decide(stage::kSpecularCone, needs.specularCone,
+                !needs.glossy
+                    ? (requested.specular ? "no glossy material (all roughness 1, metallic 0)"
+                                          : "disabled by option")
+                    : omitted);
+    plan.decide(stage::kEmission, needs.emission,
+                hasEmissiveMaterial(scene) ? "disabled by option" : "no emissive material");
+    plan.decide(stage::kGBuffer, trace.mode != ConeTraceMode::Voxels,
+                "mode voxels ray-marches the volume from the camera");
+    plan.decide(stage::kConeTrace, true, "");
+    plan.decide(stage::kIndirectFilter, filtered,
+                !trace.terms.diffuse      ? "no diffuse cones are traced"
+                : !trace.interleavedCones ? "interleaved cones are off (--no-interleaved-cones)"
+                                          : "only modes gi, indirect and ao gather diffuse light");
 }
 
 }  // namespace svogi

@@ -38,6 +38,22 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
                         const Scene& scene, const RenderOptions& options,
                         const FrameVolume& volume);
 
+/// Why the shadow maps are not drawn this frame: no light, no light's shadows read (and what
+/// reads the lights instead), or else "no light moved" (they are current).
+std::string shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
+                                 const ConeTraceOptions& cone);
+
+/// The options the cone trace runs with: `cone` tracing only the terms, the specular cone and
+/// the emission that `needs` reads.
+ConeTraceOptions traceOptions(const FrameNeeds& needs, const ConeTraceOptions& cone);
+
+/// Records the trace's stages in `plan`, in the order they run: its terms and shadow sources,
+/// the G-buffer, the trace and the indirect filter. `requested` is the options' cone, `trace`
+/// traceOptions() of it; `filtered`: the indirect filter runs (IndirectFilterStage::needed).
+void planTraceStages(const FrameNeeds& needs, const ConeTraceOptions& requested,
+                     const ConeTraceOptions& trace, const Scene& scene, bool filtered,
+                     StagePlan& plan);
+
 /// What the radiance holds after a frame's light stages ran `relight`.
 void noteRelight(RadianceState& radiance, const RelightPlan& relight, const Scene& scene,
                  const RenderOptions& options, const FrameVolume& volume);

@@ -1,13 +1,10 @@
 #include "gpu/frame/render_pipeline.hpp"
-#include "core/stage_names.hpp"
 
-#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/scene_report.hpp"
-#include "gpu/dense/dense_frame_volume.hpp"
+#include "core/stage_names.hpp"
 #include "gpu/frame/volume_registry.hpp"
-#include "gpu/octree/octree_frame_volume.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -55,41 +52,24 @@ RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
       m_gpuScene(scene),
       m_shadowMaps(shadowMapOptions(options)),
       m_gbuffer(options.width, options.height),
-      m_coneTrace(options.width, options.height) {
+      m_coneTrace(options.width, options.height),
+      m_dynamic(scene.meshes.size()) {
     m_volume = makeFrameVolume(m_scene, m_options);
-    m_dynamicOffsets.assign(m_scene.meshes.size(), glm::vec3(0.0f));
 }
 
 RenderPipeline::~RenderPipeline() = default;
 
 void RenderPipeline::translateDynamic(std::size_t mesh, const glm::vec3& delta) {
-    SVOGI_CHECK(mesh < m_scene.meshes.size(), "mesh {} does not exist (the scene has {})", mesh,
-                m_scene.meshes.size());
-    Mesh& m = m_scene.meshes[mesh];
-    SVOGI_CHECK(m.dynamic, "mesh '{}' is static: only dynamic meshes move (--dynamic {})", m.name,
-                m.name);
-    SVOGI_CHECK(std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z),
-                "mesh '{}': the move is not finite", m.name);
-    // The voxels the mesh leaves and those it enters change.
-    m_dynamicRegion.expand(m.bounds());
-    translateMesh(m, delta);
-    m_dynamicRegion.expand(m.bounds());
-    m_dynamicOffsets[mesh] += delta;
+    m_dynamic.translate(m_scene, mesh, delta);
     m_gpuScene.updatePositions(m_scene, mesh);
-    m_dynamicMoved = true;
-    m_radiance.lightsDirty = m_shadowMapsDirty = m_shadowGeometryDirty = true;
+    m_radiance.lightsDirty = true;
+    m_shadowMaps.markGeometryChanged();
 }
 
 void RenderPipeline::setDynamicOffset(const glm::vec3& offset) {
     for (const std::size_t mesh : dynamicMeshIndices(m_scene))
-        if (offset != m_dynamicOffsets[mesh])
-            translateDynamic(mesh, offset - m_dynamicOffsets[mesh]);
-}
-
-glm::vec3 RenderPipeline::dynamicOffset(std::size_t mesh) const {
-    SVOGI_CHECK(mesh < m_dynamicOffsets.size(), "mesh {} does not exist (the scene has {})", mesh,
-                m_dynamicOffsets.size());
-    return m_dynamicOffsets[mesh];
+        if (offset != m_dynamic.offset(mesh))
+            translateDynamic(mesh, offset - m_dynamic.offset(mesh));
 }
 
 void RenderPipeline::markMaterialsChanged() {
@@ -111,82 +91,33 @@ void RenderPipeline::setImageSize(int width, int height) {
     m_camera = makeCameraMatrices(m_viewCamera, width, height);
 }
 
-const DenseVolume& RenderPipeline::volume() const {
-    const auto* dense = dynamic_cast<const DenseFrameVolume*>(m_volume.get());
-    SVOGI_CHECK(dense != nullptr, "the pipeline renders with the octree, not the dense volume");
-    return dense->volume();
-}
-
-const OctreeVolume& RenderPipeline::octree() const {
-    const auto* octree = dynamic_cast<const OctreeFrameVolume*>(m_volume.get());
-    SVOGI_CHECK(octree != nullptr, "the pipeline renders with the dense volume, not the octree");
-    return octree->octree();
-}
-
-// Shadow maps: only when a light's shadows are read (frame_needs.hpp) and a light or the
-// geometry changed since they were made.
-void RenderPipeline::runShadowMaps(const FrameNeeds& needs) {
-    const bool run = needs.shadowMaps && m_shadowMapsDirty;
-    std::string reason = "no light moved";
-    if (m_scene.lights.empty())
-        reason = "the scene has no lights";
-    else if (!needs.shadowMaps)
-        reason =
-            fmt::format("no light's shadows are read: the direct light {}, and the voxels {}",
-                        !needs.directLight ? "is not shown"
-                        : m_options.cone.mode == ConeTraceMode::Phong
-                            ? "is local Phong, unshadowed"
-                            : fmt::format("has shadows {}", toString(m_options.cone.directShadows)),
-                        !needs.voxels     ? "are not read"
-                        : !needs.radiance ? "need only opacity"
-                                          : "are lit without shadows");
-    if (!run) {
-        m_plan.decide(stage::kShadowMaps, false, reason);
-        return;
-    }
-    // Over unchanged geometry, only the lights that differ from those of the maps draw theirs.
-    const bool partial = m_options.skipUnneeded && !m_shadowGeometryDirty;
-    m_shadowMaps.run(
-        m_scene.lights, m_scene.bounds(), m_gpuScene, &m_timer,
-        partial ? std::span<const Light>(m_shadowMapLights) : std::span<const Light>());
-    const int drawn = m_shadowMaps.renderedLightCount();
-    const int total = static_cast<int>(m_scene.lights.size());
-    m_plan.decide(stage::kShadowMaps, true, "",
-                  drawn < total ? fmt::format("{} of {} lights' maps: the others did not change",
-                                              drawn, total)
-                                : std::string());
-    m_shadowMapLights = m_scene.lights;
-    m_shadowMapsDirty = m_shadowGeometryDirty = false;
-}
-
-// What a dynamic update voxelizes, for the stage plan.
-std::string RenderPipeline::dynamicDetail() const {
-    const std::size_t dynamic = dynamicTriangleCount(m_scene);
-    return fmt::format("the dynamic meshes only: {} of {} triangles (the static part is kept)",
-                       dynamic, m_scene.triangleCount());
-}
-
 // The volume's voxel stages, the shadow maps they may need, then its light stages.
 void RenderPipeline::runVolumeStages(const FrameNeeds& needs, Revoxelize revoxelize,
                                      const RelightPlan& relight) {
     VoxelUpdate update;
     update.what = revoxelize;
-    update.dynamicRegion = m_dynamicRegion;
-    update.dynamicMoved = m_dynamicMoved;
+    update.dynamicRegion = m_dynamic.region();
+    update.dynamicMoved = m_dynamic.moved();
     if (revoxelize == Revoxelize::Dynamic)
-        update.dynamicDetail = dynamicDetail();
+        update.dynamicDetail =
+            fmt::format("the dynamic meshes only: {} of {} triangles (the static part is kept)",
+                        dynamicTriangleCount(m_scene), m_scene.triangleCount());
     update.unchangedReason =
         needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone);
     m_volume->updateVoxels(m_gpuScene, update, m_plan, &m_timer);
-    runShadowMaps(needs);
+    m_shadowMaps.run(needs, m_scene, m_options.cone, m_options.skipUnneeded, m_gpuScene, m_plan,
+                     &m_timer);
+    // The lights injected: with their shadow maps when those are current.
+    const bool lit = relight.inject && !relight.opacityOnly && !m_scene.lights.empty();
     RelightLights lights;
-    lights.lit = relight.inject && !relight.opacityOnly && !m_scene.lights.empty();
     std::vector<GpuLight> unshadowed;
-    if (lights.lit && !m_shadowMapsDirty)
-        lights.shadowMaps = &m_shadowMaps;
-    else if (lights.lit)
+    if (lit && m_shadowMaps.current()) {
+        lights.shadowMaps = &m_shadowMaps.maps();
+        lights.lights = m_shadowMaps.maps().lights();
+    } else if (lit) {
         unshadowed = toGpuLights(m_scene);
-    lights.unshadowed = unshadowed;
+        lights.lights = unshadowed;
+    }
     m_volume->relight(relight, lights, m_options.cone, m_options.bounces, m_plan, &m_timer);
 }
 
@@ -195,68 +126,32 @@ void RenderPipeline::noteMemoryLeftOut(const FrameNeeds& needs) {
     m_leftOut.clear();
     m_volume->noteMemoryLeftOut(m_leftOut, noVoxelsReason(m_options.cone),
                                 hasVoxelEmission(m_scene));
-    if (!m_scene.lights.empty() && !m_shadowMaps.allocated() && !needs.shadowMaps)
+    if (!m_scene.lights.empty() && !m_shadowMaps.maps().allocated() && !needs.shadowMaps)
         m_leftOut.push_back({"shadow_maps",
                              ShadowMapStage::bytesFor(m_scene.lights, m_options.shadow),
                              m_plan.decision(stage::kShadowMaps).reason});
 }
 
 void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
-    ConeTraceOptions cone = m_options.cone;
-    cone.specular = needs.glossy;
-    cone.emission = needs.emission;
-    cone.terms = {needs.directLight, needs.diffuseCones, needs.specularCone};
-    const std::string omitted = modeOmits(cone.mode);
-    const bool directShown = needs.directLight;
-    const bool shadowed = directShown && cone.mode != ConeTraceMode::Phong;
-    m_plan.decide(stage::kDirectLight, directShown, omitted);
-    const std::string source =
-        cone.directShadows == DirectShadows::None
-            ? std::string("shadows are off (--shadows none)")
-            : fmt::format("the shadows come from {} (--shadows {})",
-                          cone.directShadows == DirectShadows::Cones ? "cones" : "the shadow maps",
-                          toString(cone.directShadows));
-    const std::string unshadowed = !directShown                        ? omitted
-                                   : cone.mode == ConeTraceMode::Phong ? "mode phong is unshadowed"
-                                                                       : source;
-    m_plan.decide(stage::kShadowMapLookups,
-                  shadowed && cone.directShadows == DirectShadows::ShadowMaps,
-                  shadowed && m_scene.lights.empty() ? "the scene has no lights" : unshadowed);
-    m_plan.decide(stage::kShadowCones, needs.shadowCones, unshadowed);
-    m_plan.decide(stage::kDiffuseCones, needs.diffuseCones, omitted);
-    m_plan.decide(stage::kSpecularCone, needs.specularCone,
-                  !needs.glossy ? (m_options.cone.specular
-                                       ? "no glossy material (all roughness 1, metallic 0)"
-                                       : "disabled by option")
-                                : omitted);
-    m_plan.decide(stage::kEmission, needs.emission,
-                  hasEmissiveMaterial(m_scene) ? "disabled by option" : "no emissive material");
-
+    const ConeTraceOptions cone = traceOptions(needs, m_options.cone);
+    const bool filtered = IndirectFilterStage::needed(cone);
+    planTraceStages(needs, m_options.cone, cone, m_scene, filtered, m_plan);
     // The light records the shading reads; with shadow maps when they are current.
-    const bool hasLights = !m_scene.lights.empty();
-    const bool mapsCurrent = hasLights && !m_shadowMapsDirty && !m_shadowMaps.lights().empty();
-    const std::vector<GpuLight> lights = mapsCurrent ? m_shadowMaps.lights() : toGpuLights(m_scene);
+    const bool mapsCurrent =
+        !m_scene.lights.empty() && m_shadowMaps.current() && !m_shadowMaps.maps().lights().empty();
+    const ShadowMapStage* shadowMaps = mapsCurrent ? &m_shadowMaps.maps() : nullptr;
+    const std::vector<GpuLight> lights = mapsCurrent ? shadowMaps->lights() : toGpuLights(m_scene);
     if (!lights.empty())
         m_lights = GlBuffer::fromValues("render.lights", std::span<const GpuLight>(lights), 0);
-    const bool gbufferNeeded = cone.mode != ConeTraceMode::Voxels;
-    m_plan.decide(stage::kGBuffer, gbufferNeeded,
-                  "mode voxels ray-marches the volume from the camera");
-    if (gbufferNeeded)
+    if (cone.mode != ConeTraceMode::Voxels)
         m_gbuffer.run(m_gpuScene, m_camera, &m_timer);
-    m_plan.decide(stage::kConeTrace, true, "");
     const int lightCount = static_cast<int>(lights.size());
-    const ShadowMapStage* shadowMaps = mapsCurrent ? &m_shadowMaps : nullptr;
     if (!needs.voxels)
         m_coneTrace.runWithoutVoxels(*m_volume, cone, m_gbuffer, m_lights, lightCount, shadowMaps,
                                      m_camera, &m_timer);
     else
         m_coneTrace.run(cone, m_gbuffer, *m_volume, m_lights, lightCount, shadowMaps, m_camera,
                         &m_timer);
-    const bool filtered = IndirectFilterStage::needed(cone);
-    m_plan.decide(stage::kIndirectFilter, filtered,
-                  !cone.terms.diffuse      ? "no diffuse cones are traced"
-                  : !cone.interleavedCones ? "interleaved cones are off (--no-interleaved-cones)"
-                                           : "only modes gi, indirect and ao gather diffuse light");
     if (filtered)
         m_indirectFilter.run(cone, m_gbuffer, m_coneTrace, m_camera,
                              static_cast<float>(m_volume->grid().voxelSize()), &m_timer);
@@ -273,13 +168,13 @@ void RenderPipeline::renderFrame() {
         frameNeeds(m_scene, m_options.cone, m_options.inject, m_options.skipUnneeded, levels,
                    grid.voxelSize(), grid.extent());
     const Revoxelize revoxelize =
-        planRevoxelize(needs, m_geometryDirty, m_dynamicMoved, m_options.dynamicUpdate);
+        planRevoxelize(needs, m_geometryDirty, m_dynamic.moved(), m_options.dynamicUpdate);
     const RelightPlan relight = planRelight(needs, revoxelize != Revoxelize::None, m_radiance,
                                             m_scene, m_options, *m_volume);
     runVolumeStages(needs, revoxelize, relight);
     if (revoxelize != Revoxelize::None) {
-        m_geometryDirty = m_dynamicMoved = false;
-        m_dynamicRegion = Bounds3f();
+        m_geometryDirty = false;
+        m_dynamic.clear();
     }
     noteRelight(m_radiance, relight, m_scene, m_options, *m_volume);
     runConeTrace(needs);
@@ -291,7 +186,7 @@ void RenderPipeline::renderFrame() {
 nlohmann::json RenderPipeline::memoryBytes() const {
     nlohmann::json memory = {{"scene", m_gpuScene.bytes()}};
     m_volume->addMemoryBytes(memory);
-    memory["shadow_maps"] = m_shadowMaps.bytes();
+    memory["shadow_maps"] = m_shadowMaps.maps().bytes();
     memory["gbuffer"] = m_gbuffer.bytes();
     if (m_indirectFilter.bytes() > 0)
         memory["indirect_filter_history"] = m_indirectFilter.bytes();

@@ -1,19 +1,14 @@
 #pragma once
-// One frame as a plain sequence of stages (docs/architecture.md) over the volume the options
-// name (FrameVolume, gpu/volume/frame_volume.hpp; gpu/frame/volume_registry.hpp):
+// One frame as a plain sequence of stages over the volume the options name (FrameVolume,
+// gpu/volume/frame_volume.hpp; docs/architecture.md):
 //   the volume's voxel stages -> shadow_maps -> the volume's light stages -> gbuffer ->
 //   cone_trace -> indirect_filter
-// Only the volume's structures are allocated, and only once a frame reads them. A stage, a cone
-// and a mip level run only when the frame's image reads them (gpu/frame/frame_needs.hpp,
-// gpu/frame/frame_plan.hpp, docs/stage_plan.md), and the plan says why the others were left out
-// and what memory that saved: the static voxel attributes are rebuilt only when geometry
-// changed; shadow maps, injection and filtering only when a light or the geometry changed, and a
-// moved light with a bounded reach re-injects and re-filters only the box it reaches; the voxel
-// stages not at all for the views that read no voxel; the terms a mode does not show are not
-// traced; the specular cone only for glossy materials; the emission path only for emissive
-// ones; shadow maps only when a light's shadows are read. A full plan (skipUnneeded false)
-// runs everything, to check that the skips leave the image as it is.
+// A stage, a cone and a mip level run only when the frame's image reads them, and a structure
+// is allocated only once a frame reads it (gpu/frame/frame_needs.hpp, frame_plan.hpp); the plan
+// says why the others were left out and what memory that saved (docs/stage_plan.md). A full
+// plan (skipUnneeded false) runs everything, to check that the skips leave the image as it is.
 
+#include "core/dynamic_objects.hpp"
 #include "core/image.hpp"
 #include "core/scene.hpp"
 #include "core/stage_plan.hpp"
@@ -22,10 +17,10 @@
 #include "gpu/frame/frame_plan.hpp"
 #include "gpu/frame/indirect_filter.hpp"
 #include "gpu/frame/render_options.hpp"
+#include "gpu/frame/shadow_map_schedule.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gbuffer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
-#include "gpu/scene/shadow_map.hpp"
 #include "gpu/volume/frame_volume.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,9 +30,6 @@
 #include <vector>
 
 namespace svogi {
-
-struct DenseVolume;
-class OctreeVolume;
 
 class RenderPipeline {
   public:
@@ -50,10 +42,14 @@ class RenderPipeline {
     void renderFrame();
     /// Lights moved or changed: the next frame re-injects, without re-voxelizing (only the
     /// box of the lights that differ from the injected ones, when that box is bounded).
-    void markLightsChanged() { m_radiance.lightsDirty = m_shadowMapsDirty = true; }
+    void markLightsChanged() {
+        m_radiance.lightsDirty = true;
+        m_shadowMaps.markLightsChanged();
+    }
     /// Geometry or materials changed: the next frame re-voxelizes.
     void markGeometryChanged() {
-        m_geometryDirty = m_radiance.lightsDirty = m_shadowMapsDirty = m_shadowGeometryDirty = true;
+        m_geometryDirty = m_radiance.lightsDirty = true;
+        m_shadowMaps.markGeometryChanged();
     }
     /// Materials of scene() were edited: re-uploads them, and the next frame re-voxelizes
     /// (the voxels hold albedo and emission).
@@ -65,7 +61,7 @@ class RenderPipeline {
     /// Places every dynamic mesh at `offset` from where it was loaded (a path's point).
     void setDynamicOffset(const glm::vec3& offset);
     /// The offset of the dynamic meshes from where they were loaded (of mesh `mesh`).
-    glm::vec3 dynamicOffset(std::size_t mesh) const;
+    glm::vec3 dynamicOffset(std::size_t mesh) const { return m_dynamic.offset(mesh); }
     /// The camera of the next frames (the viewer's orbit and fly camera); only the G-buffer
     /// and the trace depend on it.
     void setCamera(const Camera& camera);
@@ -85,14 +81,9 @@ class RenderPipeline {
     const StageDecision& decision(const std::string& stage) const { return m_plan.decision(stage); }
     /// What the last frame's plan left unallocated.
     const std::vector<MemoryLeftOut>& memoryLeftOut() const { return m_leftOut; }
-    /// The volume the frames render with.
+    /// The volume the frames render with (denseVolumeOf and octreeOf, in gpu/dense and
+    /// gpu/octree, give its structures to tests and tools).
     const FrameVolume& frameVolume() const { return *m_volume; }
-    /// The dense volume's textures (for tests and tools); throws svogi::Error when the
-    /// pipeline uses the octree or has not allocated it (no frame has read voxels yet).
-    const DenseVolume& volume() const;
-    /// The octree (for tests and tools); throws svogi::Error when the pipeline uses the dense
-    /// volume.
-    const OctreeVolume& octree() const;
     const GBufferStage& gbuffer() const { return m_gbuffer; }
     const ConeTraceStage& coneTrace() const { return m_coneTrace; }
     const CameraMatrices& camera() const { return m_camera; }
@@ -106,10 +97,8 @@ class RenderPipeline {
     std::size_t memoryTotalBytes() const;
 
   private:
-    void runShadowMaps(const FrameNeeds& needs);
     void runVolumeStages(const FrameNeeds& needs, Revoxelize revoxelize,
                          const RelightPlan& relight);
-    std::string dynamicDetail() const;
     void noteMemoryLeftOut(const FrameNeeds& needs);
     void runConeTrace(const FrameNeeds& needs);
 
@@ -119,7 +108,7 @@ class RenderPipeline {
     CameraMatrices m_camera;
     GpuScene m_gpuScene;
     std::unique_ptr<FrameVolume> m_volume;
-    ShadowMapStage m_shadowMaps;
+    ShadowMapSchedule m_shadowMaps;
     GBufferStage m_gbuffer;
     ConeTraceStage m_coneTrace;
     IndirectFilterStage m_indirectFilter;
@@ -127,17 +116,8 @@ class RenderPipeline {
     GpuTimer m_timer;
     StagePlan m_plan;
     std::vector<MemoryLeftOut> m_leftOut;
-    bool m_geometryDirty = true;    // the voxels' static attributes are stale
-    bool m_shadowMapsDirty = true;  // the shadow maps are stale
-    // The geometry changed since the shadow maps were made (else only the lights that differ
-    // from m_shadowMapLights need a new map).
-    bool m_shadowGeometryDirty = true;
-    std::vector<Light> m_shadowMapLights;
-    // Dynamic objects: moved since the last voxelization, the box they were and are in since
-    // then, and each mesh's offset from where it was loaded.
-    bool m_dynamicMoved = false;
-    Bounds3f m_dynamicRegion;
-    std::vector<glm::vec3> m_dynamicOffsets;
+    bool m_geometryDirty = true;  // the voxels' static attributes are stale
+    DynamicMotion m_dynamic;      // the dynamic meshes' moves since the last voxelization
     // What the voxels' radiance holds (m_radiance.lightsDirty: a light or the geometry changed).
     RadianceState m_radiance;
     int m_frames = 0;

@@ -17,7 +17,7 @@ ShaderProgram& OctreeBounceStage::program() {
             {"SVOGI_VOLUME_OCTREE", "1"},
             {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
             {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
+            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
             {"SVOGI_LEAF_DIRECT_BINDING", std::to_string(kDirectBinding)},
             {"SVOGI_LEAF_BOUNCED_BINDING", std::to_string(kBouncedBinding)}};
         m_program =
@@ -49,8 +49,8 @@ void OctreeBounceStage::run(OctreeVolume& volume, const GlBuffer& direct,
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
             leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kAlbedoBinding);
             leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kNormalBinding);
-            volume.neighbours().nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
-                                                     OctreeNeighboursStage::kNodeCellBinding);
+            volume.cells().nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
+                                                OctreeCellsStage::kNodeCellBinding);
             direct.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectBinding);
             m_leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kBouncedBinding);
             dispatch1d(p, count);

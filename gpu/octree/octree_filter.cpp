@@ -21,7 +21,7 @@ std::vector<ShaderDefine> filterDefines(bool directional) {
             {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
             {"SVOGI_DIRECTIONAL_VALUE_BINDING",
              std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
+            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
             {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeFilterStage::kLeafNormalBinding)}};
 }
 
@@ -66,13 +66,13 @@ nlohmann::json OctreeFilterStage::toJson() const {
             {"bytes", bytes()}};
 }
 
-void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
                             const GlBuffer& leafValues, GpuTimer* timer,
                             const GlBuffer* leafNormals) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_filter: the octree was not built");
     const std::uint32_t tiles = octree.tileCount();
-    SVOGI_CHECK(neighbours.nodeCount() == tiles * SVOGI_TILE_NODES,
-                "octree_filter: node cells for {} nodes, the octree has {}", neighbours.nodeCount(),
+    SVOGI_CHECK(cells.nodeCount() == tiles * SVOGI_TILE_NODES,
+                "octree_filter: node cells for {} nodes, the octree has {}", cells.nodeCount(),
                 tiles * SVOGI_TILE_NODES);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
     const auto leafLevel = static_cast<unsigned>(octree.levelCount() - 1);
@@ -83,9 +83,9 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
 
     // The bricks the neighbour stage allotted (brick 0 the root's virtual parent); the
     // directional ones are the first directionalBrickCount(), those of levels <= L - 3.
-    const std::uint32_t brickCount = std::max(neighbours.brickCount(), 1u);
+    const std::uint32_t brickCount = std::max(cells.brickCount(), 1u);
     const std::uint32_t directionalStride =
-        m_options.anisotropic ? neighbours.directionalBrickCount() : 0;
+        m_options.anisotropic ? cells.directionalBrickCount() : 0;
     const std::uint32_t b = brickPoolBricksPerAxis(brickCount);
     const std::uint32_t bd =
         directionalStride > 0 ? brickPoolBricksPerAxis(6 * directionalStride) : 0;
@@ -131,9 +131,8 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    neighbours.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
-                                    OctreeNeighboursStage::kNodeCellBinding);
-    neighbours.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
+    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeCellsStage::kNodeCellBinding);
+    cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kLeafValueBinding);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeValueBinding);
     m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectionalValueBinding);

@@ -9,7 +9,7 @@
 //     the value of the node whose child tile is t is nodeValues()[t].
 //  2. bricks (octree_bricks.comp.glsl, one dispatch per level, all 7 bricks of a node together,
 //     so its neighbour descents are made once): every node with a brick pointer
-//     (OctreeNeighboursStage::nodeBricks(): the nodes whose window below holds anything, empty
+//     (OctreeCellsStage::nodeBricks(): the nodes whose window below holds anything, empty
 //     nodes just below geometry included) writes a 3x3x3 brick of its child level's cells
 //     2 cell + (0..2)^3 (its own 8 children and the first children of its upper neighbours), so the
 //     brick's texel centres lie on the child level's cell centres and hardware trilinear filtering
@@ -34,7 +34,7 @@
 // | memory_budget_bytes | 1 GiB   | bytes | most bytes of node values and the brick pools |
 // | anisotropic         | false   | -     | also the 6 directional values and bricks      |
 //
-// Inputs:  the OctreeBuildStage; the OctreeNeighboursStage run on it (node cells, brick
+// Inputs:  the OctreeBuildStage; the OctreeCellsStage run on it (node cells, brick
 //          pointers and counts);
 //          leafValues: vec4 per leaf slot (leaf node - first leaf node), premultiplied RGBA
 //          (rgb * a, a); tests use the leaves' albedo, light injection writes radiance.
@@ -49,7 +49,7 @@
 //          directionalBricksPerAxis() per axis.
 
 #include "gpu/octree/octree_build.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
@@ -89,7 +89,7 @@ class OctreeFilterStage {
     /// first directional level weights each leaf's radiance by the side a ray sees
     /// (facingWeight, core/volume_filter.hpp); null leaves it out. Throws svogi::Error for bad
     /// arguments or a pool over the budget or GL_MAX_3D_TEXTURE_SIZE.
-    void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+    void run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
              const GlBuffer& leafValues, GpuTimer* timer = nullptr,
              const GlBuffer* leafNormals = nullptr);
 

@@ -28,6 +28,13 @@ VoxelGridMap checkedOctreeGrid(const Scene& scene, const OctreeFrameVolumeOption
 OctreeFrameVolume::OctreeFrameVolume(const Scene& scene, const OctreeFrameVolumeOptions& o)
     : m_octree(checkedOctreeGrid(scene, o), o.octree), m_inject(o.inject) {}
 
+const OctreeVolume& octreeOf(const FrameVolume& volume) {
+    const auto* octree = dynamic_cast<const OctreeFrameVolume*>(&volume);
+    SVOGI_CHECK(octree != nullptr, "the frames render with the {} volume, not the octree",
+                volume.name());
+    return octree->octree();
+}
+
 void OctreeFrameVolume::updateVoxels(const GpuScene& scene, const VoxelUpdate& update,
                                      StagePlan& plan, GpuTimer* timer) {
     Revoxelize what = update.what;
@@ -42,7 +49,7 @@ void OctreeFrameVolume::updateVoxels(const GpuScene& scene, const VoxelUpdate& u
     const std::pair<const char*, const char*> structureStages[] = {
         {stage::kOctreeBuild, "the dynamic fragments inserted into the kept static octree"},
         {stage::kOctreeLeaves, "the dynamic fragments added to the static leaves' kept sums"},
-        {stage::kOctreeNeighbours, "the cells and brick pointers of the whole tree"}};
+        {stage::kOctreeCells, "the cells and brick pointers of the whole tree"}};
     for (const auto& [stage, part] : structureStages)
         plan.decide(stage, ran, update.unchangedReason, dynamic ? part : std::string());
     if (what == Revoxelize::Full)
@@ -56,15 +63,9 @@ void OctreeFrameVolume::relight(const RelightPlan& relight, const RelightLights&
                                 GpuTimer* timer) {
     plan.decide(stage::kOctreeInject, relight.inject, relight.injectReason, relight.injectDetail);
     plan.decide(stage::kOctreeFilter, relight.filter, relight.filterReason, relight.filterDetail);
-    if (relight.inject) {
-        const OctreeBuildStage& nodes = m_octree.octree();
-        if (lights.shadowMaps != nullptr)
-            m_inject.run(nodes, m_octree.neighbours(), m_octree.leaves(), m_octree.grid(),
-                         *lights.shadowMaps, timer, relight.region);
-        else
-            m_inject.run(nodes, m_octree.neighbours(), m_octree.leaves(), m_octree.grid(),
-                         lights.unshadowed, nullptr, timer, relight.region);
-    }
+    if (relight.inject)
+        m_inject.run(m_octree.octree(), m_octree.cells(), m_octree.leaves(), m_octree.grid(),
+                     lights.lights, lights.shadowMaps, timer, relight.region);
     if (relight.filter)
         m_octree.filter(m_inject.radiance(), timer);
     plan.decide(stage::kVoxelBounce, relight.bounce, relight.bounceReason,

@@ -1,6 +1,6 @@
 #pragma once
 // The sparse voxel octree as the volume of a frame (FrameVolume, gpu/volume/frame_volume.hpp):
-//   voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours -> [shadow maps] ->
+//   voxelize_fragments -> octree_build -> octree_leaves -> octree_cells -> [shadow maps] ->
 //   octree_inject -> octree_filter -> voxel_bounce
 // Its size is known only once it is built, so before allocation only the resolution is checked;
 // each structure checks the memory budget when it allocates. A moved dynamic object is inserted
@@ -52,5 +52,9 @@ class OctreeFrameVolume final : public FrameVolume {
     OctreeInjectStage m_inject;
     OctreeBounceStage m_bounce;
 };
+
+/// The octree of a frame's volume (for tests and tools); throws svogi::Error when the frame
+/// renders with another volume.
+const OctreeVolume& octreeOf(const FrameVolume& volume);
 
 }  // namespace svogi

@@ -35,7 +35,7 @@ ShaderProgram& OctreeInjectStage::program(bool withEmission) {
             {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
             {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
             {"SVOGI_LEAF_EMISSION_BINDING", std::to_string(OctreeLeavesStage::kEmissionBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
+            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
             {"SVOGI_LEAF_RADIANCE_BINDING", std::to_string(kRadianceBinding)}};
         if (withEmission)
             defines.push_back({"SVOGI_HAS_EMISSION", "1"});
@@ -45,14 +45,14 @@ ShaderProgram& OctreeInjectStage::program(bool withEmission) {
     return p;
 }
 
-void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
                             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
                             const ShadowMapStage& shadows, GpuTimer* timer,
                             const VoxelBox& region) {
-    run(octree, neighbours, leaves, grid, shadows.lights(), &shadows, timer, region);
+    run(octree, cells, leaves, grid, shadows.lights(), &shadows, timer, region);
 }
 
-void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
                             const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
                             std::span<const GpuLight> lights, const ShadowMapStage* shadows,
                             GpuTimer* timer, const VoxelBox& region) {
@@ -65,9 +65,9 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     SVOGI_CHECK(leaves.firstLeafNode() == first[leafLevel] &&
                     leaves.leafCount() == first[leafLevel + 1] - first[leafLevel],
                 "octree_inject: the leaves were not resolved from this octree");
-    SVOGI_CHECK(neighbours.nodeCount() >= first[leafLevel + 1],
+    SVOGI_CHECK(cells.nodeCount() >= first[leafLevel + 1],
                 "octree_inject: the neighbour stage covers {} nodes, the octree has {}",
-                neighbours.nodeCount(), first[leafLevel + 1]);
+                cells.nodeCount(), first[leafLevel + 1]);
     ShaderProgram& p = program(leaves.hasEmission());
     GpuTimer::Scope scope(timer, stage::kOctreeInject);
 
@@ -92,8 +92,7 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeNeighbou
     leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kNormalBinding);
     if (leaves.hasEmission())
         leaves.emission().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kEmissionBinding);
-    neighbours.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
-                                    OctreeNeighboursStage::kNodeCellBinding);
+    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeCellsStage::kNodeCellBinding);
     m_radiance.bindBase(GL_SHADER_STORAGE_BUFFER, kRadianceBinding);
     dispatch1d(p, m_leafCount);
     // Readers: the octree filter (SSBO) and downloads.

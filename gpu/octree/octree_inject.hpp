@@ -6,7 +6,7 @@
 //   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
 //   radiance[leaf] = (L * opacity, opacity)   (premultiplied; empty leaves: 0)
 //
-// at the centre of the leaf's cell (OctreeNeighboursStage::nodeCells()). The shading of one
+// at the centre of the leaf's cell (OctreeCellsStage::nodeCells()). The shading of one
 // voxel (lights loop, shadow lookup with normal offset and bias, emission) is the dense pass's
 // own code, shaders/include/voxel_lighting.glsl, included by both shaders, so the two paths
 // agree up to the dense texture's RGBA16F rounding (here full floats).
@@ -19,7 +19,7 @@
 // tan(theta)), shadows (true).
 //
 // Inputs:  the OctreeLeavesStage (albedo, normal, emission per leaf slot), the
-//          OctreeNeighboursStage (cell of every node), the OctreeBuildStage they came from, the
+//          OctreeCellsStage (cell of every node), the OctreeBuildStage they came from, the
 //          VoxelGridMap of the fragment list, the lights (GpuLight) and their shadow maps
 //          (ShadowMapStage::bindForSampling()).
 // Outputs: radiance(): vec4 per leaf slot (leaf node index - OctreeLeavesStage::firstLeafNode(),
@@ -29,8 +29,8 @@
 #include "core/voxel_box.hpp"
 #include "core/voxel_grid_map.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_leaves.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
@@ -56,12 +56,12 @@ class OctreeInjectStage {
     /// Writes radiance(): per leaf slot (leaf node - first leaf node) the premultiplied
     /// (L * opacity, opacity), L = emission + albedo / pi * sum(E max(0, n.l) visibility) — the
     /// dense injection's formula at the leaf's voxel centre; empty leaves 0. Timed "octree_inject".
-    void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+    void run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
              const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
              const ShadowMapStage& shadows, GpuTimer* timer = nullptr, const VoxelBox& region = {});
     /// The same with explicit lights and optional shadow maps (no lights: emission only; pass
     /// std::span<const GpuLight>(), a bare {} is ambiguous with the overload above).
-    void run(const OctreeBuildStage& octree, const OctreeNeighboursStage& neighbours,
+    void run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
              const OctreeLeavesStage& leaves, const VoxelGridMap& grid,
              std::span<const GpuLight> lights, const ShadowMapStage* shadows,
              GpuTimer* timer = nullptr, const VoxelBox& region = {});

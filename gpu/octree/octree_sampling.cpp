@@ -18,7 +18,7 @@ bool bindForSampling(ShaderProgram& p, const OctreeVolume& volume) {
     if (!built)
         return false;
     volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-    volume.neighbours().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
+    volume.cells().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
     bricks.brickPool().bindUnit(10);
     if (anisotropic)
         bricks.directionalPool().bindUnit(15);

@@ -50,7 +50,7 @@ OctreeVolume::OctreeVolume(const VoxelGridMap& grid, const OctreeVolumeOptions& 
       m_fragments(fragmentListOptions(options)),
       m_build(withBudget<OctreeBuildOptions>(options)),
       m_leaves(withBudget<OctreeLeavesOptions>(options)),
-      m_neighbours(),
+      m_cells(),
       m_filter(filterOptions(options)) {}
 
 void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
@@ -65,7 +65,7 @@ void OctreeVolume::build(const GpuScene& scene, GpuTimer* timer) {
         const std::uint32_t words = m_fragments.wordsPerFragment();
         m_build.run(list, count, words, m_grid.resolution(), timer);
         m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer);
-        m_neighbours.run(m_build, timer);
+        m_cells.run(m_build, timer);
         if (!m_options.keepFragments)
             m_fragments.release();
         return;
@@ -101,15 +101,15 @@ void OctreeVolume::updateDynamic(const GpuScene& scene, GpuTimer* timer) {
     reuse.keptSums = &m_staticLeafSums;
     reuse.keptLeaves = m_staticLeaves;
     m_leaves.run(list, count, words, m_build, m_fragments.emissionUnit(), timer, reuse);
-    m_neighbours.run(m_build, timer);
+    m_cells.run(m_build, timer);
 }
 
 void OctreeVolume::filter(const GlBuffer& leafValues, GpuTimer* timer) {
-    m_filter.run(m_build, m_neighbours, leafValues, timer, &m_leaves.normal());
+    m_filter.run(m_build, m_cells, leafValues, timer, &m_leaves.normal());
 }
 
 std::size_t OctreeVolume::bytes() const {
-    return m_fragments.bytes() + m_build.bytes() + m_leaves.bytes() + m_neighbours.bytes() +
+    return m_fragments.bytes() + m_build.bytes() + m_leaves.bytes() + m_cells.bytes() +
            m_filter.bytes() + staticPartBytes();
 }
 
@@ -145,7 +145,7 @@ nlohmann::json OctreeVolume::report() const {
           {"fragment_list_during_build",
            std::size_t(m_fragments.capacity()) * m_fragments.wordsPerFragment() * 4},
           {"node_pool", m_build.bytes()},
-          {"node_cells", m_neighbours.bytes()},
+          {"node_cells", m_cells.bytes()},
           {"leaf_attributes", m_leaves.bytes()},
           {"node_values", m_filter.nodeValues().size()},
           {"brick_pool", m_filter.brickPool().bytes()},

@@ -4,7 +4,7 @@
 // node cells and brick pointers) is rebuilt only when geometry changes; light injection into the
 // leaves and the bottom-up filter run when a light moves.
 //
-//   voxelize_fragments -> octree_build -> octree_leaves -> octree_neighbours   (static)
+//   voxelize_fragments -> octree_build -> octree_leaves -> octree_cells   (static)
 //   octree_inject (leaf radiance) -> octree_filter (node values, bricks)        (per light change)
 //
 // Cone tracing samples it through shaders/include/octree_volume_sampling.glsl (the sampling
@@ -13,9 +13,9 @@
 
 #include "core/voxel_grid_map.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_filter.hpp"
 #include "gpu/octree/octree_leaves.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
@@ -85,7 +85,7 @@ class OctreeVolume {
     const VoxelFragmentListStage& fragments() const { return m_fragments; }
     const OctreeBuildStage& octree() const { return m_build; }
     const OctreeLeavesStage& leaves() const { return m_leaves; }
-    const OctreeNeighboursStage& neighbours() const { return m_neighbours; }
+    const OctreeCellsStage& cells() const { return m_cells; }
     const OctreeFilterStage& bricks() const { return m_filter; }
 
     /// Nodes per level, pool bytes, brick bytes, bytes per occupied voxel, and the dense
@@ -104,7 +104,7 @@ class OctreeVolume {
     VoxelFragmentListStage m_fragments;
     OctreeBuildStage m_build;
     OctreeLeavesStage m_leaves;
-    OctreeNeighboursStage m_neighbours;
+    OctreeCellsStage m_cells;
     OctreeFilterStage m_filter;
 };
 

@@ -57,14 +57,12 @@ struct RelightPlan {
     std::string injectReason, filterReason, injectDetail, filterDetail, bounceReason;
 };
 
-/// The lights a relight injects.
+/// The lights a relight injects (none for mode ao, or a scene without lights).
 struct RelightLights {
-    /// Whether any light is injected (not mode ao, and the scene has lights).
-    bool lit = false;
-    /// The shadow maps whose lights to inject, when they are current; null otherwise.
+    /// The lights: shadowMaps->lights() when the maps are current, else unshadowed.
+    std::span<const GpuLight> lights;
+    /// The shadow maps the lights' shadow indices refer to, when they are current; else null.
     const ShadowMapStage* shadowMaps = nullptr;
-    /// The lights, unshadowed, when lit and the maps are not current.
-    std::span<const GpuLight> unshadowed;
 };
 
 class FrameVolume {

@@ -33,7 +33,7 @@
 layout(std430, binding = SVOGI_NODE_POOL_BINDING) readonly buffer OctreeSamplingNodePool {
     uint octreeSamplingNodeChild[];
 };
-// The brick pointer of every node above the leaves (0: none; gpu/octree/octree_neighbours.hpp).
+// The brick pointer of every node above the leaves (0: none; gpu/octree/octree_cells.hpp).
 layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer OctreeSamplingNodeBricks {
     uint octreeSamplingNodeBrick[];
 };

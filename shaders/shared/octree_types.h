@@ -50,7 +50,7 @@
 #define SVOGI_INFO_DISPATCH (SVOGI_INFO_LEVEL_FIRST_NODE + SVOGI_MAX_LEVELS + 1u)
 #define SVOGI_INFO_WORDS (SVOGI_INFO_DISPATCH + 3u * SVOGI_MAX_LEVELS)
 
-// ---- Brick pointers (gpu/octree/octree_neighbours.hpp) -----------------------------------
+// ---- Brick pointers (gpu/octree/octree_cells.hpp) -----------------------------------
 // nodeBrick[node] for the nodes above the leaf level (node < levelFirstNode[L-1]): the index of
 // the node's brick in the brick pool, 0 for none (brick 0 is the root's virtual parent's).
 #define SVOGI_NODE_BRICK_BINDING 12

@@ -78,7 +78,7 @@ void expectValidCellRecord(const json& r, const std::string& volume, int repeats
                                        "inject_light", "mip_filter",       "gbuffer",
                                        "cone_trace"}
             : std::vector<std::string>{"voxelize_fragments", "octree_build", "octree_leaves",
-                                       "octree_neighbours",  "shadow_maps",  "octree_inject",
+                                       "octree_cells",       "shadow_maps",  "octree_inject",
                                        "octree_filter",      "gbuffer",      "cone_trace"};
     for (const std::string& stage : expected) {
         ASSERT_TRUE(r["stages"].contains(stage)) << stage;

@@ -18,8 +18,8 @@ TEST(CliRenderOctree, ReportsTheOctreeStagesAndItsMemory) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(readFile(report));
     EXPECT_EQ(j["options"]["volume"], "octree");
-    for (const char* stage : {"voxelize_fragments", "octree_build", "octree_leaves",
-                              "octree_neighbours", "octree_inject", "octree_filter"}) {
+    for (const char* stage : {"voxelize_fragments", "octree_build", "octree_leaves", "octree_cells",
+                              "octree_inject", "octree_filter"}) {
         bool ran = false;
         for (const auto& d : j["stage_plan"])
             if (d["stage"] == stage)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,43 @@ TEST(DynamicObjects, TranslateMovesEveryPositionAndKeepsTheNormals) {
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
         EXPECT_EQ(mesh.positions[v], before.positions[v] + glm::vec3(0.25f, -0.5f, 0.125f));
     EXPECT_EQ(mesh.normals, before.normals);
+}
+
+TEST(DynamicObjects, MotionRecordsTheBoxLeftAndEnteredAndEachOffset) {
+    Scene scene = makeCornellBox();
+    const std::size_t last = scene.meshes.size() - 1;
+    scene.meshes[last].dynamic = true;
+    const Bounds3f before = scene.meshes[last].bounds();
+    DynamicMotion motion(scene.meshes.size());
+    EXPECT_FALSE(motion.moved());
+    motion.translate(scene, last, {0.5f, 0.0f, 0.0f});
+    motion.translate(scene, last, {0.0f, 0.25f, 0.0f});
+    EXPECT_TRUE(motion.moved());
+    EXPECT_EQ(motion.offset(last), glm::vec3(0.5f, 0.25f, 0.0f));
+    Bounds3f expected = before;
+    Bounds3f after = before;
+    after.min += glm::vec3(0.5f, 0.25f, 0.0f);
+    after.max += glm::vec3(0.5f, 0.25f, 0.0f);
+    expected.expand(after);
+    EXPECT_EQ(motion.region().min, expected.min);
+    EXPECT_EQ(motion.region().max, expected.max);
+    motion.clear();
+    EXPECT_FALSE(motion.moved());
+    EXPECT_TRUE(motion.region().isEmpty());
+    EXPECT_EQ(motion.offset(last), glm::vec3(0.5f, 0.25f, 0.0f));  // kept across voxelizations
+    // A static mesh, a mesh that does not exist and a move that is not finite are errors.
+    EXPECT_NE(errorOf([&] {
+                  motion.translate(scene, 0, {1.0f, 0.0f, 0.0f});
+              }).find("is static"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] {
+                  motion.translate(scene, 99, {1.0f, 0.0f, 0.0f});
+              }).find("99"),
+              std::string::npos);
+    EXPECT_NE(errorOf([&] {
+                  motion.translate(scene, last, {NAN, 0.0f, 0.0f});
+              }).find("not finite"),
+              std::string::npos);
 }
 
 TEST(DynamicObjects, APathPassesThroughItsPointsAndIsLinearBetweenThem) {

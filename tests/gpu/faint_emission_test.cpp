@@ -4,7 +4,9 @@
 // (2^-11 relative), not merely a finite image.
 #include "core/packed_attributes.hpp"
 #include "gl_test_environment.hpp"
+#include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_frame_volume.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "test_geometry.hpp"
 
@@ -44,7 +46,8 @@ TEST(FaintEmission, A1eMinus4EmitterKeepsItsRadianceInTheDenseVoxels) {
     RenderPipeline p(faintEmitter(), options(VolumeKind::Dense));
     p.renderFrame();
     const std::vector<std::uint16_t> raw =
-        p.volume().emission.downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+        denseVolumeOf(p.frameVolume())
+            .emission.downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
     int emitting = 0;
     for (std::size_t i = 0; i + 3 < raw.size(); i += 4) {
         const float e = halfBitsToFloat(raw[i]);
@@ -59,7 +62,7 @@ TEST(FaintEmission, A1eMinus4EmitterKeepsItsRadianceInTheDenseVoxels) {
 TEST(FaintEmission, A1eMinus4EmitterKeepsItsRadianceInTheOctreeLeaves) {
     RenderPipeline p(faintEmitter(), options(VolumeKind::Octree));
     p.renderFrame();
-    const OctreeLeavesStage& leaves = p.octree().leaves();
+    const OctreeLeavesStage& leaves = octreeOf(p.frameVolume()).leaves();
     ASSERT_TRUE(leaves.hasEmission());
     const std::vector<std::uint32_t> words =
         leaves.emission().downloadValues<std::uint32_t>(0, 2 * leaves.leafCount());

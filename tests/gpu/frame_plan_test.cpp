@@ -163,5 +163,53 @@ TEST(FramePlan, MoreBouncesFilterEveryLevelAndBounceOnlyNewLight) {
     EXPECT_EQ(still.bounceReason, "the radiance did not change");
 }
 
+TEST(FramePlan, TheTraceTracesOnlyTheTermsTheModeShowsAndSaysWhyInOrder) {
+    Frame f;
+    f.options.cone.mode = ConeTraceMode::Indirect;
+    const FrameNeeds needs = f.needs();
+    const ConeTraceOptions trace = traceOptions(needs, f.options.cone);
+    EXPECT_FALSE(trace.terms.direct);
+    EXPECT_TRUE(trace.terms.diffuse);
+    StagePlan plan;
+    plan.begin("");
+    planTraceStages(needs, f.options.cone, trace, f.scene, true, plan);
+    std::vector<std::string> order;
+    for (const StageDecision& d : plan.decisions())
+        order.push_back(d.stage);
+    EXPECT_EQ(order, (std::vector<std::string>{"direct_light", "shadow_map_lookups", "shadow_cones",
+                                               "diffuse_cones", "specular_cone", "emission",
+                                               "gbuffer", "cone_trace", "indirect_filter"}));
+    EXPECT_FALSE(plan.decision("direct_light").ran);
+    EXPECT_EQ(plan.decision("direct_light").reason, modeOmits(ConeTraceMode::Indirect));
+    EXPECT_EQ(plan.decision("shadow_cones").reason, modeOmits(ConeTraceMode::Indirect));
+    EXPECT_TRUE(plan.decision("diffuse_cones").ran);
+    EXPECT_TRUE(plan.decision("gbuffer").ran);
+    EXPECT_TRUE(plan.decision("indirect_filter").ran);
+    // Mode voxels ray-marches from the camera: no G-buffer, no gather to filter.
+    f.options.cone.mode = ConeTraceMode::Voxels;
+    const FrameNeeds voxels = f.needs();
+    StagePlan march;
+    march.begin("");
+    planTraceStages(voxels, f.options.cone, traceOptions(voxels, f.options.cone), f.scene, false,
+                    march);
+    EXPECT_FALSE(march.decision("gbuffer").ran);
+    EXPECT_EQ(march.decision("gbuffer").reason,
+              "mode voxels ray-marches the volume from the camera");
+    EXPECT_FALSE(march.decision("indirect_filter").ran);
+}
+
+TEST(FramePlan, ShadowMapsThatNothingReadsSayWhatReadsTheLightsInstead) {
+    Frame f;
+    f.options.cone.mode = ConeTraceMode::Phong;
+    EXPECT_EQ(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone),
+              "no light's shadows are read: the direct light is local Phong, unshadowed, and "
+              "the voxels are not read");
+    f.options.cone.mode = ConeTraceMode::Gi;
+    EXPECT_EQ(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone), "no light moved");
+    Scene dark = f.scene;
+    dark.lights.clear();
+    EXPECT_EQ(shadowMapsIdleReason(f.needs(), dark, f.options.cone), "the scene has no lights");
+}
+
 }  // namespace
 }  // namespace svogi

@@ -1,4 +1,4 @@
-// Stages octree_neighbours and octree_filter: the node cells of GPU-built octrees against the
+// Stages octree_cells and octree_filter: the node cells of GPU-built octrees against the
 // walk from the root, and the node values and the brick pools' every texel against the CPU dense
 // mip chains (isotropic and directional).
 #include "gpu/octree/octree_filter.hpp"
@@ -12,8 +12,8 @@
 #include "core/voxel_grid_map.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_leaves.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
@@ -67,11 +67,11 @@ void expectCellsMatchTheWalk(const std::vector<glm::uvec3>& voxels, int resoluti
     const GlBuffer fragments = positionFragments(voxels);
     OctreeBuildStage build;
     build.run(fragments, static_cast<std::uint32_t>(voxels.size()), 1, resolution);
-    OctreeNeighboursStage neighbours;
-    neighbours.run(build);
+    OctreeCellsStage cellStage;
+    cellStage.run(build);
     const std::vector<std::uint32_t> pool =
         build.nodePool().downloadValues<std::uint32_t>(0, build.tileCount() * 8u);
-    const auto gpuCells = neighbours.nodeCells().downloadValues<std::uint32_t>(0, pool.size());
+    const auto gpuCells = cellStage.nodeCells().downloadValues<std::uint32_t>(0, pool.size());
     // Each node's cell as the GPU recorded it equals the walk from the root, and the descent to
     // that cell finds the node.
     const std::vector<OctreeNodeCell> cells = octreeNodeCells(pool, build.levelCount());
@@ -94,7 +94,7 @@ struct Filtered {
     explicit Filtered(bool anisotropic = false)
         : filter(OctreeFilterOptions{.anisotropic = anisotropic}) {}
     OctreeBuildStage build;
-    OctreeNeighboursStage neighbours;
+    OctreeCellsStage cellStage;
     OctreeFilterStage filter;
     std::vector<std::uint32_t> pool;
     std::vector<OctreeNodeCell> cells;
@@ -110,7 +110,7 @@ std::uint32_t brickOf(const Filtered& f, std::uint32_t node) {
 
 void downloadNodeBricks(Filtered& f) {
     const std::uint32_t above = f.build.levelFirstNode()[std::size_t(f.build.levelCount() - 1)];
-    f.nodeBricks = f.neighbours.nodeBricks().downloadValues<std::uint32_t>(0, above);
+    f.nodeBricks = f.cellStage.nodeBricks().downloadValues<std::uint32_t>(0, above);
 }
 
 /// Builds the octree of `voxels`, then filters leaf values given per leaf cell by `valueAt`.
@@ -118,7 +118,7 @@ template <typename ValueAt>
 void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, std::uint32_t words,
                    int resolution, ValueAt valueAt) {
     f.build.run(fragments, count, words, resolution);
-    f.neighbours.run(f.build);
+    f.cellStage.run(f.build);
     f.pool = f.build.nodePool().downloadValues<std::uint32_t>(0, f.build.tileCount() * 8u);
     f.cells = octreeNodeCells(f.pool, f.build.levelCount());
     const auto& first = f.build.levelFirstNode();
@@ -128,7 +128,7 @@ void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, 
         f.leafValues.push_back(valueAt(f.cells[node].cell));
     const GlBuffer leafBuffer =
         GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
-    f.filter.run(f.build, f.neighbours, leafBuffer);
+    f.filter.run(f.build, f.cellStage, leafBuffer);
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
     downloadNodeBricks(f);
 }
@@ -181,7 +181,7 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
     const auto chain = buildMipChain(dense, n);
     const int levels = f.build.levelCount();
     ASSERT_EQ(f.filter.tiles(), f.build.tileCount());
-    const std::uint32_t brickCount = f.neighbours.brickCount();
+    const std::uint32_t brickCount = f.cellStage.brickCount();
     EXPECT_EQ(f.filter.bricksPerAxis(), brickPoolBricksPerAxis(brickCount));
     const std::uint32_t b = f.filter.bricksPerAxis();
     std::vector<int> brickUses(brickCount, 0);
@@ -272,7 +272,7 @@ void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm:
     ASSERT_TRUE(f.filter.anisotropic());
     const int levels = f.build.levelCount();
     const std::uint32_t stride = f.filter.directionalStride();
-    ASSERT_EQ(stride, f.neighbours.directionalBrickCount());
+    ASSERT_EQ(stride, f.cellStage.directionalBrickCount());
     const auto bricks =
         f.filter.directionalPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
     const std::uint32_t b = f.filter.directionalBricksPerAxis();
@@ -346,12 +346,12 @@ std::map<CellKey, std::vector<std::uint16_t>> bricksByCell(const Filtered& f) {
 
 }  // namespace
 
-TEST(OctreeNeighbours, CornellBoxCellsMatchTheWalkFromTheRoot) {
+TEST(OctreeCells, CornellBoxCellsMatchTheWalkFromTheRoot) {
     expectCellsMatchTheWalk(cornellVoxels(32), 32);
     expectCellsMatchTheWalk(cornellVoxels(64), 64);
 }
 
-TEST(OctreeNeighbours, RandomSparseCellsMatchTheWalkFromTheRoot) {
+TEST(OctreeCells, RandomSparseCellsMatchTheWalkFromTheRoot) {
     expectCellsMatchTheWalk(randomVoxels(32, 200, 11), 32);
     expectCellsMatchTheWalk(randomVoxels(16, 3, 5), 16);
 }
@@ -384,8 +384,8 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
         f.leafValues.push_back(premultipliedAlbedo(a));
     const GlBuffer leafBuffer =
         GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
-    f.neighbours.run(f.build);
-    f.filter.run(f.build, f.neighbours, leafBuffer);
+    f.cellStage.run(f.build);
+    f.filter.run(f.build, f.cellStage, leafBuffer);
     f.pool = f.build.nodePool().downloadValues<std::uint32_t>(0, f.build.tileCount() * 8u);
     f.cells = octreeNodeCells(f.pool, f.build.levelCount());
     f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);

@@ -23,9 +23,9 @@
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_filter.hpp"
 #include "gpu/octree/octree_leaves.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
@@ -58,7 +58,7 @@ struct Chain {
     OctreeBuildStage build;
     // The sums kept: MovingTheLight... compares every leaf buffer before and after.
     OctreeLeavesStage leaves{OctreeLeavesOptions{.keepSums = true}};
-    OctreeNeighboursStage neighbours;
+    OctreeCellsStage cellStage;
     DenseVolume volume;  // with emission: the Cornell box has an emissive quad
     std::vector<OctreeNodeCell> cells;
 
@@ -72,7 +72,7 @@ struct Chain {
                   n);
         leaves.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
                    build, fragments.emissionUnit());
-        neighbours.run(build);
+        cellStage.run(build);
         VoxelizeStage voxelize;
         voxelize.run(gpuScene, volume);
         const auto pool = build.nodePool().downloadValues<std::uint32_t>(0, build.tileCount() * 8u);
@@ -206,7 +206,7 @@ void expectSceneLightMatchesDense(int n) {
     dense.run(c.volume, shadows);
     OctreeInjectStage inject;
     GpuTimer timer;
-    inject.run(c.build, c.neighbours, c.leaves, c.grid, shadows, &timer);
+    inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows, &timer);
     EXPECT_GE(inject.bytes(), std::size_t(c.leaves.leafCount()) * 16);
     timer.collect(true);
     const auto timings = timer.results();
@@ -229,7 +229,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
         shadows.run(c.scene, c.gpuScene);
         InjectLightStage dense;
         OctreeInjectStage inject;
-        inject.run(c.build, c.neighbours, c.leaves, c.grid, shadows);
+        inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
         const auto before = inject.radiance().downloadValues<glm::vec4>(0, c.leaves.leafCount());
         const AttributeBytes attributesBefore(c.leaves);
 
@@ -240,7 +240,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
         moved.lights[0].position += glm::vec3(-0.15f, -0.2f, 0.1f);
         shadows.run(moved, c.gpuScene);
         dense.run(c.volume, shadows);
-        inject.run(c.build, c.neighbours, c.leaves, c.grid, shadows);
+        inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
         expectLeavesMatchDense(c, inject, moved.lights[0].position);
 
         const auto after = inject.radiance().downloadValues<glm::vec4>(0, c.leaves.leafCount());
@@ -255,7 +255,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
 TEST(OctreeInject, WithoutLightsOnlyEmissionIsInjected) {
     Chain c(test::cornellBoxWithVoxelEmission(), 32);
     OctreeInjectStage inject;
-    inject.run(c.build, c.neighbours, c.leaves, c.grid, std::span<const GpuLight>(), nullptr);
+    inject.run(c.build, c.cellStage, c.leaves, c.grid, std::span<const GpuLight>(), nullptr);
     const std::uint32_t count = c.leaves.leafCount();
     const auto radiance = inject.radiance().downloadValues<glm::vec4>(0, count);
     const auto albedo = c.leaves.albedo().downloadValues<std::uint32_t>(0, count);
@@ -288,9 +288,9 @@ TEST(OctreeInject, FilteredRadianceEqualsTheDenseMipChain) {
         MipFilterStage mip(MipFilterOptions{.lastLevel = -1, .anisotropic = false});
         mip.run(c.volume);
         OctreeInjectStage inject;
-        inject.run(c.build, c.neighbours, c.leaves, c.grid, shadows);
+        inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
         OctreeFilterStage filter;
-        filter.run(c.build, c.neighbours, inject.radiance());
+        filter.run(c.build, c.cellStage, inject.radiance());
 
         const int levels = c.build.levelCount();
         ASSERT_EQ(levels, c.volume.levels());

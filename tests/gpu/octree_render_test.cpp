@@ -7,6 +7,7 @@
 #include "core/image_metrics.hpp"
 #include "core/scene_lighting.hpp"
 #include "gl_test_environment.hpp"
+#include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"
@@ -125,7 +126,7 @@ TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
     o.width = o.height = 32;
     RenderPipeline p(makeCornellBox(), o);
     const char* staticStages[] = {"voxelize_fragments", "octree_build", "octree_leaves",
-                                  "octree_neighbours"};
+                                  "octree_cells"};
     p.renderFrame();
     for (const char* stage : staticStages)
         EXPECT_TRUE(ran(p, stage)) << stage;
@@ -154,7 +155,7 @@ TEST(OctreeRender, StagePlanRunsOnlyWhatChanged) {
     EXPECT_TRUE(ran(p, "octree_filter"));
     EXPECT_GT(rmse(p.readImage(), first), 1e-4);
     EXPECT_EQ(p.report()["volume"]["kind"], "octree");
-    EXPECT_THROW(p.volume(), Error);
+    EXPECT_THROW(denseVolumeOf(p.frameVolume()), Error);
 }
 
 // The octree's point: the bunny in its box takes less memory as an octree than as the dense
@@ -176,7 +177,7 @@ TEST(OctreeRender, BunnyInTheBoxOctreeIsSmallerThanTheDenseVolume) {
         OctreeVolume volume(grid, OctreeVolumeOptions{.anisotropic = anisotropic});
         volume.build(gpuScene);
         OctreeInjectStage inject;
-        inject.run(volume.octree(), volume.neighbours(), volume.leaves(), volume.grid(),
+        inject.run(volume.octree(), volume.cells(), volume.leaves(), volume.grid(),
                    std::span<const GpuLight>(), nullptr);
         volume.filter(inject.radiance());
 

@@ -12,9 +12,9 @@
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/frame/cone_trace.hpp"
 #include "gpu/octree/octree_build.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_filter.hpp"
 #include "gpu/octree/octree_leaves.hpp"
-#include "gpu/octree/octree_neighbours.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"
@@ -48,7 +48,7 @@ struct Volumes {
     VoxelGridMap grid;
     DenseVolume dense;
     OctreeBuildStage build;
-    OctreeNeighboursStage neighbours;
+    OctreeCellsStage cells;
     OctreeFilterStage filter;
     std::vector<std::uint32_t> pool;
     std::vector<std::uint32_t> nodeBricks;
@@ -59,9 +59,9 @@ struct Volumes {
 /// Builds the octree of `fragments` and its neighbour links.
 void buildOctree(Volumes& v, const GlBuffer& fragments, std::uint32_t count, std::uint32_t words) {
     v.build.run(fragments, count, words, v.grid.resolution());
-    v.neighbours.run(v.build);
+    v.cells.run(v.build);
     v.pool = v.build.nodePool().downloadValues<std::uint32_t>(0, v.build.tileCount() * 8u);
-    v.nodeBricks = v.neighbours.nodeBricks().downloadValues<std::uint32_t>(
+    v.nodeBricks = v.cells.nodeBricks().downloadValues<std::uint32_t>(
         0, v.build.levelFirstNode()[std::size_t(v.build.levelCount() - 1)]);
 }
 
@@ -85,7 +85,7 @@ void filterBoth(Volumes& v, LeafValue leafValue) {
     }
     const GlBuffer leafBuffer =
         GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
-    v.filter.run(v.build, v.neighbours, leafBuffer);
+    v.filter.run(v.build, v.cells, leafBuffer);
 
     v.dense.radiance.uploadValues(std::span<const glm::vec4>(level0), GL_RGBA, GL_FLOAT, 0);
     MipFilterStage(MipFilterOptions{.anisotropic = false}).run(v.dense);
@@ -114,7 +114,7 @@ std::vector<glm::vec4> sampleVolume(const Volumes& v, bool octree, bool fetchVox
         program.setUniform("uOctreeLevelCount", v.build.levelCount());
         program.setUniform("uBrickPoolBricks", v.filter.bricksPerAxis());
         v.build.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-        v.neighbours.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
+        v.cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
         v.filter.brickPool().bindUnit(10);
     } else {
         // The isotropic chain only: the directional samplers stay unused.

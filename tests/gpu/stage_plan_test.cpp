@@ -11,7 +11,9 @@
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "gl_test_environment.hpp"
+#include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"
+#include "gpu/octree/octree_frame_volume.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "tests/gpu/small_frame.hpp"
 
@@ -136,10 +138,10 @@ TEST(StagePlan, ViewsWithoutVoxelsAllocateNoneAndSayWhat) {
             EXPECT_EQ(left.structure, "dense_volume");
             ASSERT_TRUE(left.bytes.has_value());
             EXPECT_GE(*left.bytes, denseVolumeBytes(16, false, true));
-            EXPECT_THROW((void)p.volume(), Error);
+            EXPECT_THROW((void)denseVolumeOf(p.frameVolume()), Error);
         } else {
             EXPECT_EQ(left.structure, "octree_volume");
-            EXPECT_EQ(p.octree().levelCount(), 0);
+            EXPECT_EQ(octreeOf(p.frameVolume()).levelCount(), 0);
         }
         // Switching to a view that reads voxels allocates and builds them then.
         p.options().cone.mode = ConeTraceMode::Gi;
@@ -263,7 +265,7 @@ TEST(StagePlan, ACornellBoxReportListsEveryStageAndWhatItLeftOut) {
         }
     }
     for (const char* stage :
-         {"voxelize_fragments", "octree_build", "octree_leaves", "octree_neighbours", "shadow_maps",
+         {"voxelize_fragments", "octree_build", "octree_leaves", "octree_cells", "shadow_maps",
           "octree_inject", "octree_filter", "direct_light", "shadow_map_lookups", "shadow_cones",
           "diffuse_cones", "specular_cone", "emission", "gbuffer", "cone_trace", "indirect_filter"})
         EXPECT_NE(std::find(stages.begin(), stages.end(), stage), stages.end()) << stage;

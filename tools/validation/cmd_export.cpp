@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/mitsuba_export.hpp"
 #include "core/output_files.hpp"
+#include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "tools/commands.hpp"
@@ -134,7 +135,7 @@ void ExportCommand::writeVdb(const Scene& loaded, OutputFiles& files, std::strin
     auto context = createHeadlessContext();
     RenderPipeline pipeline(loaded, options);
     pipeline.renderFrame();
-    const VoxelGridExport data = downloadVolume(pipeline.volume());
+    const VoxelGridExport data = downloadVolume(denseVolumeOf(pipeline.frameVolume()));
 
     const bool hasLights = !loaded.lights.empty();
     const bool hasEmission = !data.emission.empty();

@@ -1,5 +1,5 @@
 #pragma once
-// Stage "octree_neighbours": per node, its cell, and per node above the leaves its brick pointer
+// Stage "octree_cells": per node, its cell, and per node above the leaves its brick pointer
 // (docs/octree.md, "Bricks and filtering"; CPU reference core/cpu_octree_bricks.hpp). Two passes,
 // level by level (the level ranges are the build's, already read back):
 //  1. cells, top-down: every node with a child tile writes its children's cells (2 cell +
@@ -13,9 +13,7 @@
 // for the nodes above the leaves, and the 7 upper neighbours a brick needs (3 faces, 4 diagonals)
 // cost a short descent each there; 6 links per node were 24 bytes per node (5.5 MB for the
 // bunny in the Cornell box at 128^3, which would be 18% of the compact octree).
-//
-// Options (OctreeNeighboursOptions): none beyond toJson (an empty object), kept for the stage
-// pattern.
+// The stage has no options.
 //
 // Inputs:  the OctreeBuildStage (node pool, level ranges).
 // Outputs: nodeCells(): uint per node (tileCount() * 8), the cell as x | y << 10 | z << 20 in
@@ -35,23 +33,18 @@
 
 namespace svogi {
 
-struct OctreeNeighboursOptions {
-    nlohmann::json toJson() const { return nlohmann::json::object(); }
-};
-
-class OctreeNeighboursStage {
+class OctreeCellsStage {
   public:
     /// SSBO bindings (the node pool and info use 5 and 6).
     static constexpr unsigned kNodeCellBinding = 11;
     /// The brick pointers use SVOGI_NODE_BRICK_BINDING (12); their counter this one.
     static constexpr unsigned kBrickCounterBinding = 16;
 
-    explicit OctreeNeighboursStage(const OctreeNeighboursOptions& options = {});
+    OctreeCellsStage();
 
-    /// Computes the cells of `octree` (timed as "octree_neighbours").
+    /// Computes the cells and brick pointers of `octree` (timed as "octree_cells").
     void run(const OctreeBuildStage& octree, GpuTimer* timer = nullptr);
 
-    const OctreeNeighboursOptions& options() const { return m_options; }
     /// Nodes covered: the built tiles times 8.
     std::uint32_t nodeCount() const { return m_nodeCount; }
     const GlBuffer& nodeCells() const { return m_cells; }
@@ -62,11 +55,10 @@ class OctreeNeighboursStage {
     /// Bricks of the levels above the leaves' mip (indices below this): the directional ones.
     std::uint32_t directionalBrickCount() const { return m_directionalBrickCount; }
     std::size_t bytes() const { return m_cells.size() + m_nodeBricks.size(); }
-    /// {stage, options, nodes, bytes}.
+    /// {stage, nodes, bricks, directional_bricks, bytes}.
     nlohmann::json toJson() const;
 
   private:
-    OctreeNeighboursOptions m_options;
     ShaderProgram m_cellsPass;
     ShaderProgram m_brickPass;
     GlBuffer m_cells;

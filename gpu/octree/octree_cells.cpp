@@ -1,4 +1,4 @@
-#include "gpu/octree/octree_neighbours.hpp"
+#include "gpu/octree/octree_cells.hpp"
 #include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
@@ -15,34 +15,32 @@ namespace svogi {
 
 namespace {
 
-std::vector<ShaderDefine> neighbourDefines() {
-    return {{"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeNeighboursStage::kNodeCellBinding)},
-            {"SVOGI_BRICK_COUNTER_BINDING",
-             std::to_string(OctreeNeighboursStage::kBrickCounterBinding)}};
+std::vector<ShaderDefine> cellDefines() {
+    return {
+        {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
+        {"SVOGI_BRICK_COUNTER_BINDING", std::to_string(OctreeCellsStage::kBrickCounterBinding)}};
 }
 
 }  // namespace
 
-OctreeNeighboursStage::OctreeNeighboursStage(const OctreeNeighboursOptions& options)
-    : m_options(options),
-      m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_neighbours.comp.glsl"},
-                                           neighbourDefines())),
-      m_brickPass(ShaderProgram::fromFiles(
-          "octree_brick_pointers", {"octree_brick_pointers.comp.glsl"}, neighbourDefines())),
+OctreeCellsStage::OctreeCellsStage()
+    : m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_node_cells.comp.glsl"},
+                                           cellDefines())),
+      m_brickPass(ShaderProgram::fromFiles("octree_brick_pointers",
+                                           {"octree_brick_pointers.comp.glsl"}, cellDefines())),
       m_counter(GlBufferDesc{"octree_brick_counter", 16}) {}
 
-nlohmann::json OctreeNeighboursStage::toJson() const {
-    return {{"stage", "octree_neighbours"},
-            {"options", m_options.toJson()},
+nlohmann::json OctreeCellsStage::toJson() const {
+    return {{"stage", "octree_cells"},
             {"nodes", m_nodeCount},
             {"bricks", m_brickCount},
             {"directional_bricks", m_directionalBrickCount},
             {"bytes", bytes()}};
 }
 
-void OctreeNeighboursStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
-    SVOGI_CHECK(octree.levelCount() >= 1, "octree_neighbours: the octree was not built");
-    GpuTimer::Scope scope(timer, stage::kOctreeNeighbours);
+void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
+    SVOGI_CHECK(octree.levelCount() >= 1, "octree_cells: the octree was not built");
+    GpuTimer::Scope scope(timer, stage::kOctreeCells);
     m_nodeCount = octree.tileCount() * SVOGI_TILE_NODES;
     const std::size_t cellBytes = std::size_t(m_nodeCount) * 4;
     if (!m_cells || m_cells.size() < cellBytes)

@@ -1,5 +1,5 @@
 #version 450
-// Stage octree_neighbours (gpu/octree/octree_neighbours.hpp), the node cells: one invocation per
+// Stage octree_cells (gpu/octree/octree_cells.hpp), the node cells: one invocation per
 // node of level uLevel, top-down: a node with a child tile writes its 8 children's cells
 // (2 cell + octant, packed as octreePackCell) into nodeCell[], so each node knows its cell
 // without a descent of its own.
