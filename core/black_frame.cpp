@@ -1,4 +1,5 @@
 #include "core/black_frame.hpp"
+#include "core/setting_names.hpp"
 
 #include <fmt/format.h>
 
@@ -56,9 +57,8 @@ BlackFrameCheck checkBlackFrame(float peak, std::optional<double> surfaceCoverag
         check.warning = fmt::format(
             "the frame is black: no surface in view (the camera at {} looks away from the "
             "scene, whose bounds are {}, or the scene is behind it, beyond its far plane or too "
-            "far to cover a pixel); "
-            "--eye and --target, or --camera, choose another view",
-            camera, bounds);
+            "far to cover a pixel); {} and {}, or {}, choose another view",
+            camera, bounds, settingName("eye"), settingName("target"), settingName("camera"));
     } else if (!surfaceCoverage) {
         check.warning = fmt::format(
             "the frame is black (this view runs no G-buffer, so whether surfaces are in view is "
@@ -67,7 +67,8 @@ BlackFrameCheck checkBlackFrame(float peak, std::optional<double> surfaceCoverag
             camera, bounds);
     } else if (!view.sceneHasLightSource) {
         check.warning =
-            "the frame is black: the scene has no light source (--sun or --light add one)";
+            fmt::format("the frame is black: the scene has no light source ({} or {} add one)",
+                        settingName("sun"), settingName("light"));
     } else {
         check.warning = fmt::format(
             "the frame is black: surfaces fill {:.1f}% of the view but none is lit ({}the "

@@ -1,6 +1,7 @@
 #include "core/dynamic_objects.hpp"
 
 #include "core/error.hpp"
+#include "core/setting_names.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -46,8 +47,8 @@ void markDynamicMeshes(Scene& scene, std::span<const std::string> names) {
     for (const std::string& name : names) {
         const bool found = std::any_of(scene.meshes.begin(), scene.meshes.end(),
                                        [&](const Mesh& m) { return matches(m.name, name); });
-        SVOGI_CHECK(found, "--dynamic {}: scene '{}' has no mesh of that name (its meshes: {})",
-                    name, scene.name, someMeshNames(scene));
+        SVOGI_CHECK(found, "{}: scene '{}' has no mesh of that name (its meshes: {})",
+                    settingName("dynamic", name), scene.name, someMeshNames(scene));
     }
     for (Mesh& mesh : scene.meshes)
         for (const std::string& name : names)

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/mitsuba_textures.hpp"
 #include "core/output_files.hpp"
+#include "core/setting_names.hpp"
 
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -382,9 +383,10 @@ MitsubaExportResult writeMitsubaScene(const Scene& scene, const fs::path& folder
     SVOGI_CHECK(camera.aspectRatio <= 0.0f ||
                     std::abs(camera.aspectRatio - filmAspect) <= 1e-3f * filmAspect,
                 "camera '{}' has aspect ratio {:.4g}, the image {}x{} has {:.4g}: svogi would "
-                "stretch the image and the reference would not; give --size with the camera's "
+                "stretch the image and the reference would not; give {} with the camera's "
                 "aspect ratio",
-                camera.name, camera.aspectRatio, options.width, options.height, filmAspect);
+                camera.name, camera.aspectRatio, options.width, options.height, filmAspect,
+                settingName("size"));
     files.createFolder(folder / "meshes");
 
     MitsubaExportResult result;

@@ -7,6 +7,7 @@
 //      argument, a value that is not a number where one is expected, options that conflict)
 #include "core/error.hpp"
 #include "core/library_errors.hpp"
+#include "core/setting_names.hpp"
 #include "tools/commands.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
     // loader's warning would break `svogi scene --json` or a piped table. Named, so that its lines
     // read `[time] [svogi] [warning] ...`.
     spdlog::set_default_logger(spdlog::stderr_color_mt("svogi"));
+    // The library's messages name each setting as the flag that carries it ("--res 3"); the
+    // viewer's set command names its own (core/setting_names.hpp).
+    const svogi::SettingNamerScope flags(svogi::flagName);
     CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
     app.require_subcommand(1);
     // Before the subcommands: they inherit it, so that -v is taken after a subcommand too.

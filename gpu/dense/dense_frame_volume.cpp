@@ -1,4 +1,5 @@
 #include "gpu/dense/dense_frame_volume.hpp"
+#include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
 #include "core/dynamic_objects.hpp"
@@ -27,9 +28,10 @@ VoxelGridMap checkedDenseGrid(const Scene& scene, const DenseFrameVolumeOptions&
         vox.accumulatorBytesFor(o.resolution, emission) +
         (keepsStatic ? VoxelizeStage::accumulatorBytes(o.resolution, emission, o.resolution) : 0);
     SVOGI_CHECK(need <= o.memoryBudgetBytes,
-                "--res {}: the dense volume and its voxelization need {:.1f} MiB, over the memory "
+                "{}: the dense volume and its voxelization need {:.1f} MiB, over the memory "
                 "budget of {:.1f} MiB",
-                o.resolution, static_cast<double>(need) / 1048576.0,
+                settingName("res", std::to_string(o.resolution)),
+                static_cast<double>(need) / 1048576.0,
                 static_cast<double>(o.memoryBudgetBytes) / 1048576.0);
     return gridAround(scene, o.resolution, o.gridBounds, o.shadowResolution);
 }
@@ -73,7 +75,8 @@ void DenseFrameVolume::updateVoxels(const GpuScene& scene, const VoxelUpdate& up
         m_voxelize.run(scene, allocated(), timer,
                        m_keepStatic ? VoxelizeUpdate::KeepStatic : VoxelizeUpdate::Full);
         if (update.dynamicMoved && !m_keepStatic)
-            detail = "everything: a dynamic mesh moved (--dynamic-update full)";
+            detail = fmt::format("everything: a dynamic mesh moved ({})",
+                                 settingName("dynamic-update", "full"));
     } else if (update.what == Revoxelize::Dynamic) {
         const VoxelBox box = voxelBoxOf(m_grid, update.dynamicRegion, 1);
         m_voxelize.run(scene, allocated(), timer, VoxelizeUpdate::Dynamic, box);

@@ -2,6 +2,7 @@
 
 #include "core/light_reach.hpp"
 #include "core/scene_lighting.hpp"
+#include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
 #include <fmt/format.h>
@@ -38,7 +39,8 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
     // More bounces gather through every level, and spread a moved light everywhere.
     const bool bounces = options.bounces > 1;
     r.lastLevel = bounces ? std::max(volumeLevels - 1, 0) : needs.coarsestLevel;
-    r.bounceReason = "one bounce: the voxels hold the direct light (--bounces 1)";
+    r.bounceReason = fmt::format("one bounce: the voxels hold the direct light ({})",
+                                 settingName("bounces", "1"));
     if (!needs.voxels) {
         r.injectReason = r.filterReason = noVoxelsReason(options.cone);
         return r;
@@ -154,10 +156,10 @@ void planTraceStages(const FrameNeeds& needs, const ConeTraceOptions& requested,
     plan.decide(stage::kDirectLight, directShown, omitted);
     const std::string source =
         trace.directShadows == DirectShadows::None
-            ? std::string("shadows are off (--shadows none)")
-            : fmt::format("the shadows come from {} (--shadows {})",
+            ? fmt::format("shadows are off ({})", settingName("shadows", "none"))
+            : fmt::format("the shadows come from {} ({})",
                           trace.directShadows == DirectShadows::Cones ? "cones" : "the shadow maps",
-                          toString(trace.directShadows));
+                          settingName("shadows", toString(trace.directShadows)));
     const std::string unshadowed = !directShown                         ? omitted
                                    : trace.mode == ConeTraceMode::Phong ? "mode phong is unshadowed"
                                                                         : source;
@@ -178,7 +180,8 @@ void planTraceStages(const FrameNeeds& needs, const ConeTraceOptions& requested,
     plan.decide(stage::kConeTrace, true, "");
     plan.decide(stage::kIndirectFilter, filtered,
                 !trace.terms.diffuse      ? "no diffuse cones are traced"
-                : !trace.interleavedCones ? "interleaved cones are off (--no-interleaved-cones)"
+                : !trace.interleavedCones ? fmt::format("interleaved cones are off ({})",
+                                                        settingName("interleaved-cones", "off"))
                                           : "only modes gi, indirect and ao gather diffuse light");
 }
 

@@ -1,6 +1,7 @@
 #include "gpu/frame/render_options.hpp"
 
 #include "core/error.hpp"
+#include "core/setting_names.hpp"
 #include "gpu/volume/volume_sampling.hpp"
 
 #include <bit>
@@ -26,8 +27,8 @@ DynamicUpdate parseDynamicUpdate(const std::string& name) {
         return DynamicUpdate::Partial;
     if (name == "full")
         return DynamicUpdate::Full;
-    throw Error(
-        fmt::format("--dynamic-update {}: unknown update (expected partial or full)", name));
+    throw Error(fmt::format("{}: unknown update (expected partial or full)",
+                            settingName("dynamic-update", name)));
 }
 
 const char* toString(VolumeKind kind) {
@@ -39,14 +40,15 @@ VolumeKind parseVolumeKind(const std::string& name) {
         return VolumeKind::Dense;
     if (name == "octree")
         return VolumeKind::Octree;
-    throw Error(fmt::format("--volume {}: unknown volume (expected octree or dense)", name));
+    throw Error(
+        fmt::format("{}: unknown volume (expected octree or dense)", settingName("volume", name)));
 }
 
 void RenderOptions::validate() const {
     SVOGI_CHECK(resolution >= 4 && std::has_single_bit(static_cast<unsigned>(resolution)),
-                "--res {}: the voxel resolution must be a power of two of at least 4 (the grid "
-                "keeps one empty voxel on each side)",
-                resolution);
+                "{}: the voxel resolution must be a power of two of at least 4 (the grid keeps "
+                "one empty voxel on each side)",
+                settingName("res", std::to_string(resolution)));
     SVOGI_CHECK(width >= 1 && height >= 1, "image size {}x{} is not positive", width, height);
     // The image's GPU targets: the G-buffer (RGBA32F position, three RGBA16F, DEPTH32F) and
     // the trace and its diffuse gather (RGBA32F each), gpu/scene/gbuffer.cpp and cone_trace.cpp;
@@ -55,13 +57,15 @@ void RenderOptions::validate() const {
     const std::size_t imageBytes =
         static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * kImageBytesPerPixel;
     SVOGI_CHECK(imageBytes <= memoryBudgetOf(*this),
-                "--size {}x{}: the G-buffer and the traced image need {:.1f} MiB of GPU memory, "
-                "over the memory budget of {:.1f} MiB (--memory-budget): use a smaller --size",
-                width, height, static_cast<double>(imageBytes) / 1048576.0,
-                static_cast<double>(memoryBudgetOf(*this)) / 1048576.0);
+                "{}: the G-buffer and the traced image need {:.1f} MiB of GPU memory, over the "
+                "memory budget of {:.1f} MiB ({}): use a smaller {}",
+                settingName("size", fmt::format("{}x{}", width, height)),
+                static_cast<double>(imageBytes) / 1048576.0,
+                static_cast<double>(memoryBudgetOf(*this)) / 1048576.0,
+                settingName("memory-budget"), settingName("size"));
     SVOGI_CHECK(shadow.resolution >= 1,
-                "--shadow-res {}: the shadow map resolution must be at least 1 texel per side",
-                shadow.resolution);
+                "{}: the shadow map resolution must be at least 1 texel per side",
+                settingName("shadow-res", std::to_string(shadow.resolution)));
     cone.validate();
     checkVoxelBounces(bounces);
 }

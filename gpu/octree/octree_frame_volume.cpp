@@ -1,4 +1,5 @@
 #include "gpu/octree/octree_frame_volume.hpp"
+#include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
@@ -18,8 +19,8 @@ namespace {
 // checks the budget when it allocates.
 VoxelGridMap checkedOctreeGrid(const Scene& scene, const OctreeFrameVolumeOptions& o) {
     SVOGI_CHECK(o.resolution <= 1024,
-                "--res {}: the octree holds at most 1024 voxels per side (10 bits per axis)",
-                o.resolution);
+                "{}: the octree holds at most 1024 voxels per side (10 bits per axis)",
+                settingName("res", std::to_string(o.resolution)));
     return gridAround(scene, o.resolution, o.gridBounds, o.shadowResolution);
 }
 

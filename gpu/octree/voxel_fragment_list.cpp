@@ -2,6 +2,7 @@
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/setting_names.hpp"
 #include "core/voxel_fragments.hpp"
 
 #include <algorithm>
@@ -78,11 +79,14 @@ std::string VoxelFragmentListStage::fewerFragments() const {
     // Both voxelizers (raster, compute) write the same list; the dense volume sums fragments
     // into its voxels as they come and keeps no list.
     return fmt::format(
-        "to need fewer: remove overlapping or repeated triangles, use a coarser grid (--res){}, "
-        "or use the dense volume (--volume dense), which keeps no fragment list",
+        "to need fewer: remove overlapping or repeated triangles, use a coarser grid ({}){}, "
+        "or use the dense volume ({}), which keeps no fragment list",
+        settingName("res"),
         m_options.mode == VoxelizeMode::Conservative
-            ? ", thin coverage (--voxelize thin, fewer voxels per triangle)"
-            : "");
+            ? fmt::format(", thin coverage ({}, fewer voxels per triangle)",
+                          settingName("voxelize", "thin"))
+            : std::string(),
+        settingName("volume", "dense"));
 }
 
 void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words,
@@ -97,9 +101,10 @@ void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t word
                 mebibytes(static_cast<std::uint64_t>(maxBlock)), fewerFragments());
     SVOGI_CHECK(bytes <= m_options.memoryBudgetBytes,
                 "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over the memory budget of {} "
-                "bytes ({:.1f} MiB, --memory-budget); raise --memory-budget, or {}",
+                "bytes ({:.1f} MiB, {}); raise {}, or {}",
                 kStage, capacity, bytes, mebibytes(bytes), m_options.memoryBudgetBytes,
-                mebibytes(m_options.memoryBudgetBytes), fewerFragments());
+                mebibytes(m_options.memoryBudgetBytes), settingName("memory-budget"),
+                settingName("memory-budget"), fewerFragments());
     SVOGI_CHECK(capacity * words <= 0xFFFFFFFFull,
                 "{}: {} voxel fragments of {} words exceed 32-bit word indices", kStage, capacity,
                 words);

@@ -1,4 +1,5 @@
 #include "gpu/scene/shadow_map.hpp"
+#include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
@@ -155,8 +156,8 @@ ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(opti
         }
     }
     SVOGI_CHECK(options.resolution >= 1 && options.resolution <= maxSize,
-                "--shadow-res {}: a shadow map has 1 to {} texels per side on this device ({})",
-                options.resolution, maxSize, maxName);
+                "{}: a shadow map has 1 to {} texels per side on this device ({})",
+                settingName("shadow-res", std::to_string(options.resolution)), maxSize, maxName);
     m_program =
         ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
@@ -227,11 +228,12 @@ void ShadowMapStage::checkBudget(int planarLayers, int cubeMaps) const {
     const auto fits = static_cast<int>(
         std::sqrt(static_cast<double>(m_options.memoryBudgetBytes / (layers * sizeof(float)))));
     throw Error(fmt::format(
-        "--shadow-res {}: the shadow maps ({} planar layers and {} cube maps of 6 faces) need "
-        "{:.1f} MiB, "
-        "over the memory budget of {:.1f} MiB (--memory-budget): use --shadow-res {} or less",
-        m_options.resolution, planarLayers, cubeMaps, static_cast<double>(bytes) / 1048576.0,
-        static_cast<double>(m_options.memoryBudgetBytes) / 1048576.0, fits));
+        "{}: the shadow maps ({} planar layers and {} cube maps of 6 faces) need {:.1f} MiB, "
+        "over the memory budget of {:.1f} MiB ({}): use {} or less",
+        settingName("shadow-res", std::to_string(m_options.resolution)), planarLayers, cubeMaps,
+        static_cast<double>(bytes) / 1048576.0,
+        static_cast<double>(m_options.memoryBudgetBytes) / 1048576.0, settingName("memory-budget"),
+        settingName("shadow-res", std::to_string(fits))));
 }
 
 void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
@@ -242,10 +244,11 @@ void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm:
     // allocate the map's storage: say so in the option's words, not GL's.
     if (glCheckNamedFramebufferStatus(m_framebuffer.id(), GL_FRAMEBUFFER) !=
         GL_FRAMEBUFFER_COMPLETE) {
-        throw Error(fmt::format(
-            "--shadow-res {}: the device could not allocate the shadow maps ({:.1f} MiB; out of "
-            "GPU memory?): use a lower --shadow-res",
-            m_options.resolution, static_cast<double>(bytes()) / 1048576.0));
+        throw Error(
+            fmt::format("{}: the device could not allocate the shadow maps ({:.1f} MiB; "
+                        "out of GPU memory?): use a lower {}",
+                        settingName("shadow-res", std::to_string(m_options.resolution)),
+                        static_cast<double>(bytes()) / 1048576.0, settingName("shadow-res")));
     }
     m_framebuffer.checkComplete();
     m_framebuffer.bind();

@@ -1,6 +1,7 @@
 #include "gpu/volume/volume_sampling.hpp"
 
 #include "core/error.hpp"
+#include "core/setting_names.hpp"
 
 #include <glm/gtc/constants.hpp>
 
@@ -40,8 +41,8 @@ void setGatherConeUniforms(ShaderProgram& p, const ConeTraceOptions& cone, const
 
 void checkVoxelBounces(int bounces) {
     SVOGI_CHECK(bounces >= 1 && bounces <= kMaxVoxelBounces,
-                "--bounces {}: the voxels take 1 to {} bounces of light", bounces,
-                kMaxVoxelBounces);
+                "{}: the voxels take 1 to {} bounces of light",
+                settingName("bounces", std::to_string(bounces)), kMaxVoxelBounces);
 }
 
 }  // namespace svogi

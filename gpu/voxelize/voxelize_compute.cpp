@@ -3,6 +3,7 @@
 #include "core/conservative_voxelizer.hpp"
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/setting_names.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/voxelize/voxelize.hpp"
 
@@ -41,9 +42,8 @@ void VoxelizeCompute::checkDevice(std::string_view stage) {
     SVOGI_CHECK(
         blocks >= kStorageBlocks,
         "{}: the compute voxelizer needs {} shader storage blocks in a compute shader, this "
-        "device has {} (GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS); use the rasterizer "
-        "(--voxelizer raster)",
-        stage, kStorageBlocks, blocks);
+        "device has {} (GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS); use the rasterizer ({})",
+        stage, kStorageBlocks, blocks, settingName("voxelizer", "raster"));
 }
 
 void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,

@@ -52,7 +52,7 @@ TEST(DynamicObjects, AnUnknownNameIsAClearErrorAndMarksNothing) {
     Scene scene = makeCornellBox();
     const std::vector<std::string> names = {"short_block", "teapot"};
     const std::string message = errorOf([&] { markDynamicMeshes(scene, names); });
-    EXPECT_NE(message.find("--dynamic teapot"), std::string::npos) << message;
+    EXPECT_NE(message.find("dynamic teapot: scene"), std::string::npos) << message;
     EXPECT_NE(message.find("tall_block"), std::string::npos) << message;  // lists the meshes
     EXPECT_FALSE(hasDynamicMeshes(scene));
 }

@@ -5,6 +5,7 @@
 #include "core/cornell_box.hpp"
 #include "core/error.hpp"
 #include "core/image_metrics.hpp"
+#include "core/setting_names.hpp"
 #include "tools/viewer/viewer_panel.hpp"
 
 #include <gtest/gtest.h>
@@ -186,6 +187,34 @@ TEST(ViewSession, ABadSettingIsRefusedAndChangesNothing) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("script.txt:4"), std::string::npos) << e.what();
     }
+}
+
+// The library's messages name a setting by what carried it (core/setting_names.hpp): the set
+// command for a setting it changed, the flag of svogi view for the others.
+TEST(ViewSession, AMessageNamesTheSetCommandThatCarriedTheValue) {
+    ViewSession s(makeCornellBox(), smallOptions(VolumeKind::Octree));
+    s.renderFrame();
+    const auto messageOf = [](const auto& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string bad = messageOf([&] { s.set("res", "33"); });
+    EXPECT_NE(bad.find("set res 33: the voxel resolution must be a power of two"),
+              std::string::npos)
+        << bad;
+    EXPECT_EQ(bad.find("--res"), std::string::npos) << bad;
+    // Checked when the next frame builds the octree, still in the set command's words.
+    s.set("res", "2048");
+    const std::string large = messageOf([&] { s.renderFrame(); });
+    EXPECT_NE(large.find("set res 2048: the octree holds at most 1024 voxels per side"),
+              std::string::npos)
+        << large;
+    // Outside the session, the library names a setting by its key.
+    EXPECT_EQ(settingName("res", "33"), "res 33");
 }
 
 TEST(ViewSession, DraggingADynamicMeshReVoxelizesOnlyItInBothVolumes) {

@@ -3,6 +3,7 @@
 #include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
+#include "core/setting_names.hpp"
 #include "gpu/platform/gl.hpp"
 #include "gpu/voxelize/voxelize.hpp"
 
@@ -225,7 +226,18 @@ void ViewSession::drag(const std::string& mesh, const glm::vec3& delta) {
     m_why = fmt::format("dragged {}", mesh);
 }
 
+std::string ViewSession::settingName(std::string_view key, std::string_view value) const {
+    if (std::find(m_setKeys.begin(), m_setKeys.end(), key) == m_setKeys.end())
+        return flagName(key, value);
+    return fmt::format("set {}{}{}", key, value.empty() ? "" : " ", value);
+}
+
 void ViewSession::set(const std::string& key, const std::string& value) {
+    std::vector<std::string> keysBefore = m_setKeys;
+    if (std::find(m_setKeys.begin(), m_setKeys.end(), key) == m_setKeys.end())
+        m_setKeys.push_back(key);
+    const SettingNamerScope names(
+        [this](std::string_view k, std::string_view v) { return settingName(k, v); });
     // Applied to copies first: a bad value leaves the session as it was.
     const Scene sceneBefore = m_scene;
     const ViewSessionOptions optionsBefore = m_options;
@@ -237,6 +249,7 @@ void ViewSession::set(const std::string& key, const std::string& value) {
     } catch (...) {
         m_scene = sceneBefore;
         m_options = optionsBefore;
+        m_setKeys = std::move(keysBefore);
         throw;
     }
     markChanged(change);
@@ -443,6 +456,8 @@ const ViewFrame& ViewSession::renderFrame() {
         m_last.rendered = false;
         return m_last;
     }
+    const SettingNamerScope names(
+        [this](std::string_view k, std::string_view v) { return settingName(k, v); });
     ensurePipelines();
     const auto [w, h] = moving ? movingSize() : fullSize();
     for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree}) {

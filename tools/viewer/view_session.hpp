@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -118,6 +119,10 @@ class ViewSession {
     bool m_cameraMoved = false;
     bool m_dirty = true;  // the first frame renders
     std::string m_why = "first frame";
+    // The settings a set command changed: messages name them "set KEY", the others by the
+    // flag that carried them (core/setting_names.hpp).
+    std::vector<std::string> m_setKeys;
+    std::string settingName(std::string_view key, std::string_view value) const;
 };
 
 }  // namespace svogi::viewer
