@@ -1,6 +1,8 @@
 #version 450 core
 // Stage "cone_trace": deferred shading of every G-buffer pixel with voxel cone tracing
 // (gpu/frame/cone_trace.hpp documents the options, the cone layout and the weights).
+#include "shared/bindings.h"
+
 layout(local_size_x = 8, local_size_y = 8) in;
 
 #include "camera.glsl"
@@ -16,10 +18,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 #include "diffuse_gather.glsl"
 
 layout(std430, binding = SVOGI_LIGHT_BINDING) readonly buffer Lights { GpuLight lights[]; };
-layout(binding = 11) uniform sampler2D uGPosition;
-layout(binding = 12) uniform sampler2D uGNormal;
-layout(binding = 13) uniform sampler2D uGBaseColor;
-layout(binding = 14) uniform sampler2D uGEmission;
+layout(binding = SVOGI_GBUFFER_POSITION_UNIT) uniform sampler2D uGPosition;
+layout(binding = SVOGI_GBUFFER_NORMAL_UNIT) uniform sampler2D uGNormal;
+layout(binding = SVOGI_GBUFFER_BASE_COLOR_UNIT) uniform sampler2D uGBaseColor;
+layout(binding = SVOGI_GBUFFER_EMISSION_UNIT) uniform sampler2D uGEmission;
 layout(rgba32f, binding = 0) writeonly uniform image2D uOutput;
 // With uInterleavedCones: the diffuse gather (rgb the mean incident radiance, before the
 // albedo; a the occlusion), which IndirectFilterStage averages and adds to uOutput.

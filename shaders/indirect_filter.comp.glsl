@@ -1,17 +1,19 @@
 #version 450 core
 // Stage "indirect_filter" (gpu/frame/indirect_filter.hpp): the geometry-aware average of the
 // interleaved diffuse gather over a 4x4 window, added to the cone tracer's image.
+#include "shared/bindings.h"
+
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 11) uniform sampler2D uGPosition;
-layout(binding = 12) uniform sampler2D uGNormal;
-layout(binding = 13) uniform sampler2D uGBaseColor;
-layout(binding = 15) uniform sampler2D uGather;  // rgb: mean incident radiance, a: occlusion
+layout(binding = SVOGI_GBUFFER_POSITION_UNIT) uniform sampler2D uGPosition;
+layout(binding = SVOGI_GBUFFER_NORMAL_UNIT) uniform sampler2D uGNormal;
+layout(binding = SVOGI_GBUFFER_BASE_COLOR_UNIT) uniform sampler2D uGBaseColor;
+layout(binding = SVOGI_GATHER_UNIT) uniform sampler2D uGather;  // rgb: mean incident radiance, a: occlusion
 layout(rgba32f, binding = 0) uniform image2D uOutput;
 // Temporal accumulation (ConeTraceOptions::temporalHistory): the last frame's accumulated
 // gather and G-buffer positions, and this frame's accumulated gather for the next.
-layout(binding = 16) uniform sampler2D uHistory;
-layout(binding = 17) uniform sampler2D uPreviousPosition;
+layout(binding = SVOGI_HISTORY_UNIT) uniform sampler2D uHistory;
+layout(binding = SVOGI_PREVIOUS_POSITION_UNIT) uniform sampler2D uPreviousPosition;
 layout(rgba32f, binding = 1) writeonly uniform image2D uHistoryOut;
 uniform int uTemporal;          // 1: accumulate (and write uHistoryOut)
 uniform int uHistoryValid;      // 1: uHistory and uPreviousPosition hold the last frame's

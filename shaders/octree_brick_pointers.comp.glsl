@@ -7,7 +7,8 @@
 // lattice needs (octree_volume_sampling.glsl). Indices come from an atomic counter, level after
 // level (the host copies the counter after each level, so the bricks of levels <= L - 3, the
 // directional ones, are the first ones).
-// Defines from the host: SVOGI_NODE_CELL_BINDING, SVOGI_BRICK_COUNTER_BINDING.
+// Bindings: shared/bindings.h.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

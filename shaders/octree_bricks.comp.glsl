@@ -14,8 +14,8 @@
 // levels up to L - 3) the 6
 // directional bricks of the direction's values, in the directional pool at
 // d * uDirectionalStride + brick: the neighbour descents are made once for all 7.
-// Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
-// SVOGI_DIRECTIONAL_VALUE_BINDING, SVOGI_NODE_CELL_BINDING.
+// Bindings: shared/bindings.h.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

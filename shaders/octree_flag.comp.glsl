@@ -6,6 +6,7 @@
 // levels up to L - 3 the fragment's cell c of level uLevel + 2 also flags, for every set e of
 // axes along which c is even, the parent of node (c >> 1) - e of level uLevel + 1, so that the
 // node whose brick serves the lower half of c's cells exists.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

@@ -3,9 +3,9 @@
 // static attributes (OctreeLeavesStage), the lights and their shadow maps, with the dense
 // injection's shading (include/voxel_lighting.glsl) at the centre of the leaf's cell; stored
 // premultiplied by opacity, one vec4 per leaf slot. Empty leaves get 0.
-// Defines from the host: SVOGI_LEAF_ALBEDO_BINDING, SVOGI_LEAF_NORMAL_BINDING,
-// SVOGI_LEAF_EMISSION_BINDING, SVOGI_NODE_CELL_BINDING, SVOGI_LEAF_RADIANCE_BINDING;
-// SVOGI_HAS_EMISSION when the leaves have emission.
+// Bindings: shared/bindings.h. Defines from the host: SVOGI_HAS_EMISSION when the leaves have
+// emission.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

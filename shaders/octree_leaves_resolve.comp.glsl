@@ -3,11 +3,10 @@
 // its fixed-point sums into the leaf attribute buffers with the dense resolve's arithmetic
 // (include/fixed_point.glsl), so a leaf equals the dense voxel of its cell, and packs the normal
 // and emission (include/packed_attributes.glsl). Empty leaves get 0.
-// Defines from the host: SVOGI_LEAF_SUM_BINDING, SVOGI_LEAF_ALBEDO_BINDING,
-// SVOGI_LEAF_NORMAL_BINDING, SVOGI_LEAF_EMISSION_BINDING, SVOGI_LEAF_STATUS_BINDING,
-// SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION, SVOGI_VOXEL_MAX_FRAGMENTS, SVOGI_VOXEL_ALBEDO_SCALE,
+// Defines from the host (the bindings are shared/bindings.h's): SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION, SVOGI_VOXEL_MAX_FRAGMENTS, SVOGI_VOXEL_ALBEDO_SCALE,
 // SVOGI_VOXEL_NORMAL_SCALE. A leaf with more fragments than its 32-bit sums hold is counted in
 // the status buffer (the host throws), as the dense resolve does.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

@@ -3,8 +3,9 @@
 // from the root to its leaf and adds the fragment's quantised attributes to that leaf's
 // fixed-point sums with integer atomics, so the sums do not depend on fragment order. The sums
 // have the dense accumulator's layout (gpu/voxelize/voxelize.hpp, kWord*), indexed by the leaf's node
-// index minus the first leaf node. Defines from the host: SVOGI_LEAF_SUM_BINDING,
-// SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION.
+// index minus the first leaf node. Defines from the host (the bindings are
+// shared/bindings.h's): SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

@@ -3,7 +3,8 @@
 // node of level uLevel, top-down: a node with a child tile writes its 8 children's cells
 // (2 cell + octant, packed as octreePackCell) into nodeCell[], so each node knows its cell
 // without a descent of its own.
-// Defines from the host: SVOGI_NODE_CELL_BINDING.
+// Bindings: shared/bindings.h.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

@@ -16,8 +16,8 @@
 // level is filtered from the isotropic finest level) and the children's own directional values
 // above that; with uFacing the leaves' radiance as the side a ray meets shows it
 // (include/facing_radiance.glsl).
-// Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
-// SVOGI_DIRECTIONAL_VALUE_BINDING.
+// Bindings: shared/bindings.h.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

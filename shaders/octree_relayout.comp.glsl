@@ -6,6 +6,7 @@
 // static nodes, then its dynamic ones, from uTarget[l]. The child pointer is mapped the same
 // way; the flag bit (a leaf's "occupied" mark) is kept. Static nodes keep their order, so the
 // static leaves keep their leaf slots 0 .. (their count - 1).
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

@@ -2,6 +2,7 @@
 // Shadow map pass: depth only. Cube and spot maps store linear distance from the light times
 // uDepthPerMetre (1 / far) so that depth precision is uniform and a cube lookup needs no
 // projection; directional maps keep the orthographic depth, which is linear already.
+#include "shared/bindings.h"
 
 #include "shared/scene_types.h"
 

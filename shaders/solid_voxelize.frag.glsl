@@ -5,6 +5,7 @@
 // buffer: column (i, j) owns u_wordsPerColumn words from (i + N * j) * u_wordsPerColumn, voxel
 // k is bit k % 32 of word k / 32; for N < 32 only the low N bits of the one word are used. No
 // colour is written: the framebuffer has no attachments.
+#include "shared/bindings.h"
 
 layout(std430, binding = SVOGI_SOLID_TARGET_BINDING) buffer SolidBits {
     uint solidBits[];

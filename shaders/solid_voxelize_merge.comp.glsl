@@ -3,6 +3,7 @@
 // SVOGI_SOLID_TARGET_BINDING, where the fill draw wrote them) into the result, so that
 // overlapping meshes give the union of their solids, not the XOR of their crossings. One
 // invocation per uint32 word of the layout in gpu/voxelize/solid_voxelize.hpp.
+#include "shared/bindings.h"
 
 layout(local_size_x = 64) in;
 

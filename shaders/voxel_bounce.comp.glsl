@@ -5,6 +5,8 @@
 // stores its direct radiance plus what a diffuse surface of its albedo sends back:
 //   out = direct + (albedo * gather * opacity, 0)      (premultiplied, as the injection's)
 // The volume kind is chosen by a define (SVOGI_VOLUME_DENSE or SVOGI_VOLUME_OCTREE).
+#include "shared/bindings.h"
+
 #include "orthonormal_basis.glsl"
 #include "dense_volume_sampling.glsl"
 #include "octree_volume_sampling.glsl"

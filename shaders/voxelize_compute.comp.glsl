@@ -22,6 +22,7 @@
 // the nearest attributes of the triangle, not an extrapolation), and goes to
 // emitVoxelFragment(), the output include the rasterizer uses too. A triangle visits each voxel
 // once, so it adds at most one fragment to a voxel, as on the raster path.
+#include "shared/bindings.h"
 
 #include "shared/scene_types.h"
 

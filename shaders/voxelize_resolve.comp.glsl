@@ -1,10 +1,11 @@
 #version 450 core
 // Stage voxelize_resolve: the fixed-point sums of each voxel (shaders/include/
 // voxel_output_dense.glsl) divided by its fragment count into the dense volume's textures;
-// empty voxels get 0 everywhere. Defines from the host: SVOGI_VOXEL_ACCUMULATOR_BINDING,
-// SVOGI_VOXEL_STATUS_BINDING, SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION,
+// empty voxels get 0 everywhere. Defines from the host (the bindings are
+// shared/bindings.h's): SVOGI_VOXEL_WORDS, SVOGI_VOXEL_EMISSION,
 // SVOGI_VOXEL_MAX_FRAGMENTS, SVOGI_VOXEL_ALBEDO_SCALE, SVOGI_VOXEL_NORMAL_SCALE.
 // Emission above the largest half (65504) is stored as 65504, not as infinity.
+#include "shared/bindings.h"
 
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 

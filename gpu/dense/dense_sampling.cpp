@@ -1,13 +1,14 @@
 #include "gpu/dense/dense_sampling.hpp"
+#include "shaders/shared/bindings.h"
 
 namespace svogi {
 
 void bindForSampling(ShaderProgram& p, const DenseVolume& volume) {
-    volume.radiance.bindUnit(10);
+    volume.radiance.bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     p.setUniform("uVolumeAnisotropic", volume.anisotropic() ? 1 : 0);
     if (volume.anisotropic())
         for (std::size_t d = 0; d < volume.directional.size(); ++d)
-            volume.directional[d].bindUnit(15 + static_cast<GLuint>(d));
+            volume.directional[d].bindUnit(SVOGI_VOLUME_DIRECTIONAL_UNIT + static_cast<GLuint>(d));
 }
 
 }  // namespace svogi

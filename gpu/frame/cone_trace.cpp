@@ -6,6 +6,7 @@
 #include "gpu/volume/volume_sampling.hpp"
 #include "gpu/volume/voxel_lighting.hpp"
 
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/light_types.h"
 #include "shaders/shared/octree_types.h"
 
@@ -104,10 +105,10 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uBackground", options.background);
     if (lightCount > 0)
         lights.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LIGHT_BINDING);
-    gbuffer.position().bindUnit(11);
-    gbuffer.normal().bindUnit(12);
-    gbuffer.baseColor().bindUnit(13);
-    gbuffer.emission().bindUnit(14);
+    gbuffer.position().bindUnit(SVOGI_GBUFFER_POSITION_UNIT);
+    gbuffer.normal().bindUnit(SVOGI_GBUFFER_NORMAL_UNIT);
+    gbuffer.baseColor().bindUnit(SVOGI_GBUFFER_BASE_COLOR_UNIT);
+    gbuffer.emission().bindUnit(SVOGI_GBUFFER_EMISSION_UNIT);
 }
 
 void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffer,
@@ -117,7 +118,7 @@ void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffe
         if (!m_sampleCounts)
             m_sampleCounts = GlBuffer(GlBufferDesc{"cone_trace.sample_counts", 8});
         m_sampleCounts.clearToZero();
-        m_sampleCounts.bindBase(GL_SHADER_STORAGE_BUFFER, kSampleCountBinding);
+        m_sampleCounts.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_CONE_SAMPLE_COUNT_BINDING);
     }
     m_output.bindImage(0, 0, GL_WRITE_ONLY);
     m_gather.bindImage(1, 0, GL_WRITE_ONLY);

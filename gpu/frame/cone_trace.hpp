@@ -96,8 +96,6 @@ class ConeTraceStage {
     /// Dispatches one invocation per pixel, with the barriers around it, then releases the
     /// shadow maps' depth sampling.
     void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
-    /// SSBO binding of the sample counts (cone_tracing.glsl).
-    static constexpr unsigned kSampleCountBinding = 2;
 
     GlTexture m_output;
     GlTexture m_gather;

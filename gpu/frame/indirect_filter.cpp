@@ -2,6 +2,7 @@
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 
 namespace svogi {
 
@@ -38,18 +39,18 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
     GpuTimer::Scope scope(timer, stage::kIndirectFilter);
     m_program.setUniform("uMode", static_cast<int>(options.mode));
     m_program.setUniform("uPlaneTolerance", voxelSize);
-    gbuffer.position().bindUnit(11);
-    gbuffer.normal().bindUnit(12);
-    gbuffer.baseColor().bindUnit(13);
-    coneTrace.gather().bindUnit(15);
+    gbuffer.position().bindUnit(SVOGI_GBUFFER_POSITION_UNIT);
+    gbuffer.normal().bindUnit(SVOGI_GBUFFER_NORMAL_UNIT);
+    gbuffer.baseColor().bindUnit(SVOGI_GBUFFER_BASE_COLOR_UNIT);
+    coneTrace.gather().bindUnit(SVOGI_GATHER_UNIT);
     coneTrace.output().bindImage(0, 0, GL_READ_WRITE);
     const bool temporal = options.temporalHistory > 0.0f;
     if (!temporal) {
         m_historyValid = false;
     } else {
         ensureHistory(gbuffer.width(), gbuffer.height());
-        m_history[m_current].bindUnit(16);
-        m_previousPosition.bindUnit(17);
+        m_history[m_current].bindUnit(SVOGI_HISTORY_UNIT);
+        m_previousPosition.bindUnit(SVOGI_PREVIOUS_POSITION_UNIT);
         m_history[1 - m_current].bindImage(1, 0, GL_WRITE_ONLY);
     }
     m_program.setUniform("uTemporal", temporal ? 1 : 0);

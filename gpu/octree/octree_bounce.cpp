@@ -5,6 +5,7 @@
 #include "gpu/octree/octree_sampling.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/volume/volume_sampling.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <string>
 #include <vector>
@@ -13,13 +14,7 @@ namespace svogi {
 
 ShaderProgram& OctreeBounceStage::program() {
     if (!m_program) {
-        const std::vector<ShaderDefine> defines = {
-            {"SVOGI_VOLUME_OCTREE", "1"},
-            {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
-            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
-            {"SVOGI_LEAF_DIRECT_BINDING", std::to_string(kDirectBinding)},
-            {"SVOGI_LEAF_BOUNCED_BINDING", std::to_string(kBouncedBinding)}};
+        const std::vector<ShaderDefine> defines = {{"SVOGI_VOLUME_OCTREE", "1"}};
         m_program =
             ShaderProgram::fromFiles("voxel_bounce.octree", {"voxel_bounce.comp.glsl"}, defines);
     }
@@ -47,12 +42,11 @@ void OctreeBounceStage::run(OctreeVolume& volume, const GlBuffer& direct,
             p.setUniform("uLeafCount", count);
             p.setUniform("uFirstLeafNode", leaves.firstLeafNode());
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-            leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kAlbedoBinding);
-            leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kNormalBinding);
-            volume.cells().nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER,
-                                                OctreeCellsStage::kNodeCellBinding);
-            direct.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectBinding);
-            m_leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kBouncedBinding);
+            leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
+            leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
+            volume.cells().nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+            direct.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_DIRECT_BINDING);
+            m_leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_BOUNCED_BINDING);
             dispatch1d(p, count);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
         }

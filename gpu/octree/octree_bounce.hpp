@@ -14,10 +14,6 @@ namespace svogi {
 
 class OctreeBounceStage {
   public:
-    /// SSBO bindings of the pass: the injection's leaf radiance and the result.
-    static constexpr unsigned kDirectBinding = 13;
-    static constexpr unsigned kBouncedBinding = 14;
-
     /// Adds bounces - 1 bounces to the octree: `direct` is the injection's leaf radiance, just
     /// filtered; filters again after each.
     void run(OctreeVolume& volume, const GlBuffer& direct, const ConeTraceOptions& cone,

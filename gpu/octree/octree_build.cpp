@@ -4,6 +4,7 @@
 #include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
@@ -20,7 +21,6 @@ namespace {
 constexpr std::size_t kTileBytes = SVOGI_TILE_NODES * sizeof(std::uint32_t);
 constexpr std::uint32_t kLocalSize = 64;  // of every per-item kernel of the build
 // The relayout pass's target pool (the fragment list, pool and info use 3, 5 and 6).
-constexpr unsigned kRelayoutTargetBinding = 7;
 
 /// The device's largest shader storage block: the pool must be bindable as one.
 std::size_t maxStorageBlockBytes() {
@@ -55,9 +55,7 @@ OctreeBuildStage::OctreeBuildStage(const OctreeBuildOptions& options)
       m_allocate(ShaderProgram::fromFiles("octree_allocate", {"octree_allocate.comp.glsl"})),
       m_args(ShaderProgram::fromFiles("octree_args", {"octree_args.comp.glsl"})),
       m_init(ShaderProgram::fromFiles("octree_init", {"octree_init.comp.glsl"})),
-      m_relayout(ShaderProgram::fromFiles(
-          "octree_relayout", {"octree_relayout.comp.glsl"},
-          {{"SVOGI_RELAYOUT_TARGET_BINDING", std::to_string(kRelayoutTargetBinding)}})),
+      m_relayout(ShaderProgram::fromFiles("octree_relayout", {"octree_relayout.comp.glsl"})),
       m_info(GlBufferDesc{"octree_info", SVOGI_INFO_WORDS * sizeof(std::uint32_t)}) {
     SVOGI_CHECK(options.memoryBudgetBytes >= kTileBytes,
                 "octree_build: a budget of {} bytes holds no tile ({} bytes)",
@@ -366,7 +364,7 @@ void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragme
 
     GlBuffer laidOut(GlBufferDesc{"octree_node_pool", std::size_t(tiles) * kTileBytes});
     m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-    laidOut.bindBase(GL_SHADER_STORAGE_BUFFER, kRelayoutTargetBinding);
+    laidOut.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_RELAYOUT_TARGET_BINDING);
     m_relayout.setUniform("uNodeCount", tiles * SVOGI_TILE_NODES);
     m_relayout.setUniform("uLevelCount", static_cast<unsigned>(levels));
     m_relayout.setUniform("uStatic", std::span<const unsigned>(base.levelFirstNode));

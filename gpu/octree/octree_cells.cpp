@@ -4,6 +4,7 @@
 #include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
@@ -13,21 +14,10 @@
 
 namespace svogi {
 
-namespace {
-
-std::vector<ShaderDefine> cellDefines() {
-    return {
-        {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
-        {"SVOGI_BRICK_COUNTER_BINDING", std::to_string(OctreeCellsStage::kBrickCounterBinding)}};
-}
-
-}  // namespace
-
 OctreeCellsStage::OctreeCellsStage()
-    : m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_node_cells.comp.glsl"},
-                                           cellDefines())),
-      m_brickPass(ShaderProgram::fromFiles("octree_brick_pointers",
-                                           {"octree_brick_pointers.comp.glsl"}, cellDefines())),
+    : m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_node_cells.comp.glsl"})),
+      m_brickPass(
+          ShaderProgram::fromFiles("octree_brick_pointers", {"octree_brick_pointers.comp.glsl"})),
       m_counter(GlBufferDesc{"octree_brick_counter", 16}) {}
 
 nlohmann::json OctreeCellsStage::toJson() const {
@@ -52,7 +42,7 @@ void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeCellBinding);
+    m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
     const auto log2N = static_cast<unsigned>(octree.levelCount() - 1);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
     m_cellsPass.setUniform("uLog2Resolution", log2N);
@@ -75,7 +65,7 @@ void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
     m_counter.uploadValues(std::span<const std::uint32_t>(start));
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     m_nodeBricks.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-    m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, kBrickCounterBinding);
+    m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_BRICK_COUNTER_BINDING);
     m_brickPass.setUniform("uLog2Resolution", log2N);
     for (unsigned level = 0; level < log2N; ++level) {
         m_brickPass.setUniform("uLevel", level);

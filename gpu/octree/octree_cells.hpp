@@ -35,11 +35,6 @@ namespace svogi {
 
 class OctreeCellsStage {
   public:
-    /// SSBO bindings (the node pool and info use 5 and 6).
-    static constexpr unsigned kNodeCellBinding = 11;
-    /// The brick pointers use SVOGI_NODE_BRICK_BINDING (12); their counter this one.
-    static constexpr unsigned kBrickCounterBinding = 16;
-
     OctreeCellsStage();
 
     /// Computes the cells and brick pointers of `octree` (timed as "octree_cells").

@@ -5,6 +5,7 @@
 
 #include "core/cpu_octree_bricks.hpp"
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
@@ -16,13 +17,7 @@ namespace svogi {
 namespace {
 
 std::vector<ShaderDefine> filterDefines(bool directional) {
-    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"},
-            {"SVOGI_LEAF_VALUE_BINDING", std::to_string(OctreeFilterStage::kLeafValueBinding)},
-            {"SVOGI_NODE_VALUE_BINDING", std::to_string(OctreeFilterStage::kNodeValueBinding)},
-            {"SVOGI_DIRECTIONAL_VALUE_BINDING",
-             std::to_string(OctreeFilterStage::kDirectionalValueBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
-            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeFilterStage::kLeafNormalBinding)}};
+    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"}};
 }
 
 // An RGBA16F pool of b^3 bricks (3b texels per axis), linear filtering.
@@ -131,11 +126,11 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeCellsStage::kNodeCellBinding);
+    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
     cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-    leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, kLeafValueBinding);
-    m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, kNodeValueBinding);
-    m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, kDirectionalValueBinding);
+    leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_VALUE_BINDING);
+    m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_VALUE_BINDING);
+    m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_DIRECTIONAL_VALUE_BINDING);
     for (ShaderProgram* program : {&m_values[0], &m_bricks[0], &m_values[1], &m_bricks[1]}) {
         if (!*program)
             continue;
@@ -151,7 +146,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     const bool facing = directional && leafNormals != nullptr;
     values.setUniform("uFacing", facing ? 1 : 0);
     if (facing)
-        leafNormals->bindBase(GL_SHADER_STORAGE_BUFFER, kLeafNormalBinding);
+        leafNormals->bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
     for (unsigned level = leafLevel; level-- > 0;) {
         const std::uint32_t count = first[level + 1] - first[level];
         values.setUniform("uFirstNode", first[level]);

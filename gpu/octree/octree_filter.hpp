@@ -72,12 +72,6 @@ struct OctreeFilterOptions {
 
 class OctreeFilterStage {
   public:
-    /// SSBO bindings (the node pool 5, info 6 and node cells 11 are the other stages').
-    static constexpr unsigned kLeafValueBinding = 13;
-    static constexpr unsigned kNodeValueBinding = 14;
-    static constexpr unsigned kDirectionalValueBinding = 15;
-    /// The leaves' packed normals, at the leaves stage's own binding (OctreeLeavesStage).
-    static constexpr unsigned kLeafNormalBinding = 9;
     /// Image units of the brick pools.
     static constexpr unsigned kBrickPoolUnit = 0;
     static constexpr unsigned kDirectionalPoolUnit = 1;

@@ -4,6 +4,7 @@
 #include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <glm/vec3.hpp>
 
@@ -31,12 +32,7 @@ ShaderProgram& OctreeInjectStage::program(bool withEmission) {
     // Compiled on first use, like InjectLightStage: most scenes need only one of the two.
     ShaderProgram& p = m_programs[withEmission ? 1 : 0];
     if (!p) {
-        std::vector<ShaderDefine> defines = {
-            {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
-            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
-            {"SVOGI_LEAF_EMISSION_BINDING", std::to_string(OctreeLeavesStage::kEmissionBinding)},
-            {"SVOGI_NODE_CELL_BINDING", std::to_string(OctreeCellsStage::kNodeCellBinding)},
-            {"SVOGI_LEAF_RADIANCE_BINDING", std::to_string(kRadianceBinding)}};
+        std::vector<ShaderDefine> defines;
         if (withEmission)
             defines.push_back({"SVOGI_HAS_EMISSION", "1"});
         p = ShaderProgram::fromFiles(withEmission ? "octree_inject (emission)" : "octree_inject",
@@ -88,12 +84,12 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
 
     // The leaf attributes and the cells may have just been written by their stages.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kAlbedoBinding);
-    leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kNormalBinding);
+    leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
+    leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
     if (leaves.hasEmission())
-        leaves.emission().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeLeavesStage::kEmissionBinding);
-    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, OctreeCellsStage::kNodeCellBinding);
-    m_radiance.bindBase(GL_SHADER_STORAGE_BUFFER, kRadianceBinding);
+        leaves.emission().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
+    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+    m_radiance.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_RADIANCE_BINDING);
     dispatch1d(p, m_leafCount);
     // Readers: the octree filter (SSBO) and downloads.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -46,9 +46,6 @@ namespace svogi {
 
 class OctreeInjectStage {
   public:
-    /// SSBO binding of radiance() in the pass (the leaves use 8..10, the cells 11).
-    static constexpr unsigned kRadianceBinding = 13;
-
     explicit OctreeInjectStage(const InjectLightOptions& options = {});
 
     /// `region` (leaf-level voxels; empty: all): only the leaves whose cell lies in it are

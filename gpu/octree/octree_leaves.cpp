@@ -6,6 +6,7 @@
 
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
@@ -19,12 +20,7 @@ namespace {
 std::vector<ShaderDefine> leafDefines(bool withEmission) {
     const std::uint32_t words =
         withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
-    return {{"SVOGI_LEAF_SUM_BINDING", std::to_string(OctreeLeavesStage::kSumBinding)},
-            {"SVOGI_LEAF_ALBEDO_BINDING", std::to_string(OctreeLeavesStage::kAlbedoBinding)},
-            {"SVOGI_LEAF_NORMAL_BINDING", std::to_string(OctreeLeavesStage::kNormalBinding)},
-            {"SVOGI_LEAF_EMISSION_BINDING", std::to_string(OctreeLeavesStage::kEmissionBinding)},
-            {"SVOGI_LEAF_STATUS_BINDING", std::to_string(OctreeLeavesStage::kStatusBinding)},
-            {"SVOGI_VOXEL_MAX_FRAGMENTS", std::to_string(kVoxelMaxFragments) + "u"},
+    return {{"SVOGI_VOXEL_MAX_FRAGMENTS", std::to_string(kVoxelMaxFragments) + "u"},
             {"SVOGI_VOXEL_WORDS", std::to_string(words)},
             {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
             {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
@@ -114,7 +110,7 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
         fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, kSumBinding);
+    m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_SUM_BINDING);
     ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
     const std::uint32_t summed = fragmentCount - reuse.firstFragment;
     sum.setUniform("uFragmentCount", summed);
@@ -131,17 +127,17 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
         glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     }
 
-    m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, kAlbedoBinding);
-    m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, kNormalBinding);
+    m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
+    m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
     ShaderProgram& resolve = m_resolve[withEmission ? 1 : 0];
     if (withEmission) {
-        m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, kEmissionBinding);
+        m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
         resolve.setUniform("uEmissionUnit", static_cast<float>(emissionUnit));
     }
     ensureBuffer(m_status, "octree_leaf_status", 16);
     m_status.clearToZero();
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
+    m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_STATUS_BINDING);
     resolve.setUniform("uLeafCount", m_leafCount);
     dispatch1d(resolve, m_leafCount);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -66,14 +66,6 @@ struct OctreeLeavesReuse {
 
 class OctreeLeavesStage {
   public:
-    /// SSBO bindings (the build's fragment list, node pool and info use 3, 5 and 6).
-    static constexpr unsigned kSumBinding = 7;
-    static constexpr unsigned kAlbedoBinding = 8;
-    static constexpr unsigned kNormalBinding = 9;
-    static constexpr unsigned kEmissionBinding = 10;
-    /// The overflow counter: leaves whose fragments passed kVoxelMaxFragments.
-    static constexpr unsigned kStatusBinding = 11;
-
     explicit OctreeLeavesStage(const OctreeLeavesOptions& options = {});
 
     /// Sums and resolves the leaves of `octree` (built from these fragments). Times

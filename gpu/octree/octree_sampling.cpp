@@ -1,5 +1,6 @@
 #include "gpu/octree/octree_sampling.hpp"
 
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
@@ -19,9 +20,9 @@ bool bindForSampling(ShaderProgram& p, const OctreeVolume& volume) {
         return false;
     volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     volume.cells().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-    bricks.brickPool().bindUnit(10);
+    bricks.brickPool().bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     if (anisotropic)
-        bricks.directionalPool().bindUnit(15);
+        bricks.directionalPool().bindUnit(SVOGI_VOLUME_DIRECTIONAL_UNIT);
     return true;
 }
 

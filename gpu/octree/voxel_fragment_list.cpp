@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 namespace svogi {

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/geometry_audit.hpp"
 #include "core/material_point.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <spdlog/spdlog.h>
 

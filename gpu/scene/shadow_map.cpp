@@ -3,6 +3,7 @@
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>

@@ -1,6 +1,7 @@
 #include "gpu/volume/voxel_lighting.hpp"
 
 #include "core/error.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <algorithm>
 

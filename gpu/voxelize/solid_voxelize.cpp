@@ -6,6 +6,7 @@
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
 #include "gpu/voxelize/voxelize.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <fmt/format.h>
 
@@ -24,15 +25,10 @@ double mebibytes(std::size_t bytes) {
 }  // namespace
 
 SolidVoxelizeStage::SolidVoxelizeStage(const SolidVoxelizeOptions& options) : m_options(options) {
-    const std::vector<ShaderDefine> defines = {
-        {"SVOGI_SOLID_TARGET_BINDING", std::to_string(kTargetBinding)},
-        {"SVOGI_SOLID_RESULT_BINDING", std::to_string(kResultBinding)}};
     m_fill = ShaderProgram::fromFiles(
         "solid_voxelize",
-        {"solid_voxelize.vert.glsl", "solid_voxelize.geom.glsl", "solid_voxelize.frag.glsl"},
-        defines);
-    m_merge = ShaderProgram::fromFiles("solid_voxelize_merge", {"solid_voxelize_merge.comp.glsl"},
-                                       defines);
+        {"solid_voxelize.vert.glsl", "solid_voxelize.geom.glsl", "solid_voxelize.frag.glsl"});
+    m_merge = ShaderProgram::fromFiles("solid_voxelize_merge", {"solid_voxelize_merge.comp.glsl"});
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"solid_voxelize.framebuffer"});
 }
 
@@ -113,13 +109,13 @@ void SolidVoxelizeStage::run(const GpuScene& scene, const VoxelGridMap& grid, Gp
             // The previous merge read the scratch buffer; the clear must not overtake it.
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
         }
-        target.bindBase(GL_SHADER_STORAGE_BUFFER, kTargetBinding);
+        target.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SOLID_TARGET_BINDING);
         m_fill.use();
         scene.drawMesh(mesh);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
         if (meshes > 1) {
-            m_scratch.bindBase(GL_SHADER_STORAGE_BUFFER, kTargetBinding);
-            m_result.bindBase(GL_SHADER_STORAGE_BUFFER, kResultBinding);
+            m_scratch.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SOLID_TARGET_BINDING);
+            m_result.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_SOLID_RESULT_BINDING);
             dispatch1d(m_merge, wordCount);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
         }

@@ -92,11 +92,6 @@ struct SolidVoxelizeOptions {
 
 class SolidVoxelizeStage {
   public:
-    /// SSBO binding the fill draw flips bits in (the scene's materials use binding 0).
-    static constexpr unsigned kTargetBinding = 1;
-    /// SSBO binding of the result in the merge pass (the scratch buffer is at kTargetBinding).
-    static constexpr unsigned kResultBinding = 2;
-
     /// Compiles the fill and merge programs.
     explicit SolidVoxelizeStage(const SolidVoxelizeOptions& options = {});
 

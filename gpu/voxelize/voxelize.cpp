@@ -5,6 +5,7 @@
 #include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <fmt/format.h>
 
@@ -26,9 +27,7 @@ double mebibytes(std::size_t bytes) {
 std::vector<ShaderDefine> stageDefines(bool withEmission) {
     const std::uint32_t words =
         withEmission ? VoxelizeStage::kWordsPerVoxelWithEmission : VoxelizeStage::kWordsPerVoxel;
-    return {{"SVOGI_VOXEL_ACCUMULATOR_BINDING", std::to_string(VoxelizeStage::kAccumulatorBinding)},
-            {"SVOGI_VOXEL_STATUS_BINDING", std::to_string(VoxelizeStage::kStatusBinding)},
-            {"SVOGI_VOXEL_WORDS", std::to_string(words)},
+    return {{"SVOGI_VOXEL_WORDS", std::to_string(words)},
             {"SVOGI_VOXEL_EMISSION", withEmission ? "1" : "0"},
             {"SVOGI_VOXEL_MAX_FRAGMENTS", std::to_string(kVoxelMaxFragments) + "u"},
             {"SVOGI_VOXEL_ALBEDO_SCALE", std::to_string(kVoxelAlbedoScale)},
@@ -353,7 +352,7 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
             } else {
                 m_accumulator.clearToZero();
             }
-            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
             draw.setUniform("u_slabZ0", z0);
             draw.setUniform("u_slabDepth", depth);
             if (update == VoxelizeUpdate::KeepStatic) {
@@ -363,7 +362,7 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
                                          static_cast<GLintptr>(slabOffset),
                                          static_cast<GLsizeiptr>(slabBytes));
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-                m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
+                m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
             }
             m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit,
                             update == VoxelizeUpdate::Full ? ScenePart::All : ScenePart::Dynamic);
@@ -379,8 +378,8 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
             resolve.setUniform("u_slabDepth", depth);
             if (withEmission)
                 resolve.setUniform("u_emissionUnit", static_cast<float>(m_emissionUnit));
-            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, kAccumulatorBinding);
-            m_status.bindBase(GL_SHADER_STORAGE_BUFFER, kStatusBinding);
+            m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
+            m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_STATUS_BINDING);
             volume.albedo.bindImage(0, 0, GL_WRITE_ONLY);
             volume.normal.bindImage(1, 0, GL_WRITE_ONLY);
             if (withEmission)

@@ -62,8 +62,8 @@
 //  - emission RGBA16F image3D, write: mean emitted radiance (clamped to 65504, the largest
 //    half); present iff the scene has an emissive material (the stage throws if it is
 //    missing then, and clears it otherwise).
-// Internal: the accumulation buffer (SSBO binding kAccumulatorBinding, layout below), kept
-// between runs for reuse (releaseAccumulator() frees it), and a 4-byte status buffer.
+// Internal: the accumulation buffer (SSBO binding SVOGI_VOXEL_ACCUMULATOR_BINDING, layout below),
+// kept between runs for reuse (releaseAccumulator() frees it), and a 4-byte status buffer.
 //
 // Slabs: the accumulation buffer holds the sums of one slab of D z-slices (N^2 * D * 32 bytes,
 // 56 with emission), and the stage clears it, draws the whole scene, and resolves that slab,
@@ -198,11 +198,6 @@ struct VoxelizeOptions {
 
 class VoxelizeStage {
   public:
-    /// SSBO binding of the accumulation buffer (the scene's materials use binding 0).
-    static constexpr unsigned kAccumulatorBinding = 1;
-    /// SSBO binding of the status buffer (overflowed voxels, counted by the resolve).
-    static constexpr unsigned kStatusBinding = 2;
-
     /// Accumulator layout: kWordsPerVoxel uint32 words per voxel (AoS), voxel v at words
     /// linearIndex(v) * words: count, albedo r g b opacity sums (units of 1/255), normal x y z
     /// sums (round((n + 1) * 511)), and with emission (lo, hi) 64-bit sums for r, g, b in units

@@ -6,6 +6,7 @@
 #include "core/setting_names.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/voxelize/voxelize.hpp"
+#include "shaders/shared/bindings.h"
 
 #include <fmt/format.h>
 
@@ -27,7 +28,6 @@ VoxelizeCompute::VoxelizeCompute(std::uint32_t largeTriangleColumns)
 
 ShaderProgram VoxelizeCompute::compile(const std::string& label, std::vector<ShaderDefine> defines,
                                        VoxelizeMode mode) {
-    defines.push_back({"SVOGI_LARGE_TRIANGLE_BINDING", std::to_string(kLargeTriangleBinding)});
     if (mode == VoxelizeMode::Conservative) {
         defines.push_back({"SVOGI_VOXELIZE_CONSERVATIVE", "1"});
         defines.push_back(
@@ -71,7 +71,7 @@ void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, Shade
     program.setUniform("u_largeCapacity", m_capacity);
     scene.bindMaterials();
     scene.bindTrianglesForCompute();
-    m_largeTriangles.bindBase(GL_SHADER_STORAGE_BUFFER, kLargeTriangleBinding);
+    m_largeTriangles.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LARGE_TRIANGLE_BINDING);
 
     program.setUniform("u_pass", 0);
     dispatch1d(program, triangles);

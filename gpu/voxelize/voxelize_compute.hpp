@@ -26,7 +26,7 @@
 // Inputs: GpuScene's positions, normals, uvs, material ids and indices as storage buffers
 // (GpuScene::bindTrianglesForCompute, SVOGI_SCENE_*_BINDING = 5..9), its materials and texture
 // array; the output's buffers, bound by the caller. Internal: the large-triangle list (binding
-// kLargeTriangleBinding, 16 + 4 * entries bytes).
+// SVOGI_LARGE_TRIANGLE_BINDING, 16 + 4 * entries bytes).
 // Limits: the program uses up to 10 shader storage blocks; checkDevice() throws on a device
 // whose GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS is smaller (GL guarantees 8).
 
@@ -46,8 +46,6 @@ enum class VoxelizeMode;
 
 class VoxelizeCompute {
   public:
-    /// SSBO binding of the large-triangle list (the outputs use 1 to 4, the scene 0 and 5 to 9).
-    static constexpr unsigned kLargeTriangleBinding = 10;
     /// Shader storage blocks the program declares at most (materials, five scene buffers, the
     /// list, and the output's two or one).
     static constexpr int kStorageBlocks = 9;

@@ -50,13 +50,14 @@
 // footprints (both mip levels they blend) lie inside that region are not taken, since they
 // would read exactly 0: the result is bit-identical to the plain march, which keeps the same
 // sample positions (the march still steps through the region; only the sampling is saved).
+#include "../shared/bindings.h"
 
 uniform float uStepFactor;  // sample spacing in texel layers (0.5 = two samples per layer)
 uniform int uEmptySpaceSkipping;  // 1: skip the samples of known empty regions
 // Sample counts (ConeTraceOptions::countSamples): [0] samples taken, [1] samples skipped, added
 // once per cone.
 uniform int uCountSamples;
-layout(std430, binding = 2) buffer ConeSampleCounts {
+layout(std430, binding = SVOGI_CONE_SAMPLE_COUNT_BINDING) buffer ConeSampleCounts {
     uint coneSampleCounts[2];
 };
 

@@ -7,21 +7,22 @@
 // axis and the directional faces blended (cone_sample_rules.glsl); outside the grid the border
 // is empty.
 // Active only when the program defines SVOGI_VOLUME_DENSE.
+#include "../shared/bindings.h"
 // Outside the guard: the include is expanded once per program, and both volumes use it.
 #include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_DENSE
 
-// Units 0-9: material, shadow maps; 11-14: the G-buffer (cone_trace.comp.glsl).
-layout(binding = 10) uniform sampler3D uRadianceVolume;
+// Units: shared/bindings.h (the G-buffer, shadow maps and materials take the others).
+layout(binding = SVOGI_VOLUME_RADIANCE_UNIT) uniform sampler3D uRadianceVolume;
 // Directional levels: texture level k = volume level k + 1, each what a ray travelling along
 // that direction sees. Separate samplers, not an array: the face a cone picks varies between
 // invocations, and sampler arrays may only be indexed dynamically uniformly.
-layout(binding = 15) uniform sampler3D uVolumePosX;
-layout(binding = 16) uniform sampler3D uVolumeNegX;
-layout(binding = 17) uniform sampler3D uVolumePosY;
-layout(binding = 18) uniform sampler3D uVolumeNegY;
-layout(binding = 19) uniform sampler3D uVolumePosZ;
-layout(binding = 20) uniform sampler3D uVolumeNegZ;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 0) uniform sampler3D uVolumePosX;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 1) uniform sampler3D uVolumeNegX;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 2) uniform sampler3D uVolumePosY;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 3) uniform sampler3D uVolumeNegY;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 4) uniform sampler3D uVolumePosZ;
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 5) uniform sampler3D uVolumeNegZ;
 uniform int uVolumeAnisotropic;  // 1: the directional textures are bound and filtered
 uniform vec3 uVolumeOrigin;      // world position of voxel (0, 0, 0)'s lower corner
 uniform float uVolumeExtent;     // N h

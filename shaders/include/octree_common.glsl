@@ -1,6 +1,8 @@
 // Shared by the octree build's kernels (gpu/octree/octree_build.hpp): the node pool and info buffers
 // in the layout of shaders/shared/octree_types.h, descent from the root, and the linear
 // invocation index of a 1-D domain dispatched as a 2-D grid of work groups.
+#include "../shared/bindings.h"
+
 #include "../shared/octree_types.h"
 
 // A user that only reads the pool may #define SVOGI_OCTREE_POOL_ACCESS readonly first.

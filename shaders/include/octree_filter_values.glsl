@@ -1,7 +1,7 @@
 // The octree filter's value buffers (gpu/octree/octree_filter.hpp) and the value of any node,
 // shared by its two passes (octree_node_values.comp.glsl, octree_bricks.comp.glsl). Include after
-// octree_common.glsl. Defines from the host: SVOGI_LEAF_VALUE_BINDING, SVOGI_NODE_VALUE_BINDING,
-// SVOGI_DIRECTIONAL_VALUE_BINDING.
+// octree_common.glsl. Bindings: shared/bindings.h.
+#include "../shared/bindings.h"
 
 layout(std430, binding = SVOGI_LEAF_VALUE_BINDING) readonly buffer LeafValues {
     vec4 leafValue[];

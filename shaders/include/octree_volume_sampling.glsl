@@ -24,6 +24,8 @@
 // Active only when the program defines SVOGI_VOLUME_OCTREE (includes are expanded textually
 // whether or not the define is set, hence the guard around everything).
 // Outside the guard: the include is expanded once per program, and both volumes use it.
+#include "../shared/bindings.h"
+
 #include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_OCTREE
 #include "../shared/octree_types.h"
@@ -37,9 +39,9 @@ layout(std430, binding = SVOGI_NODE_POOL_BINDING) readonly buffer OctreeSampling
 layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer OctreeSamplingNodeBricks {
     uint octreeSamplingNodeBrick[];
 };
-// Unit 10, where the dense program has its radiance texture (the octree program does not bind
-// the dense textures); units 0-9: material, shadow maps; 11-14: the G-buffer.
-layout(binding = 10) uniform sampler3D uBrickPool;
+// At the unit where the dense program has its radiance texture (the octree program does not bind
+// the dense textures).
+layout(binding = SVOGI_VOLUME_RADIANCE_UNIT) uniform sampler3D uBrickPool;
 uniform vec3 uVolumeOrigin;      // world position of voxel (0, 0, 0)'s lower corner
 uniform float uVolumeExtent;     // N h
 uniform float uVolumeVoxelSize;  // h
@@ -47,8 +49,8 @@ uniform float uVolumeMaxLevel;   // log2(N) = L - 1
 uniform int uOctreeLevelCount;   // L
 uniform uint uBrickPoolBricks;   // B, bricks per axis of the pool
 // The directional bricks: brick d * uOctreeDirectionalStride + t of a pool of uDirectionalBricks
-// per axis; unit 15, where the dense program has its first directional texture.
-layout(binding = 15) uniform sampler3D uDirectionalBrickPool;
+// per axis, at the unit where the dense program has its first directional texture.
+layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT) uniform sampler3D uDirectionalBrickPool;
 uniform int uOctreeAnisotropic;
 uniform uint uOctreeDirectionalStride;  // directional bricks per direction
 uniform uint uDirectionalBricks;

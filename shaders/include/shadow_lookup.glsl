@@ -4,6 +4,7 @@
 // with SVOGI_SHADOW_DEPTH_SAMPLERS defined also the same maps as plain depth samplers at
 // SVOGI_PLANAR_DEPTH_UNIT and SVOGI_CUBE_DEPTH_UNIT (ShadowMapStage::bindDepthForSampling), for
 // the blocker search of soft shadows.
+#include "../shared/bindings.h"
 
 #include "light_eval.glsl"
 

@@ -9,6 +9,7 @@
 // (u_colorTextures); the GL_RGBA8 view (u_dataTextures) reads the same bytes as stored.
 //
 // Needs shared/scene_types.h included before it.
+#include "../shared/bindings.h"
 
 layout(binding = SVOGI_BASE_COLOR_UNIT) uniform sampler2DArray u_colorTextures;
 layout(binding = SVOGI_LINEAR_TEXTURE_UNIT) uniform sampler2DArray u_dataTextures;

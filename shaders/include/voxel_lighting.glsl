@@ -9,6 +9,7 @@
 // set the same uniforms): the GpuLight buffer at SVOGI_LIGHT_BINDING, the shadow samplers at
 // SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT, and the uniforms below. The shadow lookup
 // and its offsets are explained in gpu/dense/inject_light.hpp.
+#include "../shared/bindings.h"
 
 #include "shadow_lookup.glsl"
 

@@ -2,8 +2,8 @@
 // voxel's fixed-point sums with integer atomics (order-independent: integer addition is
 // associative). The layout and the quantisation are gpu/voxelize/voxelize.hpp's and
 // core/cpu_voxelizer.hpp's (kVoxel* constants); the including shader declares
-// `uniform int u_resolution` (N) and gets these defines from the host:
-//   SVOGI_VOXEL_ACCUMULATOR_BINDING  SSBO binding of the sums
+// `uniform int u_resolution` (N), finds the sums at SSBO SVOGI_VOXEL_ACCUMULATOR_BINDING
+// (shared/bindings.h) and gets these defines from the host:
 //   SVOGI_VOXEL_WORDS                uint words per voxel
 //   SVOGI_VOXEL_EMISSION             1: emission sums present (words 8..13), 0: none
 //   SVOGI_VOXEL_ALBEDO_SCALE         255: albedo and opacity in units of 1/255
@@ -14,6 +14,7 @@
 // The buffer holds one slab of the grid, z in [u_slabZ0, u_slabZ0 + u_slabDepth), so that a
 // grid whose sums exceed one storage block is voxelized slab by slab (the whole scene is drawn
 // once per slab); fragments of voxels outside the slab are dropped here.
+#include "../shared/bindings.h"
 
 layout(std430, binding = SVOGI_VOXEL_ACCUMULATOR_BINDING) buffer VoxelAccumulator {
     uint voxelSums[];

@@ -10,6 +10,8 @@
 //   SVOGI_VOXEL_NORMAL_SCALE  511: normals as round((n + 1) * 511)
 // Only active under SVOGI_VOXEL_OUTPUT_FRAGMENTS: the include is expanded even inside an
 // inactive #if of the including file.
+#include "../shared/bindings.h"
+
 #if SVOGI_VOXEL_OUTPUT == SVOGI_VOXEL_OUTPUT_FRAGMENTS
 
 #include "../shared/octree_types.h"

@@ -11,6 +11,7 @@
 // Declares the materials buffer (SSBO SVOGI_MATERIAL_BINDING) and the texture arrays (units
 // SVOGI_BASE_COLOR_UNIT and SVOGI_LINEAR_TEXTURE_UNIT); needs shared/scene_types.h included
 // before it.
+#include "../shared/bindings.h"
 
 layout(std430, binding = SVOGI_MATERIAL_BINDING) readonly buffer Materials {
     GpuMaterial materials[];

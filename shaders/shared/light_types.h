@@ -8,6 +8,8 @@
 #ifndef SVOGI_LIGHT_TYPES_H
 #define SVOGI_LIGHT_TYPES_H
 
+#include "bindings.h"
+
 #ifdef __cplusplus
 #define SVOGI_VEC4 glm::vec4
 #define SVOGI_MAT4 glm::mat4
@@ -25,20 +27,14 @@
 #define SVOGI_LIGHT_DIRECTIONAL 1u
 #define SVOGI_LIGHT_SPOT 2u
 
-// The light buffer's SSBO binding (materials use SVOGI_MATERIAL_BINDING = 0).
-#define SVOGI_LIGHT_BINDING 1
-// Shadow maps: one GL_TEXTURE_2D_ARRAY of depth layers for the planar maps (spot and
-// directional lights), sampled as sampler2DArrayShadow at SVOGI_PLANAR_SHADOW_UNIT; and up to
-// SVOGI_MAX_CUBE_SHADOW_MAPS depth cube maps (point lights, and spots too wide for one
-// perspective map), sampled as samplerCubeShadow[] at units SVOGI_CUBE_SHADOW_UNIT ... + max - 1.
-// Units start at 1: unit 0 is SVOGI_BASE_COLOR_UNIT.
-#define SVOGI_PLANAR_SHADOW_UNIT 1
-#define SVOGI_CUBE_SHADOW_UNIT 2
-// The same maps as plain depth samplers (sampler2DArray, samplerCube[]) for the blocker search of
-// soft shadows in the camera view (ShadowMapStage::bindDepthForSampling): units 21 and 22 ...
-// 22 + max - 1, after the cone tracer's own units (0-20).
-#define SVOGI_PLANAR_DEPTH_UNIT 21
-#define SVOGI_CUBE_DEPTH_UNIT 22
+// The light buffer is at SSBO SVOGI_LIGHT_BINDING (bindings.h). Shadow maps: one
+// GL_TEXTURE_2D_ARRAY of depth layers for the planar maps (spot and directional lights), sampled
+// as sampler2DArrayShadow at SVOGI_PLANAR_SHADOW_UNIT; and up to SVOGI_MAX_CUBE_SHADOW_MAPS depth
+// cube maps (point lights, and spots too wide for one perspective map), sampled as
+// samplerCubeShadow[] at units SVOGI_CUBE_SHADOW_UNIT ... + max - 1. The same maps as plain
+// depth samplers (sampler2DArray, samplerCube[]) for the blocker search of soft shadows in the
+// camera view (ShadowMapStage::bindDepthForSampling): SVOGI_PLANAR_DEPTH_UNIT and
+// SVOGI_CUBE_DEPTH_UNIT ... + max - 1.
 #define SVOGI_MAX_CUBE_SHADOW_MAPS 8
 
 // One light, 160 bytes in std430.

@@ -3,6 +3,8 @@
 #ifndef SVOGI_OCTREE_TYPES_H
 #define SVOGI_OCTREE_TYPES_H
 
+#include "bindings.h"
+
 // ---- Voxel fragment list (written by the voxelizer's fragment-list output) ----------------
 // One fragment = SVOGI_FRAGMENT_WORDS uint32 words (array of structs), plus
 // SVOGI_FRAGMENT_EMISSION_WORDS more when the scene has an emissive material:
@@ -16,9 +18,6 @@
 #define SVOGI_FRAGMENT_EMISSION_WORDS 3u
 #define SVOGI_FRAGMENT_COORD_BITS 10u
 #define SVOGI_FRAGMENT_COORD_MASK 1023u
-// SSBO bindings of the fragment pass (materials use 0).
-#define SVOGI_FRAGMENT_LIST_BINDING 3
-#define SVOGI_FRAGMENT_COUNTER_BINDING 4
 
 // ---- Node pool ---------------------------------------------------------------------------
 // Nodes come in tiles of 8 (2x2x2 children of one parent); child c of a tile covers the octant
@@ -35,8 +34,6 @@
 #define SVOGI_TILE_NODES 8u
 #define SVOGI_NODE_FLAG 0x80000000u
 #define SVOGI_NODE_CHILD_MASK 0x7FFFFFFFu
-#define SVOGI_NODE_POOL_BINDING 5
-#define SVOGI_OCTREE_INFO_BINDING 6
 // The octree info buffer (uint words): 0 allocated tiles (atomic counter), 1 capacity in tiles,
 // 2 overflow (tiles requested beyond the capacity), 3 level count, 4..4+SVOGI_MAX_LEVELS
 // levelFirstNode[l] (level count + 1 entries), then per level the indirect dispatch arguments
@@ -52,7 +49,7 @@
 
 // ---- Brick pointers (gpu/octree/octree_cells.hpp) -----------------------------------
 // nodeBrick[node] for the nodes above the leaf level (node < levelFirstNode[L-1]): the index of
-// the node's brick in the brick pool, 0 for none (brick 0 is the root's virtual parent's).
-#define SVOGI_NODE_BRICK_BINDING 12
+// the node's brick in the brick pool, 0 for none (brick 0 is the root's virtual parent's), at
+// SSBO SVOGI_NODE_BRICK_BINDING.
 
 #endif

@@ -4,6 +4,8 @@
 #ifndef SVOGI_SCENE_TYPES_H
 #define SVOGI_SCENE_TYPES_H
 
+#include "bindings.h"
+
 #ifdef __cplusplus
 #define SVOGI_VEC4 glm::vec4
 #define SVOGI_UINT uint32_t
@@ -16,26 +18,14 @@
 #define SVOGI_FLOAT float
 #endif
 
-// Binding points used by every stage that reads the scene. The scene's textures are one
-// GL_SRGB8_ALPHA8 2D array (one layer per Scene::textures entry) at SVOGI_BASE_COLOR_UNIT,
-// read decoded for colour uses (base colour, emissive), and a GL_RGBA8 view of the same texels
-// at SVOGI_LINEAR_TEXTURE_UNIT, read as stored for data uses (normal, metallic-roughness);
-// shaders/include/texture_ref.glsl samples them. Unit 30: 0-29 belong to the scene's base
-// colours, the shadow maps (light_types.h) and the cone tracer.
-#define SVOGI_MATERIAL_BINDING 0
-#define SVOGI_BASE_COLOR_UNIT 0
-#define SVOGI_LINEAR_TEXTURE_UNIT 30
-// The scene's vertex and index buffers as storage buffers, for stages that read triangles in a
-// compute shader (the compute voxelizer): float positions[3 v + k], float normals[3 v + k],
-// vec2 uvs[v], uint materialIds[v], uint indices[3 t + k], GpuVertexExtras extras[v]
-// (GpuScene::bindTrianglesForCompute). 1 to 4 stay free for the voxel outputs (sums, status,
-// fragment list, counter); 10 is the compute voxelizer's list of large triangles.
-#define SVOGI_SCENE_POSITION_BINDING 5
-#define SVOGI_SCENE_NORMAL_BINDING 6
-#define SVOGI_SCENE_UV_BINDING 7
-#define SVOGI_SCENE_MATERIAL_ID_BINDING 8
-#define SVOGI_SCENE_INDEX_BINDING 9
-#define SVOGI_SCENE_VERTEX_EXTRAS_BINDING 11
+// The scene's bindings are in bindings.h. Its textures are one GL_SRGB8_ALPHA8 2D array (one
+// layer per Scene::textures entry) at SVOGI_BASE_COLOR_UNIT, read decoded for colour uses (base
+// colour, emissive), and a GL_RGBA8 view of the same texels at SVOGI_LINEAR_TEXTURE_UNIT, read
+// as stored for data uses (normal, metallic-roughness); shaders/include/texture_ref.glsl samples
+// them. For the compute voxelizer, its vertex and index buffers are storage buffers at
+// SVOGI_SCENE_*_BINDING: float positions[3 v + k], float normals[3 v + k], vec2 uvs[v],
+// uint materialIds[v], uint indices[3 t + k], GpuVertexExtras extras[v]
+// (GpuScene::bindTrianglesForCompute).
 
 // Alpha modes (svogi::AlphaMode).
 #define SVOGI_ALPHA_OPAQUE 0u

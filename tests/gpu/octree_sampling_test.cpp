@@ -20,6 +20,7 @@
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 
+#include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
 #include <gtest/gtest.h>
