@@ -238,8 +238,10 @@ void ViewSession::set(const std::string& key, const std::string& value) {
         m_setKeys.push_back(key);
     const SettingNamerScope names(
         [this](std::string_view k, std::string_view v) { return settingName(k, v); });
-    // Applied to copies first: a bad value leaves the session as it was.
-    const Scene sceneBefore = m_scene;
+    // A bad value leaves the session as it was: what a setting can change (the options, the
+    // lights and the materials; never the meshes or textures) is kept to put back.
+    std::vector<Light> lightsBefore = m_scene.lights;
+    std::vector<Material> materialsBefore = m_scene.materials;
     const ViewSessionOptions optionsBefore = m_options;
     Change change = Change::None;
     try {
@@ -247,7 +249,8 @@ void ViewSession::set(const std::string& key, const std::string& value) {
         m_options.render.validate();
         m_scene.validate();
     } catch (...) {
-        m_scene = sceneBefore;
+        m_scene.lights = std::move(lightsBefore);
+        m_scene.materials = std::move(materialsBefore);
         m_options = optionsBefore;
         m_setKeys = std::move(keysBefore);
         throw;

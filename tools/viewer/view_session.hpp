@@ -100,6 +100,8 @@ class ViewSession {
 
   private:
     enum class Change { None, Camera, Trace, Lights, Materials, Rebuild, Shown };
+    // Changes only m_options, m_scene.lights and m_scene.materials: set() puts those back
+    // when a value is refused.
     Change applySetting(const std::string& key, const std::string& value);
     void markChanged(Change change);
     std::unique_ptr<RenderPipeline>& slot(VolumeKind kind);
