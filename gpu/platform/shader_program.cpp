@@ -16,6 +16,39 @@
 
 namespace svogi {
 
+namespace {
+
+struct UniformChecks {
+    bool enabled = false;
+    UniformProblemStats stats;
+};
+
+UniformChecks& uniformChecks() {
+    static UniformChecks checks;
+    return checks;
+}
+
+void noteUniformProblem(const std::string& problem) {
+    UniformChecks& checks = uniformChecks();
+    ++checks.stats.problems;
+    checks.stats.last = problem;
+    spdlog::error("{}", problem);
+}
+
+}  // namespace
+
+void enableUniformChecks(bool on) {
+    uniformChecks().enabled = on;
+}
+
+UniformProblemStats uniformProblemStats() {
+    return uniformChecks().stats;
+}
+
+void resetUniformProblemStats() {
+    uniformChecks().stats = {};
+}
+
 namespace fs = std::filesystem;
 
 std::string_view stageName(ShaderStage stage) {
@@ -489,11 +522,13 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) : m_label(desc.label) {
         }
         shaders.clear();
     };
+    std::vector<std::string> texts;  // for the uniform checks
     try {
         for (const StageInput& input : inputs) {
             const PreprocessedShader source =
                 preprocessShader(input.text, input.name, input.directory, includeDir, desc.defines);
             shaders.push_back(compileStage(input, source, desc.label));
+            texts.push_back(source.text);
             glAttachShader(program, shaders.back());
         }
     } catch (...) {
@@ -516,6 +551,53 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) : m_label(desc.label) {
     if (log.find_first_not_of(" \n\r\t") != std::string::npos) {
         spdlog::debug("program '{}' link log: {}", desc.label, log);
     }
+    if (uniformChecks().enabled)
+        collectUniforms(texts);
+}
+
+void ShaderProgram::collectUniforms(const std::vector<std::string>& sources) {
+    // What the stages declare: `uniform TYPE NAME[...] = ...;` outside comments, in every
+    // branch of the preprocessor (a uniform of an inactive branch is declared, just not active).
+    static const std::regex kLineComment(R"(//[^\n]*)");
+    static const std::regex kDeclaration(
+        R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?([A-Za-z_]\w*)\s+([A-Za-z_]\w*)\s*(?:\[[^\]]*\])?\s*(=)?)");
+    std::unordered_set<std::string> optional;  // opaque types and uniforms with an initializer
+    for (const std::string& text : sources) {
+        const std::string code = std::regex_replace(text, kLineComment, "");
+        for (std::sregex_iterator it(code.begin(), code.end(), kDeclaration), end; it != end;
+             ++it) {
+            const std::string type = (*it)[1].str();
+            const std::string name = (*it)[2].str();
+            m_declaredUniforms.insert(name);
+            const bool opaque = type.find("sampler") != std::string::npos ||
+                                type.find("image") != std::string::npos || type == "atomic_uint";
+            if (opaque || (*it)[3].matched)
+                optional.insert(name);
+        }
+    }
+    // What the program reads: its active uniforms outside blocks.
+    GLint count = 0;
+    glGetProgramInterfaceiv(id(), GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const GLenum properties[] = {GL_BLOCK_INDEX, GL_NAME_LENGTH};
+        GLint values[2] = {0, 0};
+        glGetProgramResourceiv(id(), GL_UNIFORM, static_cast<GLuint>(i), 2, properties, 2, nullptr,
+                               values);
+        if (values[0] != -1 || values[1] <= 1)
+            continue;
+        std::string name(static_cast<std::size_t>(values[1]), '\0');
+        glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(i), values[1], nullptr,
+                                 name.data());
+        name.resize(name.find('\0'));
+        if (const std::size_t bracket = name.find('['); bracket != std::string::npos)
+            name.resize(bracket);
+        // Struct members ("a.b") and built-ins are not declared under their own names.
+        if (name.starts_with("gl_") || !m_declaredUniforms.contains(name) ||
+            optional.contains(name))
+            continue;
+        m_requiredUniforms.push_back(name);
+    }
+    m_uniformsComplete = m_requiredUniforms.empty();
 }
 
 ShaderProgram ShaderProgram::fromFiles(std::string label, std::vector<fs::path> files,
@@ -537,18 +619,33 @@ ShaderProgram ShaderProgram::fromSources(std::string label, std::vector<ShaderSo
 }
 
 void ShaderProgram::use() const {
+    if (!m_uniformsComplete && uniformChecks().enabled) {
+        std::string unset;
+        for (const std::string& name : m_requiredUniforms)
+            if (!m_setUniforms.contains(name))
+                unset += (unset.empty() ? "" : ", ") + name;
+        if (!unset.empty())
+            noteUniformProblem(
+                fmt::format("program '{}' runs with uniforms never set: {}", m_label, unset));
+        m_uniformsComplete = true;  // said once per program
+    }
     glUseProgram(id());
 }
 
 GLint ShaderProgram::uniformLocation(std::string_view name) const {
     const std::string key(name);
     if (auto it = m_uniformLocations.find(key); it != m_uniformLocations.end()) {
-        return it->second;
+        return it->second;  // set before: recorded then
     }
     const GLint location = glGetUniformLocation(id(), key.c_str());
     if (location < 0) {
         spdlog::debug("program '{}' has no active uniform '{}'", m_label, key);
+        if (uniformChecks().enabled && !m_declaredUniforms.contains(key))
+            noteUniformProblem(fmt::format(
+                "program '{}' sets uniform '{}', which none of its stages declares", m_label, key));
     }
+    if (uniformChecks().enabled)
+        m_setUniforms.insert(key);
     m_uniformLocations.emplace(key, location);
     return location;
 }

@@ -29,6 +29,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -111,6 +112,21 @@ std::vector<ShaderDiagnostic> parseShaderLog(std::string_view log,
 /// The log with every located line rewritten as "path:line[:column]: text".
 std::string mapShaderLog(std::string_view log, const std::vector<ShaderSourceFile>& files);
 
+/// Problems with programs' uniforms since the last reset: a uniform set by a name that no stage
+/// of its program declares (a renamed or mistyped uniform), and a program used while a uniform
+/// it reads was never set (an active, non-opaque uniform without an initializer). Counted only
+/// while enableUniformChecks is on; the tests turn it on and fail a test on any, as on a GL
+/// debug error (tests/gpu/gl_test_environment.cpp).
+struct UniformProblemStats {
+    int problems = 0;
+    std::string last;
+};
+/// Checks the uniforms of the programs made from now on (off by default: the program keeps its
+/// declared and active uniforms, and each use() looks up which are still unset).
+void enableUniformChecks(bool on);
+UniformProblemStats uniformProblemStats();
+void resetUniformProblemStats();
+
 class ShaderProgram {
   public:
     /// An empty handle (id() == 0).
@@ -129,10 +145,12 @@ class ShaderProgram {
     explicit operator bool() const { return id() != 0; }
     const std::string& label() const { return m_label; }
 
-    /// glUseProgram.
+    /// glUseProgram (with the uniform checks on, first the check that every uniform the program
+    /// reads was set).
     void use() const;
     /// A uniform's location, cached; -1 when the program has none of that name (an unused
-    /// uniform is removed by the compiler, so it is logged once at debug level, not thrown).
+    /// uniform is removed by the compiler, so it is logged once at debug level, not thrown;
+    /// with the uniform checks on, a name no stage declares is a problem).
     GLint uniformLocation(std::string_view name) const;
 
     /// Uniform setters (glProgramUniform*: the program need not be bound).
@@ -169,6 +187,13 @@ class ShaderProgram {
     std::string m_label;
     std::vector<std::string> m_stageNames;
     mutable std::unordered_map<std::string, GLint> m_uniformLocations;
+    // The uniform checks (enableUniformChecks): the names the stages declare, the active ones
+    // that must be set before use, those set so far, and whether all were.
+    void collectUniforms(const std::vector<std::string>& sources);
+    std::unordered_set<std::string> m_declaredUniforms;
+    std::vector<std::string> m_requiredUniforms;
+    mutable std::unordered_set<std::string> m_setUniforms;
+    mutable bool m_uniformsComplete = true;
 };
 
 }  // namespace svogi

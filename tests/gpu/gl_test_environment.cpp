@@ -1,9 +1,11 @@
 // main() of svogi_gpu_tests: one headless context for the binary, and a listener that fails a
-// test on any GL error reported while it ran.
+// test on any GL error reported while it ran, and on any uniform set by a name no stage
+// declares or read but never set.
 #include "tests/gpu/gl_test_environment.hpp"
 
 #include "gpu/platform/debug_output.hpp"
 #include "gpu/platform/gl.hpp"
+#include "gpu/platform/shader_program.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
@@ -24,6 +26,9 @@ std::unique_ptr<GpuContext>& contextSlot() {
 class GlEnvironment : public ::testing::Environment {
   public:
     void SetUp() override {
+        // A uniform set under a name no stage declares, or read but never set, fails the test
+        // as a GL error does (gpu/platform/shader_program.hpp).
+        enableUniformChecks(true);
         try {
             contextSlot() = createHeadlessContext(ContextOptions{});
         } catch (const std::exception& e) {
@@ -43,6 +48,7 @@ class GlErrorListener : public ::testing::EmptyTestEventListener {
         if (contextSlot()) {
             forgetGlErrors();
         }
+        resetUniformProblemStats();
     }
     void OnTestEnd(const ::testing::TestInfo& /*info*/) override {
         if (!contextSlot()) {
@@ -60,6 +66,11 @@ class GlErrorListener : public ::testing::EmptyTestEventListener {
         if (!leftover.empty()) {
             ADD_FAILURE() << "glGetError() after the test: " << leftover;
         }
+        if (const UniformProblemStats uniforms = uniformProblemStats(); uniforms.problems > 0) {
+            ADD_FAILURE() << uniforms.problems
+                          << " uniform problem(s) during this test; the last: " << uniforms.last;
+        }
+        resetUniformProblemStats();
         resetDebugOutputStats();
     }
 };

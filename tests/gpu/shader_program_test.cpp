@@ -110,6 +110,50 @@ void main() { result = SVOGI_TEST_VALUE * 2u; }
     EXPECT_EQ(buffer.downloadValues<std::uint32_t>(), std::vector<std::uint32_t>{42u});
 }
 
+// The uniform checks the tests run under (gl_test_environment.cpp): a uniform read but never
+// set, and a uniform set by a name no stage declares, are problems; a uniform with an
+// initializer, an opaque one, and one declared but removed by the compiler are not.
+TEST(ShaderProgram, UniformChecksFindUnsetAndUndeclaredUniformsOnly) {
+    const std::string source = R"(#version 450 core
+layout(local_size_x = 1) in;
+layout(std430, binding = 0) buffer Out { uint result; };
+uniform uint uRead;
+uniform uint uDefaulted = 2u;
+uniform uint uUnused;  // removed by the compiler: inactive
+void main() { result = uRead * uDefaulted; }
+)";
+    const auto make = [&] {
+        return ShaderProgram::fromSources("test uniforms",
+                                          {{ShaderStage::Compute, source, "uniforms.comp"}});
+    };
+    GlBuffer buffer(GlBufferDesc{"test uniforms", 4});
+    buffer.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    resetUniformProblemStats();
+    ShaderProgram complete = make();
+    complete.setUniform("uRead", 21u);
+    complete.setUniform("uUnused", 1u);
+    complete.dispatch({1, 1, 1});
+    EXPECT_EQ(buffer.downloadValues<std::uint32_t>(), std::vector<std::uint32_t>{42u});
+    EXPECT_EQ(uniformProblemStats().problems, 0) << uniformProblemStats().last;
+
+    ShaderProgram unset = make();
+    unset.dispatch({1, 1, 1});
+    EXPECT_EQ(uniformProblemStats().problems, 1);
+    EXPECT_NE(uniformProblemStats().last.find("never set: uRead"), std::string::npos)
+        << uniformProblemStats().last;
+    unset.dispatch({1, 1, 1});  // said once per program
+    EXPECT_EQ(uniformProblemStats().problems, 1);
+
+    ShaderProgram misnamed = make();
+    misnamed.setUniform("uRead", 1u);
+    misnamed.setUniform("uReed", 1u);
+    EXPECT_EQ(uniformProblemStats().problems, 2);
+    EXPECT_NE(uniformProblemStats().last.find("'uReed', which none of its stages declares"),
+              std::string::npos)
+        << uniformProblemStats().last;
+    resetUniformProblemStats();  // the problems were this test's to find
+}
+
 TEST(ShaderProgram, ErrorInIncludedFileNamesThatFileAndLine) {
     const Error e = buildError(fileProgram("test include error", "include_error.comp"));
     ASSERT_TRUE(e.input().has_value()) << e.what();
