@@ -7,6 +7,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -556,23 +558,52 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) : m_label(desc.label) {
 }
 
 void ShaderProgram::collectUniforms(const std::vector<std::string>& sources) {
-    // What the stages declare: `uniform TYPE NAME[...] = ...;` outside comments, in every
-    // branch of the preprocessor (a uniform of an inactive branch is declared, just not active).
-    static const std::regex kLineComment(R"(//[^\n]*)");
-    static const std::regex kDeclaration(
-        R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?([A-Za-z_]\w*)\s+([A-Za-z_]\w*)\s*(?:\[[^\]]*\])?\s*(=)?)");
+    // What the stages declare: `uniform [precision] TYPE NAME[...] [= ...];` outside line
+    // comments, in every branch of the preprocessor (a uniform of an inactive branch is
+    // declared, just not active). A scan, not std::regex: programs are compiled by the thousand
+    // under the tests, in the sanitizer build too.
     std::unordered_set<std::string> optional;  // opaque types and uniforms with an initializer
     for (const std::string& text : sources) {
-        const std::string code = std::regex_replace(text, kLineComment, "");
-        for (std::sregex_iterator it(code.begin(), code.end(), kDeclaration), end; it != end;
-             ++it) {
-            const std::string type = (*it)[1].str();
-            const std::string name = (*it)[2].str();
-            m_declaredUniforms.insert(name);
-            const bool opaque = type.find("sampler") != std::string::npos ||
-                                type.find("image") != std::string::npos || type == "atomic_uint";
-            if (opaque || (*it)[3].matched)
-                optional.insert(name);
+        std::istringstream lines(text);
+        std::string line;
+        while (std::getline(lines, line)) {
+            line = line.substr(0, line.find("//"));
+            for (std::size_t at = line.find("uniform"); at != std::string::npos;
+                 at = line.find("uniform", at + 7)) {
+                const bool wordStart =
+                    at == 0 || !(std::isalnum(static_cast<unsigned char>(line[at - 1])) ||
+                                 line[at - 1] == '_');
+                std::istringstream words(line.substr(at + 7));
+                std::string type;
+                std::string name;
+                // Precision and memory qualifiers come before the type.
+                static const std::set<std::string> kQualifiers = {
+                    "lowp",      "mediump",  "highp",    "readonly",
+                    "writeonly", "coherent", "volatile", "restrict"};
+                while (words >> type && kQualifiers.contains(type)) {
+                }
+                words >> name;
+                name = name.substr(0, name.find_first_of("[=;, "));
+                const auto isIdentifier = [](const std::string& w) {
+                    return !w.empty() &&
+                           (std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_') &&
+                           std::all_of(w.begin(), w.end(), [](char c) {
+                               return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                           });
+                };
+                if (!wordStart || !isIdentifier(type) || !isIdentifier(name))
+                    continue;  // a block (`uniform Name {`), or a word that ends in "uniform"
+                m_declaredUniforms.insert(name);
+                const bool opaque = type.find("sampler") != std::string::npos ||
+                                    type.find("image") != std::string::npos ||
+                                    type == "atomic_uint";
+                const std::size_t end = line.find(';', at);
+                const bool initialized =
+                    line.substr(at, end == std::string::npos ? std::string::npos : end - at)
+                        .find('=') != std::string::npos;
+                if (opaque || initialized)
+                    optional.insert(name);
+            }
         }
     }
     // What the program reads: its active uniforms outside blocks.
