@@ -121,7 +121,11 @@ std::string DenseFrameVolume::samplingProblem() const {
 }
 
 bool DenseFrameVolume::bindForSampling(ShaderProgram& program) const {
-    svogi::bindForSampling(program, volume());
+    if (!m_volume) {
+        program.setUniform("uVolumeAnisotropic", 0);  // nothing to sample yet
+        return false;
+    }
+    svogi::bindForSampling(program, *m_volume);
     return true;
 }
 

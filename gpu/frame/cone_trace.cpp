@@ -161,6 +161,9 @@ void ConeTraceStage::runWithoutVoxels(const FrameVolume& volume, const ConeTrace
     const VoxelGridMap& grid = volume.grid();
     const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
     setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
+    // No cone reads the volume here, but its sampling uniforms are declared: they get the
+    // volume's values, or "nothing to sample" when it is not built (bindForSampling).
+    (void)volume.bindForSampling(p);
     GpuTimer::Scope scope(timer, stage::kConeTrace);
     dispatch(p, gbuffer, options.countSamples);
 }

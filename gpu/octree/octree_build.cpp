@@ -245,7 +245,9 @@ std::vector<std::uint32_t> OctreeBuildStage::runLevels(
             m_allocate.dispatch(deviceDispatchGrid1d(count, kLocalSize));
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         }
-        m_allocate.setUniform("uUniformRange", 0u);
+        m_allocate.setUniform("uUniformRange", 0u);  // the range from the info buffer
+        m_allocate.setUniform("uRangeFirst", 0u);
+        m_allocate.setUniform("uRangeCount", 0u);
         m_allocate.use();
         glDispatchComputeIndirect(dispatchOffset(level));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -100,8 +100,8 @@ struct BusyDraw {
     void run(unsigned iterations) {
         framebuffer.bind();
         vertexArray.bind();
-        program.use();
         program.setUniform("u_iterations", iterations);
+        program.use();
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
 };

@@ -114,13 +114,17 @@ std::vector<glm::vec4> sampleVolume(const Volumes& v, bool octree, bool fetchVox
     if (octree) {
         program.setUniform("uOctreeLevelCount", v.build.levelCount());
         program.setUniform("uBrickPoolBricks", v.filter.bricksPerAxis());
+        // The isotropic bricks only: the directional pool stays unused.
+        program.setUniform("uOctreeAnisotropic", 0);
+        program.setUniform("uOctreeDirectionalStride", 0u);
+        program.setUniform("uDirectionalBricks", 1u);
         v.build.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
         v.cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-        v.filter.brickPool().bindUnit(10);
+        v.filter.brickPool().bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     } else {
         // The isotropic chain only: the directional samplers stay unused.
         program.setUniform("uVolumeAnisotropic", 0);
-        v.dense.radiance.bindUnit(10);
+        v.dense.radiance.bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     }
     queryBuffer.bindBase(GL_SHADER_STORAGE_BUFFER, 1);
     results.bindBase(GL_SHADER_STORAGE_BUFFER, 2);
