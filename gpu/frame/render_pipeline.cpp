@@ -111,12 +111,13 @@ void RenderPipeline::runVolumeStages(const FrameNeeds& needs, Revoxelize revoxel
     const bool lit = relight.inject && !relight.opacityOnly && !m_scene.lights.empty();
     RelightLights lights;
     std::vector<GpuLight> unshadowed;
-    if (lit && m_shadowMaps.current()) {
-        lights.shadowMaps = &m_shadowMaps.maps();
-        lights.lights = m_shadowMaps.maps().lights();
-    } else if (lit) {
-        unshadowed = toGpuLights(m_scene);
-        lights.lights = unshadowed;
+    if (lit) {
+        lights.shadowMaps = m_shadowMaps.currentMaps();
+        if (lights.shadowMaps == nullptr)
+            unshadowed = toGpuLights(m_scene);
+        lights.lights = lights.shadowMaps != nullptr
+                            ? std::span<const GpuLight>(lights.shadowMaps->lights())
+                            : std::span<const GpuLight>(unshadowed);
     }
     m_volume->relight(relight, lights, m_options.cone, m_options.bounces, m_plan, &m_timer);
 }
@@ -137,10 +138,9 @@ void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
     const bool filtered = IndirectFilterStage::needed(cone);
     planTraceStages(needs, m_options.cone, cone, m_scene, filtered, m_plan);
     // The light records the shading reads; with shadow maps when they are current.
-    const bool mapsCurrent =
-        !m_scene.lights.empty() && m_shadowMaps.current() && !m_shadowMaps.maps().lights().empty();
-    const ShadowMapStage* shadowMaps = mapsCurrent ? &m_shadowMaps.maps() : nullptr;
-    const std::vector<GpuLight> lights = mapsCurrent ? shadowMaps->lights() : toGpuLights(m_scene);
+    const ShadowMapStage* shadowMaps = m_shadowMaps.currentMaps();
+    const std::vector<GpuLight> lights =
+        shadowMaps != nullptr ? shadowMaps->lights() : toGpuLights(m_scene);
     if (!lights.empty())
         m_lights = GlBuffer::fromValues("render.lights", std::span<const GpuLight>(lights), 0);
     if (cone.mode != ConeTraceMode::Voxels)

@@ -31,6 +31,11 @@ class ShadowMapSchedule {
 
     /// The maps were drawn for the scene's lights and geometry as they are now.
     bool current() const { return !m_stale; }
+    /// The maps when they are current and hold a light, else null: what the injection and the
+    /// shading read the lights from (otherwise the lights are unshadowed).
+    const ShadowMapStage* currentMaps() const {
+        return current() && !m_maps.lights().empty() ? &m_maps : nullptr;
+    }
     const ShadowMapStage& maps() const { return m_maps; }
 
   private:

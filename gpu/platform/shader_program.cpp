@@ -530,7 +530,8 @@ ShaderProgram::ShaderProgram(const ProgramDesc& desc) : m_label(desc.label) {
             const PreprocessedShader source =
                 preprocessShader(input.text, input.name, input.directory, includeDir, desc.defines);
             shaders.push_back(compileStage(input, source, desc.label));
-            texts.push_back(source.text);
+            if (uniformChecks().enabled)
+                texts.push_back(source.text);
             glAttachShader(program, shaders.back());
         }
     } catch (...) {

@@ -232,12 +232,15 @@ std::string ViewSession::settingName(std::string_view key, std::string_view valu
     return fmt::format("set {}{}{}", key, value.empty() ? "" : " ", value);
 }
 
+SettingNamer ViewSession::namer() const {
+    return [this](std::string_view k, std::string_view v) { return settingName(k, v); };
+}
+
 void ViewSession::set(const std::string& key, const std::string& value) {
     std::vector<std::string> keysBefore = m_setKeys;
     if (std::find(m_setKeys.begin(), m_setKeys.end(), key) == m_setKeys.end())
         m_setKeys.push_back(key);
-    const SettingNamerScope names(
-        [this](std::string_view k, std::string_view v) { return settingName(k, v); });
+    const SettingNamerScope names(namer());
     // A bad value leaves the session as it was: what a setting can change (the options, the
     // lights and the materials; never the meshes or textures) is kept to put back.
     std::vector<Light> lightsBefore = m_scene.lights;
@@ -459,8 +462,7 @@ const ViewFrame& ViewSession::renderFrame() {
         m_last.rendered = false;
         return m_last;
     }
-    const SettingNamerScope names(
-        [this](std::string_view k, std::string_view v) { return settingName(k, v); });
+    const SettingNamerScope names(namer());
     ensurePipelines();
     const auto [w, h] = moving ? movingSize() : fullSize();
     for (const VolumeKind kind : {VolumeKind::Dense, VolumeKind::Octree}) {

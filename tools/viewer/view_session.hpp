@@ -12,6 +12,7 @@
 
 #include "core/image.hpp"
 #include "core/scene.hpp"
+#include "core/setting_names.hpp"
 #include "core/view_camera.hpp"
 #include "core/view_script.hpp"
 #include "gpu/frame/render_pipeline.hpp"
@@ -125,6 +126,7 @@ class ViewSession {
     // flag that carried them (core/setting_names.hpp).
     std::vector<std::string> m_setKeys;
     std::string settingName(std::string_view key, std::string_view value) const;
+    SettingNamer namer() const;  // settingName, for a SettingNamerScope
 };
 
 }  // namespace svogi::viewer
