@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Step 10 (issue 15), part 2: dynamic objects, partial update against full rebuild.
-#  1. Time and memory per moved frame (svogi bench --dynamic: the Cornell box's short block and
+#  1. Time and memory per moved frame (svogi bench dynamic: the Cornell box's short block and
 #     Sponza's vases along a path, 64^3 and 128^3, both volumes), into OUT/dynamic.md and .json,
 #     and the plot OUT/dynamic.png.
 #  2. Error: the Cornell box's short block moved by 0.1,0,0.05 (the path's end) at 64^3 and
@@ -10,7 +10,7 @@
 #     objects".
 #  3. Motion (issue 26): the short block moved by 2 voxels in 16 steps of 1/8 voxel at 64^3,
 #     128x128, mode indirect, both volumes, with the interleaved diffuse cones and without
-#     (svogi bench --dynamic --motion-only --save-images, into OUT/motion and
+#     (svogi bench dynamic --motion-only --save-images, into OUT/motion and
 #     OUT/motion_shared_cones); bench/dynamic_metrics.py --motion recomputes the figures from
 #     the saved frames and prints the motion table of bench/README.md.
 # Needs the release build and .venv (scripts/test.sh or scripts/bench.sh set them up).
@@ -23,7 +23,7 @@ mkdir -p "$out"
 svogi=./build/release/tools/svogi
 # SKIP_TIMINGS=1 leaves out part 1, SKIP_MOTION=1 part 3.
 if [ "${SKIP_TIMINGS:-0}" != 1 ]; then
-    "$svogi" bench --dynamic --no-motion --repeats 4 --out "$out" "$@"
+    "$svogi" bench dynamic --no-motion --frames 4 --out "$out" "$@"
     .venv/bin/python bench/dynamic_plot.py "$out"
 fi
 move="0.1,0,0.05"
@@ -46,8 +46,8 @@ for volume in dense octree; do
 done
 .venv/bin/python bench/dynamic_metrics.py "$out"
 if [ "${SKIP_MOTION:-0}" != 1 ]; then
-    "$svogi" bench --dynamic --motion-only --save-images --out "$out/motion"
-    "$svogi" bench --dynamic --motion-only --save-images --no-interleaved-cones \
+    "$svogi" bench dynamic --motion-only --save-images --out "$out/motion"
+    "$svogi" bench dynamic --motion-only --save-images --no-interleaved-cones \
         --out "$out/motion_shared_cones"
     .venv/bin/python bench/dynamic_metrics.py --motion "$out/motion" "$out/motion_shared_cones"
 fi

@@ -5,7 +5,7 @@ The error table: the moved Cornell box's last frame after a partial and a full u
 fresh render of the moved scene, against the max_depth 3 reference of the moved scene
 (bench/dynamic.sh makes the images in DIR).
 
-The motion table (--motion DIR...): the motion rows of `svogi bench --dynamic --motion-only
+The motion table (--motion DIR...): the motion rows of `svogi bench dynamic --motion-only
 --save-images --out DIR`, recomputed here in numpy from the frames and masks it saved
 (docs/dynamic_objects.md "Measuring motion"), beside the figures svogi wrote, and the path ratio
 with the counted pixels chosen by their end-to-end change instead (the choice the metric does

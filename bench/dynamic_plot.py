@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The plot of bench/README.md "Step 10: dynamic objects": per moved frame, the voxel stages'
 time and the whole frame's, partial update against full rebuild, per scene, resolution and
-volume, from the dynamic.json that `svogi bench --dynamic` writes. Usage:
+volume, from the dynamic.json that `svogi bench dynamic` writes. Usage:
   .venv/bin/python bench/dynamic_plot.py DIR   (writes DIR/dynamic.png)"""
 import json
 import pathlib
@@ -34,7 +34,7 @@ def main() -> int:
         ax.set_title(f"{title}: full rebuild against partial update")
         ax.grid(axis="y", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"svogi bench --dynamic ({data['frames']} moved frames, llvmpipe, wall clock: "
+    fig.suptitle(f"svogi bench dynamic ({data['frames']} moved frames, llvmpipe, wall clock: "
                  "compare bars of one case only)", fontsize=10)
     fig.tight_layout()
     out = folder / "dynamic.png"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The plot of bench/README.md "Step 10: the compute voxelizer": compute over raster time per
 scene and resolution, for the dense stage and the fragment list, thin and conservative, from the
-voxelizers.json that `svogi bench --voxelizers` writes. Usage:
+voxelizers.json that `svogi bench voxelizers` writes. Usage:
   .venv/bin/python bench/voxelizer_plot.py DIR   (writes DIR/voxelizers.png)"""
 import json
 import pathlib
@@ -39,7 +39,7 @@ def main() -> int:
     axes[0].set_ylabel("time ratio (log)")
     handles, labels = axes[1].get_legend_handles_labels()
     fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=3)
-    fig.suptitle(f"svogi bench --voxelizers (mean of {data['repeats']} runs, llvmpipe, wall clock)", fontsize=10)
+    fig.suptitle(f"svogi bench voxelizers (mean of {data['repeats']} runs, llvmpipe, wall clock)", fontsize=10)
     fig.tight_layout(rect=(0, 0.12, 1, 1))
     out = folder / "voxelizers.png"
     fig.savefig(out, dpi=110)

@@ -17,7 +17,7 @@ mkdir -p "$out"
 svogi=./build/release/tools/svogi
 # SKIP_TIMINGS=1 runs only part 2.
 if [ "${SKIP_TIMINGS:-0}" != 1 ]; then
-    "$svogi" bench --voxelizers --repeats 4 --out "$out" "$@"
+    "$svogi" bench voxelizers --repeats 4 --out "$out" "$@"
     .venv/bin/python bench/voxelizer_plot.py "$out"
 fi
 "$svogi" export cornell --mitsuba "$out/mts" --size 128x128 > "$out/export.log"

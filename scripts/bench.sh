@@ -15,8 +15,8 @@ cd "$svogi_root"
 cmake --preset release
 cmake --build --preset release
 out=${SVOGI_BENCH_OUT:-bench/results/llvmpipe}
-./build/release/tools/svogi bench --save-images --out "$out" "$@"
-./build/release/tools/svogi bench --summarize --out "$out"
+./build/release/tools/svogi bench matrix --save-images --out "$out" "$@"
+./build/release/tools/svogi bench summarize --out "$out"
 .venv/bin/python tools/bench_plots.py "$out"
 [ "${SVOGI_SKIP_REFERENCE:-0}" = 1 ] && exit 0
 spp=()

@@ -1,11 +1,12 @@
-// svogi bench: the octree against the dense baseline over a matrix of cells (tools/
-// bench_matrix.hpp). Each cell renders warm-up frames, then `repeats` full frames in one
-// process, every stage bracketed by glFinish and a steady clock (GpuTimer's bench mode, with the
-// GPU timer queries beside it), and writes its own JSON record: the median and spread of every
-// stage, of the static build, the relight and the trace, and of the frame; memory per
-// structure; occupancy (voxels, nodes, bricks, fragments); the device and the commit. A run of
-// several cells (or --summarize) also writes summary.md and summary.csv over every record in
-// the folder; tools/bench_plots.py draws the plots.
+// svogi bench matrix: the octree against the dense baseline over a matrix of cells (tools/
+// bench_matrix.hpp), with `bench list-cells` and `bench summarize` beside it; `svogi bench`
+// itself only holds the modes (tools/bench_commands.hpp). Each cell renders warm-up frames, then
+// `repeats` full frames in one process, every stage bracketed by glFinish and a steady clock
+// (GpuTimer's bench mode, with the GPU timer queries beside it), and writes its own JSON record:
+// the median and spread of every stage, of the static build, the relight and the trace, and of the
+// frame; memory per structure; occupancy (voxels, nodes, bricks, fragments); the device and the
+// commit. A run of several cells (or `bench summarize`) also writes summary.md and summary.csv over
+// every record in the folder; tools/bench_plots.py draws the plots.
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "core/image_metrics.hpp"
@@ -17,14 +18,10 @@
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
+#include "tools/bench_commands.hpp"
 #include "tools/bench_matrix.hpp"
 #include "tools/commands.hpp"
-#include "tools/dynamic_bench.hpp"
-#include "tools/number_arguments.hpp"
 #include "tools/scene_arguments.hpp"
-#include "tools/stability_suite.hpp"
-#include "tools/stage_plan_bench.hpp"
-#include "tools/voxelizer_bench.hpp"
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
@@ -53,36 +50,21 @@ struct BenchCommand {
     std::string size = "256x256";
     bool gpu = false;
     bool variations = true;
-    bool listCells = false;
     std::vector<int> cells;  // empty: all
     int warmup = 1;
     int repeats = 3;
     std::string out = "out/bench";
     std::string sponza;
-    bool summarizeOnly = false;
     bool saveImages = false;
-    bool stability = false;
-    StabilityOptions stabilityOptions;
-    bool stagePlan = false;
-    bool voxelizers = false;
-    bool dynamic = false;
-    bool motionOnly = false;       // --dynamic: only the motion rows
-    bool noMotion = false;         // --dynamic: only the cost rows
-    bool interleavedCones = true;  // --dynamic: ConeTraceOptions::interleavedCones
-    float temporalHistory = kSequenceTemporalHistory;  // --dynamic: the motion rows' second h
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
-    CLI::Option* scenesOption = nullptr;
     CLI::Option* sizeOption = nullptr;
     CLI::Option* repeatsOption = nullptr;
     CLI::Option* variationResOption = nullptr;
-    CLI::Option* volumesOption = nullptr;  // --dynamic: both volumes unless given
 
+    /// The matrix the options describe (--gpu's preset applied).
+    std::vector<BenchCell> cellsOfMatrix();
     void run();
-    void runStability();
-    void runStagePlan();
-    void runVoxelizers();
-    void runDynamic();
 };
 
 std::string gitCommit() {
@@ -384,173 +366,7 @@ void writeSummary(const fs::path& dir) {
                 (dir / "summary.csv").string().c_str(), records.size());
 }
 
-// svogi bench --stability: the edge cases of tools/stability_suite.hpp, a line per case and
-// volume as it is done, then the table in OUT/stability.md; fails when a row fails.
-void BenchCommand::runStability() {
-    if (stabilityOptions.meshDir.empty())
-        stabilityOptions.meshDir = (fs::path(SVOGI_SOURCE_DIR) / "data" / "meshes").string();
-    auto context = createHeadlessContext();
-    int done = 0, failed = 0;
-    const std::vector<StabilityRow> rows =
-        runStabilitySuite(stabilityOptions, [&](const StabilityRow& row) {
-            ++done;
-            failed += row.passed ? 0 : 1;
-            std::printf("[%3d] %-6s %-18s %s: %s\n", done, row.volume.c_str(), row.group.c_str(),
-                        row.name.c_str(), row.outcome.c_str());
-            std::fflush(stdout);
-        });
-    const fs::path dir(out);
-    fs::create_directories(dir);
-    const fs::path table = dir / "stability.md";
-    writeFileAtomically(table, stabilityTable(rows));
-    std::printf("wrote %s (%zu rows, %d failed)\n", table.string().c_str(), rows.size(), failed);
-    SVOGI_CHECK(failed == 0, "bench --stability: {} of {} rows failed (see {})", failed,
-                rows.size(), table.string());
-}
-
-// svogi bench --stage-plan: the time and memory each skip of the stage plan saves, a line per
-// scenario and volume as it is done, then the table in OUT/stage_plan.md.
-void BenchCommand::runStagePlan() {
-    auto context = createHeadlessContext();
-    StagePlanBenchOptions o;
-    if (resOption->count() > 0)
-        o.resolution = matrix.resolutions.front();
-    o.repeats = repeats;
-    const std::vector<StagePlanBenchRow> rows =
-        runStagePlanBench(o, [](const StagePlanBenchRow& r) {
-            std::printf(
-                "%-6s %-52s full %7.1f ms (voxels %7.1f) %6.2f MiB, with skips %7.1f ms "
-                "(voxels %7.1f) %6.2f MiB\n",
-                r.volume.c_str(), r.skip.c_str(), r.fullMs, r.fullVoxelMs, r.fullMiB, r.skippedMs,
-                r.skippedVoxelMs, r.skippedMiB);
-            std::fflush(stdout);
-        });
-    const fs::path dir(out);
-    fs::create_directories(dir);
-    const fs::path table = dir / "stage_plan.md";
-    writeFileAtomically(table, stagePlanTable(rows, o));
-    std::printf("wrote %s (%zu rows)\n", table.string().c_str(), rows.size());
-}
-
-// svogi bench --voxelizers: the rasterizer and the compute voxelizer per scene, resolution and
-// mode, a line per row as it is done, then the table in OUT/voxelizers.md.
-void BenchCommand::runVoxelizers() {
-    auto context = createHeadlessContext();
-    VoxelizerBenchOptions o;
-    if (resOption->count() > 0)
-        o.resolutions = matrix.resolutions;
-    if (scenesOption->count() > 0)
-        o.scenes = matrix.scenes;
-    o.repeats = repeats;
-    o.sponzaPath = sponza;
-    const std::vector<VoxelizerBenchRow> rows =
-        runVoxelizerBench(o, [](const VoxelizerBenchRow& r) {
-            std::printf(
-                "%-14s %4d^3 %-12s %-7s dense %8.1f ms, fragments %8.1f ms: %llu voxels, "
-                "%llu fragments\n",
-                r.scene.c_str(), r.resolution, r.mode.c_str(), r.method.c_str(), r.denseMs,
-                r.fragmentsMs, r.voxels, r.fragments);
-            std::fflush(stdout);
-        });
-    const fs::path dir(out);
-    fs::create_directories(dir);
-    const fs::path table = dir / "voxelizers.md";
-    writeFileAtomically(table, voxelizerTable(rows, o));
-    writeFileAtomically(dir / "voxelizers.json", voxelizerJson(rows, o));
-    std::printf("wrote %s and voxelizers.json (%zu rows)\n", table.string().c_str(), rows.size());
-}
-
-// svogi bench --dynamic: the per-frame cost of a moving dynamic object, partial against full
-// update, both volumes, and the motion rows (how gradually the light changes as the Cornell
-// box's short block moves in 1/8-voxel steps), a line per row as it is done, then
-// OUT/dynamic.md and .json.
-void BenchCommand::runDynamic() {
-    SVOGI_CHECK(!(motionOnly && noMotion),
-                "bench --dynamic: --motion-only and --no-motion leave nothing to measure");
-    DynamicBenchOptions o;
-    if (resOption->count() > 0)
-        o.resolutions = o.motionResolutions = matrix.resolutions;
-    if (scenesOption->count() > 0)
-        o.scenes = matrix.scenes;
-    if (volumesOption->count() > 0)
-        o.volumes = matrix.volumes;
-    if (repeatsOption->count() > 0)
-        o.frames = repeats;
-    if (sizeOption->count() > 0) {
-        const auto [width, height] = parseImageSize(size);
-        SVOGI_CHECK(width == height, "bench --dynamic: --size {} is not square", size);
-        o.imageSize = width;
-    }
-    o.sponzaPath = sponza;
-    o.cost = !motionOnly;
-    o.motion = !noMotion;
-    o.interleavedCones = interleavedCones;
-    SVOGI_CHECK(temporalHistory >= 0.0f && temporalHistory < 1.0f,
-                "bench --dynamic: --temporal-history {} must be in [0, 1)", temporalHistory);
-    o.temporalHistory = temporalHistory;
-    const fs::path dir(out);
-    if (saveImages)
-        o.motionFramesDir = (dir / "motion_frames").string();
-    auto context = createHeadlessContext();
-    const std::vector<DynamicBenchRow> rows = runDynamicBench(o, [](const DynamicBenchRow& r) {
-        std::printf(
-            "%-8s %4d^3 %-6s %-7s voxels %8.1f ms, light %8.1f ms, frame %8.1f ms, "
-            "%7.2f MiB (kept %6.2f), vs full %.1e\n",
-            r.scene.c_str(), r.resolution, r.volume.c_str(), r.update.c_str(), r.voxelMs, r.lightMs,
-            r.frameMs, r.mib, r.keptMiB, r.differenceFromFull);
-        std::fflush(stdout);
-    });
-    const std::vector<DynamicMotionRow> motionRows =
-        runDynamicMotion(o, [](const DynamicMotionRow& r) {
-            const MotionMetrics& m = r.metrics;
-            std::printf(
-                "motion %-8s %4d^3 %-6s %s, history %.3g: path ratio %s, p99 step %.2f%%, "
-                "max step %.1f%% of the image mean (%zu of %zu static pixels change)%s%s\n",
-                r.scene.c_str(), r.resolution, r.volume.c_str(),
-                r.interleavedCones ? "interleaved cones" : "shared cones",
-                static_cast<double>(r.temporalHistory),
-                m.pathRatio ? fmt::format("{:.3f}", *m.pathRatio).c_str() : "-", 100.0 * m.p99Step,
-                100.0 * m.maxStep, m.changingPixels, m.staticPixels, m.note.empty() ? "" : "; ",
-                m.note.c_str());
-            std::fflush(stdout);
-        });
-    fs::create_directories(dir);
-    const fs::path table = dir / "dynamic.md";
-    writeFileAtomically(table, dynamicTable(rows, motionRows, o));
-    writeFileAtomically(dir / "dynamic.json", dynamicJson(rows, motionRows, o));
-    std::printf("wrote %s and dynamic.json (%zu rows, %zu motion rows)\n", table.string().c_str(),
-                rows.size(), motionRows.size());
-}
-
-void BenchCommand::run() {
-    // The output folder is checked before any work (docs/usage.md, "Outputs"); each file in it is
-    // written whole as it is done, so that a long run that fails keeps the cells it finished.
-    OutputPlan outputs;
-    outputs.addOutputFolder("--out", out);
-    outputs.addInput(sponza);
-    outputs.addInput(stabilityOptions.meshDir);
-    outputs.check();
-    if (stability) {
-        runStability();
-        return;
-    }
-    if (stagePlan) {
-        runStagePlan();
-        return;
-    }
-    if (sponza.empty())
-        sponza =
-            (fs::path(SVOGI_SOURCE_DIR) / ".." / "shared" / "scenes" / "sponza" / "sponza.gltf")
-                .lexically_normal()
-                .string();
-    if (voxelizers) {
-        runVoxelizers();
-        return;
-    }
-    if (dynamic) {
-        runDynamic();
-        return;
-    }
+std::vector<BenchCell> BenchCommand::cellsOfMatrix() {
     if (gpu) {
         // For an NVIDIA machine (bench/README.md): larger grids and images, more repeats;
         // options given on the command line keep their values.
@@ -560,26 +376,25 @@ void BenchCommand::run() {
             matrix.variationResolution = 256;
         if (sizeOption->count() == 0)
             size = "1920x1080";
-        if (repeatsOption->count() == 0)
+        if (repeatsOption != nullptr && repeatsOption->count() == 0)
             repeats = 5;
     }
     std::tie(matrix.width, matrix.height) = parseImageSize(size);
     if (!variations)
         matrix.variationScenes.clear();
+    return benchMatrix(matrix);
+}
+
+void BenchCommand::run() {
+    // The output folder is checked before any work (docs/usage.md, "Outputs"); each file in it is
+    // written whole as it is done, so that a long run that fails keeps the cells it finished.
+    checkBenchOutput(out, sponza);
+    sponza = benchSponzaPath(sponza);
+    const std::vector<BenchCell> all = cellsOfMatrix();
     SVOGI_CHECK(warmup >= 0 && repeats >= 1 && repeats <= 1000,
-                "bench: --warmup {} and --repeats {}: need warmup >= 0 and 1 to 1000 repeats",
+                "bench matrix: --warmup {} and --repeats {}: need warmup >= 0 and 1 to 1000 "
+                "repeats",
                 warmup, repeats);
-    const fs::path dir(out);
-    if (summarizeOnly) {
-        writeSummary(dir);
-        return;
-    }
-    const std::vector<BenchCell> all = benchMatrix(matrix);
-    if (listCells) {
-        for (const BenchCell& cell : all)
-            std::printf("%d\t%s\n", cell.index, cell.label().c_str());
-        return;
-    }
     std::vector<BenchCell> chosen;
     for (int k : cells) {
         SVOGI_CHECK(k >= 0 && k < static_cast<int>(all.size()),
@@ -589,6 +404,7 @@ void BenchCommand::run() {
     if (cells.empty())
         chosen = all;
 
+    const fs::path dir(out);
     fs::create_directories(dir);
     if (saveImages)
         exportBenchScenes(chosen, *this);
@@ -618,91 +434,101 @@ void BenchCommand::run() {
         writeSummary(dir);
 }
 
+// The options that say which cells the matrix has, for `bench matrix` and `bench list-cells`.
+void addMatrixOptions(CLI::App& command, BenchCommand& c) {
+    command
+        .add_option("--scenes", c.matrix.scenes, "cornell, cornell_bunny, sponza or scene files")
+        ->delimiter(',')
+        ->capture_default_str();
+    c.resOption = command.add_option("--res", c.matrix.resolutions, "Voxel resolutions")
+                      ->delimiter(',')
+                      ->capture_default_str();
+    command.add_option("--volumes", c.matrix.volumes, "dense, octree")
+        ->delimiter(',')
+        ->capture_default_str();
+    command.add_option("--filtering", c.matrix.filterings, "anisotropic, isotropic")
+        ->delimiter(',')
+        ->capture_default_str();
+    command
+        .add_option("--variation-scenes", c.matrix.variationScenes,
+                    "Scenes of the one-at-a-time quality variations")
+        ->delimiter(',')
+        ->capture_default_str();
+    c.variationResOption = command
+                               .add_option("--variation-res", c.matrix.variationResolution,
+                                           "Resolution of the quality variations")
+                               ->capture_default_str();
+    command.add_flag("!--no-variations", c.variations, "Leave out the quality variations");
+    c.sizeOption =
+        command.add_option("--size", c.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    command.add_flag("--gpu", c.gpu,
+                     "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
+                     "repeats, unless --res, --variation-res, --size or --repeats are given");
+}
+
 }  // namespace
 
-void addBenchCommand(CLI::App& app) {
+std::string benchSponzaPath(const std::string& given) {
+    if (!given.empty())
+        return given;
+    return (fs::path(SVOGI_SOURCE_DIR) / ".." / "shared" / "scenes" / "sponza" / "sponza.gltf")
+        .lexically_normal()
+        .string();
+}
+
+void checkBenchOutput(const std::string& out, const std::string& input) {
+    OutputPlan outputs;
+    outputs.addOutputFolder("--out", out);
+    outputs.addInput(input);
+    outputs.check();
+}
+
+void addBenchMatrixCommands(CLI::App& bench) {
     auto c = std::make_shared<BenchCommand>();
-    CLI::App* command = app.add_subcommand(
-        "bench", "Benchmark the octree against the dense volume over a matrix of cells");
-    c->scenesOption = command
-                          ->add_option("--scenes", c->matrix.scenes,
-                                       "cornell, cornell_bunny, sponza or scene files")
-                          ->delimiter(',')
-                          ->capture_default_str();
-    c->resOption = command->add_option("--res", c->matrix.resolutions, "Voxel resolutions")
-                       ->delimiter(',')
-                       ->capture_default_str();
-    c->volumesOption = command->add_option("--volumes", c->matrix.volumes, "dense, octree")
-                           ->delimiter(',')
-                           ->capture_default_str();
-    command->add_option("--filtering", c->matrix.filterings, "anisotropic, isotropic")
-        ->delimiter(',')
-        ->capture_default_str();
-    command
-        ->add_option("--variation-scenes", c->matrix.variationScenes,
-                     "Scenes of the one-at-a-time quality variations")
-        ->delimiter(',')
-        ->capture_default_str();
-    c->variationResOption = command
-                                ->add_option("--variation-res", c->matrix.variationResolution,
-                                             "Resolution of the quality variations")
-                                ->capture_default_str();
-    command->add_flag("!--no-variations", c->variations, "Leave out the quality variations");
-    c->sizeOption =
-        command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    command->add_option("--warmup", c->warmup, "Warm-up frames per cell")->capture_default_str();
-    c->repeatsOption = command->add_option("--repeats", c->repeats, "Measured frames per cell")
-                           ->capture_default_str();
-    command->add_option("--out", c->out, "Folder of the cell records and the summary")
-        ->capture_default_str();
-    command->add_option("--sponza", c->sponza, "Sponza's glTF (default ../shared/scenes/sponza)");
-    command->add_flag("--list-cells", c->listCells, "Print the cells (index and label) and stop");
-    command->add_option("--cell", c->cells, "Run only these cells (repeatable, or K1,K2)")
+    CLI::App* matrix = bench.add_subcommand(
+        "matrix",
+        "The octree against the dense volume over a matrix of cells: one JSON record "
+        "per cell, and summary.md and summary.csv over them");
+    addMatrixOptions(*matrix, *c);
+    matrix->add_option("--cell", c->cells, "Run only these cells (repeatable, or K1,K2)")
         ->delimiter(',');
-    command->add_flag("--save-images", c->saveImages,
-                      "Also write each cell's gi, direct and indirect images (EXR) and each "
-                      "scene as a Mitsuba 3 scene (OUT/mitsuba/NAME), for tools/error_vs_time.py");
-    command->add_flag("--summarize", c->summarizeOnly,
-                      "Only write summary.md and summary.csv from the records in --out");
-    command->add_flag("--stability", c->stability,
-                      "Run the stability suite (edge cases of geometry, grid, cones, lights, "
-                      "emission; both volumes) instead of the matrix; writes OUT/stability.md");
-    command
-        ->add_option("--stability-max-res", c->stabilityOptions.maxResolution,
-                     "Largest grid of the stability suite's grid rows (4, 8, ... up to it)")
-        ->check(CLI::Range(4, 1024))
+    matrix->add_option("--warmup", c->warmup, "Warm-up frames per cell")->capture_default_str();
+    c->repeatsOption = matrix->add_option("--repeats", c->repeats, "Measured frames per cell")
+                           ->capture_default_str();
+    matrix->add_option("--out", c->out, "Folder of the cell records and the summary")
         ->capture_default_str();
-    command->add_flag("--stage-plan", c->stagePlan,
-                      "Measure the time and memory each skip of the stage plan saves (full plan "
-                      "against the plan, both volumes; --res sets the grid, --repeats the frames); "
-                      "writes OUT/stage_plan.md");
-    command->add_flag(
-        "--voxelizers", c->voxelizers,
-        "Compare the rasterizer and the compute voxelizer per scene (--scenes, "
-        "default cornell, cornell_bunny, sponza), resolution (--res, default 64 to "
-        "256) and mode: time, voxels, fragments, memory; writes OUT/voxelizers.md and .json");
-    command->add_flag("--dynamic", c->dynamic,
-                      "Measure a moving dynamic object's per-frame cost, partial against full "
-                      "update, both volumes (--scenes cornell,sponza, --res 64 and 128, --repeats: "
-                      "moved frames, 4), and how gradually the light changes as the Cornell box's "
-                      "short block moves in 1/8-voxel steps (--res 64, --size 128x128, "
-                      "--save-images: its frames); writes OUT/dynamic.md and .json");
-    command->add_flag("--motion-only", c->motionOnly,
-                      "With --dynamic: only the motion rows (docs/dynamic_objects.md)");
-    command->add_flag("--no-motion", c->noMotion, "With --dynamic: leave out the motion rows");
-    command->add_flag("!--no-interleaved-cones", c->interleavedCones,
-                      "With --dynamic: every pixel traces the same diffuse cone set");
-    command
-        ->add_option("--temporal-history", c->temporalHistory,
-                     "With --dynamic: the motion rows run without temporal accumulation and with "
-                     "this share of the last frame's light kept (0: only without; svogi render "
-                     "--temporal-history)")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command->add_flag("--gpu", c->gpu,
-                      "The GPU matrix: resolutions 128 to 1024 (variations at 256), 1920x1080, 5 "
-                      "repeats, unless --res, --variation-res, --size or --repeats are given");
-    command->callback([c] { c->run(); });
+    matrix->add_option("--sponza", c->sponza, "Sponza's glTF (default ../shared/scenes/sponza)");
+    matrix->add_flag("--save-images", c->saveImages,
+                     "Also write each cell's gi, direct and indirect images (EXR) and each "
+                     "scene as a Mitsuba 3 scene (OUT/mitsuba/NAME), for tools/error_vs_time.py");
+    matrix->callback([c] { c->run(); });
+
+    auto list = std::make_shared<BenchCommand>();
+    CLI::App* listCells =
+        bench.add_subcommand("list-cells",
+                             "Print the matrix's cells (index and label), each one job of "
+                             "`bench matrix --cell K`");
+    addMatrixOptions(*listCells, *list);
+    listCells->callback([list] {
+        for (const BenchCell& cell : list->cellsOfMatrix())
+            std::printf("%d\t%s\n", cell.index, cell.label().c_str());
+    });
+
+    auto out = std::make_shared<std::string>("out/bench");
+    CLI::App* summarize = bench.add_subcommand(
+        "summarize", "Write summary.md and summary.csv from the cell records in --out");
+    summarize->add_option("--out", *out, "Folder of the cell records")->capture_default_str();
+    summarize->callback([out] { writeSummary(fs::path(*out)); });
+}
+
+void addBenchCommand(CLI::App& app) {
+    CLI::App* bench = app.add_subcommand(
+        "bench",
+        "Benchmarks: the octree against the dense volume over a matrix of cells "
+        "(bench matrix) and the suites; svogi bench MODE --help lists a mode's options");
+    bench->require_subcommand(1);
+    addBenchMatrixCommands(*bench);
+    addBenchSuiteCommands(*bench);
 }
 
 }  // namespace svogi::tools

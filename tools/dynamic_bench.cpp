@@ -47,7 +47,7 @@ DynamicScene loadDynamicScene(const std::string& name, const DynamicBenchOptions
     }
     if (name == "sponza") {
         SVOGI_CHECK(std::filesystem::exists(o.sponzaPath),
-                    "bench --dynamic: Sponza not found at {} (--sponza PATH)", o.sponzaPath);
+                    "bench dynamic: Sponza not found at {} (--sponza PATH)", o.sponzaPath);
         Scene scene = loadScene(o.sponzaPath);
         if (!hasLightSource(scene))
             scene.lights.push_back(makeDefaultSun());
@@ -59,7 +59,7 @@ DynamicScene loadDynamicScene(const std::string& name, const DynamicBenchOptions
                 ObjectPath::parse("0,0,0;0,1,0;2,1,0", "path")};
     }
     throw Error(
-        fmt::format("bench --dynamic: unknown scene '{}' (expected cornell or sponza)", name));
+        fmt::format("bench dynamic: unknown scene '{}' (expected cornell or sponza)", name));
 }
 
 // The voxel stages, and the light stages a moved object also costs (core/stage_names.hpp).
@@ -125,7 +125,7 @@ std::vector<glm::vec4> seenPositions(const RenderPipeline& pipeline) {
     const std::vector<float> texels = gbuffer.position().downloadValues<float>(GL_RGBA, GL_FLOAT);
     const std::size_t width = static_cast<std::size_t>(gbuffer.width());
     const std::size_t height = static_cast<std::size_t>(gbuffer.height());
-    SVOGI_CHECK(texels.size() == width * height * 4, "bench --dynamic: G-buffer of {} values",
+    SVOGI_CHECK(texels.size() == width * height * 4, "bench dynamic: G-buffer of {} values",
                 texels.size());
     std::vector<glm::vec4> positions(width * height);
     for (std::size_t y = 0; y < height; ++y)  // GL's row 0 is the bottom
@@ -187,7 +187,7 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     gridBox.expand(o.gridBounds);
     const double rendered = VoxelGridMap::around(gridBox, resolution).voxelSize();
     SVOGI_CHECK(std::abs(rendered - voxel) <= 1e-9 * voxel,
-                "bench --dynamic: the motion path widens the {}^3 grid (voxel {} -> {})",
+                "bench dynamic: the motion path widens the {}^3 grid (voxel {} -> {})",
                 resolution, voxel, rendered);
 
     RenderPipeline pipeline(scene, o);
@@ -233,7 +233,7 @@ std::vector<VolumeKind> volumeKinds(const DynamicBenchOptions& options) {
     std::vector<VolumeKind> kinds;
     for (const std::string& name : options.volumes)
         kinds.push_back(parseVolumeKind(name));
-    SVOGI_CHECK(!kinds.empty(), "bench --dynamic: no volume");
+    SVOGI_CHECK(!kinds.empty(), "bench dynamic: no volume");
     return kinds;
 }
 
@@ -283,9 +283,9 @@ std::vector<DynamicMotionRow> runDynamicMotion(
     std::vector<DynamicMotionRow> rows;
     if (!options.motion)
         return rows;
-    SVOGI_CHECK(options.motionSteps >= 1, "bench --dynamic: {} motion steps", options.motionSteps);
+    SVOGI_CHECK(options.motionSteps >= 1, "bench dynamic: {} motion steps", options.motionSteps);
     SVOGI_CHECK(options.motionStepVoxels > 0.0 && std::isfinite(options.motionStepVoxels),
-                "bench --dynamic: motion steps of {} voxel", options.motionStepVoxels);
+                "bench dynamic: motion steps of {} voxel", options.motionStepVoxels);
     if (!options.motionFramesDir.empty())
         std::filesystem::create_directories(options.motionFramesDir);
     const DynamicScene d = loadDynamicScene("cornell", options);
@@ -307,7 +307,7 @@ std::vector<DynamicMotionRow> runDynamicMotion(
 std::vector<DynamicBenchRow> runDynamicBench(
     const DynamicBenchOptions& options,
     const std::function<void(const DynamicBenchRow&)>& progress) {
-    SVOGI_CHECK(options.frames >= 1, "bench --dynamic: {} frames", options.frames);
+    SVOGI_CHECK(options.frames >= 1, "bench dynamic: {} frames", options.frames);
     std::vector<DynamicBenchRow> rows;
     if (!options.cost)
         return rows;

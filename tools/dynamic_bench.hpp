@@ -1,5 +1,5 @@
 #pragma once
-// svogi bench --dynamic (bench/README.md "Step 10: dynamic objects"): what a moving dynamic
+// svogi bench dynamic (bench/README.md "Step 10: dynamic objects"): what a moving dynamic
 // object costs per frame when only it is re-voxelized (--dynamic-update partial) against a full
 // re-voxelization and rebuild (full), through both volumes in the same run. Each row moves the
 // scene's dynamic meshes along a path, one point per frame after a first frame that builds

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Error against run time: every cell of a `svogi bench --save-images` run against the
+"""Error against run time: every cell of a `svogi bench matrix --save-images` run against the
 path-traced reference of its scene, per term, with plots and a Pareto front.
 
   .venv/bin/python tools/error_vs_time.py BENCH_DIR --spp cornell_bunny=4096 --spp sponza=1024
@@ -52,7 +52,7 @@ def load_cells(bench: Path) -> list[dict]:
             raise SystemExit(f"{path}: no images; run svogi bench with --save-images")
         cells.append(record)
     if not cells:
-        raise SystemExit(f"{bench}: no cell records (run svogi bench --save-images --out {bench})")
+        raise SystemExit(f"{bench}: no cell records (run svogi bench matrix --save-images --out {bench})")
     return cells
 
 
@@ -175,7 +175,7 @@ def comparison(scene: str, cells: list[dict], bench: Path, ref: dict, path: Path
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("bench", type=Path, help="folder of a svogi bench --save-images run")
+    parser.add_argument("bench", type=Path, help="folder of a svogi bench matrix --save-images run")
     parser.add_argument("--spp", action="append", default=[],
                         help="SCENE=N: reference samples per pixel of a scene (default 1024)")
     parser.add_argument("--cache", type=Path, action="append",

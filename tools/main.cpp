@@ -50,6 +50,36 @@ void printError(const std::string& message) {
     std::fprintf(stderr, "svogi: error: %s\n", oneLine(message).c_str());
 }
 
+// The command the parse reached: the last subcommand given, or the program.
+const CLI::App& deepestCommand(const CLI::App& app) {
+    const CLI::App* reached = &app;
+    while (!reached->get_subcommands().empty())
+        reached = reached->get_subcommands().front();
+    return *reached;
+}
+
+// CLI11 says only that a subcommand is required, also for a misspelt one, and for a mode given
+// as the flag it once was (`svogi bench --stability`, now `svogi bench stability`).
+// `rest`: what the parse left (the program's, since its subcommands fall through to it).
+std::string missingSubcommandProblem(const CLI::App& reached, const std::vector<std::string>& rest,
+                                     const std::string& command) {
+    std::string names;
+    bool flagIsSubcommand = false;
+    const std::string first = rest.empty() ? std::string() : rest.front();
+    for (const CLI::App* sub : reached.get_subcommands([](const CLI::App*) { return true; })) {
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+        flagIsSubcommand = flagIsSubcommand || first == "--" + sub->get_name();
+    }
+    const std::string prefix = command.empty() ? "svogi" : "svogi " + command;
+    if (rest.empty())
+        return fmt::format("a subcommand is required ({})", names);
+    if (flagIsSubcommand)
+        return fmt::format("'{}' is a subcommand: {} {}", first, prefix, first.substr(2));
+    if (first.starts_with("-"))
+        return fmt::format("unknown option '{}' before the subcommand ({})", first, names);
+    return fmt::format("unknown subcommand '{}' (expected {})", first, names);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,20 +116,9 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const std::string command = commandPath(app);
         std::string problem = e.what();
-        if (command.empty()) {
-            // CLI11 says only that a subcommand is required, also for a misspelt one.
-            std::string names;
-            for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-                names += (names.empty() ? "" : ", ") + sub->get_name();
-            const std::vector<std::string> rest = app.remaining();
-            if (rest.empty())
-                problem = fmt::format("a subcommand is required ({})", names);
-            else if (rest.front().starts_with("-"))
-                problem = fmt::format("unknown option '{}' before the subcommand ({})",
-                                      rest.front(), names);
-            else
-                problem = fmt::format("unknown subcommand '{}' (expected {})", rest.front(), names);
-        }
+        const CLI::App& reached = deepestCommand(app);
+        if (reached.get_require_subcommand_min() > 0 && reached.get_subcommands().empty())
+            problem = missingSubcommandProblem(reached, app.remaining(true), command);
         printError(fmt::format("{} (svogi {}{}--help lists the options)", problem, command,
                                command.empty() ? "" : " "));
         return kExitUsage;

@@ -1,5 +1,5 @@
 #pragma once
-// The stability suite of `svogi bench --stability` (docs/testing.md, "Edge cases"): scenes and
+// The stability suite of `svogi bench stability` (docs/testing.md, "Edge cases"): scenes and
 // settings at the edges of what the frame can do, each rendered through both volumes and checked
 // for what it must give. A case either renders (every pixel finite, and within a stated bound of
 // the case it must equal where one exists) or is refused with an svogi::Error that says why

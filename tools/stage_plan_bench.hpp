@@ -1,5 +1,5 @@
 #pragma once
-// svogi bench --stage-plan (docs/stage_plan.md): what each skip of the renderer's stage
+// svogi bench stage-plan (docs/stage_plan.md): what each skip of the renderer's stage
 // plan saves. Each row is one scenario of frames, rendered through both volumes twice in the
 // same run, with the full plan (RenderOptions::skipUnneeded false) and with the plan's skips;
 // it gives the mean frame time (wall clock, glFinish around each frame) and the GPU memory the

@@ -51,7 +51,7 @@ std::vector<VoxelizerBenchRow> runVoxelizerBench(
     const VoxelizerBenchOptions& options,
     const std::function<void(const VoxelizerBenchRow&)>& progress) {
     SVOGI_CHECK(options.repeats >= 1 && options.repeats <= 1000,
-                "bench --voxelizers: --repeats {} is not 1 to 1000", options.repeats);
+                "bench voxelizers: --repeats {} is not 1 to 1000", options.repeats);
     std::vector<VoxelizerBenchRow> rows;
     for (const std::string& name : options.scenes) {
         const Scene scene = loadBenchScene(name, SVOGI_SOURCE_DIR, options.sponzaPath);
@@ -109,7 +109,7 @@ std::vector<VoxelizerBenchRow> runVoxelizerBench(
 std::string voxelizerTable(const std::vector<VoxelizerBenchRow>& rows,
                            const VoxelizerBenchOptions& options) {
     std::string out = fmt::format(
-        "Voxelizers side by side (`svogi bench --voxelizers`): mean of {} runs after a warm-up, "
+        "Voxelizers side by side (`svogi bench voxelizers`): mean of {} runs after a warm-up, "
         "wall clock with glFinish. *dense*: the voxelize stage (sums and resolve); *fragments*: "
         "the octree's voxel-fragment list. *differ*: voxels in one method's dense set and not "
         "the other's.\n\n",

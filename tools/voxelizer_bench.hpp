@@ -1,5 +1,5 @@
 #pragma once
-// svogi bench --voxelizers (bench/README.md "Step 10: the compute voxelizer"): the rasterizer
+// svogi bench voxelizers (bench/README.md "Step 10: the compute voxelizer"): the rasterizer
 // and the compute voxelizer (gpu/voxelize/voxelize_compute.hpp) side by side, per scene,
 // resolution and mode, in the same run. Each row times the dense voxelize stage (sums and
 // resolve) and the octree's voxel-fragment list, mean of `repeats` runs after a warm-up (wall

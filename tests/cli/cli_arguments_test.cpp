@@ -62,7 +62,7 @@ TEST(CliArguments, EveryArgumentErrorIsOneLineWithItsExitCode) {
         {tiny({"render", "cornell", "--cone-offset", "inf"}), kUsage, "not a finite number"},
         {tiny({"render", "cornell", "--memory-budget", "nan"}), kUsage, "not a finite number"},
         {tiny({"render", "cornell", "--light-radius", "1e40"}), kUsage, "out of range"},
-        {{"bench", "--stability", "--stability-max-res", "-3"}, kUsage, "--stability-max-res"},
+        {{"bench", "stability", "--max-res", "-3"}, kUsage, "--max-res"},
         // Values svogi refuses: 1.
         {{"render", "cornell", "--res", "16", "--size", "12by12"}, kRefused, "--size '12by12'"},
         {tiny({"render", "cornell", "--light-radius", "-1"}), kRefused, "must be >= 0"},
@@ -140,7 +140,7 @@ TEST(CliArguments, VerboseWorksAfterTheSubcommandAsBefore) {
     const std::vector<std::vector<std::string>> others = {
         {"scene", "cornell", "--insert", "x.obj", "--no-blocks", "-v"},
         {"info", "-v", "--json"},
-        {"bench", "--list-cells", "--res", "3", "-v"},
+        {"bench", "list-cells", "--res", "3", "-v"},
         {"view", "cornell", "--frames", "-1", "-v"},
     };
     for (const std::vector<std::string>& args : others) {

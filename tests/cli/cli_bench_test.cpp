@@ -20,15 +20,26 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kTwoCells = {
-    "bench",       "--scenes",  "cornell",         "--res",  "16",    "--volumes", "dense,octree",
-    "--filtering", "isotropic", "--no-variations", "--size", "32x32", "--warmup",  "0",
-    "--repeats",   "2"};
+// The options that make the matrix two cells: the Cornell box at 16^3, isotropic, both volumes.
+const std::vector<std::string> kTwoCellOptions = {
+    "--scenes",    "cornell",   "--res",           "16",     "--volumes", "dense,octree",
+    "--filtering", "isotropic", "--no-variations", "--size", "32x32"};
 
-std::vector<std::string> withArgs(std::vector<std::string> args,
-                                  const std::vector<std::string>& more) {
+std::vector<std::string> command(std::vector<std::string> args,
+                                 const std::vector<std::string>& more) {
     args.insert(args.end(), more.begin(), more.end());
     return args;
+}
+
+// svogi bench list-cells over the two cells, then `more`.
+std::vector<std::string> listTwoCells(const std::vector<std::string>& more = {}) {
+    return command(command({"bench", "list-cells"}, kTwoCellOptions), more);
+}
+
+// svogi bench matrix over the two cells, two measured frames each, then `more`.
+std::vector<std::string> benchTwoCells(const std::vector<std::string>& more) {
+    return command(command({"bench", "matrix", "--warmup", "0", "--repeats", "2"}, kTwoCellOptions),
+                   more);
 }
 
 json readJson(const fs::path& p) {
@@ -113,14 +124,14 @@ void expectValidCellRecord(const json& r, const std::string& volume, int repeats
 }  // namespace
 
 TEST(CliBench, ListsTheCellsOfTheMatrix) {
-    RunResult r = runSvogi(withArgs(kTwoCells, {"--list-cells"}));
+    RunResult r = runSvogi(listTwoCells());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.out,
               "0\tcornell res 16 dense isotropic default\n"
               "1\tcornell res 16 octree isotropic default\n");
     // The default matrix: 3 scenes x 3 resolutions x (dense, octree) x (anisotropic,
     // isotropic) plus 7 one-at-a-time variations of the bunny scene x 4.
-    r = runSvogi({"bench", "--list-cells"});
+    r = runSvogi({"bench", "list-cells"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 36 + 28);
     EXPECT_NE(r.out.find("2\tcornell res 64 octree anisotropic default\n"), std::string::npos)
@@ -136,7 +147,7 @@ TEST(CliBench, ListsTheCellsOfTheMatrix) {
 TEST(CliBench, TwoCellMatrixWritesRecordsTheSchemaAccepts) {
     const fs::path dir = tempDir() / "bench_two";
     fs::remove_all(dir);
-    const RunResult r = runSvogi(withArgs(kTwoCells, {"--out", dir.string()}));
+    const RunResult r = runSvogi(benchTwoCells({"--out", dir.string()}));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("[1/2] cell 0 cornell res 16 dense isotropic default: frame"),
               std::string::npos)
@@ -155,9 +166,9 @@ TEST(CliBench, TwoCellMatrixWritesRecordsTheSchemaAccepts) {
     const std::string md = readFile(dir / "summary.md");
     EXPECT_NE(md.find("| cornell | 16 | default | isotropic |"), std::string::npos) << md;
 
-    // --summarize rebuilds the summary from the records alone.
+    // bench summarize rebuilds the summary from the records alone.
     fs::remove(dir / "summary.md");
-    const RunResult s = runSvogi({"bench", "--summarize", "--out", dir.string()});
+    const RunResult s = runSvogi({"bench", "summarize", "--out", dir.string()});
     ASSERT_EQ(s.exitCode, 0) << s.err;
     EXPECT_EQ(readFile(dir / "summary.md"), md);
 }
@@ -165,7 +176,7 @@ TEST(CliBench, TwoCellMatrixWritesRecordsTheSchemaAccepts) {
 TEST(CliBench, OneCellRunsAlone) {
     const fs::path dir = tempDir() / "bench_one";
     fs::remove_all(dir);
-    const RunResult r = runSvogi(withArgs(kTwoCells, {"--cell", "1", "--out", dir.string()}));
+    const RunResult r = runSvogi(benchTwoCells({"--cell", "1", "--out", dir.string()}));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir / "cell_0000.json"));
     EXPECT_FALSE(fs::exists(dir / "summary.md"));
@@ -179,7 +190,7 @@ TEST(CliBench, VoxelizerComparisonGivesBothMethodsTheSameConservativeSet) {
     // set, which is never smaller).
     const fs::path dir = tempDir() / "bench_voxelizers";
     fs::remove_all(dir);
-    const RunResult r = runSvogi({"bench", "--voxelizers", "--scenes", "cornell", "--res", "16",
+    const RunResult r = runSvogi({"bench", "voxelizers", "--scenes", "cornell", "--res", "16",
                                   "--repeats", "1", "--out", dir.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "voxelizers.md"));
@@ -200,17 +211,44 @@ TEST(CliBench, VoxelizerComparisonGivesBothMethodsTheSameConservativeSet) {
 }
 
 TEST(CliBench, BadSettingsAreClearErrors) {
-    RunResult r = runSvogi(withArgs(kTwoCells, {"--cell", "7", "--list-cells"}));
-    EXPECT_EQ(r.exitCode, 0);  // listing ignores --cell
-    r = runSvogi(withArgs(kTwoCells, {"--cell", "7", "--out", (tempDir() / "b7").string()}));
+    RunResult r = runSvogi(benchTwoCells({"--cell", "7", "--out", (tempDir() / "b7").string()}));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("--cell 7: the matrix has cells 0 to 1"), std::string::npos) << r.err;
-    r = runSvogi({"bench", "--res", "48", "--list-cells"});
+    r = runSvogi({"bench", "list-cells", "--res", "48"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("resolution 48 is not a power of two"), std::string::npos) << r.err;
-    r = runSvogi({"bench", "--volumes", "voxels", "--list-cells"});
+    r = runSvogi({"bench", "list-cells", "--volumes", "voxels"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("volume 'voxels' is unknown"), std::string::npos) << r.err;
-    r = runSvogi({"bench", "--summarize", "--out", (tempDir() / "empty_bench").string()});
+    r = runSvogi({"bench", "summarize", "--out", (tempDir() / "empty_bench").string()});
     EXPECT_EQ(r.exitCode, 1);
+}
+
+// The modes are subcommands with their own options (docs/usage.md): a mode given as the flag it
+// once was, none, or a misspelt one is a usage error that names the subcommands; a mode's option
+// given to another mode is not taken.
+TEST(CliBench, ModesAreSubcommandsWithTheirOwnOptions) {
+    RunResult r = runSvogi({"bench"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("a subcommand is required (matrix, list-cells, summarize, stability, "
+                         "stage-plan, voxelizers, dynamic)"),
+              std::string::npos)
+        << r.err;
+    r = runSvogi({"bench", "--stability", "--max-res", "16"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("'--stability' is a subcommand: svogi bench stability"), std::string::npos)
+        << r.err;
+    r = runSvogi({"bench", "--list-cells"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("svogi bench list-cells"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "stabilty"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("unknown subcommand 'stabilty'"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "list-cells", "--repeats", "2"});  // a matrix run's option
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("svogi bench list-cells --help"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "stability", "--help"});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("--max-res"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("--scenes"), std::string::npos) << r.out;
 }

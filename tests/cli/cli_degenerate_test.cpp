@@ -38,7 +38,7 @@ std::vector<std::vector<std::string>> everyCommandOn(const fs::path& scene) {
     };
     // The viewer and the bench load before they open a window or run a cell.
     runs.push_back({"view", s, "--res", "16", "--size", "64x64"});
-    runs.push_back({"bench", "--scenes", s, "--res", "16", "--out",
+    runs.push_back({"bench", "matrix", "--scenes", s, "--res", "16", "--out",
                     (tempDir() / "degenerate_bench").string()});
     if (haveCommand("validate", "--images"))
         runs.push_back({"validate", s, "--res", "16", "--quiet"});

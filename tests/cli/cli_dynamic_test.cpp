@@ -1,4 +1,4 @@
-// svogi render --dynamic NAME --path ... --frames N, and svogi bench --dynamic, end to end: the
+// svogi render --dynamic NAME --path ... --frames N, and svogi bench dynamic, end to end: the
 // frames after the first re-voxelize only the dynamic mesh and say so, the last image is the
 // path's end, both updates agree, and bad names, paths and frame counts are one-line errors;
 // the bench's motion rows (issue 26's motion metric) hold finite figures that the frames it saves
@@ -93,8 +93,8 @@ TEST(CliDynamic, BadNamesPathsAndCountsAreClearErrors) {
 
 TEST(CliDynamic, BenchComparesBothUpdatesAndFindsTheSameImages) {
     const fs::path out = tempDir() / "dynamic_bench";
-    const RunResult r = runSvogi({"bench", "--dynamic", "--no-motion", "--scenes", "cornell",
-                                  "--res", "16", "--repeats", "1", "--out", out.string()});
+    const RunResult r = runSvogi({"bench", "dynamic", "--no-motion", "--scenes", "cornell", "--res",
+                                  "16", "--frames", "1", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     ASSERT_TRUE(fs::exists(out / "dynamic.md"));
     const nlohmann::json j = readJson(out / "dynamic.json");
@@ -161,7 +161,7 @@ Recomputed recomputeMotion(const fs::path& dir, const nlohmann::json& row) {
 TEST(CliDynamic, BenchMotionRowsAreFiniteAndAgreeWithTheirSavedFrames) {
     const fs::path out = tempDir() / "dynamic_motion";
     const RunResult r =
-        runSvogi({"bench", "--dynamic", "--motion-only", "--volumes", "octree", "--res", "16",
+        runSvogi({"bench", "dynamic", "--motion-only", "--volumes", "octree", "--res", "16",
                   "--size", "32x32", "--save-images", "--out", out.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("motion cornell"), std::string::npos) << r.out;

@@ -143,13 +143,12 @@ TEST(CliStability, EmissionAboveTheLargestHalfIsRefusedAndBelowItRenders) {
 
 namespace {
 
-// svogi bench --stability: every edge case through both volumes (tools/stability_suite.cpp),
+// svogi bench stability: every edge case through both volumes (tools/stability_suite.cpp),
 // the grid rows up to 16^3 here. Each row renders finite (or black, or as the case it must
 // equal) or is refused with the words it must say; the table holds one line per case.
 TEST(CliStability, BenchStabilitySuitePassesEveryRow) {
     const fs::path dir = tempDir() / "stability";
-    const RunResult r =
-        runSvogi({"bench", "--stability", "--stability-max-res", "16", "--out", dir.string()});
+    const RunResult r = runSvogi({"bench", "stability", "--max-res", "16", "--out", dir.string()});
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("0 failed"), std::string::npos) << r.out;
     const std::string table = readFile(dir / "stability.md");

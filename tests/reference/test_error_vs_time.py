@@ -22,7 +22,7 @@ class ErrorVsTime(unittest.TestCase):
     def test_two_cells_against_the_reference(self):
         with tempfile.TemporaryDirectory() as tmp:
             bench = Path(tmp) / "bench"
-            support.run_svogi("bench", "--scenes", "cornell", "--res", "32", "--volumes", "dense", "octree",
+            support.run_svogi("bench", "matrix", "--scenes", "cornell", "--res", "32", "--volumes", "dense", "octree",
                               "--filtering", "isotropic", "--no-variations", "--size", "48x48",
                               "--repeats", "1", "--save-images", "--out", str(bench))
             record = json.loads((bench / "cell_0000.json").read_text())
