@@ -5,93 +5,60 @@
 
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+
 namespace svogi::tools {
 
+namespace {
+
+// A CLI11 check that the text is an integer (a usage error otherwise, as for a typed option).
+const CLI::Validator& integer() {
+    static const CLI::Validator validator(
+        [](std::string& text) -> std::string {
+            int v = 0;
+            const char* end = text.data() + text.size();
+            const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+            return !text.empty() && ec == std::errc() && ptr == end
+                       ? std::string()
+                       : fmt::format("'{}' is not an integer", text);
+        },
+        "", "INT");
+    return validator;
+}
+
+}  // namespace
+
 void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
-    command.add_option("--volume", volume, "Voxel structure: octree|dense")->capture_default_str();
-    command.add_option("--res", options.resolution, "Voxels per side (a power of two)")
-        ->capture_default_str();
-    command.add_option("--mode", mode, "gi|direct|indirect|specular|ao|phong|voxels")
-        ->capture_default_str();
-    command.add_option("--voxelize", voxelize, "Voxelizer coverage: thin|conservative")
-        ->capture_default_str();
-    command
-        .add_option("--voxelizer", voxelizer,
-                    "How voxels are found: raster (the rasterizer on each triangle's dominant "
-                    "axis) or compute (triangle-parallel, Schwarz-Seidel tests)")
-        ->capture_default_str();
-    command
-        .add_option("--dynamic-update", dynamicUpdate,
-                    "How a moved dynamic mesh is voxelized again: partial (only the dynamic "
-                    "meshes, into their own part) or full (everything, for comparison)")
-        ->capture_default_str();
-    command.add_option("--cones", options.cone.diffuseCones, "Diffuse cones")
-        ->capture_default_str();
-    command
-        .add_option("--aperture", options.cone.diffuseApertureDeg, "Diffuse cone aperture, degrees")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command
-        .add_option("--cone-offset", options.cone.coneOffsetVoxels,
-                    "Diffuse, specular and AO cone start offset along the normal, voxels of "
-                    "the surface's layer")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command
-        .add_option("--shadows", shadows,
-                    "Direct light's shadows: maps (the lights' shadow maps, soft for sphere "
-                    "lights), cones (cone-traced through the voxels) or none (unshadowed)")
-        ->capture_default_str();
-    command
-        .add_option("--shadow-cone-offset", options.cone.shadowConeOffsetVoxels,
-                    "Shadow cone start offset along the normal, voxels of the surface's layer")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command
-        .add_option("--step-factor", options.cone.stepFactor,
-                    "Cone sample spacing, in texel layers of the sampled level (cone_tracing.glsl)")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command
-        .add_option("--cone-max-distance", options.cone.maxDistance,
-                    "How far cones go, as a fraction of the volume's side")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command
-        .add_option("--bounces", options.bounces,
-                    "Bounces of light the voxels hold: 1 the direct light, each more one gather "
-                    "of the voxels' own light (1 to 8)")
-        ->capture_default_str();
-    command.add_option("--voxel-level", options.cone.voxelLevel, "Mip level for --mode voxels")
-        ->capture_default_str();
-    command.add_flag_callback(
-        "--isotropic", [this] { options.mip.anisotropic = false; },
-        "Isotropic mip levels only (no 6-direction anisotropic voxels)");
-    command.add_flag_callback(
-        "--full-plan", [this] { options.skipUnneeded = false; },
-        "Run every stage, cone and mip level, also those the image does not read (the same "
-        "image, slower: a check of the stage plan)");
-    command.add_flag_callback(
-        "--no-empty-space-skipping", [this] { options.cone.emptySpaceSkipping = false; },
-        "Sample every cone step, also in empty octree regions (the same image, slower)");
-    command
-        .add_option("--temporal-history", options.cone.temporalHistory,
-                    "Temporal accumulation of the diffuse gather over frames: the share of the "
-                    "last frame's light kept at each surface point, in [0, 1), from the second "
-                    "frame of a sequence on (0: off; 0.92, svogi render's default, meets the "
-                    "motion targets with a lag of 12.5 frames; docs/cone_model.md section 7)")
-        ->check(finiteFloat())
-        ->capture_default_str();
-    command.add_flag_callback(
-        "--no-interleaved-cones", [this] { options.cone.interleavedCones = false; },
-        "Trace the same diffuse cone set at every pixel, unfiltered (the default turns it per "
-        "pixel over 4x4 tiles and filters the gather on each surface: docs/cone_model.md)");
+    for (const RenderSetting& s : renderSettings()) {
+        Flag& flag = m_flags.emplace_back(Flag{.setting = &s, .option = nullptr, .value = {}});
+        if (s.type == SettingType::Switch) {
+            // The flag is the change: --full-plan turns an off switch on, --no-interleaved-cones
+            // an on switch off.
+            const bool on = s.get(options) == "on";
+            flag.value = on ? "off" : "on";
+            flag.option = command.add_flag(fmt::format("--{}{}", on ? "no-" : "", s.key))
+                              ->description(fmt::format("Turn {} {}", on ? "off" : "on", s.help));
+            continue;
+        }
+        flag.option =
+            command.add_option(fmt::format("--{}", s.key), flag.value, std::string(s.help))
+                ->default_str(s.get(options));
+        if (s.type == SettingType::Integer) {
+            flag.option->check(integer())->type_name("INT");
+        } else if (s.type == SettingType::Number) {
+            flag.option->check(finiteFloat())->type_name("FLOAT");
+        } else {
+            std::string words;
+            for (const std::string_view w : s.words)
+                words += fmt::format("{}{}", words.empty() ? "" : "|", w);
+            flag.option->type_name(words);
+        }
+    }
+    m_isotropic = command.add_flag("--isotropic")->description("The same as --filtering isotropic");
     CLI::Option* camera =
         command.add_option("--camera", options.camera, "Camera index")->capture_default_str();
     if (eye != nullptr)
         camera->excludes(eye);
-    command.add_option("--shadow-res", options.shadow.resolution, "Shadow map texels per side")
-        ->capture_default_str();
     command
         .add_option("--memory-budget", memoryBudgetMiB,
                     "GPU memory for voxel structures, MiB (0: 4096); the shadow maps must fit "
@@ -101,12 +68,11 @@ void RenderArguments::addTo(CLI::App& command, CLI::Option* eye) {
 
 RenderOptions RenderArguments::resolve() const {
     RenderOptions o = options;
-    o.volume = parseVolumeKind(volume);
-    o.cone.mode = parseConeTraceMode(mode);
-    o.voxelize = parseVoxelizeMode(voxelize, "--voxelize");
-    o.voxelizer = parseVoxelizeMethod(voxelizer, "--voxelizer");
-    o.dynamicUpdate = parseDynamicUpdate(dynamicUpdate);
-    o.cone.directShadows = parseDirectShadows(shadows);
+    for (const Flag& flag : m_flags)
+        if (flag.option->count() > 0)
+            applyRenderSetting(o, *flag.setting, flag.value);
+    if (m_isotropic->count() > 0)
+        o.mip.anisotropic = false;
     SVOGI_CHECK(memoryBudgetMiB >= 0.0, "--memory-budget {} MiB is negative", memoryBudgetMiB);
     // A size_t of bytes holds 2^44 MiB; no device has a millionth of that.
     constexpr double kLargestBudgetMiB = 1ull << 40;

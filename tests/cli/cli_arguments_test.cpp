@@ -63,9 +63,12 @@ TEST(CliArguments, EveryArgumentErrorIsOneLineWithItsExitCode) {
         {tiny({"render", "cornell", "--memory-budget", "nan"}), kUsage, "not a finite number"},
         {tiny({"render", "cornell", "--light-radius", "1e40"}), kUsage, "out of range"},
         {{"bench", "stability", "--max-res", "-3"}, kUsage, "--max-res"},
+        {tiny({"render", "cornell", "--cones", "2x"}), kUsage, "--cones: '2x' is not an integer"},
         // Values svogi refuses: 1.
         {{"render", "cornell", "--res", "16", "--size", "12by12"}, kRefused, "--size '12by12'"},
         {tiny({"render", "cornell", "--light-radius", "-1"}), kRefused, "must be >= 0"},
+        {tiny({"render", "cornell", "--filtering", "iso"}), kRefused,
+         "--filtering iso: unknown filtering (expected anisotropic or isotropic)"},
         {tiny({"render", sunlitQuad().string(), "--light-radius", "0.1"}), kRefused,
          "no point or spot light"},
         {tiny({"render", "cornell", "--light", "0.3,0.3,0.3,1e39"}), kRefused,

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/image_metrics.hpp"
 #include "core/setting_names.hpp"
+#include "render_setting_values.hpp"
 #include "tools/viewer/viewer_panel.hpp"
 
 #include <gtest/gtest.h>
@@ -327,4 +328,34 @@ TEST(ViewerPanel, FirstSizeFollowsTheWindow) {
     EXPECT_EQ(panelFirstSize({640.0f, 400.0f}), glm::vec2(640.0f / 3.0f, 384.0f));
     EXPECT_EQ(panelFirstSize({1920.0f, 1080.0f}), glm::vec2(520.0f, 1064.0f));
     EXPECT_EQ(panelFirstSize({300.0f, 60.0f}), glm::vec2(200.0f, 100.0f));
+}
+
+// Every row of the settings table (gpu/frame/render_settings.hpp) is a `set` key, and what the
+// row says a change invalidates is what the next frame runs again: a trace setting no voxel
+// stage, a rebuild setting the voxelization, the volume setting nothing of the volume shown
+// before.
+TEST(ViewSession, EverySettingOfTheTableIsASetKeyThatRerunsWhatItsRowSays) {
+    for (const RenderSetting& setting : renderSettings()) {
+        SCOPED_TRACE(std::string(setting.key));
+        ViewSession s(makeCornellBox(), smallOptions(VolumeKind::Octree));
+        ASSERT_TRUE(s.renderFrame().rendered);
+        s.set(std::string(setting.key), otherValue(setting, s.options().render));
+        ASSERT_TRUE(s.renderFrame().rendered);
+        const VolumeKind shown = s.options().render.volume;
+        const std::set<std::string> stages = ran(s, shown);
+        const bool voxelized =
+            stages.count(shown == VolumeKind::Dense ? "voxelize" : "voxelize_fragments") > 0;
+        switch (setting.effect) {
+            case SettingEffect::Shown:
+                EXPECT_EQ(shown, VolumeKind::Dense);  // the other volume, built at its first frame
+                EXPECT_TRUE(voxelized);
+                break;
+            case SettingEffect::Trace:
+                EXPECT_FALSE(voxelized);
+                break;
+            case SettingEffect::Rebuild:
+                EXPECT_TRUE(voxelized);
+                break;
+        }
+    }
 }

@@ -4,8 +4,8 @@
 #include "core/error.hpp"
 #include "core/scene_lighting.hpp"
 #include "core/setting_names.hpp"
+#include "gpu/frame/render_settings.hpp"
 #include "gpu/platform/gl.hpp"
-#include "gpu/voxelize/voxelize.hpp"
 
 #include <fmt/format.h>
 
@@ -264,12 +264,19 @@ void ViewSession::set(const std::string& key, const std::string& value) {
 
 ViewSession::Change ViewSession::applySetting(const std::string& key, const std::string& value) {
     RenderOptions& o = m_options.render;
-    ConeTraceOptions& cone = o.cone;
     std::size_t i = 0;
     std::string field;
-    if (key == "volume") {
-        o.volume = parseVolumeKind(value);
-        return Change::Shown;
+    if (const RenderSetting* setting = findRenderSetting(key)) {
+        // The frame's settings (gpu/frame/render_settings.hpp), as the command line has them.
+        switch (applyRenderSetting(o, *setting, value)) {
+            case SettingEffect::Shown:
+                return Change::Shown;
+            case SettingEffect::Trace:
+                return Change::Trace;
+            case SettingEffect::Rebuild:
+                break;
+        }
+        return Change::Rebuild;
     }
     if (key == "split") {
         m_options.split = toSwitch(key, value);
@@ -281,72 +288,6 @@ ViewSession::Change ViewSession::applySetting(const std::string& key, const std:
                     value);
         m_options.movingScale = s;
         return Change::Camera;
-    }
-    if (key == "mode") {
-        cone.mode = parseConeTraceMode(value);
-        return Change::Trace;
-    }
-    if (key == "dynamic-update") {
-        o.dynamicUpdate = parseDynamicUpdate(value);
-        return Change::Rebuild;
-    }
-    if (key == "voxel-level") {
-        cone.voxelLevel = toInt(key, value);
-        SVOGI_CHECK(cone.voxelLevel >= 0, "set voxel-level {}: the level is negative", value);
-        return Change::Trace;
-    }
-    if (key == "cones") {
-        cone.diffuseCones = toInt(key, value);
-        return Change::Trace;
-    }
-    if (key == "temporal-history") {
-        const float h = toFloat(key, value);
-        SVOGI_CHECK(h >= 0.0f && h < 1.0f, "set temporal-history {}: expected a share in [0, 1)",
-                    value);
-        cone.temporalHistory = h;
-        return Change::Trace;
-    }
-    if (key == "interleaved-cones") {
-        cone.interleavedCones = toSwitch(key, value);
-        return Change::Trace;
-    }
-    if (key == "aperture") {
-        cone.diffuseApertureDeg = toFloat(key, value);
-        return Change::Trace;
-    }
-    if (key == "step-factor") {
-        cone.stepFactor = toFloat(key, value);
-        return Change::Trace;
-    }
-    if (key == "cone-offset") {
-        cone.coneOffsetVoxels = toFloat(key, value);
-        return Change::Trace;
-    }
-    if (key == "shadow-cone-offset") {
-        cone.shadowConeOffsetVoxels = toFloat(key, value);
-        return Change::Trace;
-    }
-    if (key == "shadows") {
-        cone.directShadows = parseDirectShadows(value);
-        return Change::Trace;
-    }
-    if (key == "res") {
-        o.resolution = toInt(key, value);
-        return Change::Rebuild;
-    }
-    if (key == "voxelize") {
-        o.voxelize = parseVoxelizeMode(value, "set voxelize");
-        return Change::Rebuild;
-    }
-    if (key == "voxelizer") {
-        o.voxelizer = parseVoxelizeMethod(value, "set voxelizer");
-        return Change::Rebuild;
-    }
-    if (key == "filtering") {
-        SVOGI_CHECK(value == "anisotropic" || value == "isotropic",
-                    "set filtering {}: expected anisotropic or isotropic", value);
-        o.mip.anisotropic = value == "anisotropic";
-        return Change::Rebuild;
     }
     if (indexed(key, "light", m_scene.lights.size(), i, field)) {
         Light& l = m_scene.lights[i];

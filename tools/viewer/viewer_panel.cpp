@@ -1,12 +1,14 @@
 #include "tools/viewer/viewer_panel.hpp"
 
-#include "gpu/voxelize/voxelize.hpp"
+#include "gpu/frame/render_settings.hpp"
 
 #include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace svogi::viewer {
@@ -29,12 +31,13 @@ ViewCommand setCommand(std::string key, std::string value) {
 }
 
 // A combo over fixed words; true (and `current` changed) when one was picked.
-bool wordCombo(const char* label, std::string& current, const std::vector<const char*>& words) {
+bool wordCombo(const char* label, std::string& current,
+               const std::vector<std::string_view>& words) {
     bool changed = false;
     if (ImGui::BeginCombo(label, current.c_str())) {
-        for (const char* w : words) {
+        for (const std::string_view w : words) {
             const bool selected = current == w;
-            if (ImGui::Selectable(w, selected) && !selected) {
+            if (ImGui::Selectable(std::string(w).c_str(), selected) && !selected) {
                 current = w;
                 changed = true;
             }
@@ -42,6 +45,45 @@ bool wordCombo(const char* label, std::string& current, const std::vector<const 
         ImGui::EndCombo();
     }
     return changed;
+}
+
+// The control of one setting of the table (gpu/frame/render_settings.hpp): a combo over its
+// words, a slider over its range or a checkbox; the new value when it was changed.
+std::optional<std::string> settingControl(const RenderSetting& s, const RenderOptions& o) {
+    const std::string label(s.label);
+    std::string current = s.get(o);
+    if (!s.words.empty()) {
+        if (wordCombo(label.c_str(), current, s.words))
+            return current;
+        return std::nullopt;
+    }
+    switch (s.type) {
+        case SettingType::Word:
+            break;
+        case SettingType::Integer: {
+            int v = 0;
+            std::from_chars(current.data(), current.data() + current.size(), v);
+            if (ImGui::SliderInt(label.c_str(), &v, static_cast<int>(s.low),
+                                 static_cast<int>(s.high)))
+                return std::to_string(v);
+            break;
+        }
+        case SettingType::Number: {
+            float v = 0.0f;
+            std::from_chars(current.data(), current.data() + current.size(), v);
+            if (ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(s.low),
+                                   static_cast<float>(s.high), "%.3g"))
+                return num(v);
+            break;
+        }
+        case SettingType::Switch: {
+            bool on = current == "on";
+            if (ImGui::Checkbox(label.c_str(), &on))
+                return std::string(on ? "on" : "off");
+            break;
+        }
+    }
+    return std::nullopt;
 }
 
 std::string mib(std::size_t bytes) {
@@ -77,7 +119,6 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         out.push_back(setCommand(std::move(key), std::move(value)));
     };
     const ViewSessionOptions& o = session.options();
-    const ConeTraceOptions& cone = o.render.cone;
     const ViewFrame& frame = session.lastFrame();
 
     const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -99,22 +140,15 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
     }
     screenshot = ImGui::Button("Screenshot (F2)");
 
+    // The table's settings of one section, those that apply to the options shown.
+    auto drawSettings = [&](SettingGroup group) {
+        for (const RenderSetting& setting : renderSettings())
+            if (setting.group == group && (setting.shown == nullptr || setting.shown(o.render)))
+                if (std::optional<std::string> value = settingControl(setting, o.render))
+                    set(std::string(setting.key), std::move(*value));
+    };
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-        std::string mode = toString(cone.mode);
-        if (wordCombo("mode", mode,
-                      {"gi", "direct", "indirect", "specular", "ao", "phong", "voxels"}))
-            set("mode", mode);
-        if (cone.mode == ConeTraceMode::Voxels) {
-            int level = cone.voxelLevel;
-            if (ImGui::SliderInt("voxel level", &level, 0, 8))
-                set("voxel-level", std::to_string(level));
-        }
-        int volume = o.render.volume == VolumeKind::Dense ? 0 : 1;
-        bool changed = ImGui::RadioButton("dense", &volume, 0);
-        ImGui::SameLine();
-        changed = ImGui::RadioButton("octree", &volume, 1) || changed;
-        if (changed)
-            set("volume", volume == 0 ? "dense" : "octree");
+        drawSettings(SettingGroup::View);
         bool split = o.split;
         if (ImGui::Checkbox("split: dense | octree", &split))
             set("split", split ? "on" : "off");
@@ -122,48 +156,10 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
         if (ImGui::SliderFloat("moving scale", &scale, 0.1f, 1.0f, "%.2f"))
             set("moving-scale", num(scale));
     }
-    if (ImGui::CollapsingHeader("Cones")) {
-        int cones = cone.diffuseCones;
-        if (ImGui::SliderInt("diffuse cones", &cones, 1, 16))
-            set("cones", std::to_string(cones));
-        bool interleaved = cone.interleavedCones;
-        if (ImGui::Checkbox("interleaved cones (4x4, filtered)", &interleaved))
-            set("interleaved-cones", interleaved ? "on" : "off");
-        float history = cone.temporalHistory;
-        if (ImGui::SliderFloat("temporal history", &history, 0.0f, 0.95f, "%.3f"))
-            set("temporal-history", num(history));
-        float aperture = cone.diffuseApertureDeg;
-        if (ImGui::SliderFloat("aperture (deg)", &aperture, 10.0f, 90.0f, "%.1f"))
-            set("aperture", num(aperture));
-        float step = cone.stepFactor;
-        // Up to the largest step the renderer accepts (ConeTraceOptions::validate).
-        if (ImGui::SliderFloat("step factor", &step, ConeTraceOptions::kMinStepFactor,
-                               ConeTraceOptions::kMaxStepFactor, "%.2f"))
-            set("step-factor", num(step));
-        float offset = cone.coneOffsetVoxels;
-        if (ImGui::SliderFloat("cone offset (voxels)", &offset, 0.0f, 4.0f, "%.2f"))
-            set("cone-offset", num(offset));
-        float shadowOffset = cone.shadowConeOffsetVoxels;
-        if (ImGui::SliderFloat("shadow cone offset", &shadowOffset, 0.0f, 4.0f, "%.2f"))
-            set("shadow-cone-offset", num(shadowOffset));
-        std::string shadows = toString(cone.directShadows);
-        if (wordCombo("shadows", shadows, {"maps", "cones", "none"}))
-            set("shadows", shadows);
-    }
-    if (ImGui::CollapsingHeader("Voxels")) {
-        std::string res = std::to_string(o.render.resolution);
-        if (wordCombo("resolution", res, {"16", "32", "64", "128", "256", "512"}))
-            set("res", res);
-        std::string vox = voxelizeModeName(o.render.voxelize);
-        if (wordCombo("coverage", vox, {"thin", "conservative"}))
-            set("voxelize", vox);
-        std::string method = voxelizeMethodName(o.render.voxelizer);
-        if (wordCombo("voxelizer", method, {"raster", "compute"}))
-            set("voxelizer", method);
-        std::string filtering = o.render.mip.anisotropic ? "anisotropic" : "isotropic";
-        if (wordCombo("filtering", filtering, {"anisotropic", "isotropic"}))
-            set("filtering", filtering);
-    }
+    if (ImGui::CollapsingHeader("Cones"))
+        drawSettings(SettingGroup::Cones);
+    if (ImGui::CollapsingHeader("Voxels"))
+        drawSettings(SettingGroup::Voxels);
     const std::vector<std::string> dynamicNames = session.dynamicMeshNames();
     if (!dynamicNames.empty() && ImGui::CollapsingHeader("Dynamic objects")) {
         std::string current = dragMesh(session);
@@ -186,11 +182,10 @@ std::vector<ViewCommand> ViewerPanel::draw(ViewSession& session, const PanelFram
                 out.push_back(c);
             }
         }
-        std::string update = toString(o.render.dynamicUpdate);
-        if (wordCombo("update", update, {"partial", "full"}))
-            set("dynamic-update", update);
+        drawSettings(SettingGroup::Dynamic);
     }
     if (ImGui::CollapsingHeader("Lights")) {
+        drawSettings(SettingGroup::Lights);
         for (std::size_t i = 0; i < session.scene().lights.size(); ++i) {
             const Light& l = session.scene().lights[i];
             const std::string prefix = fmt::format("light.{}.", i);
