@@ -1,7 +1,7 @@
 #include "core/output_files.hpp"
 
 #include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

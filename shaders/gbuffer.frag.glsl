@@ -1,7 +1,7 @@
 #version 450 core
 // G-buffer targets (gpu/scene/gbuffer.hpp): 0 position (w = 1 where covered), 1 normal (w =
 // roughness), 2 base colour (a = metallic), 3 emission (a = material index + 1). The material
-// rule is core/material_point.hpp's: base colour = factor * COLOR_0 * texture, emission =
+// rule is core/scene/material_point.hpp's: base colour = factor * COLOR_0 * texture, emission =
 // factor * strength * texture, roughness and metallic = factors * G and B, the normal map in
 // the interpolated tangent frame.
 #include "material.glsl"

@@ -1,7 +1,7 @@
 #version 450
 // Radiance mip filter (gpu/dense/mip_filter.hpp): level l -> l + 1, each parent texel the
 // isotropic rule of its 2x2x2 children in premultiplied RGBA (include/isotropic_filter.glsl,
-// core/volume_filter.hpp isotropicParent).
+// core/reference/volume_filter.hpp isotropicParent).
 
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 

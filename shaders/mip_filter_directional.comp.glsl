@@ -2,7 +2,7 @@
 // Directional (anisotropic) radiance mip filter (gpu/dense/mip_filter.hpp): one level and one
 // direction per dispatch. Each parent texel is what a ray travelling along uDirection sees
 // crossing it: the 4 columns of its 2x2x2 children along the direction's axis, each composited
-// front to back (premultiplied "over"), averaged. Summed in the order core/volume_filter.cpp
+// front to back (premultiplied "over"), averaged. Summed in the order core/reference/volume_filter.cpp
 // (downsampleDirectional) uses: the lower of the two other axes fastest.
 
 layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;

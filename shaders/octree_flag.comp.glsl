@@ -2,7 +2,7 @@
 // Octree build, flag pass (gpu/octree/octree_build.hpp): one invocation per fragment descends to level
 // uLevel and sets the flag bit of the node it lands in. At interior levels the flag asks for a
 // child tile; at the leaf level it stays, marking the leaf occupied.
-// The brick-support margin (core/cpu_octree.hpp, docs/octree.md "Which nodes get a brick"): at
+// The brick-support margin (core/reference/cpu_octree.hpp, docs/octree.md "Which nodes get a brick"): at
 // levels up to L - 3 the fragment's cell c of level uLevel + 2 also flags, for every set e of
 // axes along which c is even, the parent of node (c >> 1) - e of level uLevel + 1, so that the
 // node whose brick serves the lower half of c's cells exists.

@@ -6,10 +6,10 @@
 // children is empty and stores nothing (its value is 0). The leaves' values are the input,
 // leafValue[leaf node - uFirstLeafNode].
 // Isotropic: the isotropic rule of the 8 children's values (include/isotropic_filter.glsl, the
-// dense mip filter's and core/volume_filter.hpp's isotropicParent, in the same order).
+// dense mip filter's and core/reference/volume_filter.hpp's isotropicParent, in the same order).
 // Directional (d = 0..5: +x, -x, +y, -y, +z, -z, the way a ray travels): what a ray
 // along that direction sees crossing the node, the rule of the dense directional mips
-// (mip_filter_directional.comp.glsl, core/volume_filter.hpp downsampleDirectional): the 4
+// (mip_filter_directional.comp.glsl, core/reference/volume_filter.hpp downsampleDirectional): the 4
 // columns of children along the axis, each composited front to back (premultiplied "over"),
 // averaged, summed with the lower of the two other axes fastest. The children's values are the
 // isotropic leaf values one level above the leaves (as the dense chain's first directional

@@ -1,5 +1,5 @@
 #version 450 core
-// The traced image, scaled to the window and sRGB-encoded as core/image.cpp's linearToSrgb
+// The traced image, scaled to the window and sRGB-encoded as core/io/image.cpp's linearToSrgb
 // writes a PNG; the split view takes its right half from the second image.
 layout(binding = 0) uniform sampler2D uLeft;
 layout(binding = 1) uniform sampler2D uRight;

@@ -1,6 +1,6 @@
 #version 450 core
 // Stage voxelize, fragment shader: the voxel this fragment lands in and its attributes (the
-// rule: core/cpu_voxelizer.hpp), handed to emitVoxelFragment(), which the output include
+// rule: core/reference/cpu_voxelizer.hpp), handed to emitVoxelFragment(), which the output include
 // selected by SVOGI_VOXEL_OUTPUT implements (dense: fixed-point sums; octree: a fragment list).
 // No colour is written: the framebuffer has no attachments.
 //

@@ -1,6 +1,6 @@
 #version 450 core
 // Stage voxelize, geometry shader: projects each triangle on its dominant axis (the rule is
-// stated in full in core/cpu_voxelizer.hpp, which implements it on the CPU).
+// stated in full in core/reference/cpu_voxelizer.hpp, which implements it on the CPU).
 //
 // The vertices are first put in a canonical order (lexicographic in grid space), so that
 // everything computed from here on (the normal, the depth plane, the order the rasterizer sees

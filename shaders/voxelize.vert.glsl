@@ -1,10 +1,10 @@
 #version 450 core
 // Stage voxelize, vertex shader: world position to continuous grid coordinates
-// g = (p - origin) * (1 / h) (core/voxel_grid_map.hpp); everything else passes through. The
+// g = (p - origin) * (1 / h) (core/grid/voxel_grid_map.hpp); everything else passes through. The
 // geometry shader does the projection, so gl_Position is left unused.
 //
 // `precise`: one rounded subtraction and one rounded multiplication, no fused multiply-add, so
-// that the CPU reference can reproduce g bit for bit (core/cpu_voxelizer.hpp,
+// that the CPU reference can reproduce g bit for bit (core/reference/cpu_voxelizer.hpp,
 // floatGridCoordinates) and both put a surface lying on a voxel face on the same side.
 
 layout(location = 0) in vec3 a_position;

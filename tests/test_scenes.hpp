@@ -1,8 +1,8 @@
 #pragma once
 // Scenes shared by the test binaries.
 
-#include "core/cornell_box.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/scene/cornell_box.hpp"
 
 #include <glm/glm.hpp>
 

@@ -1,9 +1,9 @@
 #include "tools/bench_matrix.hpp"
 
-#include "core/cornell_box.hpp"
 #include "core/error.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/scene/cornell_box.hpp"
+#include "core/scene/scene_lighting.hpp"
 
 #include <fmt/format.h>
 

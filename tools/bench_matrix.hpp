@@ -4,7 +4,7 @@
 // at one resolution, not as a full product. A cell is numbered by its place in the list, so that a
 // sweep can be split across machines by an existing scheduler (`--list-cells`, `--cell K`).
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -7,12 +7,12 @@
 // frame; memory per structure; occupancy (voxels, nodes, bricks, fragments); the device and the
 // commit. A run of several cells (or `bench summarize`) also writes summary.md and summary.csv over
 // every record in the folder; tools/bench_plots.py draws the plots.
+#include "core/compare/image_metrics.hpp"
+#include "core/compare/sample_statistics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
-#include "core/mitsuba_export.hpp"
+#include "core/io/image.hpp"
+#include "core/io/mitsuba_export.hpp"
 #include "core/output_files.hpp"
-#include "core/sample_statistics.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"

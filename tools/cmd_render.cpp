@@ -1,10 +1,10 @@
 // svogi render SCENE: a headless frame of voxel cone tracing, written as EXR or PNG, with a
 // per-stage table (GPU and CPU ms), GPU memory per structure, and an optional JSON report.
-#include "core/dynamic_objects.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
+#include "core/io/image.hpp"
 #include "core/output_files.hpp"
+#include "core/scene/dynamic_objects.hpp"
 #include "gpu/frame/black_frame_check.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
@@ -103,7 +103,7 @@ void RenderCommand::run() {
     }
     const Image image = pipeline.readImage();
     nlohmann::json r = pipeline.report();
-    // A black frame says why it may be black (core/black_frame.hpp), on stderr.
+    // A black frame says why it may be black (core/compare/black_frame.hpp), on stderr.
     const BlackFrameCheck black = checkBlackFrame(pipeline, image);
     r["black_frame"] = black.toJson();
     if (!black.warning.empty())

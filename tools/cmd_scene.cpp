@@ -1,6 +1,6 @@
 // svogi scene SCENE [--json]: what a scene holds (triangles, vertices, materials, lights,
 // cameras, bounds), after the loader's checks.
-#include "core/scene_report.hpp"
+#include "core/scene/scene_report.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 

@@ -1,15 +1,15 @@
 #include "tools/dynamic_bench.hpp"
 
-#include "core/cornell_box.hpp"
-#include "core/dynamic_objects.hpp"
+#include "core/compare/image_metrics.hpp"
+#include "core/compare/motion_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
-#include "core/motion_metrics.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/scene_loader.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/io/image.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/scene/cornell_box.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "core/stage_names.hpp"
-#include "core/voxel_grid_map.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/octree_frame_volume.hpp"
 #include "gpu/octree/octree_volume.hpp"
@@ -187,8 +187,8 @@ DynamicMotionRow measureMotionRow(const Scene& scene, const std::string& meshes,
     gridBox.expand(o.gridBounds);
     const double rendered = VoxelGridMap::around(gridBox, resolution).voxelSize();
     SVOGI_CHECK(std::abs(rendered - voxel) <= 1e-9 * voxel,
-                "bench dynamic: the motion path widens the {}^3 grid (voxel {} -> {})",
-                resolution, voxel, rendered);
+                "bench dynamic: the motion path widens the {}^3 grid (voxel {} -> {})", resolution,
+                voxel, rendered);
 
     RenderPipeline pipeline(scene, o);
     std::vector<Image> frames;

@@ -8,9 +8,9 @@
 // frames, and how far the last partial frame is from the last full one (the same scene).
 // The motion rows (issue 26, docs/dynamic_objects.md "Measuring motion") move the Cornell box's
 // short block along x by 2 voxels in 16 steps of 1/8 voxel, render the indirect term each step
-// and give core/motion_metrics.hpp's path ratio and per-step change over the static pixels.
+// and give core/compare/motion_metrics.hpp's path ratio and per-step change over the static pixels.
 
-#include "core/motion_metrics.hpp"
+#include "core/compare/motion_metrics.hpp"
 #include "gpu/frame/cone_trace.hpp"
 
 #include <functional>

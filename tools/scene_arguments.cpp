@@ -1,12 +1,12 @@
 #include "tools/scene_arguments.hpp"
 
-#include "core/camera_up.hpp"
-#include "core/cornell_box.hpp"
-#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
+#include "core/io/scene_loader.hpp"
 #include "core/output_files.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene/camera_up.hpp"
+#include "core/scene/cornell_box.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "tools/number_arguments.hpp"
 
 #include <spdlog/spdlog.h>

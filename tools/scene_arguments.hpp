@@ -4,7 +4,7 @@
 // options of the built-in Cornell box and, for the commands that light the scene, lights
 // added from the command line.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <string>
 #include <utility>

@@ -1,11 +1,11 @@
 #include "tools/stability_suite.hpp"
 
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
-#include "core/scene.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/image.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/scene/scene.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "tools/stage_plan_bench.hpp"
 
-#include "core/cornell_box.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/gl.hpp"
 #include "gpu/platform/gpu_timer.hpp"
@@ -128,7 +128,7 @@ std::vector<StagePlanBenchRow> runStagePlanBench(
 std::string stagePlanTable(const std::vector<StagePlanBenchRow>& rows,
                            const StagePlanBenchOptions& options) {
     std::string t = fmt::format(
-        "Scene: the stage-plan Cornell box (core/cornell_box.hpp makeStagePlanCornellBox), "
+        "Scene: the stage-plan Cornell box (core/scene/cornell_box.hpp makeStagePlanCornellBox), "
         "{}^3, {}x{} pixels, {} frames per plan after one warm-up. Times: wall clock, glFinish "
         "around each frame and each stage; \"voxels\" are the voxel and light stages (voxelize "
         "or build, shadow maps, injection, filter), \"trace\" the G-buffer and the cone trace; "

@@ -1,7 +1,7 @@
 #include "validation/cgal_reference.hpp"
 
 #include "core/error.hpp"
-#include "core/voxel_box.hpp"
+#include "core/grid/voxel_box.hpp"
 #include "validation/position_weld.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Exact CPU references for the voxelizer, computed with CGAL on the grid map the GPU uses
-// (core/voxel_grid_map.hpp). The scene's triangles are read as a polygon soup, without any
+// (core/grid/voxel_grid_map.hpp). The scene's triangles are read as a polygon soup, without any
 // repair, so that the reference sees exactly the triangles the GPU is given.
 //
 //  - Conservative set C: every voxel of the grid whose *closed* box
@@ -22,16 +22,16 @@
 //    closed shells that touch at a corner: welded, that corner is non-manifold), the soup as
 //    indexed is used, as it was before the weld.
 //
-// Both take the CPU work limits (core/cpu_work_limits.hpp): the dense N^3 mask, the voxel
+// Both take the CPU work limits (core/reference/cpu_work_limits.hpp): the dense N^3 mask, the voxel
 // list, the position weld and CGAL's soup, mesh and tree are checked against the memory budget
 // before they are built, and the loops stop at the time limit.
 //
 // Voxel lists are ordered by VoxelGridMap::linearIndex (k, then j, then i) and hold no
 // duplicates, so two lists can be compared with std::includes and voxelIndexLess.
 
-#include "core/cpu_work_limits.hpp"
-#include "core/scene.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_work_limits.hpp"
+#include "core/scene/scene.hpp"
 
 #include <glm/glm.hpp>
 

@@ -13,9 +13,9 @@
 // The narrow band is kBandVoxels wide, more than sqrt(3)/2, so every voxel of the outer set is
 // an active voxel of the field. Distances are in world units.
 
-#include "core/cpu_work_limits.hpp"
-#include "core/scene.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_work_limits.hpp"
+#include "core/scene/scene.hpp"
 
 #include <glm/glm.hpp>
 

@@ -12,7 +12,7 @@
 // tolerance is used, since one would also merge distinct vertices of a fine feature and close
 // real cracks, which the reference must see as they are.
 
-#include "core/cpu_work_limits.hpp"
+#include "core/reference/cpu_work_limits.hpp"
 
 #include <glm/glm.hpp>
 

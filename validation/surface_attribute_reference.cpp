@@ -1,8 +1,8 @@
 #include "validation/surface_attribute_reference.hpp"
 
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/material_point.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/scene/material_point.hpp"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -142,7 +142,7 @@ std::vector<SurfaceAttributes> closestSurfaceAttributes(const Scene& scene,
         const glm::dvec3 p = toGlm(closest);
         const glm::dvec3 weights = barycentric(p, a, b, c);
 
-        // As the CPU voxelizer (and the GPU) do (core/material_point.hpp): interpolated
+        // As the CPU voxelizer (and the GPU) do (core/scene/material_point.hpp): interpolated
         // vertex normal, the face normal by winding where the interpolation vanishes or there
         // are no vertex normals, the normal map; albedo with COLOR_0 and the texture's sampler.
         const Mesh* attributes = mesh.normals.empty() ? &withZeroNormals[ref.mesh] : &mesh;

@@ -6,16 +6,16 @@
 //  - normal: the triangle's vertex normals interpolated barycentrically at that point and
 //    renormalised (the unit face normal, oriented by the winding, when the interpolation is 0);
 //  - albedo: the material's baseColorFactor (rgb) times its base-colour texture at the
-//    interpolated uv, sampled as core/cpu_voxelizer.hpp samples it (bilinear, GL_REPEAT,
+//    interpolated uv, sampled as core/reference/cpu_voxelizer.hpp samples it (bilinear, GL_REPEAT,
 //    sRGB-decoded texels, level 0); the factor alone without a texture;
 //  - distance: from the voxel centre to that point, in voxels.
 // The voxelizer averages over the fragments that land in a voxel, which sit near but not at the
 // closest point, so the comparison is statistical (mean, 95th percentile, max): it catches
 // wrong materials, swapped channels, flipped or garbage normals, not rounding.
 
-#include "core/cpu_work_limits.hpp"
-#include "core/scene.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_work_limits.hpp"
+#include "core/scene/scene.hpp"
 
 #include <glm/glm.hpp>
 

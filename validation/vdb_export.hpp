@@ -31,7 +31,7 @@
 // that cannot be written, or a file that cannot be read as OpenVDB; svogi::Error naming the
 // array for data of the wrong size or with non-finite values.
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>

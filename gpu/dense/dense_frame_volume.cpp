@@ -2,9 +2,9 @@
 #include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
-#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
-#include "core/scene_lighting.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "gpu/dense/dense_sampling.hpp"
 #include "gpu/volume/volume_grid.hpp"
 

@@ -6,7 +6,7 @@
 // the partial update of dynamic objects; a moved light with a bounded reach re-injects and
 // re-filters only the texels it reaches.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/dense/dense_bounce.hpp"
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/dense/mip_filter.hpp"

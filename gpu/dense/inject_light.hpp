@@ -43,7 +43,7 @@
 // Outputs: volume.radiance level 0 RGBA16F (image, write): premultiplied outgoing radiance
 //          (W m^-2 sr^-1) and opacity. Levels > 0 are left for MipFilterStage.
 
-#include "core/voxel_box.hpp"
+#include "core/grid/voxel_box.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"

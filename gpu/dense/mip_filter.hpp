@@ -3,14 +3,14 @@
 // One compute pass per level l -> l + 1 (local size 4^3; a barrier between levels), down to
 // 1x1x1.
 //
-// Rule (core/volume_filter.hpp isotropicParent, docs/cone_model.md): each parent texel is what
-// a ray along one of the 6 axis directions sees crossing it, averaged over the 6: the 12
+// Rule (core/reference/volume_filter.hpp isotropicParent, docs/cone_model.md): each parent texel is
+// what a ray along one of the 6 axis directions sees crossing it, averaged over the 6: the 12
 // column pairs of its 2x2x2 children composited both ways in premultiplied RGBA
 // (rgb = outgoing radiance * opacity, a = opacity), the 24 composites averaged. A one-voxel wall
 // keeps the opacity 1 along its normal and its coverage across (0.29 at level 6, against the
 // mean's 1/64); a region of one colour keeps its colour (empty children have no weight).
 // The sum is taken in fp32 in a fixed order and rounded to fp16 once per level; the CPU reference
-// is core/volume_filter.hpp (downsampleVolume), which the tests compare every level with.
+// is core/reference/volume_filter.hpp (downsampleVolume), which the tests compare every level with.
 //
 // Directional levels (anisotropic, Crassin et al. 2011 section 5.2), built when the option is on
 // and the volume has them (DenseVolume::directional), timed as "mip_filter_directional": one
@@ -28,7 +28,7 @@
 // (texture level 0) is built from the isotropic radiance level 0; level k + 1 of direction D
 // from level k of D; with the volume's normal texture, level 1 weights each finest voxel's
 // radiance by the side of its surface the direction meets (facingWeight). The CPU references
-// are downsampleDirectional and downsampleDirectionalFacing (core/volume_filter.hpp).
+// are downsampleDirectional and downsampleDirectionalFacing (core/reference/volume_filter.hpp).
 //
 // Options (MipFilterOptions): lastLevel (-1: down to 1^3), also the last directional level
 // (volume level numbering); anisotropic (true): build the directional levels.
@@ -38,7 +38,7 @@
 // Outputs: radiance levels 1 .. last RGBA16F (image, write); directional levels for volume
 //          levels 1 .. last, 6 textures, RGBA16F (image, write).
 
-#include "core/voxel_box.hpp"
+#include "core/grid/voxel_box.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
@@ -85,7 +85,8 @@ class MipFilterStage {
     /// one) from radiance level 0.
     /// `normals` (the volume's unit normal texture, RGBA16F, or null): the first directional
     /// level weights each finest voxel's radiance by the side a ray sees (facingWeight,
-    /// core/volume_filter.hpp); null leaves it out (the CPU reference downsampleDirectional).
+    /// core/reference/volume_filter.hpp); null leaves it out (the CPU reference
+    /// downsampleDirectional).
     void runDirectional(const GlTexture& radiance, std::array<GlTexture, 6>& directional,
                         GpuTimer* timer = nullptr, const GlTexture* normals = nullptr,
                         const MipFilterScope& scope = {});

@@ -1,6 +1,6 @@
 #include "gpu/frame/black_frame_check.hpp"
 
-#include "core/scene_lighting.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "gpu/platform/gl.hpp"
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 #pragma once
-// The black-frame check (core/black_frame.hpp) of a pipeline's last frame: the image's peak,
-// and for a black one the G-buffer's surface coverage (read back only then), the camera and
+// The black-frame check (core/compare/black_frame.hpp) of a pipeline's last frame: the image's
+// peak, and for a black one the G-buffer's surface coverage (read back only then), the camera and
 // the scene's bounds and light sources.
 
-#include "core/black_frame.hpp"
+#include "core/compare/black_frame.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 
 #include <optional>

@@ -1,8 +1,8 @@
 #include "gpu/frame/frame_needs.hpp"
 
-#include "core/cone_reach.hpp"
-#include "core/material_point.hpp"
-#include "core/scene_lighting.hpp"
+#include "core/grid/cone_reach.hpp"
+#include "core/scene/material_point.hpp"
+#include "core/scene/scene_lighting.hpp"
 
 #include <fmt/format.h>
 

@@ -9,10 +9,11 @@
 // - diffuse cones (indirect diffuse and AO): shown by gi, indirect and ao only;
 // - the specular cone: shown by gi and specular, for glossy materials only;
 // - emission: only for emissive materials;
-// - mip levels: only up to the coarsest one a cone of the frame can read (core/cone_reach.hpp).
-// A full plan (RenderOptions::skipUnneeded false) needs everything, as a check of the rules.
+// - mip levels: only up to the coarsest one a cone of the frame can read
+// (core/grid/cone_reach.hpp). A full plan (RenderOptions::skipUnneeded false) needs everything, as
+// a check of the rules.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/volume/cone_options.hpp"
 #include "gpu/volume/voxel_lighting.hpp"
 

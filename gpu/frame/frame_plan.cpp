@@ -1,7 +1,7 @@
 #include "gpu/frame/frame_plan.hpp"
 
-#include "core/light_reach.hpp"
-#include "core/scene_lighting.hpp"
+#include "core/grid/light_reach.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
@@ -57,7 +57,7 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
     } else {
         r.inject = true;
         // A moved light re-injects only the box it reached and reaches, when that is bounded
-        // (core/light_reach.hpp): the other voxels' radiance cannot differ.
+        // (core/grid/light_reach.hpp): the other voxels' radiance cannot differ.
         if (injected && !radiance.injectedOpacityOnly && options.skipUnneeded && !bounces &&
             settings == radiance.injectedSettings) {
             if (const std::optional<Bounds3f> reach =

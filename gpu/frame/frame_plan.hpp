@@ -4,7 +4,7 @@
 // the last frame (RadianceState) and what changed. No GL: the volume is asked only for its grid
 // and for the words of its filter's scope, so the rules are tested with any FrameVolume.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/frame/render_options.hpp"
 #include "gpu/volume/frame_volume.hpp"
@@ -33,7 +33,7 @@ std::string noVoxelsReason(const ConeTraceOptions& cone);
 Revoxelize planRevoxelize(const FrameNeeds& needs, bool geometryDirty, bool dynamicMoved,
                           DynamicUpdate update);
 
-/// The light stages' plan for this frame (core/light_reach.hpp for a moved light's box).
+/// The light stages' plan for this frame (core/grid/light_reach.hpp for a moved light's box).
 RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const RadianceState& radiance,
                         const Scene& scene, const RenderOptions& options,
                         const FrameVolume& volume);

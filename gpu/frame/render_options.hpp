@@ -4,7 +4,7 @@
 // bounces and dynamic objects. `svogi render`, the viewer and the bench fill them from their
 // command lines (tools/render_arguments.hpp); RenderPipeline renders with them.
 
-#include "core/bounds.hpp"
+#include "core/scene/bounds.hpp"
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/scene/shadow_map.hpp"
 #include "gpu/volume/cone_options.hpp"
@@ -30,7 +30,7 @@ VolumeKind parseVolumeKind(const std::string& name);
 /// frame (it used to be clamped to this without a word), and so is the viewer's edit.
 inline constexpr float kLargestVoxelRadiance = 65504.0f;
 
-/// How a frame takes a moved dynamic object (core/dynamic_objects.hpp): partial re-voxelizes
+/// How a frame takes a moved dynamic object (core/scene/dynamic_objects.hpp): partial re-voxelizes
 /// only the dynamic meshes into their own part of the volume (the static part is kept); full
 /// re-voxelizes and rebuilds everything, as any other geometry change (for comparison).
 enum class DynamicUpdate { Partial, Full };
@@ -52,8 +52,8 @@ struct RenderOptions {
     /// Voxelizer coverage for either volume: thin (plain rasterization) or conservative.
     VoxelizeMode voxelize = VoxelizeMode::Thin;
     /// How either volume finds its voxels: the rasterizer or the compute voxelizer
-    /// (gpu/voxelize/voxelize_compute.hpp); both give the sets core/conservative_voxelizer.hpp
-    /// defines for the mode, up to ties.
+    /// (gpu/voxelize/voxelize_compute.hpp); both give the sets
+    /// core/reference/conservative_voxelizer.hpp defines for the mode, up to ties.
     VoxelizeMethod voxelizer = VoxelizeMethod::Raster;
     ConeTraceOptions cone;
     ShadowMapOptions shadow;

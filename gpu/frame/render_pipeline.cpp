@@ -1,8 +1,8 @@
 #include "gpu/frame/render_pipeline.hpp"
 
 #include "core/error.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/scene_report.hpp"
+#include "core/scene/scene_lighting.hpp"
+#include "core/scene/scene_report.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/frame/volume_registry.hpp"
 

@@ -8,9 +8,9 @@
 // says why the others were left out and what memory that saved (docs/stage_plan.md). A full
 // plan (skipUnneeded false) runs everything, to check that the skips leave the image as it is.
 
-#include "core/dynamic_objects.hpp"
-#include "core/image.hpp"
-#include "core/scene.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/scene/scene.hpp"
 #include "core/stage_plan.hpp"
 #include "gpu/frame/cone_trace.hpp"
 #include "gpu/frame/frame_needs.hpp"

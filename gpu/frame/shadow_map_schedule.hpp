@@ -4,7 +4,7 @@
 // over unchanged geometry only the maps of the lights that changed. The volumes' injection and
 // the cone trace read the maps only while they are current.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "core/stage_plan.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/platform/gpu_timer.hpp"

@@ -2,7 +2,7 @@
 // The volumes a frame can render with, by RenderOptions::volume: the one place that names them
 // (docs/architecture.md, "Adding a volume"). Each gets its own options from the frame's.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/frame/render_options.hpp"
 #include "gpu/volume/frame_volume.hpp"
 

@@ -14,7 +14,7 @@
 // Then one more flag pass at the leaf level: leaves keep the flag bit as their "occupied" mark
 // (a leaf gets no tile, so nothing else tells an occupied leaf from its empty siblings).
 // Allocation order follows GPU scheduling, so two builds of the same input may differ in node
-// order but never in structure; compare them with canonicalCells (core/cpu_octree.hpp).
+// order but never in structure; compare them with canonicalCells (core/reference/cpu_octree.hpp).
 //
 // After the build the info buffer is read back once: on overflow the pool is grown to an upper
 // bound of the tiles needed (the levels that completed are exact, the rest bounded by 8 x

@@ -1,7 +1,7 @@
 #pragma once
 // Stage "octree_cells": per node, its cell, and per node above the leaves its brick pointer
-// (docs/octree.md, "Bricks and filtering"; CPU reference core/cpu_octree_bricks.hpp). Two passes,
-// level by level (the level ranges are the build's, already read back):
+// (docs/octree.md, "Bricks and filtering"; CPU reference core/reference/cpu_octree_bricks.hpp). Two
+// passes, level by level (the level ranges are the build's, already read back):
 //  1. cells, top-down: every node with a child tile writes its children's cells (2 cell +
 //     octant); the root's cell is 0, nodes 1..7 of tile 0 keep "no cell". The filter finds each
 //     node's upper neighbours by them, and light injection places each leaf;

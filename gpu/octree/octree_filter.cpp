@@ -3,8 +3,8 @@
 
 #include "gpu/platform/dispatch.hpp"
 
-#include "core/cpu_octree_bricks.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_octree_bricks.hpp"
 #include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Stage "octree_filter": bottom-up node values and the brick pool (docs/octree.md, "Bricks and
-// filtering"; CPU reference core/cpu_octree_bricks.hpp). The layout is Crassin and Green's: a
-// brick per node with children, none for the finest voxels or for empty nodes.
+// filtering"; CPU reference core/reference/cpu_octree_bricks.hpp). The layout is Crassin and
+// Green's: a brick per node with children, none for the finest voxels or for empty nodes.
 //  1. node values (octree_node_values.comp.glsl, one dispatch per level, from the level above
 //     the leaves up, the isotropic and the 6 directional values together): a node with children
 //     takes the mean of its 8 children's values (the leaves' are the input; an empty node is 0), so
@@ -81,8 +81,8 @@ class OctreeFilterStage {
     /// Filters `leafValues` up the octree and writes the brick of every node with children
     /// (timed as "octree_filter"). `leafNormals` (the leaves' packed normals, or null): the
     /// first directional level weights each leaf's radiance by the side a ray sees
-    /// (facingWeight, core/volume_filter.hpp); null leaves it out. Throws svogi::Error for bad
-    /// arguments or a pool over the budget or GL_MAX_3D_TEXTURE_SIZE.
+    /// (facingWeight, core/reference/volume_filter.hpp); null leaves it out. Throws svogi::Error
+    /// for bad arguments or a pool over the budget or GL_MAX_3D_TEXTURE_SIZE.
     void run(const OctreeBuildStage& octree, const OctreeCellsStage& cells,
              const GlBuffer& leafValues, GpuTimer* timer = nullptr,
              const GlBuffer* leafNormals = nullptr);

@@ -7,7 +7,7 @@
 // into a restored copy of the static octree (OctreeVolume::updateDynamic); the filter always
 // covers every node.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/octree/octree_bounce.hpp"
 #include "gpu/octree/octree_inject.hpp"
 #include "gpu/octree/octree_volume.hpp"

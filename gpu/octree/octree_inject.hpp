@@ -26,8 +26,8 @@
 //          leafCount() entries): premultiplied outgoing radiance (W m^-2 sr^-1) and opacity,
 //          the `leafValues` input of OctreeFilterStage.
 
-#include "core/voxel_box.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_box.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_leaves.hpp"

@@ -4,8 +4,8 @@
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/voxelize/voxelize.hpp"
 
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 

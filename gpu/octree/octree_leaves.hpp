@@ -9,7 +9,7 @@
 //     by the count with the dense resolve's arithmetic (shaders/include/fixed_point.glsl).
 // A leaf's attributes therefore equal the dense voxelizer's texel of the same cell: albedo bit
 // for bit, emission up to fp16 rounding (both sides store halves), the normal up to its
-// 10-10-10-2 quantisation (each component within 1/1023; core/packed_attributes.hpp).
+// 10-10-10-2 quantisation (each component within 1/1023; core/reference/packed_attributes.hpp).
 // The sums are scratch, freed after the resolve (OctreeLeavesOptions::keepSums keeps them).
 //
 // Options (OctreeLeavesOptions):

@@ -11,7 +11,7 @@
 // interface of cone_tracing.glsl): the node pool (SSBO SVOGI_NODE_POOL_BINDING) to descend,
 // the brick pool (3D texture) to filter inside a node.
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_cells.hpp"
 #include "gpu/octree/octree_filter.hpp"

@@ -1,9 +1,9 @@
 #include "gpu/octree/voxel_fragment_list.hpp"
 
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "core/setting_names.hpp"
-#include "core/voxel_fragments.hpp"
 
 #include <algorithm>
 #include <array>

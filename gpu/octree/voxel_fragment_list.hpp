@@ -3,8 +3,8 @@
 // (gpu/voxelize/voxelize.hpp: same shaders, same rule, same quantisation) with the fragment-list
 // output (shaders/include/voxel_output_fragments.glsl): every fragment takes an index from an
 // atomic counter and writes one record (shaders/shared/octree_types.h; unpacked on the CPU by
-// core/voxel_fragments.hpp) when the index is below the list's capacity. After the draw the
-// count is read back (one read-back per voxelization); a count over the capacity grows the list
+// core/reference/voxel_fragments.hpp) when the index is below the list's capacity. After the draw
+// the count is read back (one read-back per voxelization); a count over the capacity grows the list
 // to exactly the count and draws again, so an overflow is never silent: passes() says 2.
 // Because the quantisation is the dense voxelizer's, the per-voxel sums of the list equal the
 // dense stage's accumulator sums exactly (the octree's leaves equal the dense voxels).
@@ -39,7 +39,7 @@
 // emission) and the memory budget; a scene with more fragments throws svogi::Error naming the
 // count, the bytes and the limit.
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"

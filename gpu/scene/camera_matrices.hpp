@@ -1,7 +1,7 @@
 #pragma once
 // View and projection matrices of a svogi::Camera for an image size (OpenGL clip space).
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <glm/glm.hpp>
 

@@ -1,8 +1,8 @@
 #include "gpu/scene/gpu_scene.hpp"
 
 #include "core/error.hpp"
-#include "core/geometry_audit.hpp"
-#include "core/material_point.hpp"
+#include "core/scene/geometry_audit.hpp"
+#include "core/scene/material_point.hpp"
 #include "shaders/shared/bindings.h"
 
 #include <spdlog/spdlog.h>
@@ -123,8 +123,8 @@ GpuScene::GpuScene(const Scene& scene, const GpuSceneOptions& options) {
     std::vector<std::uint32_t> materialIds, indices;
     std::size_t meshesWithoutTangents = 0;
     positions.reserve(scene.vertexCount());
-    // Static meshes first, dynamic ones after (core/dynamic_objects.hpp), so that each part is
-    // one range of the index buffer (drawn with one call, dispatched over one range); the
+    // Static meshes first, dynamic ones after (core/scene/dynamic_objects.hpp), so that each part
+    // is one range of the index buffer (drawn with one call, dispatched over one range); the
     // mesh-index order of drawMesh stays Scene::meshes'.
     const std::size_t meshes = scene.meshes.size();
     m_meshFirstIndex.assign(meshes, 0);

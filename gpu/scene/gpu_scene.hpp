@@ -11,7 +11,7 @@
 // buffer of GpuVertexExtras). Bindings: materials at SSBO SVOGI_MATERIAL_BINDING, textures at
 // units SVOGI_BASE_COLOR_UNIT (sRGB) and SVOGI_LINEAR_TEXTURE_UNIT (the linear view).
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/texture_view.hpp"
 
@@ -26,7 +26,7 @@
 namespace svogi {
 
 /// Which meshes a draw or a voxelization covers: all, the static ones (voxelized once) or the
-/// dynamic ones (re-voxelized when they move; core/dynamic_objects.hpp).
+/// dynamic ones (re-voxelized when they move; core/scene/dynamic_objects.hpp).
 enum class ScenePart { All, Static, Dynamic };
 
 static_assert(sizeof(GpuTextureRef) == 48, "GpuTextureRef must match its std430 layout");
@@ -42,7 +42,7 @@ struct GpuSceneOptions {
 /// The size a texture is stored at: its own, each side capped at `maxTextureSize`. Each layer
 /// of the texture array holds one texture at this size, repeated over the layer from its
 /// top-left corner (the layer is as large as the largest texture), so that level 0 holds the
-/// file's texels exactly, as the CPU rule reads them (core/texture_sampling.hpp), and the mip
+/// file's texels exactly, as the CPU rule reads them (core/scene/texture_sampling.hpp), and the mip
 /// levels of a power-of-two texture are its own.
 glm::ivec2 storedTextureSize(const Texture& texture, int maxTextureSize);
 
@@ -84,7 +84,7 @@ class GpuScene {
     /// The triangles uploaded: the scene's less its exact repeats (repeatedTriangles()).
     std::uint32_t triangleCount() const { return m_indexCount / 3; }
     /// Triangles left out because they repeat an earlier triangle of their mesh exactly
-    /// (indicesWithoutRepeats, core/geometry_audit.hpp).
+    /// (indicesWithoutRepeats, core/scene/geometry_audit.hpp).
     std::size_t repeatedTriangles() const { return m_repeatedTriangles; }
     /// GPU bytes of the vertex, index and material buffers and of the texture array.
     std::size_t bytes() const;

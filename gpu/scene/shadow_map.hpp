@@ -32,8 +32,8 @@
 //          lights(): the GpuLight of every scene light (same order), with its shadow matrices,
 //          texel sizes and map indices filled in (light_types.h), for the light buffer.
 
-#include "core/bounds.hpp"
-#include "core/scene.hpp"
+#include "core/scene/bounds.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"

@@ -10,10 +10,10 @@
 // the cone trace, which binds the volume with bindForSampling for the sampling interface of
 // shaders/include/cone_tracing.glsl.
 
-#include "core/bounds.hpp"
+#include "core/grid/voxel_box.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/scene/bounds.hpp"
 #include "core/stage_plan.hpp"
-#include "core/voxel_box.hpp"
-#include "core/voxel_grid_map.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"

@@ -1,7 +1,7 @@
 #include "gpu/volume/volume_grid.hpp"
 
 #include "core/error.hpp"
-#include "core/position_precision.hpp"
+#include "core/scene/position_precision.hpp"
 
 #include <glm/geometric.hpp>
 

@@ -1,11 +1,11 @@
 #pragma once
 // Where a volume's voxel grid lies: around the scene (and the box its dynamic objects sweep), for
 // a scene that float positions can hold at the grid's voxel size and the shadow maps' texel size
-// (core/position_precision.hpp).
+// (core/scene/position_precision.hpp).
 
-#include "core/bounds.hpp"
-#include "core/scene.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/scene/bounds.hpp"
+#include "core/scene/scene.hpp"
 
 namespace svogi {
 

@@ -4,7 +4,7 @@
 // (shaders/include/diffuse_gather.glsl, more bounces). Each volume binds its own structures
 // (FrameVolume::bindForSampling: gpu/dense/dense_sampling.hpp, gpu/octree/octree_sampling.hpp).
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/volume/cone_options.hpp"
 

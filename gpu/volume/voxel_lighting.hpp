@@ -4,7 +4,7 @@
 // that includes shaders/include/voxel_lighting.glsl (lights, shadow maps, offsets and biases;
 // the rules are in gpu/dense/inject_light.hpp).
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/shadow_map.hpp"

@@ -25,7 +25,7 @@
 // They take 6/7 N^3 texels, 3/4 of the isotropic chain's 8/7 N^3, which is kept for the voxel
 // view, as level 0 of the cones, and for the isotropic option.
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 
 #include <nlohmann/json.hpp>

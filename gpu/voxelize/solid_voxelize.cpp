@@ -1,8 +1,8 @@
 #include "gpu/voxelize/solid_voxelize.hpp"
 #include "core/stage_names.hpp"
 
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
 #include "gpu/voxelize/voxelize.hpp"

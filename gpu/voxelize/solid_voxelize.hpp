@@ -11,8 +11,8 @@
 // the triangle) flips the bit of every voxel (i, j, k) of its column whose centre lies on or
 // above the surface: k + 0.5 >= z. After all of a mesh's triangles, a voxel's bit is the parity of
 // the surface crossings at or below its centre, so for a closed mesh a set bit means inside. The
-// tie rule makes the solid half-open along z like the grid's voxels (core/voxel_grid_map.hpp): a
-// centre exactly on a face whose inside lies above it (a lower face) is inside, one exactly on a
+// tie rule makes the solid half-open along z like the grid's voxels (core/grid/voxel_grid_map.hpp):
+// a centre exactly on a face whose inside lies above it (a lower face) is inside, one exactly on a
 // face whose inside lies below it (an upper face) is outside. The CGAL reference counts both as
 // outside (strictly inside only), so the two differ exactly on voxel centres lying on a lower face.
 //
@@ -73,7 +73,7 @@
 // 1024), and both together the memory budget. Errors are svogi::Error naming N, the bytes and
 // the limit, thrown before anything is allocated.
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"

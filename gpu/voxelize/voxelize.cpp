@@ -1,9 +1,9 @@
 #include "gpu/voxelize/voxelize.hpp"
 #include "core/stage_names.hpp"
 
-#include "core/conservative_voxelizer.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "gpu/platform/draw_state_guard.hpp"
 #include "shaders/shared/bindings.h"
 
@@ -34,7 +34,7 @@ std::vector<ShaderDefine> stageDefines(bool withEmission) {
             {"SVOGI_VOXEL_NORMAL_SCALE", std::to_string(kVoxelNormalScale)}};
 }
 
-// The layout in the header and the quantisation in core/cpu_voxelizer.hpp must agree.
+// The layout in the header and the quantisation in core/reference/cpu_voxelizer.hpp must agree.
 static_assert(VoxelizeStage::kWordEmission + 6 == VoxelizeStage::kWordsPerVoxelWithEmission);
 static_assert(VoxelizeStage::kWordNormal + 3 == VoxelizeStage::kWordsPerVoxel);
 static_assert(std::uint64_t{kVoxelMaxFragments} * 2 * kVoxelNormalScale <= 0xFFFFFFFFull);

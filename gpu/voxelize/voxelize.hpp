@@ -5,8 +5,8 @@
 // ("voxelize_resolve") then divides the sums by the fragment counts into the DenseVolume's
 // albedo, normal and emission textures. Integer sums are associative, so the result does not
 // depend on the order of triangles or fragments: a shuffled scene gives bit-identical volumes.
-// The rule and the quantisation are those of the CPU reference, core/cpu_voxelizer.hpp, which
-// states them (and their error bounds) in full.
+// The rule and the quantisation are those of the CPU reference, core/reference/cpu_voxelizer.hpp,
+// which states them (and their error bounds) in full.
 //
 // Determinism inside a fragment: the geometry shader puts each triangle's vertices in a
 // canonical order (lexicographic in grid space) before computing anything and before emitting
@@ -26,11 +26,11 @@
 // Modes (VoxelizeMode, both outputs):
 //  - thin: plain rasterization, one voxel per covered pixel centre (the rule above).
 //  - conservative: every voxel whose closed box meets the triangle (the exact set C of
-//    core/conservative_voxelizer.hpp), up to ties: near-touching within kConservativeTieBracket
-//    (1e-4 voxel) counts as touching, so a face exactly on a voxel plane marks the voxels on
-//    both sides, and zero-area triangles mark the voxels their points touch. The geometry
-//    shader dilates the projected triangle (GL_NV_conservative_raster instead where present,
-//    untested here) and the fragment shader tests each voxel of the pixel's column with an
+//    core/reference/conservative_voxelizer.hpp), up to ties: near-touching within
+//    kConservativeTieBracket (1e-4 voxel) counts as touching, so a face exactly on a voxel plane
+//    marks the voxels on both sides, and zero-area triangles mark the voxels their points touch.
+//    The geometry shader dilates the projected triangle (GL_NV_conservative_raster instead where
+//    present, untested here) and the fragment shader tests each voxel of the pixel's column with an
 //    exact triangle-box SAT (shaders/voxelize.{geom,frag}.glsl). A triangle still adds at most
 //    one fragment to a voxel. Attributes are those of the pixel centre, extrapolated off the
 //    triangle's edge (so an alpha mask is evaluated there too). The test's float round-off is
@@ -80,8 +80,8 @@
 // adds at most one fragment to a voxel, only scenes with more triangles than that are checked on
 // the GPU (a read-back after the resolve), and throw if some voxel overflowed.
 
-#include "core/voxel_box.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_box.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
@@ -167,7 +167,7 @@ class VoxelizeDraw {
     int m_framebufferSize = 0;
 };
 
-/// What a VoxelizeStage run voxelizes (dynamic objects, core/dynamic_objects.hpp).
+/// What a VoxelizeStage run voxelizes (dynamic objects, core/scene/dynamic_objects.hpp).
 enum class VoxelizeUpdate {
     Full,        ///< every mesh
     KeepStatic,  ///< every mesh, keeping the static meshes' sums of the whole grid

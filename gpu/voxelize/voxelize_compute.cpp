@@ -1,8 +1,8 @@
 #include "gpu/voxelize/voxelize_compute.hpp"
 
-#include "core/conservative_voxelizer.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "core/setting_names.hpp"
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/voxelize/voxelize.hpp"

@@ -6,7 +6,7 @@
 // it through VoxelizeDraw (gpu/voxelize/voxelize.hpp): the dense sums and the octree's fragment
 // list, with the same output includes as the rasterizer.
 //
-// Sets (core/conservative_voxelizer.hpp defines both and computes them on the CPU):
+// Sets (core/reference/conservative_voxelizer.hpp defines both and computes them on the CPU):
 //  - thin: the 6-separating set, by its definition (not the rasterizer's one voxel per covered
 //    pixel centre, which it contains up to ties; the rasterizer's set is what VoxelizeMethod::
 //    Raster gives);
@@ -30,7 +30,7 @@
 // Limits: the program uses up to 10 shader storage blocks; checkDevice() throws on a device
 // whose GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS is smaller (GL guarantees 8).
 
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"

@@ -1,4 +1,4 @@
-// Which side of a surface voxel a ray sees (core/volume_filter.hpp facingWeight, the same rule):
+// Which side of a surface voxel a ray sees (core/reference/volume_filter.hpp facingWeight, the same rule):
 // a voxel's radiance is what its surface sends out of its front, so a ray travelling along unit
 // `direction` sees it in full from the front and edge-on (dot(n, direction) <= 0: an axis view
 // along the surface stands for rays that meet it from either side) and none from behind at 30

@@ -1,4 +1,4 @@
-// The fixed-point sums of the voxelizer's quantisation (core/cpu_voxelizer.hpp: albedo and
+// The fixed-point sums of the voxelizer's quantisation (core/reference/cpu_voxelizer.hpp: albedo and
 // opacity in units of 1/255, normals as round((n + 1) * 511), emission in 64-bit (low, high)
 // words of the scene's emission unit) turned back into values. Shared by the dense resolve
 // (voxelize_resolve.comp.glsl) and the octree's leaf resolve (octree_leaves_resolve.comp.glsl)

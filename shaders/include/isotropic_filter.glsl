@@ -1,4 +1,4 @@
-// The isotropic filter rule (core/volume_filter.hpp isotropicParent, which states why): a parent
+// The isotropic filter rule (core/reference/volume_filter.hpp isotropicParent, which states why): a parent
 // is what a ray along one of the 6 axis directions sees crossing it, averaged over the 6: each
 // of the 12 columns of 2 children composited both ways (premultiplied "over"), the 24 averaged.
 // Shared by the dense mip filter (mip_filter.comp.glsl) and the octree's node values

@@ -1,5 +1,5 @@
 // Materials as GpuScene binds them (gpu/scene/gpu_scene.hpp), for the G-buffer: the rule of
-// core/material_point.hpp with the textures read by textureRefGrad (texture_ref.glsl).
+// core/scene/material_point.hpp with the textures read by textureRefGrad (texture_ref.glsl).
 #include "../shared/bindings.h"
 
 #include "../shared/scene_types.h"

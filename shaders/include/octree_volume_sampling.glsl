@@ -15,7 +15,7 @@
 // dominant axis (cone_sample_rules.glsl), as the dense volume does.
 // Where the shifted point's node has no brick (the descent meets a node without children, or a
 // node whose window is empty) the value is 0, as the dense texture's is there: the build's
-// brick-support margin makes every node whose window holds geometry exist (core/cpu_octree.hpp),
+// brick-support margin makes every node whose window holds geometry exist (core/reference/cpu_octree.hpp),
 // so the two volumes agree everywhere up to RGBA16F rounding.
 // Anisotropic (uOctreeAnisotropic = 1): above mip 0 a sample reads the directional bricks
 // instead, the three faces the cone's direction sees blended by directionalBlend, as

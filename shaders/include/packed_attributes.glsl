@@ -1,5 +1,5 @@
 // Packed leaf attributes of the octree (gpu/octree/octree_leaves.hpp; the C++ side is
-// core/packed_attributes.hpp, the same arithmetic):
+// core/reference/packed_attributes.hpp, the same arithmetic):
 //   normal: 10-10-10-2, x, y, z as round((n + 1) * 511) (0..1022, the fragments' own
 //           quantisation, exact for 0 and +-1) in bits 0..29, bit 30 "occupied", bit 31 "has a
 //           direction" (without one the components are 0 and the normal decodes to 0);

@@ -5,7 +5,7 @@
 // The paper evaluates n . c + d with d precomputed; here each test subtracts the vertex from the
 // voxel centre first, which keeps float round-off near 1e-5 voxel at N = 256 (n . c alone is of
 // order N^3).
-// The sets are those core/conservative_voxelizer.hpp defines and computes on the CPU in double:
+// The sets are those core/reference/conservative_voxelizer.hpp defines and computes on the CPU in double:
 //  - conservative (26-separating): every voxel whose closed box, grown by `tolerance` voxels,
 //    meets the closed triangle. Plane: |n . (c - v0)| <= h |n|_1, the box's support (h = 1/2 +
 //    tolerance); edges: n_ei . (c - v_i) + h (|n_ei,u| + |n_ei,w|) >= 0. With the bounding box,

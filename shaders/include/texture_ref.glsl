@@ -1,4 +1,4 @@
-// The texture-sampling rule of core/texture_sampling.hpp on the GPU, for every stage that
+// The texture-sampling rule of core/scene/texture_sampling.hpp on the GPU, for every stage that
 // reads a material's textures (the G-buffer through material.glsl, both voxelizers through
 // voxel_surface_attributes.glsl, the shadow maps' alpha mask), so that they do not diverge.
 //
@@ -99,7 +99,7 @@ vec4 textureRefGrad(sampler2DArray s, GpuTextureRef r, vec2 st, vec2 dx, vec2 dy
                textureRefSampleLevel(s, r, st, l1, minFilter), level - float(l0));
 }
 
-// The normal map's rule (core/material_point.hpp): t made orthogonal to the unit normal n,
+// The normal map's rule (core/scene/material_point.hpp): t made orthogonal to the unit normal n,
 // b = sign(w) cross(n, t), normalize(T x + B y + N z) for (x, y, z) = (2 texel - 1) *
 // (scale, scale, 1). n unchanged where the tangent is absent (0) or parallel to n.
 vec3 normalMapped(vec3 n, vec4 tangent, vec3 texel, float scale) {

@@ -1,6 +1,6 @@
 // Triangle-box overlap by the separating-axis theorem (Akenine-Moeller 2001, "Fast 3D
 // triangle-box overlap testing"): the 3 box axes, the triangle normal and the 9 cross products
-// of its edges with the box axes. The CPU reference, core/conservative_voxelizer.hpp, runs the
+// of its edges with the box axes. The CPU reference, core/reference/conservative_voxelizer.hpp, runs the
 // same test in double; this one grows the box by `tolerance` (voxels) so that float round-off
 // (about 1e-5 voxel at N = 64) never drops a voxel that the closed box touches: near-touching
 // within the tolerance counts as touching. A zero axis (zero-area triangle, parallel edges)

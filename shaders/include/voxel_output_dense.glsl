@@ -1,7 +1,7 @@
 // Voxel output of the dense voxelizer: emitVoxelFragment() adds a fragment's attributes to its
 // voxel's fixed-point sums with integer atomics (order-independent: integer addition is
 // associative). The layout and the quantisation are gpu/voxelize/voxelize.hpp's and
-// core/cpu_voxelizer.hpp's (kVoxel* constants); the including shader declares
+// core/reference/cpu_voxelizer.hpp's (kVoxel* constants); the including shader declares
 // `uniform int u_resolution` (N), finds the sums at SSBO SVOGI_VOXEL_ACCUMULATOR_BINDING
 // (shared/bindings.h) and gets these defines from the host:
 //   SVOGI_VOXEL_WORDS                uint words per voxel

@@ -1,7 +1,7 @@
 // A voxel fragment's surface attributes from its triangle's material, one piece for both
 // voxelizer methods (the rasterizer's fragment shader, shaders/voxelize.frag.glsl, and the
 // triangle-parallel compute voxelizer, shaders/voxelize_compute.comp.glsl), so that both follow
-// core/cpu_voxelizer.hpp's rule 6 (core/material_point.hpp): albedo = base colour factor *
+// core/reference/cpu_voxelizer.hpp's rule 6 (core/scene/material_point.hpp): albedo = base colour factor *
 // COLOR_0 * the base-colour texture, alpha modes (MASK drops the fragment below the cutoff and
 // sets opacity 1, BLEND keeps alpha, OPAQUE sets 1), the interpolated vertex normal
 // renormalised (the face normal where it vanishes) and normal-mapped, emission = the

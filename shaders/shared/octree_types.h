@@ -12,7 +12,7 @@
 //   word 1: albedo and opacity, quantised as round(v * 255): r | g << 8 | b << 16 | a << 24
 //   word 2: normal, quantised as round((n + 1) * 511) (0..1022): x | y << 10 | z << 20
 //   words 3..5 (emission only): r, g, b in units of the scene's emission unit (the dense
-//            voxelizer's fixed point, core/cpu_voxelizer.hpp), each < 2^31
+//            voxelizer's fixed point, core/reference/cpu_voxelizer.hpp), each < 2^31
 // The quantisation is the dense voxelizer's, so a leaf's average equals the dense voxel's.
 #define SVOGI_FRAGMENT_WORDS 3u
 #define SVOGI_FRAGMENT_EMISSION_WORDS 3u

@@ -5,7 +5,7 @@
 // give again when recomputed here.
 #include "cli_test_support.hpp"
 
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -113,9 +113,9 @@ TEST(CliDynamic, BenchComparesBothUpdatesAndFindsTheSameImages) {
 }
 
 // The motion figures recomputed from the saved frames and mask by the definition in
-// docs/dynamic_objects.md, written out here without core/motion_metrics: luminance, the image
-// mean over every pixel and frame, the counted pixels (the sum of their steps above the threshold
-// times the mean), their path over their end-to-end change, and their largest step.
+// docs/dynamic_objects.md, written out here without core/compare/motion_metrics: luminance, the
+// image mean over every pixel and frame, the counted pixels (the sum of their steps above the
+// threshold times the mean), their path over their end-to-end change, and their largest step.
 struct Recomputed {
     double pathRatio = 0.0, maxStep = 0.0;
     std::size_t changing = 0;

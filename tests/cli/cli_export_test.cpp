@@ -92,7 +92,7 @@ TEST(CliExportBadInput, MissingVdb) {
     expectOneLineError(runSvogi({"export", "cornell", "--res", "16"}), {"--vdb", "--mitsuba"});
 }
 
-// svogi export --mitsuba (core/mitsuba_export.hpp): the Cornell box's quad is the reference's
+// svogi export --mitsuba (core/io/mitsuba_export.hpp): the Cornell box's quad is the reference's
 // emitter and the spot light that models it in svogi is left out, with a note saying so.
 TEST(CliExportMitsuba, CornellWritesTheQuadAsTheEmitter) {
     SKIP_WITHOUT_EXPORT();

@@ -3,7 +3,7 @@
 // is the one asked for, checked against Lambert's law on a plane (phong view: unshadowed direct
 // light); a camera placed with --eye/--target sees what it must.
 #include "cli_test_support.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // and a room 1,000 km away (where float32 positions are 6 cm apart) is refused with a message
 // that names the file and how near the origin it must be. Both volumes.
 #include "cli_test_support.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
+#include "core/compare/image_metrics.hpp"
+#include "core/io/image.hpp"
 
 #include <gtest/gtest.h>
 

@@ -81,7 +81,7 @@ bool isOneErrorLine(const std::string& err) {
 
 // The 40,000-face mutation of the issue: a 100 x 100 quad grid (20,000 triangles), each
 // triangle followed by `f 1 1 4`, and the first vertex moved far out: the issue's 4.3e9 is now
-// refused by the loader (beyond float32's reach, core/position_precision.hpp), so 4.3e8.
+// refused by the loader (beyond float32's reach, core/scene/position_precision.hpp), so 4.3e8.
 std::string mutatedGridMesh() {
     std::string text;
     constexpr int n = 101;

@@ -3,8 +3,8 @@
 // screenshots it takes are checked against svogi render with the same settings. Also: without a
 // display the viewer is a one-line error that points at svogi render.
 #include "cli_test_support.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
+#include "core/compare/image_metrics.hpp"
+#include "core/io/image.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// The black-frame rule (core/black_frame.hpp): black is below what an 8-bit sRGB image shows,
-// and the warning tells "no surface in view" from "surfaces in view but unlit".
-#include "core/black_frame.hpp"
+// The black-frame rule (core/compare/black_frame.hpp): black is below what an 8-bit sRGB image
+// shows, and the warning tells "no surface in view" from "surfaces in view but unlit".
+#include "core/compare/black_frame.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// The coarsest mip level a cone reads (core/cone_reach.hpp) against a replay of the cone
+// The coarsest mip level a cone reads (core/grid/cone_reach.hpp) against a replay of the cone
 // tracer's own march (shaders/include/cone_tracing.glsl traceCone): the levels its samples take,
 // with the one above a fractional level, never pass the bound, and the bound is reached.
-#include "core/cone_reach.hpp"
+#include "core/grid/cone_reach.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// The CPU references of core/conservative_voxelizer.hpp: the triangle-box SAT on hand cases
-// (touching at a corner, an edge, a face; near misses by 1e-6; separations that only an
+// The CPU references of core/reference/conservative_voxelizer.hpp: the triangle-box SAT on hand
+// cases (touching at a corner, an edge, a face; near misses by 1e-6; separations that only an
 // edge-cross axis finds; zero-area triangles), the 6-separating rule (hand cases for each of
 // its terms: an axis-aligned, a 45-degree and a (1, 1, 1) plane, ties on the diamond's
 // boundary, the one-sided edge tests) and the tie band.
-#include "core/conservative_voxelizer.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
 
 #include "core/error.hpp"
 

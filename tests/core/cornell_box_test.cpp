@@ -1,4 +1,4 @@
-#include "core/cornell_box.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // CPU references of the octree's node cells, node values and brick samples:
 // handmade cases, and agreement with the dense mip chain on random sparse voxel sets.
-#include "core/cpu_octree_bricks.hpp"
-#include "core/cpu_octree.hpp"
-#include "core/volume_filter.hpp"
+#include "core/reference/cpu_octree_bricks.hpp"
+#include "core/reference/cpu_octree.hpp"
+#include "core/reference/volume_filter.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // CPU reference octree: handmade node pools for tiny inputs, the canonical walk's checks, and
 // agreement of the walk with the builder's own cell sets on random inputs.
-#include "core/cpu_octree.hpp"
+#include "core/reference/cpu_octree.hpp"
 #include "core/error.hpp"
 #include "shaders/shared/octree_types.h"
 

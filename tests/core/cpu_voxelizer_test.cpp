@@ -1,6 +1,6 @@
 // The CPU reference voxelizer against answers worked out by hand: which pixel centres a
 // triangle covers, at which depth, with which averages.
-#include "core/cpu_voxelizer.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 
 #include "core/error.hpp"
 

@@ -1,8 +1,8 @@
-// Dynamic objects (core/dynamic_objects.hpp): marking meshes by name, paths parsed and sampled
-// exactly at their points and linearly between them, and the box a path sweeps.
-#include "core/dynamic_objects.hpp"
-#include "core/cornell_box.hpp"
+// Dynamic objects (core/scene/dynamic_objects.hpp): marking meshes by name, paths parsed and
+// sampled exactly at their points and linearly between them, and the box a path sweeps.
+#include "core/scene/dynamic_objects.hpp"
 #include "core/error.hpp"
+#include "core/scene/cornell_box.hpp"
 
 #include <gtest/gtest.h>
 

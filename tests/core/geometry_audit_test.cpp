@@ -1,7 +1,7 @@
-// auditGeometry and checkGeometry (core/geometry_audit.hpp): each kind of degenerate triangle
+// auditGeometry and checkGeometry (core/scene/geometry_audit.hpp): each kind of degenerate triangle
 // counts, thin or tiny triangles that float32 positions hold do not, duplicates are found in
 // any vertex order and across meshes, and a scene of only degenerate triangles is refused.
-#include "core/geometry_audit.hpp"
+#include "core/scene/geometry_audit.hpp"
 
 #include "core/error.hpp"
 

@@ -2,7 +2,7 @@
 // integers, glTF 2.0, 3.11: c / 255 and c / 65535), TEXCOORD_1, TANGENT under node transforms,
 // and KHR_mesh_quantization's integer attributes, each against values computed by hand.
 
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // file naming it; optional ones svogi ignores get one warning listing them; KTX2 images in
 // data: URIs get svogi's own message and none of tinygltf's.
 
-#include "core/gltf_extensions.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/gltf_extensions.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // filter by its GL enum (glTF 2.0, 5.26), KHR_texture_transform's values and texCoord
 // override, and glTF's default material.
 
-#include "core/gltf_materials.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/gltf_materials.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

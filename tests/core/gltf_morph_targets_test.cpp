@@ -2,8 +2,8 @@
 // plus 0.5 * 1 + 0.5 * 1 = 1.5), node weights over mesh weights, sparse displacements, normals
 // and tangents morphed before the node transform; and the one line about skins and animations.
 
-#include "core/gltf_morph_targets.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/gltf_morph_targets.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // written out by hand, and loadGltf on strip and fan files whose triangles must all face +z
 // (counter-clockwise seen from +z) and cover the known area.
 
-#include "core/gltf_topology.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/gltf_topology.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "core/image_metrics.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

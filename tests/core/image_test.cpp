@@ -1,4 +1,4 @@
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

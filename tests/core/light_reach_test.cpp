@@ -1,8 +1,8 @@
-// The box a light can reach (core/light_reach.hpp) against sampled points: every point that the
-// shaders' light model (shaders/include/light_eval.glsl) lights, d < range and, for a spot, an
+// The box a light can reach (core/grid/light_reach.hpp) against sampled points: every point that
+// the shaders' light model (shaders/include/light_eval.glsl) lights, d < range and, for a spot, an
 // angle to the axis below the outer angle, lies in the box, and the box is no larger than those
 // points reach.
-#include "core/light_reach.hpp"
+#include "core/grid/light_reach.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>

@@ -3,8 +3,8 @@
 // and Crytek Sponza when the shared scenes are present.
 
 #include "core/error.hpp"
-#include "core/load_gltf_json_check.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/load_gltf_json_check.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 #include "loader_test_support.hpp"
 #include "tests/test_meshes.hpp"

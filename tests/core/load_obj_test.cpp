@@ -2,7 +2,7 @@
 // files checked for an Error naming the file, the line and the problem.
 
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "loader_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // STOFF texture coordinates), and bad files.
 
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "loader_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // the libraries underneath (libpng wrote "libpng error: ..." to stderr itself, so the user saw
 // two error lines; found by the command-level fuzz, scripts/fuzz_cli.py).
 
-#include "core/load_texture.hpp"
+#include "core/io/load_texture.hpp"
 #include "core/error.hpp"
 #include "loader_test_support.hpp"
 

@@ -3,8 +3,8 @@
 // tilted normal gets the Gram-Schmidt tangent, a degenerate mapping any unit perpendicular.
 // And loadGltf: a normal-mapped mesh without TANGENT gets these tangents, with one info line.
 
-#include "core/mesh_tangents.hpp"
-#include "core/scene_loader.hpp"
+#include "core/scene/mesh_tangents.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gltf_test_builder.hpp"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
-// core/mitsuba_export and core/mitsuba_textures: what the Mitsuba export writes for the glTF
+// core/io/mitsuba_export and core/io/mitsuba_textures: what the Mitsuba export writes for the glTF
 // material features svogi renders (vertex colours, emissive, metallic-roughness and normal
 // textures, the sampler and KHR_texture_transform, TEXCOORD_1), read back from the files: the
 // XML's plugins and parameters, the PLY's attributes, the baked textures' texels against the
 // factor x texel they must hold; and the notes for what the reference cannot carry.
-#include "core/mitsuba_export.hpp"
-#include "core/image.hpp"
-#include "core/mitsuba_textures.hpp"
+#include "core/io/mitsuba_export.hpp"
+#include "core/io/image.hpp"
+#include "core/io/mitsuba_textures.hpp"
 
 #include <gtest/gtest.h>
 

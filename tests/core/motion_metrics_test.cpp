@@ -1,8 +1,8 @@
-// The motion metric (core/motion_metrics.hpp) against values worked by hand: a linear ramp has
-// path ratio 1, a zigzag the ratio of its steps to its net change, the 99th percentile follows
+// The motion metric (core/compare/motion_metrics.hpp) against values worked by hand: a linear ramp
+// has path ratio 1, a zigzag the ratio of its steps to its net change, the 99th percentile follows
 // numpy's default rule, masked pixels count for nothing, a sequence without change says so
 // without a NaN; and the static-geometry mask drops what the dynamic triangles cover.
-#include "core/motion_metrics.hpp"
+#include "core/compare/motion_metrics.hpp"
 
 #include "core/error.hpp"
 

@@ -1,6 +1,6 @@
-// The octree's packed leaf attributes (core/packed_attributes.hpp): normals round-trip within
-// the stated quantisation bound, the flags survive, and fp16 decoding is exact.
-#include "core/packed_attributes.hpp"
+// The octree's packed leaf attributes (core/reference/packed_attributes.hpp): normals round-trip
+// within the stated quantisation bound, the flags survive, and fp16 decoding is exact.
+#include "core/reference/packed_attributes.hpp"
 
 #include <gtest/gtest.h>
 

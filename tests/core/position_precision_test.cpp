@@ -1,4 +1,4 @@
-#include "core/position_precision.hpp"
+#include "core/scene/position_precision.hpp"
 
 #include "core/error.hpp"
 

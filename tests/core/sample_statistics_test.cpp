@@ -1,5 +1,5 @@
 // Benchmark summaries against values worked by hand (and by numpy's default quantile, type 7).
-#include "core/sample_statistics.hpp"
+#include "core/compare/sample_statistics.hpp"
 
 #include "core/error.hpp"
 

@@ -1,6 +1,6 @@
 // loadScene: dispatch by file extension (any case), and the errors it raises itself.
 
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "core/error.hpp"
 #include "loader_test_support.hpp"
 

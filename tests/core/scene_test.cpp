@@ -1,6 +1,6 @@
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "core/error.hpp"
-#include "core/scene_report.hpp"
+#include "core/scene/scene_report.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>

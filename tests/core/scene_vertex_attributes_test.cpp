@@ -3,7 +3,7 @@
 // CPU attribute reference: tests/fuzz/regressions/cli/obj_infinite_uv_textured_validate), and
 // texture references must exist and read texCoord 0 or 1.
 #include "core/error.hpp"
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <gtest/gtest.h>
 

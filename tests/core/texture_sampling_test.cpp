@@ -1,8 +1,8 @@
-// core/texture_sampling.hpp against hand-worked values: GL's wrap of texel indices, nearest and
-// bilinear filtering, sRGB decoding for colour only, texCoord and KHR_texture_transform.
-#include "core/texture_sampling.hpp"
+// core/scene/texture_sampling.hpp against hand-worked values: GL's wrap of texel indices, nearest
+// and bilinear filtering, sRGB decoding for colour only, texCoord and KHR_texture_transform.
+#include "core/scene/texture_sampling.hpp"
 
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// core/triangle_census.hpp: the degenerate classes and the repeated triangles are counted as
+// core/scene/triangle_census.hpp: the degenerate classes and the repeated triangles are counted as
 // their definitions say, the soup without repeats keeps the first of each, and a union-over-
 // triangles set computed from it equals the set of the full soup.
-#include "core/triangle_census.hpp"
-#include "core/conservative_voxelizer.hpp"
-#include "core/cpu_work_limits.hpp"
+#include "core/scene/triangle_census.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/cpu_work_limits.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// forEachVoxelNearTrianglePlane (core/voxel_box.hpp): it visits every voxel of the range whose
-// grown box meets the triangle (the exact SAT of core/conservative_voxelizer.hpp says which),
-// each once, and for a triangle across the grid far fewer than the range's volume.
-#include "core/conservative_voxelizer.hpp"
-#include "core/voxel_box.hpp"
+// forEachVoxelNearTrianglePlane (core/grid/voxel_box.hpp): it visits every voxel of the range whose
+// grown box meets the triangle (the exact SAT of core/reference/conservative_voxelizer.hpp says
+// which), each once, and for a triangle across the grid far fewer than the range's volume.
+#include "core/grid/voxel_box.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The viewer's orbit and fly camera against plain geometry: what each move must keep fixed, and,
 // from the built-in Cornell box's camera (whose target is 1 mm ahead of its eye), that orbit and
 // dolly about a pivot in the scene move the image as a turntable and a zoom do.
-#include "core/view_camera.hpp"
-#include "core/cornell_box.hpp"
+#include "core/viewer/view_camera.hpp"
 #include "core/error.hpp"
+#include "core/scene/cornell_box.hpp"
 
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
@@ -183,8 +183,8 @@ TEST(ViewCamera, DollyFromTheCornellCameraScalesTheDistanceToThePivot) {
 }
 
 // A view straight down (a scene camera with +y up, or a glTF camera with its own up) has a
-// finite orthonormal basis, as `svogi render --eye/--target` gives it (core/camera_up.hpp), and
-// orbiting off the pole turns the image continuously.
+// finite orthonormal basis, as `svogi render --eye/--target` gives it (core/scene/camera_up.hpp),
+// and orbiting off the pole turns the image continuously.
 TEST(ViewCamera, AViewStraightDownHasAFiniteOrthonormalBasis) {
     Camera down;
     down.position = {0.0f, 2.0f, 0.0f};

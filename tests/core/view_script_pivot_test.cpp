@@ -2,7 +2,7 @@
 // records from the surface under the cursor): parsed, formatted back bit for bit, refused when
 // malformed.
 #include "core/error.hpp"
-#include "core/view_script.hpp"
+#include "core/viewer/view_script.hpp"
 
 #include <gtest/gtest.h>
 

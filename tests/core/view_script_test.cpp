@@ -1,7 +1,7 @@
 // The viewer's input script: every command parses, `repeat` expands, a formatted command parses
 // back to the same values bit for bit (a recorded session replays exactly), and bad lines are
 // errors that name the file and the line.
-#include "core/view_script.hpp"
+#include "core/viewer/view_script.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

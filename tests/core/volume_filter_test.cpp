@@ -1,7 +1,7 @@
 // CPU reference of the radiance mip filter: the premultiplied box filter is the opacity-weighted
 // average of colour with mean opacity; the directional filter composites each column front to
 // back; and the half-float rounding used to compare GPU levels.
-#include "core/volume_filter.hpp"
+#include "core/reference/volume_filter.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

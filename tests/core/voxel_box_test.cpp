@@ -1,6 +1,6 @@
-// Voxel boxes (core/voxel_box.hpp): the parent box holds exactly the parents of the box's
+// Voxel boxes (core/grid/voxel_box.hpp): the parent box holds exactly the parents of the box's
 // voxels, and the box of a world box holds every voxel whose cell meets it.
-#include "core/voxel_box.hpp"
+#include "core/grid/voxel_box.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // The voxel fragment record (shaders/shared/octree_types.h) on the CPU: pack/unpack round trips
 // bit for bit, out-of-range values are refused, and the reference list is the CPU voxelizer's
 // rule fragment by fragment: its per-voxel sums are voxelizeOnCpu's sums.
-#include "core/voxel_fragments.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "tests/test_scenes.hpp"
 
-#include "core/cornell_box.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/scene/cornell_box.hpp"
 
 #include <gtest/gtest.h>
 

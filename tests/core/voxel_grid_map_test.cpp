@@ -1,4 +1,4 @@
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
 #include "core/error.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-// core/voxel_set_analysis.hpp: the directed Hausdorff distance against hand cases and a
+// core/compare/voxel_set_analysis.hpp: the directed Hausdorff distance against hand cases and a
 // brute-force double loop; the flood from outside against hand-built shells (closed, holed,
 // 6-tight but 26-leaky) and against a brute-force relaxation to a fixpoint.
-#include "core/voxel_set_analysis.hpp"
+#include "core/compare/voxel_set_analysis.hpp"
 
 #include "core/error.hpp"
 

@@ -1,5 +1,5 @@
-// core/voxel_set_metrics.hpp: counts, differences and overlap scores on small sets.
-#include "core/voxel_set_metrics.hpp"
+// core/compare/voxel_set_metrics.hpp: counts, differences and overlap scores on small sets.
+#include "core/compare/voxel_set_metrics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-// core/voxel_slice_images.hpp: on a 16^3 grid with known common, extra and missed voxels, the
-// files, the per-slice selection, the 8-bit colours where each voxel must land (read back from
+// core/compare/voxel_slice_images.hpp: on a 16^3 grid with known common, extra and missed voxels,
+// the files, the per-slice selection, the 8-bit colours where each voxel must land (read back from
 // the PNG), the overview's layout and size, and the error for a folder that cannot be made.
-#include "core/voxel_slice_images.hpp"
+#include "core/compare/voxel_slice_images.hpp"
 
 #include "core/error.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 #include "loader_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 #include "tests/fuzz/loader_contract.hpp"
 
 #include "core/error.hpp"
-#include "core/load_mtl.hpp"
-#include "core/load_texture.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/load_mtl.hpp"
+#include "core/io/load_texture.hpp"
+#include "core/io/scene_loader.hpp"
 
 #include <exception>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The contract every loader keeps (core/scene_loader.hpp), as one check shared by the fuzz
+// The contract every loader keeps (core/io/scene_loader.hpp), as one check shared by the fuzz
 // harnesses (tests/fuzz/fuzz_loader.cpp) and the regression test over their seeds and findings
 // (tests/core/fuzz_regression_test.cpp): loading a file either gives a scene that passes
 // Scene::validate(), or throws an svogi::Error that names an input file (this one, or a file it

@@ -1,8 +1,8 @@
 // The cone model's rules (docs/cone_model.md) on scenes whose answer is known exactly: a plane
 // alone under a sun receives no indirect light, is not occluded, and is not shadowed by itself,
 // whatever its orientation, the volume, the filtering and the angle of the light.
-#include "core/cornell_box.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "small_frame.hpp"

@@ -1,9 +1,9 @@
-// The Cornell box's ceiling light is modelled once (core/cornell_box.hpp): a spot whose
+// The Cornell box's ceiling light is modelled once (core/scene/cornell_box.hpp): a spot whose
 // intensity L A cos(angle) is the diffuse quad's, and a quad the camera sees but whose voxels
 // carry no emission. Checked against a numerical integral over the quad emitter itself (direct
 // light on the floor) and against the box without the quad's emission (indirect light).
-#include "core/cornell_box.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "small_frame.hpp"

@@ -2,7 +2,7 @@
 // docs/cone_model.md "Direct light") against the analytic visibility: no lit pixel is shadowed
 // outside a band at the terminator, under a point light (acne) and under a sphere light (the
 // receiver's own bumps counted as blockers, which left dark patches on the bunny's back).
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "surface_pixels.hpp"

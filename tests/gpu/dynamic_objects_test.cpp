@@ -1,15 +1,15 @@
-// Dynamic objects (core/dynamic_objects.hpp): after a dynamic mesh moves, re-voxelizing only it
-// into its own part of the volume gives what a full voxelization of the moved scene gives.
+// Dynamic objects (core/scene/dynamic_objects.hpp): after a dynamic mesh moves, re-voxelizing only
+// it into its own part of the volume gives what a full voxelization of the moved scene gives.
 // Dense: the textures bit for bit, over several slabs (some skipped) and both voxelizers.
 // Octree: the same fragment records (as a multiset), the same tree (canonical cells) and the
 // same leaf attributes per cell, with the static leaves in the same slots after every move. A whole
 // frame: the same image as a fresh pipeline over the moved scene, through both volumes and both
 // update modes, with the stage plan saying what ran.
-#include "core/dynamic_objects.hpp"
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image_metrics.hpp"
+#include "core/reference/cpu_octree.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/octree_volume.hpp"
 #include "gpu/scene/gpu_scene.hpp"

@@ -1,8 +1,8 @@
 // Issue 14's faint emitter: a material emitting 1e-4 W/(m^2 sr) keeps that radiance through
-// the voxelizer's fixed-point sums (core/cpu_voxelizer.hpp voxelEmissionUnit: the unit follows
-// the scene's brightest emitter, 2^-44 here) in both volumes, to the fp16 the voxels store
+// the voxelizer's fixed-point sums (core/reference/cpu_voxelizer.hpp voxelEmissionUnit: the unit
+// follows the scene's brightest emitter, 2^-44 here) in both volumes, to the fp16 the voxels store
 // (2^-11 relative), not merely a finite image.
-#include "core/packed_attributes.hpp"
+#include "core/reference/packed_attributes.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"

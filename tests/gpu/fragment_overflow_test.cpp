@@ -5,10 +5,10 @@
 // has its own three vertex indices (kCornerCopies copies of each corner at the same position),
 // since the GPU scene draws an exact repeat of a triangle only once (indicesWithoutRepeats). The
 // octree's leaves are tested the same way from a synthetic fragment list (octree_leaves_test).
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/scene_lighting.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"

@@ -7,7 +7,7 @@
 #include "gpu/frame/frame_plan.hpp"
 
 #include <fmt/format.h>
-#include "core/cornell_box.hpp"
+#include "core/scene/cornell_box.hpp"
 
 #include <gtest/gtest.h>
 

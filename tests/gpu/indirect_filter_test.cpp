@@ -2,8 +2,8 @@
 // gpu/frame/indirect_filter.hpp): on a flat wall the indirect light changes gradually from
 // pixel to pixel where one shared cone set left steps the size of a coarse texel, the light's
 // mean stays that of the shared set, and the filter carries no light across an edge.
-#include "core/cornell_box.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "small_frame.hpp"
@@ -20,7 +20,7 @@ using namespace svogi;
 
 namespace {
 
-constexpr double kBackWallZ = 0.5592;  // core/cornell_box.cpp, metres
+constexpr double kBackWallZ = 0.5592;  // core/scene/cornell_box.cpp, metres
 
 // One frame's G-buffer and image, rows bottom-up as GL's.
 struct Frame {

@@ -1,11 +1,11 @@
 // Material textures beyond base colour and vertex attributes beyond TEXCOORD_0 (issue 25): the
-// G-buffer against core/texture_sampling.hpp's CPU rule and analytic values, the dense
-// voxelizer against the CPU voxelizer (core/cpu_voxelizer.hpp) voxel for voxel. Scenes are
-// built here by hand: one quad, textures of one size (GpuScene resamples differing sizes).
-#include "core/cpu_voxelizer.hpp"
-#include "core/material_point.hpp"
-#include "core/packed_attributes.hpp"
-#include "core/texture_sampling.hpp"
+// G-buffer against core/scene/texture_sampling.hpp's CPU rule and analytic values, the dense
+// voxelizer against the CPU voxelizer (core/reference/cpu_voxelizer.hpp) voxel for voxel. Scenes
+// are built here by hand: one quad, textures of one size (GpuScene resamples differing sizes).
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/reference/packed_attributes.hpp"
+#include "core/scene/material_point.hpp"
+#include "core/scene/texture_sampling.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/scene/camera_matrices.hpp"
 #include "gpu/scene/gbuffer.hpp"

@@ -1,8 +1,9 @@
 // Radiance mip filter: every level the GPU writes, isotropic or directional, equals the CPU
-// filter (core/volume_filter.hpp) of the level below as the GPU stored it, within fp16 rounding.
+// filter (core/reference/volume_filter.hpp) of the level below as the GPU stored it, within fp16
+// rounding.
 #include "gpu/dense/mip_filter.hpp"
 #include "core/error.hpp"
-#include "core/volume_filter.hpp"
+#include "core/reference/volume_filter.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 #include "tests/gpu/gl_test_environment.hpp"

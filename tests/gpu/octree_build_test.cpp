@@ -1,16 +1,16 @@
-// GPU octree build against the CPU reference octree (core/cpu_octree.hpp): node counts per level
-// and the canonical occupied cells at every level, for the Cornell box, the bunny and random
-// sets; order independence; no node in empty space; pool overflow and budget.
+// GPU octree build against the CPU reference octree (core/reference/cpu_octree.hpp): node counts
+// per level and the canonical occupied cells at every level, for the Cornell box, the bunny and
+// random sets; order independence; no node in empty space; pool overflow and budget.
 //
-// Fragment lists are made on the CPU from core/cpu_voxelizer.hpp's voxels, one fragment per
-// triangle that covered the voxel (its count), packed as octree_types.h word 0; the other words
+// Fragment lists are made on the CPU from core/reference/cpu_voxelizer.hpp's voxels, one fragment
+// per triangle that covered the voxel (its count), packed as octree_types.h word 0; the other words
 // hold junk, so that a kernel reading the wrong word or stride would fail.
 #include "gpu/octree/octree_build.hpp"
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/cpu_octree.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "shaders/shared/octree_types.h"
 #include "tests/gpu/gl_test_environment.hpp"
@@ -182,8 +182,8 @@ TEST(OctreeBuild, LeavesAreTheVoxelsAndNoNodeIsEmpty) {
     EXPECT_TRUE(gpu.cells.back() == dense) << gpu.cells.back().size() << " vs " << dense.size();
     // Every fragment's cell is subdivided, and every subdivided cell has a fragment below it or
     // is in the brick-support margin: each level's cells equal the CPU reference's (the
-    // fragments' voxels >> (L - 1 - l) and the margin, core/cpu_octree.hpp), and include the
-    // fragments' own cells.
+    // fragments' voxels >> (L - 1 - l) and the margin, core/reference/cpu_octree.hpp), and include
+    // the fragments' own cells.
     const CpuOctree reference(list.positions, 32);
     for (int l = 0; l < levels; ++l) {
         std::vector<glm::uvec3> own;

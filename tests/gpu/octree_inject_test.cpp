@@ -15,10 +15,10 @@
 // the blocks' sides the spot grazes), averaged down the levels. A real error (a wrong cell, a
 // missing light, a shadow where there is none) is orders of magnitude larger.
 #include "gpu/octree/octree_inject.hpp"
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree_bricks.hpp"
-#include "core/packed_attributes.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_octree_bricks.hpp"
+#include "core/reference/packed_attributes.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/inject_light.hpp"
 #include "gpu/dense/mip_filter.hpp"
@@ -91,7 +91,7 @@ bool close(float a, float b, int levelsAbove, float inputBound) {
            float(levelsAbove + 2) * (std::ldexp(x, -10) + std::ldexp(1.0f, -24)) + inputBound;
 }
 
-/// The leaves' packed normals and emission, decoded (core/packed_attributes.hpp).
+/// The leaves' packed normals and emission, decoded (core/reference/packed_attributes.hpp).
 std::vector<glm::vec4> leafNormals(const OctreeLeavesStage& leaves) {
     std::vector<glm::vec4> result;
     for (std::uint32_t word : leaves.normal().downloadValues<std::uint32_t>(0, leaves.leafCount()))

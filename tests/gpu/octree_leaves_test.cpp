@@ -2,13 +2,13 @@
 // fragment list) equal the dense voxelizer's texels of the same cells, and a shuffled fragment
 // list gives bit-identical leaf attributes (compared by cell: node order follows scheduling).
 #include "gpu/octree/octree_leaves.hpp"
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree_bricks.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/packed_attributes.hpp"
-#include "core/volume_filter.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_octree_bricks.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/reference/packed_attributes.hpp"
+#include "core/reference/volume_filter.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
@@ -114,7 +114,7 @@ void expectLeavesMatchDense(int resolution) {
                     // The dense textures are RGBA16F and llvmpipe's image store rounds toward
                     // zero, not to nearest: within one half spacing (2 x halfRoundingError).
                     // The leaf normal is 10-10-10-2: each component within 1/1022 before
-                    // the renormalisation (core/packed_attributes.hpp), 2/1022 after.
+                    // the renormalisation (core/reference/packed_attributes.hpp), 2/1022 after.
                     ok = ok && std::abs(leaf.normal[c] - normal[t][c]) <=
                                    2.0f * halfRoundingError(leaf.normal[c]) + 2.0f / 1022.0f;
                     ok = ok && std::abs(leaf.emission[c] - emission[t][c]) <=

@@ -1,11 +1,11 @@
 // The octree's first two stages chained on the GPU: the voxelizer's fragment list feeds the
 // build, and the result is compared with the CPU reference octree built from the CPU's own
 // fragment list of the same scene (independent of every GPU stage).
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree.hpp"
-#include "core/scene_loader.hpp"
-#include "core/voxel_fragments.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/cpu_octree.hpp"
+#include "core/reference/voxel_fragments.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"

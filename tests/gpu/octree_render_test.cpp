@@ -1,11 +1,11 @@
 // The renderer over the sparse voxel octree: the Cornell box traced through the octree against
 // the same frame through the isotropic dense volume, the octree's stage plan, and the memory
 // of the bunny in its box (octree against dense at the same resolution).
-#include "core/cornell_box.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
-#include "core/scene_lighting.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"

@@ -3,11 +3,11 @@
 // (shaders/test/sample_volume.comp.glsl) on the same premultiplied leaf values: the dense
 // volume's level 0 holds them at their cells and is mip-filtered isotropically; the octree
 // filters them into node values and bricks.
-#include "core/cornell_box.hpp"
-#include "core/cpu_octree_bricks.hpp"
-#include "core/volume_filter.hpp"
-#include "core/voxel_fragments.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_octree_bricks.hpp"
+#include "core/reference/volume_filter.hpp"
+#include "core/reference/voxel_fragments.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/frame/cone_trace.hpp"

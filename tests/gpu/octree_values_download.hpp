@@ -1,7 +1,7 @@
 #pragma once
-// Test helper: the octree filter's values per node (core/cpu_octree_bricks.hpp's layout) from
-// the GPU's per-tile layout (gpu/octree/octree_filter.hpp): a leaf's own input value, an interior
-// node's value at its child tile, 0 for a node without children.
+// Test helper: the octree filter's values per node (core/reference/cpu_octree_bricks.hpp's layout)
+// from the GPU's per-tile layout (gpu/octree/octree_filter.hpp): a leaf's own input value, an
+// interior node's value at its child tile, 0 for a node without children.
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_filter.hpp"
 #include "shaders/shared/octree_types.h"

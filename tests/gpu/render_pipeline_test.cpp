@@ -1,10 +1,10 @@
 // The dense baseline end to end: analytic direct light, shadows and penumbrae, colour bleeding
 // from emissive walls, the stage plan, and the Cornell box against its stored reference.
 #include "gpu/frame/render_pipeline.hpp"
-#include "core/cornell_box.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/image_metrics.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "surface_pixels.hpp"
 #include "test_geometry.hpp"

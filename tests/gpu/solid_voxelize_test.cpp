@@ -5,8 +5,8 @@
 // under shuffled triangles and reversed windings, and settings over the limits.
 #include "gpu/voxelize/solid_voxelize.hpp"
 
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "tests/gpu/gl_test_environment.hpp"

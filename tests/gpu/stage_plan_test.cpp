@@ -7,9 +7,9 @@
 // and brick placement is not (atomic allocation on several llvmpipe threads), so the octree's
 // skips are compared within one pipeline, on the same octree: the full plan first, then the
 // plan with its skips.
-#include "core/cornell_box.hpp"
 #include "core/error.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"

@@ -3,7 +3,7 @@
 // beside the shaded radiance: how the renderer tests compare a frame with an analytic value
 // at each visible point. Shared by the GPU test files.
 
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 
 #include <glm/glm.hpp>

@@ -1,12 +1,12 @@
 // Temporal accumulation of the diffuse gather (ConeTraceOptions::temporalHistory,
 // gpu/frame/indirect_filter.hpp, docs/cone_model.md section 7): a still frame is unchanged bit
 // for bit, and the light on static geometry beside a block moved in 1/8-voxel steps goes back
-// and forth less and changes by smaller steps (core/motion_metrics, issue 26).
-#include "core/cornell_box.hpp"
-#include "core/dynamic_objects.hpp"
-#include "core/image.hpp"
-#include "core/motion_metrics.hpp"
-#include "core/voxel_grid_map.hpp"
+// and forth less and changes by smaller steps (core/compare/motion_metrics, issue 26).
+#include "core/compare/motion_metrics.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/cornell_box.hpp"
+#include "core/scene/dynamic_objects.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "small_frame.hpp"

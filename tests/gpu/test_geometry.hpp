@@ -1,7 +1,7 @@
 #pragma once
 // Small scenes' geometry for the GPU tests: quads and closed boxes added to a Scene.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 
 #include <glm/glm.hpp>
 

@@ -2,9 +2,9 @@
 // stage plan says so; the trace is reduced while moving; a bad setting is refused and leaves
 // the session as it was.
 #include "tools/viewer/view_session.hpp"
-#include "core/cornell_box.hpp"
+#include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
-#include "core/image_metrics.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "core/setting_names.hpp"
 #include "render_setting_values.hpp"
 #include "tools/viewer/viewer_panel.hpp"

@@ -2,8 +2,8 @@
 // each bounce adds less than the one before in a closed room of albedo 0.95 (the loop's gain stays
 // below 1, and below the albedo: a bounce cannot return more than the surfaces reflect), the two
 // volumes agree, and a bounce is the stage plan's to run or skip.
-#include "core/cornell_box.hpp"
 #include "core/error.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "test_geometry.hpp"

@@ -1,14 +1,14 @@
 // The voxel fragment list (gpu/octree/voxel_fragment_list.hpp) against the CPU reference
-// (core/voxel_fragments.hpp) and the dense voxelizer: the same multiset of records, the same
-// per-voxel fixed-point sums as the dense accumulator, an overflowing first list grown and
+// (core/reference/voxel_fragments.hpp) and the dense voxelizer: the same multiset of records, the
+// same per-voxel fixed-point sums as the dense accumulator, an overflowing first list grown and
 // drawn again, limits that cannot be met reported with their numbers, and bad resolutions.
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "tests/test_scenes.hpp"
 
-#include "core/cornell_box.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/voxel_fragments.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/reference/voxel_fragments.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"

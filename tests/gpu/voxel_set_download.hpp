@@ -3,8 +3,8 @@
 // (VoxelGridMap::linearIndex), for comparison with the CPU references: shared by the GPU tests
 // and the validation GPU tests. Header-only, so both test binaries can use it.
 
-#include "core/voxel_fragments.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 

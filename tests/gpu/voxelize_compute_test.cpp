@@ -1,15 +1,15 @@
 // The compute voxelizer (gpu/voxelize/voxelize_compute.hpp, VoxelizeMethod::Compute) against the
-// CPU definitions of core/conservative_voxelizer.hpp: thin mode equal to the 6-separating set
-// and conservative mode equal to the exact set C, each outside its 1e-4-voxel tie band, on
+// CPU definitions of core/reference/conservative_voxelizer.hpp: thin mode equal to the 6-separating
+// set and conservative mode equal to the exact set C, each outside its 1e-4-voxel tie band, on
 // meshes and on awkward triangles (much larger than the grid, much smaller than a voxel, on a
 // voxel plane, zero area); the large-triangle pass, slabs and the fragment list giving the same
 // voxels and sums; attributes equal to the rasterizer's where both methods mark the same
 // fragments; and a whole frame through it equal to the rasterizer's frame.
-#include "core/conservative_voxelizer.hpp"
-#include "core/cornell_box.hpp"
-#include "core/image_metrics.hpp"
-#include "core/scene_loader.hpp"
-#include "core/voxel_set_metrics.hpp"
+#include "core/compare/image_metrics.hpp"
+#include "core/compare/voxel_set_metrics.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/scene/gpu_scene.hpp"

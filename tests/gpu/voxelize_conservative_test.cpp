@@ -1,13 +1,13 @@
 // The conservative voxelization mode (gpu/voxelize/voxelize.hpp, VoxelizeMode::Conservative)
-// against the exact set C of core/conservative_voxelizer.hpp: equal on the mesh corpus up to voxels
-// within the 1e-4-voxel tie bracket; the thin mode inside C and the 6-separating set, with its
-// recall reported; awkward input (zero-area triangles, faces on voxel planes, triangles leaving the
-// grid); and the fragment list (octree path) giving the dense volume's voxel set.
-#include "core/conservative_voxelizer.hpp"
+// against the exact set C of core/reference/conservative_voxelizer.hpp: equal on the mesh corpus up
+// to voxels within the 1e-4-voxel tie bracket; the thin mode inside C and the 6-separating set,
+// with its recall reported; awkward input (zero-area triangles, faces on voxel planes, triangles
+// leaving the grid); and the fragment list (octree path) giving the dense volume's voxel set.
+#include "core/compare/voxel_set_metrics.hpp"
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
-#include "core/voxel_fragments.hpp"
-#include "core/voxel_set_metrics.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"

@@ -1,13 +1,14 @@
-// The dense voxelizer against the CPU reference (core/cpu_voxelizer.hpp): exact voxel sets for
-// an axis-aligned quad and a tilted triangle, exact fixed-point sums and means, bit-identical
-// volumes for a shuffled scene, HDR emission without overflow, alpha masks, and bad settings.
+// The dense voxelizer against the CPU reference (core/reference/cpu_voxelizer.hpp): exact voxel
+// sets for an axis-aligned quad and a tilted triangle, exact fixed-point sums and means,
+// bit-identical volumes for a shuffled scene, HDR emission without overflow, alpha masks, and bad
+// settings.
 #include "gpu/voxelize/voxelize.hpp"
 #include "tests/test_scenes.hpp"
 
-#include "core/cornell_box.hpp"
-#include "core/cpu_voxelizer.hpp"
 #include "core/error.hpp"
-#include "core/packed_attributes.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
+#include "core/reference/packed_attributes.hpp"
+#include "core/scene/cornell_box.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"

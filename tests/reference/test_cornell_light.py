@@ -1,5 +1,5 @@
 """The Cornell box's light against its real emitter: svogi models the ceiling quad as a spot
-light (core/cornell_box.cpp); the path-traced reference has the quad itself as an area
+light (core/scene/cornell_box.cpp); the path-traced reference has the quad itself as an area
 emitter. Without the blocks nothing shadows the direct light, so svogi's local (phong) view
 and the reference's direct light (max_depth 2) differ only by the point-source approximation
 of a 13 x 10.5 cm quad at 0.55 m: within 1.5% in total and 4% per pixel in the lower part of

@@ -1,6 +1,6 @@
 """The glTF material features of issue 25 in the Mitsuba export, rendered by Mitsuba 3 and
-checked against the CPU rule (core/texture_sampling.hpp, TextureRef::transformUv in
-core/scene.cpp), written out here independently of svogi:
+checked against the CPU rule (core/scene/texture_sampling.hpp, TextureRef::transformUv in
+core/scene/scene.cpp), written out here independently of svogi:
 
 - An emissive-textured quad (black base colour, so only its emission is seen), filling a
   64x64 pinhole view head-on: every 16x16 block is its texel, sRGB-decoded, times
@@ -137,7 +137,7 @@ class MitsubaTextures(unittest.TestCase):
         self.assertIn('value="mirror"', xml)
 
         # The CPU rule: st = T R S uv (TextureRef::transformUv), nearest texel floor(s w),
-        # mirrored repeat on the index (core/texture_sampling.cpp).
+        # mirrored repeat on the index (core/scene/texture_sampling.cpp).
         def cell(u, v):
             su, sv = u * scale[0], v * scale[1]
             c, s = math.cos(rotation), math.sin(rotation)

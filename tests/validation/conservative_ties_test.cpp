@@ -1,17 +1,17 @@
 // The two conservative sets C, the CGAL one (validation/cgal_reference.hpp: exact, on the
-// double world coordinates) and the CPU SAT one (core/conservative_voxelizer.hpp: double SAT on
-// the float grid coordinates the GPU computes), differ only by ties: voxels that some triangle
-// touches or nearly touches, which conservativeTieBand() lists. On the 4 meshes at 32 and 64
-// this asserts that every difference lies in the band, and prints each difference with the
+// double world coordinates) and the CPU SAT one (core/reference/conservative_voxelizer.hpp: double
+// SAT on the float grid coordinates the GPU computes), differ only by ties: voxels that some
+// triangle touches or nearly touches, which conservativeTieBand() lists. On the 4 meshes at 32 and
+// 64 this asserts that every difference lies in the band, and prints each difference with the
 // triangles that decide it (their separation in float and in double grid coordinates, and
 // CGAL's verdict for that triangle alone), so that a reader can see which input each set saw.
 
 #include "validation/cgal_reference.hpp"
 
-#include "core/conservative_voxelizer.hpp"
-#include "core/cpu_voxelizer.hpp"
-#include "core/scene_loader.hpp"
-#include "core/voxel_set_metrics.hpp"
+#include "core/compare/voxel_set_metrics.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/cpu_voxelizer.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <fmt/format.h>

@@ -1,13 +1,13 @@
 // The CGAL and OpenVDB references on degenerate soups and under the CPU work limits
-// (core/cpu_work_limits.hpp): a closed mesh with a repeated-index face has the solid set of the
-// mesh without it (CGAL's orient_polygon_soup used to loop on such a face until memory ran
+// (core/reference/cpu_work_limits.hpp): a closed mesh with a repeated-index face has the solid set
+// of the mesh without it (CGAL's orient_polygon_soup used to loop on such a face until memory ran
 // out), and a structure over the budget or work past the deadline ends in a CpuLimitError
 // naming it.
 #include "validation/cgal_reference.hpp"
 #include "validation/openvdb_reference.hpp"
 #include "validation/surface_attribute_reference.hpp"
 
-#include "core/cpu_work_limits.hpp"
+#include "core/reference/cpu_work_limits.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include "validation/position_weld.hpp"
 #include "validation/cgal_reference.hpp"
 
-#include "core/cpu_work_limits.hpp"
 #include "core/error.hpp"
+#include "core/reference/cpu_work_limits.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "validation/openvdb_reference.hpp"
 
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <fmt/format.h>

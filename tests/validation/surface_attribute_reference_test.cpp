@@ -7,8 +7,8 @@
 #include "validation/cgal_reference.hpp"
 
 #include "core/error.hpp"
-#include "core/image.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/image.hpp"
+#include "core/io/scene_loader.hpp"
 #include "tests/test_meshes.hpp"
 
 #include <gtest/gtest.h>

@@ -1,14 +1,14 @@
 // The GPU voxelizer's surface modes against CGAL itself (validation/cgal_reference.hpp), not
-// only against the CPU SAT of core/conservative_voxelizer.hpp: on the libcgal-demo meshes at
-// N = 32 and 64, conservative mode (both outputs: the dense volume and the octree's fragment
+// only against the CPU SAT of core/reference/conservative_voxelizer.hpp: on the libcgal-demo meshes
+// at N = 32 and 64, conservative mode (both outputs: the dense volume and the octree's fragment
 // list) equals CGAL's exact set C except inside the 1e-4-voxel tie band; thin mode lies inside
 // C and the 6-separating set. And the sets hold water as their names promise: a 26-connected
 // flood from outside does not reach the inside of a closed mesh through C or through the GPU's
 // conservative set, and a 6-connected one does not get through the 6-separating set.
-#include "core/conservative_voxelizer.hpp"
-#include "core/scene_loader.hpp"
-#include "core/voxel_set_analysis.hpp"
-#include "core/voxel_set_metrics.hpp"
+#include "core/compare/voxel_set_analysis.hpp"
+#include "core/compare/voxel_set_metrics.hpp"
+#include "core/io/scene_loader.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"

@@ -9,7 +9,7 @@
 #include "gpu/voxelize/solid_voxelize.hpp"
 
 #include "core/error.hpp"
-#include "core/scene_loader.hpp"
+#include "core/io/scene_loader.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "tests/gpu/gl_test_environment.hpp"
 #include "tests/test_meshes.hpp"

@@ -1,12 +1,12 @@
 // svogi export SCENE --vdb FILE: the dense voxel volume of a scene as an OpenVDB file
 // (validation/vdb_export.hpp lists the grids), for a look at the voxels in Blender or Houdini.
 // svogi export SCENE --mitsuba DIR: the scene as svogi renders it, as a Mitsuba 3 scene for a
-// path-traced reference (core/mitsuba_export.hpp; tools/reference.py renders it).
+// path-traced reference (core/io/mitsuba_export.hpp; tools/reference.py renders it).
 // The scene is voxelized and lit by the dense pipeline (one 1x1 frame in gi mode, so that the
 // voxelize, shadow_maps and inject_light stages run); the textures are downloaded and the
 // radiance is divided by its opacity (the volume stores it premultiplied).
 #include "core/error.hpp"
-#include "core/mitsuba_export.hpp"
+#include "core/io/mitsuba_export.hpp"
 #include "core/output_files.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/render_pipeline.hpp"

@@ -1,14 +1,14 @@
 #include "tools/validation/voxelizer_validation.hpp"
 
-#include "core/conservative_voxelizer.hpp"
-#include "core/cpu_work_limits.hpp"
+#include "core/compare/voxel_set_analysis.hpp"
+#include "core/compare/voxel_set_metrics.hpp"
+#include "core/compare/voxel_slice_images.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
-#include "core/triangle_census.hpp"
-#include "core/voxel_fragments.hpp"
-#include "core/voxel_set_analysis.hpp"
-#include "core/voxel_set_metrics.hpp"
-#include "core/voxel_slice_images.hpp"
+#include "core/reference/conservative_voxelizer.hpp"
+#include "core/reference/cpu_work_limits.hpp"
+#include "core/reference/voxel_fragments.hpp"
+#include "core/scene/triangle_census.hpp"
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
@@ -270,7 +270,7 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
          {{"cpu_memory_budget_mib", static_cast<double>(o.cpuMemoryBudgetBytes) / 1048576.0},
           {"time_limit_seconds", o.timeLimitSeconds}}}};
 
-    // The set references see each distinct triangle once (core/triangle_census.hpp): the same
+    // The set references see each distinct triangle once (core/scene/triangle_census.hpp): the same
     // sets, without the work of a file that repeats its triangles.
     constexpr std::uint64_t kCensusBytesPerTriangle = 64;  // key, order, flags, kept indices
     limits.requireMemory(

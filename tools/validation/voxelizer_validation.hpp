@@ -12,8 +12,8 @@
 //    voxel.
 //  - conservative: the same list in conservative mode (either voxelizer) against CGAL's C: no
 //    extra and no missed voxel outside the tie band (voxels a triangle touches or misses by at most
-//    1e-4 voxel, core/conservative_voxelizer.hpp). OpenVDB's distance bracket of C is checked
-//    alongside.
+//    1e-4 voxel, core/reference/conservative_voxelizer.hpp). OpenVDB's distance bracket of C is
+//    checked alongside.
 //  - solid: gpu/voxelize/solid_voxelize.hpp (voxel centres inside, by parity) against CGAL's solid
 //  set;
 //    a difference counts as a tie only when the voxel's centre lies within 0.01 voxel of the
@@ -26,14 +26,14 @@
 // Bounds (docs/validation.md): every CPU structure sized by the input is checked
 // against cpuMemoryBudgetBytes before it is allocated, and the work stops at timeLimitSeconds,
 // each with a one-line svogi::Error naming the structure or the stage. The scene's degenerate
-// and repeated triangles are counted in the report (core/triangle_census.hpp); the set
+// and repeated triangles are counted in the report (core/scene/triangle_census.hpp); the set
 // references (C, the 6-separating set, the tie bands, OpenVDB's bracket) run on the soup
 // without repeated triangles, which gives the same sets; the solid set and the attributes see
 // every triangle.
 
-#include "core/cpu_work_limits.hpp"
-#include "core/scene.hpp"
-#include "core/voxel_grid_map.hpp"
+#include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/cpu_work_limits.hpp"
+#include "core/scene/scene.hpp"
 #include "gpu/voxelize/voxelize.hpp"
 
 #include <nlohmann/json.hpp>
@@ -58,7 +58,7 @@ struct ValidationOptions {
     VoxelizeMethod method = VoxelizeMethod::Raster;
     /// GPU memory the voxelizer may use, bytes.
     std::size_t memoryBudgetBytes = std::size_t{2} << 30;
-    /// CPU memory each reference structure may use, bytes (core/cpu_work_limits.hpp).
+    /// CPU memory each reference structure may use, bytes (core/reference/cpu_work_limits.hpp).
     std::uint64_t cpuMemoryBudgetBytes = CpuWorkLimits::defaultMemoryBudgetBytes();
     /// Wall time the validation may take from its start, seconds; <= 0: no limit.
     double timeLimitSeconds = 600.0;

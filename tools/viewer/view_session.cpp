@@ -1,8 +1,8 @@
 #include "tools/viewer/view_session.hpp"
 
-#include "core/dynamic_objects.hpp"
 #include "core/error.hpp"
-#include "core/scene_lighting.hpp"
+#include "core/scene/dynamic_objects.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "core/setting_names.hpp"
 #include "gpu/frame/render_settings.hpp"
 #include "gpu/platform/gl.hpp"

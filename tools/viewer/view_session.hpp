@@ -1,7 +1,7 @@
 #pragma once
 // The viewer's state without its window (svogi view): the scene as edited, the settings, the
 // camera and one render pipeline per volume shown, driven by the commands of an input script
-// (core/view_script.hpp) or of the panel, which emits the same commands. It needs a current
+// (core/viewer/view_script.hpp) or of the panel, which emits the same commands. It needs a current
 // OpenGL 4.5 context and nothing else, so that its tests run headless.
 //
 // Only what changed is recomputed: a camera move re-runs the G-buffer and the trace (at the
@@ -10,11 +10,11 @@
 // filtering rebuild the pipeline. Each pipeline's stage plan says which stages ran and why the
 // others did not.
 
-#include "core/image.hpp"
-#include "core/scene.hpp"
+#include "core/io/image.hpp"
+#include "core/scene/scene.hpp"
 #include "core/setting_names.hpp"
-#include "core/view_camera.hpp"
-#include "core/view_script.hpp"
+#include "core/viewer/view_camera.hpp"
+#include "core/viewer/view_script.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 
 #include <memory>
@@ -66,7 +66,8 @@ class ViewSession {
     /// background, outside the image or before the first frame.
     std::optional<glm::vec3> surfaceAt(float x, float y) const;
     /// The pivot of an orbit or a dolly started at (x, y): the surface there, else the camera's
-    /// default pivot (the view ray's point nearest the scene's centre, core/view_camera.hpp).
+    /// default pivot (the view ray's point nearest the scene's centre,
+    /// core/viewer/view_camera.hpp).
     glm::vec3 pivotAt(float x, float y) const;
     /// The names of the scene's dynamic meshes (each once), for the panel.
     std::vector<std::string> dynamicMeshNames() const;

@@ -1,9 +1,9 @@
 #include "tools/viewer/viewer_app.hpp"
 
 #include "core/error.hpp"
-#include "core/image.hpp"
+#include "core/io/image.hpp"
 #include "core/output_files.hpp"
-#include "core/view_script.hpp"
+#include "core/viewer/view_script.hpp"
 #include "gpu/frame/present.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/debug_output.hpp"

@@ -2,7 +2,7 @@
 // svogi view: the interactive viewer's window (GLFW), its input (mouse and keys, or a replayed
 // input script) and its panel (ImGui, viewer_panel.hpp) around a ViewSession.
 
-#include "core/scene.hpp"
+#include "core/scene/scene.hpp"
 #include "tools/viewer/view_session.hpp"
 
 #include <string>

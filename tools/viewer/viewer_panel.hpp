@@ -1,11 +1,11 @@
 #pragma once
-// The viewer's ImGui panel: every edit becomes a `set KEY VALUE` command (core/view_script.hpp),
-// applied by the caller through ViewSession, so that the panel and a replayed script change
-// the session the same way and --record can write the panel's edits. It also shows what the
-// last frame did: the stages that ran and why the others did not, per-stage times, the frame
-// time graph and the memory of each structure.
+// The viewer's ImGui panel: every edit becomes a `set KEY VALUE` command
+// (core/viewer/view_script.hpp), applied by the caller through ViewSession, so that the panel and a
+// replayed script change the session the same way and --record can write the panel's edits. It also
+// shows what the last frame did: the stages that ran and why the others did not, per-stage times,
+// the frame time graph and the memory of each structure.
 
-#include "core/view_script.hpp"
+#include "core/viewer/view_script.hpp"
 #include "tools/viewer/view_session.hpp"
 
 #include <deque>

@@ -1,0 +1,66 @@
+#include "core/io/image_codecs.hpp"
+
+#include "core/error.hpp"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace svogi {
+namespace {
+
+constexpr const char* kModuleFile = "libsvogi_image_codecs.so";
+
+// The folder of the shared object (or executable) this function was linked into.
+std::filesystem::path folderOfThisLibrary() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<const void*>(&folderOfThisLibrary), &info) == 0 ||
+        info.dli_fname == nullptr)
+        return {};
+    return std::filesystem::path(info.dli_fname).parent_path();
+}
+
+const image_codecs::Api& loadModule() {
+    std::vector<std::filesystem::path> candidates;
+    if (const std::filesystem::path beside = folderOfThisLibrary(); !beside.empty())
+        candidates.push_back(beside / kModuleFile);
+    candidates.emplace_back(SVOGI_IMAGE_CODECS_BUILT_PATH);
+    std::string reasons;
+    for (const std::filesystem::path& path : candidates) {
+        std::error_code ignored;
+        if (!std::filesystem::exists(path, ignored))
+            continue;
+        void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (handle == nullptr) {
+            reasons += fmt::format(" {}: {};", path.string(), dlerror());
+            continue;
+        }
+        using Entry = const image_codecs::Api* (*)();
+        auto entry = reinterpret_cast<Entry>(dlsym(handle, "svogi_image_codecs_api"));
+        const image_codecs::Api* api = entry != nullptr ? entry() : nullptr;
+        if (api == nullptr || api->version != image_codecs::kApiVersion)
+            throw Error(FileLoc{path.string()},
+                        fmt::format("image-codec module is not of API version {} (a stale "
+                                    "build?): rebuild svogi",
+                                    image_codecs::kApiVersion));
+        return *api;  // the handle stays open for the life of the process
+    }
+    throw Error(FileLoc{candidates.front().string()},
+                fmt::format("cannot load the image-codec module (OpenImageIO), needed to read "
+                            "images and write EXR:{}",
+                            reasons.empty() ? " not found; rebuild or reinstall svogi" : reasons));
+}
+
+}  // namespace
+
+const image_codecs::Api& imageCodecs() {
+    static std::once_flag once;
+    static const image_codecs::Api* api = nullptr;
+    std::call_once(once, [] { api = &loadModule(); });
+    return *api;
+}
+
+}  // namespace svogi
