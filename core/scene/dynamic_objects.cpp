@@ -41,6 +41,17 @@ float parseCoordinate(std::string_view item, std::string_view text, std::string_
     return v;
 }
 
+// Throws svogi::Error unless `mesh` is a dynamic mesh of `scene` and `delta` is finite.
+const Mesh& checkedMove(const Scene& scene, std::size_t mesh, const glm::vec3& delta) {
+    SVOGI_CHECK(mesh < scene.meshes.size(), "mesh {} does not exist (the scene has {})", mesh,
+                scene.meshes.size());
+    const Mesh& m = scene.meshes[mesh];
+    SVOGI_CHECK(m.dynamic, "mesh '{}' is static: only dynamic meshes move", m.name);
+    SVOGI_CHECK(std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z),
+                "mesh '{}': the move is not finite", m.name);
+    return m;
+}
+
 }  // namespace
 
 void markDynamicMeshes(Scene& scene, std::span<const std::string> names) {
@@ -57,15 +68,16 @@ void markDynamicMeshes(Scene& scene, std::span<const std::string> names) {
 }
 
 void DynamicMotion::translate(Scene& scene, std::size_t mesh, const glm::vec3& delta) {
-    SVOGI_CHECK(mesh < scene.meshes.size(), "mesh {} does not exist (the scene has {})", mesh,
-                scene.meshes.size());
-    Mesh& m = scene.meshes[mesh];
-    SVOGI_CHECK(m.dynamic, "mesh '{}' is static: only dynamic meshes move", m.name);
-    SVOGI_CHECK(std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z),
-                "mesh '{}': the move is not finite", m.name);
+    const Bounds3f left = checkedMove(scene, mesh, delta).bounds();
+    translateMesh(scene.meshes[mesh], delta);
+    record(scene, mesh, left, delta);
+}
+
+void DynamicMotion::record(const Scene& scene, std::size_t mesh, const Bounds3f& left,
+                           const glm::vec3& delta) {
+    const Mesh& m = checkedMove(scene, mesh, delta);
     // The voxels the mesh leaves and those it enters change.
-    m_region.expand(m.bounds());
-    translateMesh(m, delta);
+    m_region.expand(left);
     m_region.expand(m.bounds());
     m_offsets[mesh] += delta;
     m_moved = true;

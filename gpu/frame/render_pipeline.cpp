@@ -45,35 +45,48 @@ const RenderOptions& validated(const RenderOptions& options) {
 }  // namespace
 
 RenderPipeline::RenderPipeline(const Scene& scene, const RenderOptions& options)
-    : m_scene(validated(scene)),
+    : RenderPipeline(std::make_shared<Scene>(scene), options) {}
+
+RenderPipeline::RenderPipeline(std::shared_ptr<Scene> scene, const RenderOptions& options)
+    : m_scene(std::move(scene)),
       m_options(validated(options)),
-      m_viewCamera(selectCamera(scene, options.camera)),
+      m_viewCamera(selectCamera(validated(*m_scene), options.camera)),
       m_camera(makeCameraMatrices(m_viewCamera, options.width, options.height)),
-      m_gpuScene(scene),
+      m_gpuScene(*m_scene),
       m_shadowMaps(shadowMapOptions(options)),
       m_gbuffer(options.width, options.height),
       m_coneTrace(options.width, options.height),
-      m_dynamic(scene.meshes.size()) {
-    m_volume = makeFrameVolume(m_scene, m_options);
+      m_dynamic(m_scene->meshes.size()) {
+    m_volume = makeFrameVolume(*m_scene, m_options);
 }
 
 RenderPipeline::~RenderPipeline() = default;
 
 void RenderPipeline::translateDynamic(std::size_t mesh, const glm::vec3& delta) {
-    m_dynamic.translate(m_scene, mesh, delta);
-    m_gpuScene.updatePositions(m_scene, mesh);
+    m_dynamic.translate(*m_scene, mesh, delta);
+    uploadMovedMesh(mesh);
+}
+
+void RenderPipeline::dynamicMeshMoved(std::size_t mesh, const Bounds3f& left,
+                                      const glm::vec3& delta) {
+    m_dynamic.record(*m_scene, mesh, left, delta);
+    uploadMovedMesh(mesh);
+}
+
+void RenderPipeline::uploadMovedMesh(std::size_t mesh) {
+    m_gpuScene.updatePositions(*m_scene, mesh);
     m_radiance.lightsDirty = true;
     m_shadowMaps.markGeometryChanged();
 }
 
 void RenderPipeline::setDynamicOffset(const glm::vec3& offset) {
-    for (const std::size_t mesh : dynamicMeshIndices(m_scene))
+    for (const std::size_t mesh : dynamicMeshIndices(*m_scene))
         if (offset != m_dynamic.offset(mesh))
             translateDynamic(mesh, offset - m_dynamic.offset(mesh));
 }
 
 void RenderPipeline::markMaterialsChanged() {
-    m_gpuScene.updateMaterials(m_scene);
+    m_gpuScene.updateMaterials(*m_scene);
     markGeometryChanged();
 }
 
@@ -101,20 +114,20 @@ void RenderPipeline::runVolumeStages(const FrameNeeds& needs, Revoxelize revoxel
     if (revoxelize == Revoxelize::Dynamic)
         update.dynamicDetail =
             fmt::format("the dynamic meshes only: {} of {} triangles (the static part is kept)",
-                        dynamicTriangleCount(m_scene), m_scene.triangleCount());
+                        dynamicTriangleCount(*m_scene), m_scene->triangleCount());
     update.unchangedReason =
         needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone);
     m_volume->updateVoxels(m_gpuScene, update, m_plan, &m_timer);
-    m_shadowMaps.run(needs, m_scene, m_options.cone, m_options.skipUnneeded, m_gpuScene, m_plan,
+    m_shadowMaps.run(needs, *m_scene, m_options.cone, m_options.skipUnneeded, m_gpuScene, m_plan,
                      &m_timer);
     // The lights injected: with their shadow maps when those are current.
-    const bool lit = relight.inject && !relight.opacityOnly && !m_scene.lights.empty();
+    const bool lit = relight.inject && !relight.opacityOnly && !m_scene->lights.empty();
     RelightLights lights;
     std::vector<GpuLight> unshadowed;
     if (lit) {
         lights.shadowMaps = m_shadowMaps.currentMaps();
         if (lights.shadowMaps == nullptr)
-            unshadowed = toGpuLights(m_scene);
+            unshadowed = toGpuLights(*m_scene);
         lights.lights = lights.shadowMaps != nullptr
                             ? std::span<const GpuLight>(lights.shadowMaps->lights())
                             : std::span<const GpuLight>(unshadowed);
@@ -126,21 +139,21 @@ void RenderPipeline::runVolumeStages(const FrameNeeds& needs, Revoxelize revoxel
 void RenderPipeline::noteMemoryLeftOut(const FrameNeeds& needs) {
     m_leftOut.clear();
     m_volume->noteMemoryLeftOut(m_leftOut, noVoxelsReason(m_options.cone),
-                                hasVoxelEmission(m_scene));
-    if (!m_scene.lights.empty() && !m_shadowMaps.maps().allocated() && !needs.shadowMaps)
+                                hasVoxelEmission(*m_scene));
+    if (!m_scene->lights.empty() && !m_shadowMaps.maps().allocated() && !needs.shadowMaps)
         m_leftOut.push_back({"shadow_maps",
-                             ShadowMapStage::bytesFor(m_scene.lights, m_options.shadow),
+                             ShadowMapStage::bytesFor(m_scene->lights, m_options.shadow),
                              m_plan.decision(stage::kShadowMaps).reason});
 }
 
 void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
     const ConeTraceOptions cone = traceOptions(needs, m_options.cone);
     const bool filtered = IndirectFilterStage::needed(cone);
-    planTraceStages(needs, m_options.cone, cone, m_scene, filtered, m_plan);
+    planTraceStages(needs, m_options.cone, cone, *m_scene, filtered, m_plan);
     // The light records the shading reads; with shadow maps when they are current.
     const ShadowMapStage* shadowMaps = m_shadowMaps.currentMaps();
     const std::vector<GpuLight> lights =
-        shadowMaps != nullptr ? shadowMaps->lights() : toGpuLights(m_scene);
+        shadowMaps != nullptr ? shadowMaps->lights() : toGpuLights(*m_scene);
     if (!lights.empty())
         m_lights = GlBuffer::fromValues("render.lights", std::span<const GpuLight>(lights), 0);
     if (cone.mode != ConeTraceMode::Voxels)
@@ -161,22 +174,22 @@ void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
 
 void RenderPipeline::renderFrame() {
     // Progress for the long first frame only: later frames stay quiet.
-    m_plan.begin(m_frames == 0 ? m_scene.name : std::string());
+    m_plan.begin(m_frames == 0 ? m_scene->name : std::string());
     const VoxelGridMap& grid = m_volume->grid();
     const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
     const FrameNeeds needs =
-        frameNeeds(m_scene, m_options.cone, m_options.inject, m_options.skipUnneeded, levels,
+        frameNeeds(*m_scene, m_options.cone, m_options.inject, m_options.skipUnneeded, levels,
                    grid.voxelSize(), grid.extent());
     const Revoxelize revoxelize =
         planRevoxelize(needs, m_geometryDirty, m_dynamic.moved(), m_options.dynamicUpdate);
     const RelightPlan relight = planRelight(needs, revoxelize != Revoxelize::None, m_radiance,
-                                            m_scene, m_options, *m_volume);
+                                            *m_scene, m_options, *m_volume);
     runVolumeStages(needs, revoxelize, relight);
     if (revoxelize != Revoxelize::None) {
         m_geometryDirty = false;
         m_dynamic.clear();
     }
-    noteRelight(m_radiance, relight, m_scene, m_options, *m_volume);
+    noteRelight(m_radiance, relight, *m_scene, m_options, *m_volume);
     runConeTrace(needs);
     noteMemoryLeftOut(needs);
     m_timer.collect(false);
@@ -223,7 +236,7 @@ nlohmann::json RenderPipeline::report() {
         leftOut.push_back({{"structure", m.structure},
                            {"bytes", m.bytes ? nlohmann::json(*m.bytes) : nlohmann::json()},
                            {"reason", m.reason}});
-    const nlohmann::json sceneStats = describeScene(m_scene);
+    const nlohmann::json sceneStats = describeScene(*m_scene);
     const nlohmann::json memory = memoryBytes();
     const nlohmann::json volume = m_volume->report();
     const VoxelGridMap& g = m_volume->grid();

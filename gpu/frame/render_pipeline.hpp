@@ -34,8 +34,12 @@ namespace svogi {
 class RenderPipeline {
   public:
     /// Uploads the scene and allocates every structure; throws svogi::Error for bad settings
-    /// before any large allocation.
+    /// before any large allocation. The pipeline keeps its own copy of the scene.
     RenderPipeline(const Scene& scene, const RenderOptions& options);
+    /// The same over a scene it shares (the viewer's split view: one scene, a pipeline per
+    /// volume): whoever edits it tells each pipeline what changed (markLightsChanged,
+    /// markMaterialsChanged, dynamicMeshMoved).
+    RenderPipeline(std::shared_ptr<Scene> scene, const RenderOptions& options);
     ~RenderPipeline();
 
     /// Renders one frame with the stages the frame needs.
@@ -58,6 +62,9 @@ class RenderPipeline {
     /// the next frame that reads voxels re-voxelizes only the dynamic meshes (partial) or
     /// everything (full), and re-lights. svogi::Error for a mesh that is not dynamic.
     void translateDynamic(std::size_t mesh, const glm::vec3& delta);
+    /// Dynamic mesh `mesh` of the shared scene was moved by `delta` metres from `left` (its
+    /// bounds before): uploads it and plans as translateDynamic does.
+    void dynamicMeshMoved(std::size_t mesh, const Bounds3f& left, const glm::vec3& delta);
     /// Places every dynamic mesh at `offset` from where it was loaded (a path's point).
     void setDynamicOffset(const glm::vec3& offset);
     /// The offset of the dynamic meshes from where they were loaded (of mesh `mesh`).
@@ -70,7 +77,7 @@ class RenderPipeline {
     /// Renders the next frames at width x height (the viewer traces fewer pixels while the
     /// camera moves): reallocates the G-buffer and the trace image, nothing else.
     void setImageSize(int width, int height);
-    Scene& scene() { return m_scene; }
+    Scene& scene() { return *m_scene; }
     RenderOptions& options() { return m_options; }
 
     /// The last frame, linear RGBA (top row first).
@@ -101,8 +108,10 @@ class RenderPipeline {
                          const RelightPlan& relight);
     void noteMemoryLeftOut(const FrameNeeds& needs);
     void runConeTrace(const FrameNeeds& needs);
+    // A dynamic mesh moved in the scene: its positions on the GPU, the light and shadows stale.
+    void uploadMovedMesh(std::size_t mesh);
 
-    Scene m_scene;
+    std::shared_ptr<Scene> m_scene;  // never null; shared with the viewer's other pipeline
     RenderOptions m_options;
     Camera m_viewCamera;
     CameraMatrices m_camera;

@@ -102,6 +102,24 @@ TEST(DynamicObjects, MotionRecordsTheBoxLeftAndEnteredAndEachOffset) {
                   motion.translate(scene, last, {NAN, 0.0f, 0.0f});
               }).find("not finite"),
               std::string::npos);
+
+    // A move another owner made (the viewer's shared scene), recorded from the box the mesh
+    // left: the same region and offset as the move made here.
+    Scene shared = makeCornellBox();
+    shared.meshes[last].dynamic = true;
+    DynamicMotion recorded(shared.meshes.size());
+    for (const glm::vec3 delta : {glm::vec3(0.5f, 0.0f, 0.0f), glm::vec3(0.0f, 0.25f, 0.0f)}) {
+        const Bounds3f left = shared.meshes[last].bounds();
+        translateMesh(shared.meshes[last], delta);
+        recorded.record(shared, last, left, delta);
+    }
+    EXPECT_EQ(recorded.offset(last), glm::vec3(0.5f, 0.25f, 0.0f));
+    EXPECT_EQ(recorded.region().min, expected.min);
+    EXPECT_EQ(recorded.region().max, expected.max);
+    EXPECT_NE(errorOf([&] {
+                  recorded.record(shared, 0, shared.meshes[0].bounds(), glm::vec3(1.0f));
+              }).find("is static"),
+              std::string::npos);
 }
 
 TEST(DynamicObjects, APathPassesThroughItsPointsAndIsLinearBetweenThem) {

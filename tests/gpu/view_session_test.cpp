@@ -241,13 +241,14 @@ TEST(ViewSession, DraggingADynamicMeshReVoxelizesOnlyItInBothVolumes) {
         const StageDecision& d = s.pipeline(volume).decision(stage);
         EXPECT_TRUE(d.ran) << toString(volume);
         EXPECT_NE(d.detail.find("dynamic meshes only"), std::string::npos) << d.detail;
-        // The session's scene and the pipeline's moved together.
+        // Both pipelines render the session's one scene, where the block moved once.
         std::size_t block = 0;
         for (std::size_t i = 0; i < scene.meshes.size(); ++i)
             if (scene.meshes[i].name == "short_block")
                 block = i;
-        EXPECT_EQ(s.pipeline(volume).scene().meshes[block].positions,
-                  s.scene().meshes[block].positions);
+        EXPECT_EQ(&s.pipeline(volume).scene(), &s.scene());
+        EXPECT_EQ(s.scene().meshes[block].positions.front(),
+                  scene.meshes[block].positions.front() + glm::vec3(0.05f, 0.0f, 0.02f));
         EXPECT_EQ(s.pipeline(volume).dynamicOffset(block), glm::vec3(0.05f, 0.0f, 0.02f));
     }
     // A static mesh or an unknown one: refused, naming the dynamic meshes.

@@ -79,7 +79,8 @@ glm::vec3 sunDirection(float azimuthDeg, float elevationDeg) {
 }  // namespace
 
 ViewSession::ViewSession(const Scene& scene, const ViewSessionOptions& options)
-    : m_scene(scene),
+    : m_sharedScene(std::make_shared<Scene>(scene)),
+      m_scene(*m_sharedScene),
       m_options(options),
       m_camera(selectCamera(scene, options.render.camera)),
       m_bounds(scene.bounds()) {
@@ -216,10 +217,11 @@ void ViewSession::drag(const std::string& mesh, const glm::vec3& delta) {
                                               : "dynamic meshes: " + names));
     }
     for (const std::size_t i : moved) {
+        const Bounds3f left = m_scene.meshes[i].bounds();
         translateMesh(m_scene.meshes[i], delta);
         for (auto* p : {&m_dense, &m_octree})
             if (*p)
-                (*p)->translateDynamic(i, delta);
+                (*p)->dynamicMeshMoved(i, left, delta);
     }
     m_bounds = m_scene.bounds();
     m_dirty = true;
@@ -360,19 +362,15 @@ void ViewSession::markChanged(Change change) {
                 if (*p)
                     (*p)->options().cone = m_options.render.cone;
             break;
-        case Change::Lights:
+        case Change::Lights:  // in the scene the pipelines share
             for (auto* p : {&m_dense, &m_octree})
-                if (*p) {
-                    (*p)->scene().lights = m_scene.lights;
+                if (*p)
                     (*p)->markLightsChanged();
-                }
             break;
         case Change::Materials:
             for (auto* p : {&m_dense, &m_octree})
-                if (*p) {
-                    (*p)->scene().materials = m_scene.materials;
+                if (*p)
                     (*p)->markMaterialsChanged();
-                }
             break;
         case Change::Rebuild:
             m_dense.reset();
@@ -391,7 +389,7 @@ void ViewSession::ensurePipelines() {
         if (shown && !p) {
             RenderOptions o = m_options.render;
             o.volume = kind;
-            p = std::make_unique<RenderPipeline>(m_scene, o);
+            p = std::make_unique<RenderPipeline>(m_sharedScene, o);
             p->timer().setFinishBrackets(m_options.profile);
         }
     }

@@ -113,7 +113,10 @@ class ViewSession {
     glm::vec3 pivotOf(const ViewCommand& command) const;
     void ensurePipelines();
 
-    Scene m_scene;
+    // The one scene the session edits and its pipelines render (the split view's two share
+    // it): an edit changes it once and tells each pipeline what changed.
+    std::shared_ptr<Scene> m_sharedScene;
+    Scene& m_scene;  // *m_sharedScene
     ViewSessionOptions m_options;
     ViewCamera m_camera;
     Bounds3f m_bounds;  // of the scene as edited, for the default pivot
