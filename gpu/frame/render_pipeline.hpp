@@ -36,9 +36,8 @@ class RenderPipeline {
     /// Uploads the scene and allocates every structure; throws svogi::Error for bad settings
     /// before any large allocation. The pipeline keeps its own copy of the scene.
     RenderPipeline(const Scene& scene, const RenderOptions& options);
-    /// The same over a scene it shares (the viewer's split view: one scene, a pipeline per
-    /// volume): whoever edits it tells each pipeline what changed (markLightsChanged,
-    /// markMaterialsChanged, dynamicMeshMoved).
+    /// Over a shared scene (the viewer's split view); its owner says what changed in it
+    /// (markLightsChanged, markMaterialsChanged, dynamicMeshMoved).
     RenderPipeline(std::shared_ptr<Scene> scene, const RenderOptions& options);
     ~RenderPipeline();
 
