@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Step 10 (issue 15), part 3: the rasterizer and the compute voxelizer side by side.
 #  1. Time, voxels, fragments and memory per scene, resolution and mode (svogi bench
-#     --voxelizers: cornell, cornell_bunny and sponza at 64^3 to 256^3), into
+#     voxelizers: cornell, cornell_bunny and sponza at 64^3 to 256^3), into
 #     OUT/voxelizers.md.
 #  2. Error: the Cornell box at 64^3 and 128x128, gi, both volumes, each mode with each
 #     voxelizer, against a Mitsuba reference of max_depth 3 (512 spp); then
