@@ -43,8 +43,7 @@ class DynamicMotion {
     /// Records that dynamic mesh `mesh` of `scene` moved by `delta` metres from `left` (its
     /// bounds before the move): for a scene that another owner moved (the viewer's split view
     /// shares one scene between two pipelines). The same errors as translate().
-    void record(const Scene& scene, std::size_t mesh, const Bounds3f& left,
-                const glm::vec3& delta);
+    void record(const Scene& scene, std::size_t mesh, const Bounds3f& left, const glm::vec3& delta);
     /// The offset of mesh `mesh` from where it was loaded.
     glm::vec3 offset(std::size_t mesh) const;
     /// A dynamic mesh moved since the last clear().

@@ -393,35 +393,48 @@ const RenderSetting* findRenderSetting(std::string_view key) {
     return nullptr;
 }
 
+int parseSettingInteger(std::string_view key, const std::string& value) {
+    int v = 0;
+    const char* end = value.data() + value.size();
+    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
+    SVOGI_CHECK(!value.empty() && ec == std::errc() && ptr == end, "{}: expected an integer",
+                settingName(key, value));
+    return v;
+}
+
+float parseSettingNumber(std::string_view key, const std::string& value) {
+    float v = 0.0f;
+    const char* end = value.data() + value.size();
+    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
+    SVOGI_CHECK(!value.empty() && ec == std::errc() && ptr == end && std::isfinite(v),
+                "{}: expected a finite number", settingName(key, value));
+    return v;
+}
+
+bool parseSettingSwitch(std::string_view key, const std::string& value) {
+    SVOGI_CHECK(value == "on" || value == "off", "{}: expected on or off", settingName(key, value));
+    return value == "on";
+}
+
 SettingEffect applyRenderSetting(RenderOptions& options, const RenderSetting& setting,
                                  const std::string& value) {
-    const std::string name = settingName(setting.key, value);
-    const char* end = value.data() + value.size();
     switch (setting.type) {
         case SettingType::Word: {
             bool known = false;
             for (const std::string_view w : setting.words)
                 known = known || w == value;
-            SVOGI_CHECK(known, "{}: unknown {} (expected {})", name, setting.label,
-                        wordList(setting.words));
+            SVOGI_CHECK(known, "{}: unknown {} (expected {})", settingName(setting.key, value),
+                        setting.label, wordList(setting.words));
             break;
         }
-        case SettingType::Integer: {
-            int v = 0;
-            const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-            SVOGI_CHECK(!value.empty() && ec == std::errc() && ptr == end,
-                        "{}: expected an integer", name);
+        case SettingType::Integer:
+            parseSettingInteger(setting.key, value);
             break;
-        }
-        case SettingType::Number: {
-            float v = 0.0f;
-            const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-            SVOGI_CHECK(!value.empty() && ec == std::errc() && ptr == end && std::isfinite(v),
-                        "{}: expected a finite number", name);
+        case SettingType::Number:
+            parseSettingNumber(setting.key, value);
             break;
-        }
         case SettingType::Switch:
-            SVOGI_CHECK(value == "on" || value == "off", "{}: expected on or off", name);
+            parseSettingSwitch(setting.key, value);
             break;
     }
     setting.set(options, value);

@@ -57,6 +57,13 @@ const std::vector<RenderSetting>& renderSettings();
 /// The setting of `key`, or null.
 const RenderSetting* findRenderSetting(std::string_view key);
 
+/// `value` of setting `key` as an integer, a finite float or a switch (on/off); svogi::Error
+/// naming settingName(key, value) otherwise. applyRenderSetting parses with them, and so do the
+/// viewer's own settings (its lights' and materials' fields).
+int parseSettingInteger(std::string_view key, const std::string& value);
+float parseSettingNumber(std::string_view key, const std::string& value);
+bool parseSettingSwitch(std::string_view key, const std::string& value);
+
 /// Sets `setting` to `value` in `options`; svogi::Error naming the setting and its value for a
 /// value that does not parse as its type (or is not one of its words). Returns what the change
 /// invalidates; the options are not validated here.

@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -18,21 +17,13 @@ namespace svogi::viewer {
 
 namespace {
 
+// The viewer's own settings parse as the table's do (gpu/frame/render_settings.hpp).
 float toFloat(const std::string& key, const std::string& value) {
-    float v = 0.0f;
-    const char* end = value.data() + value.size();
-    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-    SVOGI_CHECK(ec == std::errc() && ptr == end && std::isfinite(v),
-                "set {} {}: expected a finite number", key, value);
-    return v;
+    return parseSettingNumber(key, value);
 }
 
 int toInt(const std::string& key, const std::string& value) {
-    int v = 0;
-    const char* end = value.data() + value.size();
-    const auto [ptr, ec] = std::from_chars(value.data(), end, v);
-    SVOGI_CHECK(ec == std::errc() && ptr == end, "set {} {}: expected an integer", key, value);
-    return v;
+    return parseSettingInteger(key, value);
 }
 
 glm::vec3 toVec3(const std::string& key, const std::string& value) {
@@ -50,8 +41,7 @@ glm::vec3 toVec3(const std::string& key, const std::string& value) {
 }
 
 bool toSwitch(const std::string& key, const std::string& value) {
-    SVOGI_CHECK(value == "on" || value == "off", "set {} {}: expected on or off", key, value);
-    return value == "on";
+    return parseSettingSwitch(key, value);
 }
 
 // "light.2.radius" -> (2, "radius"), for a prefix "light".
