@@ -121,7 +121,7 @@ void RenderCommand::run() {
     std::printf("\n");
     for (const StageDecision& d : pipeline.stagePlan()) {
         if (!d.ran)
-            std::printf("  skipped %-18s %s\n", d.stage.c_str(), d.reason.c_str());
+            std::printf("  skipped %-18s %s\n", d.stage.c_str(), describe(d.reason).c_str());
         else if (!d.detail.empty())
             std::printf("  ran     %-18s %s\n", d.stage.c_str(), d.detail.c_str());
     }
@@ -130,7 +130,7 @@ void RenderCommand::run() {
         for (const MemoryLeftOut& m : pipeline.memoryLeftOut())
             std::printf("  %-22s %s: %s\n", m.structure.c_str(),
                         m.bytes ? formatBytes(*m.bytes).c_str() : "(sized when built)",
-                        m.reason.c_str());
+                        describe(m).c_str());
     }
     std::printf("GPU memory:\n");
     for (const auto& [name, bytes] : r["memory_bytes"].items())

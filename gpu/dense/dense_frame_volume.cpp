@@ -130,13 +130,13 @@ bool DenseFrameVolume::bindForSampling(ShaderProgram& program) const {
 }
 
 void DenseFrameVolume::noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut,
-                                         const std::string& noVoxelsReason,
+                                         const SkipReason& noVoxelsReason,
                                          bool voxelEmission) const {
     const int n = m_grid.resolution();
     if (!m_volume) {
         const std::size_t bytes = denseVolumeBytes(n, m_emission, m_anisotropic) +
                                   m_voxelize.accumulatorBytesFor(n, m_emission);
-        leftOut.push_back({"dense_volume", bytes, noVoxelsReason});
+        leftOut.push_back({"dense_volume", bytes, noVoxelsReason, ""});
     }
     if (!voxelEmission) {
         const auto voxels =
@@ -145,7 +145,7 @@ void DenseFrameVolume::noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut,
         const std::size_t accumulator =
             m_voxelize.accumulatorBytesFor(n, true) - m_voxelize.accumulatorBytesFor(n, false);
         leftOut.push_back(
-            {"emission_voxels", voxels * 8 + accumulator, "no material of the voxels emits"});
+            {"emission_voxels", voxels * 8 + accumulator, SkipCause::NoVoxelEmits, ""});
     }
 }
 

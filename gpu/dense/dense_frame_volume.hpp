@@ -52,7 +52,7 @@ class DenseFrameVolume final : public FrameVolume {
     int samplingLevels() const override;
     std::string samplingProblem() const override;
     bool bindForSampling(ShaderProgram& program) const override;
-    void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut, const std::string& noVoxelsReason,
+    void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut, const SkipReason& noVoxelsReason,
                            bool voxelEmission) const override;
     void addMemoryBytes(nlohmann::json& memory) const override;
     nlohmann::json report() const override;

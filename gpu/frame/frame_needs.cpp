@@ -4,8 +4,6 @@
 #include "core/scene/material_point.hpp"
 #include "core/scene/scene_lighting.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <numbers>
 
@@ -77,10 +75,6 @@ FrameNeeds frameNeeds(const Scene& scene, const ConeTraceOptions& cone,
         needs.coarsestLevel =
             std::min(needs.coarsestLevel, coarsestLevelRead(needs, cone, voxelSize, extent));
     return needs;
-}
-
-std::string modeOmits(ConeTraceMode mode) {
-    return fmt::format("mode {} does not show it", toString(mode));
 }
 
 }  // namespace svogi

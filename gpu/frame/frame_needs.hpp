@@ -39,7 +39,4 @@ FrameNeeds frameNeeds(const Scene& scene, const ConeTraceOptions& cone,
                       const InjectLightOptions& inject, bool skipUnneeded, int levels,
                       double voxelSize, double extent);
 
-/// The words of the stage plan for a term left out, e.g. "mode indirect does not show it".
-std::string modeOmits(ConeTraceMode mode);
-
 }  // namespace svogi

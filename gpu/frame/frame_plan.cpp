@@ -2,7 +2,6 @@
 
 #include "core/grid/light_reach.hpp"
 #include "core/scene/scene_lighting.hpp"
-#include "core/setting_names.hpp"
 #include "core/stage_names.hpp"
 
 #include <fmt/format.h>
@@ -13,11 +12,12 @@
 
 namespace svogi {
 
-std::string noVoxelsReason(const ConeTraceOptions& cone) {
-    if (cone.mode == ConeTraceMode::Phong)
-        return "mode phong reads no voxel";
-    return fmt::format("mode {} with shadows {} reads no voxel", toString(cone.mode),
-                       toString(cone.directShadows));
+SkipReason noVoxelsReason(const ConeTraceOptions& cone) {
+    return {SkipCause::NoVoxelRead, cone};
+}
+
+SkipReason voxelsUnchangedReason(const FrameNeeds& needs, const ConeTraceOptions& cone) {
+    return needs.voxels ? SkipReason(SkipCause::NothingMoved) : noVoxelsReason(cone);
 }
 
 Revoxelize planRevoxelize(const FrameNeeds& needs, bool geometryDirty, bool dynamicMoved,
@@ -39,8 +39,7 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
     // More bounces gather through every level, and spread a moved light everywhere.
     const bool bounces = options.bounces > 1;
     r.lastLevel = bounces ? std::max(volumeLevels - 1, 0) : needs.coarsestLevel;
-    r.bounceReason = fmt::format("one bounce: the voxels hold the direct light ({})",
-                                 settingName("bounces", "1"));
+    r.bounceReason = SkipCause::OneBounce;
     if (!needs.voxels) {
         r.injectReason = r.filterReason = noVoxelsReason(options.cone);
         return r;
@@ -51,9 +50,9 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
         // Opacity is all mode ao reads, and no light changes it.
         r.inject = !injected;
         r.opacityOnly = true;
-        r.injectReason = "mode ao reads only opacity, which no light changes";
+        r.injectReason = SkipCause::OpacityNeedsNoLight;
     } else if (injected && !radiance.injectedOpacityOnly && !radiance.lightsDirty) {
-        r.injectReason = "no light moved";
+        r.injectReason = SkipCause::NoLightMoved;
     } else {
         r.inject = true;
         // A moved light re-injects only the box it reached and reaches, when that is bounded
@@ -65,8 +64,8 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
                 r.region = voxelBoxOf(grid, *reach, 1);
                 if (r.region.isEmpty()) {
                     r.inject = false;
-                    r.injectReason = reach->isEmpty() ? "no light differs from the injected ones"
-                                                      : "the lights that changed reach no voxel";
+                    r.injectReason = reach->isEmpty() ? SkipCause::NoLightDiffers
+                                                      : SkipCause::LightsReachNoVoxel;
                 } else {
                     const glm::ivec3 size = r.region.size();
                     const int n = grid.resolution();
@@ -82,8 +81,8 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
     if (bounces) {
         r.bounce = r.inject && !r.opacityOnly;
         r.bounceReason = !needs.voxels   ? r.injectReason
-                         : r.opacityOnly ? "mode ao reads only opacity"
-                                         : "the radiance did not change";
+                         : r.opacityOnly ? SkipReason(SkipCause::OpacityOnly)
+                                         : SkipReason(SkipCause::RadianceUnchanged);
     }
     if (r.inject && r.opacityOnly)
         r.injectDetail = "opacity only, without light: mode ao reads nothing else";
@@ -92,7 +91,7 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
     } else if (r.lastLevel > radiance.filteredLevel) {
         r.filter = true;  // a cone now reaches a level not filtered yet
     } else {
-        r.filterReason = "the radiance did not change";
+        r.filterReason = SkipCause::RadianceUnchanged;
     }
     if (r.filter)
         r.filterDetail = volume.filterScope(r.lastLevel, !r.region.isEmpty());
@@ -123,20 +122,17 @@ void noteRelight(RadianceState& radiance, const RelightPlan& relight, const Scen
     }
 }
 
-std::string shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
-                                 const ConeTraceOptions& cone) {
+SkipReason shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
+                                const ConeTraceOptions& cone) {
     if (scene.lights.empty())
-        return "the scene has no lights";
+        return SkipCause::NoLights;
     if (needs.shadowMaps)
-        return "no light moved";
-    return fmt::format("no light's shadows are read: the direct light {}, and the voxels {}",
-                       !needs.directLight ? "is not shown"
-                       : cone.mode == ConeTraceMode::Phong
-                           ? "is local Phong, unshadowed"
-                           : fmt::format("has shadows {}", toString(cone.directShadows)),
-                       !needs.voxels     ? "are not read"
-                       : !needs.radiance ? "need only opacity"
-                                         : "are lit without shadows");
+        return SkipCause::NoLightMoved;
+    SkipReason r(SkipCause::ShadowsNotRead, cone);
+    r.directShown = needs.directLight;
+    r.voxelsRead = needs.voxels;
+    r.radianceRead = needs.radiance;
+    return r;
 }
 
 ConeTraceOptions traceOptions(const FrameNeeds& needs, const ConeTraceOptions& cone) {
@@ -150,39 +146,35 @@ ConeTraceOptions traceOptions(const FrameNeeds& needs, const ConeTraceOptions& c
 void planTraceStages(const FrameNeeds& needs, const ConeTraceOptions& requested,
                      const ConeTraceOptions& trace, const Scene& scene, bool filtered,
                      StagePlan& plan) {
-    const std::string omitted = modeOmits(trace.mode);
+    const SkipReason omitted(SkipCause::ModeOmits, trace);
     const bool directShown = needs.directLight;
     const bool shadowed = directShown && trace.mode != ConeTraceMode::Phong;
     plan.decide(stage::kDirectLight, directShown, omitted);
-    const std::string source =
-        trace.directShadows == DirectShadows::None
-            ? fmt::format("shadows are off ({})", settingName("shadows", "none"))
-            : fmt::format("the shadows come from {} ({})",
-                          trace.directShadows == DirectShadows::Cones ? "cones" : "the shadow maps",
-                          settingName("shadows", toString(trace.directShadows)));
-    const std::string unshadowed = !directShown                         ? omitted
-                                   : trace.mode == ConeTraceMode::Phong ? "mode phong is unshadowed"
-                                                                        : source;
+    const SkipReason source(trace.directShadows == DirectShadows::None
+                                ? SkipCause::ShadowsOff
+                                : SkipCause::ShadowsElsewhere,
+                            trace);
+    const SkipReason unshadowed = !directShown                         ? omitted
+                                  : trace.mode == ConeTraceMode::Phong ? SkipCause::PhongUnshadowed
+                                                                       : source;
     plan.decide(stage::kShadowMapLookups,
                 shadowed && trace.directShadows == DirectShadows::ShadowMaps,
-                shadowed && scene.lights.empty() ? "the scene has no lights" : unshadowed);
+                shadowed && scene.lights.empty() ? SkipCause::NoLights : unshadowed);
     plan.decide(stage::kShadowCones, needs.shadowCones, unshadowed);
     plan.decide(stage::kDiffuseCones, needs.diffuseCones, omitted);
     plan.decide(stage::kSpecularCone, needs.specularCone,
-                !needs.glossy
-                    ? (requested.specular ? "no glossy material (all roughness 1, metallic 0)"
-                                          : "disabled by option")
-                    : omitted);
-    plan.decide(stage::kEmission, needs.emission,
-                hasEmissiveMaterial(scene) ? "disabled by option" : "no emissive material");
-    plan.decide(stage::kGBuffer, trace.mode != ConeTraceMode::Voxels,
-                "mode voxels ray-marches the volume from the camera");
-    plan.decide(stage::kConeTrace, true, "");
+                !needs.glossy ? (requested.specular ? SkipCause::NoGlossyMaterial
+                                                    : SkipCause::DisabledByOption)
+                              : omitted);
+    plan.decide(
+        stage::kEmission, needs.emission,
+        hasEmissiveMaterial(scene) ? SkipCause::DisabledByOption : SkipCause::NoEmissiveMaterial);
+    plan.decide(stage::kGBuffer, trace.mode != ConeTraceMode::Voxels, SkipCause::VoxelsRayMarch);
+    plan.decide(stage::kConeTrace, true, {});
     plan.decide(stage::kIndirectFilter, filtered,
-                !trace.terms.diffuse      ? "no diffuse cones are traced"
-                : !trace.interleavedCones ? fmt::format("interleaved cones are off ({})",
-                                                        settingName("interleaved-cones", "off"))
-                                          : "only modes gi, indirect and ao gather diffuse light");
+                !trace.terms.diffuse      ? SkipCause::NoDiffuseCones
+                : !trace.interleavedCones ? SkipCause::InterleavedConesOff
+                                          : SkipCause::NoDiffuseGather);
 }
 
 }  // namespace svogi

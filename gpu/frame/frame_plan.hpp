@@ -26,8 +26,11 @@ struct RadianceState {
     int filteredLevel = -1;
 };
 
-/// Why a frame reads no voxel, for the stage plan ("mode phong reads no voxel", ...).
-std::string noVoxelsReason(const ConeTraceOptions& cone);
+/// Why a frame reads no voxel ("mode phong reads no voxel", ...).
+SkipReason noVoxelsReason(const ConeTraceOptions& cone);
+
+/// Why the voxel stages do not run when nothing is to be voxelized.
+SkipReason voxelsUnchangedReason(const FrameNeeds& needs, const ConeTraceOptions& cone);
 
 /// What the voxel stages do this frame: nothing, a full voxelization, or the dynamic part.
 Revoxelize planRevoxelize(const FrameNeeds& needs, bool geometryDirty, bool dynamicMoved,
@@ -40,8 +43,8 @@ RelightPlan planRelight(const FrameNeeds& needs, bool revoxelize, const Radiance
 
 /// Why the shadow maps are not drawn this frame: no light, no light's shadows read (and what
 /// reads the lights instead), or else "no light moved" (they are current).
-std::string shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
-                                 const ConeTraceOptions& cone);
+SkipReason shadowMapsIdleReason(const FrameNeeds& needs, const Scene& scene,
+                                const ConeTraceOptions& cone);
 
 /// The options the cone trace runs with: `cone` tracing only the terms, the specular cone and
 /// the emission that `needs` reads.

@@ -115,8 +115,7 @@ void RenderPipeline::runVolumeStages(const FrameNeeds& needs, Revoxelize revoxel
         update.dynamicDetail =
             fmt::format("the dynamic meshes only: {} of {} triangles (the static part is kept)",
                         dynamicTriangleCount(*m_scene), m_scene->triangleCount());
-    update.unchangedReason =
-        needs.voxels ? "nothing moved since the last voxelization" : noVoxelsReason(m_options.cone);
+    update.unchangedReason = voxelsUnchangedReason(needs, m_options.cone);
     m_volume->updateVoxels(m_gpuScene, update, m_plan, &m_timer);
     m_shadowMaps.run(needs, *m_scene, m_options.cone, m_options.skipUnneeded, m_gpuScene, m_plan,
                      &m_timer);
@@ -143,7 +142,7 @@ void RenderPipeline::noteMemoryLeftOut(const FrameNeeds& needs) {
     if (!m_scene->lights.empty() && !m_shadowMaps.maps().allocated() && !needs.shadowMaps)
         m_leftOut.push_back({"shadow_maps",
                              ShadowMapStage::bytesFor(m_scene->lights, m_options.shadow),
-                             m_plan.decision(stage::kShadowMaps).reason});
+                             m_plan.decision(stage::kShadowMaps).reason, ""});
 }
 
 void RenderPipeline::runConeTrace(const FrameNeeds& needs) {
@@ -226,7 +225,7 @@ nlohmann::json RenderPipeline::report() {
     m_timer.collect(true);
     nlohmann::json plan = nlohmann::json::array();
     for (const StageDecision& d : m_plan.decisions()) {
-        nlohmann::json entry = {{"stage", d.stage}, {"ran", d.ran}, {"reason", d.reason}};
+        nlohmann::json entry = {{"stage", d.stage}, {"ran", d.ran}, {"reason", describe(d.reason)}};
         if (!d.detail.empty())
             entry["detail"] = d.detail;
         plan.push_back(entry);
@@ -235,7 +234,7 @@ nlohmann::json RenderPipeline::report() {
     for (const MemoryLeftOut& m : m_leftOut)
         leftOut.push_back({{"structure", m.structure},
                            {"bytes", m.bytes ? nlohmann::json(*m.bytes) : nlohmann::json()},
-                           {"reason", m.reason}});
+                           {"reason", describe(m)}});
     const nlohmann::json sceneStats = describeScene(*m_scene);
     const nlohmann::json memory = memoryBytes();
     const nlohmann::json volume = m_volume->report();

@@ -11,7 +11,7 @@
 #include "core/io/image.hpp"
 #include "core/scene/dynamic_objects.hpp"
 #include "core/scene/scene.hpp"
-#include "core/stage_plan.hpp"
+#include "gpu/volume/stage_plan.hpp"
 #include "gpu/frame/cone_trace.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/frame/frame_plan.hpp"

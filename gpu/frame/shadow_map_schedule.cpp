@@ -22,7 +22,7 @@ void ShadowMapSchedule::run(const FrameNeeds& needs, const Scene& scene,
                onlyChanged ? std::span<const Light>(m_drawnLights) : std::span<const Light>());
     const int drawn = m_maps.renderedLightCount();
     const int total = static_cast<int>(scene.lights.size());
-    plan.decide(stage::kShadowMaps, true, "",
+    plan.decide(stage::kShadowMaps, true, {},
                 drawn < total
                     ? fmt::format("{} of {} lights' maps: the others did not change", drawn, total)
                     : std::string());

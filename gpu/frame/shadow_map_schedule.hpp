@@ -5,7 +5,7 @@
 // the cone trace read the maps only while they are current.
 
 #include "core/scene/scene.hpp"
-#include "core/stage_plan.hpp"
+#include "gpu/volume/stage_plan.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"

@@ -100,18 +100,18 @@ bool OctreeFrameVolume::bindForSampling(ShaderProgram& program) const {
 }
 
 void OctreeFrameVolume::noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut,
-                                          const std::string& noVoxelsReason,
+                                          const SkipReason& noVoxelsReason,
                                           bool voxelEmission) const {
     if (m_octree.levelCount() == 0) {
         leftOut.push_back(
-            {"octree_volume", std::nullopt, noVoxelsReason + " (the octree is sized when built)"});
+            {"octree_volume", std::nullopt, noVoxelsReason, "the octree is sized when built"});
         return;
     }
     if (!voxelEmission)
         // Two words of packed fp16 per leaf slot (packLeafEmission).
         leftOut.push_back({"emission_voxels",
                            static_cast<std::size_t>(m_octree.leaves().leafCount()) * 8,
-                           "no material of the voxels emits"});
+                           SkipCause::NoVoxelEmits, ""});
 }
 
 void OctreeFrameVolume::addMemoryBytes(nlohmann::json& memory) const {

@@ -13,7 +13,7 @@
 #include "core/grid/voxel_box.hpp"
 #include "core/grid/voxel_grid_map.hpp"
 #include "core/scene/bounds.hpp"
-#include "core/stage_plan.hpp"
+#include "gpu/volume/stage_plan.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"
@@ -41,7 +41,7 @@ struct VoxelUpdate {
     /// What a dynamic update voxelizes, for the plan ("the dynamic meshes only: ...").
     std::string dynamicDetail;
     /// Why the voxel stages do not run when `what` is None.
-    std::string unchangedReason;
+    SkipReason unchangedReason;
 };
 
 /// The light stages' part of a frame's plan: re-inject (all, a box, or only opacity), re-filter,
@@ -54,7 +54,8 @@ struct RelightPlan {
     bool bounce = false;       ///< more bounces after the filter (RenderOptions::bounces)
     VoxelBox region;           ///< empty: the whole volume
     int lastLevel = 0;         ///< coarsest mip level a cone reads (or every level)
-    std::string injectReason, filterReason, injectDetail, filterDetail, bounceReason;
+    SkipReason injectReason, filterReason, bounceReason;
+    std::string injectDetail, filterDetail;
 };
 
 /// The lights a relight injects (none for mode ao, or a scene without lights).
@@ -102,7 +103,7 @@ class FrameVolume {
     /// Appends what the volume did not allocate because no stage read it: the volume itself
     /// (`noVoxelsReason`) and, when no material of the voxels emits, its emission.
     virtual void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut,
-                                   const std::string& noVoxelsReason, bool voxelEmission) const = 0;
+                                   const SkipReason& noVoxelsReason, bool voxelEmission) const = 0;
     /// Adds the GPU bytes of each of its structures to `memory` (the report's "memory_bytes").
     virtual void addMemoryBytes(nlohmann::json& memory) const = 0;
     /// The report's "volume": its structures, levels and bytes.

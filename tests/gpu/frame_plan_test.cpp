@@ -34,7 +34,7 @@ class PlanVolume final : public FrameVolume {
     int samplingLevels() const override { return 1; }
     std::string samplingProblem() const override { return {}; }
     bool bindForSampling(ShaderProgram&) const override { return false; }
-    void noteMemoryLeftOut(std::vector<MemoryLeftOut>&, const std::string&, bool) const override {}
+    void noteMemoryLeftOut(std::vector<MemoryLeftOut>&, const SkipReason&, bool) const override {}
     void addMemoryBytes(nlohmann::json&) const override {}
     nlohmann::json report() const override { return {}; }
 
@@ -80,7 +80,8 @@ TEST(FramePlan, AFrameThatReadsNoVoxelPlansNoLightStage) {
     EXPECT_FALSE(r.voxelsRead);
     EXPECT_FALSE(r.inject);
     EXPECT_FALSE(r.filter);
-    EXPECT_EQ(r.injectReason, "mode phong reads no voxel");
+    EXPECT_EQ(r.injectReason.cause, SkipCause::NoVoxelRead);
+    EXPECT_EQ(describe(r.injectReason), "mode phong reads no voxel");
     EXPECT_EQ(r.filterReason, r.injectReason);
     // It leaves the radiance as it was: the next frame that reads voxels injects them.
     EXPECT_TRUE(f.radiance.lightsDirty);
@@ -102,8 +103,9 @@ TEST(FramePlan, InjectsOnceThenWaitsForALightToMove) {
     const RelightPlan still = f.plan();
     EXPECT_FALSE(still.inject);
     EXPECT_FALSE(still.filter);
-    EXPECT_EQ(still.injectReason, "no light moved");
-    EXPECT_EQ(still.filterReason, "the radiance did not change");
+    EXPECT_EQ(still.injectReason.cause, SkipCause::NoLightMoved);
+    EXPECT_EQ(describe(still.injectReason), "no light moved");
+    EXPECT_EQ(describe(still.filterReason), "the radiance did not change");
 
     // A voxelization makes the radiance stale whatever the lights did.
     EXPECT_TRUE(f.plan(true).inject);
@@ -160,7 +162,8 @@ TEST(FramePlan, MoreBouncesFilterEveryLevelAndBounceOnlyNewLight) {
     EXPECT_EQ(first.lastLevel, levels - 1);
     const RelightPlan still = f.plan();
     EXPECT_FALSE(still.bounce);
-    EXPECT_EQ(still.bounceReason, "the radiance did not change");
+    EXPECT_EQ(still.bounceReason.cause, SkipCause::RadianceUnchanged);
+    EXPECT_EQ(describe(still.bounceReason), "the radiance did not change");
 }
 
 TEST(FramePlan, TheTraceTracesOnlyTheTermsTheModeShowsAndSaysWhyInOrder) {
@@ -180,8 +183,8 @@ TEST(FramePlan, TheTraceTracesOnlyTheTermsTheModeShowsAndSaysWhyInOrder) {
                                                "diffuse_cones", "specular_cone", "emission",
                                                "gbuffer", "cone_trace", "indirect_filter"}));
     EXPECT_FALSE(plan.decision("direct_light").ran);
-    EXPECT_EQ(plan.decision("direct_light").reason, modeOmits(ConeTraceMode::Indirect));
-    EXPECT_EQ(plan.decision("shadow_cones").reason, modeOmits(ConeTraceMode::Indirect));
+    EXPECT_EQ(describe(plan.decision("direct_light").reason), "mode indirect does not show it");
+    EXPECT_EQ(plan.decision("shadow_cones").reason, plan.decision("direct_light").reason);
     EXPECT_TRUE(plan.decision("diffuse_cones").ran);
     EXPECT_TRUE(plan.decision("gbuffer").ran);
     EXPECT_TRUE(plan.decision("indirect_filter").ran);
@@ -193,7 +196,7 @@ TEST(FramePlan, TheTraceTracesOnlyTheTermsTheModeShowsAndSaysWhyInOrder) {
     planTraceStages(voxels, f.options.cone, traceOptions(voxels, f.options.cone), f.scene, false,
                     march);
     EXPECT_FALSE(march.decision("gbuffer").ran);
-    EXPECT_EQ(march.decision("gbuffer").reason,
+    EXPECT_EQ(describe(march.decision("gbuffer").reason),
               "mode voxels ray-marches the volume from the camera");
     EXPECT_FALSE(march.decision("indirect_filter").ran);
 }
@@ -201,14 +204,16 @@ TEST(FramePlan, TheTraceTracesOnlyTheTermsTheModeShowsAndSaysWhyInOrder) {
 TEST(FramePlan, ShadowMapsThatNothingReadsSayWhatReadsTheLightsInstead) {
     Frame f;
     f.options.cone.mode = ConeTraceMode::Phong;
-    EXPECT_EQ(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone),
+    EXPECT_EQ(describe(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone)),
               "no light's shadows are read: the direct light is local Phong, unshadowed, and "
               "the voxels are not read");
     f.options.cone.mode = ConeTraceMode::Gi;
-    EXPECT_EQ(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone), "no light moved");
+    EXPECT_EQ(describe(shadowMapsIdleReason(f.needs(), f.scene, f.options.cone)), "no light moved");
     Scene dark = f.scene;
     dark.lights.clear();
-    EXPECT_EQ(shadowMapsIdleReason(f.needs(), dark, f.options.cone), "the scene has no lights");
+    EXPECT_EQ(shadowMapsIdleReason(f.needs(), dark, f.options.cone).cause, SkipCause::NoLights);
+    EXPECT_EQ(describe(shadowMapsIdleReason(f.needs(), dark, f.options.cone)),
+              "the scene has no lights");
 }
 
 }  // namespace

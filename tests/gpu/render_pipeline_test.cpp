@@ -311,7 +311,7 @@ TEST(RenderPipeline, PhongViewRunsNoVoxelStage) {
     for (const StageDecision& d : p.stagePlan())
         if (d.stage == "voxelize" || d.stage == "inject_light" || d.stage == "mip_filter") {
             EXPECT_FALSE(d.ran) << d.stage;
-            EXPECT_NE(d.reason.find("phong"), std::string::npos);
+            EXPECT_NE(describe(d.reason).find("phong"), std::string::npos);
         }
     // Unshadowed local Lambert, as the direct mode without shadows.
     for (const SurfacePixel& px : surfacePixels(p))

@@ -127,7 +127,9 @@ TEST(StagePlan, ViewsWithoutVoxelsAllocateNoneAndSayWhat) {
             for (const StageDecision& d : p.stagePlan())
                 if (d.stage == stage) {
                     EXPECT_FALSE(d.ran) << stage;
-                    EXPECT_NE(d.reason.find("reads no voxel"), std::string::npos) << d.reason;
+                    EXPECT_EQ(d.reason.cause, SkipCause::NoVoxelRead) << stage;
+                    EXPECT_NE(describe(d.reason).find("reads no voxel"), std::string::npos)
+                        << describe(d.reason);
                 }
         EXPECT_TRUE(p.decision("shadow_maps").ran);  // the direct light's shadows
         const nlohmann::json memory = p.memoryBytes();
@@ -226,7 +228,7 @@ TEST(StagePlan, AMovedRangedLightRedrawsItsMapAndReinjectsOnlyTheBoxItReaches) {
         p.markLightsChanged();
         p.renderFrame();
         EXPECT_FALSE(p.decision(inject).ran);
-        EXPECT_EQ(p.decision(inject).reason, "no light differs from the injected ones");
+        EXPECT_EQ(describe(p.decision(inject).reason), "no light differs from the injected ones");
     }
 }
 

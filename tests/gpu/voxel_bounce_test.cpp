@@ -105,7 +105,7 @@ TEST(VoxelBounce, ThePlanRunsItOnlyWithTheRadianceAndSaysWhy) {
     RenderPipeline one(box, bounceOptions(VolumeKind::Dense, 1, ConeTraceMode::Gi));
     one.renderFrame();
     EXPECT_FALSE(one.decision("voxel_bounce").ran);
-    EXPECT_NE(one.decision("voxel_bounce").reason.find("(bounces 1)"), std::string::npos);
+    EXPECT_NE(describe(one.decision("voxel_bounce").reason).find("(bounces 1)"), std::string::npos);
     RenderPipeline two(box, bounceOptions(VolumeKind::Octree, 3, ConeTraceMode::Gi));
     two.renderFrame();
     EXPECT_TRUE(two.decision("voxel_bounce").ran);

@@ -1,4 +1,4 @@
-#include "core/stage_plan.hpp"
+#include "gpu/volume/stage_plan.hpp"
 
 #include "core/error.hpp"
 
@@ -11,9 +11,14 @@ void StagePlan::begin(std::string progressName) {
     m_progressName = std::move(progressName);
 }
 
-void StagePlan::decide(const std::string& stage, bool run, const std::string& reason,
+std::string describe(const MemoryLeftOut& leftOut) {
+    const std::string words = describe(leftOut.reason);
+    return leftOut.note.empty() ? words : fmt::format("{} ({})", words, leftOut.note);
+}
+
+void StagePlan::decide(const std::string& stage, bool run, const SkipReason& reason,
                        const std::string& detail) {
-    m_decisions.push_back({stage, run, run ? std::string() : reason, run ? detail : std::string()});
+    m_decisions.push_back({stage, run, run ? SkipReason() : reason, run ? detail : std::string()});
     // Progress for the long first frame (voxelizing a large scene takes a while on llvmpipe),
     // at debug level (-v): a line per stage of every render is noise otherwise.
     if (run && !m_progressName.empty())
