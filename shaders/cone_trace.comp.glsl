@@ -2,6 +2,7 @@
 // Stage "cone_trace": deferred shading of every G-buffer pixel with voxel cone tracing
 // (gpu/frame/cone_trace.hpp documents the options, the cone layout and the weights).
 #include "shared/bindings.h"
+#include "shared/cone_trace_params.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -23,7 +24,7 @@ layout(binding = SVOGI_GBUFFER_NORMAL_UNIT) uniform sampler2D uGNormal;
 layout(binding = SVOGI_GBUFFER_BASE_COLOR_UNIT) uniform sampler2D uGBaseColor;
 layout(binding = SVOGI_GBUFFER_EMISSION_UNIT) uniform sampler2D uGEmission;
 layout(rgba32f, binding = 0) writeonly uniform image2D uOutput;
-// With uInterleavedCones: the diffuse gather (rgb the mean incident radiance, before the
+// With uCone.interleavedCones: the diffuse gather (rgb the mean incident radiance, before the
 // albedo; a the occlusion), which IndirectFilterStage averages and adds to uOutput.
 layout(rgba32f, binding = 1) writeonly uniform image2D uGather;
 
@@ -31,30 +32,7 @@ layout(rgba32f, binding = 1) writeonly uniform image2D uGather;
 const int kModeGi = 0, kModeDirect = 1, kModeIndirect = 2, kModeSpecular = 3, kModeAo = 4,
           kModePhong = 5, kModeVoxels = 6;
 
-uniform int uMode;
-uniform int uLightCount;
-uniform int uDiffuseConeCount;
-uniform float uDiffuseAperture;    // radians, full angle
-uniform float uDiffuseTilt;        // radians between the normal and the outer cones
-uniform float uConeOffset;         // diffuse, specular and AO cones: start offset along the
-                                   // normal, world units per voxel of the surface's layer
-uniform float uShadowConeOffset;   // shadow cones: the same
-uniform int uShadowConesEnabled;   // 1: visibility from cones (neither: unshadowed)
-uniform int uShadowMapShadows;     // 1: direct light's visibility from the shadow maps
-uniform float uMaxDistance;        // world units
-uniform float uAoDistance;         // world units: occlusion falloff distance
-uniform float uMinShadowAperture;  // radians
-uniform float uMinSpecularAperture;
-uniform int uSpecularEnabled;      // 1: glossy pixels get a specular lobe and cone
-// The terms the frame's mode shows (RenderPipeline's stage plan; all 1 in a full plan): the
-// others are not computed, so that no cone is traced for a term the image does not show.
-uniform int uDirectEnabled;        // direct light (and its shadow cones or map lookups)
-uniform int uDiffuseConesEnabled;  // indirect diffuse and AO cones
-uniform int uSpecularConeEnabled;  // the specular cone
-uniform int uEmissionEnabled;
-uniform int uVoxelLevel;
-uniform int uInterleavedCones;     // 1: cone sets turned per pixel, the gather to uGather
-uniform vec3 uBackground;
+// The stage's parameters: `uCone`, a ConeTraceParams (shared/cone_trace_params.h).
 
 const float kPi = 3.14159265358979;
 
@@ -88,28 +66,28 @@ vec3 shadeVoxels(vec2 pixel, vec2 size) {
     float tFar = min(min(max(t0.x, t1.x), max(t0.y, t1.y)), max(t0.z, t1.z));
     vec3 c = vec3(0.0);
     float a = 0.0;
-    float step = 0.25 * uVolumeVoxelSize * exp2(float(uVoxelLevel));
+    float step = 0.25 * uVolumeVoxelSize * exp2(float(uCone.voxelLevel));
     for (float t = tNear + 0.5 * step; t < tFar && a < 0.995; t += step) {
-        vec4 s = volumeFetchVoxel(uCameraPosition + t * dir, uVoxelLevel);
+        vec4 s = volumeFetchVoxel(uCameraPosition + t * dir, uCone.voxelLevel);
         if (s.a > 0.0) {
             c += (1.0 - a) * s.rgb / s.a;  // a voxel is opaque in this view
             a = 1.0;
         }
     }
-    return c + (1.0 - a) * uBackground;
+    return c + (1.0 - a) * uCone.background.rgb;
 }
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(uOutput);
     if (any(greaterThanEqual(pixel, size))) return;
-    if (uMode == kModeVoxels) {
+    if (uCone.mode == kModeVoxels) {
         imageStore(uOutput, pixel, vec4(shadeVoxels(vec2(pixel) + 0.5, vec2(size)), 1.0));
         return;
     }
     vec4 gPosition = texelFetch(uGPosition, pixel, 0);
     if (gPosition.w == 0.0) {
-        imageStore(uOutput, pixel, vec4(uBackground, 1.0));
+        imageStore(uOutput, pixel, vec4(uCone.background.rgb, 1.0));
         return;
     }
     vec3 p = gPosition.xyz;
@@ -119,37 +97,37 @@ void main() {
     vec4 gBase = texelFetch(uGBaseColor, pixel, 0);
     vec3 albedo = gBase.rgb;
     float metallic = gBase.a;
-    vec3 emission = uEmissionEnabled != 0 ? texelFetch(uGEmission, pixel, 0).rgb : vec3(0.0);
+    vec3 emission = uCone.emissionEnabled != 0 ? texelFetch(uGEmission, pixel, 0).rgb : vec3(0.0);
     vec3 v = normalize(uCameraPosition - p);
     vec3 diffuseColor = albedo * (1.0 - metallic);
     // A material without a specular lobe worth a cone (Material::isGlossy: roughness 1 and no
     // metal) is shaded as the reference's diffuse BSDF, whatever the other materials are.
-    bool glossy = uSpecularEnabled != 0 && (roughness < 1.0 || metallic > 0.0);
+    bool glossy = uCone.specularEnabled != 0 && (roughness < 1.0 || metallic > 0.0);
     vec3 f0 = mix(vec3(0.04), albedo, metallic);
     // Cones start off the surface, by as many voxels as its layer is thick along n, so that
     // they do not sample the surface's own voxels (cone_tracing.glsl).
     float layer = surfaceLayerVoxels(n);
-    float offset = uConeOffset * layer;
-    float shadowOffset = uShadowConeOffset * layer;
+    float offset = uCone.coneOffset * layer;
+    float shadowOffset = uCone.shadowConeOffset * layer;
 
     // Direct light, with a soft shadow towards each (sphere) light: from its shadow map
     // (soft_shadow.glsl) or from a cone (cone_tracing.glsl).
     vec3 direct = vec3(0.0);
-    for (int i = 0; uDirectEnabled != 0 && i < uLightCount; ++i) {
+    for (int i = 0; uCone.directEnabled != 0 && i < uCone.lightCount; ++i) {
         vec3 l;
         float d;
         vec3 e = lightIncidentRadiance(lights[i], p, l, d);
         float ndl = max(dot(n, l), 0.0);
         if (ndl <= 0.0 || all(equal(e, vec3(0.0)))) continue;
         float visibility = 1.0;
-        if (uMode != kModePhong && uShadowMapShadows != 0) {
+        if (uCone.mode != kModePhong && uCone.shadowMapShadows != 0) {
             visibility = shadowMapVisibility(lights[i], p, n, l, d);
-        } else if (uMode != kModePhong && uShadowConesEnabled != 0) {
+        } else if (uCone.mode != kModePhong && uCone.shadowConesEnabled != 0) {
             float radius = lights[i].positionRadius.w;
             float aperture = lights[i].lightType == SVOGI_LIGHT_DIRECTIONAL
-                                 ? uMinShadowAperture
-                                 : max(uMinShadowAperture, 2.0 * asin(clamp(radius / max(d, 1e-6), 0.0, 1.0)));
-            float reach = min(d - radius, uMaxDistance);
+                                 ? uCone.minShadowAperture
+                                 : max(uCone.minShadowAperture, 2.0 * asin(clamp(radius / max(d, 1e-6), 0.0, 1.0)));
+            float reach = min(d - radius, uCone.maxDistance);
             visibility = traceVisibility(p, n, shadowOffset, l, aperture, reach);
         }
         vec3 brdf = diffuseColor / kPi;
@@ -159,11 +137,11 @@ void main() {
         }
         direct += brdf * e * ndl * visibility;
     }
-    if (uMode == kModePhong) {
+    if (uCone.mode == kModePhong) {
         imageStore(uOutput, pixel, vec4(direct + emission, 1.0));
         return;
     }
-    if (uMode == kModeDirect) {
+    if (uCone.mode == kModeDirect) {
         imageStore(uOutput, pixel, vec4(direct + emission, 1.0));
         return;
     }
@@ -171,10 +149,10 @@ void main() {
     // Indirect diffuse and ambient occlusion (diffuse_gather.glsl).
     vec3 indirect = vec3(0.0);
     float occlusion = 0.0;
-    if (uDiffuseConesEnabled != 0) {
-        vec4 gathered = gatherDiffuse(p, n, offset, uDiffuseConeCount, uDiffuseAperture,
-                                      uDiffuseTilt, uMaxDistance, uAoDistance,
-                                      uInterleavedCones != 0 ? interleavedPhase(pixel) : 0.0);
+    if (uCone.diffuseConesEnabled != 0) {
+        vec4 gathered = gatherDiffuse(p, n, offset, uCone.diffuseConeCount, uCone.diffuseAperture,
+                                      uCone.diffuseTilt, uCone.maxDistance, uCone.aoDistance,
+                                      uCone.interleavedCones != 0 ? interleavedPhase(pixel) : 0.0);
         indirect = gathered.rgb;
         occlusion = gathered.a;
     }
@@ -183,14 +161,14 @@ void main() {
     float ao = 1.0 - clamp(occlusion, 0.0, 1.0);
 
     vec3 specular = vec3(0.0);
-    if (glossy && uSpecularConeEnabled != 0) {
+    if (glossy && uCone.specularConeEnabled != 0) {
         vec3 r = reflect(-v, n);
-        float aperture = max(uMinSpecularAperture, 0.5 * kPi * roughness * roughness);
-        ConeResult s = traceCone(p, n, offset, r, aperture, uMaxDistance, uAoDistance);
+        float aperture = max(uCone.minSpecularAperture, 0.5 * kPi * roughness * roughness);
+        ConeResult s = traceCone(p, n, offset, r, aperture, uCone.maxDistance, uCone.aoDistance);
         specular = fresnelSchlick(f0, dot(n, v)) * s.radiance;
     }
 
-    if (uInterleavedCones != 0) {
+    if (uCone.interleavedCones != 0) {
         // The filter adds the diffuse term (and in mode ao writes the occlusion).
         imageStore(uGather, pixel, vec4(indirect, occlusion));
         indirectDiffuse = vec3(0.0);
@@ -198,11 +176,11 @@ void main() {
     }
 
     vec3 color;
-    if (uMode == kModeIndirect)
+    if (uCone.mode == kModeIndirect)
         color = indirectDiffuse;
-    else if (uMode == kModeSpecular)
+    else if (uCone.mode == kModeSpecular)
         color = specular;
-    else if (uMode == kModeAo)
+    else if (uCone.mode == kModeAo)
         color = vec3(ao);
     else
         color = direct + indirectDiffuse + specular + emission;

@@ -2,6 +2,7 @@
 // Stage "indirect_filter" (gpu/frame/indirect_filter.hpp): the geometry-aware average of the
 // interleaved diffuse gather over a 4x4 window, added to the cone tracer's image.
 #include "shared/bindings.h"
+#include "shared/indirect_filter_params.h"  // uFilter: the stage's parameters
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -15,15 +16,9 @@ layout(rgba32f, binding = 0) uniform image2D uOutput;
 layout(binding = SVOGI_HISTORY_UNIT) uniform sampler2D uHistory;
 layout(binding = SVOGI_PREVIOUS_POSITION_UNIT) uniform sampler2D uPreviousPosition;
 layout(rgba32f, binding = 1) writeonly uniform image2D uHistoryOut;
-uniform int uTemporal;          // 1: accumulate (and write uHistoryOut)
-uniform int uHistoryValid;      // 1: uHistory and uPreviousPosition hold the last frame's
-uniform float uTemporalHistory; // h: the share of the last frame's light kept
-uniform mat4 uPreviousViewProjection;
 
 // Modes (ConeTraceMode): the filter runs for gi, indirect and ao.
 const int kModeGi = 0, kModeIndirect = 2, kModeAo = 4;
-uniform int uMode;
-uniform float uPlaneTolerance;  // world units: one finest voxel
 
 // The window's weight per axis at offsets -2..2: the two ends share a residue modulo 4, so each
 // of the 4 residues (and, over both axes, each of the 16 cone sets) weighs the same, 1/16 of
@@ -37,7 +32,7 @@ const float kAxisWeights[5] = float[5](0.5, 1.0, 1.0, 1.0, 0.5);
 float sameSurface(vec3 p, vec3 n, vec3 q, vec3 m) {
     const float facing = smoothstep(0.94, 0.98, dot(n, m));
     const float planeDistance = abs(dot(n, q - p));
-    const float onPlane = 1.0 - smoothstep(0.5 * uPlaneTolerance, uPlaneTolerance, planeDistance);
+    const float onPlane = 1.0 - smoothstep(0.5 * uFilter.planeTolerance, uFilter.planeTolerance, planeDistance);
     return facing * onPlane;
 }
 
@@ -67,19 +62,19 @@ void main() {
     }
     // The pixel itself always counts (weight 1), so weightSum > 0.
     vec4 gathered = sum / weightSum;
-    if (uTemporal != 0) {
+    if (uFilter.temporal != 0) {
         // The last frame's light at this point: its pixel there, if it saw the same point
         // (within one voxel: the gathered light changes over a voxel). g + h (previous - g) is g
         // exactly where nothing changed.
-        if (uHistoryValid != 0) {
-            const vec4 clip = uPreviousViewProjection * vec4(p, 1.0);
+        if (uFilter.historyValid != 0) {
+            const vec4 clip = uFilter.previousViewProjection * vec4(p, 1.0);
             if (clip.w > 0.0) {
                 const vec2 uv = 0.5 * clip.xy / clip.w + 0.5;
                 const ivec2 previous = ivec2(floor(uv * vec2(size)));
                 if (all(greaterThanEqual(previous, ivec2(0))) && all(lessThan(previous, size))) {
                     const vec4 seen = texelFetch(uPreviousPosition, previous, 0);
-                    if (seen.w != 0.0 && distance(seen.xyz, p) <= uPlaneTolerance)
-                        gathered += uTemporalHistory * (texelFetch(uHistory, previous, 0) - gathered);
+                    if (seen.w != 0.0 && distance(seen.xyz, p) <= uFilter.planeTolerance)
+                        gathered += uFilter.temporalHistory * (texelFetch(uHistory, previous, 0) - gathered);
                 }
             }
         }
@@ -88,9 +83,9 @@ void main() {
     const vec4 base = texelFetch(uGBaseColor, pixel, 0);
     const vec3 diffuseColor = base.rgb * (1.0 - base.a);  // as cone_trace.comp.glsl
     vec4 color = imageLoad(uOutput, pixel);
-    if (uMode == kModeAo)
+    if (uFilter.mode == kModeAo)
         color.rgb = vec3(1.0 - clamp(gathered.a, 0.0, 1.0));
-    else if (uMode == kModeIndirect)
+    else if (uFilter.mode == kModeIndirect)
         color.rgb = diffuseColor * gathered.rgb;
     else
         color.rgb += diffuseColor * gathered.rgb;

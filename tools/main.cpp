@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/library_errors.hpp"
 #include "core/setting_names.hpp"
+#include "gpu/platform/shader_program.hpp"
 #include "tools/commands.hpp"
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -15,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <new>
@@ -80,9 +82,8 @@ std::string missingSubcommandProblem(const CLI::App& reached, const std::vector<
     return fmt::format("unknown subcommand '{}' (expected {})", first, names);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// Parses and runs the command; the exit code.
+int run(CLI::App& app, int argc, char** argv, const bool& verbose) {
     // Results (tables, JSON, `wrote FILE`, reports) go to stdout and every diagnostic to stderr
     // (docs/usage.md, "Output streams"): spdlog's own default logger writes to stdout, where a
     // loader's warning would break `svogi scene --json` or a piped table. Named, so that its lines
@@ -91,24 +92,6 @@ int main(int argc, char** argv) {
     // The library's messages name each setting as the flag that carries it ("--res 3"); the
     // viewer's set command names its own (core/setting_names.hpp).
     const svogi::SettingNamerScope flags(svogi::flagName);
-    CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
-    app.require_subcommand(1);
-    // Before the subcommands: they inherit it, so that -v is taken after a subcommand too.
-    app.fallthrough();
-    bool verbose = false;
-    app.add_flag("-v,--verbose", verbose,
-                 "Log debug messages (GL debug output included); before or after the subcommand");
-    app.parse_complete_callback(
-        [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
-    svogi::tools::addInfoCommand(app);
-    svogi::tools::addSceneCommand(app);
-    svogi::tools::addRenderCommand(app);
-    svogi::tools::addBenchCommand(app);
-    svogi::tools::addViewCommand(app);
-#ifdef SVOGI_HAVE_VALIDATION
-    svogi::tools::addValidateCommand(app);
-    svogi::tools::addExportCommand(app);
-#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {
@@ -144,4 +127,41 @@ int main(int argc, char** argv) {
         return kExitFailure;
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"svogi: sparse voxel octree global illumination (and the dense baseline)"};
+    app.require_subcommand(1);
+    // Before the subcommands: they inherit it, so that -v is taken after a subcommand too.
+    app.fallthrough();
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose,
+                 "Log debug messages (GL debug output included); before or after the subcommand");
+    app.parse_complete_callback(
+        [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+    svogi::tools::addInfoCommand(app);
+    svogi::tools::addSceneCommand(app);
+    svogi::tools::addRenderCommand(app);
+    svogi::tools::addBenchCommand(app);
+    svogi::tools::addViewCommand(app);
+#ifdef SVOGI_HAVE_VALIDATION
+    svogi::tools::addValidateCommand(app);
+    svogi::tools::addExportCommand(app);
+#endif
+    // SVOGI_UNIFORM_CHECKS=1 (the CLI tests set it): a uniform set under a name no stage
+    // declares, or read but never set, fails the run as it fails a GPU test
+    // (gpu/platform/shader_program.hpp).
+    const char* checks = std::getenv("SVOGI_UNIFORM_CHECKS");
+    const bool uniformChecks = checks != nullptr && std::string(checks) == "1";
+    svogi::enableUniformChecks(uniformChecks);
+    const int code = run(app, argc, argv, verbose);
+    if (const svogi::UniformProblemStats uniforms = svogi::uniformProblemStats();
+        uniformChecks && uniforms.problems > 0) {
+        printError(fmt::format("{} uniform problem(s) in this run; the last: {}", uniforms.problems,
+                               uniforms.last));
+        return code == 0 ? kExitFailure : code;
+    }
+    return code;
 }

@@ -7,6 +7,7 @@
 #include "gpu/volume/voxel_lighting.hpp"
 
 #include "shaders/shared/bindings.h"
+#include "shaders/shared/cone_trace_params.h"
 #include "shaders/shared/light_types.h"
 #include "shaders/shared/octree_types.h"
 
@@ -16,6 +17,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace svogi {
@@ -26,19 +28,62 @@ float radians(float degrees) {
     return degrees * glm::pi<float>() / 180.0f;
 }
 
+// ConeTraceParams in std140: 20 scalars of 4 bytes packed, then the vec4 on a 16-byte boundary.
+static_assert(offsetof(ConeTraceParams, interleavedCones) == 19 * 4);
+static_assert(offsetof(ConeTraceParams, background) == 80);
+static_assert(sizeof(ConeTraceParams) == 96);
+
+// ConeTraceParams as C++ lays it out, checked against each program when it links.
+#define SVOGI_CONE_MEMBER(m)                      \
+    UniformBlockMember {                          \
+        "uCone." #m, offsetof(ConeTraceParams, m) \
+    }
+constexpr UniformBlockMember kConeTraceParamsMembers[] = {
+    SVOGI_CONE_MEMBER(mode),
+    SVOGI_CONE_MEMBER(lightCount),
+    SVOGI_CONE_MEMBER(diffuseConeCount),
+    SVOGI_CONE_MEMBER(diffuseAperture),
+    SVOGI_CONE_MEMBER(diffuseTilt),
+    SVOGI_CONE_MEMBER(coneOffset),
+    SVOGI_CONE_MEMBER(shadowConeOffset),
+    SVOGI_CONE_MEMBER(shadowConesEnabled),
+    SVOGI_CONE_MEMBER(shadowMapShadows),
+    SVOGI_CONE_MEMBER(maxDistance),
+    SVOGI_CONE_MEMBER(aoDistance),
+    SVOGI_CONE_MEMBER(minShadowAperture),
+    SVOGI_CONE_MEMBER(minSpecularAperture),
+    SVOGI_CONE_MEMBER(specularEnabled),
+    SVOGI_CONE_MEMBER(directEnabled),
+    SVOGI_CONE_MEMBER(diffuseConesEnabled),
+    SVOGI_CONE_MEMBER(specularConeEnabled),
+    SVOGI_CONE_MEMBER(emissionEnabled),
+    SVOGI_CONE_MEMBER(voxelLevel),
+    SVOGI_CONE_MEMBER(interleavedCones),
+    SVOGI_CONE_MEMBER(background),
+};
+#undef SVOGI_CONE_MEMBER
+
+int flag(bool on) {
+    return on ? 1 : 0;
+}
+
 }  // namespace
 
 ConeTraceStage::ConeTraceStage(int width, int height)
     : m_output(makePixelImage("cone_trace.output", GL_RGBA32F, width, height)),
-      m_gather(makePixelImage("cone_trace.gather", GL_RGBA32F, width, height)) {}
+      m_gather(makePixelImage("cone_trace.gather", GL_RGBA32F, width, height)),
+      m_params("cone_trace.params", SVOGI_CONE_TRACE_PARAMS_BINDING, "ConeTraceBlock",
+               kConeTraceParamsMembers) {}
 
 // Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
 // a good part of a small frame's set-up.
 ShaderProgram& ConeTraceStage::program(const FrameVolume& volume) {
     ShaderProgram& p = m_programs[volume.name()];
-    if (!p)
+    if (!p) {
         p = ShaderProgram::fromFiles(fmt::format("cone_trace.{}", volume.name()),
                                      {"cone_trace.comp.glsl"}, {volume.samplingDefine()});
+        m_params.check(p);
+    }
     return p;
 }
 
@@ -70,19 +115,33 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     p.setUniform("uCameraPosition", camera.position);
     setConeMarchUniforms(p, grid, levels, options.stepFactor, options.emptySpaceSkipping,
                          options.countSamples);
-    p.setUniform("uMode", static_cast<int>(options.mode));
-    p.setUniform("uLightCount", lightCount);
-    p.setUniform("uDiffuseConeCount", options.diffuseCones);
-    p.setUniform("uDiffuseAperture", radians(options.diffuseApertureDeg));
-    p.setUniform("uDiffuseTilt", radians(options.diffuseTiltDeg));
-    p.setUniform("uConeOffset", options.coneOffsetVoxels * h);
-    p.setUniform("uShadowConeOffset", options.shadowConeOffsetVoxels * h);
     // Shadow maps for the direct light when asked for and made (a frame without lights, or of
     // a mode without shadows, has none).
     const bool mapShadows = options.directShadows == DirectShadows::ShadowMaps &&
                             shadowMaps != nullptr && lightCount > 0;
-    p.setUniform("uShadowMapShadows", mapShadows ? 1 : 0);
-    p.setUniform("uShadowConesEnabled", options.directShadows == DirectShadows::Cones ? 1 : 0);
+    ConeTraceParams params{};
+    params.mode = static_cast<int>(options.mode);
+    params.lightCount = lightCount;
+    params.diffuseConeCount = options.diffuseCones;
+    params.diffuseAperture = radians(options.diffuseApertureDeg);
+    params.diffuseTilt = radians(options.diffuseTiltDeg);
+    params.coneOffset = options.coneOffsetVoxels * h;
+    params.shadowConeOffset = options.shadowConeOffsetVoxels * h;
+    params.shadowConesEnabled = flag(options.directShadows == DirectShadows::Cones);
+    params.shadowMapShadows = flag(mapShadows);
+    params.maxDistance = options.maxDistance * extent;
+    params.aoDistance = options.aoDistance * extent;
+    params.minShadowAperture = radians(options.minShadowApertureDeg);
+    params.minSpecularAperture = radians(options.minSpecularApertureDeg);
+    params.specularEnabled = flag(options.specular);
+    params.directEnabled = flag(options.terms.direct);
+    params.diffuseConesEnabled = flag(options.terms.diffuse);
+    params.specularConeEnabled = flag(options.terms.specularCone);
+    params.emissionEnabled = flag(options.emission);
+    params.voxelLevel = options.voxelLevel;
+    params.interleavedCones = flag(IndirectFilterStage::needed(options));
+    params.background = glm::vec4(options.background, 0.0f);
+    m_params.set(params);
     p.setUniform("uShadowNormalOffsetTexels", options.shadowNormalOffsetTexels);
     p.setUniform("uShadowConstantBiasTexels", options.shadowConstantBiasTexels);
     p.setUniform("uShadowSlopeBiasTexels", options.shadowSlopeBiasTexels);
@@ -91,18 +150,6 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
         shadowMaps->bindForSampling();
         shadowMaps->bindDepthForSampling();
     }
-    p.setUniform("uMaxDistance", options.maxDistance * extent);
-    p.setUniform("uAoDistance", options.aoDistance * extent);
-    p.setUniform("uMinShadowAperture", radians(options.minShadowApertureDeg));
-    p.setUniform("uMinSpecularAperture", radians(options.minSpecularApertureDeg));
-    p.setUniform("uSpecularEnabled", options.specular ? 1 : 0);
-    p.setUniform("uEmissionEnabled", options.emission ? 1 : 0);
-    p.setUniform("uDirectEnabled", options.terms.direct ? 1 : 0);
-    p.setUniform("uDiffuseConesEnabled", options.terms.diffuse ? 1 : 0);
-    p.setUniform("uSpecularConeEnabled", options.terms.specularCone ? 1 : 0);
-    p.setUniform("uVoxelLevel", options.voxelLevel);
-    p.setUniform("uInterleavedCones", IndirectFilterStage::needed(options) ? 1 : 0);
-    p.setUniform("uBackground", options.background);
     if (lightCount > 0)
         lights.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LIGHT_BINDING);
     gbuffer.position().bindUnit(SVOGI_GBUFFER_POSITION_UNIT);

@@ -34,11 +34,14 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/camera_matrices.hpp"
 #include "gpu/scene/gbuffer.hpp"
 #include "gpu/scene/shadow_map.hpp"
 #include "gpu/volume/cone_options.hpp"
 #include "gpu/volume/frame_volume.hpp"
+
+#include "shaders/shared/cone_trace_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -87,12 +90,13 @@ class ConeTraceStage {
     SampleCounts sampleCounts() const;
 
   private:
-    /// Sets the uniforms both programs share (options, camera, grid of `grid` with `levels`
-    /// mip levels) and binds the lights and the G-buffer.
-    static void setCommon(ShaderProgram& program, const ConeTraceOptions& options,
-                          const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
-                          const GlBuffer& lights, int lightCount, const ShadowMapStage* shadowMaps,
-                          const CameraMatrices& camera);
+    /// Sets the parameters both programs share (options, camera, grid of `grid` with `levels`
+    /// mip levels: the uniform block ConeTraceParams and the uniforms of the included files)
+    /// and binds the lights and the G-buffer.
+    void setCommon(ShaderProgram& program, const ConeTraceOptions& options,
+                   const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
+                   const GlBuffer& lights, int lightCount, const ShadowMapStage* shadowMaps,
+                   const CameraMatrices& camera);
     /// Dispatches one invocation per pixel, with the barriers around it, then releases the
     /// shadow maps' depth sampling.
     void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
@@ -100,6 +104,7 @@ class ConeTraceStage {
     GlTexture m_output;
     GlTexture m_gather;
     GlBuffer m_sampleCounts;
+    UniformBlock<ConeTraceParams> m_params;
     bool m_counted = false;
     ShaderProgram& program(const FrameVolume& volume);
 

@@ -4,7 +4,39 @@
 #include "core/error.hpp"
 #include "shaders/shared/bindings.h"
 
+#include <cstddef>
+
 namespace svogi {
+
+namespace {
+
+// IndirectFilterParams in std140: the mat4's four columns, then 5 scalars and the padding.
+static_assert(offsetof(IndirectFilterParams, mode) == 64);
+static_assert(offsetof(IndirectFilterParams, temporalHistory) == 64 + 4 * 4);
+static_assert(sizeof(IndirectFilterParams) == 96);
+
+#define SVOGI_FILTER_MEMBER(m)                           \
+    UniformBlockMember {                                 \
+        "uFilter." #m, offsetof(IndirectFilterParams, m) \
+    }
+constexpr UniformBlockMember kIndirectFilterParamsMembers[] = {
+    SVOGI_FILTER_MEMBER(previousViewProjection),
+    SVOGI_FILTER_MEMBER(mode),
+    SVOGI_FILTER_MEMBER(planeTolerance),
+    SVOGI_FILTER_MEMBER(temporal),
+    SVOGI_FILTER_MEMBER(historyValid),
+    SVOGI_FILTER_MEMBER(temporalHistory),
+    SVOGI_FILTER_MEMBER(pad0),
+    SVOGI_FILTER_MEMBER(pad1),
+    SVOGI_FILTER_MEMBER(pad2),
+};
+#undef SVOGI_FILTER_MEMBER
+
+}  // namespace
+
+IndirectFilterStage::IndirectFilterStage()
+    : m_params("indirect_filter.params", SVOGI_INDIRECT_FILTER_PARAMS_BINDING,
+               "IndirectFilterBlock", kIndirectFilterParamsMembers) {}
 
 bool IndirectFilterStage::needed(const ConeTraceOptions& options) {
     const bool gathers = options.mode == ConeTraceMode::Gi ||
@@ -34,11 +66,11 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
     SVOGI_CHECK(needed(options),
                 "the indirect filter needs an interleaved diffuse gather (mode {})",
                 toString(options.mode));
-    if (!m_program)
+    if (!m_program) {
         m_program = ShaderProgram::fromFiles("indirect_filter", {"indirect_filter.comp.glsl"});
+        m_params.check(m_program);
+    }
     GpuTimer::Scope scope(timer, stage::kIndirectFilter);
-    m_program.setUniform("uMode", static_cast<int>(options.mode));
-    m_program.setUniform("uPlaneTolerance", voxelSize);
     gbuffer.position().bindUnit(SVOGI_GBUFFER_POSITION_UNIT);
     gbuffer.normal().bindUnit(SVOGI_GBUFFER_NORMAL_UNIT);
     gbuffer.baseColor().bindUnit(SVOGI_GBUFFER_BASE_COLOR_UNIT);
@@ -53,10 +85,14 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
         m_previousPosition.bindUnit(SVOGI_PREVIOUS_POSITION_UNIT);
         m_history[1 - m_current].bindImage(1, 0, GL_WRITE_ONLY);
     }
-    m_program.setUniform("uTemporal", temporal ? 1 : 0);
-    m_program.setUniform("uHistoryValid", temporal && m_historyValid ? 1 : 0);
-    m_program.setUniform("uTemporalHistory", options.temporalHistory);
-    m_program.setUniform("uPreviousViewProjection", m_previousViewProjection);
+    IndirectFilterParams params{};
+    params.previousViewProjection = m_previousViewProjection;
+    params.mode = static_cast<int>(options.mode);
+    params.planeTolerance = voxelSize;
+    params.temporal = temporal ? 1 : 0;
+    params.historyValid = temporal && m_historyValid ? 1 : 0;
+    params.temporalHistory = options.temporalHistory;
+    m_params.set(params);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     m_program.dispatchInvocations(glm::uvec3(static_cast<unsigned>(gbuffer.width()),
                                              static_cast<unsigned>(gbuffer.height()), 1u));

@@ -28,8 +28,11 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/camera_matrices.hpp"
 #include "gpu/scene/gbuffer.hpp"
+
+#include "shaders/shared/indirect_filter_params.h"
 
 #include <glm/glm.hpp>
 
@@ -39,6 +42,8 @@ namespace svogi {
 
 class IndirectFilterStage {
   public:
+    IndirectFilterStage();
+
     /// Filters `coneTrace`'s gather of the last run (made with options.interleavedCones, in
     /// mode gi, indirect or ao) into its image. `voxelSize` is the finest voxel edge, world
     /// units: the tolerance of the same-surface test.
@@ -59,7 +64,8 @@ class IndirectFilterStage {
     void ensureHistory(int width, int height);
 
     ShaderProgram m_program;  // compiled on first use
-    GlTexture m_history[2];   // accumulated gather: [m_current] is the last frame's
+    UniformBlock<IndirectFilterParams> m_params;
+    GlTexture m_history[2];  // accumulated gather: [m_current] is the last frame's
     GlTexture m_previousPosition;
     glm::mat4 m_previousViewProjection{1.0f};
     int m_current = 0;

@@ -729,6 +729,48 @@ void ShaderProgram::setUniform(std::string_view name, const glm::mat4& value) {
     glProgramUniformMatrix4fv(id(), uniformLocation(name), 1, GL_FALSE, glm::value_ptr(value));
 }
 
+void ShaderProgram::checkUniformBlock(const UniformBlockLayout& layout) const {
+    const std::string block(layout.block);
+    const GLuint index = glGetProgramResourceIndex(id(), GL_UNIFORM_BLOCK, block.c_str());
+    SVOGI_CHECK(index != GL_INVALID_INDEX, "program '{}' has no active uniform block '{}'", m_label,
+                block);
+    const GLenum blockProperties[] = {GL_BUFFER_DATA_SIZE, GL_NUM_ACTIVE_VARIABLES};
+    GLint blockValues[2] = {0, 0};
+    glGetProgramResourceiv(id(), GL_UNIFORM_BLOCK, index, 2, blockProperties, 2, nullptr,
+                           blockValues);
+    SVOGI_CHECK(static_cast<std::size_t>(blockValues[0]) == layout.size,
+                "program '{}': uniform block '{}' is {} bytes in GLSL and {} in C++", m_label,
+                block, blockValues[0], layout.size);
+    // Every member of a std140 block is active, so the two lists are the same length.
+    SVOGI_CHECK(static_cast<std::size_t>(blockValues[1]) == layout.members.size(),
+                "program '{}': uniform block '{}' has {} members in GLSL and {} in C++", m_label,
+                block, blockValues[1], layout.members.size());
+    std::vector<GLint> variables(static_cast<std::size_t>(blockValues[1]));
+    const GLenum activeVariables = GL_ACTIVE_VARIABLES;
+    glGetProgramResourceiv(id(), GL_UNIFORM_BLOCK, index, 1, &activeVariables, blockValues[1],
+                           nullptr, variables.data());
+    for (const GLint variable : variables) {
+        const GLenum properties[] = {GL_OFFSET, GL_NAME_LENGTH};
+        GLint values[2] = {0, 0};
+        glGetProgramResourceiv(id(), GL_UNIFORM, static_cast<GLuint>(variable), 2, properties, 2,
+                               nullptr, values);
+        std::string name(static_cast<std::size_t>(std::max(values[1], 1)), '\0');
+        glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(variable), values[1],
+                                 nullptr, name.data());
+        name.resize(name.find('\0'));
+        const auto member =
+            std::find_if(layout.members.begin(), layout.members.end(),
+                         [&](const UniformBlockMember& m) { return m.name == name; });
+        SVOGI_CHECK(member != layout.members.end(),
+                    "program '{}': uniform block '{}' has member '{}', which the C++ struct's "
+                    "table does not list",
+                    m_label, block, name);
+        SVOGI_CHECK(static_cast<std::size_t>(values[0]) == member->offset,
+                    "program '{}': uniform block '{}' has '{}' at byte {} in GLSL and {} in C++",
+                    m_label, block, name, values[0], member->offset);
+    }
+}
+
 glm::ivec3 ShaderProgram::workGroupSize() const {
     GLint size[3] = {0, 0, 0};
     glGetProgramiv(id(), GL_COMPUTE_WORK_GROUP_SIZE, size);

@@ -127,6 +127,21 @@ void enableUniformChecks(bool on);
 UniformProblemStats uniformProblemStats();
 void resetUniformProblemStats();
 
+/// A member of a uniform block as the C++ struct lays it out: its name in the program
+/// ("uCone.mode") and its offsetof.
+struct UniformBlockMember {
+    std::string_view name;
+    std::size_t offset = 0;
+};
+
+/// A std140 uniform block's C++ side (a struct of shaders/shared/ and its members' offsets),
+/// for ShaderProgram::checkUniformBlock.
+struct UniformBlockLayout {
+    std::string_view block;  ///< the block's name in GLSL ("ConeTraceBlock")
+    std::size_t size = 0;    ///< sizeof the struct
+    std::span<const UniformBlockMember> members;
+};
+
 class ShaderProgram {
   public:
     /// An empty handle (id() == 0).
@@ -170,6 +185,12 @@ class ShaderProgram {
     void setUniform(std::string_view name, const glm::mat4& value);
     /// A uint array uniform from element 0 (glProgramUniform1uiv).
     void setUniform(std::string_view name, std::span<const unsigned> values);
+
+    /// Checks that the program lays out `layout.block` as the C++ struct does: its size, and
+    /// every active member at the C++ offset, none missing from the table; throws svogi::Error
+    /// naming the program, the block and the first member that differs. Call after linking:
+    /// a struct and its GLSL twin that drift apart would read wrong values without an error.
+    void checkUniformBlock(const UniformBlockLayout& layout) const;
 
     /// The local size of a compute program (GL_COMPUTE_WORK_GROUP_SIZE).
     glm::ivec3 workGroupSize() const;

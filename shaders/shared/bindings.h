@@ -62,6 +62,12 @@
 #define SVOGI_LEAF_DIRECT_BINDING 13
 #define SVOGI_LEAF_BOUNCED_BINDING 14
 
+// ---- Uniform buffers (layout(std140, binding = ...)) ---------------------------------------
+// A stage's parameters as one struct shared with C++ (cone_trace_params.h), checked against the
+// program's layout when it links (ShaderProgram::checkUniformBlock).
+#define SVOGI_CONE_TRACE_PARAMS_BINDING 0
+#define SVOGI_INDIRECT_FILTER_PARAMS_BINDING 1
+
 // ---- Texture units (sampler bindings) -----------------------------------------------------
 // The scene's textures (scene_types.h): base colours sRGB-decoded, data textures as stored.
 #define SVOGI_BASE_COLOR_UNIT 0

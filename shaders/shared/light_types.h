@@ -9,18 +9,7 @@
 #define SVOGI_LIGHT_TYPES_H
 
 #include "bindings.h"
-
-#ifdef __cplusplus
-#define SVOGI_VEC4 glm::vec4
-#define SVOGI_MAT4 glm::mat4
-#define SVOGI_UINT uint32_t
-#define SVOGI_INT int32_t
-#else
-#define SVOGI_VEC4 vec4
-#define SVOGI_MAT4 mat4
-#define SVOGI_UINT uint
-#define SVOGI_INT int
-#endif
+#include "host_types.h"
 
 // Light types (svogi::LightType).
 #define SVOGI_LIGHT_POINT 0u
@@ -59,8 +48,4 @@ struct GpuLight {
     SVOGI_UINT pad0;
 };
 
-#undef SVOGI_VEC4
-#undef SVOGI_MAT4
-#undef SVOGI_UINT
-#undef SVOGI_INT
 #endif

@@ -5,18 +5,7 @@
 #define SVOGI_SCENE_TYPES_H
 
 #include "bindings.h"
-
-#ifdef __cplusplus
-#define SVOGI_VEC4 glm::vec4
-#define SVOGI_UINT uint32_t
-#define SVOGI_INT int32_t
-#define SVOGI_FLOAT float
-#else
-#define SVOGI_VEC4 vec4
-#define SVOGI_UINT uint
-#define SVOGI_INT int
-#define SVOGI_FLOAT float
-#endif
+#include "host_types.h"
 
 // The scene's bindings are in bindings.h. Its textures are one GL_SRGB8_ALPHA8 2D array (one
 // layer per Scene::textures entry) at SVOGI_BASE_COLOR_UNIT, read decoded for colour uses (base
@@ -84,8 +73,4 @@ struct GpuMaterial {
     GpuTextureRef normalTexture;             // linear tangent-space normal
 };
 
-#undef SVOGI_VEC4
-#undef SVOGI_UINT
-#undef SVOGI_INT
-#undef SVOGI_FLOAT
 #endif

@@ -195,6 +195,32 @@ TEST(CliRenderBadSettings, MissingSceneFile) {
                        "not found");
 }
 
+// The CLI tests run svogi with SVOGI_UNIFORM_CHECKS=1 (cli_test_support.cpp): a uniform that a
+// shader reads and no stage sets fails the run, with the program and the uniform named. The
+// shaders are a copy with one such uniform added to the cone trace.
+TEST(CliRender, AUniformThatNoStageSetsFailsTheRunUnderTheUniformChecks) {
+    const fs::path shaders = tempDir() / "shaders_with_an_unset_uniform";
+    fs::remove_all(shaders);
+    fs::copy(fs::path(SVOGI_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+    const fs::path trace = shaders / "cone_trace.comp.glsl";
+    std::string text = readFile(trace);
+    const std::string entry = "void main() {";
+    ASSERT_NE(text.find(entry), std::string::npos);
+    text.replace(text.find(entry), entry.size(),
+                 "uniform float uNeverSet;\nvoid main() {\n    if (uNeverSet > 1e30) return;");
+    std::ofstream(trace) << text;
+    setenv("SVOGI_SHADER_DIR", shaders.c_str(), 1);
+    const RunResult r =
+        runSvogiWithUniformProblems({"render", "cornell", "--res", "16", "--size", "32x32", "--out",
+                                     (tempDir() / "unset_uniform.exr").string()});
+    unsetenv("SVOGI_SHADER_DIR");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("uniform problem(s) in this run; the last: program 'cone_trace.octree' "
+                         "runs with uniforms never set: uNeverSet"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST(CliRender, AMeshWithoutCameraGetsTheDefaultCamera) {
     const fs::path off = writeFile("tetra.off",
                                    "OFF\n4 4 0\n0 0 0\n1 0 0\n0 0 1\n0 1 0\n3 0 2 1\n3 0 1 3\n"

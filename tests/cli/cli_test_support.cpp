@@ -31,8 +31,10 @@ std::string readFile(const fs::path& p) {
 
 namespace {
 
-RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string>& args) {
-    std::string command = prefix + "'" + SVOGI_EXE + "'";
+RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string>& args,
+                        bool uniformProblemsFail = true) {
+    // Every run checks the programs' uniforms, as the GPU tests do (tools/main.cpp).
+    std::string command = "export SVOGI_UNIFORM_CHECKS=1; " + prefix + "'" + SVOGI_EXE + "'";
     for (const std::string& a : args)
         command += " '" + a + "'";
     const fs::path out = tempDir() / "stdout.txt", err = tempDir() / "stderr.txt";
@@ -46,6 +48,9 @@ RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string
     // location are developer detail, printed only with -v.
     const bool verbose = std::find(args.begin(), args.end(), "-v") != args.end() ||
                          std::find(args.begin(), args.end(), "--verbose") != args.end();
+    if (uniformProblemsFail) {
+        EXPECT_EQ(r.err.find("uniform problem"), std::string::npos) << "stderr: " << r.err;
+    }
     if (!verbose) {
         EXPECT_EQ(r.err.find("check failed"), std::string::npos) << "stderr: " << r.err;
         EXPECT_EQ(r.out.find("check failed"), std::string::npos) << "stdout: " << r.out;
@@ -58,6 +63,10 @@ RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string
 
 RunResult runSvogi(const std::vector<std::string>& args) {
     return runWithPrefix("", args);
+}
+
+RunResult runSvogiWithUniformProblems(const std::vector<std::string>& args) {
+    return runWithPrefix("", args, false);
 }
 
 RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,

@@ -19,8 +19,12 @@ std::filesystem::path tempDir();
 /// The whole file, bytes as they are.
 std::string readFile(const std::filesystem::path& p);
 /// Runs svogi with the arguments (each single-quoted for the shell), capturing both streams.
-/// Without -v, a run whose output shows a failed check's text fails the calling test.
+/// Without -v, a run whose output shows a failed check's text fails the calling test. Every run
+/// has the uniform checks on (SVOGI_UNIFORM_CHECKS=1, tools/main.cpp), and a run that reports a
+/// uniform problem fails the calling test.
 RunResult runSvogi(const std::vector<std::string>& args);
+/// As runSvogi, without failing the test on a uniform problem: for the test of that check.
+RunResult runSvogiWithUniformProblems(const std::vector<std::string>& args);
 /// As runSvogi, under the shell's `ulimit -v addressSpaceKiB` and `timeout timeoutSeconds`
 /// (exit code 124 when the time ran out): for inputs that must not take the machine.
 RunResult runSvogiLimited(const std::vector<std::string>& args, long addressSpaceKiB,

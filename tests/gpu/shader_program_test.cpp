@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -152,6 +153,67 @@ void main() { result = uRead * uDefaulted; }
               std::string::npos)
         << uniformProblemStats().last;
     resetUniformProblemStats();  // the problems were this test's to find
+}
+
+// A uniform block against its C++ struct: the values land where the table says when the layouts
+// agree, and each kind of drift (an offset, a member the table lacks, the size) is an error
+// naming the program, the block and the member.
+TEST(ShaderProgram, UniformBlockCheckAcceptsTheStructsLayoutAndNamesAMemberThatDrifts) {
+    const std::string source = R"(#version 450 core
+layout(local_size_x = 1) in;
+layout(std430, binding = 0) buffer Out { float result; };
+struct Params { int count; float scale; vec4 offset; };
+layout(std140, binding = 3) uniform ParamsBlock { Params uParams; };
+void main() { result = float(uParams.count) * uParams.scale + uParams.offset.z; }
+)";
+    struct Params {
+        std::int32_t count;
+        float scale;
+        float pad[2];  // std140: the vec4 starts on 16 bytes
+        glm::vec4 offset;
+    };
+    const UniformBlockMember members[] = {{"uParams.count", offsetof(Params, count)},
+                                          {"uParams.scale", offsetof(Params, scale)},
+                                          {"uParams.offset", offsetof(Params, offset)}};
+    ShaderProgram program =
+        ShaderProgram::fromSources("test block", {{ShaderStage::Compute, source, "block.comp"}});
+    EXPECT_NO_THROW(program.checkUniformBlock({"ParamsBlock", sizeof(Params), members}));
+
+    const Params params{7, 0.5f, {0.0f, 0.0f}, glm::vec4(0.0f, 0.0f, 0.25f, 0.0f)};
+    GlBuffer block(GlBufferDesc{"test block", sizeof(Params)});
+    block.uploadValues(std::span<const Params>(&params, 1));
+    block.bindBase(GL_UNIFORM_BUFFER, 3);
+    GlBuffer out(GlBufferDesc{"test block out", 4});
+    out.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    program.dispatch({1, 1, 1});
+    EXPECT_EQ(out.downloadValues<float>(), std::vector<float>{7 * 0.5f + 0.25f});
+
+    const auto errorOf = [&](const UniformBlockLayout& layout) {
+        try {
+            program.checkUniformBlock(layout);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const UniformBlockMember shifted[] = {members[0], members[1], {"uParams.offset", 8}};
+    EXPECT_NE(errorOf({"ParamsBlock", sizeof(Params), shifted})
+                  .find("'test block': uniform block 'ParamsBlock' has 'uParams.offset' at byte "
+                        "16 in GLSL and 8 in C++"),
+              std::string::npos)
+        << errorOf({"ParamsBlock", sizeof(Params), shifted});
+    const UniformBlockMember renamed[] = {members[0], members[1], {"uParams.offsets", 16}};
+    EXPECT_NE(errorOf({"ParamsBlock", sizeof(Params), renamed})
+                  .find("has member 'uParams.offset', which the C++ struct's table does not list"),
+              std::string::npos);
+    EXPECT_NE(errorOf({"ParamsBlock", sizeof(Params), std::span(members).first(2)})
+                  .find("has 3 members in GLSL and 2 in C++"),
+              std::string::npos);
+    EXPECT_NE(errorOf({"ParamsBlock", 48, members}).find("is 32 bytes in GLSL and 48 in C++"),
+              std::string::npos);
+    EXPECT_NE(errorOf({"OtherBlock", sizeof(Params), members})
+                  .find("program 'test block' has no active uniform block 'OtherBlock'"),
+              std::string::npos);
 }
 
 TEST(ShaderProgram, ErrorInIncludedFileNamesThatFileAndLine) {
