@@ -14,8 +14,6 @@ layout(binding = 2, rgba16f) uniform readonly image3D uEmission;  // rgb emitted
 #endif
 layout(binding = 3, rgba16f) uniform writeonly image3D uRadiance;  // level 0
 
-uniform vec3 uGridOrigin;  // world position of voxel (0, 0, 0)'s minimum corner
-uniform float uVoxelSize;  // m
 uniform int uResolution;
 uniform ivec3 uRegionLo;  // the voxels injected: [uRegionLo, uRegionHi), the others are kept
 uniform ivec3 uRegionHi;
@@ -34,7 +32,7 @@ void main() {
 #else
     const vec3 emission = vec3(0.0);
 #endif
-    const vec3 p = uGridOrigin + (vec3(voxel) + 0.5) * uVoxelSize;
+    const vec3 p = uLighting.gridOrigin.xyz + (vec3(voxel) + 0.5) * uLighting.voxelSize;
     imageStore(uRadiance, voxel,
                shadeVoxel(p, imageLoad(uNormal, voxel).xyz, albedo.rgb, albedo.a, emission));
 }

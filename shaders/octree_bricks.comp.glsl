@@ -1,6 +1,6 @@
 #version 450
 // Stage octree_filter, bricks (gpu/octree/octree_filter.hpp): one invocation per node of level
-// uLevel (-1: the virtual parent of the root, one invocation) with a brick (its pointer
+// uFilter.level (-1: the virtual parent of the root, one invocation) with a brick (its pointer
 // nodeBrick[node], gpu/octree/octree_cells.hpp; empty nodes just below geometry have one
 // too) writes it. Texel o in {0, 1, 2}^3 holds the value of the child-level cell
 // 2 cell + o: samples 0 and 1 the node's own children, sample 2 on an axis the first child of
@@ -13,7 +13,7 @@
 // One dispatch per level writes the isotropic brick and (the SVOGI_FILTER_DIRECTIONAL variant,
 // levels up to L - 3) the 6
 // directional bricks of the direction's values, in the directional pool at
-// d * uDirectionalStride + brick: the neighbour descents are made once for all 7.
+// d * uFilter.directionalStride + brick: the neighbour descents are made once for all 7.
 // Bindings: shared/bindings.h.
 #include "shared/bindings.h"
 
@@ -35,13 +35,6 @@ layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
 layout(binding = 1, rgba16f) uniform writeonly image3D uDirectionalBrickPool;
 #endif
 
-uniform int uLevel;  // -1: the root's virtual parent
-uniform uint uFirstNode;
-uniform uint uNodeCount;
-uniform uint uLog2Resolution;
-uniform uint uBricksPerAxis;
-uniform uint uDirectionalBricksPerAxis;
-uniform uint uDirectionalStride;  // directional bricks per direction
 
 ivec3 brickOrigin(uint index, uint b) { return 3 * ivec3(index % b, (index / b) % b, index / (b * b)); }
 
@@ -50,27 +43,27 @@ void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
 #if SVOGI_FILTER_DIRECTIONAL
     if (d >= 0) {
         imageStore(uDirectionalBrickPool,
-                   brickOrigin(uint(d) * uDirectionalStride + brick, uDirectionalBricksPerAxis) + o,
+                   brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o,
                    value);
         return;
     }
 #endif
-    imageStore(uBrickPool, brickOrigin(brick, uBricksPerAxis) + o, value);
+    imageStore(uBrickPool, brickOrigin(brick, uFilter.bricksPerAxis) + o, value);
 }
 
 void main() {
     const uint i = linearInvocationIndex();
-    if (i >= uNodeCount) return;
+    if (i >= uFilter.nodeCount) return;
     const int lastDirection = SVOGI_FILTER_DIRECTIONAL != 0 ? 5 : -1;
-    if (uLevel < 0) {
+    if (uFilter.level < 0) {
         // Brick 0: the root at sample 0; the rest of the brick lies outside the grid and keeps
         // the pool's clear value 0.
         for (int d = -1; d <= lastDirection; ++d)
             storeTexel(0u, d, ivec3(0), octreeFilterValue(0u, 0u, d));
         return;
     }
-    const uint level = uint(uLevel);
-    const uint node = uFirstNode + i;
+    const uint level = uint(uFilter.level);
+    const uint node = uFilter.firstNode + i;
     const uint brick = nodeBrick[node];
     if (brick == 0u) return;
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;  // 0 for an empty node
@@ -81,7 +74,7 @@ void main() {
     uint tiles[8];
     tiles[0] = child;
     for (uint e = 1u; e < 8u; ++e)
-        tiles[e] = octreeUpperNeighbourChild(cell, e, level, uLog2Resolution);
+        tiles[e] = octreeUpperNeighbourChild(cell, e, level, uFilter.log2Resolution);
 
     for (int s = 0; s < 27; ++s) {
         const ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9);

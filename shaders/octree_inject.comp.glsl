@@ -33,8 +33,6 @@ layout(std430, binding = SVOGI_LEAF_RADIANCE_BINDING) writeonly buffer LeafRadia
 
 uniform uint uLeafCount;
 uniform uint uFirstLeafNode;
-uniform vec3 uGridOrigin;  // world position of voxel (0, 0, 0)'s minimum corner
-uniform float uVoxelSize;  // m, the leaf level's
 uniform uvec3 uRegionLo;   // the leaves written: cells in [uRegionLo, uRegionHi); others kept
 uniform uvec3 uRegionHi;
 
@@ -58,6 +56,6 @@ void main() {
 #else
     const vec3 emission = vec3(0.0);
 #endif
-    const vec3 p = uGridOrigin + (vec3(voxel) + 0.5) * uVoxelSize;
+    const vec3 p = uLighting.gridOrigin.xyz + (vec3(voxel) + 0.5) * uLighting.voxelSize;
     leafRadiance[leaf] = shadeVoxel(p, unpackLeafNormal(leafNormal[leaf]).xyz, albedo.rgb, albedo.a, emission);
 }

@@ -1,10 +1,10 @@
 #version 450
 // Stage octree_filter, node values (gpu/octree/octree_filter.hpp): one invocation per node of level
-// uLevel (< L - 1), bottom-up, one dispatch per level for the isotropic value and (compiled with
+// uFilter.level (< L - 1), bottom-up, one dispatch per level for the isotropic value and (compiled with
 // SVOGI_FILTER_DIRECTIONAL 1) the 6 directional ones together. Values are stored per child tile: a node with child tile t keeps
-// its value at index t (nodeValue[t], directionalValue[d * uTiles + t]); a node without
+// its value at index t (nodeValue[t], directionalValue[d * uFilter.tiles + t]); a node without
 // children is empty and stores nothing (its value is 0). The leaves' values are the input,
-// leafValue[leaf node - uFirstLeafNode].
+// leafValue[leaf node - uFilter.firstLeafNode].
 // Isotropic: the isotropic rule of the 8 children's values (include/isotropic_filter.glsl, the
 // dense mip filter's and core/reference/volume_filter.hpp's isotropicParent, in the same order).
 // Directional (d = 0..5: +x, -x, +y, -y, +z, -z, the way a ray travels): what a ray
@@ -14,7 +14,7 @@
 // averaged, summed with the lower of the two other axes fastest. The children's values are the
 // isotropic leaf values one level above the leaves (as the dense chain's first directional
 // level is filtered from the isotropic finest level) and the children's own directional values
-// above that; with uFacing the leaves' radiance as the side a ray meets shows it
+// above that; with uFilter.facing the leaves' radiance as the side a ray meets shows it
 // (include/facing_radiance.glsl).
 // Bindings: shared/bindings.h.
 #include "shared/bindings.h"
@@ -29,28 +29,24 @@ layout(local_size_x = 64) in;
 #include "include/packed_attributes.glsl"
 
 #if SVOGI_FILTER_DIRECTIONAL
-// The leaves' packed unit normals (gpu/octree/octree_leaves.hpp), leaf slot = node - uFirstLeafNode.
+// The leaves' packed unit normals (gpu/octree/octree_leaves.hpp), leaf slot = node - uFilter.firstLeafNode.
 layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) readonly buffer LeafNormals {
     uint leafNormal[];
 };
 #endif
-uniform int uFacing;  // 1: the leaves' radiance as the side a ray meets shows it (facingWeight)
 
 // A child's value for direction d as a ray along it sees the child: a leaf's radiance weighted
-// by facingWeight of its normal (with uFacing), any other node's directional value.
+// by facingWeight of its normal (with uFilter.facing), any other node's directional value.
 vec4 seenValue(uint node, uint level, int d) {
     vec4 v = octreeFilterValue(node, level, d);
 #if SVOGI_FILTER_DIRECTIONAL
-    if (uFacing != 0 && level == uLeafLevel)
-        v.rgb *= facingWeight(unpackLeafNormal(leafNormal[node - uFirstLeafNode]).xyz,
+    if (uFilter.facing != 0 && level == uFilter.leafLevel)
+        v.rgb *= facingWeight(unpackLeafNormal(leafNormal[node - uFilter.firstLeafNode]).xyz,
                               directionVector(d));
 #endif
     return v;
 }
 
-uniform uint uFirstNode;
-uniform uint uNodeCount;
-uniform uint uLevel;
 
 // Direction d's value of a node with children at `child`: the 4 columns along the axis,
 // front child over back child, averaged.
@@ -80,18 +76,18 @@ vec4 directionalMean(uint child, uint childLevel, int d) {
 
 void main() {
     const uint i = linearInvocationIndex();
-    if (i >= uNodeCount) return;
-    const uint node = uFirstNode + i;
+    if (i >= uFilter.nodeCount) return;
+    const uint node = uFilter.firstNode + i;
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;
     if (child == 0u) return;
     const uint tile = child / SVOGI_TILE_NODES;
-    const uint childLevel = uLevel + 1u;
+    const uint childLevel = uint(uFilter.level) + 1u;
     vec4 children[8];
     for (uint c = 0u; c < SVOGI_TILE_NODES; ++c)
         children[c] = octreeFilterValue(child + c, childLevel, -1);
     nodeValue[tile] = isotropicParent(children);
 #if SVOGI_FILTER_DIRECTIONAL
     for (int d = 0; d < 6; ++d)
-        directionalValue[uint(d) * uTiles + tile] = directionalMean(child, childLevel, d);
+        directionalValue[uint(d) * uFilter.tiles + tile] = directionalMean(child, childLevel, d);
 #endif
 }

@@ -52,7 +52,7 @@ void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights
         scope.emplace(*timer, stage::kInjectLight);
 
     const VoxelGridMap& grid = volume.grid;
-    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lightBuffer, "inject_light");
+    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lighting, "inject_light");
     p.setUniform("uResolution", grid.resolution());
 
     // The static textures may have just been written by the voxelizer's image stores.

@@ -80,7 +80,7 @@ class InjectLightStage {
 
     InjectLightOptions m_options;
     ShaderProgram m_programs[2];  // without, with emission
-    GlBuffer m_lightBuffer;
+    VoxelLightingBuffers m_lighting{"inject_light"};
 };
 
 }  // namespace svogi

@@ -9,12 +9,37 @@
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace svogi {
 
 namespace {
+
+// OctreeFilterParams in std140: 12 scalars of 4 bytes, packed.
+static_assert(offsetof(OctreeFilterParams, directionalStride) == 10 * 4);
+static_assert(sizeof(OctreeFilterParams) == 48);
+
+#define SVOGI_FILTER_MEMBER(m)                         \
+    UniformBlockMember {                               \
+        "uFilter." #m, offsetof(OctreeFilterParams, m) \
+    }
+constexpr UniformBlockMember kOctreeFilterParamsMembers[] = {
+    SVOGI_FILTER_MEMBER(firstLeafNode),
+    SVOGI_FILTER_MEMBER(leafLevel),
+    SVOGI_FILTER_MEMBER(tiles),
+    SVOGI_FILTER_MEMBER(level),
+    SVOGI_FILTER_MEMBER(firstNode),
+    SVOGI_FILTER_MEMBER(nodeCount),
+    SVOGI_FILTER_MEMBER(facing),
+    SVOGI_FILTER_MEMBER(log2Resolution),
+    SVOGI_FILTER_MEMBER(bricksPerAxis),
+    SVOGI_FILTER_MEMBER(directionalBricksPerAxis),
+    SVOGI_FILTER_MEMBER(directionalStride),
+    SVOGI_FILTER_MEMBER(pad0),
+};
+#undef SVOGI_FILTER_MEMBER
 
 std::vector<ShaderDefine> filterDefines(bool directional) {
     return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"}};
@@ -37,7 +62,10 @@ nlohmann::json OctreeFilterOptions::toJson() const {
     return {{"memory_budget_bytes", memoryBudgetBytes}, {"anisotropic", anisotropic}};
 }
 
-OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options) : m_options(options) {
+OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
+    : m_options(options),
+      m_params("octree_filter.params", SVOGI_OCTREE_FILTER_PARAMS_BINDING, "OctreeFilterBlock",
+               kOctreeFilterParamsMembers) {
     // The directional work is a compile-time variant: llvmpipe runs the isotropic programs at
     // half the cost when they do not carry the directional code behind a uniform branch.
     for (const bool directional : {false, true}) {
@@ -50,6 +78,8 @@ OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options) : m_opt
         m_bricks[v] =
             ShaderProgram::fromFiles(directional ? "octree_bricks.directional" : "octree_bricks",
                                      {"octree_bricks.comp.glsl"}, filterDefines(directional));
+        m_params.check(m_values[v]);
+        m_params.check(m_bricks[v]);
     }
 }
 
@@ -131,27 +161,25 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_VALUE_BINDING);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_VALUE_BINDING);
     m_directionalValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_DIRECTIONAL_VALUE_BINDING);
-    for (ShaderProgram* program : {&m_values[0], &m_bricks[0], &m_values[1], &m_bricks[1]}) {
-        if (!*program)
-            continue;
-        program->setUniform("uFirstLeafNode", first[leafLevel]);
-        program->setUniform("uLeafLevel", leafLevel);
-        program->setUniform("uTiles", tiles);
-    }
+    OctreeFilterParams params{};
+    params.firstLeafNode = first[leafLevel];
+    params.leafLevel = leafLevel;
+    params.tiles = tiles;
 
     // Node values, bottom-up from the level above the leaves; each level reads the one below.
     // One dispatch per level: the isotropic value and the 6 directional ones together.
     const bool directional = bd > 0;
     ShaderProgram& values = m_values[directional ? 1 : 0];
     const bool facing = directional && leafNormals != nullptr;
-    values.setUniform("uFacing", facing ? 1 : 0);
+    params.facing = facing ? 1 : 0;
     if (facing)
         leafNormals->bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
     for (unsigned level = leafLevel; level-- > 0;) {
         const std::uint32_t count = first[level + 1] - first[level];
-        values.setUniform("uFirstNode", first[level]);
-        values.setUniform("uNodeCount", count);
-        values.setUniform("uLevel", level);
+        params.firstNode = first[level];
+        params.nodeCount = count;
+        params.level = static_cast<std::int32_t>(level);
+        m_params.set(params);
         dispatch1d(values, count);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
@@ -167,13 +195,14 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
             level < 0 ? 1u : first[std::size_t(level) + 1] - first[std::size_t(level)];
         ShaderProgram& bricks =
             m_bricks[directional && level <= static_cast<int>(leafLevel) - 2 ? 1 : 0];
-        bricks.setUniform("uLog2Resolution", leafLevel);
-        bricks.setUniform("uDirectionalStride", directionalStride);
-        bricks.setUniform("uBricksPerAxis", b);
-        bricks.setUniform("uDirectionalBricksPerAxis", std::max(bd, 1u));
-        bricks.setUniform("uLevel", level);
-        bricks.setUniform("uFirstNode", level < 0 ? 0u : first[std::size_t(level)]);
-        bricks.setUniform("uNodeCount", count);
+        params.log2Resolution = leafLevel;
+        params.directionalStride = directionalStride;
+        params.bricksPerAxis = b;
+        params.directionalBricksPerAxis = std::max(bd, 1u);
+        params.level = level;
+        params.firstNode = level < 0 ? 0u : first[std::size_t(level)];
+        params.nodeCount = count;
+        m_params.set(params);
         dispatch1d(bricks, count);
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |

@@ -53,6 +53,9 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
+
+#include "shaders/shared/octree_filter_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -111,6 +114,7 @@ class OctreeFilterStage {
     OctreeFilterOptions m_options;
     ShaderProgram m_values[2];  // [directional]; the directional ones only when anisotropic
     ShaderProgram m_bricks[2];
+    UniformBlock<OctreeFilterParams> m_params;  // set before each level's dispatch
     GlBuffer m_nodeValues;
     GlTexture m_brickPool;
     std::uint32_t m_bricksPerAxis = 0;

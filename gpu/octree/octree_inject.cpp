@@ -78,7 +78,7 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     p.setUniform("uRegionLo", glm::uvec3(box.lo));
     p.setUniform("uRegionHi", glm::uvec3(box.hi));
     // The same lighting set-up as InjectLightStage: voxel_lighting.glsl is the same code.
-    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lightBuffer, "octree_inject");
+    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lighting, "octree_inject");
     p.setUniform("uLeafCount", m_leafCount);
     p.setUniform("uFirstLeafNode", leaves.firstLeafNode());
 

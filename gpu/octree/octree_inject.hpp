@@ -69,7 +69,7 @@ class OctreeInjectStage {
     /// Leaf slots of the last run.
     std::uint32_t leafCount() const { return m_leafCount; }
     /// GPU bytes held: radiance and the light buffer.
-    std::size_t bytes() const { return m_radiance.size() + m_lightBuffer.size(); }
+    std::size_t bytes() const { return m_radiance.size() + m_lighting.bytes(); }
     /// {stage, options, leaves, bytes}.
     nlohmann::json toJson() const;
 
@@ -78,7 +78,7 @@ class OctreeInjectStage {
 
     InjectLightOptions m_options;
     ShaderProgram m_programs[2];  // without, with emission
-    GlBuffer m_lightBuffer;
+    VoxelLightingBuffers m_lighting{"octree_inject"};
     GlBuffer m_radiance;
     std::uint32_t m_leafCount = 0;
 };

@@ -3,9 +3,42 @@
 #include "core/error.hpp"
 #include "shaders/shared/bindings.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstddef>
 
 namespace svogi {
+
+namespace {
+
+// VoxelLightingParams in std140: the vec4, then 7 scalars and the padding.
+static_assert(offsetof(VoxelLightingParams, lightCount) == 16);
+static_assert(offsetof(VoxelLightingParams, useShadows) == 16 + 6 * 4);
+static_assert(sizeof(VoxelLightingParams) == 48);
+
+#define SVOGI_LIGHTING_MEMBER(m)                          \
+    UniformBlockMember {                                  \
+        "uLighting." #m, offsetof(VoxelLightingParams, m) \
+    }
+constexpr UniformBlockMember kVoxelLightingParamsMembers[] = {
+    SVOGI_LIGHTING_MEMBER(gridOrigin),
+    SVOGI_LIGHTING_MEMBER(lightCount),
+    SVOGI_LIGHTING_MEMBER(voxelSize),
+    SVOGI_LIGHTING_MEMBER(normalOffset),
+    SVOGI_LIGHTING_MEMBER(constantBiasTexels),
+    SVOGI_LIGHTING_MEMBER(slopeBiasTexels),
+    SVOGI_LIGHTING_MEMBER(maxSlope),
+    SVOGI_LIGHTING_MEMBER(useShadows),
+    SVOGI_LIGHTING_MEMBER(pad0),
+};
+#undef SVOGI_LIGHTING_MEMBER
+
+}  // namespace
+
+VoxelLightingBuffers::VoxelLightingBuffers(const char* stage)
+    : m_params(fmt::format("{}.lighting", stage), SVOGI_VOXEL_LIGHTING_PARAMS_BINDING,
+               "VoxelLightingBlock", kVoxelLightingParamsMembers) {}
 
 nlohmann::json InjectLightOptions::toJson() const {
     return {{"normal_offset_voxels", normalOffsetVoxels},
@@ -16,7 +49,13 @@ nlohmann::json InjectLightOptions::toJson() const {
 
 bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
                           const VoxelGridMap& grid, std::span<const GpuLight> lights,
-                          const ShadowMapStage* shadows, GlBuffer& lightBuffer, const char* stage) {
+                          const ShadowMapStage* shadows, VoxelLightingBuffers& buffers,
+                          const char* stage) {
+    if (buffers.m_checkedProgram != p.id()) {
+        buffers.m_params.check(p);
+        buffers.m_checkedProgram = p.id();
+    }
+    GlBuffer& lightBuffer = buffers.m_lights;
     const bool useShadows = options.shadows && shadows != nullptr;
     if (useShadows) {
         for (const GpuLight& light : lights) {
@@ -40,14 +79,16 @@ bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     }
     const float h = static_cast<float>(grid.voxelSize());
-    p.setUniform("uLightCount", static_cast<unsigned>(lights.size()));
-    p.setUniform("uGridOrigin", glm::vec3(grid.origin()));
-    p.setUniform("uVoxelSize", h);
-    p.setUniform("uNormalOffset", options.normalOffsetVoxels * h);
-    p.setUniform("uConstantBiasTexels", options.constantBiasTexels);
-    p.setUniform("uSlopeBiasTexels", options.slopeBiasTexels);
-    p.setUniform("uMaxSlope", kMaxShadowSlope);
-    p.setUniform("uUseShadows", useShadows ? 1 : 0);
+    VoxelLightingParams params{};
+    params.gridOrigin = glm::vec4(glm::vec3(grid.origin()), 0.0f);
+    params.lightCount = static_cast<std::uint32_t>(lights.size());
+    params.voxelSize = h;
+    params.normalOffset = options.normalOffsetVoxels * h;
+    params.constantBiasTexels = options.constantBiasTexels;
+    params.slopeBiasTexels = options.slopeBiasTexels;
+    params.maxSlope = kMaxShadowSlope;
+    params.useShadows = useShadows ? 1 : 0;
+    buffers.m_params.set(params);
     return useShadows;
 }
 

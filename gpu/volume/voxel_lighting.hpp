@@ -7,7 +7,10 @@
 #include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/shadow_map.hpp"
+
+#include "shaders/shared/voxel_lighting_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -33,13 +36,31 @@ struct InjectLightOptions {
     nlohmann::json toJson() const;
 };
 
+/// The buffers an injection's lighting reads: the lights (grown as needed) and the block of
+/// VoxelLightingParams (shaders/shared/voxel_lighting_params.h). One per injection stage.
+class VoxelLightingBuffers {
+  public:
+    explicit VoxelLightingBuffers(const char* stage);
+    std::size_t bytes() const { return m_lights.size(); }
+
+  private:
+    friend bool prepareVoxelLighting(ShaderProgram&, const InjectLightOptions&, const VoxelGridMap&,
+                                     std::span<const GpuLight>, const ShadowMapStage*,
+                                     VoxelLightingBuffers&, const char*);
+    GlBuffer m_lights;
+    UniformBlock<VoxelLightingParams> m_params;
+    GLuint m_checkedProgram = 0;  // the last program whose block layout was checked
+};
+
 /// What the dense and the octree injection share (the shading itself is one include,
 /// shaders/include/voxel_lighting.glsl): checks that every light's shadow indices exist in
-/// `shadows`, uploads the lights into `lightBuffer` (grown as needed) and binds it at
-/// SVOGI_LIGHT_BINDING, binds the shadow maps, and sets the lighting uniforms of `program`
-/// for the grid. `stage` names the caller in errors. Returns whether shadows are used.
+/// `shadows`, uploads the lights into `buffers` and binds them at SVOGI_LIGHT_BINDING, binds
+/// the shadow maps, and sets the lighting parameters for the grid (checking the block's layout
+/// against `program` the first time it is given). `stage` names the caller in errors. Returns
+/// whether shadows are used.
 bool prepareVoxelLighting(ShaderProgram& program, const InjectLightOptions& options,
                           const VoxelGridMap& grid, std::span<const GpuLight> lights,
-                          const ShadowMapStage* shadows, GlBuffer& lightBuffer, const char* stage);
+                          const ShadowMapStage* shadows, VoxelLightingBuffers& buffers,
+                          const char* stage);
 
 }  // namespace svogi

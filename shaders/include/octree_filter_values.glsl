@@ -13,18 +13,17 @@ layout(std430, binding = SVOGI_DIRECTIONAL_VALUE_BINDING) buffer DirectionalValu
     vec4 directionalValue[];
 };
 
-uniform uint uFirstLeafNode;  // node index of leaf slot 0
-uniform uint uLeafLevel;      // L - 1
-uniform uint uTiles;          // the value arrays' stride (tiles of the pool)
+// The filter's parameters, both passes': `uFilter`, an OctreeFilterParams.
+#include "../shared/octree_filter_params.h"
 
 // The value of `node` (of octree level `level`) that `direction` sees (-1: isotropic; 0..5:
 // +x, -x, +y, -y, +z, -z): a leaf's input value (isotropic in every direction, as the dense
 // finest level is); above, the value stored at the node's child tile, 0 for a node without
 // children.
 vec4 octreeFilterValue(uint node, uint level, int direction) {
-    if (level == uLeafLevel) return leafValue[node - uFirstLeafNode];
+    if (level == uFilter.leafLevel) return leafValue[node - uFilter.firstLeafNode];
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;
     if (child == 0u) return vec4(0.0);
     const uint tile = child / SVOGI_TILE_NODES;
-    return direction < 0 ? nodeValue[tile] : directionalValue[uint(direction) * uTiles + tile];
+    return direction < 0 ? nodeValue[tile] : directionalValue[uint(direction) * uFilter.tiles + tile];
 }

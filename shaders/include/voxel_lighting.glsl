@@ -6,8 +6,8 @@
 //   result = (L * opacity, opacity)   (premultiplied; opacity <= 0: 0)
 //
 // Declares what it reads (the includer binds it; gpu/dense/inject_light.cpp and gpu/octree/octree_inject.cpp
-// set the same uniforms): the GpuLight buffer at SVOGI_LIGHT_BINDING, the shadow samplers at
-// SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT, and the uniforms below. The shadow lookup
+// fill the same VoxelLightingParams): the GpuLight buffer at SVOGI_LIGHT_BINDING, the shadow samplers at
+// SVOGI_PLANAR_SHADOW_UNIT and SVOGI_CUBE_SHADOW_UNIT, and the uniform block below. The shadow lookup
 // and its offsets are explained in gpu/dense/inject_light.hpp.
 #include "../shared/bindings.h"
 
@@ -17,12 +17,8 @@ layout(std430, binding = SVOGI_LIGHT_BINDING) readonly buffer Lights {
     GpuLight lights[];
 };
 
-uniform uint uLightCount;
-uniform float uNormalOffset;  // m
-uniform float uConstantBiasTexels;
-uniform float uSlopeBiasTexels;
-uniform float uMaxSlope;
-uniform int uUseShadows;
+// The parameters: `uLighting`, a VoxelLightingParams (shared/voxel_lighting_params.h).
+#include "../shared/voxel_lighting_params.h"
 
 const float kInvPi = 0.31830988618379067;
 
@@ -31,8 +27,8 @@ float shadowVisibility(GpuLight light, vec3 q, float cosTheta) {
     const float distanceToLight =
         light.lightType == SVOGI_LIGHT_DIRECTIONAL ? 0.0 : distance(q, light.positionRadius.xyz);
     return shadowMapCompare(light, q,
-                            shadowBias(light, distanceToLight, cosTheta, uConstantBiasTexels,
-                                       uSlopeBiasTexels, uMaxSlope));
+                            shadowBias(light, distanceToLight, cosTheta, uLighting.constantBiasTexels,
+                                       uLighting.slopeBiasTexels, uLighting.maxSlope));
 }
 
 // The premultiplied (L * opacity, opacity) of a voxel centred at `position` (world, m) with the
@@ -44,16 +40,16 @@ vec4 shadeVoxel(vec3 position, vec3 rawNormal, vec3 albedo, float opacity, vec3 
     if (normalLength > 0.0) {
         const vec3 n = rawNormal / normalLength;
         // Irradiance at the centre; only the shadow lookup moves off the surface.
-        const vec3 q = position + n * uNormalOffset;
+        const vec3 q = position + n * uLighting.normalOffset;
         vec3 irradiance = vec3(0.0);
-        for (uint i = 0u; i < uLightCount; ++i) {
+        for (uint i = 0u; i < uLighting.lightCount; ++i) {
             const GpuLight light = lights[i];
             vec3 toLight;
             float lightDistance;
             const vec3 e = lightIncidentRadiance(light, position, toLight, lightDistance);
             const float cosTheta = dot(n, toLight);
             if (cosTheta <= 0.0 || all(equal(e, vec3(0.0)))) continue;
-            const float visibility = uUseShadows != 0 ? shadowVisibility(light, q, cosTheta) : 1.0;
+            const float visibility = uLighting.useShadows != 0 ? shadowVisibility(light, q, cosTheta) : 1.0;
             irradiance += e * (cosTheta * visibility);
         }
         radiance += albedo * kInvPi * irradiance;

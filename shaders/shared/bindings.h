@@ -67,6 +67,8 @@
 // program's layout when it links (ShaderProgram::checkUniformBlock).
 #define SVOGI_CONE_TRACE_PARAMS_BINDING 0
 #define SVOGI_INDIRECT_FILTER_PARAMS_BINDING 1
+#define SVOGI_VOXEL_LIGHTING_PARAMS_BINDING 2
+#define SVOGI_OCTREE_FILTER_PARAMS_BINDING 3
 
 // ---- Texture units (sampler bindings) -----------------------------------------------------
 // The scene's textures (scene_types.h): base colours sRGB-decoded, data textures as stored.
