@@ -1,6 +1,6 @@
 #version 450
 // Stage octree_cells, brick pointers (gpu/octree/octree_cells.hpp): one invocation per
-// node of level uLevel (<= L - 2). A node gets a brick when any cell of its brick's 3x3x3 window
+// node of level uLevelPass.level (<= L - 2). A node gets a brick when any cell of its brick's 3x3x3 window
 // at the child level (its own 8 children and the first children of its 7 upper neighbours: +x,
 // +y, +z and the diagonals) is non-empty: an interior cell with children, or an occupied leaf.
 // So an empty node just below geometry gets one too, which the half-cell shift of the brick
@@ -25,29 +25,27 @@ layout(std430, binding = SVOGI_BRICK_COUNTER_BINDING) buffer BrickCounter {
     uint brickCounter;
 };
 
-uniform uint uLevel;
-uniform uint uFirstNode;
-uniform uint uNodeCount;
-uniform uint uLog2Resolution;
+// The pass's level: `uLevelPass`, an OctreeLevelParams.
+#include "shared/octree_level_params.h"
 
-// Whether child-level node n (of level uLevel + 1) holds anything.
+// Whether child-level node n (of level uLevelPass.level + 1) holds anything.
 bool nonEmpty(uint n) {
     const uint word = nodeChild[n];
-    return uLevel + 1u == uLog2Resolution ? (word & SVOGI_NODE_FLAG) != 0u
+    return uLevelPass.level + 1u == uLevelPass.log2Resolution ? (word & SVOGI_NODE_FLAG) != 0u
                                           : (word & SVOGI_NODE_CHILD_MASK) != 0u;
 }
 
 void main() {
     const uint i = linearInvocationIndex();
-    if (i >= uNodeCount) return;
-    const uint node = uFirstNode + i;
+    if (i >= uLevelPass.nodeCount) return;
+    const uint node = uLevelPass.firstNode + i;
     const uint packedCell = nodeCell[node];
     bool needed = false;
     if (packedCell != kOctreeNoNode) {
         needed = (nodeChild[node] & SVOGI_NODE_CHILD_MASK) != 0u;
         const uvec3 cell = octreeUnpackPosition(packedCell);
         for (uint e = 1u; e < 8u && !needed; ++e) {
-            const uint child = octreeUpperNeighbourChild(cell, e, uLevel, uLog2Resolution);
+            const uint child = octreeUpperNeighbourChild(cell, e, uLevelPass.level, uLevelPass.log2Resolution);
             if (child == 0u) continue;
             // The window holds the neighbour's children at octant 0 along the sides in e and
             // both octants along the others.

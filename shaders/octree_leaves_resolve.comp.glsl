@@ -28,18 +28,19 @@ layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) writeonly buffer LeafNormal 
 layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) writeonly buffer LeafEmission {
     uvec2 leafEmission[];  // packLeafEmission
 };
-uniform float uEmissionUnit;
 #endif
+
+// The pass's parameters: `uLeaves`, an OctreeLeavesParams.
+#include "shared/octree_leaves_params.h"
 
 layout(std430, binding = SVOGI_LEAF_STATUS_BINDING) buffer LeafStatus {
     uint overflowedLeaves;
 };
 
-uniform uint uLeafCount;
 
 void main() {
     const uint leaf = linearInvocationIndex();
-    if (leaf >= uLeafCount) return;
+    if (leaf >= uLeaves.leafCount) return;
     const uint base = leaf * uint(SVOGI_VOXEL_WORDS);
     const uint count = leafSums[base];
     vec4 albedo = vec4(0.0);
@@ -58,7 +59,7 @@ void main() {
         for (int k = 0; k < 3; ++k) {
             emission[k] = fixedPointMeanEmission(leafSums[base + 8u + 2u * uint(k)],
                                                  leafSums[base + 9u + 2u * uint(k)],
-                                                 uEmissionUnit, count);
+                                                 uLeaves.emissionUnit, count);
         }
 #endif
     }

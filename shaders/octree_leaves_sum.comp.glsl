@@ -19,13 +19,8 @@ layout(std430, binding = SVOGI_LEAF_SUM_BINDING) buffer LeafSums {
     uint leafSums[];
 };
 
-uniform uint uFragmentCount;
-// Fragments uFirstFragment .. + uFragmentCount (a dynamic update: the dynamic meshes' only,
-// over the static leaves' kept sums).
-uniform uint uFirstFragment;
-uniform uint uWordsPerFragment;
-uniform uint uLog2Resolution;
-uniform uint uFirstLeafNode;
+// The pass's parameters: `uLeaves`, an OctreeLeavesParams.
+#include "shared/octree_leaves_params.h"
 
 #if SVOGI_VOXEL_EMISSION
 // A 64-bit sum as (low, high) words, as the dense voxelizer's addToWideSum
@@ -40,12 +35,12 @@ void addToWideSum(uint word, uint value) {
 
 void main() {
     const uint invocation = linearInvocationIndex();
-    if (invocation >= uFragmentCount) return;
-    const uint record = (uFirstFragment + invocation) * uWordsPerFragment;
+    if (invocation >= uLeaves.fragmentCount) return;
+    const uint record = (uLeaves.firstFragment + invocation) * uLeaves.wordsPerFragment;
     const uvec3 p = octreeUnpackPosition(fragmentWords[record]);
-    const uint leaf = octreeDescend(p, uLog2Resolution, uLog2Resolution);
+    const uint leaf = octreeDescend(p, uLeaves.log2Resolution, uLeaves.log2Resolution);
     if (leaf == kOctreeNoNode) return;  // only when the build ran out of tiles
-    const uint base = (leaf - uFirstLeafNode) * uint(SVOGI_VOXEL_WORDS);
+    const uint base = (leaf - uLeaves.firstLeafNode) * uint(SVOGI_VOXEL_WORDS);
     const uint albedo = fragmentWords[record + 1u];
     const uint normal = fragmentWords[record + 2u];
     atomicAdd(leafSums[base], 1u);

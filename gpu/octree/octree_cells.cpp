@@ -9,16 +9,42 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace svogi {
 
+namespace {
+
+// OctreeLevelParams in std140: 4 scalars of 4 bytes, packed.
+static_assert(offsetof(OctreeLevelParams, log2Resolution) == 12);
+static_assert(sizeof(OctreeLevelParams) == 16);
+
+#define SVOGI_LEVEL_MEMBER(m)                            \
+    UniformBlockMember {                                 \
+        "uLevelPass." #m, offsetof(OctreeLevelParams, m) \
+    }
+constexpr UniformBlockMember kOctreeLevelParamsMembers[] = {
+    SVOGI_LEVEL_MEMBER(level),
+    SVOGI_LEVEL_MEMBER(firstNode),
+    SVOGI_LEVEL_MEMBER(nodeCount),
+    SVOGI_LEVEL_MEMBER(log2Resolution),
+};
+#undef SVOGI_LEVEL_MEMBER
+
+}  // namespace
+
 OctreeCellsStage::OctreeCellsStage()
     : m_cellsPass(ShaderProgram::fromFiles("octree_node_cells", {"octree_node_cells.comp.glsl"})),
       m_brickPass(
           ShaderProgram::fromFiles("octree_brick_pointers", {"octree_brick_pointers.comp.glsl"})),
-      m_counter(GlBufferDesc{"octree_brick_counter", 16}) {}
+      m_counter(GlBufferDesc{"octree_brick_counter", 16}),
+      m_params("octree_cells.params", SVOGI_OCTREE_LEVEL_PARAMS_BINDING, "OctreeLevelBlock",
+               kOctreeLevelParamsMembers) {
+    m_params.check(m_cellsPass);
+    m_params.check(m_brickPass);
+}
 
 nlohmann::json OctreeCellsStage::toJson() const {
     return {{"stage", "octree_cells"},
@@ -45,11 +71,8 @@ void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
     m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
     const auto log2N = static_cast<unsigned>(octree.levelCount() - 1);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
-    m_cellsPass.setUniform("uLog2Resolution", log2N);
     for (unsigned level = 0; level < log2N; ++level) {  // leaves have no children
-        m_cellsPass.setUniform("uLevel", level);
-        m_cellsPass.setUniform("uFirstNode", first[level]);
-        m_cellsPass.setUniform("uNodeCount", first[level + 1] - first[level]);
+        m_params.set({level, first[level], first[level + 1] - first[level], log2N});
         dispatch1d(m_cellsPass, first[level + 1] - first[level]);
         // The next level's cells read what this level wrote.
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -66,11 +89,8 @@ void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     m_nodeBricks.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
     m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_BRICK_COUNTER_BINDING);
-    m_brickPass.setUniform("uLog2Resolution", log2N);
     for (unsigned level = 0; level < log2N; ++level) {
-        m_brickPass.setUniform("uLevel", level);
-        m_brickPass.setUniform("uFirstNode", first[level]);
-        m_brickPass.setUniform("uNodeCount", first[level + 1] - first[level]);
+        m_params.set({level, first[level], first[level + 1] - first[level], log2N});
         dispatch1d(m_brickPass, first[level + 1] - first[level]);
         if (level + 2 == log2N) {  // the last directional level, L - 3
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -25,6 +25,9 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
+
+#include "shaders/shared/octree_level_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -59,6 +62,7 @@ class OctreeCellsStage {
     GlBuffer m_cells;
     GlBuffer m_nodeBricks;
     GlBuffer m_counter;
+    UniformBlock<OctreeLevelParams> m_params;  // set before each level's dispatch
     std::uint32_t m_brickCount = 0;
     std::uint32_t m_directionalBrickCount = 0;
     std::uint32_t m_nodeCount = 0;

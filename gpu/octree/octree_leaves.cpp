@@ -10,6 +10,7 @@
 #include "shaders/shared/octree_types.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,22 @@ void ensureBuffer(GlBuffer& buffer, const char* label, std::size_t bytes) {
         buffer = GlBuffer(GlBufferDesc{label, bytes});
 }
 
+// OctreeLeavesParams in std140: 8 scalars of 4 bytes, packed.
+static_assert(offsetof(OctreeLeavesParams, emissionUnit) == 24);
+static_assert(sizeof(OctreeLeavesParams) == 32);
+
+#define SVOGI_LEAVES_MEMBER(m)                         \
+    UniformBlockMember {                               \
+        "uLeaves." #m, offsetof(OctreeLeavesParams, m) \
+    }
+constexpr UniformBlockMember kOctreeLeavesParamsMembers[] = {
+    SVOGI_LEAVES_MEMBER(fragmentCount),    SVOGI_LEAVES_MEMBER(firstFragment),
+    SVOGI_LEAVES_MEMBER(wordsPerFragment), SVOGI_LEAVES_MEMBER(log2Resolution),
+    SVOGI_LEAVES_MEMBER(firstLeafNode),    SVOGI_LEAVES_MEMBER(leafCount),
+    SVOGI_LEAVES_MEMBER(emissionUnit),     SVOGI_LEAVES_MEMBER(pad0),
+};
+#undef SVOGI_LEAVES_MEMBER
+
 }  // namespace
 
 nlohmann::json OctreeLeavesOptions::toJson() const {
@@ -49,7 +66,12 @@ OctreeLeavesStage::OctreeLeavesStage(const OctreeLeavesOptions& options)
       m_resolve{ShaderProgram::fromFiles("octree_leaves_resolve",
                                          {"octree_leaves_resolve.comp.glsl"}, leafDefines(false)),
                 ShaderProgram::fromFiles("octree_leaves_resolve_emission",
-                                         {"octree_leaves_resolve.comp.glsl"}, leafDefines(true))} {}
+                                         {"octree_leaves_resolve.comp.glsl"}, leafDefines(true))},
+      m_params("octree_leaves.params", SVOGI_OCTREE_LEAVES_PARAMS_BINDING, "OctreeLeavesBlock",
+               kOctreeLeavesParamsMembers) {
+    for (const ShaderProgram* program : {&m_sum[0], &m_sum[1], &m_resolve[0], &m_resolve[1]})
+        m_params.check(*program);
+}
 
 nlohmann::json OctreeLeavesStage::toJson() const {
     return {{"stage", "octree_leaves"},
@@ -113,11 +135,13 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_SUM_BINDING);
     ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
     const std::uint32_t summed = fragmentCount - reuse.firstFragment;
-    sum.setUniform("uFragmentCount", summed);
-    sum.setUniform("uFirstFragment", reuse.firstFragment);
-    sum.setUniform("uWordsPerFragment", wordsPerFragment);
-    sum.setUniform("uLog2Resolution", static_cast<unsigned>(leafLevel));
-    sum.setUniform("uFirstLeafNode", m_firstLeafNode);
+    OctreeLeavesParams params{};
+    params.fragmentCount = summed;
+    params.firstFragment = reuse.firstFragment;
+    params.wordsPerFragment = wordsPerFragment;
+    params.log2Resolution = static_cast<std::uint32_t>(leafLevel);
+    params.firstLeafNode = m_firstLeafNode;
+    m_params.set(params);
     dispatch1d(sum, summed);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     if (reuse.saveSums != nullptr && sumBytes > 0) {
@@ -132,13 +156,14 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     ShaderProgram& resolve = m_resolve[withEmission ? 1 : 0];
     if (withEmission) {
         m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
-        resolve.setUniform("uEmissionUnit", static_cast<float>(emissionUnit));
+        params.emissionUnit = static_cast<float>(emissionUnit);
     }
     ensureBuffer(m_status, "octree_leaf_status", 16);
     m_status.clearToZero();
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_STATUS_BINDING);
-    resolve.setUniform("uLeafCount", m_leafCount);
+    params.leafCount = m_leafCount;
+    m_params.set(params);
     dispatch1d(resolve, m_leafCount);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     // A leaf's count is at most the list's length, so only a list longer than a leaf's sums

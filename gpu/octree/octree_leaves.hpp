@@ -35,6 +35,9 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
+
+#include "shaders/shared/octree_leaves_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -99,8 +102,9 @@ class OctreeLeavesStage {
 
   private:
     OctreeLeavesOptions m_options;
-    ShaderProgram m_sum[2];      // [withEmission]
-    ShaderProgram m_resolve[2];  // [withEmission]
+    ShaderProgram m_sum[2];                     // [withEmission]
+    ShaderProgram m_resolve[2];                 // [withEmission]
+    UniformBlock<OctreeLeavesParams> m_params;  // set before each pass
     GlBuffer m_sums;
     GlBuffer m_albedo;
     GlBuffer m_normal;

@@ -69,6 +69,8 @@
 #define SVOGI_INDIRECT_FILTER_PARAMS_BINDING 1
 #define SVOGI_VOXEL_LIGHTING_PARAMS_BINDING 2
 #define SVOGI_OCTREE_FILTER_PARAMS_BINDING 3
+#define SVOGI_OCTREE_LEVEL_PARAMS_BINDING 4
+#define SVOGI_OCTREE_LEAVES_PARAMS_BINDING 5
 
 // ---- Texture units (sampler bindings) -----------------------------------------------------
 // The scene's textures (scene_types.h): base colours sRGB-decoded, data textures as stored.
