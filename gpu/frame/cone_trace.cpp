@@ -80,9 +80,12 @@ ConeTraceStage::ConeTraceStage(int width, int height)
 ShaderProgram& ConeTraceStage::program(const FrameVolume& volume) {
     ShaderProgram& p = m_programs[volume.name()];
     if (!p) {
-        p = ShaderProgram::fromFiles(fmt::format("cone_trace.{}", volume.name()),
+        // Kept only once its block checked out: a failed check is thrown again next time.
+        ShaderProgram built =
+            ShaderProgram::fromFiles(fmt::format("cone_trace.{}", volume.name()),
                                      {"cone_trace.comp.glsl"}, {volume.samplingDefine()});
-        m_params.check(p);
+        m_params.check(built);
+        p = std::move(built);
     }
     return p;
 }

@@ -67,8 +67,10 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
                 "the indirect filter needs an interleaved diffuse gather (mode {})",
                 toString(options.mode));
     if (!m_program) {
-        m_program = ShaderProgram::fromFiles("indirect_filter", {"indirect_filter.comp.glsl"});
-        m_params.check(m_program);
+        ShaderProgram built =
+            ShaderProgram::fromFiles("indirect_filter", {"indirect_filter.comp.glsl"});
+        m_params.check(built);  // kept only once its block checked out
+        m_program = std::move(built);
     }
     GpuTimer::Scope scope(timer, stage::kIndirectFilter);
     gbuffer.position().bindUnit(SVOGI_GBUFFER_POSITION_UNIT);

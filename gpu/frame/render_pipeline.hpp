@@ -11,7 +11,6 @@
 #include "core/io/image.hpp"
 #include "core/scene/dynamic_objects.hpp"
 #include "core/scene/scene.hpp"
-#include "gpu/volume/stage_plan.hpp"
 #include "gpu/frame/cone_trace.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/frame/frame_plan.hpp"
@@ -22,6 +21,7 @@
 #include "gpu/scene/gbuffer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/volume/frame_volume.hpp"
+#include "gpu/volume/stage_plan.hpp"
 
 #include <nlohmann/json.hpp>
 

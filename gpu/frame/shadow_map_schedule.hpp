@@ -5,11 +5,11 @@
 // the cone trace read the maps only while they are current.
 
 #include "core/scene/scene.hpp"
-#include "gpu/volume/stage_plan.hpp"
 #include "gpu/frame/frame_needs.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/scene/shadow_map.hpp"
+#include "gpu/volume/stage_plan.hpp"
 
 #include <vector>
 

@@ -13,12 +13,12 @@
 #include "core/grid/voxel_box.hpp"
 #include "core/grid/voxel_grid_map.hpp"
 #include "core/scene/bounds.hpp"
-#include "gpu/volume/stage_plan.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/scene/shadow_map.hpp"
 #include "gpu/volume/cone_options.hpp"
+#include "gpu/volume/stage_plan.hpp"
 
 #include <nlohmann/json.hpp>
 

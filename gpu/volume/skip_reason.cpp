@@ -69,8 +69,8 @@ std::string describe(const SkipReason& r) {
         case SkipCause::NoEmissiveMaterial:
             return "no emissive material";
         case SkipCause::NoVoxelEmits:
-        return "no material of the voxels emits";
-    case SkipCause::VoxelsRayMarch:
+            return "no material of the voxels emits";
+        case SkipCause::VoxelsRayMarch:
             return "mode voxels ray-marches the volume from the camera";
         case SkipCause::NoDiffuseCones:
             return "no diffuse cones are traced";

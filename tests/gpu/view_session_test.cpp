@@ -195,6 +195,13 @@ TEST(ViewSession, ABadSettingIsRefusedAndChangesNothing) {
 TEST(ViewSession, AMessageNamesTheSetCommandThatCarriedTheValue) {
     ViewSession s(makeCornellBox(), smallOptions(VolumeKind::Octree));
     s.renderFrame();
+    // The panel's reasons too: the plan keeps values, and the session words them.
+    const SkipReason oneBounce = s.pipeline(VolumeKind::Octree).decision("voxel_bounce").reason;
+    EXPECT_NE(s.reasonWords(oneBounce).find("(--bounces 1)"), std::string::npos)
+        << s.reasonWords(oneBounce);
+    s.set("bounces", "1");
+    EXPECT_NE(s.reasonWords(oneBounce).find("(set bounces 1)"), std::string::npos)
+        << s.reasonWords(oneBounce);
     const auto messageOf = [](const auto& f) {
         try {
             f();

@@ -228,6 +228,11 @@ SettingNamer ViewSession::namer() const {
     return [this](std::string_view k, std::string_view v) { return settingName(k, v); };
 }
 
+std::string ViewSession::reasonWords(const SkipReason& reason) const {
+    const SettingNamerScope names(namer());
+    return describe(reason);
+}
+
 void ViewSession::set(const std::string& key, const std::string& value) {
     std::vector<std::string> keysBefore = m_setKeys;
     if (std::find(m_setKeys.begin(), m_setKeys.end(), key) == m_setKeys.end())

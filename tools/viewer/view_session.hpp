@@ -87,6 +87,9 @@ class ViewSession {
     /// The pipeline of a volume shown (svogi::Error when it is not).
     RenderPipeline& pipeline(VolumeKind kind);
     bool hasPipeline(VolumeKind kind) const;
+    /// A stage's reason in the session's words: a setting changed with `set` is named as that
+    /// command ("set bounces 1"), the others as their flag (describe() under namer()).
+    std::string reasonWords(const SkipReason& reason) const;
     /// The size of the full-resolution frame; setFullSize follows a window resize.
     std::pair<int, int> fullSize() const {
         return {m_options.render.width, m_options.render.height};

@@ -291,7 +291,7 @@ void ViewerPanel::drawStages(ViewSession& session) {
                 else if (d.ran)
                     ImGui::TextUnformatted("ran");
                 else
-                    ImGui::TextDisabled("skipped: %s", describe(d.reason).c_str());
+                    ImGui::TextDisabled("skipped: %s", session.reasonWords(d.reason).c_str());
                 const auto it = m_last.find(fmt::format("{}/{}", toString(kind), d.stage));
                 ImGui::TableNextColumn();
                 if (it != m_last.end())
