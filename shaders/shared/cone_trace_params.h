@@ -11,7 +11,7 @@
 #include "host_types.h"
 
 struct ConeTraceParams {
-    SVOGI_INT mode;                   // ConeTraceMode
+    SVOGI_INT mode;  // ConeTraceMode
     SVOGI_INT lightCount;
     SVOGI_INT diffuseConeCount;
     SVOGI_FLOAT diffuseAperture;      // radians, full angle
@@ -28,13 +28,13 @@ struct ConeTraceParams {
     SVOGI_INT specularEnabled;        // 1: glossy pixels get a specular lobe and cone
     // The terms the frame's mode shows (the stage plan; all 1 in a full plan): the others are
     // not computed, so that no cone is traced for a term the image does not show.
-    SVOGI_INT directEnabled;          // direct light (and its shadow cones or map lookups)
-    SVOGI_INT diffuseConesEnabled;    // indirect diffuse and AO cones
-    SVOGI_INT specularConeEnabled;    // the specular cone
+    SVOGI_INT directEnabled;        // direct light (and its shadow cones or map lookups)
+    SVOGI_INT diffuseConesEnabled;  // indirect diffuse and AO cones
+    SVOGI_INT specularConeEnabled;  // the specular cone
     SVOGI_INT emissionEnabled;
-    SVOGI_INT voxelLevel;             // mode voxels: the level shown
-    SVOGI_INT interleavedCones;       // 1: cone sets turned per pixel, the gather to uGather
-    SVOGI_VEC4 background;            // rgb: what a pixel without geometry shows; a: unused
+    SVOGI_INT voxelLevel;        // mode voxels: the level shown
+    SVOGI_INT interleavedCones;  // 1: cone sets turned per pixel, the gather to uGather
+    SVOGI_VEC4 background;       // rgb: what a pixel without geometry shows; a: unused
 };
 
 // The GLSL side (C++ has only the struct; shaders/ expands includes without the preprocessor's

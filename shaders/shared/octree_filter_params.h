@@ -11,22 +11,21 @@
 
 struct OctreeFilterParams {
     // Both passes.
-    SVOGI_UINT firstLeafNode;             // node index of leaf slot 0
-    SVOGI_UINT leafLevel;                 // L - 1
-    SVOGI_UINT tiles;                     // the value arrays' stride (tiles of the pool)
+    SVOGI_UINT firstLeafNode;  // node index of leaf slot 0
+    SVOGI_UINT leafLevel;      // L - 1
+    SVOGI_UINT tiles;          // the value arrays' stride (tiles of the pool)
     // The dispatch's level: its nodes.
-    SVOGI_INT level;                      // the bricks' -1: the root's virtual parent
+    SVOGI_INT level;  // the bricks' -1: the root's virtual parent
     SVOGI_UINT firstNode;
     SVOGI_UINT nodeCount;
     // The node values.
-    SVOGI_INT facing;                     // 1: the leaves' radiance as the side a ray meets
-                                          // shows it (facingWeight)
+    SVOGI_INT facing;  // 1: the leaves' radiance as the side a ray meets shows it (facingWeight)
     // The bricks.
     SVOGI_UINT log2Resolution;
     SVOGI_UINT bricksPerAxis;
     SVOGI_UINT directionalBricksPerAxis;
-    SVOGI_UINT directionalStride;         // directional bricks per direction
-    SVOGI_UINT pad0;                      // std140 rounds the block up to 16 bytes
+    SVOGI_UINT directionalStride;  // directional bricks per direction
+    SVOGI_UINT pad0;               // std140 rounds the block up to 16 bytes
 };
 
 #ifndef __cplusplus

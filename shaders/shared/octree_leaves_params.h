@@ -18,8 +18,8 @@ struct OctreeLeavesParams {
     SVOGI_UINT firstLeafNode;   // node index of leaf slot 0
     // The resolve.
     SVOGI_UINT leafCount;
-    SVOGI_FLOAT emissionUnit;   // with emission: the fixed-point sums' unit
-    SVOGI_UINT pad0;            // std140 rounds the block up to 16 bytes
+    SVOGI_FLOAT emissionUnit;  // with emission: the fixed-point sums' unit
+    SVOGI_UINT pad0;           // std140 rounds the block up to 16 bytes
 };
 
 #ifndef __cplusplus

@@ -9,15 +9,15 @@
 #include "host_types.h"
 
 struct VoxelLightingParams {
-    SVOGI_VEC4 gridOrigin;           // xyz: world position of voxel (0, 0, 0)'s minimum corner
+    SVOGI_VEC4 gridOrigin;  // xyz: world position of voxel (0, 0, 0)'s minimum corner
     SVOGI_UINT lightCount;
-    SVOGI_FLOAT voxelSize;           // m, the finest level's
-    SVOGI_FLOAT normalOffset;        // m
+    SVOGI_FLOAT voxelSize;     // m, the finest level's
+    SVOGI_FLOAT normalOffset;  // m
     SVOGI_FLOAT constantBiasTexels;
     SVOGI_FLOAT slopeBiasTexels;
     SVOGI_FLOAT maxSlope;
-    SVOGI_INT useShadows;            // 1: the lights' shadow maps are bound and read
-    SVOGI_FLOAT pad0;                // std140 rounds the block up to 16 bytes
+    SVOGI_INT useShadows;  // 1: the lights' shadow maps are bound and read
+    SVOGI_FLOAT pad0;      // std140 rounds the block up to 16 bytes
 };
 
 #ifndef __cplusplus
