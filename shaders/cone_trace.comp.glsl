@@ -59,14 +59,14 @@ float blinnPhong(vec3 n, vec3 h, float roughness) {
 // camera and composited front to back, showing each voxel's premultiplied radiance.
 vec3 shadeVoxels(vec2 pixel, vec2 size) {
     vec3 dir = cameraRayDirection(pixel, size);
-    vec3 lo = uVolumeOrigin, hi = uVolumeOrigin + vec3(uVolumeExtent);
+    vec3 lo = uVolume.origin, hi = uVolume.origin + vec3(uVolume.extent);
     vec3 inv = 1.0 / dir;
     vec3 t0 = (lo - uCameraPosition) * inv, t1 = (hi - uCameraPosition) * inv;
     float tNear = max(max(min(t0.x, t1.x), min(t0.y, t1.y)), max(min(t0.z, t1.z), 0.0));
     float tFar = min(min(max(t0.x, t1.x), max(t0.y, t1.y)), max(t0.z, t1.z));
     vec3 c = vec3(0.0);
     float a = 0.0;
-    float step = 0.25 * uVolumeVoxelSize * exp2(float(uCone.voxelLevel));
+    float step = 0.25 * uVolume.voxelSize * exp2(float(uCone.voxelLevel));
     for (float t = tNear + 0.5 * step; t < tFar && a < 0.995; t += step) {
         vec4 s = volumeFetchVoxel(uCameraPosition + t * dir, uCone.voxelLevel);
         if (s.a > 0.0) {

@@ -14,13 +14,10 @@ layout(binding = 2, rgba16f) uniform readonly image3D uEmission;  // rgb emitted
 #endif
 layout(binding = 3, rgba16f) uniform writeonly image3D uRadiance;  // level 0
 
-uniform int uResolution;
-uniform ivec3 uRegionLo;  // the voxels injected: [uRegionLo, uRegionHi), the others are kept
-uniform ivec3 uRegionHi;
-
+// The voxels injected: [uLighting.regionLo, uLighting.regionHi); the others are kept.
 void main() {
-    const ivec3 voxel = uRegionLo + ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(voxel, min(uRegionHi, ivec3(uResolution))))) return;
+    const ivec3 voxel = uLighting.regionLo + ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(voxel, min(uLighting.regionHi, ivec3(uLighting.resolution))))) return;
 
     const vec4 albedo = imageLoad(uAlbedo, voxel);
     if (albedo.a <= 0.0) {  // Empty: no other texel is read.

@@ -9,13 +9,12 @@ layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(binding = 0, rgba16f) uniform readonly image3D uSource;       // level l
 layout(binding = 1, rgba16f) uniform writeonly image3D uDestination;  // level l + 1
-// The texels written: [uRegionLo, uRegionHi) (MipFilterScope; the whole level by default).
-uniform ivec3 uRegionLo;
-uniform ivec3 uRegionHi;
+// The texels written: [uMip.regionLo, uMip.regionHi), a MipFilterParams.
+#include "shared/mip_filter_params.h"
 
 void main() {
-    const ivec3 parent = uRegionLo + ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(parent, min(uRegionHi, imageSize(uDestination))))) return;
+    const ivec3 parent = uMip.regionLo + ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(parent, min(uMip.regionHi, imageSize(uDestination))))) return;
     const ivec3 base = 2 * parent;
     vec4 children[8];
     for (int c = 0; c < 8; ++c)

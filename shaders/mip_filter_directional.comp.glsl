@@ -1,6 +1,6 @@
 #version 450
 // Directional (anisotropic) radiance mip filter (gpu/dense/mip_filter.hpp): one level and one
-// direction per dispatch. Each parent texel is what a ray travelling along uDirection sees
+// direction per dispatch. Each parent texel is what a ray travelling along uMip.direction sees
 // crossing it: the 4 columns of its 2x2x2 children along the direction's axis, each composited
 // front to back (premultiplied "over"), averaged. Summed in the order core/reference/volume_filter.cpp
 // (downsampleDirectional) uses: the lower of the two other axes fastest.
@@ -11,30 +11,27 @@ layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
 
 layout(binding = 0, rgba16f) uniform readonly image3D uSource;       // level below
 layout(binding = 1, rgba16f) uniform writeonly image3D uDestination;  // level above
-// The texels written: [uRegionLo, uRegionHi) (MipFilterScope; the whole level by default).
-uniform ivec3 uRegionLo;
-uniform ivec3 uRegionHi;
 layout(binding = 2, rgba16f) uniform readonly image3D uNormals;       // finest unit normals
-uniform int uDirection;  // 0..5: +x, -x, +y, -y, +z, -z (the way the ray travels)
-uniform int uFacing;     // 1: weight the finest voxels' radiance by facingWeight (level 1)
+// The texels written, the direction and the facing weight: `uMip`, a MipFilterParams.
+#include "shared/mip_filter_params.h"
 
 // A child as the ray sees it.
 vec4 seen(ivec3 p, vec3 direction) {
     vec4 v = imageLoad(uSource, p);
-    if (uFacing != 0) v.rgb *= facingWeight(imageLoad(uNormals, p).xyz, direction);
+    if (uMip.facing != 0) v.rgb *= facingWeight(imageLoad(uNormals, p).xyz, direction);
     return v;
 }
 
 void main() {
-    const ivec3 parent = uRegionLo + ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(parent, min(uRegionHi, imageSize(uDestination))))) return;
-    const int axis = uDirection / 2;
+    const ivec3 parent = uMip.regionLo + ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(parent, min(uMip.regionHi, imageSize(uDestination))))) return;
+    const int axis = uMip.direction / 2;
     // A ray along +axis meets the child at offset 0 first; along -axis, the one at offset 1.
-    const int front = (uDirection % 2) == 0 ? 0 : 1;
+    const int front = (uMip.direction % 2) == 0 ? 0 : 1;
     const int u = axis == 0 ? 1 : 0;
     const int v = axis == 2 ? 1 : 2;
     const ivec3 base = 2 * parent;
-    const vec3 direction = directionVector(uDirection);
+    const vec3 direction = directionVector(uMip.direction);
     vec4 sum = vec4(0.0);
     for (int dv = 0; dv < 2; ++dv)
         for (int du = 0; du < 2; ++du) {

@@ -1,5 +1,5 @@
 #version 450
-// Octree build, allocate pass (gpu/octree/octree_build.hpp): one invocation per node of level uLevel
+// Octree build, allocate pass (gpu/octree/octree_build.hpp): one invocation per node of level uBuild.level
 // (dispatched indirectly, sizes from octree_args). A flagged node takes the next tile of the
 // atomic tile counter; past the capacity it gets none and the overflow word counts it, so that
 // the host can grow the pool and rebuild.
@@ -8,18 +8,16 @@ layout(local_size_x = 64) in;
 
 #include "include/octree_common.glsl"
 
-uniform uint uLevel;
-// A dynamic insert (OctreeBuildStage::insert) also allocates over a static level's nodes,
-// [uRangeFirst, + uRangeCount), given by the host instead of the info buffer.
-uniform uint uUniformRange;
-uniform uint uRangeFirst;
-uniform uint uRangeCount;
+// The pass's parameters: `uBuild`, an OctreeBuildParams. A dynamic insert
+// (OctreeBuildStage::insert) also allocates over a static level's nodes,
+// [uBuild.rangeFirst, + uBuild.rangeCount), given by the host instead of the info buffer.
+#include "shared/octree_build_params.h"
 
 void main() {
     const uint first =
-        uUniformRange != 0u ? uRangeFirst : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel];
-    const uint end = uUniformRange != 0u ? uRangeFirst + uRangeCount
-                                         : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uLevel + 1u];
+        uBuild.uniformRange != 0u ? uBuild.rangeFirst : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uBuild.level];
+    const uint end = uBuild.uniformRange != 0u ? uBuild.rangeFirst + uBuild.rangeCount
+                                         : octreeInfo[SVOGI_INFO_LEVEL_FIRST_NODE + uBuild.level + 1u];
     const uint i = linearInvocationIndex();
     if (i >= end - first) return;
     const uint node = first + i;

@@ -31,21 +31,19 @@ layout(std430, binding = SVOGI_LEAF_RADIANCE_BINDING) writeonly buffer LeafRadia
     vec4 leafRadiance[];
 };
 
-uniform uint uLeafCount;
-uniform uint uFirstLeafNode;
-uniform uvec3 uRegionLo;   // the leaves written: cells in [uRegionLo, uRegionHi); others kept
-uniform uvec3 uRegionHi;
+// The leaves written: cells in [uLighting.regionLo, uLighting.regionHi); the others are kept.
 
 void main() {
     const uint leaf = linearInvocationIndex();
-    if (leaf >= uLeafCount) return;
+    if (leaf >= uLighting.leafCount) return;
     // unpackUnorm4x8 gives x / 255, what the dense RGBA8 imageLoad returns.
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
-    const uint cell = nodeCells[uFirstLeafNode + leaf];
+    const uint cell = nodeCells[uLighting.firstLeafNode + leaf];
     const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
     // A leaf whose cell lies outside the region keeps its radiance; a slot without a cell
     // (0xFFFFFFFF) is written 0 below, as in a full run.
-    const bool outside = any(lessThan(voxel, uRegionLo)) || any(greaterThanEqual(voxel, uRegionHi));
+    const bool outside = any(lessThan(voxel, uvec3(uLighting.regionLo))) ||
+                         any(greaterThanEqual(voxel, uvec3(uLighting.regionHi)));
     if (cell != 0xFFFFFFFFu && outside) return;
     if (albedo.a <= 0.0 || cell == 0xFFFFFFFFu) {
         leafRadiance[leaf] = vec4(0.0);

@@ -1,9 +1,9 @@
 #version 450
 // Octree build, relayout pass of a dynamic insert (gpu/octree/octree_build.hpp, insert): the
-// pool after the insert holds the static tiles (restored, levels in the chain uStatic) and then
-// the dynamic ones (levels in the chain uDynamic). One invocation per node writes it into the
+// pool after the insert holds the static tiles (restored, levels in the chain staticFirst) and then
+// the dynamic ones (levels in the chain dynamicFirst). One invocation per node writes it into the
 // new pool at its place in the level-contiguous layout every later stage reads: level l's
-// static nodes, then its dynamic ones, from uTarget[l]. The child pointer is mapped the same
+// static nodes, then its dynamic ones, from targetLevelFirst(l). The child pointer is mapped the same
 // way; the flag bit (a leaf's "occupied" mark) is kept. Static nodes keep their order, so the
 // static leaves keep their leaf slots 0 .. (their count - 1).
 #include "shared/bindings.h"
@@ -17,28 +17,29 @@ layout(std430, binding = SVOGI_RELAYOUT_TARGET_BINDING) writeonly buffer Target 
     uint targetChild[];
 };
 
-uniform uint uNodeCount;  // nodes of the inserted pool
-uniform uint uLevelCount;
-// levelFirstNode of both chains and of the target layout (uLevelCount + 1 entries each).
-uniform uint uStatic[SVOGI_MAX_LEVELS + 1u];
-uniform uint uDynamic[SVOGI_MAX_LEVELS + 1u];
-uniform uint uTarget[SVOGI_MAX_LEVELS + 1u];
+// The pass's parameters: `uRelayout`, an OctreeRelayoutParams.
+#include "shared/octree_relayout_params.h"
+
+// Entry l of each chain of level ranges, four to a uvec4.
+uint staticLevelFirst(uint l) { return uRelayout.staticFirst[l >> 2u][l & 3u]; }
+uint dynamicLevelFirst(uint l) { return uRelayout.dynamicFirst[l >> 2u][l & 3u]; }
+uint targetLevelFirst(uint l) { return uRelayout.targetFirst[l >> 2u][l & 3u]; }
 
 // Where node `node` of the inserted pool goes.
 uint relocate(uint node) {
-    const bool dynamicNode = node >= uStatic[uLevelCount];
-    for (uint l = 0u; l < uLevelCount; ++l) {
-        if (dynamicNode && node >= uDynamic[l] && node < uDynamic[l + 1u])
-            return uTarget[l] + (uStatic[l + 1u] - uStatic[l]) + (node - uDynamic[l]);
-        if (!dynamicNode && node >= uStatic[l] && node < uStatic[l + 1u])
-            return uTarget[l] + (node - uStatic[l]);
+    const bool dynamicNode = node >= staticLevelFirst(uRelayout.levelCount);
+    for (uint l = 0u; l < uRelayout.levelCount; ++l) {
+        if (dynamicNode && node >= dynamicLevelFirst(l) && node < dynamicLevelFirst(l + 1u))
+            return targetLevelFirst(l) + (staticLevelFirst(l + 1u) - staticLevelFirst(l)) + (node - dynamicLevelFirst(l));
+        if (!dynamicNode && node >= staticLevelFirst(l) && node < staticLevelFirst(l + 1u))
+            return targetLevelFirst(l) + (node - staticLevelFirst(l));
     }
     return 0xFFFFFFFFu;  // not a node of any level (cannot happen)
 }
 
 void main() {
     const uint node = linearInvocationIndex();
-    if (node >= uNodeCount) return;
+    if (node >= uRelayout.nodeCount) return;
     const uint word = nodeChild[node];
     const uint target = relocate(node);
     if (target == 0xFFFFFFFFu) return;

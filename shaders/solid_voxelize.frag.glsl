@@ -2,7 +2,7 @@
 // Stage solid_voxelize, fragment shader: one surface crossing of the column at this pixel.
 // Flips the bit of every voxel (i, j, k) of the column whose centre lies on or above the
 // surface, k + 0.5 >= depth (the tie rule of gpu/voxelize/solid_voxelize.hpp), with atomicXor on the bit
-// buffer: column (i, j) owns u_wordsPerColumn words from (i + N * j) * u_wordsPerColumn, voxel
+// buffer: column (i, j) owns uSolid.wordsPerColumn words from (i + N * j) * uSolid.wordsPerColumn, voxel
 // k is bit k % 32 of word k / 32; for N < 32 only the low N bits of the one word are used. No
 // colour is written: the framebuffer has no attachments.
 #include "shared/bindings.h"
@@ -16,9 +16,8 @@ flat in vec2 g_planeSlope;
 flat in vec2 g_depthRange;
 flat in vec3 g_vertices[3];
 
-uniform int u_resolution;
-// max(1, N / 32).
-uniform uint u_wordsPerColumn;
+// The grid and the column words (max(1, N / 32)): `uSolid`, a SolidVoxelizeParams.
+#include "shared/solid_voxelize_params.h"
 
 double edgeFunction(dvec2 a, dvec2 b, dvec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
@@ -78,7 +77,7 @@ void main() {
 
     // The lowest k with k + 0.5 >= depth; k + 0.5 is exact in float, so the corrections make
     // the comparison exact whatever the rounding of depth - 0.5.
-    const int n = u_resolution;
+    const int n = uSolid.resolution;
     int first = int(clamp(ceil(depth - 0.5), 0.0, float(n)));
     if (first < n && float(first) + 0.5 < depth) {
         ++first;
@@ -90,7 +89,7 @@ void main() {
         return;  // the surface lies above every centre of the column
     }
 
-    const uint words = u_wordsPerColumn;
+    const uint words = uSolid.wordsPerColumn;
     const uint base = (uint(pixel.x) + uint(n) * uint(pixel.y)) * words;
     // N < 32: the word's bits N..31 stay clear.
     const uint valid = n >= 32 ? 0xFFFFFFFFu : ((1u << uint(n)) - 1u);

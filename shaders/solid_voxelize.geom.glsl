@@ -30,7 +30,8 @@ flat out vec2 g_depthRange;
 // outside the (unsnapped) projected triangle takes the depth of the triangle's closest point.
 flat out vec3 g_vertices[3];
 
-uniform int u_resolution;
+// The grid: `uSolid`, a SolidVoxelizeParams.
+#include "shared/solid_voxelize_params.h"
 
 bool isBefore(vec3 a, vec3 b) {
     return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.z < b.z)));
@@ -53,7 +54,7 @@ void main() {
     const vec3 anchor = normal.z != 0.0 ? a : vec3(a.xy, low);
 
     // Exact: 2 / N is a power of two.
-    const float scale = 2.0 / float(u_resolution);
+    const float scale = 2.0 / float(uSolid.resolution);
     for (int k = 0; k < 3; ++k) {
         const vec3 s = p[order[k]];
         gl_Position = vec4(s.xy * scale - 1.0, 0.0, 1.0);

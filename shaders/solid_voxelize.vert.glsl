@@ -6,8 +6,8 @@
 
 layout(location = 0) in vec3 a_position;
 
-uniform vec3 u_gridOrigin;
-uniform float u_inverseVoxelSize;
+// The grid: `uSolid`, a SolidVoxelizeParams.
+#include "shared/solid_voxelize_params.h"
 
 out SolidVoxelizeVertex {
     vec3 gridPosition;
@@ -15,8 +15,8 @@ out SolidVoxelizeVertex {
 v_out;
 
 void main() {
-    precise vec3 difference = a_position - u_gridOrigin;
-    precise vec3 gridPosition = difference * u_inverseVoxelSize;
+    precise vec3 difference = a_position - uSolid.gridOrigin;
+    precise vec3 gridPosition = difference * uSolid.inverseVoxelSize;
     v_out.gridPosition = gridPosition;
     gl_Position = vec4(gridPosition, 1.0);
 }

@@ -16,11 +16,12 @@ layout(std430, binding = SVOGI_SOLID_RESULT_BINDING) buffer ResultBits {
     uint resultBits[];
 };
 
-uniform uint u_wordCount;
+// The words merged: `uSolid.wordCount`, a SolidVoxelizeParams.
+#include "shared/solid_voxelize_params.h"
 
 void main() {
     const uint i = linearInvocationIndex();
-    if (i >= u_wordCount) {
+    if (i >= uSolid.wordCount) {
         return;
     }
     const uint bits = scratchBits[i];

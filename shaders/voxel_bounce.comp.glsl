@@ -13,12 +13,8 @@
 #include "cone_tracing.glsl"
 #include "diffuse_gather.glsl"
 
-uniform int uConeCount;
-uniform float uAperture;     // radians, full angle
-uniform float uTilt;         // radians between the normal and the outer cones
-uniform float uConeOffset;   // world units per voxel of the surface's layer
-uniform float uMaxDistance;  // world units
-uniform float uAoDistance;   // world units
+// The gather's cones and the voxels: `uBounce`, a VoxelBounceParams.
+#include "shared/voxel_bounce_params.h"
 
 // What a voxel at `centre` with mean normal `normal` (not unit: opposite normals cancel) and
 // albedo (a = opacity) sends back of the light around it. The voxel's surface lies up to half
@@ -28,9 +24,10 @@ vec4 bounce(vec3 centre, vec3 normal, vec4 albedo) {
     if (albedo.a <= 0.0 || dot(normal, normal) < 0.25) return vec4(0.0);
     const vec3 n = normalize(normal);
     const float layer = surfaceLayerVoxels(n);
-    const vec3 surface = centre + 0.5 * layer * uVolumeVoxelSize * n;
-    const vec4 gathered = gatherDiffuse(surface, n, uConeOffset * layer, uConeCount, uAperture,
-                                        uTilt, uMaxDistance, uAoDistance, 0.0);
+    const vec3 surface = centre + 0.5 * layer * uVolume.voxelSize * n;
+    const vec4 gathered =
+        gatherDiffuse(surface, n, uBounce.coneOffset * layer, uBounce.coneCount, uBounce.aperture,
+                      uBounce.tilt, uBounce.maxDistance, uBounce.aoDistance, 0.0);
     return vec4(albedo.rgb * gathered.rgb * albedo.a, 0.0);
 }
 
@@ -40,14 +37,13 @@ layout(binding = 0, rgba16f) uniform readonly image3D uDirect;    // the injecte
 layout(binding = 1, rgba8) uniform readonly image3D uAlbedo;      // rgb albedo, a opacity
 layout(binding = 2, rgba16f) uniform readonly image3D uNormal;    // xyz normal, w occupied
 layout(binding = 3, rgba16f) uniform writeonly image3D uBounced;  // the new level 0
-uniform int uResolution;
 
 void main() {
     const ivec3 voxel = ivec3(gl_GlobalInvocationID);
-    if (any(greaterThanEqual(voxel, ivec3(uResolution)))) return;
+    if (any(greaterThanEqual(voxel, ivec3(uBounce.resolution)))) return;
     const vec4 direct = imageLoad(uDirect, voxel);
     const vec4 albedo = imageLoad(uAlbedo, voxel);
-    const vec3 centre = uVolumeOrigin + (vec3(voxel) + 0.5) * uVolumeVoxelSize;
+    const vec3 centre = uVolume.origin + (vec3(voxel) + 0.5) * uVolume.voxelSize;
     imageStore(uBounced, voxel, direct + bounce(centre, imageLoad(uNormal, voxel).xyz, albedo));
 }
 #endif
@@ -72,21 +68,19 @@ layout(std430, binding = SVOGI_LEAF_DIRECT_BINDING) readonly buffer LeafDirect {
 layout(std430, binding = SVOGI_LEAF_BOUNCED_BINDING) writeonly buffer LeafBounced {
     vec4 leafBounced[];  // the filter's new input
 };
-uniform uint uLeafCount;
-uniform uint uFirstLeafNode;
 
 void main() {
     const uint leaf = linearInvocationIndex();
-    if (leaf >= uLeafCount) return;
+    if (leaf >= uBounce.leafCount) return;
     const vec4 direct = leafDirect[leaf];
-    const uint cell = nodeCells[uFirstLeafNode + leaf];
+    const uint cell = nodeCells[uBounce.firstLeafNode + leaf];
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
     if (cell == 0xFFFFFFFFu || albedo.a <= 0.0) {
         leafBounced[leaf] = direct;
         return;
     }
     const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
-    const vec3 centre = uVolumeOrigin + (vec3(voxel) + 0.5) * uVolumeVoxelSize;
+    const vec3 centre = uVolume.origin + (vec3(voxel) + 0.5) * uVolume.voxelSize;
     leafBounced[leaf] = direct + bounce(centre, unpackLeafNormal(leafNormal[leaf]).xyz, albedo);
 }
 #endif

@@ -49,8 +49,8 @@ const float kDepthSlack = 1e-3;
 
 #include "voxel_surface_attributes.glsl"
 
-// N: read by the output include too.
-uniform int u_resolution;
+// The grid and the output: `uVoxelize`, a VoxelizeParams.
+#include "shared/voxelize_params.h"
 
 #include "voxel_output.glsl"
 #include "canonical_triangle.glsl"
@@ -80,7 +80,7 @@ void main() {
     }
     // Layer k spans [k, k + 1]: it can be touched when k <= high and k + 1 >= low.
     const int firstLayer = max(int(ceil(depthLow - kTolerance)) - 1, 0);
-    const int lastLayer = min(int(floor(depthHigh + kTolerance)), u_resolution - 1);
+    const int lastLayer = min(int(floor(depthHigh + kTolerance)), uVoxelize.resolution - 1);
     if (firstLayer > lastLayer) {
         return;  // outside the grid in depth
     }
@@ -90,7 +90,7 @@ void main() {
     const vec2 offset = gl_FragCoord.xy - g_planeAnchor.xy;
     const float depth = g_planeAnchor.z + g_planeSlope.x * offset.x + g_planeSlope.y * offset.y;
     const float layer = floor(depth);
-    if (layer < 0.0 || layer >= float(u_resolution)) {
+    if (layer < 0.0 || layer >= float(uVoxelize.resolution)) {
         return;  // outside the grid in depth
     }
     const ivec3 voxel = unswizzleFromAxis(ivec3(pixel, int(layer)), g_axis);

@@ -10,7 +10,7 @@
 //
 // SVOGI_VOXELIZE_CONSERVATIVE = 1 (VoxelizeMode::Conservative): the fragment shader needs every
 // pixel whose closed square the projected triangle touches. With GL_NV_conservative_raster
-// (u_hardwareConservative) the rasterizer provides them and the triangle is emitted as is
+// (uVoxelize.hardwareConservative) the rasterizer provides them and the triangle is emitted as is
 // (untested here: llvmpipe lacks it). Otherwise each edge is moved out by the pixel's
 // half-diagonal in its own normal's L1 sense (Hasselgren, Akenine-Moeller and Ohlsson 2005,
 // "Conservative Rasterization", GPU Gems 2 ch. 42; OpenGL Insights ch. 22) plus a margin for the
@@ -72,7 +72,6 @@ flat out vec2 g_depthBounds;
 // 1: g_planeAnchor and g_planeSlope hold the plane (not a zero-area or sliver triangle).
 flat out int g_hasPlane;
 
-uniform int u_hardwareConservative;
 
 // Beyond the half-diagonal, in pixels: covers sub-pixel snapping (1/2^GL_SUBPIXEL_BITS) and the
 // tie rule for a pixel centre exactly on a dilated edge.
@@ -81,7 +80,8 @@ const float kDilationMargin = 1.0 / 64.0;
 const float kMaxCornerShift = 4.0;
 #endif
 
-uniform int u_resolution;
+// The grid and the output: `uVoxelize`, a VoxelizeParams.
+#include "shared/voxelize_params.h"
 
 #include "canonical_triangle.glsl"
 
@@ -107,7 +107,7 @@ void emitConservative(vec3 a, vec3 b, vec3 c, int order[3], vec3 n[3], vec2 uv[3
 
     vec2 corner[4];
     int corners = 3;
-    if (!useQuad && u_hardwareConservative != 0) {
+    if (!useQuad && uVoxelize.hardwareConservative != 0) {
         corner[0] = q[0];
         corner[1] = q[1];
         corner[2] = q[2];
@@ -139,7 +139,7 @@ void emitConservative(vec3 a, vec3 b, vec3 c, int order[3], vec3 n[3], vec2 uv[3
         corners = 4;
     }
 
-    const float scale = 2.0 / float(u_resolution);
+    const float scale = 2.0 / float(uVoxelize.resolution);
     const vec3 unitNormal = all(equal(faceNormal, vec3(0.0))) ? vec3(0.0) : normalize(faceNormal);
     for (int k = 0; k < corners; ++k) {
         vec3 w = vec3(1.0 / 3.0);
@@ -199,7 +199,7 @@ void main() {
         faceNormal = -faceNormal;
     }
 
-    const float scale = 2.0 / float(u_resolution);
+    const float scale = 2.0 / float(uVoxelize.resolution);
 #if SVOGI_VOXELIZE_CONSERVATIVE
     emitConservative(a, b, c, order, n, uv, uv1, color, tangent, faceNormal, axis);
     return;

@@ -15,8 +15,8 @@ layout(location = 4) in vec2 a_uv1;
 layout(location = 5) in vec4 a_color;
 layout(location = 6) in vec4 a_tangent;
 
-uniform vec3 u_gridOrigin;
-uniform float u_inverseVoxelSize;
+// The grid and the output: `uVoxelize`, a VoxelizeParams.
+#include "shared/voxelize_params.h"
 
 out VoxelizeVertex {
     vec3 gridPosition;
@@ -30,8 +30,8 @@ out VoxelizeVertex {
 v_out;
 
 void main() {
-    precise vec3 difference = a_position - u_gridOrigin;
-    precise vec3 gridPosition = difference * u_inverseVoxelSize;
+    precise vec3 difference = a_position - uVoxelize.gridOrigin;
+    precise vec3 gridPosition = difference * uVoxelize.inverseVoxelSize;
     v_out.gridPosition = gridPosition;
     v_out.normal = a_normal;
     v_out.uv = a_uv;

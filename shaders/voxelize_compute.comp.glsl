@@ -12,7 +12,7 @@
 // three layers the plane can reach, and tests each such voxel with the Schwarz-Seidel test of the
 // mode (shaders/include/schwarz_seidel_overlap.glsl): 6-separating for thin, the exact closed-box
 // overlap grown by SVOGI_CONSERVATIVE_TOLERANCE for conservative. A triangle with more than
-// u_largeColumns columns is instead appended to a list, and pass 1 (an indirect dispatch, one
+// uVoxelize.largeColumns columns is instead appended to a list, and pass 1 (an indirect dispatch, one
 // work group per listed triangle) spreads its columns over the group's 64 invocations, so one
 // large triangle does not serialise a whole dispatch.
 //
@@ -62,18 +62,9 @@ layout(std430, binding = SVOGI_LARGE_TRIANGLE_BINDING) buffer LargeTriangles {
     uint largeTriangles[];
 };
 
-uniform vec3 u_gridOrigin;
-uniform float u_inverseVoxelSize;
-// N: read by the output include too.
-uniform int u_resolution;
-uniform uint u_triangleCount;
-// The part of the scene voxelized (GpuScene::triangles): triangles u_firstTriangle onwards.
-uniform uint u_firstTriangle;
-// 0: every triangle, small ones voxelized at once; 1: one work group per listed large triangle.
-uniform int u_pass;
-uniform uint u_largeColumns;
-// Entries of largeTriangles[] (at most the device's work-group count per dispatch).
-uniform uint u_largeCapacity;
+// The grid, the output, the part of the scene voxelized and the pass: `uVoxelize`, a
+// VoxelizeParams.
+#include "shared/voxelize_params.h"
 
 #include "voxel_output.glsl"
 
@@ -122,8 +113,8 @@ bool loadTriangle(uint index, out Triangle t) {
     for (int k = 0; k < 3; ++k) {
         vertex[k] = indices[3u * index + uint(k)];
         // voxelize.vert.glsl's grid coordinates, to the bit.
-        precise vec3 difference = loadVec3(vertex[k], true) - u_gridOrigin;
-        precise vec3 gridPosition = difference * u_inverseVoxelSize;
+        precise vec3 difference = loadVec3(vertex[k], true) - uVoxelize.gridOrigin;
+        precise vec3 gridPosition = difference * uVoxelize.inverseVoxelSize;
         p[k] = gridPosition;
     }
     const vec3 windingNormal = cross(p[1] - p[0], p[2] - p[0]);
@@ -151,7 +142,7 @@ bool loadTriangle(uint index, out Triangle t) {
 
     const vec3 low = min(t.s[0], min(t.s[1], t.s[2])), high = max(t.s[0], max(t.s[1], t.s[2]));
     const float g = t.test.boxGrowth;
-    const int last = u_resolution - 1;
+    const int last = uVoxelize.resolution - 1;
     // Voxel v passes the bounding-box test when low <= v + 1 + g and high >= v - g.
     t.columnLow = max(ivec2(ceil(low.xy - 1.0 - g)), ivec2(0));
     t.columnHigh = min(ivec2(floor(high.xy + g)), ivec2(last));
@@ -160,7 +151,7 @@ bool loadTriangle(uint index, out Triangle t) {
     // The dense output keeps only its slab's z-slices: walk only those. Grid z is the depth
     // for a z-dominant triangle, the columns' y for x-dominant (y, z | x) and their x for
     // y-dominant (z, x | y).
-    const ivec2 slab = ivec2(u_slabZ0, u_slabZ0 + u_slabDepth - 1);
+    const ivec2 slab = ivec2(uVoxelize.slabZ0, uVoxelize.slabZ0 + uVoxelize.slabDepth - 1);
     if (t.axis == 2) {
         t.layers = ivec2(max(t.layers.x, slab.x), min(t.layers.y, slab.y));
     } else if (t.axis == 0) {
@@ -261,15 +252,15 @@ void voxelizeColumns(Triangle t, uint first, uint stride) {
 
 void main() {
     Triangle t;
-    if (u_pass == 0) {
+    if (uVoxelize.pass == 0) {
         const uint i = linearInvocationIndex();
-        const uint index = u_firstTriangle + i;
-        if (i >= u_triangleCount || !loadTriangle(index, t)) {
+        const uint index = uVoxelize.firstTriangle + i;
+        if (i >= uVoxelize.triangleCount || !loadTriangle(index, t)) {
             return;
         }
-        if (columnCount(t) > u_largeColumns) {
+        if (columnCount(t) > uVoxelize.largeColumns) {
             const uint slot = atomicAdd(largeCount, 1u);
-            if (slot < u_largeCapacity) {
+            if (slot < uVoxelize.largeCapacity) {
                 largeTriangles[slot] = index;
                 atomicMax(largeGroups[0], slot + 1u);
                 return;

@@ -20,32 +20,23 @@ layout(binding = 0, rgba8) uniform writeonly image3D u_albedo;
 layout(binding = 1, rgba16f) uniform writeonly image3D u_normal;
 #if SVOGI_VOXEL_EMISSION
 layout(binding = 2, rgba16f) uniform writeonly image3D u_emission;
-uniform float u_emissionUnit;
 #endif
 
-uniform int u_resolution;
-// The slab the sums hold (shaders/include/voxel_output_dense.glsl): z in [u_slabZ0,
-// u_slabZ0 + u_slabDepth); the dispatch covers N x N x u_slabDepth voxels from u_resolveOrigin.
-uniform int u_slabZ0;
-uniform int u_slabDepth;
-// The dispatch starts at this slab-local voxel (a dynamic update resolves only the box its
-// meshes reach; 0 otherwise).
-uniform ivec3 u_resolveOrigin;
-// ... and ends before this one (the dispatch is rounded up to whole work groups).
-uniform ivec3 u_resolveEnd;
+// The slab, the voxels resolved and the emission unit: `uResolve`, a VoxelizeResolveParams.
+#include "shared/voxelize_resolve_params.h"
 
 // The mean of the sums, shared with the octree leaves (the scales are kVoxelAlbedoScale and
 // kVoxelNormalScale, checked by the host).
 #include "include/fixed_point.glsl"
 
 void main() {
-    const ivec3 local = ivec3(gl_GlobalInvocationID) + u_resolveOrigin;
-    if (any(greaterThanEqual(local, ivec3(u_resolution, u_resolution, u_slabDepth))) ||
-        any(greaterThanEqual(local, u_resolveEnd))) {
+    const ivec3 local = ivec3(gl_GlobalInvocationID) + uResolve.resolveOrigin;
+    if (any(greaterThanEqual(local, ivec3(uResolve.resolution, uResolve.resolution, uResolve.slabDepth))) ||
+        any(greaterThanEqual(local, uResolve.resolveEnd))) {
         return;
     }
-    const ivec3 voxel = local + ivec3(0, 0, u_slabZ0);
-    const uint n = uint(u_resolution);
+    const ivec3 voxel = local + ivec3(0, 0, uResolve.slabZ0);
+    const uint n = uint(uResolve.resolution);
     const uint base =
         (uint(local.x) + n * (uint(local.y) + n * uint(local.z))) * uint(SVOGI_VOXEL_WORDS);
     const uint count = voxelSums[base];
@@ -65,7 +56,7 @@ void main() {
         for (int k = 0; k < 3; ++k) {
             emission[k] = fixedPointMeanEmission(voxelSums[base + 8u + 2u * uint(k)],
                                                  voxelSums[base + 9u + 2u * uint(k)],
-                                                 u_emissionUnit, count);
+                                                 uResolve.emissionUnit, count);
         }
 #endif
     }

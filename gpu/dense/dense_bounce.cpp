@@ -30,10 +30,18 @@ void copyLevelZero(const GlTexture& from, const GlTexture& to) {
 
 }  // namespace
 
+DenseBounceStage::DenseBounceStage()
+    : m_sampling("voxel_bounce.dense.sampling"), m_params("voxel_bounce.dense.params") {}
+
 ShaderProgram& DenseBounceStage::program() {
-    if (!m_program)
-        m_program = ShaderProgram::fromFiles("voxel_bounce.dense", {"voxel_bounce.comp.glsl"},
-                                             {{"SVOGI_VOLUME_DENSE", "1"}});
+    if (!m_program) {
+        // Kept only once its blocks checked out: a failed check is thrown again next time.
+        ShaderProgram built = ShaderProgram::fromFiles(
+            "voxel_bounce.dense", {"voxel_bounce.comp.glsl"}, {{"SVOGI_VOLUME_DENSE", "1"}});
+        m_sampling.check(built);
+        m_params.check(built);
+        m_program = std::move(built);
+    }
     return m_program;
 }
 
@@ -57,9 +65,13 @@ void DenseBounceStage::run(DenseVolume& volume, MipFilterStage& filter,
     for (int b = 1; b < bounces; ++b) {
         {
             GpuTimer::Scope scope(timer, stage::kVoxelBounce);
-            setGatherConeUniforms(p, cone, volume.grid, volume.levels());
-            p.setUniform("uResolution", volume.resolution());
-            bindForSampling(p, volume);
+            VoxelBounceParams params = gatherConeParams(cone, volume.grid);
+            params.resolution = volume.resolution();
+            m_params.set(params);
+            VolumeSamplingParams sampling = coneMarchParams(
+                volume.grid, volume.levels(), cone.stepFactor, cone.emptySpaceSkipping, false);
+            bindForSampling(volume, sampling);
+            m_sampling.set(sampling);
             m_direct.bindImage(0, 0, GL_READ_ONLY);
             volume.albedo.bindImage(1, 0, GL_READ_ONLY);
             volume.normal.bindImage(2, 0, GL_READ_ONLY);

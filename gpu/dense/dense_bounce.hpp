@@ -25,6 +25,7 @@
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/volume/cone_options.hpp"
+#include "gpu/volume/volume_sampling.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 
 namespace svogi {
@@ -32,6 +33,8 @@ namespace svogi {
 /// The dense volume's part of stage "voxel_bounce" (the octree's: OctreeBounceStage).
 class DenseBounceStage {
   public:
+    DenseBounceStage();
+
     /// Adds bounces - 1 bounces to the dense volume, whose level 0 holds the injected light
     /// and whose levels `filter` has just filtered; filters again after each.
     void run(DenseVolume& volume, MipFilterStage& filter, const ConeTraceOptions& cone, int bounces,
@@ -44,6 +47,8 @@ class DenseBounceStage {
     ShaderProgram& program();
 
     ShaderProgram m_program;
+    VolumeSamplingBlock m_sampling;
+    VoxelBounceBlock m_params;
     GlTexture m_direct;   // the injected level 0
     GlTexture m_bounced;  // the next level 0
 };

@@ -120,12 +120,12 @@ std::string DenseFrameVolume::samplingProblem() const {
     return m_volume ? std::string() : std::string("an allocated dense volume");
 }
 
-bool DenseFrameVolume::bindForSampling(ShaderProgram& program) const {
+bool DenseFrameVolume::bindForSampling(VolumeSamplingParams& params) const {
     if (!m_volume) {
-        program.setUniform("uVolumeAnisotropic", 0);  // nothing to sample yet
+        params.anisotropic = 0;  // nothing to sample yet
         return false;
     }
-    svogi::bindForSampling(program, *m_volume);
+    svogi::bindForSampling(*m_volume, params);
     return true;
 }
 

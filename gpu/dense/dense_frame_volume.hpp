@@ -51,7 +51,7 @@ class DenseFrameVolume final : public FrameVolume {
     ShaderDefine samplingDefine() const override { return {"SVOGI_VOLUME_DENSE", "1"}; }
     int samplingLevels() const override;
     std::string samplingProblem() const override;
-    bool bindForSampling(ShaderProgram& program) const override;
+    bool bindForSampling(VolumeSamplingParams& params) const override;
     void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut, const SkipReason& noVoxelsReason,
                            bool voxelEmission) const override;
     void addMemoryBytes(nlohmann::json& memory) const override;

@@ -3,9 +3,9 @@
 
 namespace svogi {
 
-void bindForSampling(ShaderProgram& p, const DenseVolume& volume) {
+void bindForSampling(const DenseVolume& volume, VolumeSamplingParams& params) {
     volume.radiance.bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
-    p.setUniform("uVolumeAnisotropic", volume.anisotropic() ? 1 : 0);
+    params.anisotropic = volume.anisotropic() ? 1 : 0;
     if (volume.anisotropic())
         for (std::size_t d = 0; d < volume.directional.size(); ++d)
             volume.directional[d].bindUnit(SVOGI_VOLUME_DIRECTIONAL_UNIT + static_cast<GLuint>(d));

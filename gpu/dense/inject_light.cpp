@@ -52,8 +52,11 @@ void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights
         scope.emplace(*timer, stage::kInjectLight);
 
     const VoxelGridMap& grid = volume.grid;
-    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lighting, "inject_light");
-    p.setUniform("uResolution", grid.resolution());
+    const VoxelBox box = region.isEmpty() ? VoxelBox::whole(grid.resolution()) : region;
+    VoxelLightingParams params{};
+    params.regionLo = box.lo;
+    params.regionHi = box.hi;
+    prepareVoxelLighting(p, m_options, grid, lights, shadows, params, m_lighting, "inject_light");
 
     // The static textures may have just been written by the voxelizer's image stores.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -62,9 +65,6 @@ void InjectLightStage::run(DenseVolume& volume, std::span<const GpuLight> lights
     if (volume.emission)
         volume.emission.bindImage(kEmissionImage, 0, GL_READ_ONLY);
     volume.radiance.bindImage(kRadianceImage, 0, GL_WRITE_ONLY);
-    const VoxelBox box = region.isEmpty() ? VoxelBox::whole(grid.resolution()) : region;
-    p.setUniform("uRegionLo", box.lo);
-    p.setUniform("uRegionHi", box.hi);
     p.dispatchInvocations(glm::uvec3(box.size()));
     // Readers of the radiance: the mip filter (images), tracers (texture fetches), downloads.
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |

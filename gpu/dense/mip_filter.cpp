@@ -4,9 +4,27 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <optional>
 
 namespace svogi {
+
+namespace {
+
+// MipFilterParams in std140: each ivec3 with an int in its fourth word.
+static_assert(offsetof(MipFilterParams, direction) == 12);
+static_assert(offsetof(MipFilterParams, regionHi) == 16);
+static_assert(sizeof(MipFilterParams) == 32);
+#define SVOGI_MIP_MEMBER(m) SVOGI_UNIFORM_MEMBER(MipFilterParams, "uMip", m)
+constexpr UniformBlockMember kMipFilterParamsMembers[] = {
+    SVOGI_MIP_MEMBER(regionLo),
+    SVOGI_MIP_MEMBER(direction),
+    SVOGI_MIP_MEMBER(regionHi),
+    SVOGI_MIP_MEMBER(facing),
+};
+#undef SVOGI_MIP_MEMBER
+
+}  // namespace
 
 nlohmann::json MipFilterOptions::toJson() const {
     return {{"last_level", lastLevel}, {"anisotropic", anisotropic}};
@@ -15,26 +33,31 @@ nlohmann::json MipFilterOptions::toJson() const {
 MipFilterStage::MipFilterStage(const MipFilterOptions& options)
     : m_options(options),
       m_program(ShaderProgram::fromFiles("mip_filter", {"mip_filter.comp.glsl"})),
-      m_directionalProgram(ShaderProgram::fromFiles("mip_filter_directional",
-                                                    {"mip_filter_directional.comp.glsl"})) {
+      m_directionalProgram(
+          ShaderProgram::fromFiles("mip_filter_directional", {"mip_filter_directional.comp.glsl"})),
+      m_params("mip_filter.params", SVOGI_MIP_FILTER_PARAMS_BINDING, "MipFilterBlock",
+               kMipFilterParamsMembers) {
+    m_params.check(m_program);
+    m_params.check(m_directionalProgram);
     SVOGI_CHECK(options.lastLevel >= -1, "mip_filter: lastLevel {} (use -1 for all levels)",
                 options.lastLevel);
 }
 
-namespace {
-
 // The texels of one destination level a run writes: the parents of the source level's box.
-VoxelBox dispatchRegion(ShaderProgram& program, const VoxelBox& sourceBox) {
+VoxelBox MipFilterStage::dispatchRegion(ShaderProgram& program, const VoxelBox& sourceBox,
+                                        int direction, bool facing) {
     const VoxelBox box = sourceBox.parent();
-    program.setUniform("uRegionLo", box.lo);
-    program.setUniform("uRegionHi", box.hi);
+    MipFilterParams params{};
+    params.regionLo = box.lo;
+    params.regionHi = box.hi;
+    params.direction = direction;
+    params.facing = facing ? 1 : 0;
+    m_params.set(params);
     const glm::uvec3 size(box.size());
     if (size.x > 0 && size.y > 0 && size.z > 0)
         program.dispatchInvocations(size);
     return box;
 }
-
-}  // namespace
 
 int MipFilterStage::lastLevel(int levels, const MipFilterScope& part) const {
     int last = levels - 1;
@@ -69,7 +92,7 @@ void MipFilterStage::run(GlTexture& radiance, GpuTimer* timer, const MipFilterSc
     for (int level = 0; level < last; ++level) {
         radiance.bindImage(0, level, GL_READ_ONLY);
         radiance.bindImage(1, level + 1, GL_WRITE_ONLY);
-        box = dispatchRegion(m_program, box);
+        box = dispatchRegion(m_program, box, 0, false);
         // The next level reads what this one wrote.
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
@@ -109,10 +132,9 @@ void MipFilterStage::runDirectional(const GlTexture& radiance,
                 destination.bindImage(0, level - 1, GL_READ_ONLY);
                 radiance.bindImage(2, 0, GL_READ_ONLY);
             }
-            m_directionalProgram.setUniform("uFacing", level == 0 && normals != nullptr ? 1 : 0);
             destination.bindImage(1, level, GL_WRITE_ONLY);
-            m_directionalProgram.setUniform("uDirection", d);
-            written = dispatchRegion(m_directionalProgram, source);
+            written =
+                dispatchRegion(m_directionalProgram, source, d, level == 0 && normals != nullptr);
         }
         source = written;
         glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

@@ -42,7 +42,10 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
+
+#include "shaders/shared/mip_filter_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -96,10 +99,15 @@ class MipFilterStage {
   private:
     /// The last volume level a run writes, for a chain of `levels` levels.
     int lastLevel(int levels, const MipFilterScope& scope) const;
+    /// Sets the parameters for the parents of `sourceBox` (and the directional pass's
+    /// `direction` and `facing`), dispatches `program` over them and returns their box.
+    VoxelBox dispatchRegion(ShaderProgram& program, const VoxelBox& sourceBox, int direction,
+                            bool facing);
 
     MipFilterOptions m_options;
     ShaderProgram m_program;
     ShaderProgram m_directionalProgram;
+    UniformBlock<MipFilterParams> m_params;  // set before each dispatch
 };
 
 }  // namespace svogi

@@ -31,13 +31,11 @@ float radians(float degrees) {
 // ConeTraceParams in std140: 20 scalars of 4 bytes packed, then the vec4 on a 16-byte boundary.
 static_assert(offsetof(ConeTraceParams, interleavedCones) == 19 * 4);
 static_assert(offsetof(ConeTraceParams, background) == 80);
-static_assert(sizeof(ConeTraceParams) == 96);
+static_assert(offsetof(ConeTraceParams, shadowNormalOffsetTexels) == 96);
+static_assert(sizeof(ConeTraceParams) == 112);
 
 // ConeTraceParams as C++ lays it out, checked against each program when it links.
-#define SVOGI_CONE_MEMBER(m)                      \
-    UniformBlockMember {                          \
-        "uCone." #m, offsetof(ConeTraceParams, m) \
-    }
+#define SVOGI_CONE_MEMBER(m) SVOGI_UNIFORM_MEMBER(ConeTraceParams, "uCone", m)
 constexpr UniformBlockMember kConeTraceParamsMembers[] = {
     SVOGI_CONE_MEMBER(mode),
     SVOGI_CONE_MEMBER(lightCount),
@@ -60,6 +58,10 @@ constexpr UniformBlockMember kConeTraceParamsMembers[] = {
     SVOGI_CONE_MEMBER(voxelLevel),
     SVOGI_CONE_MEMBER(interleavedCones),
     SVOGI_CONE_MEMBER(background),
+    SVOGI_CONE_MEMBER(shadowNormalOffsetTexels),
+    SVOGI_CONE_MEMBER(shadowConstantBiasTexels),
+    SVOGI_CONE_MEMBER(shadowSlopeBiasTexels),
+    SVOGI_CONE_MEMBER(shadowMaxSlope),
 };
 #undef SVOGI_CONE_MEMBER
 
@@ -73,7 +75,8 @@ ConeTraceStage::ConeTraceStage(int width, int height)
     : m_output(makePixelImage("cone_trace.output", GL_RGBA32F, width, height)),
       m_gather(makePixelImage("cone_trace.gather", GL_RGBA32F, width, height)),
       m_params("cone_trace.params", SVOGI_CONE_TRACE_PARAMS_BINDING, "ConeTraceBlock",
-               kConeTraceParamsMembers) {}
+               kConeTraceParamsMembers),
+      m_sampling("cone_trace.sampling") {}
 
 // Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
 // a good part of a small frame's set-up.
@@ -85,6 +88,7 @@ ShaderProgram& ConeTraceStage::program(const FrameVolume& volume) {
             ShaderProgram::fromFiles(fmt::format("cone_trace.{}", volume.name()),
                                      {"cone_trace.comp.glsl"}, {volume.samplingDefine()});
         m_params.check(built);
+        m_sampling.check(built);
         p = std::move(built);
     }
     return p;
@@ -104,10 +108,12 @@ ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
     return {counts[0], counts[1]};
 }
 
-void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
-                               const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
-                               const GlBuffer& lights, int lightCount,
-                               const ShadowMapStage* shadowMaps, const CameraMatrices& camera) {
+VolumeSamplingParams ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
+                                               const GBufferStage& gbuffer,
+                                               const VoxelGridMap& grid, int levels,
+                                               const GlBuffer& lights, int lightCount,
+                                               const ShadowMapStage* shadowMaps,
+                                               const CameraMatrices& camera) {
     options.validate();
     SVOGI_CHECK(options.voxelLevel < levels,
                 "voxel level {} does not exist: the volume has levels 0 to {}", options.voxelLevel,
@@ -116,8 +122,6 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     const auto extent = static_cast<float>(grid.extent());
     p.setUniform("uInverseViewProjection", camera.inverseViewProjection);
     p.setUniform("uCameraPosition", camera.position);
-    setConeMarchUniforms(p, grid, levels, options.stepFactor, options.emptySpaceSkipping,
-                         options.countSamples);
     // Shadow maps for the direct light when asked for and made (a frame without lights, or of
     // a mode without shadows, has none).
     const bool mapShadows = options.directShadows == DirectShadows::ShadowMaps &&
@@ -144,11 +148,11 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     params.voxelLevel = options.voxelLevel;
     params.interleavedCones = flag(IndirectFilterStage::needed(options));
     params.background = glm::vec4(options.background, 0.0f);
+    params.shadowNormalOffsetTexels = options.shadowNormalOffsetTexels;
+    params.shadowConstantBiasTexels = options.shadowConstantBiasTexels;
+    params.shadowSlopeBiasTexels = options.shadowSlopeBiasTexels;
+    params.shadowMaxSlope = kMaxShadowSlope;
     m_params.set(params);
-    p.setUniform("uShadowNormalOffsetTexels", options.shadowNormalOffsetTexels);
-    p.setUniform("uShadowConstantBiasTexels", options.shadowConstantBiasTexels);
-    p.setUniform("uShadowSlopeBiasTexels", options.shadowSlopeBiasTexels);
-    p.setUniform("uShadowMaxSlope", kMaxShadowSlope);
     if (mapShadows) {
         shadowMaps->bindForSampling();
         shadowMaps->bindDepthForSampling();
@@ -159,6 +163,8 @@ void ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options
     gbuffer.normal().bindUnit(SVOGI_GBUFFER_NORMAL_UNIT);
     gbuffer.baseColor().bindUnit(SVOGI_GBUFFER_BASE_COLOR_UNIT);
     gbuffer.emission().bindUnit(SVOGI_GBUFFER_EMISSION_UNIT);
+    return coneMarchParams(grid, levels, options.stepFactor, options.emptySpaceSkipping,
+                           options.countSamples);
 }
 
 void ConeTraceStage::dispatch(const ShaderProgram& p, const GBufferStage& gbuffer,
@@ -190,10 +196,12 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
     SVOGI_CHECK(problem.empty() || options.mode == ConeTraceMode::Phong, "cone tracing needs {}",
                 problem);
     ShaderProgram& p = program(volume);
-    setCommon(p, options, gbuffer, volume.grid(), volume.samplingLevels(), lights, lightCount,
-              shadowMaps, camera);
+    VolumeSamplingParams sampling =
+        setCommon(p, options, gbuffer, volume.grid(), volume.samplingLevels(), lights, lightCount,
+                  shadowMaps, camera);
     GpuTimer::Scope scope(timer, stage::kConeTrace);
-    volume.bindForSampling(p);
+    volume.bindForSampling(sampling);
+    m_sampling.set(sampling);
     dispatch(p, gbuffer, options.countSamples);
 }
 
@@ -210,10 +218,12 @@ void ConeTraceStage::runWithoutVoxels(const FrameVolume& volume, const ConeTrace
     ShaderProgram& p = program(volume);
     const VoxelGridMap& grid = volume.grid();
     const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
-    setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
-    // No cone reads the volume here, but its sampling uniforms are declared: they get the
-    // volume's values, or "nothing to sample" when it is not built (bindForSampling).
-    (void)volume.bindForSampling(p);
+    VolumeSamplingParams sampling =
+        setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
+    // No cone reads the volume here, but its sampling block is declared: it gets the volume's
+    // values, or "nothing to sample" when it is not built (bindForSampling).
+    (void)volume.bindForSampling(sampling);
+    m_sampling.set(sampling);
     GpuTimer::Scope scope(timer, stage::kConeTrace);
     dispatch(p, gbuffer, options.countSamples);
 }

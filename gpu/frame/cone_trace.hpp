@@ -40,6 +40,7 @@
 #include "gpu/scene/shadow_map.hpp"
 #include "gpu/volume/cone_options.hpp"
 #include "gpu/volume/frame_volume.hpp"
+#include "gpu/volume/volume_sampling.hpp"
 
 #include "shaders/shared/cone_trace_params.h"
 
@@ -91,12 +92,13 @@ class ConeTraceStage {
 
   private:
     /// Sets the parameters both programs share (options, camera, grid of `grid` with `levels`
-    /// mip levels: the uniform block ConeTraceParams and the uniforms of the included files)
-    /// and binds the lights and the G-buffer.
-    void setCommon(ShaderProgram& program, const ConeTraceOptions& options,
-                   const GBufferStage& gbuffer, const VoxelGridMap& grid, int levels,
-                   const GlBuffer& lights, int lightCount, const ShadowMapStage* shadowMaps,
-                   const CameraMatrices& camera);
+    /// mip levels: the uniform block ConeTraceParams and the camera's uniforms) and binds the
+    /// lights and the G-buffer; returns the march's members of the sampling block, which the
+    /// caller completes with the volume's (FrameVolume::bindForSampling) and sets.
+    VolumeSamplingParams setCommon(ShaderProgram& program, const ConeTraceOptions& options,
+                                   const GBufferStage& gbuffer, const VoxelGridMap& grid,
+                                   int levels, const GlBuffer& lights, int lightCount,
+                                   const ShadowMapStage* shadowMaps, const CameraMatrices& camera);
     /// Dispatches one invocation per pixel, with the barriers around it, then releases the
     /// shadow maps' depth sampling.
     void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
@@ -105,6 +107,7 @@ class ConeTraceStage {
     GlTexture m_gather;
     GlBuffer m_sampleCounts;
     UniformBlock<ConeTraceParams> m_params;
+    VolumeSamplingBlock m_sampling;
     bool m_counted = false;
     ShaderProgram& program(const FrameVolume& volume);
 

@@ -15,10 +15,7 @@ static_assert(offsetof(IndirectFilterParams, mode) == 64);
 static_assert(offsetof(IndirectFilterParams, temporalHistory) == 64 + 4 * 4);
 static_assert(sizeof(IndirectFilterParams) == 96);
 
-#define SVOGI_FILTER_MEMBER(m)                           \
-    UniformBlockMember {                                 \
-        "uFilter." #m, offsetof(IndirectFilterParams, m) \
-    }
+#define SVOGI_FILTER_MEMBER(m) SVOGI_UNIFORM_MEMBER(IndirectFilterParams, "uFilter", m)
 constexpr UniformBlockMember kIndirectFilterParamsMembers[] = {
     SVOGI_FILTER_MEMBER(previousViewProjection),
     SVOGI_FILTER_MEMBER(mode),

@@ -12,11 +12,18 @@
 
 namespace svogi {
 
+OctreeBounceStage::OctreeBounceStage()
+    : m_sampling("voxel_bounce.octree.sampling"), m_params("voxel_bounce.octree.params") {}
+
 ShaderProgram& OctreeBounceStage::program() {
     if (!m_program) {
+        // Kept only once its blocks checked out: a failed check is thrown again next time.
         const std::vector<ShaderDefine> defines = {{"SVOGI_VOLUME_OCTREE", "1"}};
-        m_program =
+        ShaderProgram built =
             ShaderProgram::fromFiles("voxel_bounce.octree", {"voxel_bounce.comp.glsl"}, defines);
+        m_sampling.check(built);
+        m_params.check(built);
+        m_program = std::move(built);
     }
     return m_program;
 }
@@ -37,10 +44,16 @@ void OctreeBounceStage::run(OctreeVolume& volume, const GlBuffer& direct,
     for (int b = 1; b < bounces; ++b) {
         {
             GpuTimer::Scope scope(timer, stage::kVoxelBounce);
-            setGatherConeUniforms(p, cone, volume.grid(), volume.levelCount());
-            SVOGI_CHECK(bindForSampling(p, volume), "voxel_bounce: the octree is not filtered");
-            p.setUniform("uLeafCount", count);
-            p.setUniform("uFirstLeafNode", leaves.firstLeafNode());
+            VoxelBounceParams params = gatherConeParams(cone, volume.grid());
+            params.leafCount = count;
+            params.firstLeafNode = leaves.firstLeafNode();
+            m_params.set(params);
+            VolumeSamplingParams sampling =
+                coneMarchParams(volume.grid(), volume.levelCount(), cone.stepFactor,
+                                cone.emptySpaceSkipping, false);
+            SVOGI_CHECK(bindForSampling(volume, sampling),
+                        "voxel_bounce: the octree is not filtered");
+            m_sampling.set(sampling);
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
             leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
             leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);

@@ -9,11 +9,14 @@
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/volume/cone_options.hpp"
+#include "gpu/volume/volume_sampling.hpp"
 
 namespace svogi {
 
 class OctreeBounceStage {
   public:
+    OctreeBounceStage();
+
     /// Adds bounces - 1 bounces to the octree: `direct` is the injection's leaf radiance, just
     /// filtered; filters again after each.
     void run(OctreeVolume& volume, const GlBuffer& direct, const ConeTraceOptions& cone,
@@ -26,6 +29,8 @@ class OctreeBounceStage {
     ShaderProgram& program();
 
     ShaderProgram m_program;
+    VolumeSamplingBlock m_sampling;
+    VoxelBounceBlock m_params;
     GlBuffer m_leafValues;  // vec4 per leaf slot
 };
 

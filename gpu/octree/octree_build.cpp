@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <limits>
 #include <span>
 #include <string>
@@ -41,6 +42,49 @@ std::uint64_t tileUpperBound(std::uint64_t fragmentCount, int levelCount) {
     return tiles;
 }
 
+// OctreeBuildParams in std140: 12 scalars of 4 bytes, packed.
+static_assert(offsetof(OctreeBuildParams, maxGroupsX) == 32);
+static_assert(sizeof(OctreeBuildParams) == 48);
+#define SVOGI_BUILD_MEMBER(m) SVOGI_UNIFORM_MEMBER(OctreeBuildParams, "uBuild", m)
+constexpr UniformBlockMember kOctreeBuildParamsMembers[] = {
+    SVOGI_BUILD_MEMBER(fragmentCount),
+    SVOGI_BUILD_MEMBER(firstFragment),
+    SVOGI_BUILD_MEMBER(wordsPerFragment),
+    SVOGI_BUILD_MEMBER(log2Resolution),
+    SVOGI_BUILD_MEMBER(level),
+    SVOGI_BUILD_MEMBER(uniformRange),
+    SVOGI_BUILD_MEMBER(rangeFirst),
+    SVOGI_BUILD_MEMBER(rangeCount),
+    SVOGI_BUILD_MEMBER(maxGroupsX),
+    SVOGI_BUILD_MEMBER(pad0),
+    SVOGI_BUILD_MEMBER(pad1),
+    SVOGI_BUILD_MEMBER(pad2),
+};
+#undef SVOGI_BUILD_MEMBER
+
+// OctreeRelayoutParams in std140: 4 scalars, then three arrays of uvec4 (an array is one member
+// of the program's table, named by its first element).
+static_assert(offsetof(OctreeRelayoutParams, staticFirst) == 16);
+static_assert(sizeof(OctreeRelayoutParams) == 16 + 3 * 16 * SVOGI_RELAYOUT_LEVEL_VECTORS);
+#define SVOGI_RELAYOUT_MEMBER(m) SVOGI_UNIFORM_MEMBER(OctreeRelayoutParams, "uRelayout", m)
+constexpr UniformBlockMember kOctreeRelayoutParamsMembers[] = {
+    SVOGI_RELAYOUT_MEMBER(nodeCount),      SVOGI_RELAYOUT_MEMBER(levelCount),
+    SVOGI_RELAYOUT_MEMBER(pad0),           SVOGI_RELAYOUT_MEMBER(pad1),
+    SVOGI_RELAYOUT_MEMBER(staticFirst[0]), SVOGI_RELAYOUT_MEMBER(dynamicFirst[0]),
+    SVOGI_RELAYOUT_MEMBER(targetFirst[0]),
+};
+#undef SVOGI_RELAYOUT_MEMBER
+
+/// A chain of levelCount + 1 level ranges, four to a uvec4.
+void packLevelChain(std::span<const std::uint32_t> chain,
+                    glm::uvec4 (&packed)[SVOGI_RELAYOUT_LEVEL_VECTORS]) {
+    SVOGI_CHECK(chain.size() <= 4 * SVOGI_RELAYOUT_LEVEL_VECTORS,
+                "octree_build: {} level ranges, more than the relayout's {}", chain.size(),
+                4 * SVOGI_RELAYOUT_LEVEL_VECTORS);
+    for (std::size_t l = 0; l < chain.size(); ++l)
+        packed[l / 4][static_cast<glm::length_t>(l % 4)] = chain[l];
+}
+
 }  // namespace
 
 nlohmann::json OctreeBuildOptions::toJson() const {
@@ -56,7 +100,14 @@ OctreeBuildStage::OctreeBuildStage(const OctreeBuildOptions& options)
       m_args(ShaderProgram::fromFiles("octree_args", {"octree_args.comp.glsl"})),
       m_init(ShaderProgram::fromFiles("octree_init", {"octree_init.comp.glsl"})),
       m_relayout(ShaderProgram::fromFiles("octree_relayout", {"octree_relayout.comp.glsl"})),
+      m_params("octree_build.params", SVOGI_OCTREE_BUILD_PARAMS_BINDING, "OctreeBuildBlock",
+               kOctreeBuildParamsMembers),
+      m_relayoutParams("octree_build.relayout_params", SVOGI_OCTREE_RELAYOUT_PARAMS_BINDING,
+                       "OctreeRelayoutBlock", kOctreeRelayoutParamsMembers),
       m_info(GlBufferDesc{"octree_info", SVOGI_INFO_WORDS * sizeof(std::uint32_t)}) {
+    for (const ShaderProgram* program : {&m_flag, &m_allocate, &m_args, &m_init})
+        m_params.check(*program);
+    m_relayoutParams.check(m_relayout);
     SVOGI_CHECK(options.memoryBudgetBytes >= kTileBytes,
                 "octree_build: a budget of {} bytes holds no tile ({} bytes)",
                 options.memoryBudgetBytes, kTileBytes);
@@ -214,10 +265,12 @@ std::vector<std::uint32_t> OctreeBuildStage::runLevels(
     m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     m_info.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_info.id());
-    m_flag.setUniform("uFragmentCount", fragmentCount);
-    m_flag.setUniform("uFirstFragment", firstFragment);
-    m_flag.setUniform("uWordsPerFragment", wordsPerFragment);
-    m_flag.setUniform("uLog2Resolution", levels - 1);
+    OctreeBuildParams params{};
+    params.fragmentCount = fragmentCount;
+    params.firstFragment = firstFragment;
+    params.wordsPerFragment = wordsPerFragment;
+    params.log2Resolution = levels - 1;
+    params.maxGroupsX = m_options.maxGroupsX > 0 ? m_options.maxGroupsX : 65535u;
     // The uploads and copies before must land before the shaders read the buffers.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -227,38 +280,40 @@ std::vector<std::uint32_t> OctreeBuildStage::runLevels(
         return static_cast<GLintptr>((SVOGI_INFO_DISPATCH + 3u * level) * sizeof(std::uint32_t));
     };
     for (std::uint32_t level = 0; level < levels; ++level) {
-        m_flag.setUniform("uLevel", level);
+        params.level = level;
+        params.uniformRange = 0;
+        m_params.set(params);
         m_flag.dispatch(fragmentGroups);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         if (level + 1 == levels)
             break;  // leaves keep their flags
 
-        m_allocate.setUniform("uLevel", level);
         if (base != nullptr) {
             // The restored static nodes of this level: those the inserted fragments flagged get
             // a tile (or keep theirs).
             const std::uint32_t first = base->levelFirstNode[level];
             const std::uint32_t count = base->levelFirstNode[level + 1] - first;
-            m_allocate.setUniform("uUniformRange", 1u);
-            m_allocate.setUniform("uRangeFirst", first);
-            m_allocate.setUniform("uRangeCount", count);
+            params.uniformRange = 1;
+            params.rangeFirst = first;
+            params.rangeCount = count;
+            m_params.set(params);
             m_allocate.dispatch(deviceDispatchGrid1d(count, kLocalSize));
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         }
-        m_allocate.setUniform("uUniformRange", 0u);  // the range from the info buffer
-        m_allocate.setUniform("uRangeFirst", 0u);
-        m_allocate.setUniform("uRangeCount", 0u);
+        params.uniformRange = 0;  // the range from the info buffer
+        params.rangeFirst = 0;
+        params.rangeCount = 0;
+        m_params.set(params);
         m_allocate.use();
         glDispatchComputeIndirect(dispatchOffset(level));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 
-        m_args.setUniform("uLevel", level);
-        m_args.setUniform("uMaxGroupsX", m_options.maxGroupsX > 0 ? m_options.maxGroupsX : 65535u);
         m_args.dispatch({1u, 1u, 1u});
         // The init pass and the next allocate pass take their sizes from what args wrote.
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
 
-        m_init.setUniform("uLevel", level + 1);
+        params.level = level + 1;
+        m_params.set(params);
         m_init.use();
         glDispatchComputeIndirect(dispatchOffset(level + 1));
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -367,11 +422,13 @@ void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragme
     GlBuffer laidOut(GlBufferDesc{"octree_node_pool", std::size_t(tiles) * kTileBytes});
     m_nodePool.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     laidOut.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_RELAYOUT_TARGET_BINDING);
-    m_relayout.setUniform("uNodeCount", tiles * SVOGI_TILE_NODES);
-    m_relayout.setUniform("uLevelCount", static_cast<unsigned>(levels));
-    m_relayout.setUniform("uStatic", std::span<const unsigned>(base.levelFirstNode));
-    m_relayout.setUniform("uDynamic", std::span<const unsigned>(dynamicFirst));
-    m_relayout.setUniform("uTarget", std::span<const unsigned>(target));
+    OctreeRelayoutParams relayout{};
+    relayout.nodeCount = tiles * SVOGI_TILE_NODES;
+    relayout.levelCount = static_cast<std::uint32_t>(levels);
+    packLevelChain(base.levelFirstNode, relayout.staticFirst);
+    packLevelChain(dynamicFirst, relayout.dynamicFirst);
+    packLevelChain(target, relayout.targetFirst);
+    m_relayoutParams.set(relayout);
     dispatch1d(m_relayout, tiles * SVOGI_TILE_NODES);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 

@@ -39,6 +39,10 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
+
+#include "shaders/shared/octree_build_params.h"
+#include "shaders/shared/octree_relayout_params.h"
 
 #include <nlohmann/json.hpp>
 
@@ -124,7 +128,7 @@ class OctreeBuildStage {
     std::vector<std::uint32_t> insertPass(const OctreeSnapshot& base, const GlBuffer& fragments,
                                           std::uint32_t firstFragment, std::uint32_t fragmentCount,
                                           std::uint32_t wordsPerFragment);
-    /// Binds the buffers, sets the uniforms and runs levels 0 .. L-1 over fragments
+    /// Binds the buffers, sets the parameters and runs levels 0 .. L-1 over fragments
     /// [firstFragment, + fragmentCount): flag, allocate (over `base`'s static range too when not
     /// null), args, init; returns the info words read back.
     std::vector<std::uint32_t> runLevels(const GlBuffer& fragments, std::uint32_t firstFragment,
@@ -138,6 +142,8 @@ class OctreeBuildStage {
     ShaderProgram m_args;
     ShaderProgram m_init;
     ShaderProgram m_relayout;
+    UniformBlock<OctreeBuildParams> m_params;             // set before each pass of runLevels
+    UniformBlock<OctreeRelayoutParams> m_relayoutParams;  // set before the relayout pass
     GlBuffer m_nodePool;
     GlBuffer m_info;
     std::size_t m_capacityTiles = 0;

@@ -21,10 +21,7 @@ namespace {
 static_assert(offsetof(OctreeLevelParams, log2Resolution) == 12);
 static_assert(sizeof(OctreeLevelParams) == 16);
 
-#define SVOGI_LEVEL_MEMBER(m)                            \
-    UniformBlockMember {                                 \
-        "uLevelPass." #m, offsetof(OctreeLevelParams, m) \
-    }
+#define SVOGI_LEVEL_MEMBER(m) SVOGI_UNIFORM_MEMBER(OctreeLevelParams, "uLevelPass", m)
 constexpr UniformBlockMember kOctreeLevelParamsMembers[] = {
     SVOGI_LEVEL_MEMBER(level),
     SVOGI_LEVEL_MEMBER(firstNode),

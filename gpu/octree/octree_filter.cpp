@@ -21,10 +21,7 @@ namespace {
 static_assert(offsetof(OctreeFilterParams, directionalStride) == 10 * 4);
 static_assert(sizeof(OctreeFilterParams) == 48);
 
-#define SVOGI_FILTER_MEMBER(m)                         \
-    UniformBlockMember {                               \
-        "uFilter." #m, offsetof(OctreeFilterParams, m) \
-    }
+#define SVOGI_FILTER_MEMBER(m) SVOGI_UNIFORM_MEMBER(OctreeFilterParams, "uFilter", m)
 constexpr UniformBlockMember kOctreeFilterParamsMembers[] = {
     SVOGI_FILTER_MEMBER(firstLeafNode),
     SVOGI_FILTER_MEMBER(leafLevel),

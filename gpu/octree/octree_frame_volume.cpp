@@ -95,8 +95,8 @@ std::string OctreeFrameVolume::samplingProblem() const {
                        m_octree.levelCount(), bricks.bricksPerAxis());
 }
 
-bool OctreeFrameVolume::bindForSampling(ShaderProgram& program) const {
-    return svogi::bindForSampling(program, m_octree);
+bool OctreeFrameVolume::bindForSampling(VolumeSamplingParams& params) const {
+    return svogi::bindForSampling(m_octree, params);
 }
 
 void OctreeFrameVolume::noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut,

@@ -75,12 +75,13 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     if (!m_radiance || m_radiance.size() < radianceBytes)
         m_radiance = GlBuffer(GlBufferDesc{"octree_leaf_radiance", radianceBytes});
     const VoxelBox box = region.isEmpty() ? VoxelBox::whole(grid.resolution()) : region;
-    p.setUniform("uRegionLo", glm::uvec3(box.lo));
-    p.setUniform("uRegionHi", glm::uvec3(box.hi));
+    VoxelLightingParams params{};
+    params.regionLo = box.lo;
+    params.regionHi = box.hi;
+    params.leafCount = m_leafCount;
+    params.firstLeafNode = leaves.firstLeafNode();
     // The same lighting set-up as InjectLightStage: voxel_lighting.glsl is the same code.
-    prepareVoxelLighting(p, m_options, grid, lights, shadows, m_lighting, "octree_inject");
-    p.setUniform("uLeafCount", m_leafCount);
-    p.setUniform("uFirstLeafNode", leaves.firstLeafNode());
+    prepareVoxelLighting(p, m_options, grid, lights, shadows, params, m_lighting, "octree_inject");
 
     // The leaf attributes and the cells may have just been written by their stages.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

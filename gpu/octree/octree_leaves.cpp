@@ -39,10 +39,7 @@ void ensureBuffer(GlBuffer& buffer, const char* label, std::size_t bytes) {
 static_assert(offsetof(OctreeLeavesParams, emissionUnit) == 24);
 static_assert(sizeof(OctreeLeavesParams) == 32);
 
-#define SVOGI_LEAVES_MEMBER(m)                         \
-    UniformBlockMember {                               \
-        "uLeaves." #m, offsetof(OctreeLeavesParams, m) \
-    }
+#define SVOGI_LEAVES_MEMBER(m) SVOGI_UNIFORM_MEMBER(OctreeLeavesParams, "uLeaves", m)
 constexpr UniformBlockMember kOctreeLeavesParamsMembers[] = {
     SVOGI_LEAVES_MEMBER(fragmentCount),    SVOGI_LEAVES_MEMBER(firstFragment),
     SVOGI_LEAVES_MEMBER(wordsPerFragment), SVOGI_LEAVES_MEMBER(log2Resolution),

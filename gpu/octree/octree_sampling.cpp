@@ -7,15 +7,15 @@
 
 namespace svogi {
 
-bool bindForSampling(ShaderProgram& p, const OctreeVolume& volume) {
+bool bindForSampling(const OctreeVolume& volume, VolumeSamplingParams& params) {
     const OctreeFilterStage& bricks = volume.bricks();
     const bool built = volume.levelCount() > 0 && bricks.bricksPerAxis() > 0;
-    p.setUniform("uOctreeLevelCount", volume.levelCount());
-    p.setUniform("uBrickPoolBricks", bricks.bricksPerAxis());
+    params.octreeLevelCount = volume.levelCount();
+    params.brickPoolBricks = bricks.bricksPerAxis();
     const bool anisotropic = built && bricks.directionalBricksPerAxis() > 0;
-    p.setUniform("uOctreeAnisotropic", anisotropic ? 1 : 0);
-    p.setUniform("uOctreeDirectionalStride", bricks.directionalStride());
-    p.setUniform("uDirectionalBricks", std::max(bricks.directionalBricksPerAxis(), 1u));
+    params.anisotropic = anisotropic ? 1 : 0;
+    params.directionalStride = bricks.directionalStride();
+    params.directionalBricks = std::max(bricks.directionalBricksPerAxis(), 1u);
     if (!built)
         return false;
     volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);

@@ -135,10 +135,11 @@ std::uint32_t VoxelFragmentListStage::drawPass(const GpuScene& scene, const Voxe
     m_counter.uploadValues(std::span<const std::uint32_t>(counter0));
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     ShaderProgram& program = m_draw[variant];
-    program.setUniform("u_fragmentCapacity", m_capacity);
+    VoxelizeParams output{};
+    output.fragmentCapacity = m_capacity;
     m_fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
     m_counter.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_COUNTER_BINDING);
-    m_drawPass.draw(scene, grid, program, m_emissionUnit, part);
+    m_drawPass.draw(scene, grid, program, m_emissionUnit, output, part);
     // Later passes read the records; the read-back below sees the counter.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     const std::vector<std::uint32_t> counter = m_counter.downloadValues<std::uint32_t>();

@@ -8,9 +8,17 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <type_traits>
+
+/// One row of a block's member table: the name the program gives the member (`instance.member`,
+/// the block holding one struct `instance`) and its offset in the C++ struct.
+#define SVOGI_UNIFORM_MEMBER(Params, instance, member) \
+    ::svogi::UniformBlockMember {                      \
+        instance "." #member, offsetof(Params, member) \
+    }
 
 namespace svogi {
 

@@ -20,6 +20,8 @@
 #include "gpu/volume/cone_options.hpp"
 #include "gpu/volume/stage_plan.hpp"
 
+#include "shaders/shared/volume_sampling_params.h"
+
 #include <nlohmann/json.hpp>
 
 #include <span>
@@ -96,9 +98,10 @@ class FrameVolume {
     /// Empty when the volume can be sampled; else what it lacks ("a built and filtered
     /// octree ...").
     virtual std::string samplingProblem() const = 0;
-    /// Binds the volume's structures and sets its uniforms for the sampling interface; false,
-    /// binding no structure, when it cannot be sampled yet.
-    virtual bool bindForSampling(ShaderProgram& program) const = 0;
+    /// Binds the volume's structures for the sampling interface and writes its own members of
+    /// `params` (the caller sets the block); false, binding no structure, when it cannot be
+    /// sampled yet.
+    virtual bool bindForSampling(VolumeSamplingParams& params) const = 0;
 
     /// Appends what the volume did not allocate because no stage read it: the volume itself
     /// (`noVoxelsReason`) and, when no material of the voxels emits, its emission.

@@ -12,25 +12,24 @@ namespace svogi {
 
 namespace {
 
-// VoxelLightingParams in std140: the vec4, then 7 scalars and the padding.
+// VoxelLightingParams in std140: the vec4, 8 scalars, then each ivec3 with a scalar in its
+// fourth word.
 static_assert(offsetof(VoxelLightingParams, lightCount) == 16);
 static_assert(offsetof(VoxelLightingParams, useShadows) == 16 + 6 * 4);
-static_assert(sizeof(VoxelLightingParams) == 48);
+static_assert(offsetof(VoxelLightingParams, regionLo) == 48);
+static_assert(offsetof(VoxelLightingParams, leafCount) == 60);
+static_assert(offsetof(VoxelLightingParams, regionHi) == 64);
+static_assert(sizeof(VoxelLightingParams) == 80);
 
-#define SVOGI_LIGHTING_MEMBER(m)                          \
-    UniformBlockMember {                                  \
-        "uLighting." #m, offsetof(VoxelLightingParams, m) \
-    }
+#define SVOGI_LIGHTING_MEMBER(m) SVOGI_UNIFORM_MEMBER(VoxelLightingParams, "uLighting", m)
 constexpr UniformBlockMember kVoxelLightingParamsMembers[] = {
-    SVOGI_LIGHTING_MEMBER(gridOrigin),
-    SVOGI_LIGHTING_MEMBER(lightCount),
-    SVOGI_LIGHTING_MEMBER(voxelSize),
-    SVOGI_LIGHTING_MEMBER(normalOffset),
-    SVOGI_LIGHTING_MEMBER(constantBiasTexels),
-    SVOGI_LIGHTING_MEMBER(slopeBiasTexels),
-    SVOGI_LIGHTING_MEMBER(maxSlope),
-    SVOGI_LIGHTING_MEMBER(useShadows),
-    SVOGI_LIGHTING_MEMBER(pad0),
+    SVOGI_LIGHTING_MEMBER(gridOrigin),         SVOGI_LIGHTING_MEMBER(lightCount),
+    SVOGI_LIGHTING_MEMBER(voxelSize),          SVOGI_LIGHTING_MEMBER(normalOffset),
+    SVOGI_LIGHTING_MEMBER(constantBiasTexels), SVOGI_LIGHTING_MEMBER(slopeBiasTexels),
+    SVOGI_LIGHTING_MEMBER(maxSlope),           SVOGI_LIGHTING_MEMBER(useShadows),
+    SVOGI_LIGHTING_MEMBER(resolution),         SVOGI_LIGHTING_MEMBER(regionLo),
+    SVOGI_LIGHTING_MEMBER(leafCount),          SVOGI_LIGHTING_MEMBER(regionHi),
+    SVOGI_LIGHTING_MEMBER(firstLeafNode),
 };
 #undef SVOGI_LIGHTING_MEMBER
 
@@ -49,8 +48,8 @@ nlohmann::json InjectLightOptions::toJson() const {
 
 bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
                           const VoxelGridMap& grid, std::span<const GpuLight> lights,
-                          const ShadowMapStage* shadows, VoxelLightingBuffers& buffers,
-                          const char* stage) {
+                          const ShadowMapStage* shadows, VoxelLightingParams params,
+                          VoxelLightingBuffers& buffers, const char* stage) {
     if (buffers.m_checkedProgram != p.id()) {
         buffers.m_params.check(p);
         buffers.m_checkedProgram = p.id();
@@ -79,7 +78,6 @@ bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     }
     const float h = static_cast<float>(grid.voxelSize());
-    VoxelLightingParams params{};
     params.gridOrigin = glm::vec4(glm::vec3(grid.origin()), 0.0f);
     params.lightCount = static_cast<std::uint32_t>(lights.size());
     params.voxelSize = h;
@@ -88,6 +86,7 @@ bool prepareVoxelLighting(ShaderProgram& p, const InjectLightOptions& options,
     params.slopeBiasTexels = options.slopeBiasTexels;
     params.maxSlope = kMaxShadowSlope;
     params.useShadows = useShadows ? 1 : 0;
+    params.resolution = grid.resolution();
     buffers.m_params.set(params);
     return useShadows;
 }

@@ -46,7 +46,7 @@ class VoxelLightingBuffers {
   private:
     friend bool prepareVoxelLighting(ShaderProgram&, const InjectLightOptions&, const VoxelGridMap&,
                                      std::span<const GpuLight>, const ShadowMapStage*,
-                                     VoxelLightingBuffers&, const char*);
+                                     VoxelLightingParams, VoxelLightingBuffers&, const char*);
     GlBuffer m_lights;
     UniformBlock<VoxelLightingParams> m_params;
     GLuint m_checkedProgram = 0;  // the last program whose block layout was checked
@@ -55,12 +55,13 @@ class VoxelLightingBuffers {
 /// What the dense and the octree injection share (the shading itself is one include,
 /// shaders/include/voxel_lighting.glsl): checks that every light's shadow indices exist in
 /// `shadows`, uploads the lights into `buffers` and binds them at SVOGI_LIGHT_BINDING, binds
-/// the shadow maps, and sets the lighting parameters for the grid (checking the block's layout
+/// the shadow maps, and sets the lighting parameters: `params` with the caller's region (and
+/// leaves), completed from the grid, the lights and the options (checking the block's layout
 /// against `program` the first time it is given). `stage` names the caller in errors. Returns
 /// whether shadows are used.
 bool prepareVoxelLighting(ShaderProgram& program, const InjectLightOptions& options,
                           const VoxelGridMap& grid, std::span<const GpuLight> lights,
-                          const ShadowMapStage* shadows, VoxelLightingBuffers& buffers,
-                          const char* stage);
+                          const ShadowMapStage* shadows, VoxelLightingParams params,
+                          VoxelLightingBuffers& buffers, const char* stage);
 
 }  // namespace svogi

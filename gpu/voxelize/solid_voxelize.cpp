@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -24,11 +25,31 @@ double mebibytes(std::size_t bytes) {
 
 }  // namespace
 
-SolidVoxelizeStage::SolidVoxelizeStage(const SolidVoxelizeOptions& options) : m_options(options) {
+namespace {
+
+// SolidVoxelizeParams in std140: the vec3 with a float in its fourth word, then 4 scalars.
+static_assert(offsetof(SolidVoxelizeParams, inverseVoxelSize) == 12);
+static_assert(sizeof(SolidVoxelizeParams) == 32);
+#define SVOGI_SOLID_MEMBER(m) SVOGI_UNIFORM_MEMBER(SolidVoxelizeParams, "uSolid", m)
+constexpr UniformBlockMember kSolidVoxelizeParamsMembers[] = {
+    SVOGI_SOLID_MEMBER(gridOrigin), SVOGI_SOLID_MEMBER(inverseVoxelSize),
+    SVOGI_SOLID_MEMBER(resolution), SVOGI_SOLID_MEMBER(wordsPerColumn),
+    SVOGI_SOLID_MEMBER(wordCount),  SVOGI_SOLID_MEMBER(pad0),
+};
+#undef SVOGI_SOLID_MEMBER
+
+}  // namespace
+
+SolidVoxelizeStage::SolidVoxelizeStage(const SolidVoxelizeOptions& options)
+    : m_options(options),
+      m_params("solid_voxelize.params", SVOGI_SOLID_VOXELIZE_PARAMS_BINDING, "SolidVoxelizeBlock",
+               kSolidVoxelizeParamsMembers) {
     m_fill = ShaderProgram::fromFiles(
         "solid_voxelize",
         {"solid_voxelize.vert.glsl", "solid_voxelize.geom.glsl", "solid_voxelize.frag.glsl"});
     m_merge = ShaderProgram::fromFiles("solid_voxelize_merge", {"solid_voxelize_merge.comp.glsl"});
+    m_params.check(m_fill);
+    m_params.check(m_merge);
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"solid_voxelize.framebuffer"});
 }
 
@@ -89,12 +110,14 @@ void SolidVoxelizeStage::run(const GpuScene& scene, const VoxelGridMap& grid, Gp
         m_framebufferSize = n;
     }
     const FloatGridTransform transform = floatGridTransform(grid);
-    m_fill.setUniform("u_gridOrigin", transform.origin);
-    m_fill.setUniform("u_inverseVoxelSize", transform.inverseVoxelSize);
-    m_fill.setUniform("u_resolution", n);
-    m_fill.setUniform("u_wordsPerColumn", wordsPerColumn(n));
     const auto wordCount = static_cast<std::uint32_t>(bytes / sizeof(std::uint32_t));
-    m_merge.setUniform("u_wordCount", wordCount);
+    SolidVoxelizeParams params{};
+    params.gridOrigin = transform.origin;
+    params.inverseVoxelSize = transform.inverseVoxelSize;
+    params.resolution = n;
+    params.wordsPerColumn = wordsPerColumn(n);
+    params.wordCount = wordCount;
+    m_params.set(params);  // the fill and the merge read it; no pass changes it
 
     m_result.clearToZero();
     const DrawStateGuard guard;

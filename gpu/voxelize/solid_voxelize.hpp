@@ -77,7 +77,10 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/gpu_scene.hpp"
+
+#include "shaders/shared/solid_voxelize_params.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -125,6 +128,7 @@ class SolidVoxelizeStage {
     SolidVoxelizeOptions m_options;
     ShaderProgram m_fill;
     ShaderProgram m_merge;
+    UniformBlock<SolidVoxelizeParams> m_params;
     GlFramebuffer m_framebuffer;
     int m_framebufferSize = 0;
     GlBuffer m_result;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,9 +77,48 @@ VoxelizeMethod parseVoxelizeMethod(const nlohmann::json& value, std::string_view
                             value.dump()));
 }
 
+namespace {
+
+// VoxelizeParams in std140: the vec3 with a float in its fourth word, then 12 scalars.
+static_assert(offsetof(VoxelizeParams, inverseVoxelSize) == 12);
+static_assert(offsetof(VoxelizeParams, triangleCount) == 40);
+static_assert(sizeof(VoxelizeParams) == 64);
+#define SVOGI_VOXELIZE_MEMBER(m) SVOGI_UNIFORM_MEMBER(VoxelizeParams, "uVoxelize", m)
+constexpr UniformBlockMember kVoxelizeParamsMembers[] = {
+    SVOGI_VOXELIZE_MEMBER(gridOrigin),    SVOGI_VOXELIZE_MEMBER(inverseVoxelSize),
+    SVOGI_VOXELIZE_MEMBER(resolution),    SVOGI_VOXELIZE_MEMBER(hardwareConservative),
+    SVOGI_VOXELIZE_MEMBER(emissionScale), SVOGI_VOXELIZE_MEMBER(fragmentCapacity),
+    SVOGI_VOXELIZE_MEMBER(slabZ0),        SVOGI_VOXELIZE_MEMBER(slabDepth),
+    SVOGI_VOXELIZE_MEMBER(triangleCount), SVOGI_VOXELIZE_MEMBER(firstTriangle),
+    SVOGI_VOXELIZE_MEMBER(pass),          SVOGI_VOXELIZE_MEMBER(largeColumns),
+    SVOGI_VOXELIZE_MEMBER(largeCapacity), SVOGI_VOXELIZE_MEMBER(pad0),
+};
+#undef SVOGI_VOXELIZE_MEMBER
+constexpr UniformBlockLayout kVoxelizeParamsLayout{"VoxelizeBlock", sizeof(VoxelizeParams),
+                                                   kVoxelizeParamsMembers};
+
+// VoxelizeResolveParams in std140: each ivec3 with an int in its fourth word, then 4 scalars.
+static_assert(offsetof(VoxelizeResolveParams, resolution) == 12);
+static_assert(offsetof(VoxelizeResolveParams, slabZ0) == 28);
+static_assert(sizeof(VoxelizeResolveParams) == 48);
+#define SVOGI_RESOLVE_MEMBER(m) SVOGI_UNIFORM_MEMBER(VoxelizeResolveParams, "uResolve", m)
+constexpr UniformBlockMember kVoxelizeResolveParamsMembers[] = {
+    SVOGI_RESOLVE_MEMBER(resolveOrigin), SVOGI_RESOLVE_MEMBER(resolution),
+    SVOGI_RESOLVE_MEMBER(resolveEnd),    SVOGI_RESOLVE_MEMBER(slabZ0),
+    SVOGI_RESOLVE_MEMBER(slabDepth),     SVOGI_RESOLVE_MEMBER(emissionUnit),
+    SVOGI_RESOLVE_MEMBER(pad0),          SVOGI_RESOLVE_MEMBER(pad1),
+};
+#undef SVOGI_RESOLVE_MEMBER
+
+}  // namespace
+
 VoxelizeDraw::VoxelizeDraw(VoxelizeMode mode, VoxelizeMethod method,
                            std::uint32_t largeTriangleColumns)
-    : m_mode(mode), m_method(method), m_compute(largeTriangleColumns) {
+    : m_mode(mode),
+      m_method(method),
+      m_compute(largeTriangleColumns),
+      m_params("voxelize.params", SVOGI_VOXELIZE_PARAMS_BINDING, kVoxelizeParamsLayout.block,
+               kVoxelizeParamsMembers) {
     if (method == VoxelizeMethod::Raster)
         m_framebuffer = GlFramebuffer(GlFramebufferDesc{"voxelize.framebuffer"});
 }
@@ -91,16 +131,21 @@ ShaderProgram VoxelizeDraw::compile(const std::string& label, std::vector<Shader
                                     VoxelizeMode mode, VoxelizeMethod method) {
     if (method == VoxelizeMethod::Compute) {
         VoxelizeCompute::checkDevice(label);
-        return VoxelizeCompute::compile(label + " (compute)", std::move(defines), mode);
+        ShaderProgram program =
+            VoxelizeCompute::compile(label + " (compute)", std::move(defines), mode);
+        program.checkUniformBlock(kVoxelizeParamsLayout);
+        return program;
     }
     if (mode == VoxelizeMode::Conservative) {
         defines.push_back({"SVOGI_VOXELIZE_CONSERVATIVE", "1"});
         defines.push_back(
             {"SVOGI_CONSERVATIVE_TOLERANCE", fmt::format("{:.9e}", kConservativeTieBracket)});
     }
-    return ShaderProgram::fromFiles(
+    ShaderProgram program = ShaderProgram::fromFiles(
         label, {"voxelize.vert.glsl", "voxelize.geom.glsl", "voxelize.frag.glsl"},
         std::move(defines));
+    program.checkUniformBlock(kVoxelizeParamsLayout);
+    return program;
 }
 
 void VoxelizeDraw::checkResolution(int resolution, std::string_view stage) {
@@ -119,9 +164,15 @@ void VoxelizeDraw::checkResolution(int resolution, std::string_view stage) {
 }
 
 void VoxelizeDraw::draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-                        double emissionUnit, ScenePart part) {
+                        double emissionUnit, VoxelizeParams params, ScenePart part) {
+    const FloatGridTransform transform = floatGridTransform(grid);
+    params.gridOrigin = transform.origin;
+    params.inverseVoxelSize = transform.inverseVoxelSize;
+    params.resolution = grid.resolution();
+    if (emissionUnit > 0.0)
+        params.emissionScale = static_cast<float>(1.0 / emissionUnit);
     if (m_method == VoxelizeMethod::Compute) {
-        m_compute.run(scene, grid, program, emissionUnit, part);
+        m_compute.run(scene, program, params, m_params, part);
         return;
     }
     const int n = grid.resolution();
@@ -133,17 +184,11 @@ void VoxelizeDraw::draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderP
     const DrawStateGuard guard;
     // Every triangle, both windings, no depth test: all fragments land somewhere.
     setVoxelizationDrawState(m_framebuffer.id(), n);
-    const FloatGridTransform transform = floatGridTransform(grid);
-    program.setUniform("u_gridOrigin", transform.origin);
-    program.setUniform("u_inverseVoxelSize", transform.inverseVoxelSize);
-    program.setUniform("u_resolution", n);
-    if (emissionUnit > 0.0)
-        program.setUniform("u_emissionScale", static_cast<float>(1.0 / emissionUnit));
     // Untested path (llvmpipe lacks the extension): the rasterizer dilates instead of the
     // geometry shader; the fragment shader's triangle-box test is the same.
     const bool hardware = m_mode == VoxelizeMode::Conservative && hasHardwareConservativeRaster();
-    if (m_mode == VoxelizeMode::Conservative)
-        program.setUniform("u_hardwareConservative", hardware ? 1 : 0);
+    params.hardwareConservative = hardware ? 1 : 0;
+    m_params.set(params);
     if (hardware)
         glEnable(GL_CONSERVATIVE_RASTERIZATION_NV);
     program.use();
@@ -198,7 +243,10 @@ VoxelizeOptions VoxelizeOptions::fromJson(const nlohmann::json& json) {
 }
 
 VoxelizeStage::VoxelizeStage(const VoxelizeOptions& options)
-    : m_options(options), m_drawPass(options.mode, options.method, options.largeTriangleColumns) {
+    : m_options(options),
+      m_resolveParams("voxelize_resolve.params", SVOGI_VOXELIZE_RESOLVE_PARAMS_BINDING,
+                      "VoxelizeResolveBlock", kVoxelizeResolveParamsMembers),
+      m_drawPass(options.mode, options.method, options.largeTriangleColumns) {
     for (int e = 0; e < 2; ++e) {
         const bool withEmission = e == 1;
         const std::string suffix =
@@ -209,6 +257,7 @@ VoxelizeStage::VoxelizeStage(const VoxelizeOptions& options)
         m_resolve[e] =
             ShaderProgram::fromFiles("voxelize_resolve" + suffix, {"voxelize_resolve.comp.glsl"},
                                      stageDefines(withEmission));
+        m_resolveParams.check(m_resolve[e]);
     }
     m_status = GlBuffer(GlBufferDesc{"voxelize.status", sizeof(std::uint32_t), 0});
 }
@@ -353,10 +402,12 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
                 m_accumulator.clearToZero();
             }
             m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
-            draw.setUniform("u_slabZ0", z0);
-            draw.setUniform("u_slabDepth", depth);
+            VoxelizeParams output{};
+            output.slabZ0 = z0;
+            output.slabDepth = depth;
             if (update == VoxelizeUpdate::KeepStatic) {
-                m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit, ScenePart::Static);
+                m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit, output,
+                                ScenePart::Static);
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
                 glCopyNamedBufferSubData(m_accumulator.id(), m_staticSums.id(), 0,
                                          static_cast<GLintptr>(slabOffset),
@@ -364,7 +415,7 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
                 glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
                 m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
             }
-            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit,
+            m_drawPass.draw(scene, volume.grid, draw, m_emissionUnit, output,
                             update == VoxelizeUpdate::Full ? ScenePart::All : ScenePart::Dynamic);
             // The resolve reads the sums; the next slab's clear overwrites them.
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -373,11 +424,12 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
             std::optional<GpuTimer::Scope> scope;
             if (timer != nullptr)
                 scope.emplace(*timer, stage::kVoxelizeResolve);
-            resolve.setUniform("u_resolution", n);
-            resolve.setUniform("u_slabZ0", z0);
-            resolve.setUniform("u_slabDepth", depth);
+            VoxelizeResolveParams params{};
+            params.resolution = n;
+            params.slabZ0 = z0;
+            params.slabDepth = depth;
             if (withEmission)
-                resolve.setUniform("u_emissionUnit", static_cast<float>(m_emissionUnit));
+                params.emissionUnit = static_cast<float>(m_emissionUnit);
             m_accumulator.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_ACCUMULATOR_BINDING);
             m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_VOXEL_STATUS_BINDING);
             volume.albedo.bindImage(0, 0, GL_WRITE_ONLY);
@@ -386,8 +438,9 @@ void VoxelizeStage::run(const GpuScene& scene, DenseVolume& volume, GpuTimer* ti
                 volume.emission.bindImage(2, 0, GL_WRITE_ONLY);
             const glm::ivec3 origin(box.lo.x, box.lo.y, zBegin - z0);
             const glm::ivec3 extent(box.hi.x - box.lo.x, box.hi.y - box.lo.y, zEnd - zBegin);
-            resolve.setUniform("u_resolveOrigin", origin);
-            resolve.setUniform("u_resolveEnd", origin + extent);
+            params.resolveOrigin = origin;
+            params.resolveEnd = origin + extent;
+            m_resolveParams.set(params);
             resolve.dispatchInvocations(glm::uvec3(extent));
             m_lastResolved +=
                 std::uint64_t(extent.x) * std::uint64_t(extent.y) * std::uint64_t(extent.z);

@@ -89,6 +89,9 @@
 #include "gpu/voxelize/dense_volume.hpp"
 #include "gpu/voxelize/voxelize_compute.hpp"
 
+#include "shaders/shared/voxelize_params.h"
+#include "shaders/shared/voxelize_resolve_params.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
@@ -145,12 +148,13 @@ class VoxelizeDraw {
     /// >= 2 or exceeds the device's largest projection (viewport and framebuffer limits).
     static void checkResolution(int resolution, std::string_view stage);
 
-    /// Sets the grid uniforms (u_gridOrigin, u_inverseVoxelSize, u_resolution and, when
-    /// emissionUnit > 0, u_emissionScale = 1 / emissionUnit) and voxelizes the scene once with
-    /// `program` (compiled for mode() and method()). The caller binds the output's buffers
-    /// first and issues the barrier after. `part` chooses the meshes (all, static or dynamic).
+    /// Sets the parameters (`output`'s members of the output, the slab or the fragment
+    /// capacity, completed with the grid, the mode's and, when emissionUnit > 0, emissionScale
+    /// = 1 / emissionUnit) and voxelizes the scene once with `program` (compiled for mode() and
+    /// method()). The caller binds the output's buffers first and issues the barrier after.
+    /// `part` chooses the meshes (all, static or dynamic).
     void draw(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-              double emissionUnit, ScenePart part = ScenePart::All);
+              double emissionUnit, VoxelizeParams output, ScenePart part = ScenePart::All);
 
     /// The mode given at construction.
     VoxelizeMode mode() const { return m_mode; }
@@ -163,6 +167,7 @@ class VoxelizeDraw {
     VoxelizeMode m_mode = VoxelizeMode::Thin;
     VoxelizeMethod m_method = VoxelizeMethod::Raster;
     VoxelizeCompute m_compute;
+    UniformBlock<VoxelizeParams> m_params;  // set before each draw (and each compute pass)
     GlFramebuffer m_framebuffer;
     int m_framebufferSize = 0;
 };
@@ -266,8 +271,9 @@ class VoxelizeStage {
 
   private:
     VoxelizeOptions m_options;
-    ShaderProgram m_draw[2];     // [withEmission]
-    ShaderProgram m_resolve[2];  // [withEmission]
+    ShaderProgram m_draw[2];                              // [withEmission]
+    ShaderProgram m_resolve[2];                           // [withEmission]
+    UniformBlock<VoxelizeResolveParams> m_resolveParams;  // set before each slab's resolve
     VoxelizeDraw m_drawPass;
     GlBuffer m_accumulator;
     GlBuffer m_staticSums;  // KeepStatic: the static meshes' sums of the whole grid

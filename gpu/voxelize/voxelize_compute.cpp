@@ -46,8 +46,8 @@ void VoxelizeCompute::checkDevice(std::string_view stage) {
         stage, kStorageBlocks, blocks, settingName("voxelizer", "raster"));
 }
 
-void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-                          double emissionUnit, ScenePart part) {
+void VoxelizeCompute::run(const GpuScene& scene, ShaderProgram& program, VoxelizeParams params,
+                          UniformBlock<VoxelizeParams>& block, ScenePart part) {
     const GpuScene::TriangleRange range = scene.triangles(part);
     const std::uint32_t triangles = range.count;
     const std::uint32_t capacity = std::max<std::uint32_t>(std::min(triangles, kMaxGroups), 1);
@@ -59,25 +59,21 @@ void VoxelizeCompute::run(const GpuScene& scene, const VoxelGridMap& grid, Shade
     const std::array<std::uint32_t, kHeaderWords> header = {0, 1, 1, 0};
     m_largeTriangles.uploadValues(std::span<const std::uint32_t>(header));
 
-    const FloatGridTransform transform = floatGridTransform(grid);
-    program.setUniform("u_gridOrigin", transform.origin);
-    program.setUniform("u_inverseVoxelSize", transform.inverseVoxelSize);
-    program.setUniform("u_resolution", grid.resolution());
-    if (emissionUnit > 0.0)
-        program.setUniform("u_emissionScale", static_cast<float>(1.0 / emissionUnit));
-    program.setUniform("u_triangleCount", triangles);
-    program.setUniform("u_firstTriangle", range.first);
-    program.setUniform("u_largeColumns", m_largeTriangleColumns);
-    program.setUniform("u_largeCapacity", m_capacity);
+    params.triangleCount = triangles;
+    params.firstTriangle = range.first;
+    params.largeColumns = m_largeTriangleColumns;
+    params.largeCapacity = m_capacity;
     scene.bindMaterials();
     scene.bindTrianglesForCompute();
     m_largeTriangles.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LARGE_TRIANGLE_BINDING);
 
-    program.setUniform("u_pass", 0);
+    params.pass = 0;
+    block.set(params);
     dispatch1d(program, triangles);
     // Pass 1 reads the list and takes its group count from the header.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-    program.setUniform("u_pass", 1);
+    params.pass = 1;
+    block.set(params);
     program.use();
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, m_largeTriangles.id());
     glDispatchComputeIndirect(0);

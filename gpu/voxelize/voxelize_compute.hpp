@@ -33,7 +33,10 @@
 #include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/gpu_scene.hpp"
+
+#include "shaders/shared/voxelize_params.h"
 
 #include <cstdint>
 #include <string>
@@ -60,11 +63,12 @@ class VoxelizeCompute {
     /// Throws svogi::Error, prefixed with `stage`, when this device cannot run the program.
     static void checkDevice(std::string_view stage);
 
-    /// Sets the grid uniforms (as VoxelizeDraw::draw) and runs both passes over the triangles
-    /// of `part` of the scene with `program`; the caller binds the output's buffers first and
-    /// issues the barrier after.
-    void run(const GpuScene& scene, const VoxelGridMap& grid, ShaderProgram& program,
-             double emissionUnit, ScenePart part = ScenePart::All);
+    /// Completes `params` (the grid's and the output's members set by VoxelizeDraw::draw) with
+    /// the triangles of `part` of the scene and each pass, sets them in `block` and runs both
+    /// passes with `program`; the caller binds the output's buffers first and issues the
+    /// barrier after.
+    void run(const GpuScene& scene, ShaderProgram& program, VoxelizeParams params,
+             UniformBlock<VoxelizeParams>& block, ScenePart part = ScenePart::All);
 
     std::uint32_t largeTriangleColumns() const { return m_largeTriangleColumns; }
     /// Triangles the last run() gave to pass 1 (reads the list's header back: for tests and

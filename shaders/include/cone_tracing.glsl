@@ -45,18 +45,17 @@
 // in footprint diameters). Samples are composited front to back: c += (1 - A) c',
 // A += (1 - A) a'.
 //
-// Empty-space skipping (Crassin et al. 2011; uEmptySpaceSkipping): a sample that reads 0 asks
+// Empty-space skipping (Crassin et al. 2011; uVolume.emptySpaceSkipping): a sample that reads 0 asks
 // the volume for the empty region around it; later samples of the cone whose trilinear
 // footprints (both mip levels they blend) lie inside that region are not taken, since they
 // would read exactly 0: the result is bit-identical to the plain march, which keeps the same
 // sample positions (the march still steps through the region; only the sampling is saved).
 #include "../shared/bindings.h"
+// The march's parameters (step factor, empty-space skipping, sample counting): `uVolume`.
+#include "../shared/volume_sampling_params.h"
 
-uniform float uStepFactor;  // sample spacing in texel layers (0.5 = two samples per layer)
-uniform int uEmptySpaceSkipping;  // 1: skip the samples of known empty regions
-// Sample counts (ConeTraceOptions::countSamples): [0] samples taken, [1] samples skipped, added
-// once per cone.
-uniform int uCountSamples;
+// Sample counts (ConeTraceOptions::countSamples, uVolume.countSamples): [0] samples taken,
+// [1] samples skipped, added once per cone.
 layout(std430, binding = SVOGI_CONE_SAMPLE_COUNT_BINDING) buffer ConeSampleCounts {
     uint coneSampleCounts[2];
 };
@@ -98,17 +97,17 @@ ConeResult traceCone(vec3 surfacePoint, vec3 normal, float offset, vec3 directio
         float levelCap = floor(log2(max(height * surfaceReach, h) / h));
         float level = min(log2(footprint / h), levelCap);
         float diameter = h * exp2(level);
-        float step = uStepFactor * diameter * layerSpacing;
+        float step = uVolume.stepFactor * diameter * layerSpacing;
         if (level > maxLevel) break;
         if (!volumeContains(p)) break;
-        if (uEmptySpaceSkipping != 0 && volumeSampleIsEmpty(p, level, emptyLo, emptyHi)) {
+        if (uVolume.emptySpaceSkipping != 0 && volumeSampleIsEmpty(p, level, emptyLo, emptyHi)) {
             ++skipped;
             t += step;
             continue;
         }
         ++taken;
         vec4 s = volumeSample(p, level, direction);
-        if (s.a <= 0.0 && uEmptySpaceSkipping != 0 && !volumeEmptyBox(p, emptyLo, emptyHi)) {
+        if (s.a <= 0.0 && uVolume.emptySpaceSkipping != 0 && !volumeEmptyBox(p, emptyLo, emptyHi)) {
             emptyLo = vec3(1.0);
             emptyHi = vec3(0.0);
         }
@@ -122,7 +121,7 @@ ConeResult traceCone(vec3 surfacePoint, vec3 normal, float offset, vec3 directio
         }
         t += step;
     }
-    if (uCountSamples != 0) {
+    if (uVolume.countSamples != 0) {
         atomicAdd(coneSampleCounts[0], taken);
         atomicAdd(coneSampleCounts[1], skipped);
     }

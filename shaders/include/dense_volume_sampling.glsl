@@ -8,6 +8,8 @@
 // is empty.
 // Active only when the program defines SVOGI_VOLUME_DENSE.
 #include "../shared/bindings.h"
+// Outside the #ifdef: the include expander expands a file once, where it first meets it.
+#include "../shared/volume_sampling_params.h"
 // Outside the guard: the include is expanded once per program, and both volumes use it.
 #include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_DENSE
@@ -23,11 +25,8 @@ layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 2) uniform sampler3D uVolumePos
 layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 3) uniform sampler3D uVolumeNegY;
 layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 4) uniform sampler3D uVolumePosZ;
 layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT + 5) uniform sampler3D uVolumeNegZ;
-uniform int uVolumeAnisotropic;  // 1: the directional textures are bound and filtered
-uniform vec3 uVolumeOrigin;      // world position of voxel (0, 0, 0)'s lower corner
-uniform float uVolumeExtent;     // N h
-uniform float uVolumeVoxelSize;  // h
-uniform float uVolumeMaxLevel;   // log2(N)
+// The grid and uVolume.anisotropic (1: the directional textures are bound and filtered) come
+// from shared/volume_sampling_params.h, included above.
 
 // The directional value at texture lod `lod` for a cone travelling along unit `direction`:
 // the faces facing the cone blended by directionalBlend, and at the first kSidedLevels volume
@@ -47,16 +46,16 @@ vec4 volumeSampleDirectional(vec3 g, float lod, vec3 direction) {
 // directional levels, else the directional faces blended.
 vec4 volumeSampleLevel(vec3 g, int lod, vec3 direction) {
     // A texel of level lod is 2^(lod - log2 N) of the volume's normalised extent.
-    const vec3 c = coneLayerCentre(g, exp2(float(lod) - uVolumeMaxLevel), direction);
-    if (uVolumeAnisotropic == 0 || lod == 0) return textureLod(uRadianceVolume, c, float(lod));
+    const vec3 c = coneLayerCentre(g, exp2(float(lod) - uVolume.maxLevel), direction);
+    if (uVolume.anisotropic == 0 || lod == 0) return textureLod(uRadianceVolume, c, float(lod));
     return volumeSampleDirectional(c, float(lod - 1), direction);
 }
 
 // Premultiplied radiance and opacity at a (fractional) level as seen by a cone travelling
 // along unit `direction`: the two whole levels around it blended linearly.
 vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
-    vec3 g = (worldPosition - uVolumeOrigin) / uVolumeExtent;
-    const float m = clamp(level, 0.0, uVolumeMaxLevel);
+    vec3 g = (worldPosition - uVolume.origin) / uVolume.extent;
+    const float m = clamp(level, 0.0, uVolume.maxLevel);
     const int fine = int(floor(m));
     const float w = m - float(fine);
     const vec4 f = volumeSampleLevel(g, fine, direction);
@@ -64,11 +63,11 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     return mix(f, volumeSampleLevel(g, fine + 1, direction), w);
 }
 
-float volumeVoxelSize() { return uVolumeVoxelSize; }
-float volumeMaxLevel() { return uVolumeMaxLevel; }
+float volumeVoxelSize() { return uVolume.voxelSize; }
+float volumeMaxLevel() { return uVolume.maxLevel; }
 
 bool volumeContains(vec3 worldPosition) {
-    vec3 g = (worldPosition - uVolumeOrigin) / uVolumeExtent;
+    vec3 g = (worldPosition - uVolume.origin) / uVolume.extent;
     return all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0)));
 }
 
@@ -84,7 +83,7 @@ bool volumeSampleIsEmpty(vec3 worldPosition, float level, vec3 lo, vec3 hi) { re
 // The voxel itself (no filtering) at an integer level, for the voxel view (isotropic).
 vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
     ivec3 size = textureSize(uRadianceVolume, level);
-    ivec3 v = ivec3(floor((worldPosition - uVolumeOrigin) / uVolumeExtent * vec3(size)));
+    ivec3 v = ivec3(floor((worldPosition - uVolume.origin) / uVolume.extent * vec3(size)));
     if (any(lessThan(v, ivec3(0))) || any(greaterThanEqual(v, size))) return vec4(0.0);
     return texelFetch(uRadianceVolume, v, level);
 }

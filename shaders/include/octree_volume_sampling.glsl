@@ -17,7 +17,7 @@
 // node whose window is empty) the value is 0, as the dense texture's is there: the build's
 // brick-support margin makes every node whose window holds geometry exist (core/reference/cpu_octree.hpp),
 // so the two volumes agree everywhere up to RGBA16F rounding.
-// Anisotropic (uOctreeAnisotropic = 1): above mip 0 a sample reads the directional bricks
+// Anisotropic (uVolume.anisotropic = 1): above mip 0 a sample reads the directional bricks
 // instead, the three faces the cone's direction sees blended by directionalBlend, as
 // dense_volume_sampling.glsl does; mip 0 (the leaves) stays isotropic, as the dense finest
 // level does.
@@ -25,6 +25,8 @@
 // whether or not the define is set, hence the guard around everything).
 // Outside the guard: the include is expanded once per program, and both volumes use it.
 #include "../shared/bindings.h"
+// Outside the #ifdef: the include expander expands a file once, where it first meets it.
+#include "../shared/volume_sampling_params.h"
 
 #include "cone_sample_rules.glsl"
 #ifdef SVOGI_VOLUME_OCTREE
@@ -42,25 +44,19 @@ layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer OctreeSamplin
 // At the unit where the dense program has its radiance texture (the octree program does not bind
 // the dense textures).
 layout(binding = SVOGI_VOLUME_RADIANCE_UNIT) uniform sampler3D uBrickPool;
-uniform vec3 uVolumeOrigin;      // world position of voxel (0, 0, 0)'s lower corner
-uniform float uVolumeExtent;     // N h
-uniform float uVolumeVoxelSize;  // h
-uniform float uVolumeMaxLevel;   // log2(N) = L - 1
-uniform int uOctreeLevelCount;   // L
-uniform uint uBrickPoolBricks;   // B, bricks per axis of the pool
-// The directional bricks: brick d * uOctreeDirectionalStride + t of a pool of uDirectionalBricks
-// per axis, at the unit where the dense program has its first directional texture.
+// The grid (maxLevel = L - 1), the level count L, the pools' sizes and uVolume.anisotropic
+// come from shared/volume_sampling_params.h, included above.
+// The directional bricks: brick d * uVolume.directionalStride + t of a pool of
+// uVolume.directionalBricks per axis, at the unit where the dense program has its first
+// directional texture.
 layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT) uniform sampler3D uDirectionalBrickPool;
-uniform int uOctreeAnisotropic;
-uniform uint uOctreeDirectionalStride;  // directional bricks per direction
-uniform uint uDirectionalBricks;
 
 const uint kOctreeSamplingNoNode = 0xFFFFFFFFu;
 
 // The node of octree level `level` that holds finest voxel v (descending from the root), or
 // kOctreeSamplingNoNode when a node on the way has no children.
 uint octreeSamplingDescend(uvec3 v, uint startNode, uint startLevel, uint level) {
-    const uint log2N = uint(uOctreeLevelCount - 1);
+    const uint log2N = uint(uVolume.octreeLevelCount - 1);
     uint node = startNode;
     for (uint l = startLevel; l < level; ++l) {
         const uint child = octreeSamplingNodeChild[node] & SVOGI_NODE_CHILD_MASK;
@@ -79,9 +75,9 @@ vec3 octreeBrickOriginIn(uint index, uint b) {
 // Directional face `face` (0..5: +x, -x, +y, -y, +z, -z) of brick `tile` at texel offset
 // `offset` inside the brick.
 vec4 octreeDirectionalFace(uint face, uint tile, vec3 offset) {
-    const uint index = face * uOctreeDirectionalStride + tile;
-    const vec3 t = octreeBrickOriginIn(index, uDirectionalBricks) + offset;
-    return textureLod(uDirectionalBrickPool, t / (3.0 * float(uDirectionalBricks)), 0.0);
+    const uint index = face * uVolume.directionalStride + tile;
+    const vec3 t = octreeBrickOriginIn(index, uVolume.directionalBricks) + offset;
+    return textureLod(uDirectionalBrickPool, t / (3.0 * float(uVolume.directionalBricks)), 0.0);
 }
 
 // What a cone along `direction` sees of brick `tile` (isotropic, or the three faces of its
@@ -91,8 +87,8 @@ vec4 octreeDirectionalFace(uint face, uint tile, vec3 offset) {
 vec4 octreeSampleBrick(uint tile, vec3 offset, float weight, bool directional, bool sided,
                        vec3 direction) {
     if (!directional) {
-        const vec3 t = octreeBrickOriginIn(tile, uBrickPoolBricks) + offset;
-        return weight * textureLod(uBrickPool, t / (3.0 * float(uBrickPoolBricks)), 0.0);
+        const vec3 t = octreeBrickOriginIn(tile, uVolume.brickPoolBricks) + offset;
+        return weight * textureLod(uBrickPool, t / (3.0 * float(uVolume.brickPoolBricks)), 0.0);
     }
     const uint dx = direction.x > 0.0 ? 0u : 1u;
     const uint dy = direction.y > 0.0 ? 2u : 3u;
@@ -124,7 +120,7 @@ struct OctreeBrickLookup {
 };
 
 OctreeBrickLookup octreeBrickLattice(vec3 g, int mip) {
-    const int log2N = uOctreeLevelCount - 1;
+    const int log2N = uVolume.octreeLevelCount - 1;
     const float cell = exp2(float(mip));  // finest voxels per cell of the mip
     // The brick lattice lies on the mip's cell centres: shift by half a cell.
     const vec3 shifted = g - 0.5 * cell;
@@ -157,7 +153,7 @@ int gOctreePathDepth = 0;
 // The node of octree level `level` that holds finest voxel v, or kOctreeSamplingNoNode when a
 // node on the way has no children: the same answer as octreeSamplingDescend from the root.
 uint octreeCachedDescend(uvec3 v, int level) {
-    const int log2N = uOctreeLevelCount - 1;
+    const int log2N = uVolume.octreeLevelCount - 1;
     const uvec3 differing = v ^ gOctreePathVoxel;
     const uint x = max(differing.x, max(differing.y, differing.z));
     // Levels 0 .. sameUpTo hold the same nodes for both voxels.
@@ -192,7 +188,7 @@ void octreeResolveBrick(inout OctreeBrickLookup brick) {
 // What a cone along `direction` sees of a resolved lookup of whole mip level `mip`.
 vec4 octreeSampleLookup(OctreeBrickLookup brick, int mip, vec3 direction) {
     if (brick.weight == 0.0) return vec4(0.0);
-    const bool directional = uOctreeAnisotropic != 0 && mip > 0;
+    const bool directional = uVolume.anisotropic != 0 && mip > 0;
     return octreeSampleBrick(brick.tile, brick.offset, brick.weight, directional,
                              mip <= kSidedLevels, direction);
 }
@@ -200,9 +196,9 @@ vec4 octreeSampleLookup(OctreeBrickLookup brick, int mip, vec3 direction) {
 // Premultiplied radiance and opacity at a (fractional) mip level, as seen by a cone along unit
 // `direction` (used only when the octree is anisotropic).
 vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
-    const float maxLevel = float(uOctreeLevelCount - 1);
+    const float maxLevel = float(uVolume.octreeLevelCount - 1);
     const float m = clamp(level, 0.0, maxLevel);
-    const vec3 g = (worldPosition - uVolumeOrigin) / uVolumeVoxelSize;
+    const vec3 g = (worldPosition - uVolume.origin) / uVolume.voxelSize;
     const float n = exp2(maxLevel);
     if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(n)))) return vec4(0.0);
     const int mFine = int(floor(m));
@@ -219,11 +215,11 @@ vec4 volumeSample(vec3 worldPosition, float level, vec3 direction) {
     return mix(f, octreeSampleLookup(coarse, mFine + 1, direction), w);
 }
 
-float volumeVoxelSize() { return uVolumeVoxelSize; }
-float volumeMaxLevel() { return uVolumeMaxLevel; }
+float volumeVoxelSize() { return uVolume.voxelSize; }
+float volumeMaxLevel() { return uVolume.maxLevel; }
 
 bool volumeContains(vec3 worldPosition) {
-    vec3 g = (worldPosition - uVolumeOrigin) / uVolumeExtent;
+    vec3 g = (worldPosition - uVolume.origin) / uVolume.extent;
     return all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0)));
 }
 
@@ -234,10 +230,10 @@ bool volumeEmptyBox(vec3 worldPosition, out vec3 lo, out vec3 hi) {
     lo = vec3(1.0);
     hi = vec3(0.0);
     if (!volumeContains(worldPosition)) return false;
-    const int log2N = uOctreeLevelCount - 1;
+    const int log2N = uVolume.octreeLevelCount - 1;
     const uint n = 1u << uint(log2N);
     const uvec3 v =
-        min(uvec3((worldPosition - uVolumeOrigin) / uVolumeVoxelSize), uvec3(n - 1u));
+        min(uvec3((worldPosition - uVolume.origin) / uVolume.voxelSize), uvec3(n - 1u));
     // A descent that stops records the level of the node without children.
     if (octreeCachedDescend(v, log2N) != kOctreeSamplingNoNode) return false;  // a leaf
     const uint size = n >> uint(gOctreePathDepth);  // the empty node's edge, finest voxels
@@ -251,9 +247,9 @@ bool volumeEmptyBox(vec3 worldPosition, out vec3 lo, out vec3 hi) {
 // filter weights are those from floor(g / s - 1/2) (s the mip's cell edge), the same cells the
 // shifted brick lookup filters, so if they all lie in the box the sample is exactly 0.
 bool volumeSampleIsEmpty(vec3 worldPosition, float level, vec3 lo, vec3 hi) {
-    const float maxLevel = float(uOctreeLevelCount - 1);
+    const float maxLevel = float(uVolume.octreeLevelCount - 1);
     const float m = clamp(level, 0.0, maxLevel);
-    const vec3 g = (worldPosition - uVolumeOrigin) / uVolumeVoxelSize;
+    const vec3 g = (worldPosition - uVolume.origin) / uVolume.voxelSize;
     for (int k = 0; k < 2; ++k) {
         const float s = exp2(k == 0 ? floor(m) : ceil(m));
         const vec3 first = floor(g / s - 0.5) * s;  // lower corner of the first cell
@@ -265,11 +261,11 @@ bool volumeSampleIsEmpty(vec3 worldPosition, float level, vec3 lo, vec3 hi) {
 // A cell's own value (no filtering) at an integer mip level, for the voxel view: its texel in
 // its parent's brick (the octant's), 0 where the cell has no node.
 vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
-    const int maxLevel = uOctreeLevelCount - 1;
+    const int maxLevel = uVolume.octreeLevelCount - 1;
     if (level < 0 || level > maxLevel || !volumeContains(worldPosition)) return vec4(0.0);
     const uint n = 1u << uint(maxLevel);
     const uvec3 v =
-        min(uvec3((worldPosition - uVolumeOrigin) / uVolumeVoxelSize), uvec3(n - 1u));
+        min(uvec3((worldPosition - uVolume.origin) / uVolume.voxelSize), uvec3(n - 1u));
     uint tile = 0u;  // the root's virtual parent
     uvec3 octant = uvec3(0u);
     if (level < maxLevel) {
@@ -280,6 +276,6 @@ vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
         if (tile == 0u) return vec4(0.0);
         octant = (v >> uint(level)) & 1u;
     }
-    return texelFetch(uBrickPool, ivec3(octreeBrickOriginIn(tile, uBrickPoolBricks)) + ivec3(octant), 0);
+    return texelFetch(uBrickPool, ivec3(octreeBrickOriginIn(tile, uVolume.brickPoolBricks)) + ivec3(octant), 0);
 }
 #endif  // SVOGI_VOLUME_OCTREE

@@ -25,10 +25,7 @@
 // q = p + n * normalOffsetTexels shadow texels, and each comparison has the injection's bias
 // (constant plus slope-scaled, in shadow texels at the tap).
 
-uniform float uShadowNormalOffsetTexels;
-uniform float uShadowConstantBiasTexels;
-uniform float uShadowSlopeBiasTexels;
-uniform float uShadowMaxSlope;
+// The offset and the bias: uCone's shadow members (shared/cone_trace_params.h, included first).
 
 const int kBlockerTaps = 16;
 // A curved receiver leaves its tangent plane, on which the taps lie: a caster counts only when it
@@ -99,9 +96,9 @@ float shadowMapVisibility(GpuLight light, vec3 p, vec3 n, vec3 toLight, float li
     const float cosTheta = max(dot(n, toLight), 1e-4);
     const float d = directional ? 0.0 : lightDistance;
     const float texel = shadowTexelSize(light, d);
-    const vec3 q = p + n * (uShadowNormalOffsetTexels * texel);
-    const float bias = shadowBias(light, d, cosTheta, uShadowConstantBiasTexels,
-                                  uShadowSlopeBiasTexels, uShadowMaxSlope);
+    const vec3 q = p + n * (uCone.shadowNormalOffsetTexels * texel);
+    const float bias = shadowBias(light, d, cosTheta, uCone.shadowConstantBiasTexels,
+                                  uCone.shadowSlopeBiasTexels, uCone.shadowMaxSlope);
     const float radius = directional ? 0.0 : light.positionRadius.w;
     if (radius <= 0.0) return shadowMapCompare(light, q, bias);
     vec3 t, b;

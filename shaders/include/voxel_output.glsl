@@ -2,7 +2,7 @@
 // SVOGI_VOXEL_OUTPUT_DENSE (fixed-point sums, voxel_output_dense.glsl; the default) or
 // SVOGI_VOXEL_OUTPUT_FRAGMENTS (the octree's fragment list, voxel_output_fragments.glsl). Both
 // define emitVoxelFragment(voxel, albedoOpacity, normal, emission); the including shader
-// declares `uniform int u_resolution` first.
+// includes shared/voxelize_params.h (`uVoxelize`: the grid, the slab, the capacity) first.
 
 #define SVOGI_VOXEL_OUTPUT_DENSE 1
 #define SVOGI_VOXEL_OUTPUT_FRAGMENTS 2

@@ -1,8 +1,8 @@
 // Voxel output of the dense voxelizer: emitVoxelFragment() adds a fragment's attributes to its
 // voxel's fixed-point sums with integer atomics (order-independent: integer addition is
 // associative). The layout and the quantisation are gpu/voxelize/voxelize.hpp's and
-// core/reference/cpu_voxelizer.hpp's (kVoxel* constants); the including shader declares
-// `uniform int u_resolution` (N), finds the sums at SSBO SVOGI_VOXEL_ACCUMULATOR_BINDING
+// core/reference/cpu_voxelizer.hpp's (kVoxel* constants); the grid and the slab are
+// uVoxelize's (shared/voxelize_params.h); it finds the sums at SSBO SVOGI_VOXEL_ACCUMULATOR_BINDING
 // (shared/bindings.h) and gets these defines from the host:
 //   SVOGI_VOXEL_WORDS                uint words per voxel
 //   SVOGI_VOXEL_EMISSION             1: emission sums present (words 8..13), 0: none
@@ -11,7 +11,7 @@
 // Words per voxel (VoxelizeStage::kWord*): 0 count, 1-4 albedo rgba, 5-7 normal xyz,
 // 8-13 emission (low, high) for r, g, b.
 // Sums live in a buffer, not in r32ui images, since some devices have only 8 image units.
-// The buffer holds one slab of the grid, z in [u_slabZ0, u_slabZ0 + u_slabDepth), so that a
+// The buffer holds one slab of the grid, z in [uVoxelize.slabZ0, uVoxelize.slabZ0 + uVoxelize.slabDepth), so that a
 // grid whose sums exceed one storage block is voxelized slab by slab (the whole scene is drawn
 // once per slab); fragments of voxels outside the slab are dropped here.
 #include "../shared/bindings.h"
@@ -19,12 +19,10 @@
 layout(std430, binding = SVOGI_VOXEL_ACCUMULATOR_BINDING) buffer VoxelAccumulator {
     uint voxelSums[];
 };
-uniform int u_slabZ0;
-uniform int u_slabDepth;
+#include "../shared/voxelize_params.h"
 
 #if SVOGI_VOXEL_EMISSION
-// 1 / emission unit: a power of two, so the scaling is exact.
-uniform float u_emissionScale;
+// uVoxelize.emissionScale: 1 / emission unit, a power of two, so the scaling is exact.
 
 // A 64-bit sum as (low, high) words: atomicAdd returns the low word's old value, and a wrap
 // (old + v < old) carries one into the high word. Each addition wraps at most once, so the
@@ -41,11 +39,11 @@ void addToWideSum(uint word, uint value) {
 #endif
 
 void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emission) {
-    if (voxel.z < u_slabZ0 || voxel.z >= u_slabZ0 + u_slabDepth) {
+    if (voxel.z < uVoxelize.slabZ0 || voxel.z >= uVoxelize.slabZ0 + uVoxelize.slabDepth) {
         return;
     }
-    const uint n = uint(u_resolution);
-    const uint base = (uint(voxel.x) + n * (uint(voxel.y) + n * uint(voxel.z - u_slabZ0))) *
+    const uint n = uint(uVoxelize.resolution);
+    const uint base = (uint(voxel.x) + n * (uint(voxel.y) + n * uint(voxel.z - uVoxelize.slabZ0))) *
                       uint(SVOGI_VOXEL_WORDS);
     const uvec4 albedo =
         uvec4(roundEven(clamp(albedoOpacity, 0.0, 1.0) * float(SVOGI_VOXEL_ALBEDO_SCALE)));
@@ -63,7 +61,7 @@ void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emissi
         }
     }
 #if SVOGI_VOXEL_EMISSION
-    const uvec3 fixedPoint = uvec3(roundEven(max(emission, vec3(0.0)) * u_emissionScale));
+    const uvec3 fixedPoint = uvec3(roundEven(max(emission, vec3(0.0)) * uVoxelize.emissionScale));
     for (int c = 0; c < 3; ++c) {
         addToWideSum(base + 8u + 2u * uint(c), fixedPoint[c]);
     }

@@ -4,7 +4,7 @@
 // host reads the count once after the draw and, when it exceeds the capacity, grows the list
 // to the count and draws again (gpu/octree/voxel_fragment_list.hpp), so an overflow is never silent.
 // The quantisation is voxel_output_dense.glsl's, so a voxel's fragment sums equal its dense
-// sums. The including shader declares `uniform int u_resolution`; the host defines:
+// sums. The grid is uVoxelize's (shared/voxelize_params.h); the host defines:
 //   SVOGI_VOXEL_EMISSION      1: records carry emission (words 3..5), 0: 3-word records
 //   SVOGI_VOXEL_ALBEDO_SCALE  255: albedo and opacity in units of 1/255
 //   SVOGI_VOXEL_NORMAL_SCALE  511: normals as round((n + 1) * 511)
@@ -31,20 +31,17 @@ layout(std430, binding = SVOGI_FRAGMENT_COUNTER_BINDING) buffer VoxelFragmentCou
     uint fragmentCountWraps;
 };
 
-// Records the list holds; the host keeps capacity * record words below 2^32.
-uniform uint u_fragmentCapacity;
-
-#if SVOGI_VOXEL_EMISSION
-// 1 / emission unit: a power of two, so the scaling is exact.
-uniform float u_emissionScale;
-#endif
+// uVoxelize.fragmentCapacity: records the list holds (the host keeps capacity * record words
+// below 2^32); uVoxelize.emissionScale: 1 / emission unit, a power of two, so the scaling is
+// exact.
+#include "../shared/voxelize_params.h"
 
 void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emission) {
     const uint index = atomicAdd(fragmentCount, 1u);
     if (index == 0xFFFFFFFFu) {
         atomicAdd(fragmentCountWraps, 1u);
     }
-    if (index >= u_fragmentCapacity) {
+    if (index >= uVoxelize.fragmentCapacity) {
         return;  // counted, not written: the host regrows and draws again
     }
     const uvec4 albedo =
@@ -60,7 +57,7 @@ void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emissi
 #if SVOGI_VOXEL_EMISSION
     // At most 2^31 units by the choice of unit; bit 31 stays free (2^31 itself is clamped).
     const uvec3 fixedPoint =
-        min(uvec3(roundEven(max(emission, vec3(0.0)) * u_emissionScale)), uvec3(0x7FFFFFFFu));
+        min(uvec3(roundEven(max(emission, vec3(0.0)) * uVoxelize.emissionScale)), uvec3(0x7FFFFFFFu));
     for (int c = 0; c < 3; ++c) {
         fragmentWords[base + SVOGI_FRAGMENT_WORDS + uint(c)] = fixedPoint[c];
     }

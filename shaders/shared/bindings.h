@@ -71,6 +71,14 @@
 #define SVOGI_OCTREE_FILTER_PARAMS_BINDING 3
 #define SVOGI_OCTREE_LEVEL_PARAMS_BINDING 4
 #define SVOGI_OCTREE_LEAVES_PARAMS_BINDING 5
+#define SVOGI_OCTREE_BUILD_PARAMS_BINDING 6
+#define SVOGI_OCTREE_RELAYOUT_PARAMS_BINDING 7
+#define SVOGI_MIP_FILTER_PARAMS_BINDING 8
+#define SVOGI_VOLUME_SAMPLING_PARAMS_BINDING 9
+#define SVOGI_VOXEL_BOUNCE_PARAMS_BINDING 10
+#define SVOGI_VOXELIZE_PARAMS_BINDING 11
+#define SVOGI_VOXELIZE_RESOLVE_PARAMS_BINDING 12
+#define SVOGI_SOLID_VOXELIZE_PARAMS_BINDING 13
 
 // ---- Texture units (sampler bindings) -----------------------------------------------------
 // The scene's textures (scene_types.h): base colours sRGB-decoded, data textures as stored.

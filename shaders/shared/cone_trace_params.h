@@ -35,6 +35,12 @@ struct ConeTraceParams {
     SVOGI_INT voxelLevel;        // mode voxels: the level shown
     SVOGI_INT interleavedCones;  // 1: cone sets turned per pixel, the gather to uGather
     SVOGI_VEC4 background;       // rgb: what a pixel without geometry shows; a: unused
+    // The camera view's soft shadows (shaders/include/soft_shadow.glsl): the lookup point's
+    // offset along the normal and the depth bias, in shadow texels; the slope's cap.
+    SVOGI_FLOAT shadowNormalOffsetTexels;
+    SVOGI_FLOAT shadowConstantBiasTexels;
+    SVOGI_FLOAT shadowSlopeBiasTexels;
+    SVOGI_FLOAT shadowMaxSlope;
 };
 
 // The GLSL side (C++ has only the struct; shaders/ expands includes without the preprocessor's

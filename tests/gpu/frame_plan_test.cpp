@@ -33,7 +33,7 @@ class PlanVolume final : public FrameVolume {
     ShaderDefine samplingDefine() const override { return {"SVOGI_VOLUME_PLAN", "1"}; }
     int samplingLevels() const override { return 1; }
     std::string samplingProblem() const override { return {}; }
-    bool bindForSampling(ShaderProgram&) const override { return false; }
+    bool bindForSampling(VolumeSamplingParams&) const override { return false; }
     void noteMemoryLeftOut(std::vector<MemoryLeftOut>&, const SkipReason&, bool) const override {}
     void addMemoryBytes(nlohmann::json&) const override {}
     nlohmann::json report() const override { return {}; }

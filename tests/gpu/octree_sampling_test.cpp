@@ -18,6 +18,7 @@
 #include "gpu/octree/voxel_fragment_list.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/scene/gpu_scene.hpp"
+#include "gpu/volume/volume_sampling.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 
 #include "shaders/shared/bindings.h"
@@ -105,27 +106,29 @@ std::vector<glm::vec4> sampleVolume(const Volumes& v, bool octree, bool fetchVox
     std::vector<glm::vec4> zeros(queries.size(), glm::vec4(0.0f));
     const GlBuffer results =
         GlBuffer::fromValues("test_results", std::span<const glm::vec4>(zeros));
-    program.setUniform("uVolumeOrigin", glm::vec3(v.grid.origin()));
-    program.setUniform("uVolumeExtent", static_cast<float>(v.grid.extent()));
-    program.setUniform("uVolumeVoxelSize", static_cast<float>(v.grid.voxelSize()));
-    program.setUniform("uVolumeMaxLevel", static_cast<float>(v.build.levelCount() - 1));
+    // The grid's members as the tracers set them; the march's do not matter here.
+    VolumeSamplingParams sampling =
+        coneMarchParams(v.grid, v.build.levelCount(), 0.5f, false, false);
     program.setUniform("uQueryCount", static_cast<unsigned>(queries.size()));
     program.setUniform("uFetchVoxel", fetchVoxel ? 1 : 0);
     if (octree) {
-        program.setUniform("uOctreeLevelCount", v.build.levelCount());
-        program.setUniform("uBrickPoolBricks", v.filter.bricksPerAxis());
+        sampling.octreeLevelCount = v.build.levelCount();
+        sampling.brickPoolBricks = v.filter.bricksPerAxis();
         // The isotropic bricks only: the directional pool stays unused.
-        program.setUniform("uOctreeAnisotropic", 0);
-        program.setUniform("uOctreeDirectionalStride", 0u);
-        program.setUniform("uDirectionalBricks", 1u);
+        sampling.anisotropic = 0;
+        sampling.directionalStride = 0;
+        sampling.directionalBricks = 1;
         v.build.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
         v.cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
         v.filter.brickPool().bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     } else {
         // The isotropic chain only: the directional samplers stay unused.
-        program.setUniform("uVolumeAnisotropic", 0);
+        sampling.anisotropic = 0;
         v.dense.radiance.bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
     }
+    VolumeSamplingBlock block("test_sampling");
+    block.check(program);
+    block.set(sampling);
     queryBuffer.bindBase(GL_SHADER_STORAGE_BUFFER, 1);
     results.bindBase(GL_SHADER_STORAGE_BUFFER, 2);
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
