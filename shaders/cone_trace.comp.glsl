@@ -61,14 +61,14 @@ vec3 shadeVoxels(vec2 pixel, vec2 size) {
     vec3 dir = cameraRayDirection(pixel, size);
     vec3 lo = uVolume.origin, hi = uVolume.origin + vec3(uVolume.extent);
     vec3 inv = 1.0 / dir;
-    vec3 t0 = (lo - uCameraPosition) * inv, t1 = (hi - uCameraPosition) * inv;
+    vec3 t0 = (lo - uCamera.position.xyz) * inv, t1 = (hi - uCamera.position.xyz) * inv;
     float tNear = max(max(min(t0.x, t1.x), min(t0.y, t1.y)), max(min(t0.z, t1.z), 0.0));
     float tFar = min(min(max(t0.x, t1.x), max(t0.y, t1.y)), max(t0.z, t1.z));
     vec3 c = vec3(0.0);
     float a = 0.0;
     float step = 0.25 * uVolume.voxelSize * exp2(float(uCone.voxelLevel));
     for (float t = tNear + 0.5 * step; t < tFar && a < 0.995; t += step) {
-        vec4 s = volumeFetchVoxel(uCameraPosition + t * dir, uCone.voxelLevel);
+        vec4 s = volumeFetchVoxel(uCamera.position.xyz + t * dir, uCone.voxelLevel);
         if (s.a > 0.0) {
             c += (1.0 - a) * s.rgb / s.a;  // a voxel is opaque in this view
             a = 1.0;
@@ -98,7 +98,7 @@ void main() {
     vec3 albedo = gBase.rgb;
     float metallic = gBase.a;
     vec3 emission = uCone.emissionEnabled != 0 ? texelFetch(uGEmission, pixel, 0).rgb : vec3(0.0);
-    vec3 v = normalize(uCameraPosition - p);
+    vec3 v = normalize(uCamera.position.xyz - p);
     vec3 diffuseColor = albedo * (1.0 - metallic);
     // A material without a specular lobe worth a cone (Material::isGlossy: roughness 1 and no
     // metal) is shaded as the reference's diffuse BSDF, whatever the other materials are.

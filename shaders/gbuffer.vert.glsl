@@ -26,5 +26,5 @@ void main() {
     vColor = inColor;
     vTangent = inTangent;
     vMaterial = inMaterial;
-    gl_Position = uViewProjection * vec4(inPosition, 1.0);
+    gl_Position = uCamera.viewProjection * vec4(inPosition, 1.0);
 }

@@ -3,8 +3,8 @@
 // writes a PNG; the split view takes its right half from the second image.
 layout(binding = 0) uniform sampler2D uLeft;
 layout(binding = 1) uniform sampler2D uRight;
-uniform int uSplit;
-uniform vec2 uWindowSize;
+// The window's size and the split: `uPresent`, a PresentParams.
+#include "shared/present_params.h"
 
 in vec2 vUv;
 layout(location = 0) out vec4 outColor;
@@ -19,11 +19,11 @@ void main() {
     // Pixel columns x < width / 2 show the left image (as ViewSession::readImage composes it);
     // column width / 2 is the divider.
     const int x = int(gl_FragCoord.x);
-    const int middle = int(uWindowSize.x) / 2;
+    const int middle = int(uPresent.windowSize.x) / 2;
     vec3 c;
-    if (uSplit != 0 && x == middle)
+    if (uPresent.split != 0 && x == middle)
         c = vec3(1.0);
-    else if (uSplit != 0 && x > middle)
+    else if (uPresent.split != 0 && x > middle)
         c = texture(uRight, vUv).rgb;
     else
         c = texture(uLeft, vUv).rgb;

@@ -1,6 +1,6 @@
 #version 450
 // Shadow map pass: depth only. Cube and spot maps store linear distance from the light times
-// uDepthPerMetre (1 / far) so that depth precision is uniform and a cube lookup needs no
+// uShadowMap.depthPerMetre (1 / far) so that depth precision is uniform and a cube lookup needs no
 // projection; directional maps keep the orthographic depth, which is linear already.
 #include "shared/bindings.h"
 
@@ -11,9 +11,8 @@ layout(std430, binding = SVOGI_MATERIAL_BINDING) readonly buffer Materials {
 };
 #include "texture_ref.glsl"
 
-uniform vec3 uLightPosition;
-uniform float uDepthPerMetre;
-uniform int uRadial;  // 1: store distance * uDepthPerMetre; 0: the rasterized depth
+// The light's position, the depth scale and the kind of depth: `uShadowMap`, a ShadowMapParams.
+#include "shared/shadow_map_params.h"
 
 in vec3 vWorld;
 in vec2 vUv;
@@ -39,5 +38,5 @@ void main() {
         if (alpha < material.alphaCutoff) discard;
     }
     gl_FragDepth =
-        uRadial != 0 ? distance(vWorld, uLightPosition) * uDepthPerMetre : gl_FragCoord.z;
+        uShadowMap.radial != 0 ? distance(vWorld, uShadowMap.lightPosition) * uShadowMap.depthPerMetre : gl_FragCoord.z;
 }

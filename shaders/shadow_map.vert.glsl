@@ -7,7 +7,8 @@ layout(location = 3) in uint aMaterial;
 layout(location = 4) in vec2 aUv1;
 layout(location = 5) in vec4 aColor;
 
-uniform mat4 uViewProj;  // world -> clip of this map or cube face
+// world -> clip of this map or cube face: uShadowMap.viewProjection.
+#include "shared/shadow_map_params.h"
 
 out vec3 vWorld;
 out vec2 vUv;
@@ -21,5 +22,5 @@ void main() {
     vUv1 = aUv1;
     vColorAlpha = aColor.a;
     vMaterial = aMaterial;
-    gl_Position = uViewProj * vec4(aPosition, 1.0);
+    gl_Position = uShadowMap.viewProjection * vec4(aPosition, 1.0);
 }

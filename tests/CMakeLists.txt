@@ -48,7 +48,12 @@ if(Python3_Interpreter_FOUND)
     # The folders' layering (docs/architecture.md): each gpu/ folder includes only those below.
     add_test(NAME docs.layers COMMAND ${Python3_EXECUTABLE}
                                       ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
-    set_tests_properties(docs.links docs.layers PROPERTIES LABELS docs TIMEOUT 60)
+    # Every stage's parameters reach its shaders through a uniform block (docs/style.md).
+    add_test(NAME docs.uniform_blocks
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_uniform_blocks.py
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs.links docs.layers docs.uniform_blocks PROPERTIES LABELS docs
+                                                                         TIMEOUT 60)
 endif()
 
 # Validation (only with CGAL and OpenVDB): tests/validation checks the CPU references against

@@ -76,7 +76,8 @@ ConeTraceStage::ConeTraceStage(int width, int height)
       m_gather(makePixelImage("cone_trace.gather", GL_RGBA32F, width, height)),
       m_params("cone_trace.params", SVOGI_CONE_TRACE_PARAMS_BINDING, "ConeTraceBlock",
                kConeTraceParamsMembers),
-      m_sampling("cone_trace.sampling") {}
+      m_sampling("cone_trace.sampling"),
+      m_camera("cone_trace.camera") {}
 
 // Compiled on first use: a pipeline traces one volume, and llvmpipe's compile of this shader is
 // a good part of a small frame's set-up.
@@ -89,6 +90,7 @@ ShaderProgram& ConeTraceStage::program(const FrameVolume& volume) {
                                      {"cone_trace.comp.glsl"}, {volume.samplingDefine()});
         m_params.check(built);
         m_sampling.check(built);
+        m_camera.check(built);
         p = std::move(built);
     }
     return p;
@@ -108,7 +110,7 @@ ConeTraceStage::SampleCounts ConeTraceStage::sampleCounts() const {
     return {counts[0], counts[1]};
 }
 
-VolumeSamplingParams ConeTraceStage::setCommon(ShaderProgram& p, const ConeTraceOptions& options,
+VolumeSamplingParams ConeTraceStage::setCommon(const ConeTraceOptions& options,
                                                const GBufferStage& gbuffer,
                                                const VoxelGridMap& grid, int levels,
                                                const GlBuffer& lights, int lightCount,
@@ -120,8 +122,7 @@ VolumeSamplingParams ConeTraceStage::setCommon(ShaderProgram& p, const ConeTrace
                 levels - 1);
     const auto h = static_cast<float>(grid.voxelSize());
     const auto extent = static_cast<float>(grid.extent());
-    p.setUniform("uInverseViewProjection", camera.inverseViewProjection);
-    p.setUniform("uCameraPosition", camera.position);
+    m_camera.set(camera);
     // Shadow maps for the direct light when asked for and made (a frame without lights, or of
     // a mode without shadows, has none).
     const bool mapShadows = options.directShadows == DirectShadows::ShadowMaps &&
@@ -197,7 +198,7 @@ void ConeTraceStage::run(const ConeTraceOptions& options, const GBufferStage& gb
                 problem);
     ShaderProgram& p = program(volume);
     VolumeSamplingParams sampling =
-        setCommon(p, options, gbuffer, volume.grid(), volume.samplingLevels(), lights, lightCount,
+        setCommon(options, gbuffer, volume.grid(), volume.samplingLevels(), lights, lightCount,
                   shadowMaps, camera);
     GpuTimer::Scope scope(timer, stage::kConeTrace);
     volume.bindForSampling(sampling);
@@ -219,7 +220,7 @@ void ConeTraceStage::runWithoutVoxels(const FrameVolume& volume, const ConeTrace
     const VoxelGridMap& grid = volume.grid();
     const int levels = std::bit_width(static_cast<unsigned>(grid.resolution()));
     VolumeSamplingParams sampling =
-        setCommon(p, options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
+        setCommon(options, gbuffer, grid, levels, lights, lightCount, shadowMaps, camera);
     // No cone reads the volume here, but its sampling block is declared: it gets the volume's
     // values, or "nothing to sample" when it is not built (bindForSampling).
     (void)volume.bindForSampling(sampling);

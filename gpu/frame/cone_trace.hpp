@@ -35,6 +35,7 @@
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
 #include "gpu/platform/uniform_block.hpp"
+#include "gpu/scene/camera_block.hpp"
 #include "gpu/scene/camera_matrices.hpp"
 #include "gpu/scene/gbuffer.hpp"
 #include "gpu/scene/shadow_map.hpp"
@@ -92,13 +93,13 @@ class ConeTraceStage {
 
   private:
     /// Sets the parameters both programs share (options, camera, grid of `grid` with `levels`
-    /// mip levels: the uniform block ConeTraceParams and the camera's uniforms) and binds the
+    /// mip levels: the uniform blocks ConeTraceParams and CameraParams) and binds the
     /// lights and the G-buffer; returns the march's members of the sampling block, which the
     /// caller completes with the volume's (FrameVolume::bindForSampling) and sets.
-    VolumeSamplingParams setCommon(ShaderProgram& program, const ConeTraceOptions& options,
-                                   const GBufferStage& gbuffer, const VoxelGridMap& grid,
-                                   int levels, const GlBuffer& lights, int lightCount,
-                                   const ShadowMapStage* shadowMaps, const CameraMatrices& camera);
+    VolumeSamplingParams setCommon(const ConeTraceOptions& options, const GBufferStage& gbuffer,
+                                   const VoxelGridMap& grid, int levels, const GlBuffer& lights,
+                                   int lightCount, const ShadowMapStage* shadowMaps,
+                                   const CameraMatrices& camera);
     /// Dispatches one invocation per pixel, with the barriers around it, then releases the
     /// shadow maps' depth sampling.
     void dispatch(const ShaderProgram& program, const GBufferStage& gbuffer, bool countSamples);
@@ -108,6 +109,7 @@ class ConeTraceStage {
     GlBuffer m_sampleCounts;
     UniformBlock<ConeTraceParams> m_params;
     VolumeSamplingBlock m_sampling;
+    CameraBlock m_camera;
     bool m_counted = false;
     ShaderProgram& program(const FrameVolume& volume);
 

@@ -3,13 +3,34 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
+
 namespace svogi {
+
+namespace {
+
+// PresentParams in std140: the vec2, then 2 scalars.
+static_assert(offsetof(PresentParams, split) == 8);
+static_assert(sizeof(PresentParams) == 16);
+#define SVOGI_PRESENT_MEMBER(m) SVOGI_UNIFORM_MEMBER(PresentParams, "uPresent", m)
+constexpr UniformBlockMember kPresentParamsMembers[] = {
+    SVOGI_PRESENT_MEMBER(windowSize),
+    SVOGI_PRESENT_MEMBER(split),
+    SVOGI_PRESENT_MEMBER(pad0),
+};
+#undef SVOGI_PRESENT_MEMBER
+
+}  // namespace
 
 PresentStage::PresentStage()
     : m_program(ShaderProgram::fromFiles("present", {"present.vert.glsl", "present.frag.glsl"})),
       m_sampler(GlSamplerDesc{
           .label = "present.sampler", .minFilter = GL_LINEAR, .magFilter = GL_LINEAR}),
-      m_vertexArray(GlVertexArrayDesc{"present.vertex_array"}) {}
+      m_vertexArray(GlVertexArrayDesc{"present.vertex_array"}),
+      m_params("present.params", SVOGI_PRESENT_PARAMS_BINDING, "PresentBlock",
+               kPresentParamsMembers) {
+    m_params.check(m_program);
+}
 
 void PresentStage::run(const GlTexture& left, const GlTexture* right, int width, int height,
                        GpuTimer* timer) {
@@ -23,11 +44,10 @@ void PresentStage::run(const GlTexture& left, const GlTexture* right, int width,
     (right != nullptr ? *right : left).bindUnit(1);
     m_sampler.bindUnit(0);
     m_sampler.bindUnit(1);
-    m_program.setUniform("uLeft", 0);
-    m_program.setUniform("uRight", 1);
-    m_program.setUniform("uSplit", right != nullptr ? 1 : 0);
-    m_program.setUniform("uWindowSize",
-                         glm::vec2(static_cast<float>(width), static_cast<float>(height)));
+    PresentParams params{};
+    params.windowSize = glm::vec2(static_cast<float>(width), static_cast<float>(height));
+    params.split = right != nullptr ? 1 : 0;
+    m_params.set(params);
     m_program.use();
     m_vertexArray.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);

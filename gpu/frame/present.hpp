@@ -11,6 +11,11 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
+
+#include <glm/glm.hpp>  // before the shared header: its struct holds a glm::vec2
+
+#include "shaders/shared/present_params.h"
 
 namespace svogi {
 
@@ -27,6 +32,7 @@ class PresentStage {
     ShaderProgram m_program;
     GlSampler m_sampler;
     GlVertexArray m_vertexArray;
+    UniformBlock<PresentParams> m_params;  // set before each draw
 };
 
 }  // namespace svogi

@@ -8,7 +8,9 @@ namespace svogi {
 GBufferStage::GBufferStage(int width, int height)
     : m_width(0),
       m_height(0),
-      m_program(ShaderProgram::fromFiles("gbuffer", {"gbuffer.vert.glsl", "gbuffer.frag.glsl"})) {
+      m_program(ShaderProgram::fromFiles("gbuffer", {"gbuffer.vert.glsl", "gbuffer.frag.glsl"})),
+      m_camera("gbuffer.camera") {
+    m_camera.check(m_program);
     allocate(width, height);
 }
 
@@ -45,7 +47,7 @@ void GBufferStage::run(const GpuScene& scene, const CameraMatrices& camera, GpuT
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    m_program.setUniform("uViewProjection", camera.viewProjection);
+    m_camera.set(camera);
     m_program.use();
     scene.draw();
     glDisable(GL_DEPTH_TEST);

@@ -15,6 +15,7 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/scene/camera_block.hpp"
 #include "gpu/scene/camera_matrices.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 
@@ -49,6 +50,7 @@ class GBufferStage {
     GlTexture m_depth;
     GlFramebuffer m_framebuffer;
     ShaderProgram m_program;
+    CameraBlock m_camera;
 };
 
 }  // namespace svogi

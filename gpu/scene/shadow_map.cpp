@@ -9,6 +9,8 @@
 #include <spdlog/spdlog.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstddef>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -138,7 +140,27 @@ nlohmann::json ShadowMapOptions::toJson() const {
     return {{"resolution", resolution}};
 }
 
-ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(options) {
+namespace {
+
+// ShadowMapParams in std140: the mat4, the vec3 with a float in its fourth word, 4 scalars.
+static_assert(offsetof(ShadowMapParams, lightPosition) == 64);
+static_assert(offsetof(ShadowMapParams, depthPerMetre) == 76);
+static_assert(sizeof(ShadowMapParams) == 96);
+#define SVOGI_SHADOW_MAP_MEMBER(m) SVOGI_UNIFORM_MEMBER(ShadowMapParams, "uShadowMap", m)
+constexpr UniformBlockMember kShadowMapParamsMembers[] = {
+    SVOGI_SHADOW_MAP_MEMBER(viewProjection), SVOGI_SHADOW_MAP_MEMBER(lightPosition),
+    SVOGI_SHADOW_MAP_MEMBER(depthPerMetre),  SVOGI_SHADOW_MAP_MEMBER(radial),
+    SVOGI_SHADOW_MAP_MEMBER(pad0),           SVOGI_SHADOW_MAP_MEMBER(pad1),
+    SVOGI_SHADOW_MAP_MEMBER(pad2),
+};
+#undef SVOGI_SHADOW_MAP_MEMBER
+
+}  // namespace
+
+ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options)
+    : m_options(options),
+      m_params("shadow_maps.params", SVOGI_SHADOW_MAP_PARAMS_BINDING, "ShadowMapBlock",
+               kShadowMapParamsMembers) {
     // A map is a texture (2D array layer or cube face) drawn through a framebuffer: its side is
     // bounded by the smallest of these limits.
     const std::pair<GLenum, const char*> limits[] = {
@@ -161,6 +183,7 @@ ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options) : m_options(opti
                 settingName("shadow-res", std::to_string(options.resolution)), maxSize, maxName);
     m_program =
         ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
+    m_params.check(m_program);
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
     // Depth only: no colour buffer to draw to or read from.
     glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
@@ -254,10 +277,12 @@ void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm:
     m_framebuffer.checkComplete();
     m_framebuffer.bind();
     m_framebuffer.clearDepth(1.0f);
-    m_program.setUniform("uViewProj", viewProj);
-    m_program.setUniform("uLightPosition", lightPosition);
-    m_program.setUniform("uDepthPerMetre", depthPerMetre);
-    m_program.setUniform("uRadial", radial ? 1 : 0);
+    ShadowMapParams params{};
+    params.viewProjection = viewProj;
+    params.lightPosition = lightPosition;
+    params.depthPerMetre = depthPerMetre;
+    params.radial = radial ? 1 : 0;
+    m_params.set(params);
     m_program.use();
     gpuScene.draw();
 }

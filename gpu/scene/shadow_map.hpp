@@ -37,6 +37,7 @@
 #include "gpu/platform/gl_objects.hpp"
 #include "gpu/platform/gpu_timer.hpp"
 #include "gpu/platform/shader_program.hpp"
+#include "gpu/platform/uniform_block.hpp"
 #include "gpu/scene/gpu_scene.hpp"
 
 #include <glm/glm.hpp>
@@ -48,6 +49,7 @@
 #include <vector>
 
 #include "shaders/shared/light_types.h"
+#include "shaders/shared/shadow_map_params.h"
 
 namespace svogi {
 
@@ -142,6 +144,7 @@ class ShadowMapStage {
 
     ShadowMapOptions m_options;
     ShaderProgram m_program;
+    UniformBlock<ShadowMapParams> m_params;  // set before each map or cube face
     GlFramebuffer m_framebuffer;
     GlTexture m_planar;
     int m_rendered = 0;

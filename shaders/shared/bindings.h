@@ -79,6 +79,9 @@
 #define SVOGI_VOXELIZE_PARAMS_BINDING 11
 #define SVOGI_VOXELIZE_RESOLVE_PARAMS_BINDING 12
 #define SVOGI_SOLID_VOXELIZE_PARAMS_BINDING 13
+#define SVOGI_CAMERA_PARAMS_BINDING 14
+#define SVOGI_SHADOW_MAP_PARAMS_BINDING 15
+#define SVOGI_PRESENT_PARAMS_BINDING 16
 
 // ---- Texture units (sampler bindings) -----------------------------------------------------
 // The scene's textures (scene_types.h): base colours sRGB-decoded, data textures as stored.

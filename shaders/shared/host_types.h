@@ -10,6 +10,7 @@
 #define SVOGI_UVEC4 glm::uvec4
 #define SVOGI_IVEC3 glm::ivec3
 #define SVOGI_VEC3 glm::vec3
+#define SVOGI_VEC2 glm::vec2
 #define SVOGI_MAT4 glm::mat4
 #define SVOGI_UINT uint32_t
 #define SVOGI_INT int32_t
@@ -19,6 +20,7 @@
 #define SVOGI_UVEC4 uvec4
 #define SVOGI_IVEC3 ivec3
 #define SVOGI_VEC3 vec3
+#define SVOGI_VEC2 vec2
 #define SVOGI_MAT4 mat4
 #define SVOGI_UINT uint
 #define SVOGI_INT int
