@@ -28,7 +28,8 @@ float radians(float degrees) {
     return degrees * glm::pi<float>() / 180.0f;
 }
 
-// ConeTraceParams in std140: 20 scalars of 4 bytes packed, then the vec4 on a 16-byte boundary.
+// ConeTraceParams in std140: 20 scalars of 4 bytes packed, the vec4 on a 16-byte boundary, then
+// the soft shadows' 4 floats.
 static_assert(offsetof(ConeTraceParams, interleavedCones) == 19 * 4);
 static_assert(offsetof(ConeTraceParams, background) == 80);
 static_assert(offsetof(ConeTraceParams, shadowNormalOffsetTexels) == 96);

@@ -1,6 +1,7 @@
 // The cone trace's parameters (stage "cone_trace", gpu/frame/cone_trace.hpp documents them), one
 // std140 uniform block shared by C++ and GLSL: ConeTraceStage fills the struct and binds it at
-// SVOGI_CONE_TRACE_PARAMS_BINDING; cone_trace.comp.glsl reads it as `uCone`. Both sides are
+// SVOGI_CONE_TRACE_PARAMS_BINDING; cone_trace.comp.glsl reads it as `uCone` (and so does
+// include/soft_shadow.glsl, which it includes after this header). Both sides are
 // checked: the C++ offsets by static_asserts in gpu/frame/cone_trace.cpp (std140: every scalar
 // 4 bytes, a vec4 on 16), the GLSL offsets against that file's table when the program links
 // (ShaderProgram::checkUniformBlock).

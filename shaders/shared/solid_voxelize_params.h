@@ -1,7 +1,8 @@
 // The solid voxelizer's parameters (stage "solid_voxelize", gpu/voxelize/solid_voxelize.hpp):
 // one std140 uniform block shared by C++ and GLSL, as cone_trace_params.h is, read as `uSolid`
 // by the fill's three stages (solid_voxelize.{vert,geom,frag}.glsl) and the merge
-// (solid_voxelize_merge.comp.glsl); SolidVoxelizeStage sets it before each.
+// (solid_voxelize_merge.comp.glsl); SolidVoxelizeStage sets it once per run (no pass changes
+// it).
 #ifndef SVOGI_SOLID_VOXELIZE_PARAMS_H
 #define SVOGI_SOLID_VOXELIZE_PARAMS_H
 

@@ -3,8 +3,8 @@
 // cone_trace_params.h is, read as `uVoxelize` by the rasterizer's three stages
 // (voxelize.{vert,geom,frag}.glsl), the compute voxelizer (voxelize_compute.comp.glsl) and both
 // outputs (include/voxel_output_dense.glsl, voxel_output_fragments.glsl). VoxelizeDraw sets it
-// before each draw: the grid from the volume's, the output's members from the caller
-// (VoxelizeOutputParams), the compute passes' from VoxelizeCompute.
+// before each draw: the grid from the volume's, the output's members (the slab, the fragment
+// capacity) from the caller's `output` argument, the compute passes' from VoxelizeCompute.
 #ifndef SVOGI_VOXELIZE_PARAMS_H
 #define SVOGI_VOXELIZE_PARAMS_H
 
