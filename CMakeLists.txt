@@ -8,6 +8,11 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are shared objects, so that an installed libsvogi_gpu finds its shaders and
+# libsvogi_core its image-codec module beside themselves (core/library_location.hpp); installed
+# binaries find the libraries relative to their own folder.
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 option(SVOGI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SVOGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -85,3 +90,5 @@ option(SVOGI_FUZZ "Build the libFuzzer harnesses of the scene loaders (needs cla
 if(SVOGI_FUZZ)
     add_subdirectory(tests/fuzz)
 endif()
+# cmake --install: the libraries, headers, shaders and svogiConfig.cmake (docs/library.md).
+include(cmake/svogi_install.cmake)

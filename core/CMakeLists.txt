@@ -7,12 +7,20 @@
 file(GLOB_RECURSE SVOGI_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The OpenImageIO codecs are a module of their own (below).
 list(FILTER SVOGI_CORE_SOURCES EXCLUDE REGEX "/io/image_codecs/")
-add_library(svogi_core ${SVOGI_CORE_SOURCES})
+add_library(svogi_core SHARED ${SVOGI_CORE_SOURCES})
 add_library(svogi::core ALIAS svogi_core)
-target_include_directories(svogi_core PUBLIC ${PROJECT_SOURCE_DIR})
+set_target_properties(svogi_core PROPERTIES EXPORT_NAME core VERSION ${PROJECT_VERSION}
+                                            SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Installed: include/svogi and include (cmake/svogi_install.cmake).
+target_include_directories(svogi_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(svogi_core
     PUBLIC glm::glm fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
     PRIVATE svogi_warnings TinyGLTF::TinyGLTF PkgConfig::STB ${CMAKE_DL_LIBS})
+# A library built with the sanitizers needs their run-time in every program that links it,
+# installed consumers included.
+if(SVOGI_SANITIZE)
+    target_link_options(svogi_core INTERFACE -fsanitize=address,undefined)
+endif()
 
 # OpenImageIO as a module that svogi_core opens on first use (core/io/image_codecs.hpp): linked
 # directly, its ~240 libraries cost every command 0.27 s at start-up. Built beside

@@ -13,8 +13,16 @@
 #   frame/     the frame over any volume: options, plan, cone trace, gather filter, present,
 #              RenderPipeline
 file(GLOB_RECURSE SVOGI_GPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(svogi_gpu ${SVOGI_GPU_SOURCES})
+add_library(svogi_gpu SHARED ${SVOGI_GPU_SOURCES})
 add_library(svogi::gpu ALIAS svogi_gpu)
-target_link_libraries(svogi_gpu PUBLIC svogi_core PkgConfig::EPOXY PkgConfig::EGL glfw
-                                PRIVATE svogi_warnings)
-target_compile_definitions(svogi_gpu PUBLIC SVOGI_SHADER_DIR="${SVOGI_SHADER_DIR}")
+set_target_properties(svogi_gpu PROPERTIES EXPORT_NAME gpu VERSION ${PROJECT_VERSION}
+                                           SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# The headers include epoxy's GL; EGL and GLFW stay inside the contexts' sources.
+target_link_libraries(svogi_gpu PUBLIC svogi_core PkgConfig::EPOXY
+                                PRIVATE PkgConfig::EGL glfw svogi_warnings)
+# The shaders: the source tree's folder in the build tree; an installed library reads those
+# installed at this path from its own folder (shaderDirectory(), gpu/platform/shader_program.hpp).
+file(RELATIVE_PATH SVOGI_SHADER_DIR_FROM_LIBRARY /prefix/${CMAKE_INSTALL_LIBDIR}
+     /prefix/${CMAKE_INSTALL_DATADIR}/svogi/shaders)
+target_compile_definitions(svogi_gpu PRIVATE SVOGI_SHADER_DIR="${SVOGI_SHADER_DIR}"
+                                             SVOGI_SHADER_DIR_FROM_LIBRARY="${SVOGI_SHADER_DIR_FROM_LIBRARY}")

@@ -99,3 +99,12 @@ foreach(test_file ${SVOGI_REFERENCE_TESTS})
     endif()
     set_tests_properties(reference.${test_name} PROPERTIES LABELS "reference;gpu" TIMEOUT 600)
 endforeach()
+
+# The installed package: cmake --install to a fresh prefix, examples/ built against it with
+# find_package(svogi) and run (tests/package/install_test.sh; labels package and gpu).
+add_test(NAME package.install_and_consume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER}
+                 ${PROJECT_SOURCE_DIR}/../shared/scenes/sponza/sponza.gltf)
+set_tests_properties(package.install_and_consume PROPERTIES LABELS "package;gpu" TIMEOUT 600)
+

@@ -2,8 +2,10 @@
 # opinion (OpenVDB). Only this target links CGAL and OpenVDB, so that svogi_core stays light
 # (docs/architecture.md); the top level adds this folder only when both were found.
 file(GLOB SVOGI_VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(svogi_validation ${SVOGI_VALIDATION_SOURCES})
+add_library(svogi_validation SHARED ${SVOGI_VALIDATION_SOURCES})
 add_library(svogi::validation ALIAS svogi_validation)
+set_target_properties(svogi_validation PROPERTIES EXPORT_NAME validation VERSION ${PROJECT_VERSION}
+                                                  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(svogi_validation
     PUBLIC svogi_core
     PRIVATE svogi_warnings_only CGAL::CGAL OpenVDB::openvdb)

@@ -1,6 +1,7 @@
 #include "core/io/image_codecs.hpp"
 
 #include "core/error.hpp"
+#include "core/library_location.hpp"
 
 #include <dlfcn.h>
 
@@ -14,18 +15,12 @@ namespace {
 
 constexpr const char* kModuleFile = "libsvogi_image_codecs.so";
 
-// The folder of the shared object (or executable) this function was linked into.
-std::filesystem::path folderOfThisLibrary() {
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<const void*>(&folderOfThisLibrary), &info) == 0 ||
-        info.dli_fname == nullptr)
-        return {};
-    return std::filesystem::path(info.dli_fname).parent_path();
-}
-
 const image_codecs::Api& loadModule() {
     std::vector<std::filesystem::path> candidates;
-    if (const std::filesystem::path beside = folderOfThisLibrary(); !beside.empty())
+    // Beside libsvogi_core first: an installed tree's own module.
+    if (const std::filesystem::path beside =
+            folderOfCodeAt(reinterpret_cast<const void*>(&imageCodecs));
+        !beside.empty())
         candidates.push_back(beside / kModuleFile);
     candidates.emplace_back(SVOGI_IMAGE_CODECS_BUILT_PATH);
     std::string reasons;

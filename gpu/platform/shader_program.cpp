@@ -1,6 +1,7 @@
 #include "gpu/platform/shader_program.hpp"
 
 #include "core/error.hpp"
+#include "core/library_location.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -113,6 +114,16 @@ std::optional<ShaderStage> stageFromPath(const fs::path& path) {
 fs::path shaderDirectory() {
     if (const char* dir = std::getenv("SVOGI_SHADER_DIR"); dir != nullptr && *dir != '\0') {
         return dir;
+    }
+    // An installed libsvogi_gpu reads the shaders installed with it (the install puts them at
+    // this path from the library's folder, docs/library.md), never the source tree it was built
+    // from; in the build tree that folder does not exist.
+    if (const fs::path lib = folderOfCodeAt(reinterpret_cast<const void*>(&shaderDirectory));
+        !lib.empty()) {
+        std::error_code ignored;
+        const fs::path installed = (lib / SVOGI_SHADER_DIR_FROM_LIBRARY).lexically_normal();
+        if (fs::is_directory(installed / "shared", ignored))
+            return installed;
     }
     return SVOGI_SHADER_DIR;
 }

@@ -45,8 +45,9 @@ GLenum glShaderType(ShaderStage stage);
 /// followed by .glsl (voxelize.geom.glsl); nullopt for anything else.
 std::optional<ShaderStage> stageFromPath(const std::filesystem::path& path);
 
-/// The folder shader files are read from: $SVOGI_SHADER_DIR when set, else the source tree's
-/// shaders/ folder compiled in as SVOGI_SHADER_DIR.
+/// The folder shader files are read from: $SVOGI_SHADER_DIR when set; else, for an installed
+/// libsvogi_gpu, the shaders installed with it (share/svogi/shaders beside its lib folder); else
+/// the source tree's shaders/ folder compiled in as SVOGI_SHADER_DIR.
 std::filesystem::path shaderDirectory();
 
 /// One stage given as text.
