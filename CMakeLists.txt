@@ -17,6 +17,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 option(SVOGI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SVOGI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SVOGI_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SVOGI_PYTHON "Build the Python module svogi (pybind11; docs/python.md)" ON)
 
 # Compiler flags for the project's own targets only (third-party headers are SYSTEM).
 # svogi_warnings_only: the warnings; svogi_warnings: the warnings and, with SVOGI_SANITIZE, the
@@ -81,6 +82,9 @@ if(SVOGI_VALIDATION)
     add_subdirectory(validation)
 endif()
 add_subdirectory(tools)
+if(SVOGI_PYTHON)
+    add_subdirectory(python)
+endif()
 if(SVOGI_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

@@ -15,6 +15,7 @@ SVOGI_PACKAGES=(
     libopenvdb-dev libtbb-dev libboost-iostreams-dev libcgal-dev libcgal-demo
     libegl-mesa0 libgl1-mesa-dri libglx-mesa0 clang-format
     libimgui-dev xvfb
+    pybind11-dev python3-pybind11 python3-dev
 )
 
 svogi_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -56,9 +57,10 @@ svogi_unpack_meshes() {
 # from PyPI; test.sh and bench.sh call this. python3-venv brings python3 and ensurepip;
 # libllvm19 is what Mitsuba's llvm_ad_rgb variant needs (Dr.Jit aborts on the system's LLVM 15;
 # without it the reference falls back to scalar_rgb, about 2.7x slower). Each entry is
-# "PIP-SPEC:IMPORT-NAME".
+# "PIP-SPEC:IMPORT-NAME". numpy and pytest serve the Python module's tests (tests/python),
+# jsonschema the reports' schema check (scripts/check_report_schemas.py).
 SVOGI_PYTHON_PACKAGES=(matplotlib:matplotlib mitsuba==3.9.1:mitsuba flip-evaluator:flip_evaluator
-                       scikit-image:skimage)
+                       scikit-image:skimage numpy:numpy pytest:pytest jsonschema:jsonschema)
 svogi_install_python_tools() {
     local -a SVOGI_PACKAGES=(python3-venv libllvm19)  # this call only: the list above is installed already
     svogi_install_packages
@@ -73,6 +75,11 @@ svogi_install_python_tools() {
         echo "svogi setup: installing into .venv: ${missing[*]}"
         "$svogi_root/.venv/bin/pip" install -q "${missing[@]}"
     fi
+    # `import svogi` in the .venv: the release build's module (docs/python.md). A run that
+    # sets PYTHONPATH (the tests, another preset) comes first.
+    local site
+    site="$("$svogi_root/.venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
+    echo "$svogi_root/build/release/python" > "$site/svogi-build.pth"
 }
 
 svogi_install_packages

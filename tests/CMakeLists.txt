@@ -27,9 +27,15 @@ file(GLOB SVOGI_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cp
 add_executable(svogi_cli_tests ${SVOGI_CLI_TESTS})
 target_link_libraries(svogi_cli_tests PRIVATE svogi_core svogi_test_support svogi_warnings
                                               GTest::gtest GTest::gtest_main)
-target_compile_definitions(svogi_cli_tests PRIVATE SVOGI_EXE="$<TARGET_FILE:svogi>")
+set(SVOGI_TEST_REPORTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_reports)
+target_compile_definitions(svogi_cli_tests PRIVATE SVOGI_EXE="$<TARGET_FILE:svogi>"
+                                                   SVOGI_TEST_REPORTS_DIR="${SVOGI_TEST_REPORTS_DIR}")
 add_dependencies(svogi_cli_tests svogi)
-gtest_discover_tests(svogi_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+# Each CLI test keeps the reports it writes (tests/cli/cli_test_support.cpp) in a folder emptied
+# first (fixture cli_report_folder), and docs.report_schemas checks them after every CLI test
+# (fixture cli_reports, below).
+gtest_discover_tests(svogi_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
+                     FIXTURES_REQUIRED cli_report_folder FIXTURES_SETUP cli_reports)
 
 # The command-level fuzz (scripts/fuzz_cli.py, `scripts/fuzz.sh cli`): its own rules, and every
 # kept finding (tests/fuzz/regressions/cli) run again through svogi, no longer a finding.
@@ -78,6 +84,16 @@ if(TARGET svogi_validation)
     endif()
 endif()
 
+# The reports the CLI tests wrote against docs/schemas (scripts/check_report_schemas.py, with
+# jsonschema from the .venv), after every CLI test; the folder is emptied before the first.
+add_test(NAME docs.report_folder COMMAND ${CMAKE_COMMAND} -E rm -rf ${SVOGI_TEST_REPORTS_DIR})
+set_tests_properties(docs.report_folder PROPERTIES LABELS "docs;cli" FIXTURES_SETUP cli_report_folder)
+add_test(NAME docs.report_schemas
+         COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/scripts/check_report_schemas.py
+                 ${SVOGI_TEST_REPORTS_DIR} ${PROJECT_SOURCE_DIR}/docs/schemas)
+set_tests_properties(docs.report_schemas PROPERTIES LABELS "docs;cli" TIMEOUT 120
+                                                    FIXTURES_REQUIRED cli_reports)
+
 # The path-traced reference (tests/reference/*.py, Python's unittest): svogi export --mitsuba
 # against analytic values and against svogi's own images, with Mitsuba 3 from the .venv that
 # scripts/test.sh sets up (labels reference and gpu: it runs svogi render on EGL).
@@ -108,3 +124,30 @@ add_test(NAME package.install_and_consume
                  ${PROJECT_SOURCE_DIR}/../shared/scenes/sponza/sponza.gltf)
 set_tests_properties(package.install_and_consume PROPERTIES LABELS "package;gpu" TIMEOUT 600)
 
+# The Python module (tests/python, pytest from the .venv; labels python and gpu): against the
+# svogi program of the same build. A sanitized module needs the ASan run-time loaded before
+# Python's own libraries, and libstdc++ with it: ASan finds the C++ run-time's __cxa_throw when
+# it starts, Python does not link libstdc++, and the first C++ exception would abort. The memory
+# test (python.memory, its figure printed) counts the live heap: the sanitizer's own count in
+# this build, glibc's otherwise.
+if(TARGET svogi_python)
+    set(svogi_python_env PYTHONPATH=$<TARGET_FILE_DIR:svogi_python> SVOGI_EXE=$<TARGET_FILE:svogi>
+                         SVOGI_UNIFORM_CHECKS=1)
+    if(SVOGI_SANITIZE)
+        execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                        OUTPUT_VARIABLE svogi_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+        execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                        OUTPUT_VARIABLE svogi_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+        list(APPEND svogi_python_env LD_PRELOAD=${svogi_libasan}:${svogi_libstdcxx})
+    endif()
+    add_test(NAME python.bindings
+             COMMAND ${CMAKE_COMMAND} -E env ${svogi_python_env} ASAN_OPTIONS=detect_leaks=0
+                     ${SVOGI_PYTHON} -m pytest -q -p no:cacheprovider -k "not thousand"
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    add_test(NAME python.memory
+             COMMAND ${CMAKE_COMMAND} -E env ${svogi_python_env}
+                     ASAN_OPTIONS=detect_leaks=0
+                     ${SVOGI_PYTHON} -m pytest -q -s -p no:cacheprovider -k thousand
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.bindings python.memory PROPERTIES LABELS "python;gpu" TIMEOUT 900)
+endif()

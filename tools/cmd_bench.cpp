@@ -15,6 +15,7 @@
 #include "core/output_files.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
+#include "gpu/frame/frame_aovs.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -107,14 +108,8 @@ nlohmann::json saveTermImages(RenderPipeline& pipeline, const Image& gi, const f
         files[term] = name;
     };
     save("gi", gi);
-    const ConeTraceMode measured = pipeline.options().cone.mode;
-    for (const auto& [term, mode] : {std::pair{"direct", ConeTraceMode::Direct},
-                                     std::pair{"indirect", ConeTraceMode::Indirect}}) {
-        pipeline.options().cone.mode = mode;
-        pipeline.renderFrame();
-        save(term, pipeline.readImage());
-    }
-    pipeline.options().cone.mode = measured;
+    save("direct", renderTerm(pipeline, ConeTraceMode::Direct));
+    save("indirect", renderTerm(pipeline, ConeTraceMode::Indirect));
     return files;
 }
 

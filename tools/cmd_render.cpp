@@ -3,9 +3,11 @@
 #include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
 #include "core/io/image.hpp"
+#include "core/io/image_channels.hpp"
 #include "core/output_files.hpp"
 #include "core/scene/dynamic_objects.hpp"
 #include "gpu/frame/black_frame_check.hpp"
+#include "gpu/frame/frame_aovs.hpp"
 #include "gpu/frame/render_pipeline.hpp"
 #include "gpu/platform/context.hpp"
 #include "gpu/platform/device_info.hpp"
@@ -35,6 +37,7 @@ struct RenderCommand {
     std::string size = "512x512";
     std::string out;
     std::string report;
+    std::string aovs;  // the layers for compositing, one multi-channel EXR
     std::string path;  // the dynamic meshes' path, "X,Y,Z;..."
     int frames = 1;
 
@@ -52,6 +55,8 @@ void RenderCommand::run() {
         const std::string ext = std::filesystem::path(out).extension().string();
         SVOGI_CHECK(ext == ".exr" || ext == ".png", "--out {}: expected a .exr or .png file", out);
     }
+    SVOGI_CHECK(aovs.empty() || std::filesystem::path(aovs).extension() == ".exr",
+                "--aovs {}: expected a .exr file (the layers are channels of one EXR)", aovs);
     options.validate();  // before loading: bad settings fail fast
     SVOGI_CHECK(frames >= 1 && frames <= 100000, "--frames {}: expected 1 to 100000 frames",
                 frames);
@@ -66,6 +71,8 @@ void RenderCommand::run() {
         outputs.addOutputFile("--out", out);
     if (!report.empty())
         outputs.addOutputFile("--report", report);
+    if (!aovs.empty())
+        outputs.addOutputFile("--aovs", aovs);
     outputs.check();
 
     const Scene loaded = scene.load();
@@ -144,6 +151,12 @@ void RenderCommand::run() {
     std::printf("image mean (linear RGB): %.5f %.5f %.5f\n", mean.x, mean.y, mean.z);
     // Both outputs go to temporaries first: either both are in place or neither is.
     OutputFiles files;
+    if (!aovs.empty()) {
+        // After the report was taken: the layers' traces are not the frame's times.
+        const ImageChannels layers = renderAovs(pipeline);
+        r["aovs"] = {{"file", aovs}, {"channels", layers.names}};
+        files.write(aovs, encodeExrChannels(aovs, layers));
+    }
     if (!out.empty())
         files.write(out, encodeImage(out, image));
     if (!report.empty())
@@ -151,6 +164,8 @@ void RenderCommand::run() {
     files.commit();
     if (!out.empty())
         std::printf("wrote %s (%dx%d)\n", out.c_str(), image.width(), image.height());
+    if (!aovs.empty())
+        std::printf("wrote %s (%zu channels)\n", aovs.c_str(), r["aovs"]["channels"].size());
     if (!report.empty())
         std::printf("wrote %s\n", report.c_str());
 }
@@ -171,6 +186,9 @@ void addRenderCommand(CLI::App& app) {
     command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command->add_option("--out", c->out, "Image to write (.exr linear, .png sRGB)");
     command->add_option("--report", c->report, "Write a JSON report");
+    command->add_option("--aovs", c->aovs,
+                        "Write the frame, its terms (direct, indirect, specular, ao) and the "
+                        "G-buffer (albedo, N, Z, emission) as channels of one EXR");
     c->scene.addDynamicTo(*command);
     command->add_option("--path", c->path,
                         "Move the dynamic meshes along X,Y,Z;X,Y,Z;... (metres from where they "

@@ -58,22 +58,7 @@ std::string lowerExtension(const std::filesystem::path& path) {
 }  // namespace
 
 Image readImage(const std::filesystem::path& path) {
-    const FileLoc loc{path.string()};
-    if (!std::filesystem::exists(path))
-        throw Error(loc, "image file not found");
-    image_codecs::Decoded<float> decoded;
-    std::string why;
-    switch (imageCodecs().readFloat(path.string(), UINT64_MAX, decoded, why)) {
-        case image_codecs::Status::Ok:
-            break;
-        case image_codecs::Status::BadSize:
-            throw Error(loc, fmt::format("image has no pixels ({}x{}x{})", decoded.width,
-                                         decoded.height, decoded.channels));
-        case image_codecs::Status::OpenFailed:
-            throw Error(loc, "cannot read image: " + why);
-        default:
-            throw Error(loc, "cannot decode image: " + why);
-    }
+    const image_codecs::Decoded<float> decoded = decodeFloatImage(path);
     const int width = decoded.width, height = decoded.height, channels = decoded.channels;
     const std::vector<float>& raw = decoded.pixels;
     const bool srgb = decoded.srgb;
@@ -125,7 +110,8 @@ std::string encodeImage(const std::filesystem::path& path, const Image& image) {
         return encodePng8(path, w, h, 4, encoded);
     }
     std::string bytes, why;
-    if (imageCodecs().encodeExr(w, h, image.data(), bytes, why) != image_codecs::Status::Ok)
+    if (imageCodecs().encodeExr(w, h, {"R", "G", "B", "A"}, image.data(), bytes, why) !=
+        image_codecs::Status::Ok)
         throw Error(loc, why);
     return bytes;
 }

@@ -58,4 +58,23 @@ const image_codecs::Api& imageCodecs() {
     return *api;
 }
 
+image_codecs::Decoded<float> decodeFloatImage(const std::filesystem::path& path) {
+    const FileLoc loc{path.string()};
+    if (!std::filesystem::exists(path))
+        throw Error(loc, "image file not found");
+    image_codecs::Decoded<float> decoded;
+    std::string why;
+    switch (imageCodecs().readFloat(path.string(), UINT64_MAX, decoded, why)) {
+        case image_codecs::Status::Ok:
+            return decoded;
+        case image_codecs::Status::BadSize:
+            throw Error(loc, fmt::format("image has no pixels ({}x{}x{})", decoded.width,
+                                         decoded.height, decoded.channels));
+        case image_codecs::Status::OpenFailed:
+            throw Error(loc, "cannot read image: " + why);
+        default:
+            throw Error(loc, "cannot decode image: " + why);
+    }
+}
+
 }  // namespace svogi

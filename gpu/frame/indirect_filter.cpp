@@ -76,6 +76,9 @@ void IndirectFilterStage::run(const ConeTraceOptions& options, const GBufferStag
     coneTrace.gather().bindUnit(SVOGI_GATHER_UNIT);
     coneTrace.output().bindImage(0, 0, GL_READ_WRITE);
     const bool temporal = options.temporalHistory > 0.0f;
+    if (options.mode != m_historyMode)
+        m_historyValid = false;
+    m_historyMode = options.mode;
     if (!temporal) {
         m_historyValid = false;
     } else {

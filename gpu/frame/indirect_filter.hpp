@@ -70,6 +70,9 @@ class IndirectFilterStage {
     glm::mat4 m_previousViewProjection{1.0f};
     int m_current = 0;
     bool m_historyValid = false;
+    // The mode whose gather the history holds: another mode's gather is not this one's past
+    // (an AO frame's gather between two gi frames, svogi render --aovs).
+    ConeTraceMode m_historyMode = ConeTraceMode::Gi;
 };
 
 }  // namespace svogi

@@ -221,6 +221,10 @@ Image RenderPipeline::readImage() const {
     return image;
 }
 
+// The report's layout (docs/schemas/render_report.schema.json): raised when a field changes
+// meaning or goes; fields may be added within a version.
+constexpr int kRenderReportSchemaVersion = 1;
+
 nlohmann::json RenderPipeline::report() {
     m_timer.collect(true);
     nlohmann::json plan = nlohmann::json::array();
@@ -239,7 +243,8 @@ nlohmann::json RenderPipeline::report() {
     const nlohmann::json memory = memoryBytes();
     const nlohmann::json volume = m_volume->report();
     const VoxelGridMap& g = m_volume->grid();
-    return {{"options", m_options.toJson()},
+    return {{"schema_version", kRenderReportSchemaVersion},
+            {"options", m_options.toJson()},
             {"scene",
              {{"name", sceneStats["name"]},
               {"source", sceneStats["source"]},

@@ -31,6 +31,37 @@ std::string readFile(const fs::path& p) {
 
 namespace {
 
+// Every report and bench record a CLI test writes is kept for docs.report_schemas, which checks
+// each against its schema in docs/schemas (tests/CMakeLists.txt): named after the test and the
+// run, so that a failure says which test wrote it.
+void keepReportsFor(const std::vector<std::string>& args) {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    if (test == nullptr)
+        return;
+    static int runs = 0;
+    // ... and the command: "CliRender.Something.4242.3.render.report.json".
+    const std::string command = args.empty() ? "none" : args.front();
+    const std::string stem = std::string(test->test_suite_name()) + "." + test->name() + "." +
+                             std::to_string(::getpid()) + "." + std::to_string(++runs) + "." +
+                             command;
+    const fs::path keep = SVOGI_TEST_REPORTS_DIR;
+    std::error_code ignored;
+    fs::create_directories(keep, ignored);
+    const auto copy = [&](const fs::path& from, const std::string& name) {
+        if (fs::is_regular_file(from, ignored))
+            fs::copy_file(from, keep / (stem + "." + name), fs::copy_options::overwrite_existing,
+                          ignored);
+    };
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] == "--report")
+            copy(args[i + 1], "report.json");
+        if (args[i] == "--out" && fs::is_directory(args[i + 1], ignored))
+            for (const fs::directory_entry& e : fs::directory_iterator(args[i + 1], ignored))
+                if (e.path().extension() == ".json")
+                    copy(e.path(), e.path().filename().string());
+    }
+}
+
 RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string>& args,
                         bool uniformProblemsFail = true) {
     // Every run checks the programs' uniforms, as the GPU tests do (tools/main.cpp).
@@ -44,6 +75,8 @@ RunResult runWithPrefix(const std::string& prefix, const std::vector<std::string
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.out = readFile(out);
     r.err = readFile(err);
+    if (r.exitCode == 0)
+        keepReportsFor(args);
     // Every run of every CLI test checks this: a failed check's condition and svogi's source
     // location are developer detail, printed only with -v.
     const bool verbose = std::find(args.begin(), args.end(), "-v") != args.end() ||

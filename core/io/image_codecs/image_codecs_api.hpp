@@ -13,7 +13,7 @@
 namespace svogi::image_codecs {
 
 /// Bump when the table's layout changes: core refuses a module of another version.
-inline constexpr int kApiVersion = 1;
+inline constexpr int kApiVersion = 2;
 
 /// Pixels of one decoded image, row 0 at the top, `channels` values a pixel.
 template <typename T>
@@ -23,6 +23,7 @@ struct Decoded {
     int channels = 0;
     /// Colour channels are sRGB-encoded (8- and 16-bit formats) rather than linear (EXR, HDR).
     bool srgb = false;
+    std::vector<std::string> channelNames;  ///< the file's, one per channel kept
     std::vector<T> pixels;
 };
 
@@ -40,9 +41,10 @@ struct Api {
     /// Decodes to 8 bits a channel (at most 4 channels kept), alpha left unassociated.
     Status (*read8)(const std::string& path, uint64_t maxPixels, Decoded<uint8_t>& out,
                     std::string& error);
-    /// Encodes RGBA float pixels as a zip-compressed 32-bit float EXR, in memory.
-    Status (*encodeExr)(int width, int height, const float* rgba, std::string& bytes,
-                        std::string& error);
+    /// Encodes float pixels of the named channels (interleaved, row 0 at the top) as a
+    /// zip-compressed 32-bit float EXR, in memory; "A" is its alpha and "Z" its depth channel.
+    Status (*encodeExr)(int width, int height, const std::vector<std::string>& channels,
+                        const float* pixels, std::string& bytes, std::string& error);
 };
 
 }  // namespace svogi::image_codecs

@@ -39,6 +39,7 @@ Status read(const std::string& path, uint64_t maxPixels, int maxChannels, OIIO::
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
         static_cast<uint64_t>(spec.width) * static_cast<uint64_t>(spec.height) > maxPixels)
         return Status::BadSize;
+    out.channelNames.assign(spec.channelnames.begin(), spec.channelnames.begin() + out.channels);
     out.pixels.resize(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
                       static_cast<size_t>(out.channels));
     if (!input->read_image(0, 0, 0, out.channels, type, out.pixels.data())) {
@@ -59,7 +60,8 @@ Status read8(const std::string& path, uint64_t maxPixels, Decoded<uint8_t>& out,
     return read(path, maxPixels, 4, OIIO::TypeDesc::UINT8, true, out, error);
 }
 
-Status encodeExr(int width, int height, const float* rgba, std::string& bytes, std::string& error) {
+Status encodeExr(int width, int height, const std::vector<std::string>& channels,
+                 const float* pixels, std::string& bytes, std::string& error) {
     const std::string name = "image.exr";  // the format comes from the extension
     std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(name);
     if (!output) {
@@ -70,14 +72,21 @@ Status encodeExr(int width, int height, const float* rgba, std::string& bytes, s
         error = "this OpenImageIO cannot encode .exr in memory";
         return Status::EncodeFailed;
     }
-    OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::FLOAT);
+    OIIO::ImageSpec spec(width, height, static_cast<int>(channels.size()), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = channels;
+    const auto indexOf = [&](const char* channel) {
+        const auto found = std::find(channels.begin(), channels.end(), channel);
+        return found == channels.end() ? -1 : static_cast<int>(found - channels.begin());
+    };
+    spec.alpha_channel = indexOf("A");
+    spec.z_channel = indexOf("Z");
     spec.attribute("oiio:ColorSpace", "Linear");
     spec.attribute("compression", "zip");
     // Encoded in memory: the caller writes the bytes with every write checked (OpenImageIO's
     // writers do not all report a full disk).
     OIIO::Filesystem::IOVecOutput memory;
     if (!output->set_ioproxy(&memory) || !output->open(name, spec) ||
-        !output->write_image(OIIO::TypeDesc::FLOAT, rgba)) {
+        !output->write_image(OIIO::TypeDesc::FLOAT, pixels)) {
         error = "cannot encode image: " + output->geterror();
         return Status::EncodeFailed;
     }

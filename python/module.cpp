@@ -1,0 +1,57 @@
+// The module's entry: svogi::Error becomes svogi.Error (a RuntimeError) with the text the
+// command line prints after "svogi: error: ", and settings are named as the keyword arguments
+// that carry them (res=3), as the command line names them as flags.
+#include "core/error.hpp"
+#include "core/setting_names.hpp"
+#include "python/bindings.hpp"
+
+#include <string>
+
+namespace svogi::python {
+namespace {
+
+// "res", "3" -> "res=3"; a key's '-' is '_' in Python (step-factor -> step_factor).
+std::string keywordName(std::string_view key, std::string_view value) {
+    std::string name(key);
+    for (char& c : name)
+        if (c == '-')
+            c = '_';
+    return value.empty() ? name : name + "=" + std::string(value);
+}
+
+// Library text may hold line breaks; the error stays one line (as tools/main.cpp prints it).
+std::string oneLine(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+        text.pop_back();
+    for (char& c : text)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    return text;
+}
+
+}  // namespace
+}  // namespace svogi::python
+
+PYBIND11_MODULE(svogi, m) {
+    namespace py = pybind11;
+    using namespace svogi::python;
+    m.doc() = "svogi: voxel cone tracing over a sparse voxel octree or a dense volume";
+    m.attr("__version__") = SVOGI_VERSION;
+
+    static py::exception<svogi::Error> error(m, "Error", PyExc_RuntimeError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p)
+                std::rethrow_exception(p);
+        } catch (const svogi::Error& e) {
+            error(oneLine(e.what()).c_str());
+        }
+    });
+    // For the life of the module: the namer is process-wide, and Python drives the library from
+    // one thread at a time (the GIL).
+    static const svogi::SettingNamerScope namer(keywordName);
+
+    bindScene(m);
+    bindRenderer(m);
+    bindImages(m);
+}
