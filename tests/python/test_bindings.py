@@ -173,7 +173,10 @@ def test_a_thousand_renders_do_not_grow_the_process():
     assert np.isfinite(image).all()
 
     # Renderers made and dropped on the one context: each allocates every structure again
-    # (the first one of the octree also compiles its programs once).
+    # (the first one of the octree also compiles its programs once). Measured: +142 KiB from
+    # the 2nd to the 6th in a release build, +7 KiB under ASan; the octree alone holds 304 KiB
+    # at 16^3 (and its shadow map 28 MiB), so a structure that each of the four left behind
+    # would pass the bound.
     sizes = []
     for _ in range(6):
         svogi.Renderer(svogi.cornell_box(), volume="octree", res=16, size=(16, 16)).render()
@@ -183,4 +186,4 @@ def test_a_thousand_renders_do_not_grow_the_process():
           f"renders and reports; renderers made and dropped: {sizes} KiB "
           f"({renderers_grew:+} KiB from the 2nd to the 6th)")
     assert renders_grew < 256
-    assert renderers_grew < 256
+    assert renderers_grew < 1024
