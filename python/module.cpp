@@ -2,6 +2,7 @@
 // command line prints after "svogi: error: ", and settings are named as the keyword arguments
 // that carry them (res=3), as the command line names them as flags.
 #include "core/error.hpp"
+#include "core/error_line.hpp"
 #include "core/setting_names.hpp"
 #include "python/bindings.hpp"
 
@@ -19,16 +20,6 @@ std::string keywordName(std::string_view key, std::string_view value) {
     return value.empty() ? name : name + "=" + std::string(value);
 }
 
-// Library text may hold line breaks; the error stays one line (as tools/main.cpp prints it).
-std::string oneLine(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-        text.pop_back();
-    for (char& c : text)
-        if (c == '\n' || c == '\r')
-            c = ' ';
-    return text;
-}
-
 }  // namespace
 }  // namespace svogi::python
 
@@ -44,7 +35,7 @@ PYBIND11_MODULE(svogi, m) {
             if (p)
                 std::rethrow_exception(p);
         } catch (const svogi::Error& e) {
-            error(oneLine(e.what()).c_str());
+            error(svogi::errorLine(e.what()).c_str());
         }
     });
     // For the life of the module: the namer is process-wide, and Python drives the library from

@@ -6,6 +6,7 @@
 //   2  usage: the command line does not parse (an unknown option or subcommand, a missing
 //      argument, a value that is not a number where one is expected, options that conflict)
 #include "core/error.hpp"
+#include "core/error_line.hpp"
 #include "core/library_errors.hpp"
 #include "core/setting_names.hpp"
 #include "gpu/platform/shader_program.hpp"
@@ -38,18 +39,8 @@ std::string commandPath(const CLI::App& app) {
     return path;
 }
 
-// Library text may hold line breaks; the error stays one line.
-std::string oneLine(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-        text.pop_back();
-    for (char& c : text)
-        if (c == '\n' || c == '\r')
-            c = ' ';
-    return text;
-}
-
 void printError(const std::string& message) {
-    std::fprintf(stderr, "svogi: error: %s\n", oneLine(message).c_str());
+    std::fprintf(stderr, "svogi: error: %s\n", svogi::errorLine(message).c_str());
 }
 
 // The command the parse reached: the last subcommand given, or the program.
