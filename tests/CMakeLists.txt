@@ -34,8 +34,11 @@ add_dependencies(svogi_cli_tests svogi)
 # Each CLI test keeps the reports it writes (tests/cli/cli_test_support.cpp) in a folder emptied
 # first (fixture cli_report_folder), and docs.report_schemas checks them after every CLI test
 # (fixture cli_reports, below).
-gtest_discover_tests(svogi_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60
-                     FIXTURES_REQUIRED cli_report_folder FIXTURES_SETUP cli_reports)
+# (DISCOVERY_TIMEOUT is gtest_discover_tests' own keyword: the properties go before it.)
+gtest_discover_tests(svogi_cli_tests
+                     PROPERTIES LABELS cli FIXTURES_REQUIRED cli_report_folder
+                                FIXTURES_SETUP cli_reports
+                     DISCOVERY_TIMEOUT 60)
 
 # The command-level fuzz (scripts/fuzz_cli.py, `scripts/fuzz.sh cli`): its own rules, and every
 # kept finding (tests/fuzz/regressions/cli) run again through svogi, no longer a finding.
