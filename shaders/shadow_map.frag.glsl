@@ -3,16 +3,22 @@
 // uShadowMap.depthPerMetre (1 / far) so that depth precision is uniform and a cube lookup needs no
 // projection; directional maps keep the orthographic depth, which is linear already.
 #include "shared/bindings.h"
+// The light's position, the depth scale and the kind of depth: `uShadowMap`, a ShadowMapParams.
+// (Before the variant's includes: the includer expands each file once, also inside an #ifdef.)
+#include "shared/shadow_map_params.h"
 
+// Two variants (ShadowMapStage): with SVOGI_SHADOW_ALPHA_MASK defined, where some material of the
+// scene is alpha-masked, each fragment reads its material and discards the masked-out texels;
+// without it (no such material) the pass writes the depth alone. The material read costs: on
+// llvmpipe the Cornell box's 1024^2 cube map took 4.8 s with it and about 0.1 s without.
+#ifdef SVOGI_SHADOW_ALPHA_MASK
 #include "shared/scene_types.h"
 
 layout(std430, binding = SVOGI_MATERIAL_BINDING) readonly buffer Materials {
     GpuMaterial materials[];
 };
 #include "texture_ref.glsl"
-
-// The light's position, the depth scale and the kind of depth: `uShadowMap`, a ShadowMapParams.
-#include "shared/shadow_map_params.h"
+#endif
 
 in vec3 vWorld;
 in vec2 vUv;
@@ -21,6 +27,7 @@ in float vColorAlpha;  // COLOR_0's alpha
 flat in uint vMaterial;
 
 void main() {
+#ifdef SVOGI_SHADOW_ALPHA_MASK
     // Derivatives first (they need uniform control flow), of the inputs only (a helper
     // invocation may read storage buffers as zero; material.glsl's SurfaceUv).
     const vec2 dx0 = dFdx(vUv), dy0 = dFdy(vUv), dx1 = dFdx(vUv1), dy1 = dFdy(vUv1);
@@ -37,6 +44,7 @@ void main() {
         if (baseTexture.layer >= 0) alpha *= textureRefGrad(u_colorTextures, baseTexture, st, dx, dy).a;
         if (alpha < material.alphaCutoff) discard;
     }
+#endif
     gl_FragDepth =
         uShadowMap.radial != 0 ? distance(vWorld, uShadowMap.lightPosition) * uShadowMap.depthPerMetre : gl_FragCoord.z;
 }

@@ -289,9 +289,11 @@ void GpuScene::updateMaterials(const Scene& scene) {
     else
         m_materials.uploadValues(std::span<const GpuMaterial>(materials));
     m_maxEmission = 0.0f;
+    m_alphaMasked = false;
     for (const Material& m : scene.materials) {
         const glm::vec3 e = m.voxelEmission();
         m_maxEmission = std::max({m_maxEmission, e.x, e.y, e.z});
+        m_alphaMasked = m_alphaMasked || m.alphaMode == AlphaMode::Mask;
     }
 }
 

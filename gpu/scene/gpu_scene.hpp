@@ -89,6 +89,9 @@ class GpuScene {
     /// GPU bytes of the vertex, index and material buffers and of the texture array.
     std::size_t bytes() const;
     bool hasEmissiveMaterial() const { return m_maxEmission > 0.0f; }
+    /// Whether a material is alpha-masked (AlphaMode::Mask): passes that cut out masked texels
+    /// read the materials only then (ShadowMapStage).
+    bool hasAlphaMaskedMaterial() const { return m_alphaMasked; }
     /// The largest emitted radiance component of any material (for fixed-point scales).
     float maxEmission() const { return m_maxEmission; }
 
@@ -118,6 +121,7 @@ class GpuScene {
     std::uint32_t m_dynamicFirstIndex = kNoDynamicPart;
     std::size_t m_repeatedTriangles = 0;
     float m_maxEmission = 0.0f;
+    bool m_alphaMasked = false;
 };
 
 /// A texture reference as the GPU reads it (layer = Scene::textures index, -1 for none);

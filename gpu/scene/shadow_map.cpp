@@ -181,9 +181,13 @@ ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options)
     SVOGI_CHECK(options.resolution >= 1 && options.resolution <= maxSize,
                 "{}: a shadow map has 1 to {} texels per side on this device ({})",
                 settingName("shadow-res", std::to_string(options.resolution)), maxSize, maxName);
-    m_program =
+    m_programs[0] =
         ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
-    m_params.check(m_program);
+    m_programs[1] = ShaderProgram::fromFiles("shadow_maps.alpha_mask",
+                                             {"shadow_map.vert.glsl", "shadow_map.frag.glsl"},
+                                             {{"SVOGI_SHADOW_ALPHA_MASK", "1"}});
+    for (const ShaderProgram& program : m_programs)
+        m_params.check(program);
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
     // Depth only: no colour buffer to draw to or read from.
     glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
@@ -283,7 +287,7 @@ void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm:
     params.depthPerMetre = depthPerMetre;
     params.radial = radial ? 1 : 0;
     m_params.set(params);
-    m_program.use();
+    m_programs[gpuScene.hasAlphaMaskedMaterial() ? 1 : 0].use();
     gpuScene.draw();
 }
 

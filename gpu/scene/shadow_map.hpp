@@ -19,7 +19,8 @@
 // GL_LINEAR in the sampler). Bias is applied at lookup (InjectLightOptions), not here.
 // Culling is off: every triangle casts a shadow from both sides (single-sided walls, open
 // meshes). Alpha-masked materials (AlphaMode::Mask) cast no shadow where their base-colour alpha
-// is below the cutoff; blended ones cast a full shadow.
+// is below the cutoff; blended ones cast a full shadow. A scene without alpha-masked materials
+// is drawn by a variant that reads no material (the same depth, far cheaper per fragment).
 //
 // Options (ShadowMapOptions): resolution (texels per side of every map and face, default 1024),
 // memory_budget_bytes (the maps together; checked before allocating, as is the device's largest
@@ -143,7 +144,9 @@ class ShadowMapStage {
                      const GpuScene& gpuScene);
 
     ShadowMapOptions m_options;
-    ShaderProgram m_program;
+    // [0] writes the depth alone; [1] (SVOGI_SHADOW_ALPHA_MASK) reads each fragment's
+    // material to cut out alpha-masked texels, used where the scene has such a material.
+    std::array<ShaderProgram, 2> m_programs;
     UniformBlock<ShadowMapParams> m_params;  // set before each map or cube face
     GlFramebuffer m_framebuffer;
     GlTexture m_planar;

@@ -307,6 +307,52 @@ TEST(ShadowMap, AlphaMaskedSurfacesBelowTheCutoffCastNoShadow) {
     }
 }
 
+// A scene without alpha-masked materials is drawn by the variant that reads no material: its
+// maps equal, texel for texel, those the material-reading variant draws for the same surfaces
+// (a masked leaf above its cutoff), and a material edited to masked switches the variant.
+TEST(ShadowMap, TheVariantThatReadsNoMaterialDrawsTheSameMapsAndAnEditedMaskCuts) {
+    Material leaf;
+    leaf.baseColorFactor = {1, 1, 1, 0.8f};
+    leaf.alphaCutoff = 0.5f;
+    Light point;
+    point.position = {-1.5f, 2.5f, 1.5f};
+    const int r = 16;
+    std::vector<float> maps[2];
+    for (const AlphaMode mode : {AlphaMode::Mask, AlphaMode::Opaque}) {
+        Scene scene = roomScene();
+        leaf.alphaMode = mode;
+        scene.materials.push_back(leaf);
+        scene.meshes.push_back(quad({-1.8f, 2, 1.2f}, {0.6f, 0, 0}, {0, 0, 0.6f}, 1));
+        scene.lights = {point};
+        GpuScene gpuScene(scene);
+        EXPECT_EQ(gpuScene.hasAlphaMaskedMaterial(), mode == AlphaMode::Mask);
+        ShadowMapStage stage(ShadowMapOptions{.resolution = r});
+        stage.run(scene, gpuScene);
+        maps[mode == AlphaMode::Mask ? 0 : 1] =
+            stage.cubeMap(0).downloadValues<float>(GL_DEPTH_COMPONENT, GL_FLOAT);
+        if (mode != AlphaMode::Opaque)
+            continue;
+        // The leaf edited to masked below its cutoff: the -y face's centre sees the floor.
+        scene.materials[1].alphaMode = AlphaMode::Mask;
+        scene.materials[1].baseColorFactor.a = 0.2f;
+        gpuScene.updateMaterials(scene);
+        EXPECT_TRUE(gpuScene.hasAlphaMaskedMaterial());
+        stage.run(scene, gpuScene);
+        const auto cut = stage.cubeMap(0).downloadValues<float>(GL_DEPTH_COMPONENT, GL_FLOAT);
+        const double far = 1.0 / stage.lights()[0].shadowTexel.z;
+        const std::size_t centre = 3 * r * r + (r / 2) * r + r / 2;
+        const double slant = std::sqrt(1.0 + 2.0 / (r * r));  // direction (1/r, -1, -1/r)
+        EXPECT_NEAR(maps[1][centre] * far, 0.5 * slant, 1e-3);
+        EXPECT_NEAR(cut[centre] * far, 2.5 * slant, 1e-3);
+    }
+    ASSERT_EQ(maps[0].size(), std::size_t{6 * r * r});
+    ASSERT_EQ(maps[1].size(), maps[0].size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < maps[0].size(); ++i)
+        differing += maps[0][i] != maps[1][i] ? 1 : 0;
+    EXPECT_EQ(differing, 0u) << "of " << maps[0].size() << " texels";
+}
+
 TEST(ShadowMap, RestoresTheRasterStateItChanges) {
     Scene scene = roomScene();
     Light point;
