@@ -9,6 +9,9 @@
 #include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
 
+#include <string>
+#include <string_view>
+
 namespace svogi::python {
 
 namespace py = pybind11;
@@ -20,6 +23,11 @@ void bindScene(py::module_& m);
 void bindRenderer(py::module_& m);
 /// read_image, write_image and the image metrics.
 void bindImages(py::module_& m);
+
+/// A setting's key as its keyword argument ('-' becomes '_': step-factor -> step_factor) and
+/// back; the command line's flag and the keyword name the same setting.
+std::string keywordOf(std::string_view settingKey);
+std::string settingKeyOf(std::string_view keyword);
 
 /// `image` as float32 H x W x channels (3: RGB, 4: RGBA), a copy.
 py::array_t<float> toArray(const Image& image, int channels);

@@ -6,17 +6,28 @@
 #include "core/setting_names.hpp"
 #include "python/bindings.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace svogi::python {
+
+std::string keywordOf(std::string_view settingKey) {
+    std::string keyword(settingKey);
+    std::replace(keyword.begin(), keyword.end(), '-', '_');
+    return keyword;
+}
+
+std::string settingKeyOf(std::string_view keyword) {
+    std::string key(keyword);
+    std::replace(key.begin(), key.end(), '_', '-');
+    return key;
+}
+
 namespace {
 
-// "res", "3" -> "res=3"; a key's '-' is '_' in Python (step-factor -> step_factor).
+// "res", "3" -> "res=3", "step-factor" -> "step_factor".
 std::string keywordName(std::string_view key, std::string_view value) {
-    std::string name(key);
-    for (char& c : name)
-        if (c == '-')
-            c = '_';
+    const std::string name = keywordOf(key);
     return value.empty() ? name : name + "=" + std::string(value);
 }
 

@@ -55,10 +55,7 @@ std::string settingValue(const std::string& key, const py::handle& value) {
 RenderOptions optionsFrom(const py::kwargs& settings) {
     RenderOptions options;
     for (const auto& [name, value] : settings) {
-        std::string key = py::str(name).cast<std::string>();
-        for (char& c : key)
-            if (c == '_')
-                c = '-';
+        const std::string key = settingKeyOf(py::str(name).cast<std::string>());
         if (key == "size") {
             const auto [w, h] = value.cast<std::pair<int, int>>();
             options.width = w;
@@ -78,12 +75,8 @@ RenderOptions optionsFrom(const py::kwargs& settings) {
             applyRenderSetting(options, *setting, settingValue(key, value));
         } else {
             std::string known = "size, width, height, camera, memory_budget_mib, isotropic";
-            for (const RenderSetting& s : renderSettings()) {
-                std::string k(s.key);
-                for (char& c : k)
-                    c = c == '-' ? '_' : c;
-                known += ", " + k;
-            }
+            for (const RenderSetting& s : renderSettings())
+                known += ", " + keywordOf(s.key);
             throw Error(fmt::format("{}: not a setting (expected one of {})",
                                     py::str(name).cast<std::string>(), known));
         }
@@ -213,11 +206,8 @@ materials_changed(), lights_changed() or geometry_changed().)")
         [] {
             py::list rows;
             for (const RenderSetting& s : renderSettings()) {
-                std::string key(s.key);
-                for (char& c : key)
-                    c = c == '-' ? '_' : c;
                 py::dict row;
-                row["key"] = key;
+                row["key"] = keywordOf(s.key);
                 row["help"] = std::string(s.help);
                 py::list words;
                 for (std::string_view w : s.words)

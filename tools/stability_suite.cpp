@@ -2,6 +2,7 @@
 
 #include "core/compare/image_metrics.hpp"
 #include "core/error.hpp"
+#include "core/error_line.hpp"
 #include "core/io/image.hpp"
 #include "core/io/scene_loader.hpp"
 #include "core/scene/scene.hpp"
@@ -10,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -347,10 +349,11 @@ std::vector<Case> cases(const StabilityOptions& o) {
 
 // ---- Running ----
 
-std::string oneLine(std::string text, size_t limit = 160) {
-    for (char& c : text)
-        if (c == '\n' || c == '|')
-            c = ' ';
+// An error as one cell of the table: its one line (errorLine), with the table's column rule
+// '|' a space, at most `limit` characters.
+std::string tableCell(const std::string& message, size_t limit = 160) {
+    std::string text = errorLine(message);
+    std::replace(text.begin(), text.end(), '|', ' ');
     if (text.size() > limit)
         text = text.substr(0, limit - 3) + "...";
     return text;
@@ -431,7 +434,7 @@ std::vector<StabilityRow> runStabilitySuite(
             } catch (const Error& e) {
                 const std::string message = e.what();
                 row.passed = !c.refusedWith.empty() && holdsAll(message, c.refusedWith);
-                row.outcome = (row.passed ? "refused: " : "FAILED: error: ") + oneLine(message);
+                row.outcome = (row.passed ? "refused: " : "FAILED: error: ") + tableCell(message);
             }
             rows.push_back(row);
             progress(row);
