@@ -74,6 +74,7 @@ endif()
 # Shader sources are read at run time from this folder (overridable with SVOGI_SHADER_DIR).
 set(SVOGI_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
+include(cmake/svogi_precompiled_headers.cmake)
 add_subdirectory(core)
 add_subdirectory(gpu)
 # validation/ before tools/ and tests/: the validate and export commands and the validation

@@ -16,6 +16,7 @@ target_include_directories(svogi_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_
 target_link_libraries(svogi_core
     PUBLIC glm::glm fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
     PRIVATE svogi_warnings TinyGLTF::TinyGLTF PkgConfig::STB ${CMAKE_DL_LIBS})
+svogi_precompile_headers(svogi_core <spdlog/spdlog.h> <tiny_gltf.h>)
 # A library built with the sanitizers needs their run-time in every program that links it,
 # installed consumers included.
 if(SVOGI_SANITIZE)

@@ -20,6 +20,7 @@ set_target_properties(svogi_gpu PROPERTIES EXPORT_NAME gpu VERSION ${PROJECT_VER
 # The headers include epoxy's GL; EGL and GLFW stay inside the contexts' sources.
 target_link_libraries(svogi_gpu PUBLIC svogi_core PkgConfig::EPOXY
                                 PRIVATE PkgConfig::EGL glfw svogi_warnings)
+svogi_precompile_headers(svogi_gpu <epoxy/gl.h> <spdlog/spdlog.h>)
 # The shaders: the source tree's folder in the build tree; an installed library reads those
 # installed at this path from its own folder (shaderDirectory(), gpu/platform/shader_program.hpp).
 file(RELATIVE_PATH SVOGI_SHADER_DIR_FROM_LIBRARY /prefix/${CMAKE_INSTALL_LIBDIR}

@@ -15,6 +15,7 @@ target_include_directories(svogi_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 file(GLOB SVOGI_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svogi ${SVOGI_TOOL_SOURCES})
 target_link_libraries(svogi PRIVATE svogi_core svogi_gpu svogi_viewer CLI11::CLI11 svogi_warnings)
+svogi_precompile_headers(svogi <epoxy/gl.h> <spdlog/spdlog.h> <CLI/CLI.hpp>)
 # svogi bench records the commit (git describe in the source folder) and finds the default
 # scenes (data/meshes, ../shared/scenes/sponza) from here.
 target_compile_definitions(svogi PRIVATE SVOGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
