@@ -16,6 +16,7 @@ SVOGI_PACKAGES=(
     libegl-mesa0 libgl1-mesa-dri libglx-mesa0 clang-format
     libimgui-dev xvfb
     pybind11-dev python3-pybind11 python3-dev
+    parallel
 )
 
 svogi_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -14,12 +14,14 @@ file(GLOB SVOGI_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.
 add_executable(svogi_core_tests ${SVOGI_CORE_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/loader_contract.cpp)
 target_link_libraries(svogi_core_tests PRIVATE svogi_core svogi_test_support svogi_warnings
                                                GTest::gtest GTest::gtest_main)
+svogi_precompile_headers(svogi_core_tests <gtest/gtest.h>)
 gtest_discover_tests(svogi_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 file(GLOB SVOGI_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 add_executable(svogi_gpu_tests ${SVOGI_GPU_TESTS})
 target_link_libraries(svogi_gpu_tests PRIVATE svogi_gpu svogi_viewer svogi_test_support
                                               svogi_warnings GTest::gtest)
+svogi_precompile_headers(svogi_gpu_tests <gtest/gtest.h> <epoxy/gl.h>)
 gtest_discover_tests(svogi_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 # Command-line tests: the svogi program itself, including bad input (exit code and message).
@@ -31,6 +33,7 @@ set(SVOGI_TEST_REPORTS_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_reports)
 target_compile_definitions(svogi_cli_tests PRIVATE SVOGI_EXE="$<TARGET_FILE:svogi>"
                                                    SVOGI_TEST_REPORTS_DIR="${SVOGI_TEST_REPORTS_DIR}")
 add_dependencies(svogi_cli_tests svogi)
+svogi_precompile_headers(svogi_cli_tests <gtest/gtest.h>)
 # Each CLI test keeps the reports it writes (tests/cli/cli_test_support.cpp) in a folder emptied
 # first (fixture cli_report_folder), and docs.report_schemas checks them after every CLI test
 # (fixture cli_reports, below).
@@ -63,6 +66,12 @@ if(Python3_Interpreter_FOUND)
                      ${PROJECT_SOURCE_DIR})
     set_tests_properties(docs.links docs.layers docs.uniform_blocks PROPERTIES LABELS docs
                                                                          TIMEOUT 60)
+    # A bench sweep as GNU parallel jobs and as a Slurm array task (bench/slurm_matrix.sh)
+    # against one serial run, and bench summarize merging hosts' folders and refusing others.
+    add_test(NAME bench.parallel_sweep
+             COMMAND ${CMAKE_COMMAND} -E env SVOGI_EXE=$<TARGET_FILE:svogi>
+                     ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/parallel_sweep_test.py -v)
+    set_tests_properties(bench.parallel_sweep PROPERTIES LABELS "cli;gpu" TIMEOUT 600)
 endif()
 
 # Validation (only with CGAL and OpenVDB): tests/validation checks the CPU references against
@@ -73,6 +82,7 @@ if(TARGET svogi_validation)
     add_executable(svogi_validation_tests ${SVOGI_VALIDATION_TESTS})
     target_link_libraries(svogi_validation_tests PRIVATE svogi_validation svogi_test_support
                                                          svogi_warnings GTest::gtest GTest::gtest_main)
+    svogi_precompile_headers(svogi_validation_tests <gtest/gtest.h>)
     gtest_discover_tests(svogi_validation_tests PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 
     file(GLOB SVOGI_VALIDATION_GPU_TESTS CONFIGURE_DEPENDS

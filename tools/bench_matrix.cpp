@@ -33,6 +33,17 @@ nlohmann::json BenchCell::toJson() const {
             {"height", height}};
 }
 
+nlohmann::json BenchMatrixOptions::toJson() const {
+    return {{"scenes", scenes},
+            {"resolutions", resolutions},
+            {"volumes", volumes},
+            {"filterings", filterings},
+            {"variation_scenes", variationScenes},
+            {"variation_resolution", variationResolution},
+            {"width", width},
+            {"height", height}};
+}
+
 namespace {
 
 struct Variation {

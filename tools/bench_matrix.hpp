@@ -45,6 +45,10 @@ struct BenchMatrixOptions {
     int variationResolution = 128;
     int width = 256;
     int height = 256;
+
+    /// The options as written into every record of a sweep ("sweep": {"matrix"}): records
+    /// merge only when their matrices are equal, since the matrix numbers the cells.
+    nlohmann::json toJson() const;
 };
 
 /// The cells, numbered from 0. Throws svogi::Error for an unknown volume or filtering name, a

@@ -21,6 +21,7 @@
 #include "gpu/platform/device_info.hpp"
 #include "tools/bench_commands.hpp"
 #include "tools/bench_matrix.hpp"
+#include "tools/bench_summary.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
 
@@ -31,12 +32,14 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
+
+#include <unistd.h>
 
 namespace svogi::tools {
 
@@ -44,14 +47,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kCellSchema = "svogi-bench-cell/1";
-
 struct BenchCommand {
     BenchMatrixOptions matrix;
     std::string size = "256x256";
     bool gpu = false;
     bool variations = true;
     std::vector<int> cells;  // empty: all
+    nlohmann::json sweep;    // what every record of this sweep shares (bench_summary.hpp)
     int warmup = 1;
     int repeats = 3;
     std::string out = "out/bench";
@@ -81,6 +83,23 @@ std::string gitCommit() {
     while (!out.empty() && (out.back() == '\n' || out.back() == '\r'))
         out.pop_back();
     return out.empty() ? "unknown" : out;
+}
+
+// The machine a record was made on, and its scheduler job: a Slurm array task as
+// "ARRAYJOB_TASK", another Slurm job by its id, else empty (bench/slurm_matrix.sh).
+nlohmann::json hostRecord() {
+    std::array<char, 256> name{};
+    if (::gethostname(name.data(), name.size() - 1) != 0)
+        name[0] = '\0';
+    const auto env = [](const char* key) {
+        const char* value = std::getenv(key);
+        return std::string(value != nullptr ? value : "");
+    };
+    std::string job = env("SLURM_JOB_ID");
+    if (!env("SLURM_ARRAY_JOB_ID").empty() && !env("SLURM_ARRAY_TASK_ID").empty())
+        job = env("SLURM_ARRAY_JOB_ID") + "_" + env("SLURM_ARRAY_TASK_ID");
+    return {{"name", name[0] != '\0' ? std::string(name.data()) : std::string("unknown")},
+            {"job", job}};
 }
 
 // Voxels the volume holds: octree leaves, or dense voxels with non-zero opacity.
@@ -221,6 +240,8 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
             {"cell", cell.toJson()},
             {"device", device},
             {"commit", commit},
+            {"host", hostRecord()},
+            {"sweep", c.sweep},
             {"warmup_frames", c.warmup},
             {"repeats", c.repeats},
             {"timing",
@@ -249,118 +270,6 @@ fs::path cellPath(const fs::path& dir, int index) {
     return dir / fmt::format("cell_{:04d}.json", index);
 }
 
-double median(const nlohmann::json& record, const char* key) {
-    return record[key]["median"].get<double>();
-}
-
-// summary.md and summary.csv over every cell record in `dir`.
-void writeSummary(const fs::path& dir) {
-    SVOGI_CHECK(fs::is_directory(dir), "bench: {} is not a folder of cell records", dir.string());
-    std::vector<nlohmann::json> records;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        const std::string name = entry.path().filename().string();
-        if (!name.starts_with("cell_") || entry.path().extension() != ".json")
-            continue;
-        std::ifstream f(entry.path());
-        nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
-        SVOGI_CHECK(!j.is_discarded() && j.value("schema", "") == kCellSchema,
-                    "bench: {} is not a {} record", entry.path().string(), kCellSchema);
-        records.push_back(std::move(j));
-    }
-    SVOGI_CHECK(!records.empty(), "bench: no cell records in {}", dir.string());
-    std::sort(records.begin(), records.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-        return a["cell"]["index"].get<int>() < b["cell"]["index"].get<int>();
-    });
-
-    std::ostringstream csv;
-    csv << "index,scene,resolution,volume,filtering,setting,width,height,frame_ms,frame_p25,"
-           "frame_p75,static_build_ms,relight_ms,trace_ms,voxel_structure_bytes,total_bytes,"
-           "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit\n";
-    for (const auto& r : records) {
-        const auto& c = r["cell"];
-        csv << fmt::format(
-            "{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{},{:.6f},"
-            "{:.6f},{:.6f},\"{}\",{}\n",
-            c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
-            c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
-            c["setting"].get<std::string>(), c["width"].get<int>(), c["height"].get<int>(),
-            median(r, "frame_ms"), r["frame_ms"]["p25"].get<double>(),
-            r["frame_ms"]["p75"].get<double>(), median(r, "static_build_ms"),
-            median(r, "relight_ms"), median(r, "trace_ms"),
-            r["voxel_structure_bytes"].get<std::size_t>(), r["total_bytes"].get<std::size_t>(),
-            r["bytes_per_occupied_voxel"].is_null()
-                ? std::string()
-                : fmt::format("{:.1f}", r["bytes_per_occupied_voxel"].get<double>()),
-            r["occupancy"]["occupied_voxels"].get<std::size_t>(),
-            r["image_mean_rgb"][0].get<double>(), r["image_mean_rgb"][1].get<double>(),
-            r["image_mean_rgb"][2].get<double>(), r["device"]["renderer"].get<std::string>(),
-            r["commit"].get<std::string>());
-    }
-
-    std::ostringstream md;
-    const nlohmann::json& first = records.front();
-    md << fmt::format(
-        "# svogi bench\n\nDevice: {} ({}); commit {}; {} warm-up frame(s), {} repeats per cell; "
-        "times are medians in ms of glFinish-bracketed wall time [p25, p75].\n\n",
-        first["device"]["renderer"].get<std::string>(),
-        first["device"]["version"].get<std::string>(), first["commit"].get<std::string>(),
-        first["warmup_frames"].get<int>(), first["repeats"].get<int>());
-    md << "## Cells\n\n| # | scene | res | volume | filtering | setting | static build | relight "
-          "| trace | frame | voxel MiB | B / occupied voxel |\n|---|---|---|---|---|---|---|---|---"
-          "|---|---|---|\n";
-    for (const auto& r : records) {
-        const auto& c = r["cell"];
-        md << fmt::format(
-            "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} [{:.1f}, {:.1f}] | "
-            "{:.1f} | {} |\n",
-            c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
-            c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
-            c["setting"].get<std::string>(), median(r, "static_build_ms"), median(r, "relight_ms"),
-            median(r, "trace_ms"), median(r, "frame_ms"), r["frame_ms"]["p25"].get<double>(),
-            r["frame_ms"]["p75"].get<double>(),
-            static_cast<double>(r["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
-            r["bytes_per_occupied_voxel"].is_null()
-                ? std::string("-")
-                : fmt::format("{:.0f}", r["bytes_per_occupied_voxel"].get<double>()));
-    }
-
-    // Octree over dense, same scene, resolution, setting and filtering: the same features.
-    md << "\n## Octree / dense, same run\n\nRatios of medians (the octree over the dense volume "
-          "with the same filtering); below 1: the octree is cheaper.\n\n| scene | res | "
-          "setting | filtering | static build | relight | trace | frame | voxel memory "
-          "|\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& oct : records) {
-        const auto& oc = oct["cell"];
-        if (oc["volume"] != "octree")
-            continue;
-        for (const auto& den : records) {
-            const auto& dc = den["cell"];
-            if (dc["volume"] != "dense" || dc["scene"] != oc["scene"] ||
-                dc["resolution"] != oc["resolution"] || dc["setting"] != oc["setting"] ||
-                dc["filtering"] != oc["filtering"])
-                continue;
-            auto ratio = [&](const char* key) {
-                const double d = median(den, key);
-                return d > 0.0 ? fmt::format("{:.2f}", median(oct, key) / d) : std::string("-");
-            };
-            md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n",
-                              oc["scene"].get<std::string>(), oc["resolution"].get<int>(),
-                              oc["setting"].get<std::string>(), dc["filtering"].get<std::string>(),
-                              ratio("static_build_ms"), ratio("relight_ms"), ratio("trace_ms"),
-                              ratio("frame_ms"),
-                              static_cast<double>(oct["voxel_structure_bytes"].get<std::size_t>()) /
-                                  static_cast<double>(std::max<std::size_t>(
-                                      den["voxel_structure_bytes"].get<std::size_t>(), 1)));
-        }
-    }
-    OutputFiles files;  // both or neither
-    files.write(dir / "summary.csv", csv.str());
-    files.write(dir / "summary.md", md.str());
-    files.commit();
-    std::printf("wrote %s and %s (%zu cells)\n", (dir / "summary.md").string().c_str(),
-                (dir / "summary.csv").string().c_str(), records.size());
-}
-
 std::vector<BenchCell> BenchCommand::cellsOfMatrix() {
     if (gpu) {
         // For an NVIDIA machine (bench/README.md): larger grids and images, more repeats;
@@ -386,6 +295,7 @@ void BenchCommand::run() {
     checkBenchOutput(out, sponza);
     sponza = benchSponzaPath(sponza);
     const std::vector<BenchCell> all = cellsOfMatrix();
+    sweep = {{"matrix", matrix.toJson()}, {"cells", all.size()}};
     SVOGI_CHECK(warmup >= 0 && repeats >= 1 && repeats <= 1000,
                 "bench matrix: --warmup {} and --repeats {}: need warmup >= 0 and 1 to 1000 "
                 "repeats",
@@ -418,15 +328,15 @@ void BenchCommand::run() {
         std::printf(
             "[%zu/%zu] cell %d %s: frame %.1f ms (static %.1f, relight %.1f, trace %.1f), "
             "%.1f MiB voxels; %.0f s so far\n",
-            i + 1, chosen.size(), cell.index, cell.label().c_str(), median(record, "frame_ms"),
-            median(record, "static_build_ms"), median(record, "relight_ms"),
-            median(record, "trace_ms"),
+            i + 1, chosen.size(), cell.index, cell.label().c_str(),
+            recordMedian(record, "frame_ms"), recordMedian(record, "static_build_ms"),
+            recordMedian(record, "relight_ms"), recordMedian(record, "trace_ms"),
             static_cast<double>(record["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
             elapsed);
         std::fflush(stdout);
     }
     if (chosen.size() > 1)
-        writeSummary(dir);
+        writeSummary(dir, {dir});
 }
 
 // The options that say which cells the matrix has, for `bench matrix` and `bench list-cells`.
@@ -510,10 +420,23 @@ void addBenchMatrixCommands(CLI::App& bench) {
     });
 
     auto out = std::make_shared<std::string>("out/bench");
+    auto from = std::make_shared<std::vector<std::string>>();
     CLI::App* summarize = bench.add_subcommand(
-        "summarize", "Write summary.md and summary.csv from the cell records in --out");
-    summarize->add_option("--out", *out, "Folder of the cell records")->capture_default_str();
-    summarize->callback([out] { writeSummary(fs::path(*out)); });
+        "summarize",
+        "Write summary.md and summary.csv into --out from the cell records of one sweep, in "
+        "--out or merged from the --from folders (of many jobs or hosts)");
+    summarize
+        ->add_option("--out", *out, "Folder of the summary (and of the records, without --from)")
+        ->capture_default_str();
+    summarize->add_option("--from", *from,
+                          "Folder of cell records to merge (repeatable); records of another "
+                          "commit, other settings or another device are refused");
+    summarize->callback([out, from] {
+        std::vector<fs::path> folders(from->begin(), from->end());
+        if (folders.empty())
+            folders.push_back(*out);
+        writeSummary(fs::path(*out), folders);
+    });
 }
 
 void addBenchCommand(CLI::App& app) {
