@@ -27,10 +27,10 @@ std::string hostName(const nlohmann::json& record) {
 }
 
 // "Hosts: a (cells 0, 2), b (cells 1, 3)." for a merged sweep; one host: its name.
-std::string hostsLine(const std::vector<nlohmann::json>& records) {
+std::string hostsLine(const std::vector<CellRecordFile>& files) {
     std::map<std::string, std::vector<int>> cells;
-    for (const nlohmann::json& r : records)
-        cells[hostName(r)].push_back(r["cell"]["index"].get<int>());
+    for (const CellRecordFile& f : files)
+        cells[hostName(f.record)].push_back(f.record["cell"]["index"].get<int>());
     std::string line = cells.size() == 1 ? "Host: " : "Hosts: ";
     bool firstHost = true;
     for (const auto& [host, indices] : cells) {
@@ -109,15 +109,13 @@ std::vector<CellRecordFile> readSweepRecords(const std::vector<fs::path>& folder
 
 void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
     const std::vector<CellRecordFile> files = readSweepRecords(folders);
-    std::vector<nlohmann::json> records;
-    for (const CellRecordFile& f : files)
-        records.push_back(f.record);
 
     std::ostringstream csv;
     csv << "index,scene,resolution,volume,filtering,setting,width,height,frame_ms,frame_p25,"
            "frame_p75,static_build_ms,relight_ms,trace_ms,voxel_structure_bytes,total_bytes,"
            "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit,host\n";
-    for (const auto& r : records) {
+    for (const CellRecordFile& f : files) {
+        const nlohmann::json& r = f.record;
         const auto& c = r["cell"];
         csv << fmt::format(
             "{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{},{:.6f},"
@@ -139,18 +137,19 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
     }
 
     std::ostringstream md;
-    const nlohmann::json& first = records.front();
+    const nlohmann::json& first = files.front().record;
     md << fmt::format(
         "# svogi bench\n\nDevice: {} ({}); commit {}; {} warm-up frame(s), {} repeats per cell; "
         "times are medians in ms of glFinish-bracketed wall time [p25, p75].\n\n",
         first["device"]["renderer"].get<std::string>(),
         first["device"]["version"].get<std::string>(), first["commit"].get<std::string>(),
         first["warmup_frames"].get<int>(), first["repeats"].get<int>());
-    md << hostsLine(records);
+    md << hostsLine(files);
     md << "## Cells\n\n| # | scene | res | volume | filtering | setting | static build | relight "
           "| trace | frame | voxel MiB | B / occupied voxel |\n|---|---|---|---|---|---|---|---|---"
           "|---|---|---|\n";
-    for (const auto& r : records) {
+    for (const CellRecordFile& f : files) {
+        const nlohmann::json& r = f.record;
         const auto& c = r["cell"];
         md << fmt::format(
             "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} [{:.1f}, {:.1f}] | "
@@ -171,11 +170,13 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
           "with the same filtering); below 1: the octree is cheaper.\n\n| scene | res | "
           "setting | filtering | static build | relight | trace | frame | voxel memory "
           "|\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& oct : records) {
+    for (const CellRecordFile& octFile : files) {
+        const nlohmann::json& oct = octFile.record;
         const auto& oc = oct["cell"];
         if (oc["volume"] != "octree")
             continue;
-        for (const auto& den : records) {
+        for (const CellRecordFile& denFile : files) {
+            const nlohmann::json& den = denFile.record;
             const auto& dc = den["cell"];
             if (dc["volume"] != "dense" || dc["scene"] != oc["scene"] ||
                 dc["resolution"] != oc["resolution"] || dc["setting"] != oc["setting"] ||
@@ -202,7 +203,7 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
     outputs.commit();
     std::printf("wrote %s and %s (%zu cells from %zu folder(s))\n",
                 (out / "summary.md").string().c_str(), (out / "summary.csv").string().c_str(),
-                records.size(), folders.size());
+                files.size(), folders.size());
 }
 
 }  // namespace svogi::tools

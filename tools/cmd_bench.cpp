@@ -54,6 +54,7 @@ struct BenchCommand {
     bool variations = true;
     std::vector<int> cells;  // empty: all
     nlohmann::json sweep;    // what every record of this sweep shares (bench_summary.hpp)
+    nlohmann::json host;     // where this run's records are made (hostRecord)
     int warmup = 1;
     int repeats = 3;
     std::string out = "out/bench";
@@ -240,7 +241,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
             {"cell", cell.toJson()},
             {"device", device},
             {"commit", commit},
-            {"host", hostRecord()},
+            {"host", c.host},
             {"sweep", c.sweep},
             {"warmup_frames", c.warmup},
             {"repeats", c.repeats},
@@ -296,6 +297,7 @@ void BenchCommand::run() {
     sponza = benchSponzaPath(sponza);
     const std::vector<BenchCell> all = cellsOfMatrix();
     sweep = {{"matrix", matrix.toJson()}, {"cells", all.size()}};
+    host = hostRecord();
     SVOGI_CHECK(warmup >= 0 && repeats >= 1 && repeats <= 1000,
                 "bench matrix: --warmup {} and --repeats {}: need warmup >= 0 and 1 to 1000 "
                 "repeats",

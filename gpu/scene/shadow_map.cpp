@@ -181,13 +181,9 @@ ShadowMapStage::ShadowMapStage(const ShadowMapOptions& options)
     SVOGI_CHECK(options.resolution >= 1 && options.resolution <= maxSize,
                 "{}: a shadow map has 1 to {} texels per side on this device ({})",
                 settingName("shadow-res", std::to_string(options.resolution)), maxSize, maxName);
-    m_programs[0] =
+    m_depthProgram =
         ShaderProgram::fromFiles("shadow_maps", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"});
-    m_programs[1] = ShaderProgram::fromFiles("shadow_maps.alpha_mask",
-                                             {"shadow_map.vert.glsl", "shadow_map.frag.glsl"},
-                                             {{"SVOGI_SHADOW_ALPHA_MASK", "1"}});
-    for (const ShaderProgram& program : m_programs)
-        m_params.check(program);
+    m_params.check(m_depthProgram);
     m_framebuffer = GlFramebuffer(GlFramebufferDesc{"shadow_maps"});
     // Depth only: no colour buffer to draw to or read from.
     glNamedFramebufferDrawBuffer(m_framebuffer.id(), GL_NONE);
@@ -264,6 +260,19 @@ void ShadowMapStage::checkBudget(int planarLayers, int cubeMaps) const {
         settingName("shadow-res", std::to_string(fits))));
 }
 
+const ShaderProgram& ShadowMapStage::programFor(const GpuScene& gpuScene) {
+    if (!gpuScene.hasAlphaMaskedMaterial())
+        return m_depthProgram;
+    // Compiled at the first scene that needs it: most scenes never do.
+    if (!m_alphaMaskProgram) {
+        m_alphaMaskProgram = ShaderProgram::fromFiles(
+            "shadow_maps.alpha_mask", {"shadow_map.vert.glsl", "shadow_map.frag.glsl"},
+            {{"SVOGI_SHADOW_ALPHA_MASK", "1"}});
+        m_params.check(m_alphaMaskProgram);
+    }
+    return m_alphaMaskProgram;
+}
+
 void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
                                  const glm::vec3& lightPosition, float depthPerMetre, bool radial,
                                  const GpuScene& gpuScene) {
@@ -287,7 +296,7 @@ void ShadowMapStage::renderLayer(const GlTexture& texture, int layer, const glm:
     params.depthPerMetre = depthPerMetre;
     params.radial = radial ? 1 : 0;
     m_params.set(params);
-    m_programs[gpuScene.hasAlphaMaskedMaterial() ? 1 : 0].use();
+    programFor(gpuScene).use();
     gpuScene.draw();
 }
 

@@ -139,14 +139,19 @@ class ShadowMapStage {
     void allocate(int planarLayers, int cubeMaps);
     /// Throws svogi::Error naming --shadow-res when these maps are over the memory budget.
     void checkBudget(int planarLayers, int cubeMaps) const;
+    /// The program that draws `gpuScene`'s depth: the depth-only one, or the alpha-mask one
+    /// where a material of the scene is masked.
+    const ShaderProgram& programFor(const GpuScene& gpuScene);
     void renderLayer(const GlTexture& texture, int layer, const glm::mat4& viewProj,
                      const glm::vec3& lightPosition, float depthPerMetre, bool radial,
                      const GpuScene& gpuScene);
 
     ShadowMapOptions m_options;
-    // [0] writes the depth alone; [1] (SVOGI_SHADOW_ALPHA_MASK) reads each fragment's
-    // material to cut out alpha-masked texels, used where the scene has such a material.
-    std::array<ShaderProgram, 2> m_programs;
+    // Writes the depth alone; the alpha-mask program (SVOGI_SHADOW_ALPHA_MASK, compiled at
+    // first use) reads each fragment's material to cut out masked texels, where the scene has
+    // such a material.
+    ShaderProgram m_depthProgram;
+    ShaderProgram m_alphaMaskProgram;
     UniformBlock<ShadowMapParams> m_params;  // set before each map or cube face
     GlFramebuffer m_framebuffer;
     GlTexture m_planar;
