@@ -629,9 +629,10 @@ void ShaderProgram::collectUniforms(const std::vector<std::string>& sources) {
         if (values[0] != -1 || values[1] <= 1)
             continue;
         std::string name(static_cast<std::size_t>(values[1]), '\0');
-        glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(i), values[1], nullptr,
+        GLsizei written = 0;  // without the terminating NUL
+        glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(i), values[1], &written,
                                  name.data());
-        name.resize(name.find('\0'));
+        name.resize(static_cast<std::size_t>(std::max(written, 0)));
         if (const std::size_t bracket = name.find('['); bracket != std::string::npos)
             name.resize(bracket);
         // Struct members ("a.b") and built-ins are not declared under their own names.
@@ -766,9 +767,10 @@ void ShaderProgram::checkUniformBlock(const UniformBlockLayout& layout) const {
         glGetProgramResourceiv(id(), GL_UNIFORM, static_cast<GLuint>(variable), 2, properties, 2,
                                nullptr, values);
         std::string name(static_cast<std::size_t>(std::max(values[1], 1)), '\0');
+        GLsizei written = 0;  // without the terminating NUL
         glGetProgramResourceName(id(), GL_UNIFORM, static_cast<GLuint>(variable), values[1],
-                                 nullptr, name.data());
-        name.resize(name.find('\0'));
+                                 &written, name.data());
+        name.resize(static_cast<std::size_t>(std::max(written, 0)));
         const auto member =
             std::find_if(layout.members.begin(), layout.members.end(),
                          [&](const UniformBlockMember& m) { return m.name == name; });
