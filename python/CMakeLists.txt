@@ -16,4 +16,10 @@ set_target_properties(svogi_python PROPERTIES OUTPUT_NAME svogi
                                               LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                               INSTALL_RPATH "$ORIGIN/../../../${CMAKE_INSTALL_LIBDIR}")  # from lib/python3/dist-packages
 target_link_libraries(svogi_python PRIVATE svogi_core svogi_gpu svogi_warnings)
+# voxelize() and validate() run svogi validate's code (tools/validation), built where CGAL and
+# OpenVDB are.
+if(TARGET svogi_voxelizer_validation)
+    target_sources(svogi_python PRIVATE voxels.cpp)
+    target_link_libraries(svogi_python PRIVATE svogi_voxelizer_validation)
+endif()
 target_compile_definitions(svogi_python PRIVATE SVOGI_VERSION="${PROJECT_VERSION}")

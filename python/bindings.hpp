@@ -9,8 +9,13 @@
 #include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 #include <string_view>
+
+namespace svogi {
+class GpuContext;
+}
 
 namespace svogi::python {
 
@@ -23,6 +28,13 @@ void bindScene(py::module_& m);
 void bindRenderer(py::module_& m);
 /// read_image, write_image and the image metrics.
 void bindImages(py::module_& m);
+/// voxelize (the GPU voxelizer's voxels as arrays) and validate (svogi validate); only where
+/// svogi_validation is built (CGAL and OpenVDB found).
+void bindVoxels(py::module_& m);
+
+/// The process's one headless GL context, made current: made at the first call, shared by every
+/// Renderer and call that needs it, and given up at interpreter exit (renderer.cpp).
+std::shared_ptr<GpuContext> sharedContext();
 
 /// A setting's key as its keyword argument ('-' becomes '_': step-factor -> step_factor) and
 /// back; the command line's flag and the keyword name the same setting.

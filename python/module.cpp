@@ -6,6 +6,9 @@
 #include "core/setting_names.hpp"
 #include "python/bindings.hpp"
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <string>
 
@@ -52,8 +55,15 @@ PYBIND11_MODULE(svogi, m) {
     // For the life of the module: the namer is process-wide, and Python drives the library from
     // one thread at a time (the GIL).
     static const svogi::SettingNamerScope namer(keywordName);
+    // The library's log lines go to stderr, as the command line's do: a script's stdout is its
+    // own (a table, a CSV).
+    if (!spdlog::get("svogi"))
+        spdlog::set_default_logger(spdlog::stderr_color_mt("svogi"));
 
     bindScene(m);
     bindRenderer(m);
     bindImages(m);
+#ifdef SVOGI_HAVE_VALIDATION
+    bindVoxels(m);
+#endif
 }

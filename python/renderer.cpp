@@ -25,13 +25,15 @@
 namespace svogi::python {
 namespace {
 
-// The process's one GL context: made by the first Renderer, shared by every Renderer (each holds
-// a reference, so that none outlives it), and given up by the module at interpreter exit; it is
+// The process's one GL context: made at the first need, shared by every Renderer (each holds a
+// reference, so that none outlives it), and given up by the module at interpreter exit; it is
 // destroyed when the last Renderer that holds it is.
 std::shared_ptr<GpuContext>& contextSlot() {
     static std::shared_ptr<GpuContext> context;
     return context;
 }
+
+}  // namespace
 
 std::shared_ptr<GpuContext> sharedContext() {
     std::shared_ptr<GpuContext>& slot = contextSlot();
@@ -40,6 +42,8 @@ std::shared_ptr<GpuContext> sharedContext() {
     slot->makeCurrent();
     return slot;
 }
+
+namespace {
 
 // A keyword's value as a setting's words: True/False -> on/off, numbers as Python writes them.
 std::string settingValue(const std::string& key, const py::handle& value) {

@@ -1,7 +1,10 @@
 // Scenes in Python: loaded or built, and their materials, lights and cameras read and edited in
 // place (a Renderer shares its scene; after an edit, tell it what changed).
 #include "core/scene/scene.hpp"
+#include "core/error.hpp"
+#include "core/io/mitsuba_export.hpp"
 #include "core/io/scene_loader.hpp"
+#include "core/output_files.hpp"
 #include "core/scene/cornell_box.hpp"
 #include "core/scene/scene_lighting.hpp"
 #include "python/bindings.hpp"
@@ -131,6 +134,38 @@ void bindScene(py::module_& m) {
             return std::make_shared<Scene>(makeCornellBox(options));
         },
         py::arg("blocks") = true, "The built-in Cornell box (svogi render cornell).");
+    m.def(
+        "export_mitsuba",
+        [](const std::shared_ptr<Scene>& scene, const std::filesystem::path& folder,
+           std::pair<int, int> size, int camera) {
+            SVOGI_CHECK(scene != nullptr, "export_mitsuba: no scene");
+            // As svogi export --mitsuba: the folder may not hold or be one of the scene's
+            // inputs, and the files are in place only when all of them were written.
+            OutputPlan outputs;
+            outputs.addInputs(*scene);
+            outputs.addOutputFolder("folder", folder);
+            outputs.check();
+            OutputFiles files;
+            files.createFolder(folder);
+            const MitsubaExportResult r = writeMitsubaScene(
+                *scene, folder, {.width = size.first, .height = size.second, .camera = camera},
+                files);
+            files.commit();
+            py::dict out;
+            out["scene_file"] = r.sceneFile;
+            out["metadata_file"] = r.metadataFile;
+            out["meshes"] = r.meshes;
+            out["textures"] = r.textures;
+            out["emitters"] = r.emitters;
+            out["integrator"] = r.integrator;
+            out["notes"] = r.notes;
+            return out;
+        },
+        py::arg("scene"), py::arg("folder"), py::arg("size") = std::make_pair(512, 512),
+        py::arg("camera") = 0,
+        "The scene as a Mitsuba 3 scene for a path-traced reference, as svogi export --mitsuba "
+        "writes it (scene.xml, meshes/, textures/, svogi_export.json); tools/reference.py "
+        "renders it. Returns what was written and the notes on where the reference differs.");
 }
 
 }  // namespace svogi::python

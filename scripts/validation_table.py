@@ -1,31 +1,32 @@
 #!/usr/bin/env python3
 """Runs `svogi validate` over meshes, resolutions and modes and prints docs/validation.md's tables.
 
-Usage: scripts/validation_table.py [--svogi build/release/tools/svogi] [--res 32 64 128 256]
-                                   [--meshes bunny00 armadillo fandisk knot1] [--out out/validation]
+Usage: .venv/bin/python scripts/validation_table.py [--res 32 64 128 256]
+           [--meshes bunny00 armadillo fandisk knot1] [--out out/validation]
 
-Each run's JSON report is kept in --out; the tables are printed as Markdown on stdout, and a
-line per run on stderr shows progress. Only the Python standard library is used.
+It calls the Python module's validate() (docs/python.md), the command's own code, in one
+process. Each run's JSON report is kept in --out; the tables are printed as Markdown on stdout,
+and a line per run on stderr shows progress.
 """
 import argparse
-import json
 import pathlib
-import subprocess
 import sys
 import time
+
+import svogi
 
 MODES = ("conservative", "thin", "solid")
 
 
-def run(svogi, mesh, res, mode, out):
+def run(mesh, res, mode, out):
     report = out / f"{mesh.stem}_{res}_{mode}.json"
     start = time.time()
-    proc = subprocess.run([svogi, "validate", str(mesh), "--res", str(res), "--mode", mode,
-                           "--report", str(report), "--quiet"], capture_output=True, text=True)
-    if proc.returncode != 0:
-        sys.exit(f"validate {mesh.stem} {res} {mode} failed: {proc.stderr.strip()}")
+    try:
+        result = svogi.validate(svogi.load_scene(mesh), res=res, mode=mode, report=str(report))
+    except svogi.Error as e:
+        sys.exit(f"validate {mesh.stem} {res} {mode} failed: {e}")
     print(f"  {mesh.stem:10} {res:5} {mode:12} {time.time() - start:6.1f} s", file=sys.stderr)
-    return json.loads(report.read_text())
+    return result["report"]
 
 
 def pct(x):
@@ -34,7 +35,6 @@ def pct(x):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--svogi", default="build/release/tools/svogi")
     parser.add_argument("--res", type=int, nargs="+", default=[32, 64, 128, 256])
     parser.add_argument("--meshes", nargs="+", default=["bunny00", "armadillo", "fandisk", "knot1"])
     parser.add_argument("--out", default="out/validation")
@@ -47,7 +47,7 @@ def main():
     for name in args.meshes:
         mesh = pathlib.Path("data/meshes") / f"{name}.off"
         for res in args.res:
-            rows.append((name, res, {m: run(args.svogi, mesh, res, m, out) for m in MODES}))
+            rows.append((name, res, {m: run(mesh, res, m, out) for m in MODES}))
 
     print("| mesh | N | C | conservative: extra / missed (outside ties) | tie band | Hausdorff | "
           "leak 26 | normal error mean / p95 | GPU (s) | CGAL C (s) | OpenVDB (s) |")

@@ -20,9 +20,18 @@ svogi_precompile_headers(svogi <epoxy/gl.h> <spdlog/spdlog.h> <CLI/CLI.hpp>)
 # scenes (data/meshes, ../shared/scenes/sponza) from here.
 target_compile_definitions(svogi PRIVATE SVOGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET svogi_validation)
-    file(GLOB SVOGI_VALIDATION_TOOL_SOURCES CONFIGURE_DEPENDS
-         ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
-    target_sources(svogi PRIVATE ${SVOGI_VALIDATION_TOOL_SOURCES})
-    target_link_libraries(svogi PRIVATE svogi_validation)
-    target_compile_definitions(svogi PRIVATE SVOGI_HAVE_VALIDATION=1)
+    # svogi_voxelizer_validation: the GPU voxelizer's voxels, downloaded, and their comparison
+    # with the references (tools/validation/gpu_voxels, voxelizer_validation). A static library
+    # (position-independent) so that svogi validate and the Python module's voxelize() and
+    # validate() run the same code; it is not part of the installed package.
+    add_library(svogi_voxelizer_validation STATIC validation/gpu_voxels.cpp
+                                                  validation/voxelizer_validation.cpp)
+    set_target_properties(svogi_voxelizer_validation PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_link_libraries(svogi_voxelizer_validation
+        PUBLIC svogi_core svogi_gpu svogi_validation
+        PRIVATE svogi_warnings)
+    target_compile_definitions(svogi_voxelizer_validation PUBLIC SVOGI_HAVE_VALIDATION=1)
+    # The commands (validate, export).
+    target_sources(svogi PRIVATE validation/cmd_export.cpp validation/cmd_validate.cpp)
+    target_link_libraries(svogi PRIVATE svogi_voxelizer_validation)
 endif()

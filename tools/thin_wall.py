@@ -4,26 +4,27 @@ that is one quad, so one finest voxel thick at every resolution. The dark room s
 the light, so every bit of light svogi puts there leaked through the wall (the path-traced
 answer is exactly 0). Renders both rooms' views with `svogi render` for each volume kind,
 filtering and resolution, and writes a markdown table of the dark room's mean radiance as a
-fraction of the lit room's, per term (gi, direct, indirect).
+fraction of the lit room's, per term (gi, direct, indirect). It renders through the Python
+module (docs/python.md): one scene, one process, one GL context for every view.
 
-  .venv/bin/python tools/thin_wall.py [--svogi build/release/tools/svogi] [--res 32 64 128]
+  .venv/bin/python tools/thin_wall.py [--res 32 64 128]
 """
 
 from __future__ import annotations
 
 import argparse
-import subprocess
+import math
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+import svogi
 
-from svogi_reference import mitsuba_render  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+# The lit room's view and the dark room's, (eye, target) in metres.
+VIEWS = [((0.1, 0.8, 0.5), (0.9, 0.2, 0.5)), ((1.9, 0.8, 0.5), (1.1, 0.2, 0.5))]
 
 
 def write_scene(folder: Path) -> Path:
@@ -58,34 +59,32 @@ def write_scene(folder: Path) -> Path:
     return folder / "rooms.obj"
 
 
-def mean_radiance(svogi: str, scene: Path, out: Path, eye: str, target: str, extra: list[str]) -> float:
-    subprocess.run([svogi, "render", str(scene), "--light", "0.5,0.6,0.5,0.5", "--no-default-light",
-                    "--eye", eye, "--target", target, "--fov", "80", "--size", "64x64",
-                    "--out", str(out), *extra], check=True, capture_output=True, text=True)
-    return float(mitsuba_render.read_exr(out)[..., :3].mean())
+def mean_radiances(scene, views, settings: dict) -> list[float]:
+    """The mean of each view's image; the views share one renderer's voxels."""
+    renderer = svogi.Renderer(scene, size=(64, 64), **settings)
+    means = []
+    for eye, target in views:
+        renderer.set_camera(position=eye, target=target, yfov=math.radians(80))
+        means.append(float(renderer.render().mean()))
+    return means
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--svogi", default=str(ROOT / "build" / "release" / "tools" / "svogi"))
     parser.add_argument("--res", type=int, nargs="+", default=[32, 64, 128])
     args = parser.parse_args(argv)
-    mitsuba_render.mitsuba()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        tmp = Path(tmp)
-        scene = write_scene(tmp)
+        scene = svogi.load_scene(write_scene(Path(tmp)), default_light=False)
+        scene.add_point_light(position=(0.5, 0.6, 0.5), intensity=0.5)
         for res in args.res:
             for volume in ("dense", "octree"):
                 for filtering in ("isotropic", "anisotropic"):
-                    extra = ["--volume", volume, "--res", str(res)]
-                    if filtering == "isotropic":
-                        extra.append("--isotropic")
                     row = [res, volume, filtering]
                     for mode in ("gi", "direct", "indirect"):
-                        e = extra + ["--mode", mode]
-                        lit = mean_radiance(args.svogi, scene, tmp / "lit.exr", "0.1,0.8,0.5", "0.9,0.2,0.5", e)
-                        dark = mean_radiance(args.svogi, scene, tmp / "dark.exr", "1.9,0.8,0.5", "1.1,0.2,0.5", e)
+                        settings = dict(volume=volume, res=res, mode=mode,
+                                        isotropic=filtering == "isotropic")
+                        lit, dark = mean_radiances(scene, VIEWS, settings)
                         row.append(dark / lit if lit > 0 else float("nan"))
                     rows.append(row)
                     print(f"res {res} {volume} {filtering}: dark / lit gi {row[3]:.4f}, direct {row[4]:.4f}, "

@@ -4,30 +4,15 @@ thousand renders. Run by ctest (python.bindings) with the module's folder on PYT
 SVOGI_EXE naming the svogi program of the same build."""
 import ctypes
 import json
-import os
-import pathlib
-import subprocess
 
 import jsonschema
 import numpy as np
 import pytest
 
 import svogi
+from svogi_cli import ROOT, cli_error, run_cli
 
-SVOGI_EXE = os.environ["SVOGI_EXE"]
-ROOT = pathlib.Path(__file__).resolve().parents[2]
 REPORT_SCHEMA = json.loads((ROOT / "docs/schemas/render_report.schema.json").read_text())
-
-
-def run_cli(*args):
-    return subprocess.run([SVOGI_EXE, *args], capture_output=True, text=True)
-
-
-def cli_error(result):
-    assert result.returncode == 1, result.stdout + result.stderr
-    lines = [l for l in result.stderr.splitlines() if l.startswith("svogi: error: ")]
-    assert len(lines) == 1, result.stderr
-    return lines[0][len("svogi: error: "):]
 
 
 @pytest.mark.parametrize("volume", ["dense", "octree"])

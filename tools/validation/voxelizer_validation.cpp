@@ -7,12 +7,9 @@
 #include "core/progress.hpp"
 #include "core/reference/conservative_voxelizer.hpp"
 #include "core/reference/cpu_work_limits.hpp"
-#include "core/reference/voxel_fragments.hpp"
 #include "core/scene/triangle_census.hpp"
-#include "gpu/octree/voxel_fragment_list.hpp"
-#include "gpu/platform/gpu_timer.hpp"
+#include "core/setting_names.hpp"
 #include "gpu/scene/gpu_scene.hpp"
-#include "gpu/voxelize/solid_voxelize.hpp"
 #include "validation/cgal_reference.hpp"
 #include "validation/openvdb_reference.hpp"
 #include "validation/surface_attribute_reference.hpp"
@@ -98,76 +95,6 @@ nlohmann::json comparison(const Indices& gpu, const Indices& reference, int n, d
              finiteOrNull(directedHausdorffVoxels(reference, gpu, n, limits))}};
 }
 
-// What the GPU produced: the voxel set and, for the surface modes, each voxel's means.
-struct GpuVoxels {
-    Indices set;
-    std::vector<CpuVoxel> voxels;  // surface modes only, ordered as `set`
-    nlohmann::json report;
-};
-
-GpuVoxels runSurfaceVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid,
-                              const ValidationOptions& o, const CpuWorkLimits& limits) {
-    VoxelFragmentListOptions listOptions;
-    listOptions.memoryBudgetBytes = o.memoryBudgetBytes;
-    listOptions.mode =
-        o.mode == ValidationMode::Thin ? VoxelizeMode::Thin : VoxelizeMode::Conservative;
-    listOptions.method = o.method;
-    VoxelFragmentListStage stage(listOptions);
-    GpuTimer timer;
-    const auto start = std::chrono::steady_clock::now();
-    stage.run(gpuScene, grid, &timer);
-    limits.checkTime("the GPU voxelizer");
-    // The download, the unpacked fragments and the voxels they average into.
-    constexpr std::uint64_t kUnpackedBytesPerFragment = 64;
-    limits.requireMemory(
-        fmt::format("the CPU copy of the GPU's {} voxel fragments", stage.fragmentCount()),
-        std::uint64_t{stage.fragmentCount()} * (std::uint64_t{stage.wordsPerFragment()} * 4 +
-                                                kUnpackedBytesPerFragment + sizeof(CpuVoxel)),
-        fmt::format("{} bytes per fragment downloaded, unpacked and averaged",
-                    stage.wordsPerFragment() * 4 + kUnpackedBytesPerFragment + sizeof(CpuVoxel)));
-    const std::vector<std::uint32_t> words = stage.fragments().downloadValues<std::uint32_t>(
-        0, std::size_t{stage.fragmentCount()} * stage.wordsPerFragment());
-    const double drawSeconds = secondsSince(start);
-    timer.collect(true);
-    GpuVoxels out;
-    out.voxels = voxelsOfFragments(unpackVoxelFragments(words, stage.hasEmission()), grid,
-                                   stage.emissionUnit());
-    for (const CpuVoxel& v : out.voxels)
-        out.set.push_back(grid.linearIndex(v.voxel));
-    out.report = {{"stage", "voxelize_fragments"},
-                  {"voxelize_mode", voxelizeModeName(listOptions.mode)},
-                  {"voxelizer", voxelizeMethodName(o.method)},
-                  {"voxels", out.set.size()},
-                  {"fragments", stage.fragmentCount()},
-                  {"passes", stage.passes()},
-                  {"wall_seconds", drawSeconds},
-                  {"timings", timer.toJson()}};
-    return out;
-}
-
-GpuVoxels runSolidVoxelizer(const GpuScene& gpuScene, const VoxelGridMap& grid,
-                            const ValidationOptions& o, const CpuWorkLimits& limits) {
-    SolidVoxelizeOptions solidOptions;
-    solidOptions.memoryBudgetBytes = o.memoryBudgetBytes;
-    SolidVoxelizeStage stage(solidOptions);
-    GpuTimer timer;
-    const auto start = std::chrono::steady_clock::now();
-    stage.run(gpuScene, grid, &timer);
-    limits.checkTime("the GPU solid voxelizer");
-    limits.requireMemory(
-        fmt::format("the CPU copy of the GPU's solid {}^3 grid", grid.resolution()),
-        denseGridBytes(grid.resolution(), 8.0), "at most 8 bytes per voxel of the grid");
-    GpuVoxels out;
-    out.set = stage.downloadVoxels();
-    const double seconds = secondsSince(start);
-    timer.collect(true);
-    out.report = {{"stage", "solid_voxelize"},
-                  {"voxels", out.set.size()},
-                  {"wall_seconds", seconds},
-                  {"timings", timer.toJson()}};
-    return out;
-}
-
 // Colour and normal of the voxels both sets share, against the closest surface point.
 nlohmann::json attributeErrors(const Scene& scene, const VoxelGridMap& grid, const GpuVoxels& gpu,
                                const Indices& shared, bool progress, const CpuWorkLimits& limits) {
@@ -215,46 +142,26 @@ nlohmann::json leakReport(const Indices& walls, const Indices& inside, int n,
 
 }  // namespace
 
-ValidationMode parseValidationMode(const std::string& name) {
-    if (name == "thin")
-        return ValidationMode::Thin;
-    if (name == "conservative")
-        return ValidationMode::Conservative;
-    if (name == "solid")
-        return ValidationMode::Solid;
-    throw Error(
-        fmt::format("--mode {}: unknown mode (expected thin, conservative or solid)", name));
-}
-
-const char* toString(ValidationMode mode) {
-    switch (mode) {
-        case ValidationMode::Thin:
-            return "thin";
-        case ValidationMode::Conservative:
-            return "conservative";
-        case ValidationMode::Solid:
-            return "solid";
-    }
-    return "?";
-}
-
 void ValidationOptions::validate() const {
     // 2 is a power of two too, but the grid keeps a voxel of padding on each side
     // (VoxelGridMap::around), which leaves none inside.
     SVOGI_CHECK(resolution >= 4 && resolution <= 1024 &&
                     std::has_single_bit(static_cast<unsigned>(resolution)),
-                "--res {}: the resolution must be a power of two from 4 to 1024", resolution);
+                "{}: the resolution must be a power of two from 4 to 1024",
+                settingName("res", std::to_string(resolution)));
     SVOGI_CHECK(memoryBudgetBytes > 0, "the memory budget is zero");
-    SVOGI_CHECK(cpuMemoryBudgetBytes > 0, "--cpu-memory-budget: the CPU memory budget is zero");
+    SVOGI_CHECK(cpuMemoryBudgetBytes > 0, "{}: the CPU memory budget is zero",
+                settingName("cpu-memory-budget"));
     SVOGI_CHECK(std::isfinite(timeLimitSeconds) && timeLimitSeconds >= 0.0,
-                "--time-limit {}: not a number of seconds >= 0 (0: no limit)", timeLimitSeconds);
+                "{}: not a number of seconds >= 0 (0: no limit)",
+                settingName("time-limit", fmt::format("{}", timeLimitSeconds)));
 }
 
 ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& o) {
     o.validate();
     scene.validate();
     CpuWorkLimits limits(o.cpuMemoryBudgetBytes, o.timeLimitSeconds);
-    limits.setNames("--cpu-memory-budget", "--time-limit");
+    limits.setNames(settingName("cpu-memory-budget"), settingName("time-limit"));
     const int n = o.resolution;
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
     nlohmann::json report = {
@@ -309,9 +216,8 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
 
     limits.checkTime("the CGAL solid set");
     const GpuScene gpuScene(scene);
-    const GpuVoxels gpu = o.mode == ValidationMode::Solid
-                              ? runSolidVoxelizer(gpuScene, grid, o, limits)
-                              : runSurfaceVoxelizer(gpuScene, grid, o, limits);
+    const GpuVoxels gpu =
+        voxelizeOnGpu(gpuScene, grid, o.mode, o.method, o.memoryBudgetBytes, limits);
     report["gpu"] = gpu.report;
 
     ValidationResult result;

@@ -35,6 +35,7 @@
 #include "core/reference/cpu_work_limits.hpp"
 #include "core/scene/scene.hpp"
 #include "gpu/voxelize/voxelize.hpp"
+#include "tools/validation/gpu_voxels.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -45,11 +46,6 @@
 #include <vector>
 
 namespace svogi::tools {
-
-enum class ValidationMode { Thin, Conservative, Solid };
-/// "thin", "conservative" or "solid"; throws svogi::Error naming the value otherwise.
-ValidationMode parseValidationMode(const std::string& name);
-const char* toString(ValidationMode mode);
 
 struct ValidationOptions {
     int resolution = 64;
