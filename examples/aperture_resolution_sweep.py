@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 import svogi
 
 root = pathlib.Path(__file__).resolve().parents[1]
-out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else "out/aperture_resolution_sweep.png")
+out = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else root / "out/aperture_resolution_sweep.png")
 scene, size = svogi.cornell_box(), (128, 128)
 folder = root / "out" / "sweep_reference"
 svogi.export_mitsuba(scene, folder, size=size)  # the reference: Mitsuba's path tracer, cached

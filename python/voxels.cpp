@@ -51,9 +51,10 @@ ValidationOptions validationOptions(int res, const std::string& mode, const std:
     o.resolution = res;
     o.mode = tools::parseValidationMode(mode);
     o.method = parseVoxelizeMethod(voxelizer, settingName("voxelizer"));
-    SVOGI_CHECK(memoryBudgetMiB > 0.0 && memoryBudgetMiB <= 1048576.0,
-                "{}: expected a GPU memory budget of 0 to 1048576 MiB",
-                settingName("memory-budget", fmt::format("{}", memoryBudgetMiB)));
+    // The command's text; the upper bound keeps the conversion to bytes defined.
+    const std::string budget = settingName("memory-budget", fmt::format("{}", memoryBudgetMiB));
+    SVOGI_CHECK(memoryBudgetMiB > 0.0, "{} MiB is not positive", budget);
+    SVOGI_CHECK(memoryBudgetMiB <= 1048576.0, "{} MiB is over 1048576 MiB", budget);
     o.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
     SVOGI_CHECK(cpuMemoryBudgetMiB >= 1.0 && cpuMemoryBudgetMiB <= 1048576.0,
                 "{} MiB is outside [1, 1048576]",
@@ -90,6 +91,8 @@ VoxelArrays voxelize(const std::shared_ptr<Scene>& scene, const ValidationOption
         tools::voxelizeOnGpu(GpuScene(*scene), grid, o.mode, o.method, o.memoryBudgetBytes, limits);
 
     std::fill_n(occupancy.mutable_data(), occupancy.size(), false);
+    limits.requireMemory(fmt::format("the coordinates of {} voxels", gpu.set.size()),
+                         std::uint64_t{gpu.set.size()} * 12, "12 bytes per occupied voxel");
     py::array_t<std::int32_t> coordinates(
         {static_cast<py::ssize_t>(gpu.set.size()), py::ssize_t{3}});
     auto xyz = coordinates.mutable_unchecked<2>();
@@ -132,15 +135,15 @@ VoxelArrays voxelize(const std::shared_ptr<Scene>& scene, const ValidationOption
 }
 
 py::dict validate(const std::shared_ptr<Scene>& scene, ValidationOptions o,
-                  const std::optional<std::filesystem::path>& images, const std::string& report,
-                  bool progress) {
+                  const std::optional<std::filesystem::path>& images,
+                  const std::optional<std::filesystem::path>& report, bool progress) {
     SVOGI_CHECK(scene != nullptr, "validate: no scene");
     o.progress = progress;
     // As the command: the outputs are checked before the work and put in place after it.
     OutputPlan outputs;
     outputs.addInputs(*scene);
-    if (!report.empty())
-        outputs.addOutputFile(settingName("report"), report);
+    if (report)
+        outputs.addOutputFile(settingName("report"), *report);
     if (images)
         outputs.addOutputFolder(settingName("images"), *images);
     outputs.check();
@@ -152,8 +155,8 @@ py::dict validate(const std::shared_ptr<Scene>& scene, ValidationOptions o,
     const std::shared_ptr<GpuContext> context = sharedContext();
     tools::ValidationResult result = tools::validateVoxelizer(*scene, o);
     result.report["device"] = toJson(queryDeviceInfo(*context));
-    if (!report.empty())
-        files.write(report, result.report.dump(2) + "\n");
+    if (report)
+        files.write(*report, result.report.dump(2) + "\n");
     files.commit();
     py::dict out;
     out["passed"] = result.passed;
@@ -210,7 +213,7 @@ void bindVoxels(py::module_& m) {
         [](const std::shared_ptr<Scene>& scene, int res, const std::string& mode,
            const std::string& voxelizer, double memoryBudget, double cpuMemoryBudget,
            double timeLimit, const std::optional<std::filesystem::path>& images,
-           const std::string& report, bool progress) {
+           const std::optional<std::filesystem::path>& report, bool progress) {
             return validate(
                 scene,
                 validationOptions(res, mode, voxelizer, memoryBudget, cpuMemoryBudget, timeLimit),
@@ -219,7 +222,7 @@ void bindVoxels(py::module_& m) {
         py::arg("scene"), py::arg("res") = 64, py::arg("mode") = "conservative",
         py::arg("voxelizer") = "raster", py::arg("memory_budget") = 2048.0,
         py::arg("cpu_memory_budget") = defaultCpuMiB, py::arg("time_limit") = 600.0,
-        py::arg("images") = py::none(), py::arg("report") = "", py::arg("progress") = false,
+        py::arg("images") = py::none(), py::arg("report") = py::none(), py::arg("progress") = false,
         "svogi validate: the GPU voxelizer against CGAL, OpenVDB and the 6-separating set. "
         "Returns {passed, verdict, decided_by, summary, report}; images: a folder for the slice "
         "PNGs; report: a JSON file to write.");

@@ -22,7 +22,7 @@ def run(mesh, res, mode, out):
     report = out / f"{mesh.stem}_{res}_{mode}.json"
     start = time.time()
     try:
-        result = svogi.validate(svogi.load_scene(mesh), res=res, mode=mode, report=str(report))
+        result = svogi.validate(svogi.load_scene(mesh), res=res, mode=mode, report=report)
     except svogi.Error as e:
         sys.exit(f"validate {mesh.stem} {res} {mode} failed: {e}")
     print(f"  {mesh.stem:10} {res:5} {mode:12} {time.time() - start:6.1f} s", file=sys.stderr)

@@ -10,8 +10,13 @@ import svogi
 from svogi_cli import ROOT, cli_error, run_cli
 
 BUNNY = ROOT / "data/meshes/bunny00.off"
+# voxelize() and validate() are built with svogi_validation (CGAL and OpenVDB), as svogi validate
+# and svogi export are.
+needs_validation = pytest.mark.skipif(not hasattr(svogi, "voxelize"),
+                                      reason="built without svogi_validation")
 
 
+@needs_validation
 @pytest.mark.parametrize("mode", ["thin", "conservative", "solid"])
 def test_occupancy_equals_svogi_validates_count(tmp_path, mode):
     report_file = tmp_path / "cli.json"
@@ -44,6 +49,7 @@ def test_occupancy_equals_svogi_validates_count(tmp_path, mode):
     assert report["device"] == cli["device"]
 
 
+@needs_validation
 def test_the_attributes_are_those_of_the_surfaces_the_voxels_hold():
     scene = svogi.cornell_box(blocks=False)
     voxels = svogi.voxelize(scene, res=32, mode="thin")
@@ -70,6 +76,13 @@ def test_the_attributes_are_those_of_the_surfaces_the_voxels_hold():
         assert np.abs(materials[name].base_color[:3] - colours[0]).max() <= 0.5 / 255 + 1e-6
         wall_of[name] = x
     assert sorted(wall_of) == ["green", "red"]
+    # The floor: the lowest layer in y, white, its normal up (array axis 1 is y).
+    floor_y = voxels.coordinates[:, 1].min()
+    floor = occupied[inner, floor_y, inner]
+    assert floor.mean() > 0.9
+    assert np.all(voxels.normal[inner, floor_y, inner][floor][:, 1] > 0.999)
+    assert np.abs(voxels.albedo[inner, floor_y, inner, :3][floor]
+                  - materials["white"].base_color[:3]).max() <= 0.5 / 255 + 1e-6
 
     # The ceiling panel stands in for the spot light (Material.is_light_surface), so its voxels
     # carry no emission; a wall made emissive in place carries its radiance, and only its voxels.
@@ -85,6 +98,7 @@ def test_the_attributes_are_those_of_the_surfaces_the_voxels_hold():
     np.testing.assert_allclose(interior, np.broadcast_to(green.emission, interior.shape), rtol=1e-3)
 
 
+@needs_validation  # svogi export
 def test_export_mitsuba_writes_what_svogi_export_writes(tmp_path):
     cli = tmp_path / "cli"
     result = run_cli("export", "cornell", "--mitsuba", cli, "--size", "64x64")
@@ -101,6 +115,7 @@ def test_export_mitsuba_writes_what_svogi_export_writes(tmp_path):
     assert json.loads((ours / "svogi_export.json").read_text())["notes"] == written["notes"]
 
 
+@needs_validation
 def test_errors_carry_the_command_lines_text_with_keywords(tmp_path):
     expected = cli_error(run_cli("validate", BUNNY, "--res", 3))
     assert expected.startswith("--res 3")
@@ -112,12 +127,18 @@ def test_errors_carry_the_command_lines_text_with_keywords(tmp_path):
     with pytest.raises(svogi.Error, match=r"^mode=cube: unknown mode"):
         svogi.voxelize(scene, mode="cube")
     # A grid whose arrays exceed the CPU budget fails before any work, naming the budget.
-    with pytest.raises(svogi.Error, match=r"over the CPU memory budget of 16 MiB "
+    with pytest.raises(svogi.Error, match=r"^the NumPy arrays of the 1024\^3 grid would need "
+                                          r".* over the CPU memory budget of 16 MiB "
                                           r"\(cpu_memory_budget\)"):
         svogi.voxelize(scene, res=1024, cpu_memory_budget=16)
     # An output may not be an input (the fix-first rule for every command).
-    with pytest.raises(svogi.Error, match="folder"):
-        svogi.export_mitsuba(scene, BUNNY)
+    with pytest.raises(svogi.Error, match=r"^folder .*meshes: holds the input file .*bunny00.off"):
+        svogi.export_mitsuba(scene, BUNNY.parent)
+    # The GPU budget is named and refused as the command refuses it.
+    expected = cli_error(run_cli("validate", BUNNY, "--memory-budget", 0))
+    with pytest.raises(svogi.Error) as raised:
+        svogi.voxelize(scene, memory_budget=0)
+    assert str(raised.value) == "memory_budget=0" + expected[len("--memory-budget 0"):]
 
 
 def test_the_sweep_example_plots_error_falling_with_resolution(tmp_path):

@@ -208,7 +208,8 @@ ValidationResult validateVoxelizer(const Scene& scene, const ValidationOptions& 
         } catch (const CpuLimitError&) {
             throw;  // over a limit: not a missing reference
         } catch (const Error& e) {
-            SVOGI_CHECK(o.mode != ValidationMode::Solid, "--mode solid: {}", e.what());
+            SVOGI_CHECK(o.mode != ValidationMode::Solid, "{}: {}", settingName("mode", "solid"),
+                        e.what());
             report["leak_test"] = {{"available", false}, {"reason", e.what()}};
         }
         reporter.finish();
