@@ -210,13 +210,8 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
                         {"gpu_ms", summarize(gpuMs[name]).toJson()},
                         {"gpu_samples", gpuSamples[name]}};
     }
-    std::size_t voxelBytes = 0, totalBytes = 0;
-    for (const auto& [name, bytes] : report["memory_bytes"].items()) {
-        totalBytes += bytes.get<std::size_t>();
-        if (name == "dense_volume" || name == "voxelize_accumulator" || name == "octree_volume" ||
-            name == "octree_inject")
-            voxelBytes += bytes.get<std::size_t>();
-    }
+    const std::size_t voxelBytes = pipeline.frameVolume().voxelStructureBytes();
+    const std::size_t totalBytes = pipeline.memoryTotalBytes();
     const std::size_t occupied = occupiedVoxels(pipeline, report);
     nlohmann::json occupancy = {{"occupied_voxels", occupied}};
     const nlohmann::json& volume = report["volume"];

@@ -158,6 +158,10 @@ void DenseFrameVolume::addMemoryBytes(nlohmann::json& memory) const {
     memory["voxel_bounce"] = m_bounce.bytes();
 }
 
+std::size_t DenseFrameVolume::voxelStructureBytes() const {
+    return (m_volume ? m_volume->bytes() : 0) + m_voxelize.bytes() - m_voxelize.staticSumsBytes();
+}
+
 nlohmann::json DenseFrameVolume::report() const {
     return m_volume ? m_volume->memoryReport()
                     : nlohmann::json{{"kind", "dense"}, {"allocated", false}};

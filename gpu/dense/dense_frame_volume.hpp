@@ -55,6 +55,7 @@ class DenseFrameVolume final : public FrameVolume {
     void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut, const SkipReason& noVoxelsReason,
                            bool voxelEmission) const override;
     void addMemoryBytes(nlohmann::json& memory) const override;
+    std::size_t voxelStructureBytes() const override;
     nlohmann::json report() const override;
 
   private:

@@ -223,7 +223,8 @@ Image RenderPipeline::readImage() const {
 
 // The report's layout (docs/schemas/render_report.schema.json): raised when a field changes
 // meaning or goes; fields may be added within a version.
-constexpr int kRenderReportSchemaVersion = 1;
+// 2: the octree's bytes_per_occupied_voxel counts its injected radiance, as svogi bench's does.
+constexpr int kRenderReportSchemaVersion = 2;
 
 nlohmann::json RenderPipeline::report() {
     m_timer.collect(true);

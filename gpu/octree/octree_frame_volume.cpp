@@ -120,4 +120,18 @@ void OctreeFrameVolume::addMemoryBytes(nlohmann::json& memory) const {
     memory["voxel_bounce"] = m_bounce.bytes();
 }
 
+std::size_t OctreeFrameVolume::voxelStructureBytes() const {
+    return m_octree.bytes() + m_inject.bytes();
+}
+
+nlohmann::json OctreeFrameVolume::report() const {
+    nlohmann::json report = m_octree.report();
+    const std::uint64_t occupied = report["occupied_leaves"].get<std::uint64_t>();
+    report["voxel_structure_bytes"] = voxelStructureBytes();
+    report["bytes_per_occupied_voxel"] =
+        occupied > 0 ? static_cast<double>(voxelStructureBytes()) / static_cast<double>(occupied)
+                     : 0.0;
+    return report;
+}
+
 }  // namespace svogi

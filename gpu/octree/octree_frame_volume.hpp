@@ -45,7 +45,8 @@ class OctreeFrameVolume final : public FrameVolume {
     void noteMemoryLeftOut(std::vector<MemoryLeftOut>& leftOut, const SkipReason& noVoxelsReason,
                            bool voxelEmission) const override;
     void addMemoryBytes(nlohmann::json& memory) const override;
-    nlohmann::json report() const override { return m_octree.report(); }
+    std::size_t voxelStructureBytes() const override;
+    nlohmann::json report() const override;
 
   private:
     OctreeVolume m_octree;

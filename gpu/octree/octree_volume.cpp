@@ -153,8 +153,6 @@ nlohmann::json OctreeVolume::report() const {
           {"directional_brick_pool", m_filter.directionalPool().bytes()},
           {"static_part", staticPartBytes()},
           {"total", total}}},
-        {"bytes_per_occupied_voxel",
-         occupied > 0 ? static_cast<double>(total) / static_cast<double>(occupied) : 0.0},
         // What the dense path would allocate over the same grid, computed, never allocated.
         {"dense_bytes_same_resolution",
          {{"isotropic", denseVolumeBytes(n, emission, false)},

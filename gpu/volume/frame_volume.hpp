@@ -109,6 +109,11 @@ class FrameVolume {
                                    const SkipReason& noVoxelsReason, bool voxelEmission) const = 0;
     /// Adds the GPU bytes of each of its structures to `memory` (the report's "memory_bytes").
     virtual void addMemoryBytes(nlohmann::json& memory) const = 0;
+    /// The bytes of the voxel structures proper: the volume (levels, bricks, what its build
+    /// keeps), its voxelizer's sums and its injected radiance; not the bounce's scratch nor a
+    /// dynamic scene's kept static sums. The one numerator of "bytes per occupied voxel", in the
+    /// octree's report and in svogi bench's records alike.
+    virtual std::size_t voxelStructureBytes() const = 0;
     /// The report's "volume": its structures, levels and bytes.
     virtual nlohmann::json report() const = 0;
 };

@@ -35,7 +35,14 @@ TEST(CliRenderOctree, ReportsTheOctreeStagesAndItsMemory) {
                             "node_values", "brick_pool", "total"})
         EXPECT_GT(v["bytes"][key].get<std::size_t>(), 0u) << key;
     EXPECT_GT(v["occupied_leaves"].get<std::size_t>(), 0u);
-    EXPECT_GT(v["bytes_per_occupied_voxel"].get<double>(), 0.0);
+    // One definition with svogi bench's (CliBench.*): the octree and its injected radiance over
+    // the occupied leaves.
+    const std::size_t structure = j["memory_bytes"]["octree_volume"].get<std::size_t>() +
+                                  j["memory_bytes"]["octree_inject"].get<std::size_t>();
+    EXPECT_GT(j["memory_bytes"]["octree_inject"].get<std::size_t>(), 0u);
+    EXPECT_EQ(v["voxel_structure_bytes"].get<std::size_t>(), structure);
+    EXPECT_NEAR(v["bytes_per_occupied_voxel"].get<double>(),
+                static_cast<double>(structure) / v["occupied_leaves"].get<double>(), 1e-9);
     EXPECT_GT(v["dense_bytes_same_resolution"]["anisotropic"].get<std::size_t>(),
               v["dense_bytes_same_resolution"]["isotropic"].get<std::size_t>());
     EXPECT_GT(j["memory_bytes"]["octree_volume"].get<std::size_t>(), 0u);

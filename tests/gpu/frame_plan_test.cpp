@@ -36,6 +36,7 @@ class PlanVolume final : public FrameVolume {
     bool bindForSampling(VolumeSamplingParams&) const override { return false; }
     void noteMemoryLeftOut(std::vector<MemoryLeftOut>&, const SkipReason&, bool) const override {}
     void addMemoryBytes(nlohmann::json&) const override {}
+    std::size_t voxelStructureBytes() const override { return 0; }
     nlohmann::json report() const override { return {}; }
 
   private:
