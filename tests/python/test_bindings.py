@@ -150,25 +150,38 @@ def test_a_thousand_renders_do_not_grow_the_process():
     for _ in range(100):  # warm up: allocators, driver caches
         renderer.render()
         renderer.report()
+    # The live heap after every 100 renders; the bound is on the steps without the largest, for
+    # the reason given below.
     start = live_heap_kib()
-    for _ in range(900):
-        image = renderer.render()
-        renderer.report()
-    renders_grew = live_heap_kib() - start
+    heaps = [start]
+    for _ in range(9):
+        for _ in range(100):
+            image = renderer.render()
+            renderer.report()
+        heaps.append(live_heap_kib())
+    render_steps = sorted(b - a for a, b in zip(heaps, heaps[1:]))
+    renders_grew = sum(render_steps[:-1])
     assert np.isfinite(image).all()
 
     # Renderers made and dropped on the one context: each allocates every structure again
     # (the first one of the octree also compiles its programs once). Measured: +142 KiB from
-    # the 2nd to the 6th in a release build, +7 KiB under ASan; the octree alone holds 304 KiB
-    # at 16^3 (and its shadow map 28 MiB), so a structure that each of the four left behind
-    # would pass the bound.
+    # the 2nd to the 6th in a release build, +7 KiB under ASan. Once per process, at a renderer
+    # that varies from run to run (the 2nd in one local run of three, the 6th in CI), the
+    # sanitized build's live heap also steps up by about 24 MB and stays there: a one-time
+    # allocation, not a leak. So the bound is on the steps between renderers without the
+    # largest one: a leak repeats at every renderer, and the octree alone holds 304 KiB at 16^3
+    # (its shadow map 28 MiB), so a structure that each renderer left behind would give 5 x 304
+    # KiB over the other five steps and pass the bound.
     sizes = []
-    for _ in range(6):
+    for _ in range(8):
         svogi.Renderer(svogi.cornell_box(), volume="octree", res=16, size=(16, 16)).render()
         sizes.append(live_heap_kib())
-    renderers_grew = sizes[-1] - sizes[1]
+    steps = sorted(b - a for a, b in zip(sizes[1:], sizes[2:]))
+    renderers_grew = sum(steps[:-1])
     print(f"\nlive heap: {start} KiB after 100 renders; {renders_grew:+} KiB over 900 more "
-          f"renders and reports; renderers made and dropped: {sizes} KiB "
-          f"({renderers_grew:+} KiB from the 2nd to the 6th)")
+          f"renders and reports, without the largest step of 100 ({render_steps[-1]:+} KiB); "
+          f"renderers made and dropped: {sizes} KiB "
+          f"({renderers_grew:+} KiB over the steps from the 2nd to the 8th without the largest, "
+          f"{steps[-1]:+} KiB)")
     assert renders_grew < 256
     assert renderers_grew < 1024
