@@ -20,6 +20,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace svogi::python {
 namespace {
@@ -43,6 +45,14 @@ struct VoxelArrays {
     py::object report;      // the "gpu" entry of svogi validate's report
 };
 
+// A C-ordered array of `shape`, every element zero.
+template <typename T>
+py::array_t<T> zeros(std::vector<py::ssize_t> shape) {
+    py::array_t<T> array(std::move(shape));
+    std::fill_n(array.mutable_data(), array.size(), T{});
+    return array;
+}
+
 // The keyword arguments both functions take, as the command's flags carry them (MiB, seconds).
 ValidationOptions validationOptions(int res, const std::string& mode, const std::string& voxelizer,
                                     double memoryBudgetMiB, double cpuMemoryBudgetMiB,
@@ -51,15 +61,7 @@ ValidationOptions validationOptions(int res, const std::string& mode, const std:
     o.resolution = res;
     o.mode = tools::parseValidationMode(mode);
     o.method = parseVoxelizeMethod(voxelizer, settingName("voxelizer"));
-    // The command's text; the upper bound keeps the conversion to bytes defined.
-    const std::string budget = settingName("memory-budget", fmt::format("{}", memoryBudgetMiB));
-    SVOGI_CHECK(memoryBudgetMiB > 0.0, "{} MiB is not positive", budget);
-    SVOGI_CHECK(memoryBudgetMiB <= 1048576.0, "{} MiB is over 1048576 MiB", budget);
-    o.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
-    SVOGI_CHECK(cpuMemoryBudgetMiB >= 1.0 && cpuMemoryBudgetMiB <= 1048576.0,
-                "{} MiB is outside [1, 1048576]",
-                settingName("cpu-memory-budget", fmt::format("{}", cpuMemoryBudgetMiB)));
-    o.cpuMemoryBudgetBytes = static_cast<std::uint64_t>(cpuMemoryBudgetMiB * 1048576.0);
+    o.setBudgetsMiB(memoryBudgetMiB, cpuMemoryBudgetMiB);
     o.timeLimitSeconds = timeLimitSeconds;
     o.validate();
     return o;
@@ -74,27 +76,19 @@ VoxelArrays voxelize(const std::shared_ptr<Scene>& scene, const ValidationOption
     const int n = o.resolution;
     const VoxelGridMap grid = VoxelGridMap::around(scene->bounds(), n);
     const bool surface = o.mode != ValidationMode::Solid;
-    // The arrays are made before the voxelizer runs: a grid too large fails at once.
+    // The arrays' budget is checked before the voxelizer runs: a grid too large fails at once.
     limits.requireMemory(fmt::format("the NumPy arrays of the {}^3 grid", n),
                          denseGridBytes(n, surface ? 1.0 + 4.0 * (4 + 3 + 3) : 1.0),
                          surface ? "41 bytes per voxel: occupancy, albedo, normal, emission"
                                  : "1 byte per voxel: occupancy");
-    const py::ssize_t side = n;
-    py::array_t<bool> occupancy({side, side, side});
-    std::optional<py::array_t<float>> albedo, normal, emission;
-    if (surface) {
-        albedo.emplace(std::vector<py::ssize_t>{side, side, side, 4});
-        normal.emplace(std::vector<py::ssize_t>{side, side, side, 3});
-        emission.emplace(std::vector<py::ssize_t>{side, side, side, 3});
-    }
     const GpuVoxels gpu =
         tools::voxelizeOnGpu(GpuScene(*scene), grid, o.mode, o.method, o.memoryBudgetBytes, limits);
-
-    std::fill_n(occupancy.mutable_data(), occupancy.size(), false);
     limits.requireMemory(fmt::format("the coordinates of {} voxels", gpu.set.size()),
                          std::uint64_t{gpu.set.size()} * 12, "12 bytes per occupied voxel");
-    py::array_t<std::int32_t> coordinates(
-        {static_cast<py::ssize_t>(gpu.set.size()), py::ssize_t{3}});
+
+    const py::ssize_t side = n;
+    auto coordinates = zeros<std::int32_t>({static_cast<py::ssize_t>(gpu.set.size()), 3});
+    auto occupancy = zeros<bool>({side, side, side});
     auto xyz = coordinates.mutable_unchecked<2>();
     auto occupied = occupancy.mutable_unchecked<3>();
     for (std::size_t i = 0; i < gpu.set.size(); ++i) {
@@ -103,13 +97,15 @@ VoxelArrays voxelize(const std::shared_ptr<Scene>& scene, const ValidationOption
             xyz(i, c) = v[c];
         occupied(v.x, v.y, v.z) = true;
     }
+    VoxelArrays out;
+    out.albedo = out.normal = out.emission = py::none();
     if (surface) {
-        std::fill_n(albedo->mutable_data(), albedo->size(), 0.0f);
-        std::fill_n(normal->mutable_data(), normal->size(), 0.0f);
-        std::fill_n(emission->mutable_data(), emission->size(), 0.0f);
-        auto a = albedo->mutable_unchecked<4>();
-        auto nr = normal->mutable_unchecked<4>();
-        auto e = emission->mutable_unchecked<4>();
+        auto albedo = zeros<float>({side, side, side, 4});
+        auto normal = zeros<float>({side, side, side, 3});
+        auto emission = zeros<float>({side, side, side, 3});
+        auto a = albedo.mutable_unchecked<4>();
+        auto nr = normal.mutable_unchecked<4>();
+        auto e = emission.mutable_unchecked<4>();
         for (const CpuVoxel& v : gpu.voxels) {
             const glm::ivec3 p = v.voxel;
             for (int c = 0; c < 4; ++c)
@@ -119,17 +115,16 @@ VoxelArrays voxelize(const std::shared_ptr<Scene>& scene, const ValidationOption
                 e(p.x, p.y, p.z, c) = static_cast<float>(v.emission[c]);
             }
         }
+        out.albedo = albedo;
+        out.normal = normal;
+        out.emission = emission;
     }
-    VoxelArrays out;
     out.resolution = n;
     out.mode = tools::toString(o.mode);
     out.origin = py::make_tuple(grid.origin().x, grid.origin().y, grid.origin().z);
     out.voxelSize = grid.voxelSize();
     out.coordinates = coordinates;
     out.occupancy = occupancy;
-    out.albedo = albedo ? py::object(*albedo) : py::none();
-    out.normal = normal ? py::object(*normal) : py::none();
-    out.emission = emission ? py::object(*emission) : py::none();
     out.report = toPython(gpu.report);
     return out;
 }

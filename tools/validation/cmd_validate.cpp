@@ -40,11 +40,7 @@ struct ValidateCommand {
 void ValidateCommand::run() {
     options.mode = parseValidationMode(mode);
     options.method = parseVoxelizeMethod(voxelizer, "--voxelizer");
-    SVOGI_CHECK(memoryBudgetMiB > 0.0, "--memory-budget {} MiB is not positive", memoryBudgetMiB);
-    options.memoryBudgetBytes = static_cast<std::size_t>(memoryBudgetMiB * 1048576.0);
-    SVOGI_CHECK(cpuMemoryBudgetMiB >= 1.0 && cpuMemoryBudgetMiB <= 1048576.0,
-                "--cpu-memory-budget {} MiB is outside [1, 1048576]", cpuMemoryBudgetMiB);
-    options.cpuMemoryBudgetBytes = static_cast<std::uint64_t>(cpuMemoryBudgetMiB * 1048576.0);
+    options.setBudgetsMiB(memoryBudgetMiB, cpuMemoryBudgetMiB);
     options.imagesDirectory = images;
     options.progress = !quiet;
     options.validate();  // before loading: bad settings fail fast

@@ -142,6 +142,17 @@ nlohmann::json leakReport(const Indices& walls, const Indices& inside, int n,
 
 }  // namespace
 
+void ValidationOptions::setBudgetsMiB(double gpuMiB, double cpuMiB) {
+    // The upper bounds keep the conversion to bytes defined.
+    const std::string gpu = settingName("memory-budget", fmt::format("{}", gpuMiB));
+    SVOGI_CHECK(gpuMiB > 0.0, "{} MiB is not positive", gpu);
+    SVOGI_CHECK(gpuMiB <= 1048576.0, "{} MiB is over 1048576 MiB", gpu);
+    memoryBudgetBytes = static_cast<std::size_t>(gpuMiB * 1048576.0);
+    SVOGI_CHECK(cpuMiB >= 1.0 && cpuMiB <= 1048576.0, "{} MiB is outside [1, 1048576]",
+                settingName("cpu-memory-budget", fmt::format("{}", cpuMiB)));
+    cpuMemoryBudgetBytes = static_cast<std::uint64_t>(cpuMiB * 1048576.0);
+}
+
 void ValidationOptions::validate() const {
     // 2 is a power of two too, but the grid keeps a voxel of padding on each side
     // (VoxelGridMap::around), which leaves none inside.

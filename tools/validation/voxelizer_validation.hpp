@@ -63,6 +63,9 @@ struct ValidationOptions {
     /// Progress lines on stderr for long references.
     bool progress = true;
 
+    /// Sets both budgets from MiB, as the command's flags and the module's keywords carry them;
+    /// throws svogi::Error naming the setting (memory-budget, cpu-memory-budget).
+    void setBudgetsMiB(double gpuMiB, double cpuMiB);
     /// Throws svogi::Error naming the setting (before any work).
     void validate() const;
 };
