@@ -14,6 +14,9 @@
 // levels up to L - 3) the 6
 // directional bricks of the direction's values, in the directional pool at
 // d * uFilter.directionalStride + brick: the neighbour descents are made once for all 7.
+// SVOGI_BRICK_COMPACT: the compact brick format (core/reference/brick_format.hpp): the
+// premultiplied radiance into an R11F_G11F_B10F pool, the opacity into an R8 pool beside it
+// (image units 2 and 3); 0: RGBA16F pools.
 // Bindings: shared/bindings.h.
 #include "shared/bindings.h"
 
@@ -30,9 +33,18 @@ layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
     uint nodeBrick[];
 };
 
+#if SVOGI_BRICK_COMPACT
+layout(binding = 0, r11f_g11f_b10f) uniform writeonly image3D uBrickPool;
+layout(binding = 2, r8) uniform writeonly image3D uBrickOpacity;
+#if SVOGI_FILTER_DIRECTIONAL
+layout(binding = 1, r11f_g11f_b10f) uniform writeonly image3D uDirectionalBrickPool;
+layout(binding = 3, r8) uniform writeonly image3D uDirectionalOpacity;
+#endif
+#else
 layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
 #if SVOGI_FILTER_DIRECTIONAL
 layout(binding = 1, rgba16f) uniform writeonly image3D uDirectionalBrickPool;
+#endif
 #endif
 
 
@@ -42,13 +54,20 @@ ivec3 brickOrigin(uint index, uint b) { return 3 * ivec3(index % b, (index / b) 
 void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
 #if SVOGI_FILTER_DIRECTIONAL
     if (d >= 0) {
-        imageStore(uDirectionalBrickPool,
-                   brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o,
-                   value);
+        const ivec3 texel =
+            brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o;
+        imageStore(uDirectionalBrickPool, texel, value);
+#if SVOGI_BRICK_COMPACT
+        imageStore(uDirectionalOpacity, texel, value.aaaa);
+#endif
         return;
     }
 #endif
-    imageStore(uBrickPool, brickOrigin(brick, uFilter.bricksPerAxis) + o, value);
+    const ivec3 texel = brickOrigin(brick, uFilter.bricksPerAxis) + o;
+    imageStore(uBrickPool, texel, value);
+#if SVOGI_BRICK_COMPACT
+    imageStore(uBrickOpacity, texel, value.aaaa);
+#endif
 }
 
 void main() {

@@ -83,6 +83,7 @@ nlohmann::json RenderOptions::toJson() const {
                            {"shadow_maps", shadow.toJson()},
                            {"inject_light", inject.toJson()},
                            {"mip_filter", mip.toJson()},
+                           {"brick_format", brickFormatName(brickFormat)},
                            {"skip_unneeded", skipUnneeded},
                            {"bounces", bounces},
                            {"dynamic_update", toString(dynamicUpdate)}};

@@ -4,6 +4,7 @@
 // bounces and dynamic objects. `svogi render`, the viewer and the bench fill them from their
 // command lines (tools/render_arguments.hpp); RenderPipeline renders with them.
 
+#include "core/reference/brick_format.hpp"
 #include "core/scene/bounds.hpp"
 #include "gpu/dense/mip_filter.hpp"
 #include "gpu/scene/shadow_map.hpp"
@@ -59,6 +60,9 @@ struct RenderOptions {
     ShadowMapOptions shadow;
     InjectLightOptions inject;
     MipFilterOptions mip;  ///< mip.anisotropic also allocates the directional volume levels
+    /// The octree's brick pools' texel format (core/reference/brick_format.hpp); the dense
+    /// volume's textures stay RGBA16F.
+    BrickFormat brickFormat = BrickFormat::Rgba16f;
     /// Leave out the stages, cones, levels and voxels the image does not read (the stage
     /// plan); false runs the full plan, every stage and cone (the same image, for checking).
     bool skipUnneeded = true;

@@ -316,6 +316,26 @@ std::vector<RenderSetting> makeSettings() {
     }
     {
         RenderSetting r;
+        r.key = "brick-format";
+        r.label = "brick format";
+        r.help =
+            "The octree's brick texels: rgba16f (8 bytes) or compact (R11F_G11F_B10F radiance "
+            "and an 8-bit opacity, 5 bytes; docs/octree.md, \"Brick formats\"); the dense volume "
+            "stays RGBA16F";
+        r.type = T::Word;
+        r.group = G::Voxels;
+        r.effect = E::Rebuild;
+        r.words = {"rgba16f", "compact"};
+        r.get = [](const RenderOptions& o) -> std::string {
+            return brickFormatName(o.brickFormat);
+        };
+        r.set = [](RenderOptions& o, const std::string& v) {
+            o.brickFormat = parseBrickFormat(v, settingName("brick-format", v));
+        };
+        s.push_back(std::move(r));
+    }
+    {
+        RenderSetting r;
         r.key = "bounces";
         r.label = "bounces";
         r.help =

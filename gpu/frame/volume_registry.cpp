@@ -32,6 +32,7 @@ std::unique_ptr<FrameVolume> makeOctree(const Scene& scene, const RenderOptions&
     v.octree.voxelize = o.voxelize;
     v.octree.voxelizer = o.voxelizer;
     v.octree.anisotropic = o.mip.anisotropic;
+    v.octree.brickFormat = o.brickFormat;
     v.octree.keepStaticPart = o.dynamicUpdate == DynamicUpdate::Partial;
     v.inject = o.inject;
     return std::make_unique<OctreeFrameVolume>(scene, v);

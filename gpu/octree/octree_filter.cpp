@@ -38,25 +38,18 @@ constexpr UniformBlockMember kOctreeFilterParamsMembers[] = {
 };
 #undef SVOGI_FILTER_MEMBER
 
-std::vector<ShaderDefine> filterDefines(bool directional) {
-    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"}};
-}
-
-// An RGBA16F pool of b^3 bricks (3b texels per axis), linear filtering.
-GlTexture makeBrickPool(const char* label, std::uint32_t b) {
-    const int size = static_cast<int>(3 * b);
-    return GlTexture(GlTextureDesc{.label = label,
-                                   .target = GL_TEXTURE_3D,
-                                   .format = GL_RGBA16F,
-                                   .width = size,
-                                   .height = size,
-                                   .depth = size});
+std::vector<ShaderDefine> filterDefines(bool directional, BrickFormat format) {
+    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"},
+            {"SVOGI_BRICK_COMPACT", format == BrickFormat::Compact ? "1" : "0"}};
 }
 
 }  // namespace
 
 nlohmann::json OctreeFilterOptions::toJson() const {
-    return {{"memory_budget_bytes", memoryBudgetBytes}, {"anisotropic", anisotropic}};
+    return {{"memory_budget_bytes", memoryBudgetBytes},
+            {"anisotropic", anisotropic},
+            {"brick_format", brickFormatName(brickFormat)},
+            {"keep_values", keepValues}};
 }
 
 OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
@@ -71,10 +64,10 @@ OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
         const int v = directional ? 1 : 0;
         m_values[v] = ShaderProgram::fromFiles(
             directional ? "octree_node_values.directional" : "octree_node_values",
-            {"octree_node_values.comp.glsl"}, filterDefines(directional));
-        m_bricks[v] =
-            ShaderProgram::fromFiles(directional ? "octree_bricks.directional" : "octree_bricks",
-                                     {"octree_bricks.comp.glsl"}, filterDefines(directional));
+            {"octree_node_values.comp.glsl"}, filterDefines(directional, options.brickFormat));
+        m_bricks[v] = ShaderProgram::fromFiles(
+            directional ? "octree_bricks.directional" : "octree_bricks",
+            {"octree_bricks.comp.glsl"}, filterDefines(directional, options.brickFormat));
         m_params.check(m_values[v]);
         m_params.check(m_bricks[v]);
     }
@@ -117,8 +110,9 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
                 "octree_filter: a brick pool of {}^3 texels for {} bricks exceeds "
                 "GL_MAX_3D_TEXTURE_SIZE {}",
                 3 * std::max(b, bd), brickCount, max3d);
-    const auto poolBytesOf = [](std::uint32_t bricks) {
-        return std::size_t(27) * bricks * bricks * bricks * 8;
+    const std::size_t texelBytes = brickTexelBytes(m_options.brickFormat);
+    const auto poolBytesOf = [texelBytes](std::uint32_t bricks) {
+        return std::size_t(27) * bricks * bricks * bricks * texelBytes;
     };
     const std::size_t valueBytes = std::size_t(tiles) * 16;
     const std::size_t directionalBytes = std::size_t(6) * tiles * 16;
@@ -131,7 +125,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
     if (b != m_bricksPerAxis) {
-        m_brickPool = makeBrickPool("octree_brick_pool", b);
+        m_brickPool = BrickPool("octree_brick_pool", b, m_options.brickFormat);
         m_bricksPerAxis = b;
     }
     const std::size_t directionalBufferBytes = bd > 0 ? directionalBytes : 16;
@@ -140,15 +134,16 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
             GlBuffer(GlBufferDesc{"octree_directional_values", directionalBufferBytes});
     if (bd != m_directionalBricksPerAxis) {
         m_directionalPool =
-            bd > 0 ? makeBrickPool("octree_directional_brick_pool", bd) : GlTexture();
+            bd > 0 ? BrickPool("octree_directional_brick_pool", bd, m_options.brickFormat)
+                   : BrickPool();
         m_directionalBricksPerAxis = bd;
     }
     m_tiles = tiles;
     m_directionalStride = directionalStride;
     // Texels no pass writes (the virtual brick's 26, the pool's tail) read 0.
-    m_brickPool.clear(0, GL_RGBA, GL_FLOAT);
+    m_brickPool.clear();
     if (bd > 0)
-        m_directionalPool.clear(0, GL_RGBA, GL_FLOAT);
+        m_directionalPool.clear();
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
@@ -184,9 +179,9 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     // Bricks, one dispatch per level (levels are independent of each other): the isotropic
     // ones hold the levels below the root down to the leaves (nodes up to L - 2), the
     // directional ones the levels above the leaves (nodes up to L - 3).
-    m_brickPool.bindImage(kBrickPoolUnit, 0, GL_WRITE_ONLY);
+    m_brickPool.bindImages(kBrickPoolUnit, kBrickOpacityUnit);
     if (directional)
-        m_directionalPool.bindImage(kDirectionalPoolUnit, 0, GL_WRITE_ONLY);
+        m_directionalPool.bindImages(kDirectionalPoolUnit, kDirectionalOpacityUnit);
     for (int level = -1; level <= static_cast<int>(leafLevel) - 1; ++level) {
         const std::uint32_t count =
             level < 0 ? 1u : first[std::size_t(level) + 1] - first[std::size_t(level)];
@@ -204,6 +199,12 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    m_peakBytes = bytes();
+    if (!m_options.keepValues) {
+        // Scratch: the next run makes them again (a relight writes every value).
+        m_nodeValues = GlBuffer();
+        m_directionalValues = GlBuffer();
+    }
 }
 
 }  // namespace svogi

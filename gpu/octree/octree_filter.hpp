@@ -33,21 +33,27 @@
 // |---------------------|---------|-------|-----------------------------------------------|
 // | memory_budget_bytes | 1 GiB   | bytes | most bytes of node values and the brick pools |
 // | anisotropic         | false   | -     | also the 6 directional values and bricks      |
+// | brick_format        | rgba16f | -     | the pools' texel format (BrickFormat)         |
+// | keep_values         | false   | -     | keep the node and directional values          |
 //
 // Inputs:  the OctreeBuildStage; the OctreeCellsStage run on it (node cells, brick
 //          pointers and counts);
 //          leafValues: vec4 per leaf slot (leaf node - first leaf node), premultiplied RGBA
 //          (rgb * a, a); tests use the leaves' albedo, light injection writes radiance.
-// Outputs: nodeValues(): vec4 per tile t (tiles()), the value of the node whose child tile is t
+// Outputs: brickPool(): a BrickPool (gpu/octree/brick_pool.hpp) of the options' brick format,
+//          B = bricksPerAxis() bricks per axis (the smallest with B^3 >= the brick count);
+//          brick p (a node's pointer) at texel 3 (p % B, (p / B) % B, p / B^2); unwritten
+//          texels are 0.
+//          Anisotropic only: directionalPool(): brick d * directionalStride() + p for the
+//          pointers p < directionalStride() (those of the levels <= L - 3), the same format and
+//          texel layout, directionalBricksPerAxis() per axis.
+// Scratch, freed at the end of the run unless keepValues (nothing but the bricks pass reads
+//          them, so a relight keeps only the pools between runs):
+//          nodeValues(): vec4 per tile t (tiles()), the value of the node whose child tile is t
 //          (entry 0 unused);
-//          brickPool(): RGBA16F GL_TEXTURE_3D of 3B per axis (B = bricksPerAxis(), the
-//          smallest with B^3 >= the brick count), linear filtering; brick p (a node's pointer)
-//          at texel 3 (p % B, (p / B) % B, p / B^2); unwritten texels are 0.
-//          Anisotropic only: directionalValues(): vec4 at d * tiles() + t for direction d;
-//          directionalPool(): brick d * directionalStride() + p for the pointers p <
-//          directionalStride() (those of the levels <= L - 3), the same texel layout,
-//          directionalBricksPerAxis() per axis.
+//          directionalValues() (anisotropic): vec4 at d * tiles() + t for direction d.
 
+#include "gpu/octree/brick_pool.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_cells.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -69,6 +75,10 @@ struct OctreeFilterOptions {
     std::size_t memoryBudgetBytes = std::size_t(1) << 30;
     /// Also the 6 directional values and bricks of every interior node.
     bool anisotropic = false;
+    /// The texel format of both brick pools.
+    BrickFormat brickFormat = BrickFormat::Rgba16f;
+    /// Keep the node and directional values after the run (tests; scratch otherwise).
+    bool keepValues = false;
 
     nlohmann::json toJson() const;
 };
@@ -78,6 +88,9 @@ class OctreeFilterStage {
     /// Image units of the brick pools.
     static constexpr unsigned kBrickPoolUnit = 0;
     static constexpr unsigned kDirectionalPoolUnit = 1;
+    /// The compact format's opacity textures.
+    static constexpr unsigned kBrickOpacityUnit = 2;
+    static constexpr unsigned kDirectionalOpacityUnit = 3;
 
     explicit OctreeFilterStage(const OctreeFilterOptions& options = {});
 
@@ -92,7 +105,8 @@ class OctreeFilterStage {
 
     const OctreeFilterOptions& options() const { return m_options; }
     const GlBuffer& nodeValues() const { return m_nodeValues; }
-    const GlTexture& brickPool() const { return m_brickPool; }
+    const BrickPool& brickPool() const { return m_brickPool; }
+    BrickFormat brickFormat() const { return m_options.brickFormat; }
     /// B: bricks per axis of the pool.
     std::uint32_t bricksPerAxis() const { return m_bricksPerAxis; }
     bool anisotropic() const { return m_options.anisotropic; }
@@ -101,12 +115,14 @@ class OctreeFilterStage {
     /// Directional bricks per direction (0 when isotropic): those of the levels <= L - 3.
     std::uint32_t directionalStride() const { return m_directionalStride; }
     const GlBuffer& directionalValues() const { return m_directionalValues; }
-    const GlTexture& directionalPool() const { return m_directionalPool; }
+    const BrickPool& directionalPool() const { return m_directionalPool; }
     std::uint32_t directionalBricksPerAxis() const { return m_directionalBricksPerAxis; }
     std::size_t bytes() const {
         return m_nodeValues.size() + m_brickPool.bytes() +
                (m_options.anisotropic ? m_directionalValues.size() + m_directionalPool.bytes() : 0);
     }
+    /// Most bytes the last run held at once: the pools and the values it freed after.
+    std::size_t peakBytes() const { return m_peakBytes; }
     /// {stage, options, bricks_per_axis, bytes}.
     nlohmann::json toJson() const;
 
@@ -116,13 +132,14 @@ class OctreeFilterStage {
     ShaderProgram m_bricks[2];
     UniformBlock<OctreeFilterParams> m_params;  // set before each level's dispatch
     GlBuffer m_nodeValues;
-    GlTexture m_brickPool;
+    BrickPool m_brickPool;
     std::uint32_t m_bricksPerAxis = 0;
     std::uint32_t m_tiles = 0;
     std::uint32_t m_directionalStride = 0;
     GlBuffer m_directionalValues;  // a 16-byte placeholder when isotropic (the shaders bind it)
-    GlTexture m_directionalPool;
+    BrickPool m_directionalPool;
     std::uint32_t m_directionalBricksPerAxis = 0;
+    std::size_t m_peakBytes = 0;
 };
 
 }  // namespace svogi

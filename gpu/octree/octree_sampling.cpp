@@ -16,13 +16,15 @@ bool bindForSampling(const OctreeVolume& volume, VolumeSamplingParams& params) {
     params.anisotropic = anisotropic ? 1 : 0;
     params.directionalStride = bricks.directionalStride();
     params.directionalBricks = std::max(bricks.directionalBricksPerAxis(), 1u);
+    params.compactBricks = bricks.brickFormat() == BrickFormat::Compact ? 1 : 0;
     if (!built)
         return false;
     volume.octree().nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     volume.cells().nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-    bricks.brickPool().bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
+    bricks.brickPool().bindSamplers(SVOGI_VOLUME_RADIANCE_UNIT, SVOGI_OCTREE_BRICK_OPACITY_UNIT);
     if (anisotropic)
-        bricks.directionalPool().bindUnit(SVOGI_VOLUME_DIRECTIONAL_UNIT);
+        bricks.directionalPool().bindSamplers(SVOGI_VOLUME_DIRECTIONAL_UNIT,
+                                              SVOGI_OCTREE_DIRECTIONAL_OPACITY_UNIT);
     return true;
 }
 

@@ -23,6 +23,7 @@ StageOptions withBudget(const OctreeVolumeOptions& o) {
 OctreeFilterOptions filterOptions(const OctreeVolumeOptions& o) {
     OctreeFilterOptions options = withBudget<OctreeFilterOptions>(o);
     options.anisotropic = o.anisotropic;
+    options.brickFormat = o.brickFormat;
     return options;
 }
 
@@ -40,6 +41,7 @@ nlohmann::json OctreeVolumeOptions::toJson() const {
             {"voxelize", voxelizeModeName(voxelize)},
             {"voxelizer", voxelizeMethodName(voxelizer)},
             {"anisotropic", anisotropic},
+            {"brick_format", brickFormatName(brickFormat)},
             {"keep_fragments", keepFragments},
             {"keep_static_part", keepStaticPart}};
 }
@@ -151,6 +153,8 @@ nlohmann::json OctreeVolume::report() const {
           {"brick_pool", m_filter.brickPool().bytes()},
           {"directional_values", m_filter.anisotropic() ? m_filter.directionalValues().size() : 0},
           {"directional_brick_pool", m_filter.directionalPool().bytes()},
+          // The filter's node and directional values while it ran (scratch, freed after it).
+          {"filter_peak", m_filter.peakBytes()},
           {"static_part", staticPartBytes()},
           {"total", total}}},
         // What the dense path would allocate over the same grid, computed, never allocated.

@@ -34,6 +34,8 @@ struct OctreeVolumeOptions {
     VoxelizeMethod voxelizer = VoxelizeMethod::Raster;
     /// 6 directional values and bricks per interior node (OctreeFilterOptions::anisotropic).
     bool anisotropic = true;
+    /// The brick pools' texel format (OctreeFilterOptions::brickFormat).
+    BrickFormat brickFormat = BrickFormat::Rgba16f;
     /// Keep the voxel fragment list after the build (for tests or incremental updates); by
     /// default it is freed, since nothing after the build reads it.
     bool keepFragments = false;

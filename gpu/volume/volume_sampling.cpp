@@ -34,7 +34,7 @@ constexpr UniformBlockMember kVolumeSamplingParamsMembers[] = {
     SVOGI_VOLUME_MEMBER(brickPoolBricks),
     SVOGI_VOLUME_MEMBER(directionalStride),
     SVOGI_VOLUME_MEMBER(directionalBricks),
-    SVOGI_VOLUME_MEMBER(pad0),
+    SVOGI_VOLUME_MEMBER(compactBricks),
     SVOGI_VOLUME_MEMBER(pad1),
 };
 #undef SVOGI_VOLUME_MEMBER

@@ -1,7 +1,9 @@
 // The sparse voxel octree's implementation of the cone-tracing sampling interface
 // (cone_tracing.glsl; docs/octree.md, "Cone tracing"): the node pool (SSBO, descended from the
-// root) and the brick pool (RGBA16F 3D texture, 3x3x3 bricks at texel 3 (t % B, (t / B) % B,
+// root) and the brick pool (3D texture, 3x3x3 bricks at texel 3 (t % B, (t / B) % B,
 // t / B^2), linear filtering; gpu/octree/octree_filter.hpp) over the grid of a VoxelGridMap.
+// The pools are RGBA16F, or with uVolume.compactBricks = 1 R11F_G11F_B10F radiance beside an R8
+// opacity pool of the same layout (gpu/octree/brick_pool.hpp), filtered at the same coordinate.
 // Mip level m of the interface has the cells of octree level L - 1 - m (m = 0: the leaves), and
 // lives in the bricks of their parents, octree level L - 2 - m (the root's virtual parent,
 // brick 0, for m = L - 1): its texel centres are the centres of the node's child cells and of
@@ -50,6 +52,9 @@ layout(binding = SVOGI_VOLUME_RADIANCE_UNIT) uniform sampler3D uBrickPool;
 // uVolume.directionalBricks per axis, at the unit where the dense program has its first
 // directional texture.
 layout(binding = SVOGI_VOLUME_DIRECTIONAL_UNIT) uniform sampler3D uDirectionalBrickPool;
+// The compact format's opacity pools (uVolume.compactBricks = 1).
+layout(binding = SVOGI_OCTREE_BRICK_OPACITY_UNIT) uniform sampler3D uBrickOpacity;
+layout(binding = SVOGI_OCTREE_DIRECTIONAL_OPACITY_UNIT) uniform sampler3D uDirectionalOpacity;
 
 const uint kOctreeSamplingNoNode = 0xFFFFFFFFu;
 
@@ -72,12 +77,22 @@ vec3 octreeBrickOriginIn(uint index, uint b) {
     return 3.0 * vec3(uvec3(index % b, (index / b) % b, index / (b * b)));
 }
 
+// A pool's filtered value at normalised coordinate `t`: its RGBA, or the compact format's
+// radiance and its opacity pool's value at the same coordinate (filtering is linear, so this is
+// the filtered RGBA of the same texels).
+vec4 octreeFilterPool(sampler3D colour, sampler3D opacity, vec3 t) {
+    const vec4 c = textureLod(colour, t, 0.0);
+    if (uVolume.compactBricks == 0) return c;
+    return vec4(c.rgb, textureLod(opacity, t, 0.0).r);
+}
+
 // Directional face `face` (0..5: +x, -x, +y, -y, +z, -z) of brick `tile` at texel offset
 // `offset` inside the brick.
 vec4 octreeDirectionalFace(uint face, uint tile, vec3 offset) {
     const uint index = face * uVolume.directionalStride + tile;
     const vec3 t = octreeBrickOriginIn(index, uVolume.directionalBricks) + offset;
-    return textureLod(uDirectionalBrickPool, t / (3.0 * float(uVolume.directionalBricks)), 0.0);
+    return octreeFilterPool(uDirectionalBrickPool, uDirectionalOpacity,
+                            t / (3.0 * float(uVolume.directionalBricks)));
 }
 
 // What a cone along `direction` sees of brick `tile` (isotropic, or the three faces of its
@@ -88,7 +103,8 @@ vec4 octreeSampleBrick(uint tile, vec3 offset, float weight, bool directional, b
                        vec3 direction) {
     if (!directional) {
         const vec3 t = octreeBrickOriginIn(tile, uVolume.brickPoolBricks) + offset;
-        return weight * textureLod(uBrickPool, t / (3.0 * float(uVolume.brickPoolBricks)), 0.0);
+        return weight *
+               octreeFilterPool(uBrickPool, uBrickOpacity, t / (3.0 * float(uVolume.brickPoolBricks)));
     }
     const uint dx = direction.x > 0.0 ? 0u : 1u;
     const uint dy = direction.y > 0.0 ? 2u : 3u;
@@ -276,6 +292,8 @@ vec4 volumeFetchVoxel(vec3 worldPosition, int level) {
         if (tile == 0u) return vec4(0.0);
         octant = (v >> uint(level)) & 1u;
     }
-    return texelFetch(uBrickPool, ivec3(octreeBrickOriginIn(tile, uVolume.brickPoolBricks)) + ivec3(octant), 0);
+    const ivec3 texel = ivec3(octreeBrickOriginIn(tile, uVolume.brickPoolBricks)) + ivec3(octant);
+    const vec4 c = texelFetch(uBrickPool, texel, 0);
+    return uVolume.compactBricks == 0 ? c : vec4(c.rgb, texelFetch(uBrickOpacity, texel, 0).r);
 }
 #endif  // SVOGI_VOLUME_OCTREE

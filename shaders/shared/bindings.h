@@ -100,6 +100,11 @@
 // directional brick pool).
 #define SVOGI_VOLUME_RADIANCE_UNIT 10
 #define SVOGI_VOLUME_DIRECTIONAL_UNIT 15
+// The octree's compact brick format keeps the opacity in pools of their own (brick_pool.hpp):
+// the isotropic pool's and the directional pool's. The numbers of two of the dense volume's
+// directional textures (15 to 20), which the octree's programs do not declare.
+#define SVOGI_OCTREE_BRICK_OPACITY_UNIT 16
+#define SVOGI_OCTREE_DIRECTIONAL_OPACITY_UNIT 17
 // The G-buffer (gpu/scene/gbuffer.hpp), read by the cone trace and the indirect filter.
 #define SVOGI_GBUFFER_POSITION_UNIT 11
 #define SVOGI_GBUFFER_NORMAL_UNIT 12

@@ -27,7 +27,7 @@ struct VolumeSamplingParams {
     SVOGI_UINT brickPoolBricks;    // B, bricks per axis of the pool
     SVOGI_UINT directionalStride;  // directional bricks per direction
     SVOGI_UINT directionalBricks;  // bricks per axis of the directional pool
-    SVOGI_UINT pad0;               // std140 rounds the block up to 16 bytes
+    SVOGI_INT compactBricks;       // 1: the compact brick format (opacity in a pool of its own)
     SVOGI_UINT pad1;
 };
 

@@ -4,6 +4,7 @@
 #include "gpu/octree/octree_filter.hpp"
 #include "core/grid/voxel_grid_map.hpp"
 #include "core/io/scene_loader.hpp"
+#include "core/reference/brick_format.hpp"
 #include "core/reference/cpu_octree.hpp"
 #include "core/reference/cpu_octree_bricks.hpp"
 #include "core/reference/packed_attributes.hpp"
@@ -26,6 +27,7 @@
 #include <filesystem>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -91,14 +93,15 @@ void expectCellsMatchTheWalk(const std::vector<glm::uvec3>& voxels, int resoluti
 
 /// One octree with bricks, from position fragments and per-leaf values.
 struct Filtered {
-    explicit Filtered(bool anisotropic = false)
-        : filter(OctreeFilterOptions{.anisotropic = anisotropic}) {}
+    explicit Filtered(bool anisotropic = false, BrickFormat format = BrickFormat::Rgba16f)
+        : filter(OctreeFilterOptions{
+              .anisotropic = anisotropic, .brickFormat = format, .keepValues = true}) {}
     OctreeBuildStage build;
     OctreeCellsStage cellStage;
     OctreeFilterStage filter;
     std::vector<std::uint32_t> pool;
     std::vector<OctreeNodeCell> cells;
-    std::vector<std::uint16_t> bricks;  // raw RGBA16F, (3B)^3 texels
+    std::vector<glm::vec4> bricks;  // the stored texels, (3B)^3
     std::vector<glm::vec4> leafValues;
     std::vector<std::uint32_t> nodeBricks;  // brick pointer per node above the leaves
 };
@@ -129,16 +132,16 @@ void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, 
     const GlBuffer leafBuffer =
         GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
     f.filter.run(f.build, f.cellStage, leafBuffer);
-    f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+    f.bricks = f.filter.brickPool().downloadTexels();
     downloadNodeBricks(f);
 }
 
-/// The first of a texel's 4 halves: brick `index` of a pool of b bricks per axis.
+/// The texel of `sample` in brick `index` of a pool of b bricks per axis.
 std::size_t brickTexelIn(std::uint32_t index, std::uint32_t b, const glm::ivec3& sample) {
     const glm::uvec3 t =
         3u * glm::uvec3(index % b, (index / b) % b, index / (b * b)) + glm::uvec3(sample);
     const std::size_t size = 3 * std::size_t(b);
-    return 4 * (t.x + size * (t.y + size * std::size_t(t.z)));
+    return t.x + size * (t.y + size * std::size_t(t.z));
 }
 
 /// The brick of the node with child tile `tile` (0: the root's virtual parent).
@@ -150,20 +153,22 @@ std::uint32_t childTile(const Filtered& f, std::uint32_t node) {
     return (f.pool[node] & SVOGI_NODE_CHILD_MASK) / SVOGI_TILE_NODES;
 }
 
-/// Every texel of brick `index` (of a pool of b bricks per axis) against its CPU reference,
-/// within one half spacing (RGBA16F, stored rounding toward zero on llvmpipe).
+/// Every texel of brick `index` (of a pool of b bricks per axis) against its CPU reference in
+/// the pool's format: each channel one of the two values of the format around the reference's
+/// (formatBracket: RGBA16F, llvmpipe rounds toward zero; the compact format's unsigned floats
+/// and 8-bit opacity).
 template <typename Reference>
-std::size_t countTexelErrors(const std::vector<std::uint16_t>& bricks, std::uint32_t index,
-                             std::uint32_t b, Reference reference, const char* what) {
+std::size_t countTexelErrors(const std::vector<glm::vec4>& bricks, std::uint32_t index,
+                             std::uint32_t b, BrickFormat format, Reference reference,
+                             const char* what) {
     std::size_t errors = 0;
     for (int s = 0; s < 27; ++s) {
         const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
         const glm::vec4 expected = reference(sample);
         const std::size_t t = brickTexelIn(index, b, sample);
         for (int k = 0; k < 4; ++k) {
-            const float gpu = halfBitsToFloat(bricks[t + std::size_t(k)]);
-            if (!(std::abs(gpu - expected[k]) <= 2.0f * halfRoundingError(expected[k])) &&
-                ++errors <= 3)
+            const float gpu = bricks[t][k];
+            if (!storedInFormatBracket(format, k, expected[k], gpu) && ++errors <= 3)
                 ADD_FAILURE() << what << " brick " << index << " sample " << sample.x << sample.y
                               << sample.z << " channel " << k << ": " << gpu << " vs "
                               << expected[k];
@@ -188,8 +193,9 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
     std::size_t windowErrors = 0, emptyNodeBricks = 0;
     const auto values = test::octreeValuesPerNode(f.build, f.filter, f.pool, f.leafValues);
     std::size_t valueErrors = 0, texelErrors = 0, borderErrors = 0, borders = 0, bricks = 0;
+    const BrickFormat format = f.filter.brickFormat();
     texelErrors += countTexelErrors(
-        f.bricks, 0, b,
+        f.bricks, 0, b, format,
         [&](const glm::ivec3& s) { return s == glm::ivec3(0) ? chain.back()[0] : glm::vec4(0.0f); },
         "virtual");
     for (std::uint32_t node = 0; node < f.cells.size(); ++node) {
@@ -223,7 +229,7 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
         ++bricks;
         emptyNodeBricks += childTile(f, node) == 0 ? 1 : 0;
         texelErrors += countTexelErrors(
-            f.bricks, brick, b,
+            f.bricks, brick, b, format,
             [&](const glm::ivec3& s) { return denseBrickSample(childMip, 2 * size, c, s); },
             "isotropic");
         for (int axis = 0; axis < 3; ++axis) {
@@ -245,7 +251,8 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
                     theirs[axis] = 0;
                     ++borders;
                     if (std::memcmp(&f.bricks[brickTexel(f, brick, mine)],
-                                    &f.bricks[brickTexel(f, brickOf(f, other), theirs)], 8) != 0)
+                                    &f.bricks[brickTexel(f, brickOf(f, other), theirs)],
+                                    sizeof(glm::vec4)) != 0)
                         ++borderErrors;
                 }
         }
@@ -273,8 +280,8 @@ void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm:
     const int levels = f.build.levelCount();
     const std::uint32_t stride = f.filter.directionalStride();
     ASSERT_EQ(stride, f.cellStage.directionalBrickCount());
-    const auto bricks =
-        f.filter.directionalPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+    const std::vector<glm::vec4> bricks = f.filter.directionalPool().downloadTexels();
+    const BrickFormat format = f.filter.brickFormat();
     const std::uint32_t b = f.filter.directionalBricksPerAxis();
     EXPECT_EQ(b, brickPoolBricksPerAxis(6u * stride));
     std::size_t checked = 0, valueErrors = 0, texelErrors = 0;
@@ -285,7 +292,7 @@ void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm:
             chain.push_back(downsampleDirectional(chain.back(), size, VolumeDirection(d)));
         const auto values = test::octreeValuesPerNode(f.build, f.filter, f.pool, f.leafValues, d);
         texelErrors += countTexelErrors(
-            bricks, std::uint32_t(d) * stride, b,
+            bricks, std::uint32_t(d) * stride, b, format,
             [&](const glm::ivec3& s) {
                 return s == glm::ivec3(0) ? chain.back()[0] : glm::vec4(0.0f);
             },
@@ -307,7 +314,7 @@ void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm:
             ASSERT_LT(brick, stride);
             const auto& childMip = chain[std::size_t(levels - 2 - level)];
             texelErrors += countTexelErrors(
-                bricks, std::uint32_t(d) * stride + brick, b,
+                bricks, std::uint32_t(d) * stride + brick, b, format,
                 [&](const glm::ivec3& s) { return denseBrickSample(childMip, 2 * size, c, s); },
                 "directional");
         }
@@ -326,20 +333,17 @@ glm::vec4 premultipliedAlbedo(std::uint32_t rgba8) {
 
 using CellKey = std::tuple<int, unsigned, unsigned, unsigned>;
 
-/// Brick texels (raw halfs) by (level, cell).
-std::map<CellKey, std::vector<std::uint16_t>> bricksByCell(const Filtered& f) {
-    std::map<CellKey, std::vector<std::uint16_t>> result;
+/// Brick texels (as stored) by (level, cell).
+std::map<CellKey, std::vector<glm::vec4>> bricksByCell(const Filtered& f) {
+    std::map<CellKey, std::vector<glm::vec4>> result;
     for (std::uint32_t node = 0; node < f.cells.size(); ++node) {
         const OctreeNodeCell& nc = f.cells[node];
         if (nc.level < 0 || nc.level + 1 >= f.build.levelCount() || brickOf(f, node) == 0)
             continue;
-        std::vector<std::uint16_t>& texels = result[{nc.level, nc.cell.x, nc.cell.y, nc.cell.z}];
-        for (int s = 0; s < 27; ++s) {
-            const std::size_t t =
-                brickTexel(f, brickOf(f, node), glm::ivec3(s % 3, (s / 3) % 3, s / 9));
-            texels.insert(texels.end(), f.bricks.begin() + std::ptrdiff_t(t),
-                          f.bricks.begin() + std::ptrdiff_t(t + 4));
-        }
+        std::vector<glm::vec4>& texels = result[{nc.level, nc.cell.x, nc.cell.y, nc.cell.z}];
+        for (int s = 0; s < 27; ++s)
+            texels.push_back(
+                f.bricks[brickTexel(f, brickOf(f, node), glm::ivec3(s % 3, (s / 3) % 3, s / 9))]);
     }
     return result;
 }
@@ -360,7 +364,8 @@ namespace {
 
 // Every brick of the scene's octree, built from the GPU's own fragments and leaves, equals the
 // dense mip chain of the dense voxelizer's albedo (premultiplied).
-void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = false) {
+void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = false,
+                                 BrickFormat format = BrickFormat::Rgba16f) {
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
     const GpuScene gpuScene(scene);
     VoxelFragmentListStage fragments;
@@ -374,7 +379,7 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
         dense.push_back(premultipliedAlbedo(a));
 
     // The leaves' own albedo (octree_leaves), premultiplied: equal to the dense voxels'.
-    Filtered f(anisotropic);
+    Filtered f(anisotropic, format);
     f.build.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(), n);
     OctreeLeavesStage leaves;
     leaves.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
@@ -388,7 +393,7 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
     f.filter.run(f.build, f.cellStage, leafBuffer);
     f.pool = f.build.nodePool().downloadValues<std::uint32_t>(0, f.build.tileCount() * 8u);
     f.cells = octreeNodeCells(f.pool, f.build.levelCount());
-    f.bricks = f.filter.brickPool().downloadValues<std::uint16_t>(GL_RGBA, GL_HALF_FLOAT);
+    f.bricks = f.filter.brickPool().downloadTexels();
     downloadNodeBricks(f);
     expectBricksMatchDense(f, dense, n);
     if (anisotropic)
@@ -442,6 +447,57 @@ TEST(OctreeFilter, RandomSparseDirectionalBricksEqualTheDenseDirectionalChain) {
     });
     expectBricksMatchDense(f, dense, n);
     expectDirectionalBricksMatchDense(f, dense, n);
+}
+
+// The compact brick format (R11F_G11F_B10F radiance, R8 opacity): the same bricks, each texel
+// one of the format's two values around the reference's.
+TEST(OctreeFilter, CompactCornellBoxBricksEqualTheDenseChainsInTheFormat) {
+    expectSceneBricksMatchDense(makeCornellBox(), 32, false, BrickFormat::Compact);
+    expectSceneBricksMatchDense(makeCornellBox(), 32, true, BrickFormat::Compact);
+}
+
+TEST(OctreeFilter, CompactRandomSparseHdrBricksEqualTheDenseChainsInTheFormat) {
+    // Partial opacities and blue up to 3 (above the 8-bit range of the opacity's format).
+    const int n = 16;
+    const std::vector<glm::uvec3> voxels = randomVoxels(n, 400, 11);
+    std::mt19937 rng(5);
+    const std::vector<glm::vec4> dense = randomPremultipliedValues(voxels, n, rng, 3.0f);
+    Filtered f(true, BrickFormat::Compact);
+    const GlBuffer fragments = positionFragments(voxels);
+    buildFiltered(f, fragments, std::uint32_t(voxels.size()), 1, n, [&](const glm::uvec3& c) {
+        return dense[c.x + std::size_t(n) * (c.y + std::size_t(n) * c.z)];
+    });
+    EXPECT_EQ(f.filter.brickPool().bytes(), std::size_t(27) * 5 * f.filter.bricksPerAxis() *
+                                                f.filter.bricksPerAxis() *
+                                                f.filter.bricksPerAxis());
+    expectBricksMatchDense(f, dense, n);
+    expectDirectionalBricksMatchDense(f, dense, n);
+}
+
+TEST(OctreeFilter, ValuesAreScratchFreedAfterTheRunUnlessKept) {
+    const int n = 16;
+    const std::vector<glm::uvec3> voxels = randomVoxels(n, 100, 4);
+    const GlBuffer fragments = positionFragments(voxels);
+    OctreeBuildStage build;
+    build.run(fragments, std::uint32_t(voxels.size()), 1, n);
+    OctreeCellsStage cells;
+    cells.run(build);
+    const auto& first = build.levelFirstNode();
+    const std::size_t leafLevel = std::size_t(build.levelCount() - 1);
+    const std::vector<glm::vec4> leafValues(first[leafLevel + 1] - first[leafLevel],
+                                            glm::vec4(0.5f));
+    const GlBuffer leaves =
+        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
+    OctreeFilterStage filter(OctreeFilterOptions{.anisotropic = true});
+    filter.run(build, cells, leaves);
+    EXPECT_FALSE(filter.nodeValues());
+    EXPECT_FALSE(filter.directionalValues());
+    EXPECT_EQ(filter.bytes(), filter.brickPool().bytes() + filter.directionalPool().bytes());
+    EXPECT_EQ(filter.peakBytes(), filter.bytes() + std::size_t(build.tileCount()) * 16 * 7);
+    // A second run (a relight) makes them again and gives the same pools.
+    const std::vector<glm::vec4> before = filter.brickPool().downloadTexels();
+    filter.run(build, cells, leaves);
+    EXPECT_TRUE(filter.brickPool().downloadTexels() == before);
 }
 
 TEST(OctreeFilter, RandomSparseBricksEqualTheDenseMipChainInAnyOrder) {

@@ -289,7 +289,7 @@ TEST(OctreeInject, FilteredRadianceEqualsTheDenseMipChain) {
         mip.run(c.volume);
         OctreeInjectStage inject;
         inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
-        OctreeFilterStage filter;
+        OctreeFilterStage filter(OctreeFilterOptions{.keepValues = true});
         filter.run(c.build, c.cellStage, inject.radiance());
 
         const int levels = c.build.levelCount();

@@ -120,7 +120,9 @@ std::vector<glm::vec4> sampleVolume(const Volumes& v, bool octree, bool fetchVox
         sampling.directionalBricks = 1;
         v.build.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
         v.cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
-        v.filter.brickPool().bindUnit(SVOGI_VOLUME_RADIANCE_UNIT);
+        sampling.compactBricks = v.filter.brickFormat() == BrickFormat::Compact ? 1 : 0;
+        v.filter.brickPool().bindSamplers(SVOGI_VOLUME_RADIANCE_UNIT,
+                                          SVOGI_OCTREE_BRICK_OPACITY_UNIT);
     } else {
         // The isotropic chain only: the directional samplers stay unused.
         sampling.anisotropic = 0;

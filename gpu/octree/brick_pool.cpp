@@ -1,0 +1,58 @@
+#include "gpu/octree/brick_pool.hpp"
+
+#include <string>
+
+namespace svogi {
+
+namespace {
+
+GlTexture makePoolTexture(const std::string& label, std::uint32_t bricksPerAxis, GLenum format) {
+    const int size = static_cast<int>(3 * bricksPerAxis);
+    return GlTexture(GlTextureDesc{.label = label,
+                                   .target = GL_TEXTURE_3D,
+                                   .format = format,
+                                   .width = size,
+                                   .height = size,
+                                   .depth = size});
+}
+
+}  // namespace
+
+BrickPool::BrickPool(const char* label, std::uint32_t bricksPerAxis, BrickFormat format)
+    : m_format(format), m_bricksPerAxis(bricksPerAxis) {
+    const bool compact = format == BrickFormat::Compact;
+    m_colour = makePoolTexture(label, bricksPerAxis, compact ? GL_R11F_G11F_B10F : GL_RGBA16F);
+    if (compact)
+        m_opacity = makePoolTexture(std::string(label) + "_opacity", bricksPerAxis, GL_R8);
+}
+
+void BrickPool::clear() {
+    m_colour.clear(0, GL_RGBA, GL_FLOAT);
+    if (m_opacity)
+        m_opacity.clear(0, GL_RED, GL_FLOAT);
+}
+
+void BrickPool::bindImages(unsigned colourUnit, unsigned opacityUnit) const {
+    m_colour.bindImage(colourUnit, 0, GL_WRITE_ONLY);
+    if (m_opacity)
+        m_opacity.bindImage(opacityUnit, 0, GL_WRITE_ONLY);
+}
+
+void BrickPool::bindSamplers(unsigned colourUnit, unsigned opacityUnit) const {
+    m_colour.bindUnit(colourUnit);
+    if (m_opacity)
+        m_opacity.bindUnit(opacityUnit);
+}
+
+std::vector<glm::vec4> BrickPool::downloadTexels() const {
+    if (!m_opacity)
+        return m_colour.downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT);
+    const std::vector<float> rgb = m_colour.downloadValues<float>(GL_RGB, GL_FLOAT);
+    const std::vector<float> a = m_opacity.downloadValues<float>(GL_RED, GL_FLOAT);
+    std::vector<glm::vec4> texels(a.size());
+    for (std::size_t i = 0; i < texels.size(); ++i)
+        texels[i] = glm::vec4(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2], a[i]);
+    return texels;
+}
+
+}  // namespace svogi
