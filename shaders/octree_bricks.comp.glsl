@@ -15,8 +15,9 @@
 // directional bricks of the direction's values, in the directional pool at
 // d * uFilter.directionalStride + brick: the neighbour descents are made once for all 7.
 // SVOGI_BRICK_COMPACT: the compact brick format (core/reference/brick_format.hpp): the
-// premultiplied radiance into an R11F_G11F_B10F pool, the opacity into an R8 pool beside it
-// (image units 2 and 3); 0: RGBA16F pools.
+// premultiplied radiance as RGB9_E5 codes through an R32UI view of the pool, the opacity as 8-bit
+// codes into an R8 pool beside it (image units 2 and 3), both encoded here
+// (include/brick_format.glsl); 0: RGBA16F pools.
 // Bindings: shared/bindings.h.
 #include "shared/bindings.h"
 
@@ -34,11 +35,12 @@ layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
 };
 
 #if SVOGI_BRICK_COMPACT
-layout(binding = 0, r11f_g11f_b10f) uniform writeonly image3D uBrickPool;
-layout(binding = 2, r8) uniform writeonly image3D uBrickOpacity;
+#include "include/brick_format.glsl"
+layout(binding = 0, r32ui) uniform writeonly uimage3D uBrickPool;
+layout(binding = 2, r8ui) uniform writeonly uimage3D uBrickOpacity;
 #if SVOGI_FILTER_DIRECTIONAL
-layout(binding = 1, r11f_g11f_b10f) uniform writeonly image3D uDirectionalBrickPool;
-layout(binding = 3, r8) uniform writeonly image3D uDirectionalOpacity;
+layout(binding = 1, r32ui) uniform writeonly uimage3D uDirectionalBrickPool;
+layout(binding = 3, r8ui) uniform writeonly uimage3D uDirectionalOpacity;
 #endif
 #else
 layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
@@ -56,17 +58,21 @@ void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
     if (d >= 0) {
         const ivec3 texel =
             brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o;
-        imageStore(uDirectionalBrickPool, texel, value);
 #if SVOGI_BRICK_COMPACT
-        imageStore(uDirectionalOpacity, texel, value.aaaa);
+        imageStore(uDirectionalBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
+        imageStore(uDirectionalOpacity, texel, uvec4(packOpacity8(value.a)));
+#else
+        imageStore(uDirectionalBrickPool, texel, value);
 #endif
         return;
     }
 #endif
     const ivec3 texel = brickOrigin(brick, uFilter.bricksPerAxis) + o;
-    imageStore(uBrickPool, texel, value);
 #if SVOGI_BRICK_COMPACT
-    imageStore(uBrickOpacity, texel, value.aaaa);
+    imageStore(uBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
+    imageStore(uBrickOpacity, texel, uvec4(packOpacity8(value.a)));
+#else
+    imageStore(uBrickPool, texel, value);
 #endif
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace svogi {
@@ -25,46 +26,81 @@ std::size_t brickTexelBytes(BrickFormat format) {
     return format == BrickFormat::Compact ? 4 + 1 : 8;
 }
 
-std::array<float, 2> unsignedFloatBracket(float x, int mantissaBits) {
-    constexpr int kBias = 15;
-    constexpr int kMinExponent = 1 - kBias;  // of the normal values; subnormals share its spacing
-    const double largest = std::ldexp(2.0 - std::ldexp(1.0, -mantissaBits), 30 - kBias);
-    if (x >= largest)
-        return {float(largest),
-                x == largest ? float(largest) : std::numeric_limits<float>::infinity()};
-    const int e = x > 0.0f ? std::max(std::ilogb(x), kMinExponent) : kMinExponent;
-    const double spacing = std::ldexp(1.0, e - mantissaBits);
-    const double lo = std::floor(double(x) / spacing) * spacing;
-    const double hi = lo == double(x) ? lo : lo + spacing;
-    return {float(lo), float(hi)};
+namespace {
+
+// floor(log2(x)) of a float x > 0 from its bits (the shader's bitfieldExtract), -127 for 0 and
+// the subnormals (both fall below the -16 that RGB9_E5's exponent is clamped to).
+int floatExponent(float x) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    return static_cast<int>((bits >> 23) & 0xFFu) - 127;
 }
 
-std::array<float, 2> formatBracket(BrickFormat format, int channel, float x) {
-    if (format == BrickFormat::Rgba16f) {
-        // Around x within half a spacing of binary16 either side: the nearest and its neighbour.
-        const float nearest = roundToHalf(x);
-        if (nearest == x)
-            return {x, x};
-        const float step = 2.0f * halfRoundingError(x);
-        return nearest < x ? std::array<float, 2>{nearest, roundToHalf(nearest + step)}
-                           : std::array<float, 2>{roundToHalf(nearest - step), nearest};
-    }
-    if (channel == 3) {
-        const float v = std::min(std::max(x, 0.0f), 1.0f) * 255.0f;
-        return {std::floor(v) / 255.0f, std::ceil(v) / 255.0f};
-    }
-    return unsignedFloatBracket(x, channel == 2 ? 5 : 6);
+float clampChannel(float c) {
+    return c > 0.0f ? std::min(c, kRgb9e5Max) : 0.0f;
 }
 
-bool storedInFormatBracket(BrickFormat format, int channel, float x, float stored) {
-    const std::array<float, 2> around = formatBracket(format, channel, x);
-    if (format == BrickFormat::Compact && channel == 3) {
-        const auto code = [](float v) { return std::lround(double(v) * 255.0); };
-        const double exact = double(code(stored)) / 255.0;
-        return std::abs(double(stored) - exact) <= 1e-6 &&
-               (code(stored) == code(around[0]) || code(stored) == code(around[1]));
+}  // namespace
+
+std::uint32_t packRgb9e5(const glm::vec3& rgb) {
+    // GL 4.6 section 8.5.2, N = 9 mantissa bits, B = 15, in float as the shader computes it
+    // (brick_format.glsl): every product with a power of two is exact, so the only rounding is
+    // the floor(x + 0.5)'s.
+    const glm::vec3 c(clampChannel(rgb.r), clampChannel(rgb.g), clampChannel(rgb.b));
+    const float maxc = std::max(c.r, std::max(c.g, c.b));
+    int exponent = std::max(-16, floatExponent(maxc)) + 16;
+    const auto mantissa = [&](float v) {
+        const float scaled = std::ldexp(v, 24 - exponent);  // v / 2^(exponent - B - N)
+        return static_cast<std::uint32_t>(std::floor(scaled + 0.5f));
+    };
+    if (mantissa(maxc) == 512u)
+        ++exponent;
+    return mantissa(c.r) | (mantissa(c.g) << 9) | (mantissa(c.b) << 18) |
+           (static_cast<std::uint32_t>(exponent) << 27);
+}
+
+glm::vec3 unpackRgb9e5(std::uint32_t bits) {
+    const int exponent = static_cast<int>(bits >> 27) - 24;
+    return {std::ldexp(float(bits & 511u), exponent),
+            std::ldexp(float((bits >> 9) & 511u), exponent),
+            std::ldexp(float((bits >> 18) & 511u), exponent)};
+}
+
+std::uint8_t packOpacity8(float opacity) {
+    const float a = opacity > 0.0f ? std::min(opacity, 1.0f) : 0.0f;
+    const float scaled = a * 255.0f;
+    // The shader's float sum scaled + 0.5 is exact for scaled <= 255, so the double one equals it.
+    return static_cast<std::uint8_t>(std::floor(double(scaled) + 0.5));
+}
+
+glm::vec4 encodeCompactTexel(const glm::vec4& value) {
+    return {unpackRgb9e5(packRgb9e5(glm::vec3(value))), float(packOpacity8(value.a)) / 255.0f};
+}
+
+std::array<float, 2> halfBracket(float x) {
+    // Around x within half a spacing of binary16 either side: the nearest and its neighbour.
+    const float nearest = roundToHalf(x);
+    if (nearest == x)
+        return {x, x};
+    const float step = 2.0f * halfRoundingError(x);
+    return nearest < x ? std::array<float, 2>{nearest, roundToHalf(nearest + step)}
+                       : std::array<float, 2>{roundToHalf(nearest - step), nearest};
+}
+
+bool storedInFormat(BrickFormat format, const glm::vec4& exact, const glm::vec4& stored) {
+    if (format == BrickFormat::Compact) {
+        const glm::vec4 expected = encodeCompactTexel(exact);
+        const long code = std::lround(double(stored.a) * 255.0);
+        return glm::vec3(stored) == glm::vec3(expected) &&
+               std::abs(double(stored.a) - double(code) / 255.0) <= 1e-6 &&
+               code == long(packOpacity8(exact.a));
     }
-    return stored == around[0] || stored == around[1];
+    for (int k = 0; k < 4; ++k) {
+        const std::array<float, 2> around = halfBracket(exact[k]);
+        if (stored[k] != around[0] && stored[k] != around[1])
+            return false;
+    }
+    return true;
 }
 
 }  // namespace svogi

@@ -3,20 +3,25 @@
 // "Brick formats") and what storing a value in each does, on the CPU, for the tests that compare
 // the GPU's bricks with the CPU references in the same format:
 //   rgba16f: one RGBA16F texture, 8 bytes a texel (premultiplied radiance and opacity as IEEE
-//            binary16);
-//   compact: premultiplied radiance in an R11F_G11F_B10F texture (unsigned floats with a 5-bit
-//            exponent and 6, 6 and 5 mantissa bits, no sign: radiance is never negative) and the
-//            opacity in an R8 texture beside it (unsigned normalised, steps of 1/255), 5 bytes a
-//            texel. Sampled together: trilinear filtering is linear, so filtering the two
-//            textures apart equals filtering one RGBA texture of the same values.
-// The GL specification leaves the rounding of a float stored into an unsigned 10- or 11-bit
-// float to the implementation (to nearest or toward zero), and of a normalised value it asks
-// for the nearest within one step; so the rounding bound stated here is the bracket: a stored
-// value is one of the two representable values around the exact one (formatBracket).
+//            binary16). GL leaves the rounding of a float stored into binary16 to the
+//            implementation (llvmpipe truncates), so the bound stated here is the bracket: the
+//            stored value is one of the two binary16 values around the exact one.
+//   compact: the premultiplied radiance as RGB9_E5 (three 9-bit mantissas and one shared 5-bit
+//            exponent, GL 4.6 section 8.5.2) and the opacity as an 8-bit code beside it (R8,
+//            steps of 1/255), 5 bytes a texel. The shaders encode both themselves
+//            (shaders/include/brick_format.glsl, through integer views of the textures), to the
+//            nearest representable value with ties to even, by the same float operations as
+//            encodeCompactTexel here: the stored texel is exactly encodeCompactTexel's, on any
+//            GL implementation. Sampled together: trilinear filtering is linear, so filtering
+//            the two textures apart equals filtering one RGBA texture of the same values.
 // No GL.
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -31,20 +36,25 @@ BrickFormat parseBrickFormat(std::string_view text, const std::string& what);
 /// Bytes of one brick texel, over all of the format's textures.
 std::size_t brickTexelBytes(BrickFormat format);
 
-/// The two values of channel `channel` (0..3: r, g, b, opacity) of `format` around x (x >= 0,
-/// finite): lo <= x <= hi, both representable, equal when x is. A value the format cannot hold
-/// (above its largest) gives {largest, infinity}.
-std::array<float, 2> formatBracket(BrickFormat format, int channel, float x);
+/// The largest value RGB9_E5 holds: 511/512 * 2^16.
+inline constexpr float kRgb9e5Max = 65408.0f;
+/// RGB9_E5 of rgb (each channel clamped to [0, kRgb9e5Max], NaN to 0), to nearest, ties to even:
+/// red in bits 0..8, green 9..17, blue 18..26, the shared exponent 27..31.
+std::uint32_t packRgb9e5(const glm::vec3& rgb);
+/// The value an RGB9_E5 texel holds (exact in float).
+glm::vec3 unpackRgb9e5(std::uint32_t bits);
+/// The 8-bit code of an opacity: round(clamp(a, 0, 1) * 255) to nearest, ties to even.
+std::uint8_t packOpacity8(float opacity);
+/// The texel the compact format stores for premultiplied (rgb, opacity): unpack of the packs.
+glm::vec4 encodeCompactTexel(const glm::vec4& value);
 
-/// Whether `stored` (a texel's channel as the GPU returns it in float) is one of
-/// formatBracket(format, channel, x). The opacity of the compact format is compared by its 8-bit
-/// code: the unsigned-normalised conversion to float need not be the float nearest code / 255
-/// (llvmpipe's is off by an ulp).
-bool storedInFormatBracket(BrickFormat format, int channel, float x, float stored);
+/// The two binary16 values around x (x finite): lo <= x <= hi, equal when x is one.
+std::array<float, 2> halfBracket(float x);
 
-/// An unsigned float with 5 exponent bits (bias 15) and `mantissaBits` mantissa bits, as GL's
-/// R11F_G11F_B10F stores it (6 for red and green, 5 for blue): the representable values around
-/// x >= 0, as formatBracket.
-std::array<float, 2> unsignedFloatBracket(float x, int mantissaBits);
+/// Whether `stored` (a texel as the GPU returns it in float) is what `format` may store for the
+/// exact value `exact`: compact, encodeCompactTexel(exact) with the opacity compared by its
+/// 8-bit code (the normalised-to-float conversion need not give the float nearest code / 255;
+/// llvmpipe's is an ulp off); rgba16f, per channel one of halfBracket(exact).
+bool storedInFormat(BrickFormat format, const glm::vec4& exact, const glm::vec4& stored);
 
 }  // namespace svogi

@@ -21,21 +21,31 @@ GlTexture makePoolTexture(const std::string& label, std::uint32_t bricksPerAxis,
 BrickPool::BrickPool(const char* label, std::uint32_t bricksPerAxis, BrickFormat format)
     : m_format(format), m_bricksPerAxis(bricksPerAxis) {
     const bool compact = format == BrickFormat::Compact;
-    m_colour = makePoolTexture(label, bricksPerAxis, compact ? GL_R11F_G11F_B10F : GL_RGBA16F);
-    if (compact)
-        m_opacity = makePoolTexture(std::string(label) + "_opacity", bricksPerAxis, GL_R8);
+    m_colour = makePoolTexture(label, bricksPerAxis, compact ? GL_RGB9_E5 : GL_RGBA16F);
+    if (!compact)
+        return;
+    const std::string opacityLabel = std::string(label) + "_opacity";
+    m_opacity = makePoolTexture(opacityLabel, bricksPerAxis, GL_R8);
+    m_colourCodes = m_colour.view(GL_R32UI, std::string(label) + "_codes");
+    m_opacityCodes = m_opacity.view(GL_R8UI, opacityLabel + "_codes");
 }
 
 void BrickPool::clear() {
-    m_colour.clear(0, GL_RGBA, GL_FLOAT);
-    if (m_opacity)
-        m_opacity.clear(0, GL_RED, GL_FLOAT);
+    if (!m_colourCodes) {
+        m_colour.clear(0, GL_RGBA, GL_FLOAT);
+        return;
+    }
+    m_colourCodes.clear(0, GL_RED_INTEGER, GL_UNSIGNED_INT);
+    m_opacityCodes.clear(0, GL_RED_INTEGER, GL_UNSIGNED_BYTE);
 }
 
 void BrickPool::bindImages(unsigned colourUnit, unsigned opacityUnit) const {
-    m_colour.bindImage(colourUnit, 0, GL_WRITE_ONLY);
-    if (m_opacity)
-        m_opacity.bindImage(opacityUnit, 0, GL_WRITE_ONLY);
+    if (!m_colourCodes) {
+        m_colour.bindImage(colourUnit, 0, GL_WRITE_ONLY);
+        return;
+    }
+    m_colourCodes.bindImage(colourUnit, 0, GL_WRITE_ONLY);
+    m_opacityCodes.bindImage(opacityUnit, 0, GL_WRITE_ONLY);
 }
 
 void BrickPool::bindSamplers(unsigned colourUnit, unsigned opacityUnit) const {

@@ -475,6 +475,25 @@ void GlTexture::bindImage(GLuint unit, int level, GLenum access, GLenum format) 
                        format != 0 ? format : m_desc.format);
 }
 
+GlTexture GlTexture::view(GLenum format, const std::string& label) const {
+    SVOGI_CHECK(id() != 0, "view of an empty texture handle ('{}')", label);
+    formatInfo(format);  // a format the table knows
+    GLuint name = 0;
+    glGenTextures(1, &name);  // a view needs a name never bound (glTextureView)
+    const int layers = m_desc.target == GL_TEXTURE_2D_ARRAY   ? m_desc.depth
+                       : m_desc.target == GL_TEXTURE_CUBE_MAP ? 6
+                                                              : 1;  // 3D and 2D: one
+    glTextureView(name, m_desc.target, id(), format, 0, static_cast<GLuint>(m_desc.levels), 0,
+                  static_cast<GLuint>(layers));
+    GlTexture v;
+    v.m_name = detail::UniqueName<detail::DeleteTexture>(name);
+    v.m_desc = m_desc;
+    v.m_desc.format = format;
+    v.m_desc.label = label;
+    setObjectLabel(GL_TEXTURE, name, label);
+    return v;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 namespace {

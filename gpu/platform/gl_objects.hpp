@@ -271,6 +271,11 @@ class GlTexture {
     /// glBindImageTexture of one level, all layers; format 0 uses the texture's format.
     void bindImage(GLuint unit, int level, GLenum access, GLenum format = 0) const;
 
+    /// A view of this texture's storage, all levels and layers, in `format`, a format of the
+    /// same view class (glTextureView: e.g. GL_R32UI of GL_RGB9_E5, which image units cannot
+    /// take). It owns only its name: bytes() is 0, and it must not outlive this texture.
+    GlTexture view(GLenum format, const std::string& label) const;
+
   private:
     detail::UniqueName<detail::DeleteTexture> m_name;
     detail::MemoryCharge m_memory;

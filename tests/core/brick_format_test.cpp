@@ -1,11 +1,12 @@
-// The brick formats' rounding brackets (core/reference/brick_format.hpp) against the formats'
-// representable values enumerated from their bit layouts: for any x the bracket is the pair of
-// neighbouring representable values around it.
+// The brick formats' CPU encoders (core/reference/brick_format.hpp) against independent
+// references: RGB9_E5 against a search over its shared exponents, the opacity codes against
+// round(a 255), the binary16 bracket against the halves enumerated from their bits.
 #include "core/reference/brick_format.hpp"
 #include "core/error.hpp"
 #include "core/reference/packed_attributes.hpp"
 
 #include <gtest/gtest.h>
+#include <glm/common.hpp>
 
 #include <algorithm>
 #include <array>
@@ -19,95 +20,120 @@
 namespace svogi {
 namespace {
 
-/// Every finite value of an unsigned float with 5 exponent bits and `mantissaBits` mantissa
-/// bits, decoded from its bits (GL's 11- and 10-bit floats: exponent 0 subnormal, 31 inf/NaN).
-std::vector<double> unsignedFloatValues(int mantissaBits) {
-    std::vector<double> values;
-    const int m = 1 << mantissaBits;
-    for (int e = 0; e < 31; ++e)
-        for (int f = 0; f < m; ++f)
-            values.push_back(e == 0 ? std::ldexp(double(f) / m, -14)
-                                    : std::ldexp(1.0 + double(f) / m, e - 15));
-    return values;
+/// An independent RGB9_E5 encoder: the value nearest rgb (each channel clamped to [0, 65408])
+/// among all 2^32 codes' values, searched per shared exponent: for each exponent e the channels
+/// round to the nearest multiple of 2^(e - 24) within 0..511 (half up), and of the exponents
+/// whose mantissas fit the smallest that holds the largest channel within half a step wins,
+/// which is GL 4.6 section 8.5.2's choice.
+glm::vec3 nearestRgb9e5(const glm::vec3& rgb) {
+    glm::vec3 c = glm::clamp(rgb, glm::vec3(0.0f), glm::vec3(kRgb9e5Max));
+    const float maxc = std::max(c.r, std::max(c.g, c.b));
+    for (int e = 0; e < 32; ++e) {
+        const double step = std::ldexp(1.0, e - 24);
+        if (std::floor(double(maxc) / step + 0.5) > 511.0)
+            continue;  // the largest channel does not fit below this exponent
+        glm::vec3 out;
+        for (int k = 0; k < 3; ++k)
+            out[k] = float(std::floor(double(c[k]) / step + 0.5) * step);
+        return out;
+    }
+    return glm::vec3(-1.0f);
 }
 
-/// Every finite non-negative binary16 value.
-std::vector<double> halfValues() {
-    std::vector<double> values;
-    for (std::uint32_t bits = 0; bits < 0x7C00u; ++bits)
-        values.push_back(halfBitsToFloat(static_cast<std::uint16_t>(bits)));
-    return values;
-}
-
-/// The representable neighbours of x in a sorted list.
-std::array<double, 2> neighbours(const std::vector<double>& values, double x) {
-    const auto hi = std::lower_bound(values.begin(), values.end(), x);
-    if (*hi == x)
-        return {x, x};
-    return {*(hi - 1), *hi};
-}
-
-std::vector<float> testValues(double largest, unsigned seed) {
+std::vector<glm::vec3> testColours(unsigned seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> logUniform(-20.0, std::log2(largest) - 1e-3);
-    std::vector<float> xs = {0.0f, 1.0f, 0.5f, 1e-7f, 3.0f, 6.1e-5f};
-    for (int i = 0; i < 20000; ++i)
-        xs.push_back(static_cast<float>(std::exp2(logUniform(rng))));
-    return xs;
+    std::uniform_real_distribution<double> logUniform(-24.0, 16.0);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<glm::vec3> colours = {glm::vec3(0.0f),
+                                      glm::vec3(1.0f),
+                                      glm::vec3(0.5f, 0.25f, 2.0f),
+                                      glm::vec3(65408.0f),
+                                      glm::vec3(1e6f, 0.0f, 1.0f),
+                                      glm::vec3(511.75f / 512.0f),
+                                      glm::vec3(3e-7f, 0.0f, 1e-9f)};
+    for (int i = 0; i < 20000; ++i) {
+        const float scale = static_cast<float>(std::exp2(logUniform(rng)));
+        colours.emplace_back(unit(rng) * scale, unit(rng) * scale, unit(rng) * scale);
+    }
+    return colours;
 }
 
-void expectBracketsAreTheNeighbours(BrickFormat format, int channel,
-                                    const std::vector<double>& values) {
+TEST(BrickFormat, Rgb9e5IsTheNearestSharedExponentValue) {
     std::size_t errors = 0;
-    for (const float x : testValues(values.back(), unsigned(7 + channel))) {
-        const std::array<float, 2> around = formatBracket(format, channel, x);
-        const std::array<double, 2> expected = neighbours(values, double(x));
-        if ((double(around[0]) != expected[0] || double(around[1]) != expected[1]) && ++errors <= 3)
-            ADD_FAILURE() << brickFormatName(format) << " channel " << channel << " x " << x << ": "
-                          << around[0] << ", " << around[1] << " vs " << expected[0] << ", "
-                          << expected[1];
+    for (const glm::vec3& c : testColours(7)) {
+        const std::uint32_t bits = packRgb9e5(c);
+        const glm::vec3 got = unpackRgb9e5(bits);
+        const glm::vec3 expected = nearestRgb9e5(c);
+        if (got != expected && ++errors <= 3)
+            ADD_FAILURE() << c.r << " " << c.g << " " << c.b << ": " << got.r << " " << got.g << " "
+                          << got.b << " vs " << expected.r << " " << expected.g << " "
+                          << expected.b;
+        // Every channel within half a step of the shared exponent (of the clamped value).
+        const double step = std::ldexp(1.0, int(bits >> 27) - 24);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_LE(std::abs(double(got[k]) - std::min(double(c[k]), 65408.0)), 0.5 * step);
+        EXPECT_EQ(packRgb9e5(got), bits);  // representable values are fixed points
     }
     EXPECT_EQ(errors, 0u);
+    EXPECT_EQ(unpackRgb9e5(packRgb9e5(glm::vec3(1e6f))), glm::vec3(65408.0f));
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(unpackRgb9e5(packRgb9e5(glm::vec3(nan, -1.0f, 2.0f))), glm::vec3(0.0f, 0.0f, 2.0f));
 }
 
-TEST(BrickFormat, CompactRadianceBracketsAreTheNeighbouringUnsignedFloats) {
-    const std::vector<double> eleven = unsignedFloatValues(6);
-    const std::vector<double> ten = unsignedFloatValues(5);
-    EXPECT_EQ(eleven.back(), 65024.0);  // GL's largest 11-bit float
-    EXPECT_EQ(ten.back(), 64512.0);     // and 10-bit float
-    expectBracketsAreTheNeighbours(BrickFormat::Compact, 0, eleven);
-    expectBracketsAreTheNeighbours(BrickFormat::Compact, 1, eleven);
-    expectBracketsAreTheNeighbours(BrickFormat::Compact, 2, ten);
-    // Above the largest value: the largest and infinity.
-    const std::array<float, 2> over = formatBracket(BrickFormat::Compact, 0, 1e6f);
-    EXPECT_EQ(over[0], 65024.0f);
-    EXPECT_EQ(over[1], std::numeric_limits<float>::infinity());
-}
-
-TEST(BrickFormat, Rgba16fBracketsAreTheNeighbouringHalves) {
-    const std::vector<double> halves = halfValues();
-    for (int channel = 0; channel < 4; ++channel)
-        expectBracketsAreTheNeighbours(BrickFormat::Rgba16f, channel, halves);
-}
-
-TEST(BrickFormat, CompactOpacityIsInStepsOf255th) {
-    for (int code = 0; code <= 255; ++code) {
-        const float exact = float(code) / 255.0f;
-        const std::array<float, 2> at = formatBracket(BrickFormat::Compact, 3, exact);
-        EXPECT_EQ(std::lround(at[0] * 255.0f), code);
-        EXPECT_EQ(std::lround(at[1] * 255.0f), code);
+TEST(BrickFormat, OpacityCodesAreTheNearestStepsOf255th) {
+    for (int code = 0; code <= 255; ++code)
+        EXPECT_EQ(packOpacity8(float(code) / 255.0f), code);
+    EXPECT_EQ(packOpacity8(0.41666667f), 106);  // 106.25
+    EXPECT_EQ(packOpacity8(106.6f / 255.0f), 107);
+    EXPECT_EQ(packOpacity8(-0.5f), 0);
+    EXPECT_EQ(packOpacity8(7.0f), 255);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int i = 0; i < 10000; ++i) {
+        const float a = unit(rng);
+        EXPECT_LE(std::abs(double(packOpacity8(a)) - double(a) * 255.0), 0.5 + 1e-4) << a;
     }
-    const std::array<float, 2> between = formatBracket(BrickFormat::Compact, 3, 0.41666667f);
-    EXPECT_EQ(std::lround(between[0] * 255.0f), 106);
-    EXPECT_EQ(std::lround(between[1] * 255.0f), 107);
-    // A stored value is matched by its code: a conversion an ulp from code / 255 still holds.
-    EXPECT_TRUE(storedInFormatBracket(BrickFormat::Compact, 3, 0.41666667f,
-                                      std::nextafter(106.0f / 255.0f, 1.0f)));
-    EXPECT_FALSE(storedInFormatBracket(BrickFormat::Compact, 3, 0.41666667f, 105.0f / 255.0f));
-    EXPECT_FALSE(storedInFormatBracket(BrickFormat::Compact, 3, 0.41666667f, 0.4165f));
-    // Radiance channels compare exactly.
-    EXPECT_TRUE(storedInFormatBracket(BrickFormat::Compact, 0, 1.0f, 1.0f));
-    EXPECT_FALSE(storedInFormatBracket(BrickFormat::Compact, 0, 1.0f, std::nextafter(1.0f, 2.0f)));
+}
+
+TEST(BrickFormat, StoredTexelsAreCheckedExactlyForCompactAndWithinTheHalfBracketForRgba16f) {
+    const glm::vec4 exact(0.3f, 1.7f, 0.01f, 0.41666667f);
+    const glm::vec4 compact = encodeCompactTexel(exact);
+    EXPECT_TRUE(storedInFormat(BrickFormat::Compact, exact, compact));
+    // The opacity by its code: a conversion an ulp from code / 255 still holds.
+    glm::vec4 nearby = compact;
+    nearby.a = std::nextafter(compact.a, 1.0f);
+    EXPECT_TRUE(storedInFormat(BrickFormat::Compact, exact, nearby));
+    nearby.a = 107.0f / 255.0f;
+    EXPECT_FALSE(storedInFormat(BrickFormat::Compact, exact, nearby));
+    nearby = compact;
+    nearby.g = std::nextafter(compact.g, 2.0f);
+    EXPECT_FALSE(storedInFormat(BrickFormat::Compact, exact, nearby));
+    // rgba16f: either binary16 neighbour, nothing else.
+    const std::array<float, 2> around = halfBracket(exact.r);
+    EXPECT_LT(around[0], exact.r);
+    EXPECT_GT(around[1], exact.r);
+    EXPECT_TRUE(storedInFormat(BrickFormat::Rgba16f, exact,
+                               glm::vec4(around[0], halfBracket(exact.g)[1],
+                                         halfBracket(exact.b)[0], halfBracket(exact.a)[1])));
+    EXPECT_FALSE(storedInFormat(BrickFormat::Rgba16f, exact, exact));
+}
+
+TEST(BrickFormat, HalfBracketsAreTheNeighbouringHalves) {
+    std::vector<double> halves;
+    for (std::uint32_t bits = 0; bits < 0x7C00u; ++bits)
+        halves.push_back(halfBitsToFloat(static_cast<std::uint16_t>(bits)));
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> logUniform(-26.0, 15.9);
+    std::size_t errors = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const float x = static_cast<float>(std::exp2(logUniform(rng)));
+        const std::array<float, 2> got = halfBracket(x);
+        const auto hi = std::lower_bound(halves.begin(), halves.end(), double(x));
+        const double lo = *hi == double(x) ? *hi : *(hi - 1);
+        if ((double(got[0]) != lo || double(got[1]) != *hi) && ++errors <= 3)
+            ADD_FAILURE() << x << ": " << got[0] << ", " << got[1] << " vs " << lo << ", " << *hi;
+    }
+    EXPECT_EQ(errors, 0u);
 }
 
 TEST(BrickFormat, NamesRoundTripAndAnUnknownOneIsNamedInTheError) {

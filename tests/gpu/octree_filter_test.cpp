@@ -154,9 +154,9 @@ std::uint32_t childTile(const Filtered& f, std::uint32_t node) {
 }
 
 /// Every texel of brick `index` (of a pool of b bricks per axis) against its CPU reference in
-/// the pool's format: each channel one of the two values of the format around the reference's
-/// (formatBracket: RGBA16F, llvmpipe rounds toward zero; the compact format's unsigned floats
-/// and 8-bit opacity).
+/// the pool's format (storedInFormat): rgba16f, each channel one of the two binary16 values
+/// around the reference's (llvmpipe rounds toward zero); compact, exactly the reference's
+/// encodeCompactTexel (the shader encodes it by the same float operations).
 template <typename Reference>
 std::size_t countTexelErrors(const std::vector<glm::vec4>& bricks, std::uint32_t index,
                              std::uint32_t b, BrickFormat format, Reference reference,
@@ -165,14 +165,12 @@ std::size_t countTexelErrors(const std::vector<glm::vec4>& bricks, std::uint32_t
     for (int s = 0; s < 27; ++s) {
         const glm::ivec3 sample(s % 3, (s / 3) % 3, s / 9);
         const glm::vec4 expected = reference(sample);
-        const std::size_t t = brickTexelIn(index, b, sample);
-        for (int k = 0; k < 4; ++k) {
-            const float gpu = bricks[t][k];
-            if (!storedInFormatBracket(format, k, expected[k], gpu) && ++errors <= 3)
-                ADD_FAILURE() << what << " brick " << index << " sample " << sample.x << sample.y
-                              << sample.z << " channel " << k << ": " << gpu << " vs "
-                              << expected[k];
-        }
+        const glm::vec4 gpu = bricks[brickTexelIn(index, b, sample)];
+        if (!storedInFormat(format, expected, gpu) && ++errors <= 3)
+            ADD_FAILURE() << what << " brick " << index << " sample " << sample.x << sample.y
+                          << sample.z << ": " << gpu.r << " " << gpu.g << " " << gpu.b << " "
+                          << gpu.a << " vs " << expected.r << " " << expected.g << " " << expected.b
+                          << " " << expected.a;
     }
     return errors;
 }
@@ -449,8 +447,8 @@ TEST(OctreeFilter, RandomSparseDirectionalBricksEqualTheDenseDirectionalChain) {
     expectDirectionalBricksMatchDense(f, dense, n);
 }
 
-// The compact brick format (R11F_G11F_B10F radiance, R8 opacity): the same bricks, each texel
-// one of the format's two values around the reference's.
+// The compact brick format (RGB9_E5 radiance, R8 opacity): the same bricks, each texel
+// exactly the reference's encoded in the format.
 TEST(OctreeFilter, CompactCornellBoxBricksEqualTheDenseChainsInTheFormat) {
     expectSceneBricksMatchDense(makeCornellBox(), 32, false, BrickFormat::Compact);
     expectSceneBricksMatchDense(makeCornellBox(), 32, true, BrickFormat::Compact);

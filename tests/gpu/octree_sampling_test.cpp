@@ -4,6 +4,7 @@
 // volume's level 0 holds them at their cells and is mip-filtered isotropically; the octree
 // filters them into node values and bricks.
 #include "core/grid/voxel_grid_map.hpp"
+#include "core/reference/brick_format.hpp"
 #include "core/reference/cpu_octree_bricks.hpp"
 #include "core/reference/volume_filter.hpp"
 #include "core/reference/voxel_fragments.hpp"
@@ -44,8 +45,10 @@ std::size_t cellIndex(const glm::uvec3& c, int n) {
 
 /// Both volumes of the same leaf values, and the CPU view needed to classify sample points.
 struct Volumes {
-    explicit Volumes(const VoxelGridMap& g)
-        : grid(g), dense(DenseVolume::allocate(g, false, kBudget)) {}
+    explicit Volumes(const VoxelGridMap& g, BrickFormat format = BrickFormat::Rgba16f)
+        : grid(g),
+          dense(DenseVolume::allocate(g, false, kBudget)),
+          filter(OctreeFilterOptions{.brickFormat = format}) {}
 
     VoxelGridMap grid;
     DenseVolume dense;
@@ -199,6 +202,24 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
     return m;
 }
 
+/// The bricks' own rounding beyond fp16's, channel k, for texels whose channels are up to
+/// `magnitude`: the compact format stores each texel's radiance as the nearest RGB9_E5 value,
+/// within half a step of its shared exponent, and the step is at most 1/256 of the texel's
+/// largest channel (its mantissa is 256..511 steps), so 2^-9 of the largest channel (2^-25 at
+/// the smallest exponent); the opacity's 8-bit code is within 1/510. Trilinear weights sum to 1,
+/// so a filtered sample is off by no more than that of the footprint's largest texel. The
+/// opacity gets 2/255: llvmpipe filters an 8-bit normalised texture in 8-bit fixed point, so the
+/// filtered value is itself a multiple of 1/255 (measured: 15/255 where the texels' exact mean
+/// was 13.86/255). rgba16f: 0 (the fp16 ulp is in the tolerance already).
+double brickFormatStep(const Volumes& v, int k, const glm::vec4& magnitude) {
+    if (v.filter.brickFormat() != BrickFormat::Compact)
+        return 0.0;
+    if (k == 3)
+        return 2.0 / 255.0;
+    const double largest = std::max({magnitude.r, magnitude.g, magnitude.b});
+    return std::ldexp(1.0, -9) * largest + std::ldexp(1.0, -25);
+}
+
 /// Compares the two implementations at random points. Where the point's brick exists at both
 /// levels (a brick counts absent cells as 0 exactly as the dense texture does), the brick
 /// reproduces the dense level's trilinear function exactly, so the values agree up to fp16
@@ -238,7 +259,8 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
         for (int k = 0; k < 4; ++k) {
             const double d = std::abs(double(dense[i][k]) - double(octree[i][k]));
             const double tolerance = (coarse + 2) * std::ldexp(1.0, -10) * scale[k] +
-                                     std::ldexp(1.0, -13) * largest[k] + std::ldexp(1.0, -24);
+                                     std::ldexp(1.0, -13) * largest[k] + std::ldexp(1.0, -24) +
+                                     brickFormatStep(v, k, scale);
             diff = std::max(diff, d);
             within = within && d <= tolerance;
             if (exists)
@@ -306,7 +328,7 @@ void compareFetchedVoxels(const Volumes& v, const char* name, int count, unsigne
             for (int k = 0; k < 4; ++k) {
                 const float tolerance =
                     float(mip + 2) * std::ldexp(1.0f, -10) * std::abs(dense[i][k]) +
-                    std::ldexp(1.0f, -24);
+                    std::ldexp(1.0f, -24) + float(brickFormatStep(v, k, glm::abs(dense[i])));
                 if (!(std::abs(dense[i][k] - octree[i][k]) <= tolerance) && ++failures <= 5)
                     ADD_FAILURE() << name << ": fetch " << i << " level " << mip << " channel " << k
                                   << ": dense " << dense[i][k] << " octree " << octree[i][k];
@@ -354,16 +376,14 @@ glm::vec4 premultipliedAlbedo(std::uint32_t rgba8) {
     return {u.r * u.a, u.g * u.a, u.b * u.a, u.a};
 }
 
-}  // namespace
-
-TEST(OctreeSampling, CornellBoxMatchesTheDenseVolume) {
+void expectCornellBoxMatchesTheDenseVolume(BrickFormat format, const char* name) {
     const int n = 32;
     const Scene scene = makeCornellBox();
     const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), n);
     const GpuScene gpuScene(scene);
     VoxelFragmentListStage fragments;
     fragments.run(gpuScene, grid);
-    Volumes v(grid);
+    Volumes v(grid, format);
     buildOctree(v, fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment());
     // The leaves' premultiplied albedo (octree_leaves), the values light injection would replace.
     OctreeLeavesStage leaves;
@@ -373,12 +393,12 @@ TEST(OctreeSampling, CornellBoxMatchesTheDenseVolume) {
     filterBoth(v, [&](std::uint32_t slot, const glm::uvec3&) {
         return premultipliedAlbedo(albedo[slot]);
     });
-    compareAtRandomPoints(v, "cornell 32", 20000, 1);
-    compareFetchedVoxels(v, "cornell 32", 4000, 2);
-    expectZeroFarFromGeometry(v, "cornell 32");
+    compareAtRandomPoints(v, name, 20000, 1);
+    compareFetchedVoxels(v, name, 4000, 2);
+    expectZeroFarFromGeometry(v, name);
 }
 
-TEST(OctreeSampling, RandomSparseSetMatchesTheDenseVolume) {
+void expectRandomSparseSetMatchesTheDenseVolume(BrickFormat format, const char* name) {
     const int n = 32;
     // An origin and voxel size that are not round, so that world-to-grid arithmetic is exercised.
     const VoxelGridMap grid(glm::dvec3(-1.3, 0.25, 2.1), 0.0625, n);
@@ -389,7 +409,7 @@ TEST(OctreeSampling, RandomSparseSetMatchesTheDenseVolume) {
         words.push_back(packVoxelPosition({coord(rng), coord(rng), coord(rng)}));
     const GlBuffer fragments =
         GlBuffer::fromValues("test_positions", std::span<const std::uint32_t>(words));
-    Volumes v(grid);
+    Volumes v(grid, format);
     buildOctree(v, fragments, std::uint32_t(words.size()), 1);
     std::uniform_real_distribution<float> value(0.0f, 1.0f);
     filterBoth(v, [&](std::uint32_t, const glm::uvec3& cell) {
@@ -402,9 +422,26 @@ TEST(OctreeSampling, RandomSparseSetMatchesTheDenseVolume) {
         const float a = std::max(value(rng), 0.05f);
         return glm::vec4(value(rng) * a, value(rng) * a, 4.0f * value(rng) * a, a);
     });
-    compareAtRandomPoints(v, "random 32", 20000, 3);
-    compareFetchedVoxels(v, "random 32", 4000, 4);
-    expectZeroFarFromGeometry(v, "random 32");
+    compareAtRandomPoints(v, name, 20000, 3);
+    compareFetchedVoxels(v, name, 4000, 4);
+    expectZeroFarFromGeometry(v, name);
+}
+
+}  // namespace
+
+TEST(OctreeSampling, CornellBoxMatchesTheDenseVolume) {
+    expectCornellBoxMatchesTheDenseVolume(BrickFormat::Rgba16f, "cornell 32");
+}
+
+TEST(OctreeSampling, RandomSparseSetMatchesTheDenseVolume) {
+    expectRandomSparseSetMatchesTheDenseVolume(BrickFormat::Rgba16f, "random 32");
+}
+
+// The compact brick format (RGB9_E5 radiance beside an R8 opacity pool, sampled together):
+// the same trilinear function within the format's rounding (brickFormatStep).
+TEST(OctreeSampling, CompactBricksMatchTheDenseVolumeWithinTheirFormat) {
+    expectCornellBoxMatchesTheDenseVolume(BrickFormat::Compact, "cornell 32 compact");
+    expectRandomSparseSetMatchesTheDenseVolume(BrickFormat::Compact, "random 32 compact");
 }
 
 TEST(OctreeSampling, ConeTraceCompilesTheOctreeProgram) {
