@@ -15,8 +15,8 @@
 // directional bricks of the direction's values, in the directional pool at
 // d * uFilter.directionalStride + brick: the neighbour descents are made once for all 7.
 // SVOGI_BRICK_COMPACT: the compact brick format (core/reference/brick_format.hpp): the
-// premultiplied radiance as RGB9_E5 codes through an R32UI view of the pool, the opacity as 8-bit
-// codes into an R8 pool beside it (image units 2 and 3), both encoded here
+// premultiplied radiance as RGB9_E5 codes through an R32UI view of the pool, the opacity as 16-bit
+// codes into an R16 pool beside it (image units 2 and 3), both encoded here
 // (include/brick_format.glsl); 0: RGBA16F pools.
 // Bindings: shared/bindings.h.
 #include "shared/bindings.h"
@@ -37,10 +37,10 @@ layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
 #if SVOGI_BRICK_COMPACT
 #include "include/brick_format.glsl"
 layout(binding = 0, r32ui) uniform writeonly uimage3D uBrickPool;
-layout(binding = 2, r8ui) uniform writeonly uimage3D uBrickOpacity;
+layout(binding = 2, r16ui) uniform writeonly uimage3D uBrickOpacity;
 #if SVOGI_FILTER_DIRECTIONAL
 layout(binding = 1, r32ui) uniform writeonly uimage3D uDirectionalBrickPool;
-layout(binding = 3, r8ui) uniform writeonly uimage3D uDirectionalOpacity;
+layout(binding = 3, r16ui) uniform writeonly uimage3D uDirectionalOpacity;
 #endif
 #else
 layout(binding = 0, rgba16f) uniform writeonly image3D uBrickPool;
@@ -60,7 +60,7 @@ void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
             brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o;
 #if SVOGI_BRICK_COMPACT
         imageStore(uDirectionalBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
-        imageStore(uDirectionalOpacity, texel, uvec4(packOpacity8(value.a)));
+        imageStore(uDirectionalOpacity, texel, uvec4(packOpacity16(value.a)));
 #else
         imageStore(uDirectionalBrickPool, texel, value);
 #endif
@@ -70,7 +70,7 @@ void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
     const ivec3 texel = brickOrigin(brick, uFilter.bricksPerAxis) + o;
 #if SVOGI_BRICK_COMPACT
     imageStore(uBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
-    imageStore(uBrickOpacity, texel, uvec4(packOpacity8(value.a)));
+    imageStore(uBrickOpacity, texel, uvec4(packOpacity16(value.a)));
 #else
     imageStore(uBrickPool, texel, value);
 #endif

@@ -23,7 +23,7 @@ BrickFormat parseBrickFormat(std::string_view text, const std::string& what) {
 }
 
 std::size_t brickTexelBytes(BrickFormat format) {
-    return format == BrickFormat::Compact ? 4 + 1 : 8;
+    return format == BrickFormat::Compact ? 4 + 2 : 8;
 }
 
 namespace {
@@ -66,15 +66,16 @@ glm::vec3 unpackRgb9e5(std::uint32_t bits) {
             std::ldexp(float((bits >> 18) & 511u), exponent)};
 }
 
-std::uint8_t packOpacity8(float opacity) {
+std::uint16_t packOpacity16(float opacity) {
     const float a = opacity > 0.0f ? std::min(opacity, 1.0f) : 0.0f;
-    const float scaled = a * 255.0f;
-    // The shader's float sum scaled + 0.5 is exact for scaled <= 255, so the double one equals it.
-    return static_cast<std::uint8_t>(std::floor(double(scaled) + 0.5));
+    const float scaled = a * 65535.0f;
+    // The shader's float sum scaled + 0.5 is exact for scaled <= 65535, so the double one equals
+    // it.
+    return static_cast<std::uint16_t>(std::floor(double(scaled) + 0.5));
 }
 
 glm::vec4 encodeCompactTexel(const glm::vec4& value) {
-    return {unpackRgb9e5(packRgb9e5(glm::vec3(value))), float(packOpacity8(value.a)) / 255.0f};
+    return {unpackRgb9e5(packRgb9e5(glm::vec3(value))), float(packOpacity16(value.a)) / 65535.0f};
 }
 
 std::array<float, 2> halfBracket(float x) {
@@ -90,10 +91,10 @@ std::array<float, 2> halfBracket(float x) {
 bool storedInFormat(BrickFormat format, const glm::vec4& exact, const glm::vec4& stored) {
     if (format == BrickFormat::Compact) {
         const glm::vec4 expected = encodeCompactTexel(exact);
-        const long code = std::lround(double(stored.a) * 255.0);
+        const long code = std::lround(double(stored.a) * 65535.0);
         return glm::vec3(stored) == glm::vec3(expected) &&
-               std::abs(double(stored.a) - double(code) / 255.0) <= 1e-6 &&
-               code == long(packOpacity8(exact.a));
+               std::abs(double(stored.a) - double(code) / 65535.0) <= 1e-6 &&
+               code == long(packOpacity16(exact.a));
     }
     for (int k = 0; k < 4; ++k) {
         const std::array<float, 2> around = halfBracket(exact[k]);

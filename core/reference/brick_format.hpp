@@ -7,8 +7,8 @@
 //            implementation (llvmpipe truncates), so the bound stated here is the bracket: the
 //            stored value is one of the two binary16 values around the exact one.
 //   compact: the premultiplied radiance as RGB9_E5 (three 9-bit mantissas and one shared 5-bit
-//            exponent, GL 4.6 section 8.5.2) and the opacity as an 8-bit code beside it (R8,
-//            steps of 1/255), 5 bytes a texel. The shaders encode both themselves
+//            exponent, GL 4.6 section 8.5.2) and the opacity as a 16-bit code beside it
+//            (R16, steps of 1/65535), 6 bytes a texel. The shaders encode both themselves
 //            (shaders/include/brick_format.glsl, through integer views of the textures), to the
 //            nearest representable value with ties to even, by the same float operations as
 //            encodeCompactTexel here: the stored texel is exactly encodeCompactTexel's, on any
@@ -43,8 +43,9 @@ inline constexpr float kRgb9e5Max = 65408.0f;
 std::uint32_t packRgb9e5(const glm::vec3& rgb);
 /// The value an RGB9_E5 texel holds (exact in float).
 glm::vec3 unpackRgb9e5(std::uint32_t bits);
-/// The 8-bit code of an opacity: round(clamp(a, 0, 1) * 255) to nearest, ties to even.
-std::uint8_t packOpacity8(float opacity);
+/// The 16-bit code of an opacity: floor(clamp(a, 0, 1) * 65535 + 0.5), the product rounded to
+/// float first.
+std::uint16_t packOpacity16(float opacity);
 /// The texel the compact format stores for premultiplied (rgb, opacity): unpack of the packs.
 glm::vec4 encodeCompactTexel(const glm::vec4& value);
 
@@ -53,7 +54,8 @@ std::array<float, 2> halfBracket(float x);
 
 /// Whether `stored` (a texel as the GPU returns it in float) is what `format` may store for the
 /// exact value `exact`: compact, encodeCompactTexel(exact) with the opacity compared by its
-/// 8-bit code (the normalised-to-float conversion need not give the float nearest code / 255;
+/// 16-bit code (the normalised-to-float conversion need not give the float nearest
+/// code / 65535;
 /// llvmpipe's is an ulp off); rgba16f, per channel one of halfBracket(exact).
 bool storedInFormat(BrickFormat format, const glm::vec4& exact, const glm::vec4& stored);
 

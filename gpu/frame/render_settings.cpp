@@ -320,7 +320,7 @@ std::vector<RenderSetting> makeSettings() {
         r.label = "brick format";
         r.help =
             "The octree's brick texels: rgba16f (8 bytes) or compact (RGB9_E5 radiance "
-            "and an 8-bit opacity, 5 bytes; docs/octree.md, \"Brick formats\"); the dense volume "
+            "and a 16-bit opacity, 6 bytes; docs/octree.md, \"Brick formats\"); the dense volume "
             "stays RGBA16F";
         r.type = T::Word;
         r.group = G::Voxels;

@@ -25,9 +25,9 @@ BrickPool::BrickPool(const char* label, std::uint32_t bricksPerAxis, BrickFormat
     if (!compact)
         return;
     const std::string opacityLabel = std::string(label) + "_opacity";
-    m_opacity = makePoolTexture(opacityLabel, bricksPerAxis, GL_R8);
+    m_opacity = makePoolTexture(opacityLabel, bricksPerAxis, GL_R16);
     m_colourCodes = m_colour.view(GL_R32UI, std::string(label) + "_codes");
-    m_opacityCodes = m_opacity.view(GL_R8UI, opacityLabel + "_codes");
+    m_opacityCodes = m_opacity.view(GL_R16UI, opacityLabel + "_codes");
 }
 
 void BrickPool::clear() {
@@ -36,7 +36,7 @@ void BrickPool::clear() {
         return;
     }
     m_colourCodes.clear(0, GL_RED_INTEGER, GL_UNSIGNED_INT);
-    m_opacityCodes.clear(0, GL_RED_INTEGER, GL_UNSIGNED_BYTE);
+    m_opacityCodes.clear(0, GL_RED_INTEGER, GL_UNSIGNED_SHORT);
 }
 
 void BrickPool::bindImages(unsigned colourUnit, unsigned opacityUnit) const {

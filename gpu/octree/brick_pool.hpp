@@ -3,9 +3,9 @@
 // docs/octree.md, "Brick formats"): GL_TEXTURE_3D of 3B texels per axis holding B^3 bricks,
 // brick p at texel 3 (p % B, (p / B) % B, p / B^2), linear filtering, unwritten texels 0.
 //   rgba16f: colour() is RGBA16F (premultiplied radiance and opacity), opacity() is empty;
-//   compact: colour() is RGB9_E5 (premultiplied radiance), opacity() R8 (opacity); the filter
+//   compact: colour() is RGB9_E5 (premultiplied radiance), opacity() R16 (opacity); the filter
 //            writes their codes, encoded in the shader (shaders/include/brick_format.glsl),
-//            through R32UI and R8UI views of them (image units take no RGB9_E5).
+//            through R32UI and R16UI views of them (image units take no RGB9_E5).
 // The filter writes it through image units (bindImages), cone tracing samples it (bindSamplers):
 // the shaders read the format from their define SVOGI_BRICK_COMPACT (octree_bricks.comp.glsl) or
 // from uVolume.compactBricks (octree_volume_sampling.glsl).
@@ -38,7 +38,7 @@ class BrickPool {
     /// Every texel to 0.
     void clear();
     /// For writing: the colour at image unit `colourUnit`, the opacity (compact) at
-    /// `opacityUnit`: rgba16f as RGBA16F, compact through its R32UI and R8UI views.
+    /// `opacityUnit`: rgba16f as RGBA16F, compact through its R32UI and R16UI views.
     void bindImages(unsigned colourUnit, unsigned opacityUnit) const;
     /// For sampling: the colour at texture unit `colourUnit`, the opacity (compact) at
     /// `opacityUnit`.

@@ -1,6 +1,6 @@
 // The compact brick format's encoders (core/reference/brick_format.hpp, whose packRgb9e5 and
-// packOpacity8 do the same float operations, so the CPU reference is exact): the filter writes
-// their codes through integer views of the RGB9_E5 and R8 pools (gpu/octree/brick_pool.hpp).
+// packOpacity16 do the same float operations, so the CPU reference is exact): the filter writes
+// their codes through integer views of the RGB9_E5 and R16 pools (gpu/octree/brick_pool.hpp).
 
 // RGB9_E5 of rgb, GL 4.6 section 8.5.2 (N = 9, B = 15): channels clamped to [0, 65408] (NaN to
 // 0), red in bits 0..8, green 9..17, blue 18..26, the shared exponent 27..31. Products with
@@ -23,11 +23,11 @@ uint packRgb9e5(vec3 rgb) {
            (brickMantissa(c.b, exponent) << 18) | (uint(exponent) << 27);
 }
 
-// The 8-bit code of an opacity: floor(clamp(a, 0, 1) 255 + 0.5), the product rounded first
-// (precise: no fused multiply-add), as packOpacity8.
-uint packOpacity8(float opacity) {
+// The 16-bit code of an opacity: floor(clamp(a, 0, 1) 65535 + 0.5), the product rounded first
+// (precise: no fused multiply-add), as packOpacity16.
+uint packOpacity16(float opacity) {
     const float a = opacity > 0.0 ? min(opacity, 1.0) : 0.0;
-    precise float scaled = a * 255.0;
+    precise float scaled = a * 65535.0;
     precise float shifted = scaled + 0.5;
     return uint(floor(shifted));
 }

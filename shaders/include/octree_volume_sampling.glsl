@@ -2,7 +2,7 @@
 // (cone_tracing.glsl; docs/octree.md, "Cone tracing"): the node pool (SSBO, descended from the
 // root) and the brick pool (3D texture, 3x3x3 bricks at texel 3 (t % B, (t / B) % B,
 // t / B^2), linear filtering; gpu/octree/octree_filter.hpp) over the grid of a VoxelGridMap.
-// The pools are RGBA16F, or with uVolume.compactBricks = 1 RGB9_E5 radiance beside an R8
+// The pools are RGBA16F, or with uVolume.compactBricks = 1 RGB9_E5 radiance beside an R16
 // opacity pool of the same layout (gpu/octree/brick_pool.hpp), filtered at the same coordinate.
 // Mip level m of the interface has the cells of octree level L - 1 - m (m = 0: the leaves), and
 // lives in the bricks of their parents, octree level L - 2 - m (the root's virtual parent,

@@ -1,6 +1,6 @@
 // The brick formats' CPU encoders (core/reference/brick_format.hpp) against independent
 // references: RGB9_E5 against a search over its shared exponents, the opacity codes against
-// round(a 255), the binary16 bracket against the halves enumerated from their bits.
+// round(a 65535), the binary16 bracket against the halves enumerated from their bits.
 #include "core/reference/brick_format.hpp"
 #include "core/error.hpp"
 #include "core/reference/packed_attributes.hpp"
@@ -80,18 +80,18 @@ TEST(BrickFormat, Rgb9e5IsTheNearestSharedExponentValue) {
     EXPECT_EQ(unpackRgb9e5(packRgb9e5(glm::vec3(nan, -1.0f, 2.0f))), glm::vec3(0.0f, 0.0f, 2.0f));
 }
 
-TEST(BrickFormat, OpacityCodesAreTheNearestStepsOf255th) {
-    for (int code = 0; code <= 255; ++code)
-        EXPECT_EQ(packOpacity8(float(code) / 255.0f), code);
-    EXPECT_EQ(packOpacity8(0.41666667f), 106);  // 106.25
-    EXPECT_EQ(packOpacity8(106.6f / 255.0f), 107);
-    EXPECT_EQ(packOpacity8(-0.5f), 0);
-    EXPECT_EQ(packOpacity8(7.0f), 255);
+TEST(BrickFormat, OpacityCodesAreTheNearestStepsOf65535th) {
+    for (int code = 0; code <= 65535; ++code)
+        EXPECT_EQ(packOpacity16(float(code) / 65535.0f), code);
+    EXPECT_EQ(packOpacity16(0.41666667f), 27306);  // 27306.25
+    EXPECT_EQ(packOpacity16(27306.6f / 65535.0f), 27307);
+    EXPECT_EQ(packOpacity16(-0.5f), 0);
+    EXPECT_EQ(packOpacity16(7.0f), 65535);
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     for (int i = 0; i < 10000; ++i) {
         const float a = unit(rng);
-        EXPECT_LE(std::abs(double(packOpacity8(a)) - double(a) * 255.0), 0.5 + 1e-4) << a;
+        EXPECT_LE(std::abs(double(packOpacity16(a)) - double(a) * 65535.0), 0.5 + 1e-2) << a;
     }
 }
 
@@ -99,11 +99,11 @@ TEST(BrickFormat, StoredTexelsAreCheckedExactlyForCompactAndWithinTheHalfBracket
     const glm::vec4 exact(0.3f, 1.7f, 0.01f, 0.41666667f);
     const glm::vec4 compact = encodeCompactTexel(exact);
     EXPECT_TRUE(storedInFormat(BrickFormat::Compact, exact, compact));
-    // The opacity by its code: a conversion an ulp from code / 255 still holds.
+    // The opacity by its code: a conversion an ulp from code / 65535 still holds.
     glm::vec4 nearby = compact;
     nearby.a = std::nextafter(compact.a, 1.0f);
     EXPECT_TRUE(storedInFormat(BrickFormat::Compact, exact, nearby));
-    nearby.a = 107.0f / 255.0f;
+    nearby.a = 27307.0f / 65535.0f;
     EXPECT_FALSE(storedInFormat(BrickFormat::Compact, exact, nearby));
     nearby = compact;
     nearby.g = std::nextafter(compact.g, 2.0f);
@@ -140,7 +140,7 @@ TEST(BrickFormat, NamesRoundTripAndAnUnknownOneIsNamedInTheError) {
     for (const BrickFormat f : {BrickFormat::Rgba16f, BrickFormat::Compact})
         EXPECT_EQ(parseBrickFormat(brickFormatName(f), "x"), f);
     EXPECT_EQ(brickTexelBytes(BrickFormat::Rgba16f), 8u);
-    EXPECT_EQ(brickTexelBytes(BrickFormat::Compact), 5u);
+    EXPECT_EQ(brickTexelBytes(BrickFormat::Compact), 6u);
     try {
         parseBrickFormat("rgb9e5", "--brick-format rgb9e5");
         FAIL() << "no error";

@@ -141,9 +141,31 @@ TEST(ConeModel, APlaneAloneNeitherLightsNorOccludesNorShadowsItself) {
 // is no indirect light anywhere on it, in particular none on the faces the sun does not see.
 // Every sample lies in front of its surface's tangent plane, and the box's other faces lie
 // behind it, so the cones read nothing of the box.
+namespace {
+
+// The volumes the leak tests hold to the same bounds: the dense volume, the octree, and the
+// octree with compact bricks (RGB9_E5 and a 16-bit opacity; docs/octree.md, "Brick formats").
+struct VolumeUnderTest {
+    const char* name;
+    VolumeKind volume;
+    BrickFormat bricks;
+    RenderOptions options(int resolution, int size, ConeTraceMode mode) const {
+        RenderOptions o = test::frameOptions(volume, resolution, size, mode);
+        o.brickFormat = bricks;
+        return o;
+    }
+};
+const VolumeUnderTest kVolumesUnderTest[] = {
+    {"dense", VolumeKind::Dense, BrickFormat::Rgba16f},
+    {"octree", VolumeKind::Octree, BrickFormat::Rgba16f},
+    {"octree, compact bricks", VolumeKind::Octree, BrickFormat::Compact},
+};
+
+}  // namespace
+
 TEST(ConeModel, AClosedBoxLitFromOneSideGetsNoIndirectLight) {
-    for (VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
-        SCOPED_TRACE(volume == VolumeKind::Dense ? "dense" : "octree");
+    for (const VolumeUnderTest& v : kVolumesUnderTest) {
+        SCOPED_TRACE(v.name);
         Scene s;
         s.name = "box";
         s.materials.push_back({.name = "white", .baseColorFactor = {0.8f, 0.8f, 0.8f, 1.0f}});
@@ -157,7 +179,7 @@ TEST(ConeModel, AClosedBoxLitFromOneSideGetsNoIndirectLight) {
                              .position = {1.6f, 1.2f, -1.4f},
                              .target = {0.0f, 0.0f, 0.0f},
                              .yfov = glm::radians(50.0f)});
-        RenderPipeline p(s, test::frameOptions(volume, 64, 96, ConeTraceMode::Indirect));
+        RenderPipeline p(s, v.options(64, 96, ConeTraceMode::Indirect));
         p.renderFrame();
         const auto pixels = surfacePixels(p);
         ASSERT_GT(pixels.size(), 1500u);
@@ -203,9 +225,9 @@ TEST(ConeModel, AOneVoxelWallBetweenTwoRoomsKeepsMostOfTheLightOut) {
                          .position = {1.9f, 0.8f, 0.5f},
                          .target = {1.1f, 0.2f, 0.5f},
                          .yfov = glm::radians(80.0f)});
-    for (VolumeKind volume : {VolumeKind::Dense, VolumeKind::Octree}) {
-        SCOPED_TRACE(volume == VolumeKind::Dense ? "dense" : "octree");
-        RenderPipeline p(s, test::frameOptions(volume, 32, 64, ConeTraceMode::Indirect));
+    for (const VolumeUnderTest& v : kVolumesUnderTest) {
+        SCOPED_TRACE(v.name);
+        RenderPipeline p(s, v.options(32, 64, ConeTraceMode::Indirect));
         double mean[2] = {0.0, 0.0};
         for (int camera = 0; camera < 2; ++camera) {
             p.setCamera(s.cameras[static_cast<std::size_t>(camera)]);

@@ -447,7 +447,7 @@ TEST(OctreeFilter, RandomSparseDirectionalBricksEqualTheDenseDirectionalChain) {
     expectDirectionalBricksMatchDense(f, dense, n);
 }
 
-// The compact brick format (RGB9_E5 radiance, R8 opacity): the same bricks, each texel
+// The compact brick format (RGB9_E5 radiance, R16 opacity): the same bricks, each texel
 // exactly the reference's encoded in the format.
 TEST(OctreeFilter, CompactCornellBoxBricksEqualTheDenseChainsInTheFormat) {
     expectSceneBricksMatchDense(makeCornellBox(), 32, false, BrickFormat::Compact);
@@ -455,7 +455,7 @@ TEST(OctreeFilter, CompactCornellBoxBricksEqualTheDenseChainsInTheFormat) {
 }
 
 TEST(OctreeFilter, CompactRandomSparseHdrBricksEqualTheDenseChainsInTheFormat) {
-    // Partial opacities and blue up to 3 (above the 8-bit range of the opacity's format).
+    // Partial opacities and blue up to 3 (above 1, where the opacity's format ends).
     const int n = 16;
     const std::vector<glm::uvec3> voxels = randomVoxels(n, 400, 11);
     std::mt19937 rng(5);
@@ -465,7 +465,7 @@ TEST(OctreeFilter, CompactRandomSparseHdrBricksEqualTheDenseChainsInTheFormat) {
     buildFiltered(f, fragments, std::uint32_t(voxels.size()), 1, n, [&](const glm::uvec3& c) {
         return dense[c.x + std::size_t(n) * (c.y + std::size_t(n) * c.z)];
     });
-    EXPECT_EQ(f.filter.brickPool().bytes(), std::size_t(27) * 5 * f.filter.bricksPerAxis() *
+    EXPECT_EQ(f.filter.brickPool().bytes(), std::size_t(27) * 6 * f.filter.bricksPerAxis() *
                                                 f.filter.bricksPerAxis() *
                                                 f.filter.bricksPerAxis());
     expectBricksMatchDense(f, dense, n);

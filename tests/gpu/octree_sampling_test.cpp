@@ -206,16 +206,17 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
 /// `magnitude`: the compact format stores each texel's radiance as the nearest RGB9_E5 value,
 /// within half a step of its shared exponent, and the step is at most 1/256 of the texel's
 /// largest channel (its mantissa is 256..511 steps), so 2^-9 of the largest channel (2^-25 at
-/// the smallest exponent); the opacity's 8-bit code is within 1/510. Trilinear weights sum to 1,
-/// so a filtered sample is off by no more than that of the footprint's largest texel. The
-/// opacity gets 2/255: llvmpipe filters an 8-bit normalised texture in 8-bit fixed point, so the
-/// filtered value is itself a multiple of 1/255 (measured: 15/255 where the texels' exact mean
-/// was 13.86/255). rgba16f: 0 (the fp16 ulp is in the tolerance already).
+/// the smallest exponent); the opacity's 16-bit code is within 1/131070. Trilinear weights sum to
+/// 1, so a filtered sample is off by no more than that of the footprint's largest texel. The
+/// opacity gets 2/65535: the filtered value may be quantised to the format's steps too (llvmpipe
+/// filters an 8-bit normalised texture in 8-bit fixed point: an R8 opacity measured 15/255
+/// where the texels' exact mean was 13.86/255). rgba16f: 0 (the fp16 ulp is in the tolerance
+/// already).
 double brickFormatStep(const Volumes& v, int k, const glm::vec4& magnitude) {
     if (v.filter.brickFormat() != BrickFormat::Compact)
         return 0.0;
     if (k == 3)
-        return 2.0 / 255.0;
+        return 2.0 / 65535.0;
     const double largest = std::max({magnitude.r, magnitude.g, magnitude.b});
     return std::ldexp(1.0, -9) * largest + std::ldexp(1.0, -25);
 }
@@ -437,7 +438,7 @@ TEST(OctreeSampling, RandomSparseSetMatchesTheDenseVolume) {
     expectRandomSparseSetMatchesTheDenseVolume(BrickFormat::Rgba16f, "random 32");
 }
 
-// The compact brick format (RGB9_E5 radiance beside an R8 opacity pool, sampled together):
+// The compact brick format (RGB9_E5 radiance beside an R16 opacity pool, sampled together):
 // the same trilinear function within the format's rounding (brickFormatStep).
 TEST(OctreeSampling, CompactBricksMatchTheDenseVolumeWithinTheirFormat) {
     expectCornellBoxMatchesTheDenseVolume(BrickFormat::Compact, "cornell 32 compact");
