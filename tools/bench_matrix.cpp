@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/io/scene_loader.hpp"
+#include "core/reference/brick_format.hpp"
 #include "core/scene/cornell_box.hpp"
 #include "core/scene/scene_lighting.hpp"
 
@@ -13,8 +14,9 @@
 namespace svogi::tools {
 
 std::string BenchCell::label() const {
-    return fmt::format("{} res {} {} {} {}", scene, resolution, volume,
-                       anisotropic ? "anisotropic" : "isotropic", setting);
+    return fmt::format("{} res {} {} {} {}{}", scene, resolution, volume,
+                       anisotropic ? "anisotropic" : "isotropic", setting,
+                       brickFormat == "rgba16f" ? "" : fmt::format(" {} bricks", brickFormat));
 }
 
 nlohmann::json BenchCell::toJson() const {
@@ -29,6 +31,7 @@ nlohmann::json BenchCell::toJson() const {
             {"aperture_deg", apertureDeg},
             {"step_factor", stepFactor},
             {"shadows", shadows},
+            {"brick_format", brickFormat},
             {"width", width},
             {"height", height}};
 }
@@ -40,6 +43,7 @@ nlohmann::json BenchMatrixOptions::toJson() const {
             {"filterings", filterings},
             {"variation_scenes", variationScenes},
             {"variation_resolution", variationResolution},
+            {"brick_formats", brickFormats},
             {"width", width},
             {"height", height}};
 }
@@ -123,6 +127,22 @@ std::vector<BenchCell> benchMatrix(const BenchMatrixOptions& o) {
                          .stepFactor = v.stepFactor,
                          .shadows = v.shadows});
     }
+    SVOGI_CHECK(!o.brickFormats.empty(), "bench: --brick-formats names no format");
+    for (const std::string& format : o.brickFormats)
+        parseBrickFormat(format, fmt::format("bench: brick format '{}'", format));
+    // The other formats' octree cells after all of the first's, so that a matrix of one format
+    // numbers its cells as before.
+    const std::size_t firstFormatCells = cells.size();
+    for (std::size_t f = 1; f < o.brickFormats.size(); ++f)
+        for (std::size_t i = 0; i < firstFormatCells; ++i)
+            if (cells[i].volume == "octree") {
+                BenchCell c = cells[i];
+                c.brickFormat = o.brickFormats[f];
+                add(std::move(c));
+            }
+    for (std::size_t i = 0; i < firstFormatCells; ++i)
+        if (cells[i].volume == "octree")
+            cells[i].brickFormat = o.brickFormats.front();
     SVOGI_CHECK(!cells.empty(), "bench: the matrix has no cells");
     return cells;
 }

@@ -25,10 +25,14 @@ struct BenchCell {
     float apertureDeg = 60.0f;     ///< diffuse cone aperture
     float stepFactor = 0.5f;       ///< sample spacing in texel layers
     std::string shadows = "maps";  ///< direct light's shadows: "maps" or "cones"
-    int width = 256;               ///< image size
+    /// The octree's brick format (core/reference/brick_format.hpp; the dense volume's cells
+    /// keep "rgba16f", its textures' format).
+    std::string brickFormat = "rgba16f";
+    int width = 256;  ///< image size
     int height = 256;
 
-    /// "cornell_bunny res 128 octree isotropic default".
+    /// "cornell_bunny res 128 octree isotropic default", then " compact bricks" for an octree
+    /// cell of a brick format other than rgba16f.
     std::string label() const;
     /// The cell's fields as written into its record.
     nlohmann::json toJson() const;
@@ -43,6 +47,9 @@ struct BenchMatrixOptions {
     /// Scenes and resolution of the one-at-a-time quality variations; empty scenes: none.
     std::vector<std::string> variationScenes = {"cornell_bunny"};
     int variationResolution = 128;
+    /// The octree cells' brick formats: every octree cell once per format, the first format's
+    /// in the cell's place, the others' after all of the first's.
+    std::vector<std::string> brickFormats = {"rgba16f"};
     int width = 256;
     int height = 256;
 

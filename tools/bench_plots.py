@@ -37,7 +37,8 @@ def load(folder):
 
 def series_key(record):
     cell = record["cell"]
-    return f'{cell["volume"]} {cell["filtering"]}'
+    bricks = cell.get("brick_format", "rgba16f")  # records before step 14 have none
+    return f'{cell["volume"]} {cell["filtering"]}' + ("" if bricks == "rgba16f" else f" {bricks}")
 
 
 def grouped(records, scene):

@@ -107,19 +107,33 @@ std::vector<CellRecordFile> readSweepRecords(const std::vector<fs::path>& folder
     return files;
 }
 
+// "compact bricks" for an octree cell of a brick format other than rgba16f, else empty (records
+// before step 14 have no brick format).
+std::string brickFormatNote(const nlohmann::json& cell) {
+    const std::string format = cell.value("brick_format", std::string("rgba16f"));
+    return format == "rgba16f" ? std::string() : format + " bricks";
+}
+
+// A cell's volume as the tables name it: "octree (compact bricks)".
+std::string volumeLabel(const nlohmann::json& cell) {
+    const std::string note = brickFormatNote(cell);
+    return cell["volume"].get<std::string>() + (note.empty() ? note : " (" + note + ")");
+}
+
 void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
     const std::vector<CellRecordFile> files = readSweepRecords(folders);
 
     std::ostringstream csv;
     csv << "index,scene,resolution,volume,filtering,setting,width,height,frame_ms,frame_p25,"
            "frame_p75,static_build_ms,relight_ms,trace_ms,voxel_structure_bytes,total_bytes,"
-           "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit,host\n";
+           "bytes_per_occupied_voxel,occupied_voxels,mean_r,mean_g,mean_b,device,commit,host,"
+           "brick_format\n";
     for (const CellRecordFile& f : files) {
         const nlohmann::json& r = f.record;
         const auto& c = r["cell"];
         csv << fmt::format(
             "{},{},{},{},{},{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{},{},{},{},{:.6f},"
-            "{:.6f},{:.6f},\"{}\",{},\"{}\"\n",
+            "{:.6f},{:.6f},\"{}\",{},\"{}\",{}\n",
             c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
             c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
             c["setting"].get<std::string>(), c["width"].get<int>(), c["height"].get<int>(),
@@ -133,7 +147,8 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
             r["occupancy"]["occupied_voxels"].get<std::size_t>(),
             r["image_mean_rgb"][0].get<double>(), r["image_mean_rgb"][1].get<double>(),
             r["image_mean_rgb"][2].get<double>(), r["device"]["renderer"].get<std::string>(),
-            r["commit"].get<std::string>(), hostName(r));
+            r["commit"].get<std::string>(), hostName(r),
+            c.value("brick_format", std::string("rgba16f")));
     }
 
     std::ostringstream md;
@@ -155,9 +170,9 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
             "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} [{:.1f}, {:.1f}] | "
             "{:.1f} | {} |\n",
             c["index"].get<int>(), c["scene"].get<std::string>(), c["resolution"].get<int>(),
-            c["volume"].get<std::string>(), c["filtering"].get<std::string>(),
-            c["setting"].get<std::string>(), recordMedian(r, "static_build_ms"),
-            recordMedian(r, "relight_ms"), recordMedian(r, "trace_ms"), recordMedian(r, "frame_ms"),
+            volumeLabel(c), c["filtering"].get<std::string>(), c["setting"].get<std::string>(),
+            recordMedian(r, "static_build_ms"), recordMedian(r, "relight_ms"),
+            recordMedian(r, "trace_ms"), recordMedian(r, "frame_ms"),
             r["frame_ms"]["p25"].get<double>(), r["frame_ms"]["p75"].get<double>(),
             static_cast<double>(r["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
             r["bytes_per_occupied_voxel"].is_null()
@@ -189,9 +204,10 @@ void writeSummary(const fs::path& out, const std::vector<fs::path>& folders) {
             };
             md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n",
                               oc["scene"].get<std::string>(), oc["resolution"].get<int>(),
-                              oc["setting"].get<std::string>(), dc["filtering"].get<std::string>(),
-                              ratio("static_build_ms"), ratio("relight_ms"), ratio("trace_ms"),
-                              ratio("frame_ms"),
+                              oc["setting"].get<std::string>() +
+                                  (brickFormatNote(oc).empty() ? "" : ", " + brickFormatNote(oc)),
+                              dc["filtering"].get<std::string>(), ratio("static_build_ms"),
+                              ratio("relight_ms"), ratio("trace_ms"), ratio("frame_ms"),
                               static_cast<double>(oct["voxel_structure_bytes"].get<std::size_t>()) /
                                   static_cast<double>(std::max<std::size_t>(
                                       den["voxel_structure_bytes"].get<std::size_t>(), 1)));

@@ -13,6 +13,7 @@
 #include "core/io/image.hpp"
 #include "core/io/mitsuba_export.hpp"
 #include "core/output_files.hpp"
+#include "core/reference/brick_format.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/frame_aovs.hpp"
@@ -163,6 +164,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
     o.cone.diffuseApertureDeg = cell.apertureDeg;
     o.cone.stepFactor = cell.stepFactor;
     o.cone.directShadows = parseDirectShadows(cell.shadows);
+    o.brickFormat = parseBrickFormat(cell.brickFormat, "bench: brick format");
     o.validate();
     RenderPipeline pipeline(scene, o);
     GpuTimer& timer = pipeline.timer();
@@ -361,6 +363,13 @@ void addMatrixOptions(CLI::App& command, BenchCommand& c) {
                                            "Resolution of the quality variations")
                                ->capture_default_str();
     command.add_flag("!--no-variations", c.variations, "Leave out the quality variations");
+    command
+        .add_option("--brick-formats", c.matrix.brickFormats,
+                    "The octree cells' brick formats, rgba16f or compact (docs/octree.md, "
+                    "\"Brick formats\"): each octree cell once per format, the others' after the "
+                    "first's")
+        ->delimiter(',')
+        ->capture_default_str();
     c.sizeOption =
         command.add_option("--size", c.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command.add_flag("--gpu", c.gpu,

@@ -104,9 +104,16 @@ def fmt(value: float, digits: int = 4) -> str:
     return "n/a" if value != value else f"{value:.{digits}f}"  # NaN: no flat region
 
 
+def volume_label(c: dict) -> str:
+    """'octree (compact bricks)' for an octree of a brick format other than rgba16f (records
+    before step 14 have none)."""
+    bricks = c.get("brick_format", "rgba16f")
+    return c["volume"] + ("" if bricks == "rgba16f" else f" ({bricks} bricks)")
+
+
 def cell_label(cell: dict) -> str:
     c = cell["cell"]
-    return f"{c['volume']} {c['filtering']} {c['resolution']}^3 {c['setting']}"
+    return f"{volume_label(c)} {c['filtering']} {c['resolution']}^3 {c['setting']}"
 
 
 def plot(scene: str, rows: list[dict], noise: float, path: Path) -> None:
@@ -156,7 +163,8 @@ def comparison(scene: str, cells: list[dict], bench: Path, ref: dict, path: Path
     for row, term in enumerate(TERMS):
         k = image_error.exposure_scale(ref[term])
         images = [("reference", ref[term])] + [
-            (f"{c['cell']['volume']} {c['cell']['filtering']}", mitsuba_render.read_exr(bench / c["images"][term]))
+            (f"{volume_label(c['cell'])} {c['cell']['filtering']}",
+             mitsuba_render.read_exr(bench / c["images"][term]))
             for c in shown]
         for col, (title, image) in enumerate(images):
             ax = axes[row][col]
@@ -215,7 +223,7 @@ def main(argv=None) -> int:
         for cell in [c for c in cells if Path(c["cell"]["scene"]).stem == scene]:
             c = cell["cell"]
             row = {"scene": scene, "index": c["index"], "volume": c["volume"],
-                   "filtering": c["filtering"], "resolution": c["resolution"], "setting": c["setting"],
+                   "brick_format": c.get("brick_format", "rgba16f"), "filtering": c["filtering"], "resolution": c["resolution"], "setting": c["setting"],
                    "frame_ms": cell["frame_ms"]["median"], "trace_ms": cell["trace_ms"]["median"],
                    "relight_ms": cell["relight_ms"]["median"],
                    "voxel_mib": cell["voxel_structure_bytes"] / 1048576.0}
@@ -303,7 +311,7 @@ def main(argv=None) -> int:
                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in [r for r in rows if r["scene"] == scene]:
             md.append(
-                f"| {r['index']}{' *' if r['pareto'] else ''} | {r['volume']} | {r['filtering']} | "
+                f"| {r['index']}{' *' if r['pareto'] else ''} | {volume_label(r)} | {r['filtering']} | "
                 f"{r['resolution']} | {r['setting']} | {r['frame_ms']:.0f} | {r['gi_flip_ldr']:.3f} | "
                 f"{r['direct_flip_ldr']:.3f} | {r['indirect_flip_ldr']:.3f} | {r['gi_flip_hdr']:.3f} | "
                 f"{r['gi_rel_mse']:.3f} | {r['gi_ssim']:.3f} | {r['gi_mean_ratio']:.2f} | "

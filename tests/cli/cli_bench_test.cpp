@@ -144,6 +144,26 @@ TEST(CliBench, ListsTheCellsOfTheMatrix) {
         << r.out;
 }
 
+// --brick-formats: every octree cell once per format, the other formats' cells after the
+// first's (a one-format matrix numbers its cells as before); an unknown format is named.
+TEST(CliBench, BrickFormatsRepeatTheOctreeCells) {
+    RunResult r = runSvogi(listTwoCells({"--brick-formats", "rgba16f,compact"}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "0\tcornell res 16 dense isotropic default\n"
+              "1\tcornell res 16 octree isotropic default\n"
+              "2\tcornell res 16 octree isotropic default compact bricks\n");
+    r = runSvogi(listTwoCells({"--brick-formats", "compact"}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out,
+              "0\tcornell res 16 dense isotropic default\n"
+              "1\tcornell res 16 octree isotropic default compact bricks\n");
+    r = runSvogi(listTwoCells({"--brick-formats", "rgb9e5"}));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("bench: brick format 'rgb9e5': unknown brick format"), std::string::npos)
+        << r.err;
+}
+
 TEST(CliBench, TwoCellMatrixWritesRecordsTheSchemaAccepts) {
     const fs::path dir = tempDir() / "bench_two";
     fs::remove_all(dir);
