@@ -52,28 +52,28 @@ layout(binding = 1, rgba16f) uniform writeonly image3D uDirectionalBrickPool;
 
 ivec3 brickOrigin(uint index, uint b) { return 3 * ivec3(index % b, (index / b) % b, index / (b * b)); }
 
+// One texel into a pool: RGBA16F as it is, compact as its RGB9_E5 and opacity codes into the
+// pool and its opacity pool.
+#if SVOGI_BRICK_COMPACT
+#define STORE_BRICK_TEXEL(pool, opacityPool, texel, value)                  \
+    imageStore(pool, texel, uvec4(packRgb9e5((value).rgb)));                 \
+    imageStore(opacityPool, texel, uvec4(packOpacity16((value).a)))
+#else
+#define STORE_BRICK_TEXEL(pool, opacityPool, texel, value) imageStore(pool, texel, value)
+#endif
+
 // Writes texel o of brick `brick` in the isotropic pool (d = -1) or direction d's.
 void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
 #if SVOGI_FILTER_DIRECTIONAL
     if (d >= 0) {
         const ivec3 texel =
             brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o;
-#if SVOGI_BRICK_COMPACT
-        imageStore(uDirectionalBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
-        imageStore(uDirectionalOpacity, texel, uvec4(packOpacity16(value.a)));
-#else
-        imageStore(uDirectionalBrickPool, texel, value);
-#endif
+        STORE_BRICK_TEXEL(uDirectionalBrickPool, uDirectionalOpacity, texel, value);
         return;
     }
 #endif
     const ivec3 texel = brickOrigin(brick, uFilter.bricksPerAxis) + o;
-#if SVOGI_BRICK_COMPACT
-    imageStore(uBrickPool, texel, uvec4(packRgb9e5(value.rgb)));
-    imageStore(uBrickOpacity, texel, uvec4(packOpacity16(value.a)));
-#else
-    imageStore(uBrickPool, texel, value);
-#endif
+    STORE_BRICK_TEXEL(uBrickPool, uBrickOpacity, texel, value);
 }
 
 void main() {
