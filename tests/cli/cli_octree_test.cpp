@@ -32,8 +32,15 @@ TEST(CliRenderOctree, ReportsTheOctreeStagesAndItsMemory) {
     EXPECT_EQ(v["nodes_per_level"].size(), 6u);
     EXPECT_EQ(v["nodes_per_level"][0], 8);
     for (const char* key : {"fragment_list", "node_pool", "node_cells", "leaf_attributes",
-                            "node_values", "brick_pool", "total"})
+                            "brick_pool", "filter_peak", "total"})
         EXPECT_GT(v["bytes"][key].get<std::size_t>(), 0u) << key;
+    // The filter's values are scratch: freed after it ran, counted in its peak.
+    EXPECT_EQ(v["bytes"]["node_values"].get<std::size_t>(), 0u);
+    EXPECT_EQ(v["bytes"]["directional_values"].get<std::size_t>(), 0u);
+    EXPECT_GT(v["bytes"]["filter_peak"].get<std::size_t>(),
+              v["bytes"]["brick_pool"].get<std::size_t>() +
+                  v["bytes"]["directional_brick_pool"].get<std::size_t>());
+    EXPECT_EQ(v["options"]["brick_format"], "rgba16f");
     EXPECT_GT(v["occupied_leaves"].get<std::size_t>(), 0u);
     // One definition with svogi bench's (CliBench.*): the octree and its injected radiance over
     // the occupied leaves.
