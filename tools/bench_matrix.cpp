@@ -16,7 +16,9 @@ namespace svogi::tools {
 std::string BenchCell::label() const {
     return fmt::format("{} res {} {} {} {}{}", scene, resolution, volume,
                        anisotropic ? "anisotropic" : "isotropic", setting,
-                       brickFormat == "rgba16f" ? "" : fmt::format(" {} bricks", brickFormat));
+                       brickFormat == BrickFormat::Rgba16f
+                           ? ""
+                           : fmt::format(" {} bricks", brickFormatName(brickFormat)));
 }
 
 nlohmann::json BenchCell::toJson() const {
@@ -31,7 +33,7 @@ nlohmann::json BenchCell::toJson() const {
             {"aperture_deg", apertureDeg},
             {"step_factor", stepFactor},
             {"shadows", shadows},
-            {"brick_format", brickFormat},
+            {"brick_format", brickFormatName(brickFormat)},
             {"width", width},
             {"height", height}};
 }
@@ -128,21 +130,23 @@ std::vector<BenchCell> benchMatrix(const BenchMatrixOptions& o) {
                          .shadows = v.shadows});
     }
     SVOGI_CHECK(!o.brickFormats.empty(), "bench: --brick-formats names no format");
+    std::vector<BrickFormat> formats;
     for (const std::string& format : o.brickFormats)
-        parseBrickFormat(format, fmt::format("bench: brick format '{}'", format));
+        formats.push_back(
+            parseBrickFormat(format, fmt::format("bench: brick format '{}'", format)));
     // The other formats' octree cells after all of the first's, so that a matrix of one format
     // numbers its cells as before.
     const std::size_t firstFormatCells = cells.size();
-    for (std::size_t f = 1; f < o.brickFormats.size(); ++f)
+    for (std::size_t f = 1; f < formats.size(); ++f)
         for (std::size_t i = 0; i < firstFormatCells; ++i)
             if (cells[i].volume == "octree") {
                 BenchCell c = cells[i];
-                c.brickFormat = o.brickFormats[f];
+                c.brickFormat = formats[f];
                 add(std::move(c));
             }
     for (std::size_t i = 0; i < firstFormatCells; ++i)
         if (cells[i].volume == "octree")
-            cells[i].brickFormat = o.brickFormats.front();
+            cells[i].brickFormat = formats.front();
     SVOGI_CHECK(!cells.empty(), "bench: the matrix has no cells");
     return cells;
 }

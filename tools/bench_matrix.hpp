@@ -4,6 +4,7 @@
 // at one resolution, not as a full product. A cell is numbered by its place in the list, so that a
 // sweep can be split across machines by an existing scheduler (`--list-cells`, `--cell K`).
 
+#include "core/reference/brick_format.hpp"
 #include "core/scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -27,7 +28,7 @@ struct BenchCell {
     std::string shadows = "maps";  ///< direct light's shadows: "maps" or "cones"
     /// The octree's brick format (core/reference/brick_format.hpp; the dense volume's cells
     /// keep "rgba16f", its textures' format).
-    std::string brickFormat = "rgba16f";
+    BrickFormat brickFormat = BrickFormat::Rgba16f;
     int width = 256;  ///< image size
     int height = 256;
 

@@ -13,7 +13,6 @@
 #include "core/io/image.hpp"
 #include "core/io/mitsuba_export.hpp"
 #include "core/output_files.hpp"
-#include "core/reference/brick_format.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/frame_aovs.hpp"
@@ -164,7 +163,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
     o.cone.diffuseApertureDeg = cell.apertureDeg;
     o.cone.stepFactor = cell.stepFactor;
     o.cone.directShadows = parseDirectShadows(cell.shadows);
-    o.brickFormat = parseBrickFormat(cell.brickFormat, "bench: brick format");
+    o.brickFormat = cell.brickFormat;
     o.validate();
     RenderPipeline pipeline(scene, o);
     GpuTimer& timer = pipeline.timer();

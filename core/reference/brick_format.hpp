@@ -10,8 +10,8 @@
 //            exponent, GL 4.6 section 8.5.2) and the opacity as a 16-bit code beside it
 //            (R16, steps of 1/65535), 6 bytes a texel. The shaders encode both themselves
 //            (shaders/include/brick_format.glsl, through integer views of the textures), to the
-//            nearest representable value with ties to even, by the same float operations as
-//            encodeCompactTexel here: the stored texel is exactly encodeCompactTexel's, on any
+//            nearest representable value (floor(x + 0.5), GL's rule), by the same float operations
+//            as encodeCompactTexel here: the stored texel is exactly encodeCompactTexel's, on any
 //            GL implementation. Sampled together: trilinear filtering is linear, so filtering
 //            the two textures apart equals filtering one RGBA texture of the same values.
 // No GL.
@@ -38,7 +38,7 @@ std::size_t brickTexelBytes(BrickFormat format);
 
 /// The largest value RGB9_E5 holds: 511/512 * 2^16.
 inline constexpr float kRgb9e5Max = 65408.0f;
-/// RGB9_E5 of rgb (each channel clamped to [0, kRgb9e5Max], NaN to 0), to nearest, ties to even:
+/// RGB9_E5 of rgb (each channel clamped to [0, kRgb9e5Max], NaN to 0), to nearest (ties up):
 /// red in bits 0..8, green 9..17, blue 18..26, the shared exponent 27..31.
 std::uint32_t packRgb9e5(const glm::vec3& rgb);
 /// The value an RGB9_E5 texel holds (exact in float).
@@ -55,8 +55,7 @@ std::array<float, 2> halfBracket(float x);
 /// Whether `stored` (a texel as the GPU returns it in float) is what `format` may store for the
 /// exact value `exact`: compact, encodeCompactTexel(exact) with the opacity compared by its
 /// 16-bit code (the normalised-to-float conversion need not give the float nearest
-/// code / 65535;
-/// llvmpipe's is an ulp off); rgba16f, per channel one of halfBracket(exact).
+/// code / 65535: llvmpipe's is an ulp off); rgba16f, per channel one of halfBracket(exact).
 bool storedInFormat(BrickFormat format, const glm::vec4& exact, const glm::vec4& stored);
 
 }  // namespace svogi

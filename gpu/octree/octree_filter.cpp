@@ -38,9 +38,15 @@ constexpr UniformBlockMember kOctreeFilterParamsMembers[] = {
 };
 #undef SVOGI_FILTER_MEMBER
 
-std::vector<ShaderDefine> filterDefines(bool directional, BrickFormat format) {
-    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"},
-            {"SVOGI_BRICK_COMPACT", format == BrickFormat::Compact ? "1" : "0"}};
+std::vector<ShaderDefine> filterDefines(bool directional) {
+    return {{"SVOGI_FILTER_DIRECTIONAL", directional ? "1" : "0"}};
+}
+
+// The bricks pass also writes the pools in their format.
+std::vector<ShaderDefine> brickDefines(bool directional, BrickFormat format) {
+    std::vector<ShaderDefine> defines = filterDefines(directional);
+    defines.push_back({"SVOGI_BRICK_COMPACT", format == BrickFormat::Compact ? "1" : "0"});
+    return defines;
 }
 
 }  // namespace
@@ -64,10 +70,10 @@ OctreeFilterStage::OctreeFilterStage(const OctreeFilterOptions& options)
         const int v = directional ? 1 : 0;
         m_values[v] = ShaderProgram::fromFiles(
             directional ? "octree_node_values.directional" : "octree_node_values",
-            {"octree_node_values.comp.glsl"}, filterDefines(directional, options.brickFormat));
+            {"octree_node_values.comp.glsl"}, filterDefines(directional));
         m_bricks[v] = ShaderProgram::fromFiles(
             directional ? "octree_bricks.directional" : "octree_bricks",
-            {"octree_bricks.comp.glsl"}, filterDefines(directional, options.brickFormat));
+            {"octree_bricks.comp.glsl"}, brickDefines(directional, options.brickFormat));
         m_params.check(m_values[v]);
         m_params.check(m_bricks[v]);
     }
