@@ -2,9 +2,9 @@
 """Checks the JSON the CLI tests wrote (kept by tests/cli/cli_test_support.cpp) against the
 schemas in docs/schemas: every `svogi render --report` file against render_report.schema.json,
 every bench cell record (cell_NNNN.json) against bench_cell.schema.json, and the records of
-`bench voxelizers` and `bench dynamic` (voxelizers.json, dynamic.json) against theirs. Other
-JSON (validate's report, the stability and stage-plan suites' records) has no schema file yet;
-it is counted, not checked. Fails when a file does not match, or when no file of a kind was
+`bench voxelizers`, `bench dynamic` and `bench scale` (voxelizers.json, dynamic.json,
+scale.json) against theirs. Other JSON (validate's report, the stability and stage-plan suites'
+records) has no schema file yet; it is counted, not checked. Fails when a file does not match, or when no file of a kind was
 kept (the collection itself broke). Usage: check_report_schemas.py KEPT_DIR SCHEMA_DIR"""
 import json
 import pathlib
@@ -20,7 +20,8 @@ def main(kept, schemas):
     kinds = [("render", "render_report.schema.json", r"\.render\.report\.json$"),
              ("cell", "bench_cell.schema.json", r"\.cell_\d+\.json$"),
              ("voxelizers", "bench_voxelizers.schema.json", r"\.bench\.voxelizers\.json$"),
-             ("dynamic", "bench_dynamic.schema.json", r"\.bench\.dynamic\.json$")]
+             ("dynamic", "bench_dynamic.schema.json", r"\.bench\.dynamic\.json$"),
+             ("scale", "bench_scale.schema.json", r"\.bench\.scale\.json$")]
     for kind, name, _ in kinds:
         schema = json.loads((schemas / name).read_text())
         jsonschema.Draft202012Validator.check_schema(schema)

@@ -1,7 +1,8 @@
 #pragma once
 // The modes of svogi bench, each a subcommand of its own with its own options, as git's and
-// cmake's are (docs/usage.md): the matrix, its cell list and its summary (tools/cmd_bench.cpp),
-// and the suites that measure one question each (tools/cmd_bench_suites.cpp).
+// cmake's are (docs/usage.md): the matrix, the scale curve, the cell list and the summary
+// (tools/cmd_bench.cpp), and the suites that measure one question each
+// (tools/cmd_bench_suites.cpp).
 
 #include <string>
 
@@ -11,7 +12,7 @@ class App;
 
 namespace svogi::tools {
 
-/// `bench matrix`, `bench list-cells` and `bench summarize`.
+/// `bench matrix`, `bench scale`, `bench list-cells` and `bench summarize`.
 void addBenchMatrixCommands(CLI::App& bench);
 /// `bench stability`, `bench stage-plan`, `bench voxelizers` and `bench dynamic`.
 void addBenchSuiteCommands(CLI::App& bench);

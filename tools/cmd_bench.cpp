@@ -13,6 +13,7 @@
 #include "core/io/image.hpp"
 #include "core/io/mitsuba_export.hpp"
 #include "core/output_files.hpp"
+#include "core/scene/scene_lighting.hpp"
 #include "core/stage_names.hpp"
 #include "gpu/dense/dense_frame_volume.hpp"
 #include "gpu/frame/frame_aovs.hpp"
@@ -21,6 +22,7 @@
 #include "gpu/platform/device_info.hpp"
 #include "tools/bench_commands.hpp"
 #include "tools/bench_matrix.hpp"
+#include "tools/bench_scale.hpp"
 #include "tools/bench_summary.hpp"
 #include "tools/commands.hpp"
 #include "tools/scene_arguments.hpp"
@@ -60,6 +62,10 @@ struct BenchCommand {
     std::string out = "out/bench";
     std::string sponza;
     bool saveImages = false;
+    /// bench scale: a cell a volume refuses (svogi::Error) is kept in scale.json and the sweep
+    /// goes on (tools/bench_scale.hpp); the matrix stops at the first error.
+    bool scale = false;
+    double memoryBudgetMiB = 0.0;  ///< 0: the default budget (RenderOptions)
     // Options the --gpu preset must not override when given.
     CLI::Option* resOption = nullptr;
     CLI::Option* sizeOption = nullptr;
@@ -164,6 +170,7 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
     o.cone.stepFactor = cell.stepFactor;
     o.cone.directShadows = parseDirectShadows(cell.shadows);
     o.brickFormat = cell.brickFormat;
+    o.memoryBudgetBytes = static_cast<std::size_t>(c.memoryBudgetMiB * 1048576.0);
     o.validate();
     RenderPipeline pipeline(scene, o);
     GpuTimer& timer = pipeline.timer();
@@ -183,6 +190,11 @@ nlohmann::json runCell(const BenchCell& cell, const BenchCommand& c, const nlohm
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
         timer.collect(true);
+        if (frameMs > 10000.0) {  // a large grid on llvmpipe: minutes per cell
+            std::printf("  cell %d: frame %d of %d took %.1f s\n", cell.index, r + 1,
+                        c.warmup + c.repeats, frameMs / 1000.0);
+            std::fflush(stdout);
+        }
         if (r < c.warmup)
             continue;  // shader compilation at first use, caches, allocation
         frame.push_back(frameMs);
@@ -316,10 +328,24 @@ void BenchCommand::run() {
     const std::string commit = gitCommit();
     spdlog::set_level(spdlog::level::warn);  // the stage log of every first frame is noise here
     const auto start = std::chrono::steady_clock::now();
+    std::vector<ScaleOutcome> outcomes;
     for (std::size_t i = 0; i < chosen.size(); ++i) {
         const BenchCell& cell = chosen[i];
-        const nlohmann::json record = runCell(cell, *this, device, commit);
+        nlohmann::json record;
+        try {
+            record = runCell(cell, *this, device, commit);
+        } catch (const Error& e) {
+            if (!scale)
+                throw;
+            // Where a volume stops is a result of the sweep: kept with its reason.
+            outcomes.push_back({cell, {}, e.what()});
+            std::printf("[%zu/%zu] cell %d %s: refused: %s\n", i + 1, chosen.size(), cell.index,
+                        cell.label().c_str(), e.what());
+            std::fflush(stdout);
+            continue;
+        }
         const fs::path path = cellPath(dir, cell.index);
+        outcomes.push_back({cell, path.filename().string(), {}});
         writeFileAtomically(path, record.dump(2) + "\n");
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -332,6 +358,21 @@ void BenchCommand::run() {
             static_cast<double>(record["voxel_structure_bytes"].get<std::size_t>()) / 1048576.0,
             elapsed);
         std::fflush(stdout);
+    }
+    if (scale) {
+        const Scene scene = loadBenchScene(chosen.front().scene, SVOGI_SOURCE_DIR, sponza);
+        const fs::path index = dir / "scale.json";
+        writeFileAtomically(
+            index, scaleIndex(outcomes, hasVoxelEmission(scene), device, commit).dump(2) + "\n");
+        const auto ran = std::count_if(outcomes.begin(), outcomes.end(),
+                                       [](const ScaleOutcome& o) { return o.refusal.empty(); });
+        std::printf("wrote %s (%zu cells: %zu ran, %zu refused)\n", index.string().c_str(),
+                    outcomes.size(), static_cast<std::size_t>(ran),
+                    outcomes.size() - static_cast<std::size_t>(ran));
+        SVOGI_CHECK(ran > 0, "bench scale: every cell was refused (see {})", index.string());
+        if (ran > 1)
+            writeSummary(dir, {dir});
+        return;
     }
     if (chosen.size() > 1)
         writeSummary(dir, {dir});
@@ -376,6 +417,60 @@ void addMatrixOptions(CLI::App& command, BenchCommand& c) {
                      "repeats, unless --res, --variation-res, --size or --repeats are given");
 }
 
+// svogi bench scale: one scene over a run of resolutions, as matrix cells with no variations
+// (tools/bench_scale.hpp).
+void addScaleCommand(CLI::App& bench) {
+    auto c = std::make_shared<BenchCommand>();
+    c->scale = true;
+    c->out = "out/bench_scale";
+    c->matrix.scenes = {"sponza"};
+    c->matrix.resolutions = {64, 128, 256, 512, 1024, 2048};
+    c->matrix.filterings = {"anisotropic"};
+    c->matrix.variationScenes.clear();
+    auto scene = std::make_shared<std::string>("sponza");
+    auto filtering = std::make_shared<std::string>("anisotropic");
+    auto brickFormat = std::make_shared<std::string>("rgba16f");
+    CLI::App* command = bench.add_subcommand(
+        "scale",
+        "The scale curve: one scene from small grids to past where the volumes stop, octree "
+        "and dense volume: bytes, bytes per occupied voxel, build, relight and trace per "
+        "resolution (cell records, and scale.json with the refused cells and the dense "
+        "volume's bytes computed); tools/scale_curve.py draws it");
+    command->add_option("--scene", *scene, "cornell, cornell_bunny, sponza or a scene file")
+        ->capture_default_str();
+    command->add_option("--res", c->matrix.resolutions, "Voxel resolutions")
+        ->delimiter(',')
+        ->capture_default_str();
+    command->add_option("--volumes", c->matrix.volumes, "dense, octree")
+        ->delimiter(',')
+        ->capture_default_str();
+    command->add_option("--filtering", *filtering, "anisotropic or isotropic")
+        ->capture_default_str();
+    command->add_option("--brick-format", *brickFormat, "The octree's bricks: rgba16f or compact")
+        ->capture_default_str();
+    command->add_option("--size", c->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    command->add_option("--warmup", c->warmup, "Warm-up frames per cell")->capture_default_str();
+    command->add_option("--repeats", c->repeats, "Measured frames per cell")->capture_default_str();
+    command
+        ->add_option("--memory-budget", c->memoryBudgetMiB,
+                     "MiB a volume may allocate (0: the default, 4096); a cell over it is "
+                     "refused and kept in scale.json")
+        ->check(CLI::Range(0.0, 1048576.0))
+        ->capture_default_str();
+    command->add_option("--out", c->out, "Folder of the cell records and scale.json")
+        ->capture_default_str();
+    command->add_option("--sponza", c->sponza, "Sponza's glTF (default ../shared/scenes/sponza)");
+    command->add_flag("--save-images", c->saveImages,
+                      "Also write each cell's gi, direct and indirect images (EXR) and the "
+                      "scene as a Mitsuba 3 scene, for tools/error_vs_time.py");
+    command->callback([c, scene, filtering, brickFormat] {
+        c->matrix.scenes = {*scene};
+        c->matrix.filterings = {*filtering};
+        c->matrix.brickFormats = {*brickFormat};
+        c->run();
+    });
+}
+
 }  // namespace
 
 std::string benchSponzaPath(const std::string& given) {
@@ -412,6 +507,7 @@ void addBenchMatrixCommands(CLI::App& bench) {
                      "Also write each cell's gi, direct and indirect images (EXR) and each "
                      "scene as a Mitsuba 3 scene (OUT/mitsuba/NAME), for tools/error_vs_time.py");
     matrix->callback([c] { c->run(); });
+    addScaleCommand(bench);
 
     auto list = std::make_shared<BenchCommand>();
     CLI::App* listCells =

@@ -230,6 +230,45 @@ TEST(CliBench, VoxelizerComparisonGivesBothMethodsTheSameConservativeSet) {
         EXPECT_GT(row["dense_ms"].get<double>(), 0.0) << name;
 }
 
+// bench scale keeps going past a resolution a volume refuses and keeps the refusal
+// (tools/bench_scale.hpp); a sweep of refusals alone fails, and so does the matrix at the first.
+TEST(CliBench, ScaleKeepsTheCellsAVolumeRefuses) {
+    const fs::path dir = tempDir() / "bench_scale";
+    fs::remove_all(dir);
+    const std::vector<std::string> scale = {"bench",     "scale",  "--scene",   "cornell",
+                                            "--volumes", "octree", "--size",    "32x32",
+                                            "--warmup",  "0",      "--repeats", "1"};
+    RunResult r = runSvogi(command(scale, {"--res", "16,2048", "--out", dir.string()}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("cell 1 cornell res 2048 octree anisotropic default: refused: --res "
+                         "2048: the octree holds at most 1024 voxels per side"),
+              std::string::npos)
+        << r.out;
+    const json index = readJson(dir / "scale.json");
+    EXPECT_EQ(index["schema"], "svogi-bench-scale/1");
+    ASSERT_EQ(index["points"].size(), 2u);
+    const json& ran = index["points"][0]["cells"][0];
+    EXPECT_EQ(ran["status"], "ran");
+    EXPECT_EQ(ran["record"], "cell_0000.json");
+    EXPECT_EQ(readJson(dir / "cell_0000.json")["cell"]["resolution"], 16);
+    const json& refused = index["points"][1]["cells"][0];
+    EXPECT_EQ(refused["status"], "refused");
+    EXPECT_FALSE(refused.contains("record"));
+    EXPECT_FALSE(fs::exists(dir / "cell_0001.json"));
+    // The dense volume's textures grow with the cube of the resolution: 2048^3 computed.
+    EXPECT_GT(index["points"][1]["dense_bytes_computed"]["anisotropic"].get<double>(),
+              index["points"][0]["dense_bytes_computed"]["anisotropic"].get<double>() * 2.0e6);
+
+    r = runSvogi(command(scale, {"--res", "2048", "--out", (dir / "none").string()}));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("bench scale: every cell was refused"), std::string::npos) << r.err;
+    r = runSvogi({"bench", "matrix", "--scenes", "cornell", "--res", "2048", "--volumes", "octree",
+                  "--filtering", "isotropic", "--no-variations", "--size", "32x32", "--out",
+                  (dir / "matrix").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("1024 voxels per side"), std::string::npos) << r.err;
+}
+
 TEST(CliBench, BadSettingsAreClearErrors) {
     RunResult r = runSvogi(benchTwoCells({"--cell", "7", "--out", (tempDir() / "b7").string()}));
     EXPECT_EQ(r.exitCode, 1);
@@ -250,9 +289,10 @@ TEST(CliBench, BadSettingsAreClearErrors) {
 TEST(CliBench, ModesAreSubcommandsWithTheirOwnOptions) {
     RunResult r = runSvogi({"bench"});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("a subcommand is required (matrix, list-cells, summarize, stability, "
-                         "stage-plan, voxelizers, dynamic)"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("a subcommand is required (matrix, scale, list-cells, summarize, stability, "
+                   "stage-plan, voxelizers, dynamic)"),
+        std::string::npos)
         << r.err;
     r = runSvogi({"bench", "--stability", "--max-res", "16"});
     EXPECT_EQ(r.exitCode, 2);
