@@ -62,18 +62,27 @@ ivec3 brickOrigin(uint index, uint b) { return 3 * ivec3(index % b, (index / b) 
 #define STORE_BRICK_TEXEL(pool, opacityPool, texel, value) imageStore(pool, texel, value)
 #endif
 
-// Writes texel o of brick `brick` in the isotropic pool (d = -1) or direction d's.
-void storeTexel(uint brick, int d, ivec3 o, vec4 value) {
+// Writes texel o of the brick at `origin` (brickOrigin, computed once per brick and pool) into
+// the isotropic pool (d = -1) or direction d's.
+void storeTexel(ivec3 origin, int d, ivec3 o, vec4 value) {
 #if SVOGI_FILTER_DIRECTIONAL
     if (d >= 0) {
-        const ivec3 texel =
-            brickOrigin(uint(d) * uFilter.directionalStride + brick, uFilter.directionalBricksPerAxis) + o;
-        STORE_BRICK_TEXEL(uDirectionalBrickPool, uDirectionalOpacity, texel, value);
+        STORE_BRICK_TEXEL(uDirectionalBrickPool, uDirectionalOpacity, origin + o, value);
         return;
     }
 #endif
-    const ivec3 texel = brickOrigin(brick, uFilter.bricksPerAxis) + o;
-    STORE_BRICK_TEXEL(uBrickPool, uBrickOpacity, texel, value);
+    STORE_BRICK_TEXEL(uBrickPool, uBrickOpacity, origin + o, value);
+}
+
+// The origins of brick `brick` in the isotropic pool (entry 0) and in each direction's
+// (entry 1 + d): integer divisions, once per brick rather than per texel.
+void brickOrigins(uint brick, out ivec3 origins[7]) {
+    origins[0] = brickOrigin(brick, uFilter.bricksPerAxis);
+#if SVOGI_FILTER_DIRECTIONAL
+    for (int d = 0; d < 6; ++d)
+        origins[1 + d] = brickOrigin(uint(d) * uFilter.directionalStride + brick,
+                                     uFilter.directionalBricksPerAxis);
+#endif
 }
 
 void main() {
@@ -83,8 +92,10 @@ void main() {
     if (uFilter.level < 0) {
         // Brick 0: the root at sample 0; the rest of the brick lies outside the grid and keeps
         // the pool's clear value 0.
+        ivec3 origins[7];
+        brickOrigins(0u, origins);
         for (int d = -1; d <= lastDirection; ++d)
-            storeTexel(0u, d, ivec3(0), octreeFilterValue(0u, 0u, d));
+            storeTexel(origins[1 + d], d, ivec3(0), octreeFilterValue(0u, 0u, d));
         return;
     }
     const uint level = uint(uFilter.level);
@@ -96,19 +107,34 @@ void main() {
 
     // The child tiles of the node and of its neighbours on the upper sides, by the set e of
     // axes (bit a: +1 along axis a); 0 where the neighbour is outside, absent or empty.
+    // A neighbour inside the node's own parent (the node's octant is 0 on every axis of e) is
+    // its sibling node | e, read directly; the others are found by descending from the root.
+    const uint octant = node & (SVOGI_TILE_NODES - 1u);
     uint tiles[8];
     tiles[0] = child;
     for (uint e = 1u; e < 8u; ++e)
-        tiles[e] = octreeUpperNeighbourChild(cell, e, level, uFilter.log2Resolution);
+        tiles[e] = level > 0u && (octant & e) == 0u
+                       ? nodeChild[node | e] & SVOGI_NODE_CHILD_MASK
+                       : octreeUpperNeighbourChild(cell, e, level, uFilter.log2Resolution);
 
-    for (int s = 0; s < 27; ++s) {
-        const ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9);
-        const uvec3 side = uvec3(equal(o, ivec3(2)));
-        const uint t = tiles[side.x | (side.y << 1u) | (side.z << 2u)];
-        const uvec3 octant = uvec3(o) & 1u;  // sample 2 is the neighbour's octant 0
-        const uint childNode = t + (octant.x | (octant.y << 1u) | (octant.z << 2u));
-        for (int d = -1; d <= lastDirection; ++d)
-            storeTexel(brick, d, o,
-                       t == 0u ? vec4(0.0) : octreeFilterValue(childNode, level + 1u, d));
-    }
+    ivec3 origins[7];
+    brickOrigins(brick, origins);
+    const bool leaf = level + 1u == uFilter.leafLevel;
+    for (int z = 0; z < 3; ++z)
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 3; ++x) {
+                const ivec3 o = ivec3(x, y, z);
+                const uvec3 side = uvec3(equal(o, ivec3(2)));
+                const uint t = tiles[side.x | (side.y << 1u) | (side.z << 2u)];
+                // No node there: the texel keeps the pool's clear value 0 (octree_filter.cpp
+                // clears the pools before this pass), so nothing is stored.
+                if (t == 0u) continue;
+                const uvec3 childOctant = uvec3(o) & 1u;  // sample 2: the neighbour's octant 0
+                const uint childNode =
+                    t + (childOctant.x | (childOctant.y << 1u) | (childOctant.z << 2u));
+                // The child's slot once for its 7 values (its node read once, not per value).
+                const uint slot = octreeFilterSlot(childNode, level + 1u);
+                for (int d = -1; d <= lastDirection; ++d)
+                    storeTexel(origins[1 + d], d, o, octreeFilterSlotValue(slot, leaf, d));
+            }
 }

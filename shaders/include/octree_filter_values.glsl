@@ -16,10 +16,25 @@ layout(std430, binding = SVOGI_DIRECTIONAL_VALUE_BINDING) buffer DirectionalValu
 // The filter's parameters, both passes': `uFilter`, an OctreeFilterParams.
 #include "../shared/octree_filter_params.h"
 
-// The value of `node` (of octree level `level`) that `direction` sees (-1: isotropic; 0..5:
-// +x, -x, +y, -y, +z, -z): a leaf's input value (isotropic in every direction, as the dense
-// finest level is); above, the value stored at the node's child tile, 0 for a node without
-// children.
+// Where the values of `node` (of octree level `level`) are stored, read once for all its
+// directions: at the leaf level its leaf slot, above it its child tile, 0 for a node without
+// children (whose value is 0; tile 0 holds the root, never a child tile).
+uint octreeFilterSlot(uint node, uint level) {
+    if (level == uFilter.leafLevel) return node - uFilter.firstLeafNode;
+    return (nodeChild[node] & SVOGI_NODE_CHILD_MASK) / SVOGI_TILE_NODES;
+}
+
+// The value that `direction` sees (-1: isotropic; 0..5: +x, -x, +y, -y, +z, -z) of the node
+// whose octreeFilterSlot is `slot`: a leaf's input value (isotropic in every direction, as the
+// dense finest level is); above, the value stored at the node's child tile.
+vec4 octreeFilterSlotValue(uint slot, bool leaf, int direction) {
+    if (leaf) return leafValue[slot];
+    if (slot == 0u) return vec4(0.0);
+    return direction < 0 ? nodeValue[slot] : directionalValue[uint(direction) * uFilter.tiles + slot];
+}
+
+// The value of `node` (of octree level `level`) that `direction` sees, read whole (the node
+// values pass; the bricks pass reads a child's slot once for its 7 values).
 vec4 octreeFilterValue(uint node, uint level, int direction) {
     if (level == uFilter.leafLevel) return leafValue[node - uFilter.firstLeafNode];
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;
