@@ -126,12 +126,16 @@ def plot(rows: list[dict], index: dict, path: Path) -> None:
         pts = [(r["resolution"], r[name]) for r in rows if r[name] is not None]
         return [p[0] for p in pts], [p[1] for p in pts]
 
+    def draw(ax, x, y, style, colour, label):
+        if x:  # a volume left out of the sweep draws nothing, nor a legend entry
+            ax.plot(x, y, style, color=colour, label=label)
+
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     ax = axes[0][0]
     x, y = series("octree_bytes")
-    ax.plot(x, [v / 2**20 for v in y], "o-", color=colours["octree"], label="octree")
+    draw(ax, x, [v / 2**20 for v in y], "o-", colours["octree"], "octree")
     x, y = series("dense_bytes")
-    ax.plot(x, [v / 2**20 for v in y], "s-", color=colours["dense"], label="dense (ran)")
+    draw(ax, x, [v / 2**20 for v in y], "s-", colours["dense"], "dense (ran)")
     ax.plot(res, [r["dense_bytes_computed"] / 2**20 for r in rows], ":", color=colours["dense"],
             label="dense (computed)")
     for r in rows:
@@ -148,8 +152,8 @@ def plot(rows: list[dict], index: dict, path: Path) -> None:
     ax = axes[0][1]
     for v in VOLUMES:
         x, y = series(f"{v}_bytes_per_voxel")
-        ax.plot(x, y, "o-", color=colours[v],
-                label=v if v == "octree" else "dense (with the voxelizer's sums)")
+        draw(ax, x, y, "o-", colours[v],
+             v if v == "octree" else "dense (with the voxelizer's sums)")
     ax.set_ylabel("bytes per occupied voxel")
     ax.set_title("bytes per occupied voxel (the bench's voxel structure)")
 
@@ -157,7 +161,7 @@ def plot(rows: list[dict], index: dict, path: Path) -> None:
     for v in VOLUMES:
         for name, style in zip(TIMES, ("o-", "^--", "s:")):
             x, y = series(f"{v}_{name}")
-            ax.plot(x, y, style, color=colours[v], label=f"{v} {name.replace('_ms', '')}")
+            draw(ax, x, y, style, colours[v], f"{v} {name.replace('_ms', '')}")
     ax.set_ylabel("ms (median)")
     ax.set_title("static build, relight, trace")
 
@@ -166,9 +170,8 @@ def plot(rows: list[dict], index: dict, path: Path) -> None:
     for v in VOLUMES:
         for t, style in zip(TERMS, ("o-", "^--")):
             x, y = series(f"{v}_{t}_flip")
-            if x:
-                ax.plot(x, y, style, color=colours[v], label=f"{v} {t}")
-                drawn = True
+            draw(ax, x, y, style, colours[v], f"{v} {t}")
+            drawn = drawn or bool(x)
     if not drawn:
         ax.set_xlim(res[0] / 1.5, res[-1] * 1.5)
     ax.set_ylabel("LDR-FLIP against the reference")
@@ -178,7 +181,7 @@ def plot(rows: list[dict], index: dict, path: Path) -> None:
         ax.set_xscale("log", base=2)
         ax.set_xticks(res, [str(n) for n in res])
         ax.set_xlabel("voxels per side")
-        if ax is not axes[1][1]:
+        if ax is axes[0][0] or ax is axes[1][0]:  # bytes and times span decades
             ax.set_yscale("log")
         if ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
