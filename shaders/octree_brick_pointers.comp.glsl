@@ -15,9 +15,8 @@ layout(local_size_x = 64) in;
 #define SVOGI_OCTREE_POOL_ACCESS readonly
 #include "include/octree_common.glsl"
 
-layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
-    uint nodeCell[];
-};
+#define SVOGI_TILE_CELL_ACCESS readonly
+#include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_NODE_BRICK_BINDING) writeonly buffer NodeBricks {
     uint nodeBrick[];
 };
@@ -39,11 +38,10 @@ void main() {
     const uint i = linearInvocationIndex();
     if (i >= uLevelPass.nodeCount) return;
     const uint node = uLevelPass.firstNode + i;
-    const uint packedCell = nodeCell[node];
+    uvec3 cell;
     bool needed = false;
-    if (packedCell != kOctreeNoNode) {
+    if (octreeNodeCell(node, cell)) {
         needed = (nodeChild[node] & SVOGI_NODE_CHILD_MASK) != 0u;
-        const uvec3 cell = octreeUnpackPosition(packedCell);
         for (uint e = 1u; e < 8u && !needed; ++e) {
             const uint child = octreeUpperNeighbourChild(cell, e, uLevelPass.level, uLevelPass.log2Resolution);
             if (child == 0u) continue;

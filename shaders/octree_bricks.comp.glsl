@@ -27,9 +27,8 @@ layout(local_size_x = 64) in;
 #include "include/octree_common.glsl"
 #include "include/octree_filter_values.glsl"
 
-layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
-    uint nodeCell[];
-};
+#define SVOGI_TILE_CELL_ACCESS readonly
+#include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_NODE_BRICK_BINDING) readonly buffer NodeBricks {
     uint nodeBrick[];
 };
@@ -103,7 +102,8 @@ void main() {
     const uint brick = nodeBrick[node];
     if (brick == 0u) return;
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;  // 0 for an empty node
-    const uvec3 cell = octreeUnpackPosition(nodeCell[node]);
+    uvec3 cell;
+    octreeNodeCell(node, cell);  // a node with a brick has a cell
 
     // The child tiles of the node and of its neighbours on the upper sides, by the set e of
     // axes (bit a: +1 along axis a); 0 where the neighbour is outside, absent or empty.

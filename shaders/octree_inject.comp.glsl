@@ -24,9 +24,8 @@ layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) readonly buffer LeafEmissi
     uvec2 leafEmission[];  // packLeafEmission
 };
 #endif
-layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
-    uint nodeCells[];  // x | y << 10 | z << 20 in the node's level grid
-};
+#define SVOGI_TILE_CELL_ACCESS readonly
+#include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_LEAF_RADIANCE_BINDING) writeonly buffer LeafRadiance {
     vec4 leafRadiance[];
 };
@@ -38,14 +37,14 @@ void main() {
     if (leaf >= uLighting.leafCount) return;
     // unpackUnorm4x8 gives x / 255, what the dense RGBA8 imageLoad returns.
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
-    const uint cell = nodeCells[uLighting.firstLeafNode + leaf];
-    const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
-    // A leaf whose cell lies outside the region keeps its radiance; a slot without a cell
-    // (0xFFFFFFFF) is written 0 below, as in a full run.
+    uvec3 voxel;
+    const bool hasCell = octreeNodeCell(uLighting.firstLeafNode + leaf, voxel);
+    // A leaf whose cell lies outside the region keeps its radiance; a slot without a cell is
+    // written 0 below, as in a full run.
     const bool outside = any(lessThan(voxel, uvec3(uLighting.regionLo))) ||
                          any(greaterThanEqual(voxel, uvec3(uLighting.regionHi)));
-    if (cell != 0xFFFFFFFFu && outside) return;
-    if (albedo.a <= 0.0 || cell == 0xFFFFFFFFu) {
+    if (hasCell && outside) return;
+    if (albedo.a <= 0.0 || !hasCell) {
         leafRadiance[leaf] = vec4(0.0);
         return;
     }

@@ -59,9 +59,8 @@ layout(std430, binding = SVOGI_LEAF_ALBEDO_BINDING) readonly buffer LeafAlbedo {
 layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) readonly buffer LeafNormal {
     uint leafNormal[];  // packLeafNormal
 };
-layout(std430, binding = SVOGI_NODE_CELL_BINDING) readonly buffer NodeCells {
-    uint nodeCells[];  // x | y << 10 | z << 20 in the node's level grid
-};
+#define SVOGI_TILE_CELL_ACCESS readonly
+#include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_LEAF_DIRECT_BINDING) readonly buffer LeafDirect {
     vec4 leafDirect[];  // the injected leaf radiance
 };
@@ -73,13 +72,13 @@ void main() {
     const uint leaf = linearInvocationIndex();
     if (leaf >= uBounce.leafCount) return;
     const vec4 direct = leafDirect[leaf];
-    const uint cell = nodeCells[uBounce.firstLeafNode + leaf];
+    uvec3 voxel;
+    const bool hasCell = octreeNodeCell(uBounce.firstLeafNode + leaf, voxel);
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
-    if (cell == 0xFFFFFFFFu || albedo.a <= 0.0) {
+    if (!hasCell || albedo.a <= 0.0) {
         leafBounced[leaf] = direct;
         return;
     }
-    const uvec3 voxel = uvec3(cell & 1023u, (cell >> 10) & 1023u, (cell >> 20) & 1023u);
     const vec3 centre = uVolume.origin + (vec3(voxel) + 0.5) * uVolume.voxelSize;
     leafBounced[leaf] = direct + bounce(centre, unpackLeafNormal(leafNormal[leaf]).xyz, albedo);
 }

@@ -57,7 +57,7 @@ void OctreeBounceStage::run(OctreeVolume& volume, const GlBuffer& direct,
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
             leaves.albedo().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
             leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
-            volume.cells().nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+            volume.cells().tileCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_TILE_CELL_BINDING);
             direct.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_DIRECT_BINDING);
             m_leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_BOUNCED_BINDING);
             dispatch1d(p, count);

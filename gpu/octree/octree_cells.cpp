@@ -43,6 +43,32 @@ OctreeCellsStage::OctreeCellsStage()
     m_params.check(m_brickPass);
 }
 
+std::vector<std::uint32_t> OctreeCellsStage::downloadNodeCells(std::uint32_t firstNode,
+                                                               std::uint32_t count) const {
+    SVOGI_CHECK(std::uint64_t(firstNode) + count <= m_nodeCount,
+                "octree_cells: nodes {} to {} of {}", firstNode, std::uint64_t(firstNode) + count,
+                m_nodeCount);
+    std::vector<std::uint32_t> cells(count, 0xFFFFFFFFu);
+    if (count == 0)
+        return cells;
+    const std::uint32_t firstTile = firstNode / SVOGI_TILE_NODES;
+    const std::uint32_t lastTile = (firstNode + count - 1) / SVOGI_TILE_NODES;
+    const std::vector<std::uint32_t> tiles =
+        m_cells.downloadValues<std::uint32_t>(firstTile, lastTile - firstTile + 1);
+    constexpr std::uint32_t bits = SVOGI_FRAGMENT_COORD_BITS, mask = SVOGI_FRAGMENT_COORD_MASK;
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t node = firstNode + k, tile = node / SVOGI_TILE_NODES;
+        const std::uint32_t parent = tiles[tile - firstTile];
+        if (parent == 0xFFFFFFFFu || (tile == 0 && node != 0))
+            continue;
+        std::uint32_t packed = 0;
+        for (std::uint32_t a = 0; a < 3; ++a)
+            packed |= (2 * ((parent >> (bits * a)) & mask) + ((node >> a) & 1u)) << (bits * a);
+        cells[k] = packed;
+    }
+    return cells;
+}
+
 nlohmann::json OctreeCellsStage::toJson() const {
     return {{"stage", "octree_cells"},
             {"nodes", m_nodeCount},
@@ -55,17 +81,18 @@ void OctreeCellsStage::run(const OctreeBuildStage& octree, GpuTimer* timer) {
     SVOGI_CHECK(octree.levelCount() >= 1, "octree_cells: the octree was not built");
     GpuTimer::Scope scope(timer, stage::kOctreeCells);
     m_nodeCount = octree.tileCount() * SVOGI_TILE_NODES;
-    const std::size_t cellBytes = std::size_t(m_nodeCount) * 4;
+    const std::size_t cellBytes = std::size_t(octree.tileCount()) * 4;
     if (!m_cells || m_cells.size() < cellBytes)
-        m_cells = GlBuffer(GlBufferDesc{"octree_node_cells", cellBytes});
+        m_cells = GlBuffer(GlBufferDesc{"octree_tile_cells", cellBytes});
     m_cells.fillUint32(0xFFFFFFFFu);
+    // Tile 0: the root's virtual parent, cell 0, so that the root's cell is 2 x 0 + octant 0.
     const std::array<std::uint32_t, 1> rootCell{0u};
     m_cells.uploadValues(std::span<const std::uint32_t>(rootCell));
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+    m_cells.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_TILE_CELL_BINDING);
     const auto log2N = static_cast<unsigned>(octree.levelCount() - 1);
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
     for (unsigned level = 0; level < log2N; ++level) {  // leaves have no children

@@ -1,10 +1,15 @@
 #pragma once
-// Stage "octree_cells": per node, its cell, and per node above the leaves its brick pointer
+// Stage "octree_cells": per tile, its parent's cell (each node's cell follows from it), and per
+// node above the leaves its brick pointer
 // (docs/octree.md, "Bricks and filtering"; CPU reference core/reference/cpu_octree_bricks.hpp). Two
 // passes, level by level (the level ranges are the build's, already read back):
-//  1. cells, top-down: every node with a child tile writes its children's cells (2 cell +
-//     octant); the root's cell is 0, nodes 1..7 of tile 0 keep "no cell". The filter finds each
-//     node's upper neighbours by them, and light injection places each leaf;
+//  1. cells, top-down: every node with a child tile writes its own cell as the tile's entry, so
+//     that a node's cell is 2 x its tile's entry + its octant (shaders/include/
+//     octree_tile_cells.glsl); tile 0 holds the root's virtual parent's cell 0, and its nodes
+//     1..7 have no cell. The filter finds each node's upper neighbours by them, and light
+//     injection places each leaf. Per tile rather than per node: 4 bytes a tile instead of 32
+//     (Sponza at 1024^3: 14 MiB instead of 113), and the entries are parent cells, which need 10
+//     bits per axis up to a 2048^3 grid;
 //  2. brick pointers (octree_brick_pointers.comp.glsl): a node of level <= L - 2 gets a brick
 //     when its brick's window (its children and its upper neighbours' first children) holds
 //     anything, so empty nodes just below geometry get one (octreeNeedsBrick); indices from an
@@ -16,8 +21,8 @@
 // The stage has no options.
 //
 // Inputs:  the OctreeBuildStage (node pool, level ranges).
-// Outputs: nodeCells(): uint per node (tileCount() * 8), the cell as x | y << 10 | z << 20 in
-//          its level's grid, 0xFFFFFFFF for the unused nodes 1..7;
+// Outputs: tileCells(): uint per tile (tileCount()), its parent's cell as x | y << 10 | z << 20
+//          in the parent's level's grid, 0 for tile 0, 0xFFFFFFFF for a tile no parent reached;
 //          nodeBricks(): uint per node of levels <= L - 2, its brick index, 0 for none;
 //          brickCount(), directionalBrickCount(): the pools' sizes.
 
@@ -33,6 +38,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace svogi {
 
@@ -45,7 +51,12 @@ class OctreeCellsStage {
 
     /// Nodes covered: the built tiles times 8.
     std::uint32_t nodeCount() const { return m_nodeCount; }
-    const GlBuffer& nodeCells() const { return m_cells; }
+    const GlBuffer& tileCells() const { return m_cells; }
+    /// The cells of nodes [firstNode, firstNode + count), each packed as x | y << 10 | z << 20 in
+    /// its level's grid (0xFFFFFFFF for a node without a cell), expanded on the CPU from the
+    /// tiles' entries (a download; for tests and tools; N <= 1024).
+    std::vector<std::uint32_t> downloadNodeCells(std::uint32_t firstNode,
+                                                 std::uint32_t count) const;
     /// Brick pointer per node above the leaf level (shaders/shared/octree_types.h).
     const GlBuffer& nodeBricks() const { return m_nodeBricks; }
     /// Bricks the pool needs, the virtual brick 0 included.

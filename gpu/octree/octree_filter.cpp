@@ -154,7 +154,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
 
     octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
     octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+    cells.tileCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_TILE_CELL_BINDING);
     cells.nodeBricks().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_BRICK_BINDING);
     leafValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_VALUE_BINDING);
     m_nodeValues.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_VALUE_BINDING);

@@ -89,7 +89,7 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     leaves.normal().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
     if (leaves.hasEmission())
         leaves.emission().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
-    cells.nodeCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_CELL_BINDING);
+    cells.tileCells().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_TILE_CELL_BINDING);
     m_radiance.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_RADIANCE_BINDING);
     dispatch1d(p, m_leafCount);
     // Readers: the octree filter (SSBO) and downloads.

@@ -6,7 +6,7 @@
 //   L = emission + albedo / pi * sum over lights of E * max(0, n.l) * visibility
 //   radiance[leaf] = (L * opacity, opacity)   (premultiplied; empty leaves: 0)
 //
-// at the centre of the leaf's cell (OctreeCellsStage::nodeCells()). The shading of one
+// at the centre of the leaf's cell (OctreeCellsStage::tileCells()). The shading of one
 // voxel (lights loop, shadow lookup with normal offset and bias, emission) is the dense pass's
 // own code, shaders/include/voxel_lighting.glsl, included by both shaders, so the two paths
 // agree up to the dense texture's RGBA16F rounding (here full floats).

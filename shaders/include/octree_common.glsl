@@ -22,11 +22,8 @@ layout(std430, binding = SVOGI_OCTREE_INFO_BINDING) buffer OctreeInfo {
 // linearInvocationIndex() recovers the 1-D index. (Included after the local-size layout.)
 #include "dispatch_1d.glsl"
 
-// The voxel position of fragment word 0.
-uvec3 octreeUnpackPosition(uint word) {
-    return uvec3(word, word >> SVOGI_FRAGMENT_COORD_BITS, word >> (2u * SVOGI_FRAGMENT_COORD_BITS)) &
-           SVOGI_FRAGMENT_COORD_MASK;
-}
+// octreeUnpackPosition, octreePackCell.
+#include "octree_cell_words.glsl"
 
 // The octant (x | y << 1 | z << 2) of the child of a level-`level` node that holds voxel p, in a
 // grid of 2^log2N voxels per axis (level < log2N).
@@ -59,11 +56,6 @@ uint octreeDescendToCell(uvec3 cell, uint level, uint log2N) {
     return octreeDescend(cell << (log2N - level), level, log2N);
 }
 
-// A cell packed as x | y << 10 | z << 20 (the fragment position layout).
-uint octreePackCell(uvec3 cell) {
-    return cell.x | (cell.y << SVOGI_FRAGMENT_COORD_BITS) |
-           (cell.z << (2u * SVOGI_FRAGMENT_COORD_BITS));
-}
 
 // The brick window's neighbours (gpu/octree/octree_filter.hpp): the child tile of the
 // same-level neighbour of `cell` (level `level`) on the upper side of every axis in the set e

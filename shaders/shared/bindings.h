@@ -48,8 +48,9 @@
 #define SVOGI_LEAF_NORMAL_BINDING 9
 #define SVOGI_LEAF_EMISSION_BINDING 10
 #define SVOGI_LEAF_STATUS_BINDING 11
-// Each node's cell, its brick pointer, and the brick counter (octree_cells).
-#define SVOGI_NODE_CELL_BINDING 11
+// Each tile's parent cell (a node's cell is 2 x it + its octant), each node's brick pointer, and
+// the brick counter (octree_cells).
+#define SVOGI_TILE_CELL_BINDING 11
 #define SVOGI_NODE_BRICK_BINDING 12
 #define SVOGI_BRICK_COUNTER_BINDING 16
 // The leaves' injected radiance (octree_inject).

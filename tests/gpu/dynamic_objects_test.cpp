@@ -143,8 +143,7 @@ std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> leavesByCell(
         octree.octree().nodePool().downloadValues<std::uint32_t>(leaves.firstLeafNode(),
                                                                  leaves.leafCount());
     const std::vector<std::uint32_t> cells =
-        octree.cells().nodeCells().downloadValues<std::uint32_t>(leaves.firstLeafNode(),
-                                                                 leaves.leafCount());
+        octree.cells().downloadNodeCells(leaves.firstLeafNode(), leaves.leafCount());
     const std::vector<std::uint32_t> albedo = leaves.albedo().downloadValues<std::uint32_t>();
     const std::vector<std::uint32_t> normal = leaves.normal().downloadValues<std::uint32_t>();
     std::map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> out;
@@ -183,8 +182,8 @@ TEST_F(DynamicObjects, OctreeUpdateEqualsAFullBuildOfTheMovedScene) {
     // The static leaves stay where they are: leaf slots 0 .. staticLeafCount() - 1 hold the
     // same cells after every move (the static octree is restored, not rebuilt).
     const auto staticLeafCells = [&] {
-        return octree.cells().nodeCells().downloadValues<std::uint32_t>(
-            octree.leaves().firstLeafNode(), octree.staticLeafCount());
+        return octree.cells().downloadNodeCells(octree.leaves().firstLeafNode(),
+                                                octree.staticLeafCount());
     };
     const std::vector<std::uint32_t> staticCells = staticLeafCells();
     ASSERT_GT(octree.staticLeafCount(), 0u);

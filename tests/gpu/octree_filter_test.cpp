@@ -73,9 +73,9 @@ void expectCellsMatchTheWalk(const std::vector<glm::uvec3>& voxels, int resoluti
     cellStage.run(build);
     const std::vector<std::uint32_t> pool =
         build.nodePool().downloadValues<std::uint32_t>(0, build.tileCount() * 8u);
-    const auto gpuCells = cellStage.nodeCells().downloadValues<std::uint32_t>(0, pool.size());
-    // Each node's cell as the GPU recorded it equals the walk from the root, and the descent to
-    // that cell finds the node.
+    const auto gpuCells = cellStage.downloadNodeCells(0, static_cast<std::uint32_t>(pool.size()));
+    // Each node's cell as the GPU recorded it (per tile: its parent's cell) equals the walk from
+    // the root, and the descent to that cell finds the node.
     const std::vector<OctreeNodeCell> cells = octreeNodeCells(pool, build.levelCount());
     std::size_t reached = 0;
     for (std::size_t node = 0; node < cells.size(); ++node) {
