@@ -27,7 +27,7 @@ layout(std430, binding = SVOGI_LEAF_EMISSION_BINDING) readonly buffer LeafEmissi
 #define SVOGI_TILE_CELL_ACCESS readonly
 #include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_LEAF_RADIANCE_BINDING) writeonly buffer LeafRadiance {
-    vec4 leafRadiance[];
+    uvec2 leafRadiance[];  // packLeafRadiance
 };
 
 // The leaves written: cells in [uLighting.regionLo, uLighting.regionHi); the others are kept.
@@ -45,7 +45,7 @@ void main() {
                          any(greaterThanEqual(voxel, uvec3(uLighting.regionHi)));
     if (hasCell && outside) return;
     if (albedo.a <= 0.0 || !hasCell) {
-        leafRadiance[leaf] = vec4(0.0);
+        leafRadiance[leaf] = uvec2(0u);
         return;
     }
 #ifdef SVOGI_HAS_EMISSION
@@ -54,5 +54,6 @@ void main() {
     const vec3 emission = vec3(0.0);
 #endif
     const vec3 p = uLighting.gridOrigin.xyz + (vec3(voxel) + 0.5) * uLighting.voxelSize;
-    leafRadiance[leaf] = shadeVoxel(p, unpackLeafNormal(leafNormal[leaf]).xyz, albedo.rgb, albedo.a, emission);
+    leafRadiance[leaf] = packLeafRadiance(
+        shadeVoxel(p, unpackLeafNormal(leafNormal[leaf]).xyz, albedo.rgb, albedo.a, emission));
 }

@@ -62,24 +62,25 @@ layout(std430, binding = SVOGI_LEAF_NORMAL_BINDING) readonly buffer LeafNormal {
 #define SVOGI_TILE_CELL_ACCESS readonly
 #include "include/octree_tile_cells.glsl"
 layout(std430, binding = SVOGI_LEAF_DIRECT_BINDING) readonly buffer LeafDirect {
-    vec4 leafDirect[];  // the injected leaf radiance
+    uvec2 leafDirect[];  // the injected leaf radiance (packLeafRadiance)
 };
 layout(std430, binding = SVOGI_LEAF_BOUNCED_BINDING) writeonly buffer LeafBounced {
-    vec4 leafBounced[];  // the filter's new input
+    uvec2 leafBounced[];  // the filter's new input (packLeafRadiance)
 };
 
 void main() {
     const uint leaf = linearInvocationIndex();
     if (leaf >= uBounce.leafCount) return;
-    const vec4 direct = leafDirect[leaf];
+    const uvec2 directWords = leafDirect[leaf];
     uvec3 voxel;
     const bool hasCell = octreeNodeCell(uBounce.firstLeafNode + leaf, voxel);
     const vec4 albedo = unpackUnorm4x8(leafAlbedo[leaf]);
     if (!hasCell || albedo.a <= 0.0) {
-        leafBounced[leaf] = direct;
+        leafBounced[leaf] = directWords;
         return;
     }
     const vec3 centre = uVolume.origin + (vec3(voxel) + 0.5) * uVolume.voxelSize;
-    leafBounced[leaf] = direct + bounce(centre, unpackLeafNormal(leafNormal[leaf]).xyz, albedo);
+    leafBounced[leaf] = packLeafRadiance(unpackLeafRadiance(directWords) +
+                                         bounce(centre, unpackLeafNormal(leafNormal[leaf]).xyz, albedo));
 }
 #endif

@@ -1,4 +1,5 @@
 #include "core/reference/packed_attributes.hpp"
+#include "core/reference/volume_filter.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -41,6 +42,35 @@ float halfBitsToFloat(std::uint16_t h) {
     float value;
     std::memcpy(&value, &bits, 4);
     return value;
+}
+
+std::uint16_t floatToHalfBits(float x) {
+    const float r = roundToHalf(x);
+    const std::uint16_t sign = std::signbit(r) ? 0x8000u : 0u;
+    const float a = std::fabs(r);
+    if (std::isnan(a))
+        return 0x7E00u;
+    if (std::isinf(a))
+        return static_cast<std::uint16_t>(sign | 0x7C00u);
+    if (a < std::ldexp(1.0f, -14))  // subnormal (or 0): a multiple of 2^-24, exactly
+        return static_cast<std::uint16_t>(sign | static_cast<std::uint32_t>(std::ldexp(a, 24)));
+    const int e = std::ilogb(a);  // -14..15
+    const auto mantissa = static_cast<std::uint32_t>(std::ldexp(a, 10 - e)) - 1024u;
+    return static_cast<std::uint16_t>(sign | (std::uint32_t(e + 15) << 10) | mantissa);
+}
+
+std::array<std::uint32_t, 2> packLeafRadiance(const glm::vec4& radiance) {
+    return {std::uint32_t(floatToHalfBits(radiance.r)) |
+                (std::uint32_t(floatToHalfBits(radiance.g)) << 16),
+            std::uint32_t(floatToHalfBits(radiance.b)) |
+                (std::uint32_t(floatToHalfBits(radiance.a)) << 16)};
+}
+
+glm::vec4 unpackLeafRadiance(std::uint32_t rg, std::uint32_t ba) {
+    return {halfBitsToFloat(static_cast<std::uint16_t>(rg & 0xFFFFu)),
+            halfBitsToFloat(static_cast<std::uint16_t>(rg >> 16)),
+            halfBitsToFloat(static_cast<std::uint16_t>(ba & 0xFFFFu)),
+            halfBitsToFloat(static_cast<std::uint16_t>(ba >> 16))};
 }
 
 glm::vec3 unpackLeafEmission(std::uint32_t rg, std::uint32_t b) {

@@ -6,6 +6,7 @@
 #include "gpu/platform/dispatch.hpp"
 #include "gpu/volume/volume_sampling.hpp"
 #include "shaders/shared/bindings.h"
+#include "shaders/shared/octree_types.h"
 
 #include <string>
 #include <vector>
@@ -35,8 +36,9 @@ void OctreeBounceStage::run(OctreeVolume& volume, const GlBuffer& direct,
         return;
     const OctreeLeavesStage& leaves = volume.leaves();
     const std::uint32_t count = leaves.leafCount();
-    const std::size_t bytes = std::max<std::size_t>(16, std::size_t(count) * 16);
-    SVOGI_CHECK(direct.size() >= std::size_t(count) * 16,
+    const std::size_t bytes =
+        std::max<std::size_t>(16, std::size_t(count) * SVOGI_LEAF_RADIANCE_BYTES);
+    SVOGI_CHECK(direct.size() >= std::size_t(count) * SVOGI_LEAF_RADIANCE_BYTES,
                 "voxel_bounce: the direct leaf radiance holds fewer than the {} leaves", count);
     if (!m_leafValues || m_leafValues.size() < bytes)
         m_leafValues = GlBuffer(GlBufferDesc{"voxel_bounce.leaf_values", bytes});

@@ -31,7 +31,7 @@ class OctreeBounceStage {
     ShaderProgram m_program;
     VolumeSamplingBlock m_sampling;
     VoxelBounceBlock m_params;
-    GlBuffer m_leafValues;  // vec4 per leaf slot
+    GlBuffer m_leafValues;  // 4 fp16 halves per leaf slot (packLeafRadiance)
 };
 
 }  // namespace svogi

@@ -98,9 +98,10 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     const std::vector<std::uint32_t>& first = octree.levelFirstNode();
     const auto leafLevel = static_cast<unsigned>(octree.levelCount() - 1);
     const std::uint32_t leafCount = first[leafLevel + 1] - first[leafLevel];
-    SVOGI_CHECK(leafValues && leafValues.size() >= std::size_t(leafCount) * 16,
-                "octree_filter: '{}' holds {} bytes, less than {} leaf values", leafValues.label(),
-                leafValues.size(), leafCount);
+    SVOGI_CHECK(
+        leafValues && leafValues.size() >= std::size_t(leafCount) * SVOGI_LEAF_RADIANCE_BYTES,
+        "octree_filter: '{}' holds {} bytes, less than {} leaf values", leafValues.label(),
+        leafValues.size(), leafCount);
 
     // The bricks the neighbour stage allotted (brick 0 the root's virtual parent); the
     // directional ones are the first directionalBrickCount(), those of levels <= L - 3.

@@ -38,7 +38,8 @@
 //
 // Inputs:  the OctreeBuildStage; the OctreeCellsStage run on it (node cells, brick
 //          pointers and counts);
-//          leafValues: vec4 per leaf slot (leaf node - first leaf node), premultiplied RGBA
+//          leafValues: per leaf slot (leaf node - first leaf node) premultiplied RGBA as 4 fp16
+//          halves (SVOGI_LEAF_RADIANCE_BYTES, packLeafRadiance),
 //          (rgb * a, a); tests use the leaves' albedo, light injection writes radiance.
 // Outputs: brickPool(): a BrickPool (gpu/octree/brick_pool.hpp) of the options' brick format,
 //          B = bricksPerAxis() bricks per axis (the smallest with B^3 >= the brick count);

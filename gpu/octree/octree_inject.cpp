@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "shaders/shared/bindings.h"
+#include "shaders/shared/octree_types.h"
 
 #include <glm/vec3.hpp>
 
@@ -69,7 +70,8 @@ void OctreeInjectStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
 
     m_leafCount = leaves.leafCount();
     // GL buffers need a size > 0; the buffer only grows, so re-injection reuses it.
-    const std::size_t radianceBytes = std::max<std::size_t>(16, std::size_t(m_leafCount) * 16);
+    const std::size_t radianceBytes =
+        std::max<std::size_t>(16, std::size_t(m_leafCount) * SVOGI_LEAF_RADIANCE_BYTES);
     SVOGI_CHECK(region.isEmpty() || (m_radiance && m_radiance.size() >= radianceBytes),
                 "octree_inject: a region needs the radiance of a full run of this octree");
     if (!m_radiance || m_radiance.size() < radianceBytes)

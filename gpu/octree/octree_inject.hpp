@@ -22,8 +22,9 @@
 //          OctreeCellsStage (cell of every node), the OctreeBuildStage they came from, the
 //          VoxelGridMap of the fragment list, the lights (GpuLight) and their shadow maps
 //          (ShadowMapStage::bindForSampling()).
-// Outputs: radiance(): vec4 per leaf slot (leaf node index - OctreeLeavesStage::firstLeafNode(),
-//          leafCount() entries): premultiplied outgoing radiance (W m^-2 sr^-1) and opacity,
+// Outputs: radiance(): per leaf slot (leaf node index - OctreeLeavesStage::firstLeafNode(),
+//          leafCount() entries) premultiplied outgoing radiance (W m^-2 sr^-1) and opacity as
+//          4 fp16 halves (SVOGI_LEAF_RADIANCE_BYTES, core/reference/packed_attributes.hpp),
 //          the `leafValues` input of OctreeFilterStage.
 
 #include "core/grid/voxel_box.hpp"
@@ -64,7 +65,7 @@ class OctreeInjectStage {
              GpuTimer* timer = nullptr, const VoxelBox& region = {});
 
     const InjectLightOptions& options() const { return m_options; }
-    /// vec4 per leaf slot of the last run.
+    /// 4 fp16 halves per leaf slot of the last run (packLeafRadiance).
     const GlBuffer& radiance() const { return m_radiance; }
     /// Leaf slots of the last run.
     std::uint32_t leafCount() const { return m_leafCount; }

@@ -2,9 +2,10 @@
 // shared by its two passes (octree_node_values.comp.glsl, octree_bricks.comp.glsl). Include after
 // octree_common.glsl. Bindings: shared/bindings.h.
 #include "../shared/bindings.h"
+#include "packed_attributes.glsl"
 
 layout(std430, binding = SVOGI_LEAF_VALUE_BINDING) readonly buffer LeafValues {
-    vec4 leafValue[];
+    uvec2 leafValue[];  // packLeafRadiance (include/packed_attributes.glsl)
 };
 layout(std430, binding = SVOGI_NODE_VALUE_BINDING) buffer NodeValues {
     vec4 nodeValue[];
@@ -28,7 +29,7 @@ uint octreeFilterSlot(uint node, uint level) {
 // whose octreeFilterSlot is `slot`: a leaf's input value (isotropic in every direction, as the
 // dense finest level is); above, the value stored at the node's child tile.
 vec4 octreeFilterSlotValue(uint slot, bool leaf, int direction) {
-    if (leaf) return leafValue[slot];
+    if (leaf) return unpackLeafRadiance(leafValue[slot]);
     if (slot == 0u) return vec4(0.0);
     return direction < 0 ? nodeValue[slot] : directionalValue[uint(direction) * uFilter.tiles + slot];
 }
@@ -36,7 +37,7 @@ vec4 octreeFilterSlotValue(uint slot, bool leaf, int direction) {
 // The value of `node` (of octree level `level`) that `direction` sees, read whole (the node
 // values pass; the bricks pass reads a child's slot once for its 7 values).
 vec4 octreeFilterValue(uint node, uint level, int direction) {
-    if (level == uFilter.leafLevel) return leafValue[node - uFilter.firstLeafNode];
+    if (level == uFilter.leafLevel) return unpackLeafRadiance(leafValue[node - uFilter.firstLeafNode]);
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;
     if (child == 0u) return vec4(0.0);
     const uint tile = child / SVOGI_TILE_NODES;

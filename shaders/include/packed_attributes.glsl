@@ -3,7 +3,10 @@
 //   normal: 10-10-10-2, x, y, z as round((n + 1) * 511) (0..1022, the fragments' own
 //           quantisation, exact for 0 and +-1) in bits 0..29, bit 30 "occupied", bit 31 "has a
 //           direction" (without one the components are 0 and the normal decodes to 0);
-//   emission: RGB as fp16 (packHalf2x16: r | g << 16, b), HDR-safe up to 65504.
+//   emission: RGB as fp16 (packHalf2x16: r | g << 16, b), HDR-safe up to 65504;
+//   radiance (octree_inject, voxel_bounce, the filter's input): premultiplied RGBA as fp16 in
+//   two words (r | g << 16, b | a << 16), the format of the dense volume's radiance texture
+//   (RGBA16F).
 
 uint packLeafNormal(vec4 normal) {
     const bool hasDirection = dot(normal.xyz, normal.xyz) > 0.0;
@@ -28,4 +31,12 @@ uvec2 packLeafEmission(vec3 emission) {
 
 vec3 unpackLeafEmission(uvec2 words) {
     return vec3(unpackHalf2x16(words.x), unpackHalf2x16(words.y).x);
+}
+
+uvec2 packLeafRadiance(vec4 radiance) {
+    return uvec2(packHalf2x16(radiance.rg), packHalf2x16(radiance.ba));
+}
+
+vec4 unpackLeafRadiance(uvec2 words) {
+    return vec4(unpackHalf2x16(words.x), unpackHalf2x16(words.y));
 }

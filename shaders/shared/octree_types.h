@@ -47,6 +47,12 @@
 #define SVOGI_INFO_DISPATCH (SVOGI_INFO_LEVEL_FIRST_NODE + SVOGI_MAX_LEVELS + 1u)
 #define SVOGI_INFO_WORDS (SVOGI_INFO_DISPATCH + 3u * SVOGI_MAX_LEVELS)
 
+// ---- Leaf radiance (octree_inject, voxel_bounce; the filter's input) -------------------------
+// Per leaf slot the premultiplied RGBA radiance as 4 fp16 halves in two words (r | g << 16,
+// b | a << 16: packLeafRadiance, include/packed_attributes.glsl), the dense volume's radiance
+// format (RGBA16F).
+#define SVOGI_LEAF_RADIANCE_BYTES 8u
+
 // ---- Brick pointers (gpu/octree/octree_cells.hpp) -----------------------------------
 // nodeBrick[node] for the nodes above the leaf level (node < levelFirstNode[L-1]): the index of
 // the node's brick in the brick pool, 0 for none (brick 0 is the root's virtual parent's), at

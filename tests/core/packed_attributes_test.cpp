@@ -51,5 +51,31 @@ TEST(PackedAttributes, HalfDecodingIsExact) {
     EXPECT_EQ(unpackLeafEmission(0x40003C00u, 0x7BFFu), glm::vec3(1.0f, 2.0f, 65504.0f));
 }
 
+// Every finite half's bits, decoded and encoded again, are the same bits (the encoder is exact
+// on halves), and a float between halves encodes as roundToHalf's nearest (ties to even).
+TEST(PackedAttributes, HalfEncodingIsTheNearestHalf) {
+    for (std::uint32_t bits = 0; bits < 0x10000u; ++bits) {
+        if (((bits >> 10) & 31u) == 31u)
+            continue;  // infinities and NaNs
+        const float x = halfBitsToFloat(static_cast<std::uint16_t>(bits));
+        ASSERT_EQ(floatToHalfBits(x), bits) << x;
+        // Halfway to the next half up (towards +inf in magnitude) and a quarter of the way.
+        const std::uint32_t up = bits + 1;
+        if (((up >> 10) & 31u) == 31u || (bits & 0x8000u) != (up & 0x8000u))
+            continue;
+        const float next = halfBitsToFloat(static_cast<std::uint16_t>(up));
+        const float quarter = x + 0.25f * (next - x), half = x + 0.5f * (next - x);
+        ASSERT_EQ(floatToHalfBits(quarter), bits) << quarter;
+        ASSERT_EQ(floatToHalfBits(half), (bits & 1u) == 0u ? bits : up) << half;  // ties to even
+    }
+    EXPECT_EQ(floatToHalfBits(70000.0f), 0x7C00u);
+    EXPECT_EQ(floatToHalfBits(-70000.0f), 0xFC00u);
+    // Radiance: r | g << 16, b | a << 16.
+    const auto words = packLeafRadiance({1.0f, 2.0f, 65504.0f, 0.5f});
+    EXPECT_EQ(words[0], 0x40003C00u);
+    EXPECT_EQ(words[1], 0x38007BFFu);
+    EXPECT_EQ(unpackLeafRadiance(words[0], words[1]), glm::vec4(1.0f, 2.0f, 65504.0f, 0.5f));
+}
+
 }  // namespace
 }  // namespace svogi

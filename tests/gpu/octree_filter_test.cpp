@@ -129,8 +129,7 @@ void buildFiltered(Filtered& f, const GlBuffer& fragments, std::uint32_t count, 
     f.leafValues.clear();
     for (std::uint32_t node = first[leafLevel]; node < first[leafLevel + 1]; ++node)
         f.leafValues.push_back(valueAt(f.cells[node].cell));
-    const GlBuffer leafBuffer =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
+    const GlBuffer leafBuffer = test::leafValueBuffer(f.leafValues);
     f.filter.run(f.build, f.cellStage, leafBuffer);
     f.bricks = f.filter.brickPool().downloadTexels();
     downloadNodeBricks(f);
@@ -180,7 +179,9 @@ std::size_t countTexelErrors(const std::vector<glm::vec4>& bricks, std::uint32_t
 /// holds anything, each brick used once; every brick texel (and the root's virtual parent's
 /// brick 0) equals the dense child level's texel within one half spacing; the shared border
 /// texels of face-adjacent bricks are bit-identical.
-void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& dense, int n) {
+void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& denseValues, int n) {
+    // The leaves hold their values as fp16 (test::leafValueBuffer), and so does the reference.
+    const std::vector<glm::vec4> dense = test::inLeafFormat(denseValues);
     const auto chain = buildMipChain(dense, n);
     const int levels = f.build.levelCount();
     ASSERT_EQ(f.filter.tiles(), f.build.tileCount());
@@ -272,8 +273,9 @@ void expectBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& den
 /// one below in the same direction, as DenseVolume's), bit for bit, and the nodes up to L - 3
 /// (and the root's virtual parent) a directional brick of the child level's texels within one
 /// half spacing.
-void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& dense,
+void expectDirectionalBricksMatchDense(const Filtered& f, const std::vector<glm::vec4>& denseValues,
                                        int n) {
+    const std::vector<glm::vec4> dense = test::inLeafFormat(denseValues);
     ASSERT_TRUE(f.filter.anisotropic());
     const int levels = f.build.levelCount();
     const std::uint32_t stride = f.filter.directionalStride();
@@ -385,8 +387,7 @@ void expectSceneBricksMatchDense(const Scene& scene, int n, bool anisotropic = f
     const auto leafAlbedo = leaves.albedo().downloadValues<std::uint32_t>(0, leaves.leafCount());
     for (std::uint32_t a : leafAlbedo)
         f.leafValues.push_back(premultipliedAlbedo(a));
-    const GlBuffer leafBuffer =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(f.leafValues));
+    const GlBuffer leafBuffer = test::leafValueBuffer(f.leafValues);
     f.cellStage.run(f.build);
     f.filter.run(f.build, f.cellStage, leafBuffer);
     f.pool = f.build.nodePool().downloadValues<std::uint32_t>(0, f.build.tileCount() * 8u);
@@ -482,10 +483,8 @@ TEST(OctreeFilter, ValuesAreScratchFreedAfterTheRunUnlessKept) {
     cells.run(build);
     const auto& first = build.levelFirstNode();
     const std::size_t leafLevel = std::size_t(build.levelCount() - 1);
-    const std::vector<glm::vec4> leafValues(first[leafLevel + 1] - first[leafLevel],
-                                            glm::vec4(0.5f));
-    const GlBuffer leaves =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
+    std::vector<glm::vec4> leafValues(first[leafLevel + 1] - first[leafLevel], glm::vec4(0.5f));
+    const GlBuffer leaves = test::leafValueBuffer(leafValues);
     OctreeFilterStage filter(OctreeFilterOptions{.anisotropic = true});
     filter.run(build, cells, leaves);
     EXPECT_FALSE(filter.nodeValues());

@@ -142,7 +142,7 @@ std::size_t expectLeavesMatchDense(const Chain& c, const OctreeInjectStage& inje
     const int n = c.n();
     const auto dense = c.volume.radiance.downloadValues<glm::vec4>(GL_RGBA, GL_FLOAT, 0);
     const auto bound = normalInputBounds(c, lightPosition, dense);
-    const auto radiance = inject.radiance().downloadValues<glm::vec4>(0, c.leaves.leafCount());
+    const auto radiance = test::downloadLeafRadiance(inject.radiance(), c.leaves.leafCount());
     const std::uint32_t first = c.leaves.firstLeafNode();
     std::vector<bool> covered(dense.size(), false);
     std::size_t errors = 0, occupied = 0, lit = 0;
@@ -207,7 +207,7 @@ void expectSceneLightMatchesDense(int n) {
     OctreeInjectStage inject;
     GpuTimer timer;
     inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows, &timer);
-    EXPECT_GE(inject.bytes(), std::size_t(c.leaves.leafCount()) * 16);
+    EXPECT_GE(inject.bytes(), std::size_t(c.leaves.leafCount()) * SVOGI_LEAF_RADIANCE_BYTES);
     timer.collect(true);
     const auto timings = timer.results();
     EXPECT_TRUE(std::any_of(timings.begin(), timings.end(),
@@ -230,7 +230,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
         InjectLightStage dense;
         OctreeInjectStage inject;
         inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
-        const auto before = inject.radiance().downloadValues<glm::vec4>(0, c.leaves.leafCount());
+        const auto before = test::downloadLeafRadiance(inject.radiance(), c.leaves.leafCount());
         const AttributeBytes attributesBefore(c.leaves);
 
         // The light moves (towards the red wall and down), the geometry does not: new shadow
@@ -243,7 +243,7 @@ TEST(OctreeInject, MovingTheLightReinjectsWithoutTouchingTheLeaves) {
         inject.run(c.build, c.cellStage, c.leaves, c.grid, shadows);
         expectLeavesMatchDense(c, inject, moved.lights[0].position);
 
-        const auto after = inject.radiance().downloadValues<glm::vec4>(0, c.leaves.leafCount());
+        const auto after = test::downloadLeafRadiance(inject.radiance(), c.leaves.leafCount());
         std::size_t changed = 0;
         for (std::size_t i = 0; i < after.size(); ++i)
             changed += after[i] != before[i] ? 1 : 0;
@@ -257,7 +257,7 @@ TEST(OctreeInject, WithoutLightsOnlyEmissionIsInjected) {
     OctreeInjectStage inject;
     inject.run(c.build, c.cellStage, c.leaves, c.grid, std::span<const GpuLight>(), nullptr);
     const std::uint32_t count = c.leaves.leafCount();
-    const auto radiance = inject.radiance().downloadValues<glm::vec4>(0, count);
+    const auto radiance = test::downloadLeafRadiance(inject.radiance(), count);
     const auto albedo = c.leaves.albedo().downloadValues<std::uint32_t>(0, count);
     const auto emission = leafEmissions(c.leaves);
     std::size_t errors = 0, emissive = 0;
@@ -318,7 +318,7 @@ TEST(OctreeInject, FilteredRadianceEqualsTheDenseMipChain) {
             c.build.nodePool().downloadValues<std::uint32_t>(0, c.cells.size());
         const auto values = test::octreeValuesPerNode(
             c.build, filter, pool,
-            inject.radiance().downloadValues<glm::vec4>(0, inject.leafCount()));
+            test::downloadLeafRadiance(inject.radiance(), inject.leafCount()));
         std::vector<std::size_t> errors(std::size_t(levels), 0), nodes(std::size_t(levels), 0);
         for (std::uint32_t node = 0; node < c.cells.size(); ++node) {
             const int level = c.cells[node].level;

@@ -21,6 +21,7 @@
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/volume/volume_sampling.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
+#include "octree_values_download.hpp"
 
 #include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
@@ -81,15 +82,12 @@ void filterBoth(Volumes& v, LeafValue leafValue) {
     const std::size_t leafLevel = std::size_t(levels - 1);
     std::vector<glm::vec4> leafValues;
     std::vector<glm::vec4> level0(std::size_t(n) * n * n, glm::vec4(0.0f));
-    for (std::uint32_t node = first[leafLevel]; node < first[leafLevel + 1]; ++node) {
-        glm::vec4 value = leafValue(node - first[leafLevel], cells[node].cell);
-        for (int k = 0; k < 4; ++k)
-            value[k] = roundToHalf(value[k]);
-        leafValues.push_back(value);
-        level0[cellIndex(cells[node].cell, n)] = value;
-    }
-    const GlBuffer leafBuffer =
-        GlBuffer::fromValues("test_leaf_values", std::span<const glm::vec4>(leafValues));
+    for (std::uint32_t node = first[leafLevel]; node < first[leafLevel + 1]; ++node)
+        leafValues.push_back(leafValue(node - first[leafLevel], cells[node].cell));
+    // Rounded to binary16, the leaves' format and the dense radiance texture's.
+    const GlBuffer leafBuffer = test::leafValueBuffer(leafValues);
+    for (std::uint32_t node = first[leafLevel]; node < first[leafLevel + 1]; ++node)
+        level0[cellIndex(cells[node].cell, n)] = leafValues[node - first[leafLevel]];
     v.filter.run(v.build, v.cells, leafBuffer);
 
     v.dense.radiance.uploadValues(std::span<const glm::vec4>(level0), GL_RGBA, GL_FLOAT, 0);
@@ -168,8 +166,8 @@ glm::uvec3 queryVoxel(const Volumes& v, const glm::vec4& q) {
 
 /// Whether the brick that holds mip level `mip` at the query point exists: the node of octree
 /// level L - 2 - mip holding the point shifted down by half a cell of the mip (clamped into the
-/// grid) has a brick pointer (octree_volume_sampling.glsl; float arithmetic as there). The coarsest
-/// level's brick, the root's virtual parent's, always exists.
+/// grid) has a brick pointer (octree_volume_sampling.glsl; float arithmetic as there). The
+/// coarsest level's brick, the root's virtual parent's, always exists.
 bool brickExists(const Volumes& v, const glm::vec4& q, int mip) {
     const int levels = v.build.levelCount();
     const int level = levels - 2 - mip;
@@ -206,12 +204,12 @@ glm::vec4 footprintMagnitude(const Volumes& v, const glm::vec4& q, int mip) {
 /// `magnitude`: the compact format stores each texel's radiance as the nearest RGB9_E5 value,
 /// within half a step of its shared exponent, and the step is at most 1/256 of the texel's
 /// largest channel (its mantissa is 256..511 steps), so 2^-9 of the largest channel (2^-25 at
-/// the smallest exponent); the opacity's 16-bit code is within 1/131070. Trilinear weights sum to
-/// 1, so a filtered sample is off by no more than that of the footprint's largest texel. The
-/// opacity gets 2/65535: the filtered value may be quantised to the format's steps too (llvmpipe
-/// filters an 8-bit normalised texture in 8-bit fixed point: an R8 opacity measured 15/255
-/// where the texels' exact mean was 13.86/255). rgba16f: 0 (the fp16 ulp is in the tolerance
-/// already).
+/// the smallest exponent); the opacity's 16-bit code is within 1/131070. Trilinear weights sum
+/// to 1, so a filtered sample is off by no more than that of the footprint's largest texel. The
+/// opacity gets 2/65535: the filtered value may be quantised to the format's steps too
+/// (llvmpipe filters an 8-bit normalised texture in 8-bit fixed point: an R8 opacity measured
+/// 15/255 where the texels' exact mean was 13.86/255). rgba16f: 0 (the fp16 ulp is in the
+/// tolerance already).
 double brickFormatStep(const Volumes& v, int k, const glm::vec4& magnitude) {
     if (v.filter.brickFormat() != BrickFormat::Compact)
         return 0.0;
@@ -228,9 +226,10 @@ double brickFormatStep(const Volumes& v, int k, const glm::vec4& magnitude) {
 /// each, so ceil(m) + 1 ulps at mip ceil(m)), a brick once from exact fp32 node values (one
 /// ulp); tolerance (ceil(m) + 2) 2^-10 times the largest texel of the footprint, per channel,
 /// plus 2^-13 of the largest texel of any level (the filter's coordinate rounding at a brick's
-/// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where the
-/// dense texture still blends in the cells beyond the brick's lower faces: reported, not bounded,
-/// except that without either brick the octree must give 0 up to that coordinate rounding.
+/// outer texel centre), plus 2^-24. Elsewhere the octree returns 0 at the absent level(s) where
+/// the dense texture still blends in the cells beyond the brick's lower faces: reported, not
+/// bounded, except that without either brick the octree must give 0 up to that coordinate
+/// rounding.
 void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsigned seed) {
     const std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     const std::vector<glm::vec4> dense = sampleVolume(v, false, false, queries);
@@ -304,7 +303,8 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
     std::printf(
         "[ %s ] %zu points: %zu with their node at both levels, max |diff| %.3g (worst "
         "%.2f of the tolerance); all points: max |diff| %.3g, mean %.3g; %zu (%.1f%%) without "
-        "a node at one level or both, %zu (%.1f%% of all) of them differing beyond the tolerance "
+        "a node at one level or both, %zu (%.1f%% of all) of them differing beyond the "
+        "tolerance "
         "(the "
         "dense texture blends in neighbours, the octree gives 0)\n",
         name, queries.size(), inside, maxInside, worstRatio, maxAll,
@@ -313,10 +313,11 @@ void compareAtRandomPoints(const Volumes& v, const char* name, int count, unsign
 }
 
 /// volumeFetchVoxel at whole levels: the octree's texel of the cell in its parent's brick (the
-/// node value, 0 where the node is absent) against the dense texel, which is 0 for a cell without a
-/// node too, so they agree everywhere within the same fp16 tolerance. One dispatch per level: the
-/// level is uniform, as in the voxel view (llvmpipe's textureSize, which the dense fetch calls,
-/// takes one level per SIMD batch, so a level varying between invocations would read other texels).
+/// node value, 0 where the node is absent) against the dense texel, which is 0 for a cell
+/// without a node too, so they agree everywhere within the same fp16 tolerance. One dispatch
+/// per level: the level is uniform, as in the voxel view (llvmpipe's textureSize, which the
+/// dense fetch calls, takes one level per SIMD batch, so a level varying between invocations
+/// would read other texels).
 void compareFetchedVoxels(const Volumes& v, const char* name, int count, unsigned seed) {
     std::vector<glm::vec4> queries = randomQueries(v, count, seed);
     std::size_t failures = 0;
@@ -386,7 +387,8 @@ void expectCornellBoxMatchesTheDenseVolume(BrickFormat format, const char* name)
     fragments.run(gpuScene, grid);
     Volumes v(grid, format);
     buildOctree(v, fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment());
-    // The leaves' premultiplied albedo (octree_leaves), the values light injection would replace.
+    // The leaves' premultiplied albedo (octree_leaves), the values light injection would
+    // replace.
     OctreeLeavesStage leaves;
     leaves.run(fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
                v.build, fragments.emissionUnit());
@@ -401,7 +403,8 @@ void expectCornellBoxMatchesTheDenseVolume(BrickFormat format, const char* name)
 
 void expectRandomSparseSetMatchesTheDenseVolume(BrickFormat format, const char* name) {
     const int n = 32;
-    // An origin and voxel size that are not round, so that world-to-grid arithmetic is exercised.
+    // An origin and voxel size that are not round, so that world-to-grid arithmetic is
+    // exercised.
     const VoxelGridMap grid(glm::dvec3(-1.3, 0.25, 2.1), 0.0625, n);
     std::mt19937 rng(7);
     std::uniform_int_distribution<unsigned> coord(0, n - 1);

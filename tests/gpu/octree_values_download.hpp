@@ -2,6 +2,7 @@
 // Test helper: the octree filter's values per node (core/reference/cpu_octree_bricks.hpp's layout)
 // from the GPU's per-tile layout (gpu/octree/octree_filter.hpp): a leaf's own input value, an
 // interior node's value at its child tile, 0 for a node without children.
+#include "core/reference/packed_attributes.hpp"
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/octree/octree_filter.hpp"
 #include "shaders/shared/octree_types.h"
@@ -9,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace svogi::test {
@@ -34,6 +36,39 @@ inline std::vector<glm::vec4> octreeValuesPerNode(const OctreeBuildStage& build,
         if (child != 0)
             values[node] = perTile.at(child / SVOGI_TILE_NODES);
     }
+    return values;
+}
+
+/// Leaf values as the filter reads them (SVOGI_LEAF_RADIANCE_BYTES per slot): each channel of
+/// `values` is rounded to binary16 in place, so that a CPU reference computed from them reads
+/// exactly what the GPU does, and uploaded packed (packLeafRadiance).
+inline GlBuffer leafValueBuffer(std::vector<glm::vec4>& values) {
+    std::vector<std::uint32_t> words;
+    words.reserve(2 * values.size());
+    for (glm::vec4& v : values) {
+        const auto packed = packLeafRadiance(v);
+        v = unpackLeafRadiance(packed[0], packed[1]);
+        words.insert(words.end(), packed.begin(), packed.end());
+    }
+    return GlBuffer::fromValues("test_leaf_values", std::span<const std::uint32_t>(words));
+}
+
+/// `values` rounded to binary16 as leafValueBuffer rounds them: the CPU reference's input for a
+/// dense volume of the same values as the leaves.
+inline std::vector<glm::vec4> inLeafFormat(std::vector<glm::vec4> values) {
+    for (glm::vec4& v : values) {
+        const auto packed = packLeafRadiance(v);
+        v = unpackLeafRadiance(packed[0], packed[1]);
+    }
+    return values;
+}
+
+/// The first `count` leaf slots of a leaf radiance buffer (octree_inject, voxel_bounce), decoded.
+inline std::vector<glm::vec4> downloadLeafRadiance(const GlBuffer& buffer, std::uint32_t count) {
+    const auto words = buffer.downloadValues<std::uint32_t>(0, 2 * std::size_t(count));
+    std::vector<glm::vec4> values(count);
+    for (std::uint32_t i = 0; i < count; ++i)
+        values[i] = unpackLeafRadiance(words[2 * i], words[2 * i + 1]);
     return values;
 }
 
