@@ -423,10 +423,8 @@ void addScaleCommand(CLI::App& bench) {
     auto c = std::make_shared<BenchCommand>();
     c->scale = true;
     c->out = "out/bench_scale";
-    c->matrix.scenes = {"sponza"};
     c->matrix.resolutions = {64, 128, 256, 512, 1024, 2048};
-    c->matrix.filterings = {"anisotropic"};
-    c->matrix.variationScenes.clear();
+    c->matrix.variationScenes.clear();  // scene, filtering and brick format: set in the callback
     auto scene = std::make_shared<std::string>("sponza");
     auto filtering = std::make_shared<std::string>("anisotropic");
     auto brickFormat = std::make_shared<std::string>("rgba16f");

@@ -4,6 +4,7 @@
 #include "gpu/platform/dispatch.hpp"
 
 #include "core/error.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
@@ -55,16 +56,13 @@ std::vector<std::uint32_t> OctreeCellsStage::downloadNodeCells(std::uint32_t fir
     const std::uint32_t lastTile = (firstNode + count - 1) / SVOGI_TILE_NODES;
     const std::vector<std::uint32_t> tiles =
         m_cells.downloadValues<std::uint32_t>(firstTile, lastTile - firstTile + 1);
-    constexpr std::uint32_t bits = SVOGI_FRAGMENT_COORD_BITS, mask = SVOGI_FRAGMENT_COORD_MASK;
     for (std::uint32_t k = 0; k < count; ++k) {
         const std::uint32_t node = firstNode + k, tile = node / SVOGI_TILE_NODES;
         const std::uint32_t parent = tiles[tile - firstTile];
         if (parent == 0xFFFFFFFFu || (tile == 0 && node != 0))
             continue;
-        std::uint32_t packed = 0;
-        for (std::uint32_t a = 0; a < 3; ++a)
-            packed |= (2 * ((parent >> (bits * a)) & mask) + ((node >> a) & 1u)) << (bits * a);
-        cells[k] = packed;
+        const glm::uvec3 octant = glm::uvec3(node, node >> 1, node >> 2) & 1u;
+        cells[k] = packVoxelPosition(2u * unpackVoxelPosition(parent) + octant);
     }
     return cells;
 }

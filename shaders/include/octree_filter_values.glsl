@@ -35,7 +35,9 @@ vec4 octreeFilterSlotValue(uint slot, bool leaf, int direction) {
 }
 
 // The value of `node` (of octree level `level`) that `direction` sees, read whole (the node
-// values pass; the bricks pass reads a child's slot once for its 7 values).
+// values pass; the bricks pass reads a child's slot once for its 7 values). Written out rather
+// than as the two functions above: composed, the node values pass ran slower on llvmpipe in
+// interleaved runs (about 100 against 70 ms for the bunny at 256^3, on a noisy machine).
 vec4 octreeFilterValue(uint node, uint level, int direction) {
     if (level == uFilter.leafLevel) return unpackLeafRadiance(leafValue[node - uFilter.firstLeafNode]);
     const uint child = nodeChild[node] & SVOGI_NODE_CHILD_MASK;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace svogi::test {
@@ -39,28 +40,28 @@ inline std::vector<glm::vec4> octreeValuesPerNode(const OctreeBuildStage& build,
     return values;
 }
 
-/// Leaf values as the filter reads them (SVOGI_LEAF_RADIANCE_BYTES per slot): each channel of
-/// `values` is rounded to binary16 in place, so that a CPU reference computed from them reads
-/// exactly what the GPU does, and uploaded packed (packLeafRadiance).
-inline GlBuffer leafValueBuffer(std::vector<glm::vec4>& values) {
-    std::vector<std::uint32_t> words;
-    words.reserve(2 * values.size());
-    for (glm::vec4& v : values) {
-        const auto packed = packLeafRadiance(v);
-        v = unpackLeafRadiance(packed[0], packed[1]);
-        words.insert(words.end(), packed.begin(), packed.end());
-    }
-    return GlBuffer::fromValues("test_leaf_values", std::span<const std::uint32_t>(words));
-}
-
-/// `values` rounded to binary16 as leafValueBuffer rounds them: the CPU reference's input for a
-/// dense volume of the same values as the leaves.
+/// `values` rounded to binary16 as the leaves store them (packLeafRadiance): the CPU
+/// reference's input for a dense volume of the same values as the leaves.
 inline std::vector<glm::vec4> inLeafFormat(std::vector<glm::vec4> values) {
     for (glm::vec4& v : values) {
         const auto packed = packLeafRadiance(v);
         v = unpackLeafRadiance(packed[0], packed[1]);
     }
     return values;
+}
+
+/// Leaf values as the filter reads them (SVOGI_LEAF_RADIANCE_BYTES per slot): `values` is
+/// rounded in place (inLeafFormat), so that a CPU reference computed from it reads exactly what
+/// the GPU does, and uploaded packed.
+inline GlBuffer leafValueBuffer(std::vector<glm::vec4>& values) {
+    values = inLeafFormat(std::move(values));
+    std::vector<std::uint32_t> words;
+    words.reserve(2 * values.size());
+    for (const glm::vec4& v : values) {
+        const auto packed = packLeafRadiance(v);  // exact: v is a half already
+        words.insert(words.end(), packed.begin(), packed.end());
+    }
+    return GlBuffer::fromValues("test_leaf_values", std::span<const std::uint32_t>(words));
 }
 
 /// The first `count` leaf slots of a leaf radiance buffer (octree_inject, voxel_bounce), decoded.
