@@ -29,7 +29,11 @@ void main() {
     const uint invocation = linearInvocationIndex();
     if (invocation >= uBuild.fragmentCount) return;
     const uint i = uBuild.firstFragment + invocation;
-    const uvec3 p = octreeUnpackPosition(fragmentWords[i * uBuild.wordsPerFragment]);
+    const uint record = i * uBuild.wordsPerFragment;
+    // Below 2048^3 the normal word's high bit is 0: the pass need not read it.
+    const uint normalWord =
+        uBuild.log2Resolution > SVOGI_FRAGMENT_COORD_BITS ? fragmentWords[record + 2u] : 0u;
+    const uvec3 p = octreeFragmentPosition(fragmentWords[record], normalWord);
     flagNode(octreeDescend(p, uBuild.level, uBuild.log2Resolution));
     if (uBuild.level + 2u > uBuild.log2Resolution) return;
     const uvec3 c = p >> (uBuild.log2Resolution - uBuild.level - 2u);  // the cell of level uBuild.level + 2

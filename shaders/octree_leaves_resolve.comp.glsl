@@ -39,9 +39,11 @@ layout(std430, binding = SVOGI_LEAF_STATUS_BINDING) buffer LeafStatus {
 
 
 void main() {
-    const uint leaf = linearInvocationIndex();
-    if (leaf >= uLeaves.leafCount) return;
-    const uint base = leaf * uint(SVOGI_VOXEL_WORDS);
+    // One invocation per leaf slot of the chunk; the sums are the chunk's, the outputs all slots'.
+    const uint inChunk = linearInvocationIndex();
+    if (inChunk >= uLeaves.leafCount) return;
+    const uint leaf = uLeaves.firstSlot + inChunk;
+    const uint base = inChunk * uint(SVOGI_VOXEL_WORDS);
     const uint count = leafSums[base];
     vec4 albedo = vec4(0.0);
     vec4 normal = vec4(0.0);

@@ -37,12 +37,15 @@ void main() {
     const uint invocation = linearInvocationIndex();
     if (invocation >= uLeaves.fragmentCount) return;
     const uint record = (uLeaves.firstFragment + invocation) * uLeaves.wordsPerFragment;
-    const uvec3 p = octreeUnpackPosition(fragmentWords[record]);
+    const uint normal = fragmentWords[record + 2u];
+    const uvec3 p = octreeFragmentPosition(fragmentWords[record], normal);
     const uint leaf = octreeDescend(p, uLeaves.log2Resolution, uLeaves.log2Resolution);
     if (leaf == kOctreeNoNode) return;  // only when the build ran out of tiles
-    const uint base = (leaf - uLeaves.firstLeafNode) * uint(SVOGI_VOXEL_WORDS);
+    // Only the leaves of this chunk (a slot below it wraps to a large one).
+    const uint slot = leaf - uLeaves.firstLeafNode - uLeaves.firstSlot;
+    if (slot >= uLeaves.leafCount) return;
+    const uint base = slot * uint(SVOGI_VOXEL_WORDS);
     const uint albedo = fragmentWords[record + 1u];
-    const uint normal = fragmentWords[record + 2u];
     atomicAdd(leafSums[base], 1u);
     for (uint c = 0u; c < 4u; ++c) {
         const uint v = (albedo >> (8u * c)) & 255u;

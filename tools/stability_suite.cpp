@@ -265,9 +265,9 @@ std::vector<Case> cases(const StabilityOptions& o) {
     add("grid", "2^3 (no voxel inside the padding)", theRoom)
         .with([](RenderOptions& r) { r.resolution = 2; })
         .refused({"at least 4"});
-    add("grid", "2048^3, past the octree's 10 bits per axis", theRoom)
-        .with([](RenderOptions& r) { r.resolution = 2048; })
-        .refused({"at most 1024"})
+    add("grid", "4096^3, past the octree's 11 bits per axis", theRoom)
+        .with([](RenderOptions& r) { r.resolution = 4096; })
+        .refused({"at most 2048"})
         .only("octree");
     add("grid", "2048^3, past the memory budget (4 GiB)", theRoom)
         .with([](RenderOptions& r) { r.resolution = 2048; })

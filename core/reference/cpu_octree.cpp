@@ -11,13 +11,14 @@ namespace svogi {
 
 namespace {
 
-/// Spreads the low 10 bits of v to every third bit.
+/// Spreads the low 21 bits of v to every third bit (voxels up to 2048 per side use 11).
 std::uint64_t spreadBits(std::uint32_t v) {
-    std::uint64_t x = v & SVOGI_FRAGMENT_COORD_MASK;
-    x = (x | (x << 16)) & 0x030000FFull;
-    x = (x | (x << 8)) & 0x0300F00Full;
-    x = (x | (x << 4)) & 0x030C30C3ull;
-    x = (x | (x << 2)) & 0x09249249ull;
+    std::uint64_t x = v & 0x1FFFFFu;
+    x = (x | (x << 32)) & 0x001F00000000FFFFull;
+    x = (x | (x << 16)) & 0x001F0000FF0000FFull;
+    x = (x | (x << 8)) & 0x100F00F00F00F00Full;
+    x = (x | (x << 4)) & 0x10C30C30C30C30C3ull;
+    x = (x | (x << 2)) & 0x1249249249249249ull;
     return x;
 }
 
@@ -26,11 +27,12 @@ std::uint64_t mortonCode(const glm::uvec3& v) {
 }
 
 std::uint32_t compactBits(std::uint64_t x) {
-    x &= 0x09249249ull;
-    x = (x | (x >> 2)) & 0x030C30C3ull;
-    x = (x | (x >> 4)) & 0x0300F00Full;
-    x = (x | (x >> 8)) & 0x030000FFull;
-    x = (x | (x >> 16)) & 0x3FFull;
+    x &= 0x1249249249249249ull;
+    x = (x | (x >> 2)) & 0x10C30C30C30C30C3ull;
+    x = (x | (x >> 4)) & 0x100F00F00F00F00Full;
+    x = (x | (x >> 8)) & 0x001F0000FF0000FFull;
+    x = (x | (x >> 16)) & 0x001F00000000FFFFull;
+    x = (x | (x >> 32)) & 0x1FFFFFull;
     return static_cast<std::uint32_t>(x);
 }
 
@@ -120,9 +122,10 @@ OctreeCells canonicalCells(std::span<const std::uint32_t> nodeChild, int levelCo
 
 CpuOctree::CpuOctree(std::span<const glm::uvec3> voxels, int resolution)
     : m_resolution(resolution) {
-    SVOGI_CHECK(resolution >= 1 && resolution <= 1024 &&
+    constexpr int kMax = SVOGI_FRAGMENT_MAX_RESOLUTION;
+    SVOGI_CHECK(resolution >= 1 && resolution <= kMax &&
                     std::has_single_bit(static_cast<unsigned>(resolution)),
-                "cpu octree: resolution {} is not a power of two in 1..1024", resolution);
+                "cpu octree: resolution {} is not a power of two in 1..{}", resolution, kMax);
     const int log2N = std::countr_zero(static_cast<unsigned>(resolution));
     const int levels = log2N + 1;
     const auto n = static_cast<std::uint32_t>(resolution);

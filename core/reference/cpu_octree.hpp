@@ -47,7 +47,7 @@ OctreeCells canonicalCells(std::span<const std::uint32_t> nodeChild, int levelCo
 class CpuOctree {
   public:
     /// The octree of `voxels` (duplicates allowed: one entry per fragment is fine) in an N^3
-    /// grid, N = resolution a power of two in 1..1024. Throws svogi::Error for a bad resolution
+    /// grid, N = resolution a power of two in 1..2048. Throws svogi::Error for a bad resolution
     /// or a voxel outside the grid.
     CpuOctree(std::span<const glm::uvec3> voxels, int resolution);
 

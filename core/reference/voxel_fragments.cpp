@@ -54,10 +54,17 @@ void packVoxelFragment(const VoxelFragment& f, bool withEmission, std::span<std:
     SVOGI_CHECK(glm::all(glm::lessThanEqual(f.normalQ, glm::uvec3(kNormalMax))),
                 "voxel fragment: normal ({}, {}, {}) is beyond {}", f.normalQ.x, f.normalQ.y,
                 f.normalQ.z, kNormalMax);
-    out[0] = packVoxelPosition(f.voxel);
+    SVOGI_CHECK(glm::all(glm::lessThan(f.voxel, glm::uvec3(SVOGI_FRAGMENT_MAX_RESOLUTION))),
+                "voxel fragment: voxel ({}, {}, {}) is beyond the record's {} voxels per axis",
+                f.voxel.x, f.voxel.y, f.voxel.z, SVOGI_FRAGMENT_MAX_RESOLUTION);
+    // The 11th bit of each axis goes into the spare bits (shared/octree_types.h).
+    const glm::uvec3 high = f.voxel >> SVOGI_FRAGMENT_COORD_BITS;
+    out[0] = packVoxelPosition(f.voxel & SVOGI_FRAGMENT_COORD_MASK) |
+             high.x << SVOGI_FRAGMENT_HIGH_BIT | high.y << (SVOGI_FRAGMENT_HIGH_BIT + 1);
     out[1] = std::uint32_t{f.albedo.r} | std::uint32_t{f.albedo.g} << 8 |
              std::uint32_t{f.albedo.b} << 16 | std::uint32_t{f.albedo.a} << 24;
-    out[2] = f.normalQ.x | f.normalQ.y << 10 | f.normalQ.z << 20;
+    out[2] =
+        f.normalQ.x | f.normalQ.y << 10 | f.normalQ.z << 20 | high.z << SVOGI_FRAGMENT_HIGH_BIT;
     if (withEmission) {
         SVOGI_CHECK(glm::all(glm::lessThanEqual(f.emissionQ, glm::uvec3(kFragmentMaxEmission))),
                     "voxel fragment: emission ({}, {}, {}) units is not below 2^31", f.emissionQ.x,
@@ -70,7 +77,11 @@ void packVoxelFragment(const VoxelFragment& f, bool withEmission, std::span<std:
 VoxelFragment unpackVoxelFragment(std::span<const std::uint32_t> words, bool withEmission) {
     SVOGI_CHECK_EQ(words.size(), std::size_t{voxelFragmentWords(withEmission)});
     VoxelFragment f;
-    f.voxel = unpackVoxelPosition(words[0]);
+    const glm::uvec3 high =
+        glm::uvec3(words[0] >> SVOGI_FRAGMENT_HIGH_BIT, words[0] >> (SVOGI_FRAGMENT_HIGH_BIT + 1),
+                   words[2] >> SVOGI_FRAGMENT_HIGH_BIT) &
+        1u;
+    f.voxel = unpackVoxelPosition(words[0]) | high << SVOGI_FRAGMENT_COORD_BITS;
     for (int c = 0; c < 4; ++c)
         f.albedo[c] = static_cast<std::uint8_t>(words[1] >> (8 * c));
     f.normalQ = {words[2] & 1023u, (words[2] >> 10) & 1023u, (words[2] >> 20) & 1023u};

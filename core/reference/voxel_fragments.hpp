@@ -6,8 +6,9 @@
 // which is what lets an octree leaf equal the dense voxel.
 //
 // Record (uint32 words, array of structs; 3 words, or 6 for a scene with emission):
-//   0: x | y << 10 | z << 20;   1: r | g << 8 | b << 16 | a << 24 (round(v * 255));
-//   2: normal x | y << 10 | z << 20 (round((n + 1) * 511), 0..1022);
+//   0: x | y << 10 | z << 20 (the low 10 bits), and the 11th bit of x and y in bits 30, 31;
+//   1: r | g << 8 | b << 16 | a << 24 (round(v * 255));
+//   2: normal x | y << 10 | z << 20 (round((n + 1) * 511), 0..1022), the 11th bit of z in 30;
 //   3..5 (emission only): r, g, b as round(e / emission unit), clamped below 2^31 (the layout
 //   keeps bit 31 free; the unit maps the largest emission to at most 2^31 units, so only a
 //   scene whose largest emission is a power of two reaches the clamp, by one unit).
@@ -31,7 +32,7 @@ inline constexpr std::uint32_t kFragmentMaxEmission = 0x7FFFFFFFu;
 
 /// One voxel fragment, unpacked (every value as the record quantises it).
 struct VoxelFragment {
-    glm::uvec3 voxel{0u};      ///< 0..1023 per axis
+    glm::uvec3 voxel{0u};      ///< 0..2047 per axis
     glm::u8vec4 albedo{0};     ///< albedo rgb and opacity in units of 1/255
     glm::uvec3 normalQ{0u};    ///< round((n + 1) * 511), 0..1022
     glm::uvec3 emissionQ{0u};  ///< units of the scene's emission unit, < 2^31; 0 without emission
@@ -48,12 +49,13 @@ void sortVoxelFragments(std::vector<VoxelFragment>& fragments);
 /// Words per record: SVOGI_FRAGMENT_WORDS, plus SVOGI_FRAGMENT_EMISSION_WORDS with emission.
 std::uint32_t voxelFragmentWords(bool withEmission);
 
-/// Word 0 of a record. Throws svogi::Error for a coordinate over 1023.
+/// A position of 10 bits per axis in one word, x | y << 10 | z << 20: word 0 of a record below
+/// 1024, and the octree's tile cells. Throws svogi::Error for a coordinate over 1023.
 std::uint32_t packVoxelPosition(const glm::uvec3& voxel);
 glm::uvec3 unpackVoxelPosition(std::uint32_t word);
 
 /// Writes one record into `out` (voxelFragmentWords(withEmission) words). Throws svogi::Error
-/// for a value the record cannot hold (coordinate > 1023, normal > 1022, emission >= 2^31).
+/// for a value the record cannot hold (coordinate > 2047, normal > 1022, emission >= 2^31).
 void packVoxelFragment(const VoxelFragment& fragment, bool withEmission,
                        std::span<std::uint32_t> out);
 /// Reads one record (voxelFragmentWords(withEmission) words).

@@ -1,5 +1,6 @@
 #include "gpu/octree/octree_build.hpp"
 #include "core/stage_names.hpp"
+#include "gpu/platform/storage_reach.hpp"
 
 #include "gpu/platform/dispatch.hpp"
 
@@ -23,11 +24,12 @@ constexpr std::size_t kTileBytes = SVOGI_TILE_NODES * sizeof(std::uint32_t);
 constexpr std::uint32_t kLocalSize = 64;  // of every per-item kernel of the build
 // The relayout pass's target pool (the fragment list, pool and info use 3, 5 and 6).
 
-/// The device's largest shader storage block: the pool must be bindable as one.
-std::size_t maxStorageBlockBytes() {
-    GLint64 size = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &size);
-    return size > 0 ? static_cast<std::size_t>(size) : std::numeric_limits<std::size_t>::max();
+/// A first estimate of `tiles` cut, where the device does not address a binding that large, to
+/// the advertised block limit (an underestimate costs a rebuild, whose pool is then checked).
+std::size_t reachableEstimate(std::size_t tiles) {
+    if (storageBindingReaches(std::uint64_t(tiles) * kTileBytes))
+        return tiles;
+    return std::max<std::size_t>(advertisedStorageBlockBytes() / kTileBytes, 1);
 }
 
 /// Tiles needed at most: the root's, and one per subdivided node of each level but the last.
@@ -114,6 +116,10 @@ OctreeBuildStage::OctreeBuildStage(const OctreeBuildOptions& options)
 }
 
 void OctreeBuildStage::allocatePool(std::size_t tiles) {
+    // Bound whole by every pass: past the advertised block limit only where the device reaches.
+    requireStorageReach(std::uint64_t(tiles) * kTileBytes,
+                        fmt::format("octree_build: a node pool of {} tiles", tiles),
+                        "use a coarser grid or a smaller scene");
     m_nodePool = GlBuffer(GlBufferDesc{"octree_node_pool", tiles * kTileBytes});
     m_capacityTiles = tiles;
 }
@@ -134,10 +140,15 @@ nlohmann::json OctreeBuildStage::toJson() const {
 
 void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCount,
                            std::uint32_t wordsPerFragment, int resolution, GpuTimer* timer) {
-    SVOGI_CHECK(resolution >= 1 && resolution <= 1024 &&
+    SVOGI_CHECK(resolution >= 1 && resolution <= static_cast<int>(SVOGI_FRAGMENT_MAX_RESOLUTION) &&
                     std::has_single_bit(static_cast<unsigned>(resolution)),
-                "octree_build: resolution {} is not a power of two in 1..1024", resolution);
+                "octree_build: resolution {} is not a power of two in 1..{}", resolution,
+                SVOGI_FRAGMENT_MAX_RESOLUTION);
     SVOGI_CHECK(wordsPerFragment >= 1, "octree_build: {} words per fragment", wordsPerFragment);
+    SVOGI_CHECK(resolution <= (1 << SVOGI_FRAGMENT_COORD_BITS) || wordsPerFragment >= 3,
+                "octree_build: at {}^3 a fragment's position needs word 2 (the 11th bit of z), "
+                "and the records have {} words",
+                resolution, wordsPerFragment);
     const std::uint64_t words = std::uint64_t(fragmentCount) * wordsPerFragment;
     SVOGI_CHECK(words <= std::numeric_limits<std::uint32_t>::max(),
                 "octree_build: {} fragments of {} words exceed 32-bit indexing", fragmentCount,
@@ -149,8 +160,7 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
     GpuTimer::Scope scope(timer, stage::kOctreeBuild);
     const int log2N = std::countr_zero(static_cast<unsigned>(resolution));
     const int levels = log2N + 1;
-    const std::size_t budgetTiles =
-        std::min(m_options.memoryBudgetBytes, maxStorageBlockBytes()) / kTileBytes;
+    const std::size_t budgetTiles = m_options.memoryBudgetBytes / kTileBytes;
     const std::uint64_t upperBound = tileUpperBound(fragmentCount, levels);
 
     std::size_t wanted = m_options.initialTileCapacity;
@@ -160,7 +170,7 @@ void OctreeBuildStage::run(const GlBuffer& fragments, std::uint32_t fragmentCoun
         // them and covers sparse scattered sets of small N; an underestimate costs a rebuild.
         wanted = static_cast<std::size_t>(
             std::min<std::uint64_t>(upperBound, std::uint64_t(fragmentCount) + 256));
-        wanted = std::min(wanted, budgetTiles);
+        wanted = reachableEstimate(std::min(wanted, budgetTiles));
     }
     SVOGI_CHECK(wanted <= budgetTiles,
                 "octree_build: initialTileCapacity {} tiles ({} bytes) exceeds the budget of {} "
@@ -377,8 +387,7 @@ void OctreeBuildStage::insert(const OctreeSnapshot& base, const GlBuffer& fragme
         std::uint64_t(firstFragment) + fragmentCount);
     GpuTimer::Scope scope(timer, stage::kOctreeBuild);
     const int levels = base.levelCount;
-    const std::size_t budgetTiles =
-        std::min(m_options.memoryBudgetBytes, maxStorageBlockBytes()) / kTileBytes;
+    const std::size_t budgetTiles = m_options.memoryBudgetBytes / kTileBytes;
     // New tiles: at most one per inserted fragment's node per level (tileUpperBound), first
     // estimated as the fragments' count, as a build does.
     const std::uint64_t bound = base.tileCount + tileUpperBound(fragmentCount, levels) - 1;

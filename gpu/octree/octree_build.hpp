@@ -19,8 +19,9 @@
 // After the build the info buffer is read back once: on overflow the pool is grown to an upper
 // bound of the tiles needed (the levels that completed are exact, the rest bounded by 8 x
 // the level above and by the fragment count), within memoryBudgetBytes, and the build runs
-// once more (rebuilds() == 1). When even the tiles requested cannot fit the budget (or the
-// device's largest storage block), run throws svogi::Error naming the numbers.
+// once more (rebuilds() == 1). When even the tiles requested cannot fit the budget (or a
+// binding of that size, past GL_MAX_SHADER_STORAGE_BLOCK_SIZE, that the device does not address
+// whole: gpu/platform/storage_reach.hpp), run throws svogi::Error naming the numbers.
 //
 // Options (OctreeBuildOptions):
 //   initialTileCapacity (0): node pool capacity in tiles of 8 nodes (32 bytes each) for the
@@ -29,9 +30,9 @@
 //     is large enough, else allocates its estimate again.
 //   memoryBudgetBytes (1 GiB): most bytes the node pool may take.
 //
-// Inputs:  fragments: SSBO of fragmentCount records of wordsPerFragment uint32 words; word 0 is
-//          the voxel position x | y << 10 | z << 20 (octree_types.h); N = resolution, a power of
-//          two in 1..1024.
+// Inputs:  fragments: SSBO of fragmentCount records of wordsPerFragment uint32 words; words 0 and
+//          2 hold the voxel position, 11 bits per axis (octree_types.h); N = resolution, a
+//          power of two in 1..2048.
 // Outputs: nodePool(): uint32 nodeChild[] at SVOGI_NODE_POOL_BINDING layout (tileCount() * 8
 //          words used); info(): SVOGI_INFO_WORDS uint32 words (tile counter, capacity,
 //          overflow, level count, levelFirstNode[0..L], indirect dispatch arguments).

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "gpu/octree/octree_sampling.hpp"
 #include "gpu/volume/volume_grid.hpp"
+#include "shaders/shared/octree_types.h"
 
 #include <algorithm>
 #include <bit>
@@ -15,12 +16,12 @@ namespace svogi {
 namespace {
 
 // The octree's size is known only once it is built, so before allocation only the
-// resolution can be checked (10 bits per axis in a fragment record); each structure then
+// resolution can be checked (11 bits per axis in a fragment record); each structure then
 // checks the budget when it allocates.
 VoxelGridMap checkedOctreeGrid(const Scene& scene, const OctreeFrameVolumeOptions& o) {
-    SVOGI_CHECK(o.resolution <= 1024,
-                "{}: the octree holds at most 1024 voxels per side (10 bits per axis)",
-                settingName("res", std::to_string(o.resolution)));
+    SVOGI_CHECK(o.resolution <= static_cast<int>(SVOGI_FRAGMENT_MAX_RESOLUTION),
+                "{}: the octree holds at most {} voxels per side (11 bits per axis)",
+                settingName("res", std::to_string(o.resolution)), SVOGI_FRAGMENT_MAX_RESOLUTION);
     return gridAround(scene, o.resolution, o.gridBounds, o.shadowResolution);
 }
 

@@ -16,7 +16,7 @@
 namespace svogi {
 
 struct OctreeFrameVolumeOptions {
-    int resolution = 128;         ///< voxels per side, a power of two, at most 1024
+    int resolution = 128;         ///< voxels per side, a power of two, at most 2048
     Bounds3f gridBounds;          ///< the box the grid must hold beside the scene (empty: none)
     int shadowResolution = 1024;  ///< for the precision check of the grid's placement
     OctreeVolumeOptions octree;

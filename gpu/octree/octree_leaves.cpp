@@ -2,6 +2,7 @@
 #include "core/stage_names.hpp"
 
 #include "gpu/platform/dispatch.hpp"
+#include "gpu/platform/storage_reach.hpp"
 #include "gpu/voxelize/voxelize.hpp"
 
 #include "core/error.hpp"
@@ -36,6 +37,7 @@ void ensureBuffer(GlBuffer& buffer, const char* label, std::size_t bytes) {
 }
 
 // OctreeLeavesParams in std140: 8 scalars of 4 bytes, packed.
+static_assert(offsetof(OctreeLeavesParams, firstSlot) == 28);
 static_assert(offsetof(OctreeLeavesParams, emissionUnit) == 24);
 static_assert(sizeof(OctreeLeavesParams) == 32);
 
@@ -44,14 +46,17 @@ constexpr UniformBlockMember kOctreeLeavesParamsMembers[] = {
     SVOGI_LEAVES_MEMBER(fragmentCount),    SVOGI_LEAVES_MEMBER(firstFragment),
     SVOGI_LEAVES_MEMBER(wordsPerFragment), SVOGI_LEAVES_MEMBER(log2Resolution),
     SVOGI_LEAVES_MEMBER(firstLeafNode),    SVOGI_LEAVES_MEMBER(leafCount),
-    SVOGI_LEAVES_MEMBER(emissionUnit),     SVOGI_LEAVES_MEMBER(pad0),
+    SVOGI_LEAVES_MEMBER(emissionUnit),     SVOGI_LEAVES_MEMBER(firstSlot),
 };
 #undef SVOGI_LEAVES_MEMBER
 
 }  // namespace
 
 nlohmann::json OctreeLeavesOptions::toJson() const {
-    return {{"memory_budget_bytes", memoryBudgetBytes}, {"keep_sums", keepSums}};
+    nlohmann::json json = {{"memory_budget_bytes", memoryBudgetBytes}, {"keep_sums", keepSums}};
+    if (sumChunkBytes > 0)
+        json["sum_chunk_bytes"] = sumChunkBytes;
+    return json;
 }
 
 OctreeLeavesStage::OctreeLeavesStage(const OctreeLeavesOptions& options)
@@ -74,6 +79,7 @@ nlohmann::json OctreeLeavesStage::toJson() const {
     return {{"stage", "octree_leaves"},
             {"options", m_options.toJson()},
             {"leaves", m_leafCount},
+            {"sum_chunks", m_chunks},
             {"bytes", bytes()}};
 }
 
@@ -105,32 +111,39 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     SVOGI_CHECK(sumBytes + attributeBytes <= m_options.memoryBudgetBytes,
                 "octree_leaves: {} leaves need {} bytes, more than the budget of {} bytes",
                 m_leafCount, sumBytes + attributeBytes, m_options.memoryBudgetBytes);
-    ensureBuffer(m_sums, "octree_leaf_sums", sumBytes);
+    // The sums of all slots in one binding where the device addresses it, else in chunks of
+    // slots, each summed over every fragment (a pass per chunk): Sponza at 2048^3 has 75 M
+    // slots, 2.3 GB of sums, past the 2 GiB any binding may have (storage_reach.hpp).
+    const std::uint64_t slotBytes = std::uint64_t{m_sumWords} * 4;
+    const std::uint64_t chunkLimit = m_options.sumChunkBytes > 0
+                                         ? std::uint64_t{m_options.sumChunkBytes}
+                                         : storageBindingLimit(sumBytes);
+    const auto chunkSlots = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(std::max<std::uint32_t>(m_leafCount, 1),
+                                std::max<std::uint64_t>(chunkLimit / slotBytes, 1)));
+    const std::uint32_t chunks =
+        std::max<std::uint32_t>(1, (m_leafCount + chunkSlots - 1) / chunkSlots);
+    SVOGI_CHECK(chunks == 1 || !m_options.keepSums,
+                "octree_leaves: the sums of {} leaves come in {} chunks, and keepSums keeps one",
+                m_leafCount, chunks);
+    m_chunks = chunks;
+    ensureBuffer(m_sums, "octree_leaf_sums", std::size_t(chunkSlots) * slotBytes);
     ensureBuffer(m_albedo, "octree_leaf_albedo", std::size_t(m_leafCount) * 4);
     ensureBuffer(m_normal, "octree_leaf_normal", std::size_t(m_leafCount) * 4);
     if (withEmission)
         ensureBuffer(m_emission, "octree_leaf_emission", std::size_t(m_leafCount) * 8);
     SVOGI_CHECK(reuse.firstFragment <= fragmentCount, "octree_leaves: first fragment {} of {}",
                 reuse.firstFragment, fragmentCount);
-    m_sums.clearToZero();
-    if (reuse.keptSums != nullptr && reuse.keptLeaves > 0) {
-        const std::size_t kept = std::size_t(reuse.keptLeaves) * m_sumWords * 4;
-        SVOGI_CHECK(reuse.keptLeaves <= m_leafCount && reuse.keptSums->size() >= kept,
+    const std::size_t keptBytes = std::size_t(reuse.keptLeaves) * slotBytes;
+    if (reuse.keptSums != nullptr && reuse.keptLeaves > 0)
+        SVOGI_CHECK(reuse.keptLeaves <= m_leafCount && reuse.keptSums->size() >= keptBytes,
                     "octree_leaves: {} kept leaves do not fit the {} leaf slots", reuse.keptLeaves,
                     m_leafCount);
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        glCopyNamedBufferSubData(reuse.keptSums->id(), m_sums.id(), 0, 0,
-                                 static_cast<GLsizeiptr>(kept));
-    }
-    // The clear and the copy must land before the atomics.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    if (reuse.saveSums != nullptr && sumBytes > 0)
+        *reuse.saveSums = GlBuffer(GlBufferDesc{"octree_static_leaf_sums", sumBytes});
+    ensureBuffer(m_status, "octree_leaf_status", 16);
+    m_status.clearToZero();
 
-    if (fragmentCount > 0)
-        fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
-    octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
-    octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
-    m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_SUM_BINDING);
-    ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
     const std::uint32_t summed = fragmentCount - reuse.firstFragment;
     OctreeLeavesParams params{};
     params.fragmentCount = summed;
@@ -138,31 +151,47 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
     params.wordsPerFragment = wordsPerFragment;
     params.log2Resolution = static_cast<std::uint32_t>(leafLevel);
     params.firstLeafNode = m_firstLeafNode;
-    m_params.set(params);
-    dispatch1d(sum, summed);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    if (reuse.saveSums != nullptr && sumBytes > 0) {
-        *reuse.saveSums = GlBuffer(GlBufferDesc{"octree_static_leaf_sums", sumBytes});
-        glCopyNamedBufferSubData(m_sums.id(), reuse.saveSums->id(), 0, 0,
-                                 static_cast<GLsizeiptr>(sumBytes));
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    }
-
-    m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
-    m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
-    ShaderProgram& resolve = m_resolve[withEmission ? 1 : 0];
-    if (withEmission) {
-        m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
+    if (withEmission)
         params.emissionUnit = static_cast<float>(emissionUnit);
+    ShaderProgram& sum = m_sum[withEmission ? 1 : 0];
+    ShaderProgram& resolve = m_resolve[withEmission ? 1 : 0];
+    for (std::uint32_t c = 0; c < chunks; ++c) {
+        params.firstSlot = c * chunkSlots;
+        params.leafCount = std::min(chunkSlots, m_leafCount - params.firstSlot);
+        const std::size_t chunkOffset = std::size_t(params.firstSlot) * slotBytes;
+        const std::size_t chunkBytes = std::size_t(params.leafCount) * slotBytes;
+        m_sums.clearToZero();
+        if (reuse.keptSums != nullptr && keptBytes > chunkOffset) {
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+            glCopyNamedBufferSubData(
+                reuse.keptSums->id(), m_sums.id(), static_cast<GLintptr>(chunkOffset), 0,
+                static_cast<GLsizeiptr>(std::min(keptBytes - chunkOffset, chunkBytes)));
+        }
+        // The clear and the copy must land before the atomics.
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        if (fragmentCount > 0)
+            fragments.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_FRAGMENT_LIST_BINDING);
+        octree.nodePool().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_NODE_POOL_BINDING);
+        octree.info().bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_OCTREE_INFO_BINDING);
+        m_sums.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_SUM_BINDING);
+        m_params.set(params);
+        dispatch1d(sum, summed);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        if (reuse.saveSums != nullptr && chunkBytes > 0) {
+            glCopyNamedBufferSubData(m_sums.id(), reuse.saveSums->id(), 0,
+                                     static_cast<GLintptr>(chunkOffset),
+                                     static_cast<GLsizeiptr>(chunkBytes));
+            glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        }
+        m_albedo.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_ALBEDO_BINDING);
+        m_normal.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_NORMAL_BINDING);
+        if (withEmission)
+            m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
+        m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_STATUS_BINDING);
+        m_params.set(params);
+        dispatch1d(resolve, params.leafCount);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     }
-    ensureBuffer(m_status, "octree_leaf_status", 16);
-    m_status.clearToZero();
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_STATUS_BINDING);
-    params.leafCount = m_leafCount;
-    m_params.set(params);
-    dispatch1d(resolve, m_leafCount);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     // A leaf's count is at most the list's length, so only a list longer than a leaf's sums
     // hold can overflow one (as in the dense voxelizer); only such a list pays the read-back.
     if (fragmentCount > kVoxelMaxFragments) {

@@ -29,7 +29,10 @@
 //   emission(): 2 uint, packLeafEmission: mean emitted radiance as fp16 RGB (clamped to
 //               65504); empty without emission.
 // Internal: sums(): the fixed-point sums, VoxelizeStage::kWordsPerVoxel(WithEmission) words
-//   per leaf, only with keepSums (tests).
+//   per leaf, only with keepSums (tests). They are one binding where the device addresses it
+//   (gpu/platform/storage_reach.hpp), else the slots are summed in chunks of the largest
+//   binding it does, each chunk a pass over every fragment and a resolve (chunks(); Sponza at
+//   2048^3: 2.3 GB of sums, 2 chunks); keepSums needs one chunk.
 
 #include "gpu/octree/octree_build.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -51,6 +54,9 @@ struct OctreeLeavesOptions {
     std::size_t memoryBudgetBytes = std::size_t(1) << 30;
     /// Keep the fixed-point sums after the run (for tests; they are scratch otherwise).
     bool keepSums = false;
+    /// Most bytes of sums in one chunk (0: the largest binding the device addresses, see
+    /// storageBindingLimit; tests set less to sum in chunks).
+    std::size_t sumChunkBytes = 0;
 
     nlohmann::json toJson() const;
 };
@@ -89,6 +95,9 @@ class OctreeLeavesStage {
     bool hasEmission() const { return m_hasEmission; }
     /// Words per leaf of sums().
     std::uint32_t sumWords() const { return m_sumWords; }
+    /// Chunks of leaf slots the last run summed one after the other (1 where one binding holds
+    /// every sum).
+    std::uint32_t chunks() const { return m_chunks; }
     const GlBuffer& sums() const { return m_sums; }
     const GlBuffer& albedo() const { return m_albedo; }
     const GlBuffer& normal() const { return m_normal; }
@@ -113,6 +122,7 @@ class OctreeLeavesStage {
     std::uint32_t m_leafCount = 0;
     std::uint32_t m_firstLeafNode = 0;
     std::uint32_t m_sumWords = 0;
+    std::uint32_t m_chunks = 0;
     bool m_hasEmission = false;
 };
 

@@ -4,6 +4,7 @@
 #include "core/reference/cpu_voxelizer.hpp"
 #include "core/reference/voxel_fragments.hpp"
 #include "core/setting_names.hpp"
+#include "gpu/platform/storage_reach.hpp"
 
 #include <algorithm>
 #include <array>
@@ -18,8 +19,8 @@ namespace svogi {
 namespace {
 
 constexpr char kStage[] = "voxelize_fragments";
-// N <= 1024: a record has 10 bits per axis.
-constexpr int kMaxResolution = 1 << SVOGI_FRAGMENT_COORD_BITS;
+// N <= 2048: a record has 11 bits per axis.
+constexpr int kMaxResolution = SVOGI_FRAGMENT_MAX_RESOLUTION;
 
 double mebibytes(std::uint64_t bytes) {
     return static_cast<double>(bytes) / 1048576.0;
@@ -62,10 +63,8 @@ VoxelFragmentListStage::VoxelFragmentListStage(const VoxelFragmentListOptions& o
 
 std::uint64_t VoxelFragmentListStage::maxCapacity(bool withEmission) const {
     const std::uint32_t words = voxelFragmentWords(withEmission);
-    GLint64 maxBlock = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
     const std::uint64_t bytes =
-        std::min<std::uint64_t>(m_options.memoryBudgetBytes, static_cast<std::uint64_t>(maxBlock));
+        std::min<std::uint64_t>(m_options.memoryBudgetBytes, advertisedStorageBlockBytes());
     // Word indices are uints in the shader, and so is the count.
     return std::min<std::uint64_t>({bytes / recordBytes(words), 0xFFFFFFFFull / words});
 }
@@ -93,19 +92,15 @@ std::string VoxelFragmentListStage::fewerFragments() const {
 void VoxelFragmentListStage::allocate(std::uint64_t capacity, std::uint32_t words,
                                       std::uint32_t keep) {
     const std::uint64_t bytes = capacity * recordBytes(words);
-    GLint64 maxBlock = 0;
-    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
-    SVOGI_CHECK(bytes <= static_cast<std::uint64_t>(maxBlock),
-                "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over this device's {:.1f} MiB "
-                "shader storage block limit (GL_MAX_SHADER_STORAGE_BLOCK_SIZE); {}",
-                kStage, capacity, bytes, mebibytes(bytes),
-                mebibytes(static_cast<std::uint64_t>(maxBlock)), fewerFragments());
     SVOGI_CHECK(bytes <= m_options.memoryBudgetBytes,
                 "{}: {} voxel fragments need {} bytes ({:.1f} MiB), over the memory budget of {} "
                 "bytes ({:.1f} MiB, {}); raise {}, or {}",
                 kStage, capacity, bytes, mebibytes(bytes), m_options.memoryBudgetBytes,
                 mebibytes(m_options.memoryBudgetBytes), settingName("memory-budget"),
                 settingName("memory-budget"), fewerFragments());
+    // The list is bound whole: past the advertised block limit only where the device reaches.
+    requireStorageReach(bytes, fmt::format("{}: {} voxel fragments", kStage, capacity),
+                        fewerFragments());
     SVOGI_CHECK(capacity * words <= 0xFFFFFFFFull,
                 "{}: {} voxel fragments of {} words exceed 32-bit word indices", kStage, capacity,
                 words);
@@ -155,8 +150,8 @@ void VoxelFragmentListStage::run(const GpuScene& scene, const VoxelGridMap& grid
     const int n = grid.resolution();
     VoxelizeDraw::checkResolution(n, kStage);
     SVOGI_CHECK(n <= kMaxResolution,
-                "{}: resolution {} is over {}, the most a fragment record's {} bits per axis hold",
-                kStage, n, kMaxResolution, SVOGI_FRAGMENT_COORD_BITS);
+                "{}: resolution {} is over {}, the most a fragment record's 11 bits per axis hold",
+                kStage, n, kMaxResolution);
     const bool withEmission = scene.hasEmissiveMaterial();
     const std::uint32_t words = voxelFragmentWords(withEmission);
 

@@ -25,7 +25,7 @@
 // Inputs:
 //  - GpuScene: as the voxelize stage (vertex array, materials SSBO at SVOGI_MATERIAL_BINDING,
 //    base-colour texture array at SVOGI_BASE_COLOR_UNIT).
-//  - VoxelGridMap: origin, voxel size, N (a power of two, 2 <= N <= 1024: 10 bits per axis).
+//  - VoxelGridMap: origin, voxel size, N (a power of two, 2 <= N <= 2048: 11 bits per axis).
 // Outputs:
 //  - fragments(): SSBO (bound at SVOGI_FRAGMENT_LIST_BINDING during the draw) of capacity()
 //    records of wordsPerFragment() uint32 words (3, or 6 with emission); the first
@@ -34,10 +34,12 @@
 // Internal: the counter buffer (SVOGI_FRAGMENT_COUNTER_BINDING): word 0 the count, word 1 the
 // number of times it wrapped past 2^32 (a run that wraps throws).
 //
-// Limits: the list (capacity * 12 bytes, 24 with emission) must fit
-// GL_MAX_SHADER_STORAGE_BLOCK_SIZE (llvmpipe: 128 MiB, about 11 million fragments with
-// emission) and the memory budget; a scene with more fragments throws svogi::Error naming the
-// count, the bytes and the limit.
+// Limits: the list (capacity * 12 bytes, 24 with emission) must fit the memory budget, and
+// GL_MAX_SHADER_STORAGE_BLOCK_SIZE (llvmpipe: 128 MiB, about 11 million fragments) unless the
+// device addresses a larger binding whole (gpu/platform/storage_reach.hpp; llvmpipe does, so
+// Sponza's 38 million fragments at 2048^3 fit); a scene with more fragments throws svogi::Error
+// naming the count, the bytes and the limit. The first list, sized by an estimate, stays within
+// the advertised limit; a count beyond it regrows the list to the count.
 
 #include "core/grid/voxel_grid_map.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -79,7 +81,7 @@ class VoxelFragmentListStage {
 
     /// Voxelizes the scene over `grid` into the fragment list, growing it and drawing again
     /// when the count exceeds it. Throws svogi::Error for a bad N (not a power of two in
-    /// [2, 1024], beyond the device's projection), an explicit initialCapacity or a count
+    /// [2, 2048], beyond the device's projection), an explicit initialCapacity or a count
     /// beyond the limits above. With a timer, times "voxelize_fragments" (both passes).
     ///
     /// Dynamic objects: `part` chooses the meshes, and `keepFirst` > 0 keeps the first keepFirst
@@ -88,8 +90,8 @@ class VoxelFragmentListStage {
     void run(const GpuScene& scene, const VoxelGridMap& grid, GpuTimer* timer = nullptr,
              ScenePart part = ScenePart::All, std::uint32_t keepFirst = 0);
 
-    /// The largest list, in records, that the budget and the device allow with or without
-    /// emission.
+    /// The largest first list, in records, with or without emission: the budget's and the
+    /// advertised block limit's (a count past it regrows the list, if the device reaches).
     std::uint64_t maxCapacity(bool withEmission) const;
 
     const VoxelFragmentListOptions& options() const { return m_options; }

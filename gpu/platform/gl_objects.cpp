@@ -1,4 +1,5 @@
 #include "gpu/platform/gl_objects.hpp"
+#include "gpu/platform/storage_reach.hpp"
 
 #include "core/error.hpp"
 
@@ -273,6 +274,13 @@ GlBuffer::GlBuffer(const GlBufferDesc& desc) : m_flags(desc.flags), m_label(desc
     m_name = detail::UniqueName<detail::DeleteBuffer>(id);
     glNamedBufferStorage(id, static_cast<GLsizeiptr>(desc.size),
                          desc.data.empty() ? nullptr : desc.data.data(), desc.flags);
+    // A storage the device refused (GL_OUT_OF_MEMORY) leaves the buffer mutable and empty.
+    GLint immutable = GL_FALSE;
+    glGetNamedBufferParameteriv(id, GL_BUFFER_IMMUTABLE_STORAGE, &immutable);
+    SVOGI_CHECK(immutable == GL_TRUE,
+                "buffer '{}': the device could not allocate its {} bytes ({:.1f} MiB); use a "
+                "coarser grid or a smaller scene",
+                desc.label, desc.size, static_cast<double>(desc.size) / 1048576.0);
     setObjectLabel(GL_BUFFER, id, desc.label);
     m_memory = detail::MemoryCharge(detail::MemoryKind::Buffer, desc.size);
 }
@@ -320,6 +328,11 @@ void GlBuffer::fillUint32(std::uint32_t value) {
 }
 
 void GlBuffer::bindBase(GLenum target, GLuint index) const {
+    // A storage binding past the advertised block limit only where the device addresses it
+    // whole (storage_reach.hpp): never a silently clamped buffer.
+    if (target == GL_SHADER_STORAGE_BUFFER && size() > advertisedStorageBlockBytes())
+        requireStorageReach(size(), fmt::format("'{}', bound as one shader storage block", m_label),
+                            "use a coarser grid or a smaller scene");
     glBindBufferBase(target, index, id());
 }
 
@@ -390,6 +403,15 @@ GlTexture::GlTexture(const GlTextureDesc& desc) : m_desc(desc) {
     if (isMultisample) {
         bytes *= std::size_t(desc.samples);
     }
+    // A storage the device refused (GL_OUT_OF_MEMORY: llvmpipe refuses a texture of 4 GB) leaves
+    // the texture mutable and empty: never a silently black volume.
+    GLint immutable = GL_FALSE;
+    glGetTextureParameteriv(id, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
+    SVOGI_CHECK(immutable == GL_TRUE,
+                "texture '{}': the device could not allocate its {}x{}x{} texels ({} bytes, {:.1f} "
+                "MiB); use a coarser grid or a smaller scene",
+                desc.label, desc.width, desc.height, desc.depth, bytes,
+                static_cast<double>(bytes) / 1048576.0);
     m_memory = detail::MemoryCharge(detail::MemoryKind::Texture, bytes);
 }
 

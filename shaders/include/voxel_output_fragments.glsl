@@ -48,12 +48,17 @@ void emitVoxelFragment(ivec3 voxel, vec4 albedoOpacity, vec3 normal, vec3 emissi
         uvec4(roundEven(clamp(albedoOpacity, 0.0, 1.0) * float(SVOGI_VOXEL_ALBEDO_SCALE)));
     const uvec3 direction =
         uvec3(roundEven(clamp(normal + 1.0, 0.0, 2.0) * float(SVOGI_VOXEL_NORMAL_SCALE)));
-    const uvec3 position = uvec3(voxel);
+    // The low 10 bits per axis, and the 11th in the spare bits (shared/octree_types.h).
+    const uvec3 position = uvec3(voxel) & SVOGI_FRAGMENT_COORD_MASK;
+    const uvec3 high = uvec3(voxel) >> SVOGI_FRAGMENT_COORD_BITS;
     const uint base = index * SVOGI_FRAGMENT_RECORD_WORDS;
     fragmentWords[base] = position.x | (position.y << SVOGI_FRAGMENT_COORD_BITS) |
-                          (position.z << (2u * SVOGI_FRAGMENT_COORD_BITS));
+                          (position.z << (2u * SVOGI_FRAGMENT_COORD_BITS)) |
+                          (high.x << SVOGI_FRAGMENT_HIGH_BIT) |
+                          (high.y << (SVOGI_FRAGMENT_HIGH_BIT + 1u));
     fragmentWords[base + 1u] = albedo.r | (albedo.g << 8) | (albedo.b << 16) | (albedo.a << 24);
-    fragmentWords[base + 2u] = direction.x | (direction.y << 10) | (direction.z << 20);
+    fragmentWords[base + 2u] = direction.x | (direction.y << 10) | (direction.z << 20) |
+                               (high.z << SVOGI_FRAGMENT_HIGH_BIT);
 #if SVOGI_VOXEL_EMISSION
     // At most 2^31 units by the choice of unit; bit 31 stays free (2^31 itself is clamped).
     const uvec3 fixedPoint =

@@ -32,6 +32,9 @@
 #define SVOGI_SOLID_TARGET_BINDING 1
 #define SVOGI_SOLID_RESULT_BINDING 2
 
+// The storage reach probe's buffer (gpu/platform/storage_reach.hpp).
+#define SVOGI_STORAGE_REACH_BINDING 0
+
 // The cone trace's sample counts (gpu/frame/cone_trace.hpp, shaders/include/cone_tracing.glsl).
 #define SVOGI_CONE_SAMPLE_COUNT_BINDING 2
 

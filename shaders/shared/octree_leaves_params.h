@@ -16,10 +16,12 @@ struct OctreeLeavesParams {
     SVOGI_UINT wordsPerFragment;
     SVOGI_UINT log2Resolution;  // L - 1: the leaves' level
     SVOGI_UINT firstLeafNode;   // node index of leaf slot 0
-    // The resolve.
+    // Both passes: the chunk of leaf slots firstSlot .. + leafCount whose sums the sum buffer
+    // holds (the leaves may be summed in chunks, each one binding of at most what the device
+    // addresses: OctreeLeavesStage::run).
     SVOGI_UINT leafCount;
     SVOGI_FLOAT emissionUnit;  // with emission: the fixed-point sums' unit
-    SVOGI_UINT pad0;           // std140 rounds the block up to 16 bytes
+    SVOGI_UINT firstSlot;
 };
 
 #ifndef __cplusplus

@@ -8,9 +8,11 @@
 // ---- Voxel fragment list (written by the voxelizer's fragment-list output) ----------------
 // One fragment = SVOGI_FRAGMENT_WORDS uint32 words (array of structs), plus
 // SVOGI_FRAGMENT_EMISSION_WORDS more when the scene has an emissive material:
-//   word 0: voxel position, x | y << 10 | z << 20 (N <= 1024)
+//   word 0: voxel position, the low 10 bits per axis x | y << 10 | z << 20, and in bits 30
+//           and 31 the 11th bit of x and of y (N <= 2048)
 //   word 1: albedo and opacity, quantised as round(v * 255): r | g << 8 | b << 16 | a << 24
-//   word 2: normal, quantised as round((n + 1) * 511) (0..1022): x | y << 10 | z << 20
+//   word 2: normal, quantised as round((n + 1) * 511) (0..1022): x | y << 10 | z << 20, and
+//           in bit 30 the 11th bit of the position's z
 //   words 3..5 (emission only): r, g, b in units of the scene's emission unit (the dense
 //            voxelizer's fixed point, core/reference/cpu_voxelizer.hpp), each < 2^31
 // The quantisation is the dense voxelizer's, so a leaf's average equals the dense voxel's.
@@ -18,6 +20,11 @@
 #define SVOGI_FRAGMENT_EMISSION_WORDS 3u
 #define SVOGI_FRAGMENT_COORD_BITS 10u
 #define SVOGI_FRAGMENT_COORD_MASK 1023u
+// The 11th bit of each axis: bits 30 (x) and 31 (y) of word 0, bit 30 (z) of word 2. Both words
+// had these bits spare, so a record below 1024 is what it was with 10 bits; 4096^3 would need 3
+// more bits, which the record does not have.
+#define SVOGI_FRAGMENT_HIGH_BIT 30u
+#define SVOGI_FRAGMENT_MAX_RESOLUTION 2048u
 
 // ---- Node pool ---------------------------------------------------------------------------
 // Nodes come in tiles of 8 (2x2x2 children of one parent); child c of a tile covers the octant

@@ -238,10 +238,10 @@ TEST(CliBench, ScaleKeepsTheCellsAVolumeRefuses) {
     const std::vector<std::string> scale = {"bench",     "scale",  "--scene",   "cornell",
                                             "--volumes", "octree", "--size",    "32x32",
                                             "--warmup",  "0",      "--repeats", "1"};
-    RunResult r = runSvogi(command(scale, {"--res", "16,2048", "--out", dir.string()}));
+    RunResult r = runSvogi(command(scale, {"--res", "16,4096", "--out", dir.string()}));
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("cell 1 cornell res 2048 octree anisotropic default: refused: --res "
-                         "2048: the octree holds at most 1024 voxels per side"),
+    EXPECT_NE(r.out.find("cell 1 cornell res 4096 octree anisotropic default: refused: --res "
+                         "4096: the octree holds at most 2048 voxels per side"),
               std::string::npos)
         << r.out;
     const json index = readJson(dir / "scale.json");
@@ -255,18 +255,18 @@ TEST(CliBench, ScaleKeepsTheCellsAVolumeRefuses) {
     EXPECT_EQ(refused["status"], "refused");
     EXPECT_FALSE(refused.contains("record"));
     EXPECT_FALSE(fs::exists(dir / "cell_0001.json"));
-    // The dense volume's textures grow with the cube of the resolution: 2048^3 computed.
+    // The dense volume's textures grow with the cube of the resolution: 4096^3 computed.
     EXPECT_GT(index["points"][1]["dense_bytes_computed"]["anisotropic"].get<double>(),
               index["points"][0]["dense_bytes_computed"]["anisotropic"].get<double>() * 2.0e6);
 
-    r = runSvogi(command(scale, {"--res", "2048", "--out", (dir / "none").string()}));
+    r = runSvogi(command(scale, {"--res", "4096", "--out", (dir / "none").string()}));
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("bench scale: every cell was refused"), std::string::npos) << r.err;
-    r = runSvogi({"bench", "matrix", "--scenes", "cornell", "--res", "2048", "--volumes", "octree",
+    r = runSvogi({"bench", "matrix", "--scenes", "cornell", "--res", "4096", "--volumes", "octree",
                   "--filtering", "isotropic", "--no-variations", "--size", "32x32", "--out",
                   (dir / "matrix").string()});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.err.find("1024 voxels per side"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("2048 voxels per side"), std::string::npos) << r.err;
 }
 
 TEST(CliBench, BadSettingsAreClearErrors) {

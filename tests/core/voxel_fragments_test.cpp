@@ -23,12 +23,14 @@ TEST(VoxelFragments, PackUnpackRoundTripsEveryField) {
     for (const bool withEmission : {false, true}) {
         std::vector<VoxelFragment> fragments;
         // The extremes of every field, then random values.
+        fragments.push_back({glm::uvec3(2047u), glm::u8vec4(255), glm::uvec3(1022u),
+                             withEmission ? glm::uvec3(kFragmentMaxEmission) : glm::uvec3(0u)});
         fragments.push_back({glm::uvec3(1023u), glm::u8vec4(255), glm::uvec3(1022u),
                              withEmission ? glm::uvec3(kFragmentMaxEmission) : glm::uvec3(0u)});
         fragments.push_back({glm::uvec3(0u), glm::u8vec4(0), glm::uvec3(0u), glm::uvec3(0u)});
         for (int i = 0; i < 1000; ++i) {
             VoxelFragment f;
-            f.voxel = {below(1024), below(1024), below(1024)};
+            f.voxel = {below(2048), below(2048), below(2048)};
             f.albedo = glm::u8vec4(below(256), below(256), below(256), below(256));
             f.normalQ = {below(1023), below(1023), below(1023)};
             if (withEmission)
@@ -53,11 +55,23 @@ TEST(VoxelFragments, RecordLayoutIsTheContractsBitForBit) {
     EXPECT_EQ(words[5], 13u);
     EXPECT_EQ(unpackVoxelPosition(packVoxelPosition({1023u, 0u, 511u})),
               glm::uvec3(1023u, 0u, 511u));
+    // The 11th bit of x and y in bits 30 and 31 of word 0, of z in bit 30 of word 2; below 1024
+    // the words are the 10-bit layout's.
+    const VoxelFragment high{{1024u + 1u, 1024u + 2u, 1024u + 3u}, {4, 5, 6, 7}, {8u, 9u, 10u}, {}};
+    packVoxelFragment(high, false, std::span(words).first(3));
+    EXPECT_EQ(words[0], 1u | 2u << 10 | 3u << 20 | 1u << 30 | 1u << 31);
+    EXPECT_EQ(words[2], 8u | 9u << 10 | 10u << 20 | 1u << 30);
+    const VoxelFragment onlyZ{{5u, 6u, 2047u}, {}, {1022u, 1022u, 1022u}, {}};
+    packVoxelFragment(onlyZ, false, std::span(words).first(3));
+    EXPECT_EQ(words[0], 5u | 6u << 10 | 1023u << 20);
+    EXPECT_EQ(words[2], 1022u | 1022u << 10 | 1022u << 20 | 1u << 30);
+    EXPECT_EQ(unpackVoxelFragment(std::span(words).first(3), false), onlyZ);
 }
 
 TEST(VoxelFragments, ValuesTheRecordCannotHoldThrow) {
     std::vector<std::uint32_t> words(6);
     EXPECT_THROW(packVoxelPosition({1024u, 0u, 0u}), Error);
+    EXPECT_THROW(packVoxelFragment({{0u, 2048u, 0u}, {}, {}, {}}, true, words), Error);
     EXPECT_THROW(packVoxelFragment({{0u, 0u, 0u}, {}, {1023u, 0u, 0u}, {}}, true, words), Error);
     EXPECT_THROW(packVoxelFragment({{0u, 0u, 0u}, {}, {}, {1u << 31, 0u, 0u}}, true, words), Error);
     EXPECT_THROW(unpackVoxelFragments(std::vector<std::uint32_t>(7), true), Error);

@@ -92,6 +92,28 @@ TEST(GlBuffer, MemoryTotalsFollowLifetime) {
     EXPECT_EQ(after.buffers, before.buffers);
 }
 
+// A texture the device refuses (llvmpipe: "texture too large", GL_OUT_OF_MEMORY) is an error
+// naming it, not an empty texture that samples as 0 (Sponza's 4 GB brick pools at 2048^3).
+TEST(GlTexture, StorageTheDeviceRefusesIsAnErrorNamingTheTexture) {
+    GLint max3d = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    try {
+        // 64 GiB at 2048^3, more than any device of today allocates.
+        GlTexture texture(
+            GlTextureDesc{"test pool", GL_TEXTURE_3D, GL_RGBA16F, max3d, max3d, max3d});
+        ADD_FAILURE() << "a " << max3d << "^3 RGBA16F texture was allocated";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("texture 'test pool': the device could not allocate"),
+                  std::string::npos)
+            << what;
+    }
+    test::forgetGlErrors();  // the GL_OUT_OF_MEMORY it reported
+    const GpuMemoryTotals totals = gpuMemoryTotals();
+    GlTexture small(GlTextureDesc{"test small", GL_TEXTURE_3D, GL_RGBA16F, 4, 4, 4});
+    EXPECT_EQ(gpuMemoryTotals().textureBytes, totals.textureBytes + 4 * 4 * 4 * 8);
+}
+
 TEST(GlTexture, RoundTrip3dAllLevels) {
     // Odd sizes so that rows are not multiples of 4 bytes and levels round down.
     GlTexture texture(GlTextureDesc{"test 3D", GL_TEXTURE_3D, GL_RGBA8, 7, 5, 3, 0});

@@ -3,8 +3,8 @@
 // random sets; order independence; no node in empty space; pool overflow and budget.
 //
 // Fragment lists are made on the CPU from core/reference/cpu_voxelizer.hpp's voxels, one fragment
-// per triangle that covered the voxel (its count), packed as octree_types.h word 0; the other words
-// hold junk, so that a kernel reading the wrong word or stride would fail.
+// per triangle that covered the voxel (its count), packed as octree_types.h words 0 and 2; the
+// other bits hold junk, so that a kernel reading the wrong word or stride would fail.
 #include "gpu/octree/octree_build.hpp"
 #include "core/error.hpp"
 #include "core/io/scene_loader.hpp"
@@ -36,8 +36,14 @@ struct FragmentList {
     std::vector<std::uint32_t> pack() const {
         std::vector<std::uint32_t> words(positions.size() * wordsPerFragment, 0xDEADBEEFu);
         for (std::size_t i = 0; i < positions.size(); ++i) {
-            const glm::uvec3& p = positions[i];
-            words[i * wordsPerFragment] = p.x | (p.y << 10) | (p.z << 20);
+            // Words 0 and 2 as octree_types.h lays them out: 10 bits per axis in word 0, the
+            // 11th bit of x and y in its bits 30, 31, and of z in bit 30 of word 2 (whose other
+            // bits stay junk).
+            const glm::uvec3 low = positions[i] & 1023u, high = positions[i] >> 10u;
+            words[i * wordsPerFragment] =
+                low.x | (low.y << 10) | (low.z << 20) | (high.x << 30) | (high.y << 31);
+            if (wordsPerFragment >= 3)
+                words[i * wordsPerFragment + 2] = (0xDEADBEEFu & ~(1u << 30)) | (high.z << 30);
         }
         return words;
     }
@@ -151,6 +157,30 @@ TEST(OctreeBuild, RandomSetsMatchCpu) {
     EXPECT_EQ(empty.nodesPerLevel, (std::vector<std::uint32_t>{8, 0, 0, 0, 0}));
     for (const auto& level : empty.cells)
         EXPECT_TRUE(level.empty());
+}
+
+// 2048^3, the largest grid: positions need the 11th bit of each axis (octree_types.h), here in
+// every combination, at the grid's corners and faces and scattered, with a cluster that fills
+// whole tiles.
+TEST(OctreeBuild, A2048GridMatchesCpu) {
+    std::mt19937 rng(2048);
+    std::uniform_int_distribution<unsigned> coord(0, 2047);
+    FragmentList list;
+    for (unsigned corner = 0; corner < 8; ++corner)
+        list.positions.push_back(
+            {corner & 1u ? 2047u : 0u, corner & 2u ? 2047u : 0u, corner & 4u ? 2047u : 0u});
+    for (unsigned high = 0; high < 8; ++high)
+        for (int i = 0; i < 40; ++i)
+            list.positions.push_back({(coord(rng) & 1023u) | (high & 1u ? 1024u : 0u),
+                                      (coord(rng) & 1023u) | (high & 2u ? 1024u : 0u),
+                                      (coord(rng) & 1023u) | (high & 4u ? 1024u : 0u)});
+    for (unsigned z = 1020; z < 1028; ++z)
+        for (unsigned x = 1022; x < 1026; ++x)
+            list.positions.push_back({x, 1023u + (z & 1u), z});
+    expectMatchesCpu(list, 2048, {}, -1);
+    // Fewer than 3 words cannot hold the 11th bit of z.
+    list.wordsPerFragment = 1;
+    EXPECT_THROW(buildOnGpu(list, 2048), Error);
 }
 
 TEST(OctreeBuild, ShuffledFragmentsGiveTheSameOctree) {

@@ -8,6 +8,7 @@
 #include "core/reference/cpu_voxelizer.hpp"
 #include "core/reference/packed_attributes.hpp"
 #include "core/reference/volume_filter.hpp"
+#include "core/reference/voxel_fragments.hpp"
 #include "core/scene/cornell_box.hpp"
 #include "gl_test_environment.hpp"
 #include "gpu/octree/octree_build.hpp"
@@ -15,6 +16,7 @@
 #include "gpu/scene/gpu_scene.hpp"
 #include "gpu/voxelize/dense_volume.hpp"
 #include "gpu/voxelize/voxelize.hpp"
+#include "shaders/shared/octree_types.h"
 #include "tests/test_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -75,12 +77,25 @@ void buildLeaves(Built& b, const GlBuffer& fragments, std::uint32_t count, std::
     b.leaves.run(fragments, count, words, b.build, emissionUnit);
 }
 
-void expectLeavesMatchDense(int resolution) {
-    const Scene scene = test::cornellBoxWithVoxelEmission();
-    const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
-    const GpuScene gpuScene(scene);
+/// The Cornell box with voxel emission, voxelized into a fragment list at `resolution`.
+struct CornellFragments {
+    explicit CornellFragments(int resolution)
+        : scene(test::cornellBoxWithVoxelEmission()),
+          grid(VoxelGridMap::around(scene.bounds(), resolution)),
+          gpuScene(scene) {
+        fragments.run(gpuScene, grid);
+    }
+    Scene scene;
+    VoxelGridMap grid;
+    GpuScene gpuScene;
     VoxelFragmentListStage fragments;
-    fragments.run(gpuScene, grid);
+};
+
+void expectLeavesMatchDense(int resolution) {
+    CornellFragments cornell(resolution);
+    const VoxelGridMap& grid = cornell.grid;
+    const GpuScene& gpuScene = cornell.gpuScene;
+    const VoxelFragmentListStage& fragments = cornell.fragments;
     ASSERT_TRUE(fragments.hasEmission());
     Built b;
     buildLeaves(b, fragments.fragments(), fragments.fragmentCount(), fragments.wordsPerFragment(),
@@ -140,13 +155,51 @@ TEST(OctreeLeaves, CornellBoxLeavesEqualTheDenseVoxels) {
     expectLeavesMatchDense(64);
 }
 
+// 2048^3: each fragment, alone in its voxel, lands in the leaf of its cell, whichever of the
+// 11th bits (octree_types.h: words 0 and 2) its position sets.
+TEST(OctreeLeaves, A2048GridPutsEachFragmentInTheLeafOfItsCell) {
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<unsigned> coord(0, 2047);
+    std::map<CellKey, VoxelFragment> byCell;
+    for (unsigned i = 0; byCell.size() < 320; ++i) {
+        VoxelFragment f;
+        const unsigned high = i % 8;
+        f.voxel = {(coord(rng) & 1023u) | (high & 1u ? 1024u : 0u),
+                   (coord(rng) & 1023u) | (high & 2u ? 1024u : 0u),
+                   (coord(rng) & 1023u) | (high & 4u ? 1024u : 0u)};
+        f.albedo = glm::u8vec4(i % 251, (7 * i) % 256, 200, 255);
+        f.normalQ = {1022u, 511u, 511u};  // +x
+        byCell[{f.voxel.x, f.voxel.y, f.voxel.z}] = f;
+    }
+    std::vector<VoxelFragment> fragments;
+    for (const auto& [cell, f] : byCell)
+        fragments.push_back(f);
+    const std::vector<std::uint32_t> words = packVoxelFragments(fragments, false);
+    const GlBuffer buffer = GlBuffer::fromValues("fragments_2048", std::span(words));
+    Built b;
+    buildLeaves(b, buffer, static_cast<std::uint32_t>(fragments.size()), SVOGI_FRAGMENT_WORDS, 2048,
+                0.0);
+    const std::map<CellKey, Leaf> leaves = leavesByCell(b.build, b.leaves);
+    std::size_t occupied = 0;
+    for (const auto& [cell, leaf] : leaves) {
+        if (leaf.normal.w == 0.0f)
+            continue;  // an empty sibling of an occupied leaf
+        ++occupied;
+        const auto it = byCell.find(cell);
+        ASSERT_NE(it, byCell.end()) << "an occupied leaf at " << std::get<0>(cell) << " "
+                                    << std::get<1>(cell) << " " << std::get<2>(cell);
+        const glm::u8vec4 a = it->second.albedo;
+        EXPECT_EQ(leaf.albedo, std::uint32_t{a.r} | std::uint32_t{a.g} << 8 |
+                                   std::uint32_t{a.b} << 16 | std::uint32_t{a.a} << 24);
+        EXPECT_GT(leaf.normal.x, 0.99f);
+    }
+    EXPECT_EQ(occupied, byCell.size());
+}
+
 TEST(OctreeLeaves, ShuffledFragmentsGiveBitIdenticalLeaves) {
-    const Scene scene = test::cornellBoxWithVoxelEmission();
     const int resolution = 64;
-    const VoxelGridMap grid = VoxelGridMap::around(scene.bounds(), resolution);
-    const GpuScene gpuScene(scene);
-    VoxelFragmentListStage fragments;
-    fragments.run(gpuScene, grid);
+    const CornellFragments cornell(resolution);
+    const VoxelFragmentListStage& fragments = cornell.fragments;
     const std::uint32_t count = fragments.fragmentCount();
     const std::uint32_t words = fragments.wordsPerFragment();
     const auto records =
@@ -177,6 +230,45 @@ TEST(OctreeLeaves, ShuffledFragmentsGiveBitIdenticalLeaves) {
             ++differing;
     }
     EXPECT_EQ(differing, 0u);
+}
+
+// Sums in chunks of leaf slots (OctreeLeavesOptions::sumChunkBytes; at 2048^3 the device's
+// largest binding decides them) give the one binding's leaves and saved sums bit for bit, and a
+// run from kept sums in chunks resolves the same leaves.
+TEST(OctreeLeaves, LeavesSummedInChunksAreTheOneBindingsBitForBit) {
+    const int resolution = 32;
+    const CornellFragments cornell(resolution);
+    const VoxelFragmentListStage& fragments = cornell.fragments;
+    const std::uint32_t count = fragments.fragmentCount();
+    const std::uint32_t words = fragments.wordsPerFragment();
+    OctreeBuildStage build;
+    build.run(fragments.fragments(), count, words, resolution);
+    const auto run = [&](OctreeLeavesStage& leaves, const OctreeLeavesReuse& reuse) {
+        leaves.run(fragments.fragments(), count, words, build, fragments.emissionUnit(), nullptr,
+                   reuse);
+        return std::make_pair(leaves.albedo().downloadValues<std::uint32_t>(0, leaves.leafCount()),
+                              leaves.emission().downloadValues<std::uint32_t>(
+                                  0, 2 * std::size_t(leaves.leafCount())));
+    };
+    OctreeLeavesStage whole, chunked(OctreeLeavesOptions{.sumChunkBytes = 4096});
+    GlBuffer wholeSums, chunkedSums;
+    const auto a = run(whole, {.saveSums = &wholeSums});
+    const auto b = run(chunked, {.saveSums = &chunkedSums});
+    EXPECT_EQ(whole.chunks(), 1u);
+    // 14 words a slot: 73 slots a chunk.
+    EXPECT_EQ(chunked.chunks(), (whole.leafCount() + 72) / 73);
+    EXPECT_GT(chunked.chunks(), 10u);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(chunked.normal().downloadValues<std::uint32_t>(0, chunked.leafCount()),
+              whole.normal().downloadValues<std::uint32_t>(0, whole.leafCount()));
+    EXPECT_EQ(chunkedSums.downloadValues<std::uint32_t>(),
+              wholeSums.downloadValues<std::uint32_t>());
+    // From the kept sums alone (no fragment summed), in chunks.
+    OctreeLeavesStage fromKept(OctreeLeavesOptions{.sumChunkBytes = 4096});
+    const auto c =
+        run(fromKept,
+            {.firstFragment = count, .keptSums = &wholeSums, .keptLeaves = whole.leafCount()});
+    EXPECT_EQ(a, c);
 }
 
 // One fragment record repeated n times, all in one leaf (a synthetic list: no scene holds 4.2

@@ -216,9 +216,9 @@ TEST(ViewSession, AMessageNamesTheSetCommandThatCarriedTheValue) {
         << bad;
     EXPECT_EQ(bad.find("--res"), std::string::npos) << bad;
     // Checked when the next frame builds the octree, still in the set command's words.
-    s.set("res", "2048");
+    s.set("res", "4096");
     const std::string large = messageOf([&] { s.renderFrame(); });
-    EXPECT_NE(large.find("set res 2048: the octree holds at most 1024 voxels per side"),
+    EXPECT_NE(large.find("set res 4096: the octree holds at most 2048 voxels per side"),
               std::string::npos)
         << large;
     // Outside the session, the library names a setting by its key.

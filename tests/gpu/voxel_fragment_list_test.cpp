@@ -198,8 +198,8 @@ TEST_F(VoxelFragmentList, ResolutionMustBeAPowerOfTwoUpTo1024) {
     expectError(48, "resolution 48 is not a power of two");
     GLint viewport[2] = {0, 0};
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
-    // 2048 is past the record's 10 bits, or (on a small device) past its projection.
-    expectError(2048, viewport[0] >= 2048 && viewport[1] >= 2048 ? "10 bits per axis" : "largest");
+    // 4096 is past the record's 11 bits, or (on a small device) past its projection.
+    expectError(4096, viewport[0] >= 4096 && viewport[1] >= 4096 ? "11 bits per axis" : "largest");
 }
 
 }  // namespace
