@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/reference/cpu_octree_bricks.hpp"
+#include "core/setting_names.hpp"
 #include "shaders/shared/bindings.h"
 #include "shaders/shared/octree_types.h"
 
@@ -16,6 +17,20 @@
 namespace svogi {
 
 namespace {
+
+/// A brick pool, or, where the device refuses its textures (llvmpipe: Sponza's 4 GB pools at
+/// 2048^3), the error with what is smaller.
+BrickPool allocatePool(const char* label, std::uint32_t bricksPerAxis, BrickFormat format) {
+    try {
+        return BrickPool(label, bricksPerAxis, format);
+    } catch (const Error& e) {
+        throw Error(
+            fmt::format("{}; the isotropic pool ({}) and the compact bricks ({}) are "
+                        "smaller (a pool split into several textures is not built)",
+                        e.message(), settingName("filtering", "isotropic"),
+                        settingName("brick-format", "compact")));
+    }
+}
 
 // OctreeFilterParams in std140: 12 scalars of 4 bytes, packed.
 static_assert(offsetof(OctreeFilterParams, directionalStride) == 10 * 4);
@@ -132,7 +147,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
     if (b != m_bricksPerAxis) {
-        m_brickPool = BrickPool("octree_brick_pool", b, m_options.brickFormat);
+        m_brickPool = allocatePool("octree_brick_pool", b, m_options.brickFormat);
         m_bricksPerAxis = b;
     }
     const std::size_t directionalBufferBytes = bd > 0 ? directionalBytes : 16;
@@ -141,7 +156,7 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
             GlBuffer(GlBufferDesc{"octree_directional_values", directionalBufferBytes});
     if (bd != m_directionalBricksPerAxis) {
         m_directionalPool =
-            bd > 0 ? BrickPool("octree_directional_brick_pool", bd, m_options.brickFormat)
+            bd > 0 ? allocatePool("octree_directional_brick_pool", bd, m_options.brickFormat)
                    : BrickPool();
         m_directionalBricksPerAxis = bd;
     }
