@@ -118,8 +118,9 @@ std::vector<VoxelFragment> cpuVoxelFragments(const Scene& scene, const VoxelGrid
                                              const CpuVoxelizerOptions& options,
                                              CpuVoxelizerStats* stats) {
     const int n = grid.resolution();
-    SVOGI_CHECK(n >= 2 && n <= 1024 && std::has_single_bit(static_cast<unsigned>(n)),
-                "voxel fragments: resolution {} is not a power of two from 2 to 1024", n);
+    constexpr int kMax = SVOGI_FRAGMENT_MAX_RESOLUTION;
+    SVOGI_CHECK(n >= 2 && n <= kMax && std::has_single_bit(static_cast<unsigned>(n)),
+                "voxel fragments: resolution {} is not a power of two from 2 to {}", n, kMax);
     std::vector<VoxelFragment> fragments;
     const CpuVoxelizerStats s = forEachCpuFragment(scene, grid, options, [&](const CpuFragment& c) {
         VoxelFragment f;

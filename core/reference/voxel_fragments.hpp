@@ -68,7 +68,7 @@ std::vector<std::uint32_t> packVoxelFragments(std::span<const VoxelFragment> fra
 std::vector<VoxelFragment> unpackVoxelFragments(std::span<const std::uint32_t> words,
                                                 bool withEmission);
 
-/// The reference fragment list of the scene over `grid` (N a power of two <= 1024, else
+/// The reference fragment list of the scene over `grid` (N a power of two <= 2048, else
 /// svogi::Error), in scene order; with stats, the rule's statistics (CpuVoxelizerStats).
 std::vector<VoxelFragment> cpuVoxelFragments(const Scene& scene, const VoxelGridMap& grid,
                                              const CpuVoxelizerOptions& options = {},

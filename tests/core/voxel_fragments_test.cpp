@@ -111,10 +111,10 @@ TEST(VoxelFragments, ReferenceListSumsToTheCpuVoxelizersSums) {
     EXPECT_GT(emissive, 0u);
 }
 
-TEST(VoxelFragments, ResolutionMustBeAPowerOfTwoUpTo1024) {
+TEST(VoxelFragments, ResolutionMustBeAPowerOfTwoUpTo2048) {
     const Scene box = makeCornellBox();
     EXPECT_THROW(cpuVoxelFragments(box, VoxelGridMap::around(box.bounds(), 48)), Error);
-    EXPECT_THROW(cpuVoxelFragments(box, VoxelGridMap::around(box.bounds(), 2048)), Error);
+    EXPECT_THROW(cpuVoxelFragments(box, VoxelGridMap::around(box.bounds(), 4096)), Error);
 }
 
 }  // namespace

@@ -184,7 +184,7 @@ TEST_F(VoxelFragmentList, ListBeyondTheBudgetThrowsNamingTheNumbers) {
     EXPECT_THROW(asked.run(gpuScene, grid), Error);
 }
 
-TEST_F(VoxelFragmentList, ResolutionMustBeAPowerOfTwoUpTo1024) {
+TEST_F(VoxelFragmentList, ResolutionMustBeAPowerOfTwoUpTo2048) {
     const Scene box = test::cornellBoxWithVoxelEmission();
     const GpuScene gpuScene(box);
     const auto expectError = [&](int n, const std::string& words) {
