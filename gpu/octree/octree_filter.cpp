@@ -18,17 +18,23 @@ namespace svogi {
 
 namespace {
 
-/// A brick pool, or, where the device refuses its textures (llvmpipe: Sponza's 4 GB pools at
-/// 2048^3), the error with what is smaller.
-BrickPool allocatePool(const char* label, std::uint32_t bricksPerAxis, BrickFormat format) {
+/// A brick pool, or, where the device refuses its textures (llvmpipe: Sponza's pools at 2048^3
+/// past 2.08 GB), the error with the settings that make the pools smaller, where there are any.
+BrickPool allocatePool(const char* label, std::uint32_t bricksPerAxis, BrickFormat format,
+                       bool anisotropic) {
     try {
         return BrickPool(label, bricksPerAxis, format);
     } catch (const Error& e) {
+        std::string smaller;
+        if (anisotropic)
+            smaller =
+                fmt::format("the isotropic pool alone ({})", settingName("filtering", "isotropic"));
+        if (format != BrickFormat::Compact)
+            smaller += fmt::format("{}the compact bricks ({})", smaller.empty() ? "" : " and ",
+                                   settingName("brick-format", "compact"));
         throw Error(
-            fmt::format("{}; the isotropic pool ({}) and the compact bricks ({}) are "
-                        "smaller (a pool split into several textures is not built)",
-                        e.message(), settingName("filtering", "isotropic"),
-                        settingName("brick-format", "compact")));
+            fmt::format("{}{}; a pool split into several textures is not built", e.message(),
+                        smaller.empty() ? "" : fmt::format("; {} take fewer bytes", smaller)));
     }
 }
 
@@ -147,7 +153,8 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
     if (!m_nodeValues || m_nodeValues.size() < valueBytes)
         m_nodeValues = GlBuffer(GlBufferDesc{"octree_node_values", valueBytes});
     if (b != m_bricksPerAxis) {
-        m_brickPool = allocatePool("octree_brick_pool", b, m_options.brickFormat);
+        m_brickPool =
+            allocatePool("octree_brick_pool", b, m_options.brickFormat, m_options.anisotropic);
         m_bricksPerAxis = b;
     }
     const std::size_t directionalBufferBytes = bd > 0 ? directionalBytes : 16;
@@ -155,9 +162,9 @@ void OctreeFilterStage::run(const OctreeBuildStage& octree, const OctreeCellsSta
         m_directionalValues =
             GlBuffer(GlBufferDesc{"octree_directional_values", directionalBufferBytes});
     if (bd != m_directionalBricksPerAxis) {
-        m_directionalPool =
-            bd > 0 ? allocatePool("octree_directional_brick_pool", bd, m_options.brickFormat)
-                   : BrickPool();
+        m_directionalPool = bd > 0 ? allocatePool("octree_directional_brick_pool", bd,
+                                                  m_options.brickFormat, m_options.anisotropic)
+                                   : BrickPool();
         m_directionalBricksPerAxis = bd;
     }
     m_tiles = tiles;
