@@ -188,8 +188,7 @@ void OctreeLeavesStage::run(const GlBuffer& fragments, std::uint32_t fragmentCou
         if (withEmission)
             m_emission.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_EMISSION_BINDING);
         m_status.bindBase(GL_SHADER_STORAGE_BUFFER, SVOGI_LEAF_STATUS_BINDING);
-        m_params.set(params);
-        dispatch1d(resolve, params.leafCount);
+        dispatch1d(resolve, params.leafCount);  // the sum pass's parameters, the same chunk
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     }
     // A leaf's count is at most the list's length, so only a list longer than a leaf's sums

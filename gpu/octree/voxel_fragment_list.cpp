@@ -1,4 +1,5 @@
 #include "gpu/octree/voxel_fragment_list.hpp"
+#include "core/byte_units.hpp"
 
 #include "core/error.hpp"
 #include "core/reference/cpu_voxelizer.hpp"
@@ -21,10 +22,6 @@ namespace {
 constexpr char kStage[] = "voxelize_fragments";
 // N <= 2048: a record has 11 bits per axis.
 constexpr int kMaxResolution = SVOGI_FRAGMENT_MAX_RESOLUTION;
-
-double mebibytes(std::uint64_t bytes) {
-    return static_cast<double>(bytes) / 1048576.0;
-}
 
 std::vector<ShaderDefine> stageDefines(bool withEmission) {
     return {{"SVOGI_VOXEL_OUTPUT", "SVOGI_VOXEL_OUTPUT_FRAGMENTS"},

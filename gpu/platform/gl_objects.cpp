@@ -1,4 +1,5 @@
 #include "gpu/platform/gl_objects.hpp"
+#include "core/byte_units.hpp"
 #include "gpu/platform/storage_reach.hpp"
 
 #include "core/error.hpp"
@@ -280,7 +281,7 @@ GlBuffer::GlBuffer(const GlBufferDesc& desc) : m_flags(desc.flags), m_label(desc
     SVOGI_CHECK(immutable == GL_TRUE,
                 "buffer '{}': the device could not allocate its {} bytes ({:.1f} MiB); use a "
                 "coarser grid or a smaller scene",
-                desc.label, desc.size, static_cast<double>(desc.size) / 1048576.0);
+                desc.label, desc.size, mebibytes(desc.size));
     setObjectLabel(GL_BUFFER, id, desc.label);
     m_memory = detail::MemoryCharge(detail::MemoryKind::Buffer, desc.size);
 }
@@ -410,8 +411,7 @@ GlTexture::GlTexture(const GlTextureDesc& desc) : m_desc(desc) {
     SVOGI_CHECK(immutable == GL_TRUE,
                 "texture '{}': the device could not allocate its {}x{}x{} texels ({} bytes, {:.1f} "
                 "MiB); use a coarser grid or a smaller scene",
-                desc.label, desc.width, desc.height, desc.depth, bytes,
-                static_cast<double>(bytes) / 1048576.0);
+                desc.label, desc.width, desc.height, desc.depth, bytes, mebibytes(bytes));
     m_memory = detail::MemoryCharge(detail::MemoryKind::Texture, bytes);
 }
 

@@ -1,4 +1,5 @@
 #include "gpu/platform/storage_reach.hpp"
+#include "core/byte_units.hpp"
 
 #include "core/error.hpp"
 #include "gpu/platform/gl_objects.hpp"
@@ -27,10 +28,6 @@ struct ReachKnown {
     std::uint64_t reached = 0;
     std::uint64_t refused = std::numeric_limits<std::uint64_t>::max();
 };
-
-double mebibytes(std::uint64_t bytes) {
-    return static_cast<double>(bytes) / 1048576.0;
-}
 
 std::string renderer() {
     const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -70,13 +67,12 @@ class ProbeStateGuard {
 
 }  // namespace
 
-/// Writes the marker into the last word of a buffer of `bytes` (rounded down to whole words)
-/// and reads back whether it is there and whether the shader saw the whole array. Only the two
-/// words are initialised, so the rest of the buffer is never touched.
+// The buffer's head holds the shader's parameters (words 2 and 3) and its tail the word it
+// loads; nothing else of it is written, so a large probe costs no more than its allocation.
 bool probeStorageReach(std::uint64_t bytes) {
     const std::uint64_t words = bytes / sizeof(std::uint32_t);
-    if (words < 8)
-        return false;
+    if (words < 8 || bytes > kLargestStorageBinding)
+        return false;  // too small to hold the parameters, or past what may be tested
     const ProbeStateGuard guard;
     ShaderProgram program =
         ShaderProgram::fromFiles("storage_reach_probe", {"storage_reach_probe.comp.glsl"});

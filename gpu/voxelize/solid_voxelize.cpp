@@ -1,4 +1,5 @@
 #include "gpu/voxelize/solid_voxelize.hpp"
+#include "core/byte_units.hpp"
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
@@ -16,14 +17,6 @@
 #include <string>
 
 namespace svogi {
-
-namespace {
-
-double mebibytes(std::size_t bytes) {
-    return static_cast<double>(bytes) / 1048576.0;
-}
-
-}  // namespace
 
 namespace {
 

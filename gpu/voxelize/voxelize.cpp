@@ -1,4 +1,5 @@
 #include "gpu/voxelize/voxelize.hpp"
+#include "core/byte_units.hpp"
 #include "core/stage_names.hpp"
 
 #include "core/error.hpp"
@@ -20,10 +21,6 @@
 namespace svogi {
 
 namespace {
-
-double mebibytes(std::size_t bytes) {
-    return static_cast<double>(bytes) / 1048576.0;
-}
 
 std::vector<ShaderDefine> stageDefines(bool withEmission) {
     const std::uint32_t words =
