@@ -331,7 +331,7 @@ void GlBuffer::fillUint32(std::uint32_t value) {
 void GlBuffer::bindBase(GLenum target, GLuint index) const {
     // A storage binding past the advertised block limit only where the device addresses it
     // whole (storage_reach.hpp): never a silently clamped buffer.
-    if (target == GL_SHADER_STORAGE_BUFFER && size() > advertisedStorageBlockBytes())
+    if (target == GL_SHADER_STORAGE_BUFFER && size() > kGuaranteedStorageBlockBytes)
         requireStorageReach(size(), fmt::format("'{}', bound as one shader storage block", m_label),
                             "use a coarser grid or a smaller scene");
     glBindBufferBase(target, index, id());

@@ -100,7 +100,7 @@ std::uint64_t advertisedStorageBlockBytes() {
 }
 
 bool storageBindingReaches(std::uint64_t bytes) {
-    if (bytes <= advertisedStorageBlockBytes())
+    if (bytes <= kGuaranteedStorageBlockBytes || bytes <= advertisedStorageBlockBytes())
         return true;
     if (bytes > kLargestStorageBinding)
         return false;

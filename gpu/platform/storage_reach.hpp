@@ -14,13 +14,16 @@
 //
 // No binding may exceed kLargestStorageBinding (2 GiB), whatever the probe: llvmpipe (Mesa
 // 22.3.6) stores and atomics work past it, but a load at a byte offset of 2^31 or more crashes
-// the process (measured), and a probe cannot test what kills it. Signed 32-bit byte offsets
-// are common, and NVIDIA advertises 2 GiB - 1 itself.
+// the process (measured), and a probe cannot test what kills it.
 
 #include <cstdint>
 #include <string_view>
 
 namespace svogi {
+
+/// GL 4.5's least GL_MAX_SHADER_STORAGE_BLOCK_SIZE: a binding up to it needs no query (the
+/// check on every GlBuffer::bindBase costs nothing for the many small buffers).
+inline constexpr std::uint64_t kGuaranteedStorageBlockBytes = std::uint64_t{1} << 27;
 
 /// The most bytes any storage binding may have (see the top of this file).
 inline constexpr std::uint64_t kLargestStorageBinding = std::uint64_t{1} << 31;
